@@ -1,0 +1,428 @@
+//! A binned-SAH bounding volume hierarchy in a flat, depth-first node array.
+//!
+//! The build follows Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies"
+//! (IEEE RT 2007): centroids are binned into 16 bins per axis and the split with the lowest
+//! surface area heuristic cost is taken, or a leaf when that is cheaper. The hierarchy is
+//! independent of what it bounds: it is built from a list of boxes, returns the order in which the
+//! caller must store its primitives, and queries call back with primitive indices in that order.
+
+use glam::Vec3;
+
+use crate::math::Bounds3;
+
+const BINS: usize = 16;
+const MAX_LEAF: usize = 8;
+/// Cost of visiting a node, relative to intersecting one primitive.
+const TRAVERSAL_COST: f32 = 1.0;
+/// Deeper than this, nodes split at the median of their primitives, so the tree's depth stays
+/// within the traversal stack whatever the input.
+const SAH_DEPTH_LIMIT: usize = 64;
+const STACK: usize = 96;
+/// Subtrees with more primitives than this are built on another thread.
+#[cfg(feature = "parallel")]
+const PARALLEL_THRESHOLD: usize = 8192;
+
+/// A node: a box and either two children (`count == 0`, the first child right after this node,
+/// the second at `index + offset`) or a leaf of `count` primitives from `offset` on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Node {
+    min: Vec3,
+    offset: u32,
+    max: Vec3,
+    count: u32,
+}
+
+impl Node {
+    fn bounds(&self) -> Bounds3 {
+        Bounds3 { min: self.min, max: self.max }
+    }
+
+    #[inline]
+    fn hit(&self, origin: Vec3, inv_dir: Vec3, t_max: f32) -> Option<f32> {
+        self.bounds().hit_interval(origin, inv_dir, t_max).map(|(t0, _)| t0)
+    }
+}
+
+#[derive(Clone, Copy)]
+struct Item {
+    bounds: Bounds3,
+    centroid: Vec3,
+    index: u32,
+}
+
+/// A bounding volume hierarchy over primitives given by their boxes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Bvh {
+    nodes: Vec<Node>,
+}
+
+impl Bvh {
+    /// Builds the hierarchy over `bounds` (one box per primitive). Returns it together with the
+    /// order of the primitives: the caller stores primitive `order[i]` at position `i`, and
+    /// queries report positions.
+    pub fn build(bounds: &[Bounds3]) -> (Bvh, Vec<u32>) {
+        let mut items: Vec<Item> = bounds
+            .iter()
+            .enumerate()
+            .map(|(i, b)| Item { bounds: *b, centroid: b.centroid(), index: i as u32 })
+            .collect();
+        let mut nodes = Vec::with_capacity(2 * items.len().max(1));
+        if !items.is_empty() {
+            build_node(&mut items, 0, 0, &mut nodes);
+        }
+        (Bvh { nodes }, items.iter().map(|i| i.index).collect())
+    }
+
+    /// The number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.nodes.len()
+    }
+
+    /// The box around everything, empty for an empty hierarchy.
+    pub fn bounds(&self) -> Bounds3 {
+        self.nodes.first().map_or(Bounds3::EMPTY, Node::bounds)
+    }
+
+    /// The closest hit: `hit(i, t_max)` intersects primitive `i` and returns its hit parameter
+    /// (and anything else) when it is nearer than `t_max`; the nearest result wins.
+    #[inline]
+    pub fn closest<H>(
+        &self,
+        origin: Vec3,
+        inv_dir: Vec3,
+        mut t_max: f32,
+        mut hit: impl FnMut(u32, f32) -> Option<(f32, H)>,
+    ) -> Option<(f32, H)> {
+        let mut best = None;
+        let Some(root) = self.nodes.first() else { return None };
+        root.hit(origin, inv_dir, t_max)?;
+        let mut stack = [0u32; STACK];
+        let mut sp = 0;
+        let mut index = 0usize;
+        loop {
+            let node = &self.nodes[index];
+            if node.count > 0 {
+                for i in node.offset..node.offset + node.count {
+                    if let Some((t, h)) = hit(i, t_max) {
+                        t_max = t;
+                        best = Some((t, h));
+                    }
+                }
+            } else {
+                let (a, b) = (index + 1, index + node.offset as usize);
+                let ta = self.nodes[a].hit(origin, inv_dir, t_max);
+                let tb = self.nodes[b].hit(origin, inv_dir, t_max);
+                match (ta, tb) {
+                    (Some(ta), Some(tb)) => {
+                        let (near, far) = if ta <= tb { (a, b) } else { (b, a) };
+                        stack[sp] = far as u32;
+                        sp += 1;
+                        index = near;
+                        continue;
+                    }
+                    (Some(_), None) => {
+                        index = a;
+                        continue;
+                    }
+                    (None, Some(_)) => {
+                        index = b;
+                        continue;
+                    }
+                    (None, None) => {}
+                }
+            }
+            // pop the next node that may still hold a nearer hit
+            loop {
+                if sp == 0 {
+                    return best;
+                }
+                sp -= 1;
+                let next = stack[sp] as usize;
+                if self.nodes[next].hit(origin, inv_dir, t_max).is_some() {
+                    index = next;
+                    break;
+                }
+            }
+        }
+    }
+
+    /// Any hit: true as soon as `hit(i, t_max)` says primitive `i` blocks the ray.
+    #[inline]
+    pub fn any(&self, origin: Vec3, inv_dir: Vec3, t_max: f32, mut hit: impl FnMut(u32, f32) -> bool) -> bool {
+        let Some(root) = self.nodes.first() else { return false };
+        if root.hit(origin, inv_dir, t_max).is_none() {
+            return false;
+        }
+        let mut stack = [0u32; STACK];
+        let mut sp = 0;
+        let mut index = 0usize;
+        loop {
+            let node = &self.nodes[index];
+            if node.count > 0 {
+                if (node.offset..node.offset + node.count).any(|i| hit(i, t_max)) {
+                    return true;
+                }
+            } else {
+                let (a, b) = (index + 1, index + node.offset as usize);
+                let ha = self.nodes[a].hit(origin, inv_dir, t_max).is_some();
+                let hb = self.nodes[b].hit(origin, inv_dir, t_max).is_some();
+                match (ha, hb) {
+                    (true, true) => {
+                        stack[sp] = b as u32;
+                        sp += 1;
+                        index = a;
+                        continue;
+                    }
+                    (true, false) => {
+                        index = a;
+                        continue;
+                    }
+                    (false, true) => {
+                        index = b;
+                        continue;
+                    }
+                    (false, false) => {}
+                }
+            }
+            if sp == 0 {
+                return false;
+            }
+            sp -= 1;
+            index = stack[sp] as usize;
+        }
+    }
+
+    /// Checks the structure: every primitive position in `0..count` is in exactly one leaf, the
+    /// children's boxes lie inside their parent's, and every primitive's box inside its leaf's.
+    pub fn validate(&self, bounds_in_order: &[Bounds3]) -> Result<(), String> {
+        let count = bounds_in_order.len();
+        if self.nodes.is_empty() {
+            return if count == 0 { Ok(()) } else { Err("empty tree over primitives".into()) };
+        }
+        let mut seen = vec![false; count];
+        let inside = |inner: Bounds3, outer: Bounds3| {
+            inner.is_empty() || (outer.min.cmple(inner.min).all() && outer.max.cmpge(inner.max).all())
+        };
+        let mut stack = vec![(0usize, 0usize)];
+        while let Some((i, depth)) = stack.pop() {
+            if depth >= STACK {
+                return Err(format!("node {i} at depth {depth} is deeper than the traversal stack"));
+            }
+            let n = self.nodes.get(i).ok_or(format!("node {i} out of range"))?;
+            if n.count > 0 {
+                for p in n.offset..n.offset + n.count {
+                    let p = p as usize;
+                    if p >= count || std::mem::replace(&mut seen[p], true) {
+                        return Err(format!("primitive {p} out of range or in two leaves"));
+                    }
+                    if !inside(bounds_in_order[p], n.bounds()) {
+                        return Err(format!("primitive {p} sticks out of leaf {i}"));
+                    }
+                }
+            } else {
+                for c in [i + 1, i + n.offset as usize] {
+                    let child = self.nodes.get(c).ok_or(format!("child {c} of {i} out of range"))?;
+                    if !inside(child.bounds(), n.bounds()) {
+                        return Err(format!("child {c} sticks out of node {i}"));
+                    }
+                    stack.push((c, depth + 1));
+                }
+            }
+        }
+        match seen.iter().position(|s| !s) {
+            Some(p) => Err(format!("primitive {p} is in no leaf")),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Builds the subtree over `items` (which sit at positions `base..` of the final order) and
+/// appends its nodes, depth first, to `out`.
+fn build_node(items: &mut [Item], base: usize, depth: usize, out: &mut Vec<Node>) {
+    let bounds = items.iter().fold(Bounds3::EMPTY, |b, i| b.union(i.bounds));
+    let me = out.len();
+    out.push(Node { min: bounds.min, offset: base as u32, max: bounds.max, count: items.len() as u32 });
+    let Some(mid) = choose_split(items, &bounds, depth) else { return };
+    let (left, right) = items.split_at_mut(mid);
+    #[cfg(feature = "parallel")]
+    if left.len().min(right.len()) > PARALLEL_THRESHOLD {
+        let (mut l, mut r) = (Vec::new(), Vec::new());
+        rayon::join(
+            || build_node(left, base, depth + 1, &mut l),
+            || build_node(right, base + mid, depth + 1, &mut r),
+        );
+        out[me].count = 0;
+        out[me].offset = (1 + l.len()) as u32;
+        out.extend_from_slice(&l);
+        out.extend_from_slice(&r);
+        return;
+    }
+    build_node(left, base, depth + 1, out);
+    out[me].count = 0;
+    out[me].offset = (out.len() - me) as u32;
+    build_node(right, base + mid, depth + 1, out);
+}
+
+/// Partitions `items` for a split and returns the size of the left part, or `None` for a leaf.
+fn choose_split(items: &mut [Item], bounds: &Bounds3, depth: usize) -> Option<usize> {
+    let n = items.len();
+    if n <= 1 {
+        return None;
+    }
+    let cb = items.iter().fold(Bounds3::EMPTY, |b, i| b.grow(i.centroid));
+    let extent = cb.diagonal();
+    if depth >= SAH_DEPTH_LIMIT || extent.max_element() <= 0.0 {
+        // no spatial information left (or too deep): split in the middle, or stop when small
+        if n <= MAX_LEAF {
+            return None;
+        }
+        let axis = cb.max_extent();
+        let mid = n / 2;
+        items.select_nth_unstable_by(mid, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
+        return Some(mid);
+    }
+    let (axis, bin, cost) = best_binned_split(items, &cb);
+    let leaf_cost = n as f32;
+    if cost >= leaf_cost && n <= MAX_LEAF {
+        return None;
+    }
+    let _ = bounds;
+    let scale = BINS as f32 / extent[axis];
+    let lo = cb.min[axis];
+    let bin_of = |c: f32| (((c - lo) * scale) as usize).min(BINS - 1);
+    let mid = partition(items, |i| bin_of(i.centroid[axis]) <= bin);
+    if mid == 0 || mid == n {
+        let mid = n / 2;
+        items.select_nth_unstable_by(mid, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
+        return Some(mid);
+    }
+    Some(mid)
+}
+
+/// The best (axis, last left bin, SAH cost) over all axes with a non-zero centroid extent. The
+/// cost is in units of primitive intersections, relative to the parent box's area.
+fn best_binned_split(items: &[Item], cb: &Bounds3) -> (usize, usize, f32) {
+    let extent = cb.diagonal();
+    let mut best = (0, 0, f32::INFINITY);
+    let parent_area = items.iter().fold(Bounds3::EMPTY, |b, i| b.union(i.bounds)).surface_area();
+    for axis in 0..3 {
+        if extent[axis] <= 0.0 {
+            continue;
+        }
+        let scale = BINS as f32 / extent[axis];
+        let lo = cb.min[axis];
+        let mut counts = [0u32; BINS];
+        let mut boxes = [Bounds3::EMPTY; BINS];
+        for it in items {
+            let b = (((it.centroid[axis] - lo) * scale) as usize).min(BINS - 1);
+            counts[b] += 1;
+            boxes[b] = boxes[b].union(it.bounds);
+        }
+        // sweep from the right, then from the left
+        let mut right_area = [0.0f32; BINS];
+        let mut right_count = [0u32; BINS];
+        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+        for b in (1..BINS).rev() {
+            acc_b = acc_b.union(boxes[b]);
+            acc_n += counts[b];
+            right_area[b] = acc_b.surface_area();
+            right_count[b] = acc_n;
+        }
+        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+        for b in 0..BINS - 1 {
+            acc_b = acc_b.union(boxes[b]);
+            acc_n += counts[b];
+            if acc_n == 0 || right_count[b + 1] == 0 {
+                continue;
+            }
+            let cost = TRAVERSAL_COST
+                + (acc_b.surface_area() * acc_n as f32 + right_area[b + 1] * right_count[b + 1] as f32)
+                    / parent_area.max(f32::MIN_POSITIVE);
+            if cost < best.2 {
+                best = (axis, b, cost);
+            }
+        }
+    }
+    best
+}
+
+/// Moves the items for which `left` holds to the front; returns how many there are.
+fn partition(items: &mut [Item], left: impl Fn(&Item) -> bool) -> usize {
+    let mut i = 0;
+    for j in 0..items.len() {
+        if left(&items[j]) {
+            items.swap(i, j);
+            i += 1;
+        }
+    }
+    i
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Ray;
+    use crate::shape::testutil::{dir, vec3};
+    use crate::shape::{RayQuery, Shape, Sphere, Triangle};
+    use proptest::prelude::*;
+
+    fn brute_force(shapes: &[Shape], q: &RayQuery) -> Option<f32> {
+        shapes.iter().filter_map(|s| s.intersect(q, f32::INFINITY).map(|h| h.0)).min_by(f32::total_cmp)
+    }
+
+    fn shapes_strategy() -> impl Strategy<Value = Vec<Shape>> {
+        prop::collection::vec(
+            prop_oneof![
+                (vec3(10.0), 0.05f32..2.0).prop_map(|(c, r)| Shape::Sphere(Sphere { center: c, radius: r })),
+                (vec3(10.0), vec3(1.5), vec3(1.5)).prop_map(|(a, b, c)| Shape::Triangle(Triangle {
+                    p: [a, a + b, a + c],
+                    mesh: u32::MAX,
+                    index: 0
+                })),
+            ],
+            1..200,
+        )
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(128))]
+        #[test]
+        fn bvh_closest_hit_equals_brute_force_and_occluded_agrees(
+            shapes in shapes_strategy(), o in vec3(15.0), d in dir(),
+        ) {
+            let bounds: Vec<_> = shapes.iter().map(|s| s.bounds().unwrap()).collect();
+            let (bvh, order) = Bvh::build(&bounds);
+            let ordered: Vec<Shape> = order.iter().map(|&i| shapes[i as usize].clone()).collect();
+            let ordered_bounds: Vec<_> = ordered.iter().map(|s| s.bounds().unwrap()).collect();
+            prop_assert_eq!(bvh.validate(&ordered_bounds), Ok(()));
+            let q = RayQuery::new(Ray::new(o, d));
+            let got = bvh.closest(q.ray.origin, q.inv_dir, f32::INFINITY, |i, t_max| {
+                ordered[i as usize].intersect(&q, t_max).map(|h| (h.0, i))
+            });
+            let want = brute_force(&shapes, &q);
+            prop_assert_eq!(got.map(|g| g.0), want);
+            let blocked = bvh.any(q.ray.origin, q.inv_dir, f32::INFINITY, |i, t_max| {
+                ordered[i as usize].intersect(&q, t_max).is_some()
+            });
+            prop_assert_eq!(blocked, want.is_some());
+        }
+    }
+
+    #[test]
+    fn many_identical_boxes_still_build_a_shallow_valid_tree() {
+        let b = Bounds3::new(Vec3::ZERO, Vec3::ONE);
+        let bounds = vec![b; 10_000];
+        let (bvh, order) = Bvh::build(&bounds);
+        let ordered: Vec<_> = order.iter().map(|&i| bounds[i as usize]).collect();
+        bvh.validate(&ordered).unwrap();
+    }
+
+    #[test]
+    fn empty_hierarchy_has_no_hits() {
+        let (bvh, order) = Bvh::build(&[]);
+        assert!(order.is_empty());
+        assert!(bvh.closest::<()>(Vec3::ZERO, Vec3::ONE, 1.0, |_, _| None).is_none());
+        assert!(!bvh.any(Vec3::ZERO, Vec3::ONE, 1.0, |_, _| true));
+        bvh.validate(&[]).unwrap();
+    }
+}

@@ -1,0 +1,5 @@
+//! Acceleration structures: a bounding volume hierarchy over bounded primitives.
+
+mod bvh;
+
+pub use bvh::Bvh;

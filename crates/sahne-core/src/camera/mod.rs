@@ -1,0 +1,149 @@
+//! The camera: a pinhole, or a thin lens for depth of field. It makes rays; it never renders.
+
+use glam::{Vec2, Vec3};
+
+use crate::geometry::Ray;
+use crate::sampler::concentric_disc;
+
+/// A perspective camera looking from `position` towards `look_at`, with a vertical field of
+/// view. Pixel (0, 0) is the top-left corner of the image; film coordinates are continuous pixel
+/// coordinates, so the centre of pixel (i, j) is (i + 0.5, j + 0.5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    origin: Vec3,
+    forward: Vec3,
+    right: Vec3,
+    up: Vec3,
+    half_height: f32,
+    half_width: f32,
+    width: f32,
+    height: f32,
+    aperture: f32,
+    focus_distance: f32,
+}
+
+/// Why a camera cannot be made.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CameraError {
+    /// `look_at` equals `position`.
+    NoViewDirection,
+    /// `up` is zero or parallel to the view direction.
+    UpParallelToView,
+    /// The field of view is not in (0, 180) degrees.
+    BadFov,
+}
+
+impl Camera {
+    /// A camera for an image of `width x height` pixels. `fov_y` is the vertical field of view
+    /// in radians, `aperture` the lens radius (0 for a pinhole) and `focus_distance` the distance
+    /// along the view direction that is in focus.
+    pub fn new(
+        position: Vec3,
+        look_at: Vec3,
+        up: Vec3,
+        fov_y: f32,
+        aperture: f32,
+        focus_distance: f32,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, CameraError> {
+        let forward = (look_at - position).try_normalize().ok_or(CameraError::NoViewDirection)?;
+        let right = forward.cross(up).try_normalize().ok_or(CameraError::UpParallelToView)?;
+        if !(fov_y > 0.0 && fov_y < std::f32::consts::PI) {
+            return Err(CameraError::BadFov);
+        }
+        let up = right.cross(forward);
+        let half_height = (0.5 * fov_y).tan();
+        let half_width = half_height * width as f32 / height as f32;
+        Ok(Camera {
+            origin: position,
+            forward,
+            right,
+            up,
+            half_height,
+            half_width,
+            width: width as f32,
+            height: height as f32,
+            aperture,
+            focus_distance,
+        })
+    }
+
+    /// The eye point.
+    pub fn position(&self) -> Vec3 {
+        self.origin
+    }
+
+    /// The ray through film point `film` (continuous pixel coordinates); `lens` in [0, 1)^2
+    /// picks the point on the lens when the aperture is open.
+    pub fn generate_ray(&self, film: Vec2, lens: Vec2) -> Ray {
+        let sx = (2.0 * film.x / self.width - 1.0) * self.half_width;
+        let sy = (1.0 - 2.0 * film.y / self.height) * self.half_height;
+        let dir = (self.forward + sx * self.right + sy * self.up).normalize();
+        if self.aperture <= 0.0 {
+            return Ray::new(self.origin, dir);
+        }
+        let focus = self.origin + dir * (self.focus_distance / dir.dot(self.forward));
+        let l = concentric_disc(lens) * self.aperture;
+        let origin = self.origin + l.x * self.right + l.y * self.up;
+        Ray::new(origin, (focus - origin).normalize())
+    }
+
+    /// Where a world point lands on the film (continuous pixel coordinates), if it lies in front
+    /// of the camera. The inverse of [`Camera::generate_ray`] for a pinhole.
+    pub fn project(&self, p: Vec3) -> Option<Vec2> {
+        let d = p - self.origin;
+        let z = d.dot(self.forward);
+        if z <= 1e-6 {
+            return None;
+        }
+        let sx = d.dot(self.right) / z / self.half_width;
+        let sy = d.dot(self.up) / z / self.half_height;
+        Some(Vec2::new((sx + 1.0) * 0.5 * self.width, (1.0 - sy) * 0.5 * self.height))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cam(aperture: f32) -> Camera {
+        Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 90f32.to_radians(), aperture, 2.0, 200, 100).unwrap()
+    }
+
+    #[test]
+    fn centre_ray_looks_along_view_direction_and_corners_span_the_fov() {
+        let c = cam(0.0);
+        assert!((c.generate_ray(Vec2::new(100.0, 50.0), Vec2::ZERO).dir - -Vec3::Z).length() < 1e-6);
+        let top = c.generate_ray(Vec2::new(100.0, 0.0), Vec2::ZERO).dir;
+        assert!((top.y / -top.z - 1.0).abs() < 1e-5, "vertical half-angle 45 degrees");
+        let left = c.generate_ray(Vec2::new(0.0, 50.0), Vec2::ZERO).dir;
+        assert!((left.x / left.z - 2.0).abs() < 1e-5, "aspect 2 widens the horizontal view");
+    }
+
+    #[test]
+    fn project_inverts_generate_ray() {
+        let c = cam(0.0);
+        let film = Vec2::new(37.0, 81.5);
+        let r = c.generate_ray(film, Vec2::ZERO);
+        assert!((c.project(r.at(5.0)).unwrap() - film).length() < 1e-3);
+    }
+
+    #[test]
+    fn thin_lens_rays_meet_at_the_focus_distance() {
+        let c = cam(0.5);
+        let film = Vec2::new(120.0, 40.0);
+        let a = c.generate_ray(film, Vec2::new(0.1, 0.9));
+        let b = c.generate_ray(film, Vec2::new(0.8, 0.3));
+        let pa = a.at(2.0 / a.dir.dot(-Vec3::Z));
+        let pb = b.at(2.0 / b.dir.dot(-Vec3::Z));
+        assert!((pa - pb).length() < 1e-4);
+    }
+
+    #[test]
+    fn degenerate_cameras_are_refused() {
+        let e = |p, l, u| Camera::new(p, l, u, 1.0, 0.0, 1.0, 10, 10).unwrap_err();
+        assert_eq!(e(Vec3::ZERO, Vec3::ZERO, Vec3::Y), CameraError::NoViewDirection);
+        assert_eq!(e(Vec3::ZERO, Vec3::Y, Vec3::Y), CameraError::UpParallelToView);
+    }
+}

@@ -1,0 +1,251 @@
+use glam::Vec3;
+
+use super::{Integrator, RayStats};
+use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Ray, SurfaceInteraction};
+use crate::light::LightSample;
+use crate::math::Rgb;
+use crate::raytree::{RayHit, RayKind, RayNode, Recorder, ShadowTest};
+use crate::sampler::Rng;
+use crate::scene::Scene;
+
+/// Crossings after which a shadow ray through transparent surfaces gives up (and keeps the
+/// transmittance found so far).
+const MAX_SHADOW_CROSSINGS: u32 = 64;
+
+/// The recursive ray tracer of Whitted ("An Improved Illumination Model for Shaded Display",
+/// CACM 23(6), 1980), exactly as `scene-format.md` defines it:
+///
+/// ```text
+/// I = k_a A C + emission
+///   + sum over lights and light samples of S L (k_d C max(0, N.L) + k_s max(0, R.V)^n)
+///   + k_r trace(reflected) + k_t trace(refracted)
+/// ```
+///
+/// A ray deeper than `max_depth` adds nothing; a ray that hits nothing brings the background.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Whitted {
+    /// The depth limit of the ray tree; the primary ray has depth 1.
+    pub max_depth: u32,
+}
+
+struct Ctx<'a> {
+    scene: &'a Scene,
+    rng: &'a mut Rng,
+    stats: &'a mut RayStats,
+    tree: Option<&'a mut Recorder>,
+}
+
+impl Integrator for Whitted {
+    fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        let mut ctx = Ctx { scene, rng, stats, tree: None };
+        self.trace(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
+    }
+}
+
+impl Whitted {
+    /// Traces a primary ray exactly as [`Integrator::radiance`] does (same random numbers,
+    /// same result to the bit), and records its ray tree.
+    pub fn trace_tree(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> (Rgb, RayNode) {
+        let mut rec = Recorder::default();
+        let mut ctx = Ctx { scene, rng, stats, tree: Some(&mut rec) };
+        let color = self.trace(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE);
+        let root = rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
+        (color, root)
+    }
+
+    fn trace(&self, c: &mut Ctx, ray: Ray, depth: u32, kind: RayKind, weight: Rgb) -> Rgb {
+        if depth > self.max_depth {
+            return Rgb::BLACK;
+        }
+        c.stats.rays += 1;
+        let Some(hit) = c.scene.intersect(&ray, f32::INFINITY) else {
+            let bg = c.scene.background();
+            if let Some(t) = c.tree.as_deref_mut() {
+                let mut node = empty_node(kind, depth, ray, weight);
+                node.local = bg;
+                node.color = bg;
+                t.attach(node);
+            }
+            return bg;
+        };
+        let si = c.scene.interaction(&ray, &hit);
+        let m = c.scene.material_of(hit.prim);
+        let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
+        let color = m.color.eval(si.p, si.uv);
+        let mut total = m.emission + c.scene.ambient() * color * m.ambient;
+        if let Some(t) = c.tree.as_deref_mut() {
+            let mut node = empty_node(kind, depth, ray, weight);
+            let object = c.scene.primitive(hit.prim).object;
+            node.hit = Some(RayHit { object, t: hit.t, point: si.p, normal: n, inside: !si.front_face });
+            node.local = total;
+            t.open(node);
+        }
+        total += self.direct(c, &si, n, -ray.dir, depth, &color, m);
+        if m.reflection > 0.0 && depth < self.max_depth {
+            let r = reflect(ray.dir, n);
+            let w = Rgb::splat(m.reflection);
+            total += self.trace(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
+        }
+        if m.transparency > 0.0 && depth < self.max_depth {
+            // Snell's law with the ratio decided by the geometric side the ray arrives from
+            let eta = if si.front_face { 1.0 / m.ior } else { m.ior };
+            let w = Rgb::splat(m.transparency);
+            let (dir, kind) = match refract(ray.dir, n, eta) {
+                Some(t) => (t, RayKind::Refracted),
+                None => (reflect(ray.dir, n), RayKind::TotalInternalReflection),
+            };
+            total += self.trace(c, spawn_ray(si.p, si.ng, dir), depth + 1, kind, w) * w;
+        }
+        if let Some(t) = c.tree.as_deref_mut() {
+            t.close(total);
+        }
+        total
+    }
+
+    /// The sum over every light sample of `S L (k_d C N.L + k_s (R.V)^n)`.
+    fn direct(
+        &self,
+        c: &mut Ctx,
+        si: &SurfaceInteraction,
+        n: Vec3,
+        v: Vec3,
+        depth: u32,
+        color: &Rgb,
+        m: &crate::material::Material,
+    ) -> Rgb {
+        let mut total = Rgb::BLACK;
+        for (li, light) in c.scene.lights().iter().enumerate() {
+            for k in 0..light.sample_count() {
+                let Some(ls) = light.sample(si.p, k, c.rng) else { continue };
+                let ndl = n.dot(ls.wi);
+                if ndl <= 0.0 {
+                    continue;
+                }
+                let mut local = *color * (m.diffuse * ndl);
+                if m.specular > 0.0 {
+                    let r = 2.0 * ndl * n - ls.wi;
+                    local += Rgb::splat(m.specular * r.dot(v).max(0.0).powf(m.shininess));
+                }
+                let unshadowed = ls.li * local;
+                if unshadowed.is_black() {
+                    continue;
+                }
+                let (s, ray, first) = self.shadow(c, si, &ls);
+                total += unshadowed * s;
+                if let Some(t) = c.tree.as_deref_mut() {
+                    let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(s));
+                    node.color = unshadowed;
+                    node.hit = first;
+                    node.shadow = Some(ShadowTest {
+                        light: li as u32,
+                        sample: k,
+                        light_point: ls.point,
+                        transmittance: s,
+                        first_occluder: first.map(|h| h.object),
+                    });
+                    t.attach(node);
+                }
+            }
+        }
+        total
+    }
+
+    /// The shadow term S towards a light sample: 1 when nothing is in between, multiplied by the
+    /// k_t of every surface crossed. Returns S, the first shadow ray, and its first hit.
+    fn shadow(&self, c: &mut Ctx, si: &SurfaceInteraction, ls: &LightSample) -> (f32, Ray, Option<RayHit>) {
+        let (mut ray, mut t_max) = match ls.point {
+            Some(q) => spawn_ray_to(si.p, si.ng, q),
+            None => (spawn_ray(si.p, si.ng, ls.wi), f32::INFINITY),
+        };
+        let first_ray = ray;
+        c.stats.rays += 1;
+        let scene = c.scene;
+        if !scene.any_transparent() && c.tree.is_none() {
+            let blocked = scene.occluded(&ray, t_max);
+            return (if blocked { 0.0 } else { 1.0 }, first_ray, None);
+        }
+        let mut s = 1.0f32;
+        let mut first = None;
+        for _ in 0..MAX_SHADOW_CROSSINGS {
+            let Some(h) = scene.intersect(&ray, t_max) else { break };
+            let hsi = scene.interaction(&ray, &h);
+            first.get_or_insert(RayHit {
+                object: scene.primitive(h.prim).object,
+                t: h.t,
+                point: hsi.p,
+                normal: if hsi.ng.dot(ray.dir) > 0.0 { -hsi.ng } else { hsi.ng },
+                inside: !hsi.front_face,
+            });
+            s *= scene.material_of(h.prim).transparency;
+            if s == 0.0 {
+                break;
+            }
+            let next = offset_point(hsi.p, hsi.ng, ray.dir);
+            t_max -= (next - ray.origin).dot(ray.dir);
+            if t_max <= 0.0 {
+                break;
+            }
+            ray.origin = next;
+            c.stats.rays += 1;
+        }
+        (s, first_ray, first)
+    }
+}
+
+fn empty_node(kind: RayKind, depth: u32, ray: Ray, weight: Rgb) -> RayNode {
+    RayNode {
+        kind,
+        depth,
+        origin: ray.origin,
+        dir: ray.dir,
+        hit: None,
+        weight,
+        color: Rgb::BLACK,
+        local: Rgb::BLACK,
+        shadow: None,
+        children: Vec::new(),
+    }
+}
+
+/// `d` mirrored about the unit normal `n`.
+#[inline]
+pub fn reflect(d: Vec3, n: Vec3) -> Vec3 {
+    d - 2.0 * d.dot(n) * n
+}
+
+/// The refracted direction of unit `d` at unit normal `n` (facing against `d`) with the ratio of
+/// indices `eta = n_from / n_to`, by Snell's law; `None` on total internal reflection.
+#[inline]
+pub fn refract(d: Vec3, n: Vec3, eta: f32) -> Option<Vec3> {
+    let cos_i = -d.dot(n);
+    let k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    if k < 0.0 {
+        return None;
+    }
+    Some((eta * d + (eta * cos_i - k.sqrt()) * n).normalize())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refraction_obeys_snell_and_total_internal_reflection_happens_past_critical_angle() {
+        let n = Vec3::Y;
+        let theta = 30f32.to_radians();
+        let d = Vec3::new(theta.sin(), -theta.cos(), 0.0);
+        let t = refract(d, n, 1.0 / 1.5).unwrap();
+        // sin(theta_t) = sin(theta_i) / 1.5
+        assert!((t.x - theta.sin() / 1.5).abs() < 1e-6);
+        // from inside glass at 60 degrees (critical angle 41.8) the light reflects totally
+        let theta = 60f32.to_radians();
+        let d = Vec3::new(theta.sin(), -theta.cos(), 0.0);
+        assert!(refract(d, n, 1.5).is_none());
+    }
+
+    #[test]
+    fn reflection_mirrors_about_the_normal() {
+        let r = reflect(Vec3::new(1.0, -1.0, 0.0), Vec3::Y);
+        assert_eq!(r, Vec3::new(1.0, 1.0, 0.0));
+    }
+}

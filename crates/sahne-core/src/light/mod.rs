@@ -1,0 +1,177 @@
+//! Light sources: point, directional, spot and area (the paper's distributed light).
+
+use glam::Vec3;
+
+use crate::math::Rgb;
+use crate::sampler::Rng;
+
+/// How a point light's intensity falls off with distance.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Falloff {
+    /// No fall-off: the format's default.
+    #[default]
+    None,
+    /// `1 / d^2`.
+    InverseSquare,
+}
+
+/// A light source. `intensity` is the format's `color * intensity`.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Light {
+    /// Light from one point.
+    Point {
+        /// Where it is.
+        position: Vec3,
+        /// `color * intensity`.
+        intensity: Rgb,
+        /// Distance fall-off.
+        falloff: Falloff,
+    },
+    /// Light from infinitely far away, travelling along one direction.
+    Directional {
+        /// Unit vector towards the light (the opposite of the format's `direction`).
+        to_light: Vec3,
+        /// `color * intensity`.
+        intensity: Rgb,
+    },
+    /// A point light limited to a cone.
+    Spot {
+        /// The apex.
+        position: Vec3,
+        /// Unit vector along the cone's axis.
+        axis: Vec3,
+        /// Cosine of the half-angle of the full cone: no light outside.
+        cos_outer: f32,
+        /// Cosine of the half-angle where the edge starts to fade: full light inside.
+        cos_inner: f32,
+        /// `color * intensity`.
+        intensity: Rgb,
+    },
+    /// A parallelogram sampled as `nu x nv` stratified, jittered points, each with `1/(nu nv)`
+    /// of the intensity: soft shadows.
+    Area {
+        /// The centre of the parallelogram.
+        center: Vec3,
+        /// First full edge vector.
+        u: Vec3,
+        /// Second full edge vector.
+        v: Vec3,
+        /// Strata along `u`.
+        nu: u32,
+        /// Strata along `v`.
+        nv: u32,
+        /// `color * intensity`, shared by all samples.
+        intensity: Rgb,
+    },
+}
+
+/// One light sample as seen from a shading point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightSample {
+    /// The sampled point on the light; `None` for a directional light.
+    pub point: Option<Vec3>,
+    /// Unit direction from the shading point to the light.
+    pub wi: Vec3,
+    /// The light arriving, before shadowing: `L_l` of the format.
+    pub li: Rgb,
+}
+
+impl Light {
+    /// How many samples the light takes at each shading point.
+    pub fn sample_count(&self) -> u32 {
+        match self {
+            Light::Area { nu, nv, .. } => nu * nv,
+            _ => 1,
+        }
+    }
+
+    /// Sample `k` (of [`Light::sample_count`]) as seen from `p`. Area lights draw their jitter
+    /// from `rng`; `None` when the sample brings no light to `p`.
+    pub fn sample(&self, p: Vec3, k: u32, rng: &mut Rng) -> Option<LightSample> {
+        match *self {
+            Light::Point { position, intensity, falloff } => {
+                let d = position - p;
+                let d2 = d.length_squared();
+                let li = match falloff {
+                    Falloff::None => intensity,
+                    Falloff::InverseSquare => intensity / d2,
+                };
+                point_sample(position, d, li)
+            }
+            Light::Directional { to_light, intensity } => {
+                Some(LightSample { point: None, wi: to_light, li: intensity })
+            }
+            Light::Spot { position, axis, cos_outer, cos_inner, intensity } => {
+                let d = position - p;
+                let cos = (-d).normalize_or_zero().dot(axis);
+                let f = spot_falloff(cos, cos_outer, cos_inner);
+                (f > 0.0).then_some(())?;
+                point_sample(position, d, intensity * f)
+            }
+            Light::Area { center, u, v, nu, nv, intensity } => {
+                let (i, j) = (k % nu, k / nu);
+                let s = (i as f32 + rng.next_f32()) / nu as f32;
+                let t = (j as f32 + rng.next_f32()) / nv as f32;
+                let q = center + (s - 0.5) * u + (t - 0.5) * v;
+                point_sample(q, q - p, intensity / (nu * nv) as f32)
+            }
+        }
+    }
+}
+
+fn point_sample(q: Vec3, d: Vec3, li: Rgb) -> Option<LightSample> {
+    let wi = d.try_normalize()?;
+    Some(LightSample { point: Some(q), wi, li })
+}
+
+/// 1 inside the inner cone, 0 outside the outer one, and a smooth step between (the fade of
+/// pbrt-v4's spot light, section 12.1.2 of "Physically Based Rendering", 4th ed.).
+fn spot_falloff(cos: f32, cos_outer: f32, cos_inner: f32) -> f32 {
+    if cos >= cos_inner {
+        1.0
+    } else if cos <= cos_outer {
+        0.0
+    } else {
+        let x = (cos - cos_outer) / (cos_inner - cos_outer);
+        x * x * (3.0 - 2.0 * x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_square_point_light_dims_with_distance() {
+        let l = Light::Point { position: Vec3::new(0.0, 2.0, 0.0), intensity: Rgb::WHITE, falloff: Falloff::InverseSquare };
+        let s = l.sample(Vec3::ZERO, 0, &mut Rng::new(0, 0, 0)).unwrap();
+        assert_eq!(s.li, Rgb::splat(0.25));
+        assert_eq!(s.wi, Vec3::Y);
+    }
+
+    #[test]
+    fn spot_light_is_dark_outside_its_cone_and_full_inside() {
+        let l = Light::Spot {
+            position: Vec3::new(0.0, 1.0, 0.0),
+            axis: -Vec3::Y,
+            cos_outer: 30f32.to_radians().cos(),
+            cos_inner: 20f32.to_radians().cos(),
+            intensity: Rgb::WHITE,
+        };
+        let mut rng = Rng::new(0, 0, 0);
+        assert_eq!(l.sample(Vec3::ZERO, 0, &mut rng).unwrap().li, Rgb::WHITE);
+        assert!(l.sample(Vec3::new(5.0, 0.0, 0.0), 0, &mut rng).is_none());
+        let edge = l.sample(Vec3::new(25f32.to_radians().tan(), 0.0, 0.0), 0, &mut rng).unwrap();
+        assert!(edge.li.r > 0.0 && edge.li.r < 1.0);
+    }
+
+    #[test]
+    fn area_light_samples_cover_its_strata_and_split_the_intensity() {
+        let l = Light::Area { center: Vec3::ZERO, u: Vec3::X * 2.0, v: Vec3::Z * 2.0, nu: 2, nv: 2, intensity: Rgb::WHITE };
+        let mut rng = Rng::new(1, 2, 3);
+        let p = Vec3::new(0.0, -1.0, 0.0);
+        let pts: Vec<Vec3> = (0..4).map(|k| l.sample(p, k, &mut rng).unwrap().point.unwrap()).collect();
+        assert!(pts[0].x < 0.0 && pts[0].z < 0.0 && pts[3].x > 0.0 && pts[3].z > 0.0);
+        assert_eq!(l.sample(p, 0, &mut rng).unwrap().li, Rgb::splat(0.25));
+    }
+}

@@ -1,0 +1,142 @@
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign};
+
+/// A linear RGB colour (or radiance, or reflectance): components are >= 0 in valid scenes and
+/// may exceed 1 for bright lights.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rgb {
+    /// Red.
+    pub r: f32,
+    /// Green.
+    pub g: f32,
+    /// Blue.
+    pub b: f32,
+}
+
+impl Rgb {
+    /// Black.
+    pub const BLACK: Rgb = Rgb::new(0.0, 0.0, 0.0);
+    /// White: 1 in every channel.
+    pub const WHITE: Rgb = Rgb::new(1.0, 1.0, 1.0);
+
+    /// A colour from its three linear components.
+    pub const fn new(r: f32, g: f32, b: f32) -> Self {
+        Rgb { r, g, b }
+    }
+
+    /// The same value in all three channels.
+    pub const fn splat(v: f32) -> Self {
+        Rgb::new(v, v, v)
+    }
+
+    /// True when every channel is exactly zero.
+    pub fn is_black(self) -> bool {
+        self.r == 0.0 && self.g == 0.0 && self.b == 0.0
+    }
+
+    /// The largest channel.
+    pub fn max_channel(self) -> f32 {
+        self.r.max(self.g).max(self.b)
+    }
+
+    /// The channels as an array `[r, g, b]`.
+    pub fn to_array(self) -> [f32; 3] {
+        [self.r, self.g, self.b]
+    }
+
+    /// Converts one sRGB-encoded channel in [0, 1] to linear (IEC 61966-2-1).
+    pub fn srgb_to_linear(c: f32) -> f32 {
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    }
+
+    /// Converts one linear channel to sRGB encoding, clamped to [0, 1] (IEC 61966-2-1).
+    pub fn linear_to_srgb(c: f32) -> f32 {
+        let c = c.clamp(0.0, 1.0);
+        if c <= 0.003_130_8 {
+            c * 12.92
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        }
+    }
+
+    /// The colour as 8-bit sRGB, clamped to [0, 1] first.
+    pub fn to_srgb8(self) -> [u8; 3] {
+        let q = |c: f32| (Rgb::linear_to_srgb(c) * 255.0 + 0.5) as u8;
+        [q(self.r), q(self.g), q(self.b)]
+    }
+}
+
+impl From<[f32; 3]> for Rgb {
+    fn from(c: [f32; 3]) -> Self {
+        Rgb::new(c[0], c[1], c[2])
+    }
+}
+
+impl Add for Rgb {
+    type Output = Rgb;
+    fn add(self, o: Rgb) -> Rgb {
+        Rgb::new(self.r + o.r, self.g + o.g, self.b + o.b)
+    }
+}
+
+impl AddAssign for Rgb {
+    fn add_assign(&mut self, o: Rgb) {
+        *self = *self + o;
+    }
+}
+
+impl Mul for Rgb {
+    type Output = Rgb;
+    fn mul(self, o: Rgb) -> Rgb {
+        Rgb::new(self.r * o.r, self.g * o.g, self.b * o.b)
+    }
+}
+
+impl Mul<f32> for Rgb {
+    type Output = Rgb;
+    fn mul(self, s: f32) -> Rgb {
+        Rgb::new(self.r * s, self.g * s, self.b * s)
+    }
+}
+
+impl Mul<Rgb> for f32 {
+    type Output = Rgb;
+    fn mul(self, c: Rgb) -> Rgb {
+        c * self
+    }
+}
+
+impl MulAssign<f32> for Rgb {
+    fn mul_assign(&mut self, s: f32) {
+        *self = *self * s;
+    }
+}
+
+impl Div<f32> for Rgb {
+    type Output = Rgb;
+    fn div(self, s: f32) -> Rgb {
+        Rgb::new(self.r / s, self.g / s, self.b / s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_round_trips_through_linear() {
+        for i in 0..=255u32 {
+            let c = i as f32 / 255.0;
+            let back = Rgb::linear_to_srgb(Rgb::srgb_to_linear(c));
+            assert!((back - c).abs() < 1e-5, "{c} -> {back}");
+        }
+    }
+
+    #[test]
+    fn srgb8_clamps_out_of_range_values() {
+        assert_eq!(Rgb::new(-1.0, 0.5, 7.0).to_srgb8(), [0, 188, 255]);
+    }
+}

@@ -1,0 +1,112 @@
+use glam::{Vec2, Vec3};
+
+use super::oriented;
+use crate::geometry::{Ray, SurfaceInteraction};
+use crate::math::Bounds3;
+
+/// An axis-aligned box (the format's `box`; `box` is a Rust keyword). (u, v) run from 0 to 1
+/// across each face, along the two axes that span it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AaBox {
+    /// The lower corner.
+    pub min: Vec3,
+    /// The upper corner, greater than `min` on every axis.
+    pub max: Vec3,
+}
+
+impl AaBox {
+    /// World-space bounds: the box itself.
+    pub fn bounds(&self) -> Bounds3 {
+        Bounds3 { min: self.min, max: self.max }
+    }
+
+    /// The closest hit in `(0, t_max)`: the entry point, or the exit point from inside.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, inv_dir: Vec3, t_max: f32) -> Option<f32> {
+        let t_lo = (self.min - ray.origin) * inv_dir;
+        let t_hi = (self.max - ray.origin) * inv_dir;
+        let t0 = t_lo.min(t_hi).max_element();
+        let t1 = t_lo.max(t_hi).min_element();
+        if t0 > t1 {
+            return None;
+        }
+        if t0 > 0.0 && t0 < t_max {
+            Some(t0)
+        } else if t1 > 0.0 && t1 < t_max {
+            Some(t1)
+        } else {
+            None
+        }
+    }
+
+    /// The surface interaction at parameter `t`: the face is the one nearest to the hit point.
+    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
+        let p = ray.at(t);
+        let size = self.max - self.min;
+        let rel = (p - self.min) / size; // 0..1 inside the box
+        // distance to each face, relative to the box size, picks the face hit
+        let d_lo = rel;
+        let d_hi = Vec3::ONE - rel;
+        let mut best = (f32::INFINITY, 0usize, -1.0f32);
+        for axis in 0..3 {
+            if d_lo[axis].abs() < best.0 {
+                best = (d_lo[axis].abs(), axis, -1.0);
+            }
+            if d_hi[axis].abs() < best.0 {
+                best = (d_hi[axis].abs(), axis, 1.0);
+            }
+        }
+        let (_, axis, sign) = best;
+        let mut n = Vec3::ZERO;
+        n[axis] = sign;
+        let (a, b) = ((axis + 1) % 3, (axis + 2) % 3);
+        let uv = Vec2::new(rel[a].clamp(0.0, 1.0), rel[b].clamp(0.0, 1.0));
+        oriented(ray, p, n, n, uv)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::spawn_ray;
+    use crate::shape::testutil::{dir, vec3};
+    use proptest::prelude::*;
+
+    fn cube() -> AaBox {
+        AaBox { min: Vec3::splat(-1.0), max: Vec3::splat(1.0) }
+    }
+
+    #[test]
+    fn box_face_normal_and_uv() {
+        let r = Ray::new(Vec3::new(0.5, 0.0, 5.0), -Vec3::Z);
+        let t = cube().intersect(&r, r.dir.recip(), f32::INFINITY).unwrap();
+        assert_eq!(t, 4.0);
+        let si = cube().interaction(&r, t);
+        assert_eq!(si.ng, Vec3::Z);
+        assert!(si.front_face);
+        assert!((si.uv - Vec2::new(0.75, 0.5)).length() < 1e-6);
+    }
+
+    proptest! {
+        #[test]
+        fn ray_from_inside_box_hits_from_behind(o in vec3(0.99), w in dir()) {
+            let r = Ray::new(o, w);
+            let t = cube().intersect(&r, w.recip(), f32::INFINITY);
+            prop_assert!(t.is_some());
+            let si = cube().interaction(&r, t.unwrap());
+            prop_assert!(!si.front_face);
+            prop_assert!(si.p.abs().max_element() > 0.999);
+        }
+
+        #[test]
+        fn ray_spawned_off_a_face_outwards_escapes(o in vec3(0.99), w in dir(), out in dir()) {
+            let r = Ray::new(o, w);
+            let t = cube().intersect(&r, w.recip(), f32::INFINITY).unwrap();
+            let si = cube().interaction(&r, t);
+            let out = if out.dot(si.ng) < 0.0 { -out } else { out };
+            prop_assume!(out.dot(si.ng) > 1e-3);
+            let s = spawn_ray(si.p, si.ng, out);
+            prop_assert_eq!(cube().intersect(&s, out.recip(), f32::INFINITY), None);
+        }
+    }
+}

@@ -1,0 +1,150 @@
+//! The shapes of the scene format, as one closed enum (see `STYLE.md`, dispatch).
+//!
+//! Every shape answers the same three questions: its `bounds`, its closest `intersect`ion with a
+//! ray in `(0, t_max)`, and the [`SurfaceInteraction`] at a hit. `intersect` accepts rays with a
+//! non-unit direction, so that transformed shapes can intersect the ray mapped into object space
+//! (an affine map keeps the ray parameter `t`).
+
+mod aabox;
+mod disc;
+mod plane;
+mod sphere;
+mod transformed;
+mod triangle;
+
+pub use aabox::AaBox;
+pub use disc::Disc;
+pub use plane::Plane;
+pub use sphere::Sphere;
+pub use transformed::Transformed;
+pub use triangle::{Mesh, Triangle};
+
+use glam::Vec2;
+
+use crate::geometry::{Ray, SurfaceInteraction};
+use crate::math::Bounds3;
+
+/// A ray prepared for intersection: its reciprocal direction for slab tests and the shear
+/// constants of the watertight triangle test, computed once per ray.
+#[derive(Clone, Copy, Debug)]
+pub struct RayQuery {
+    /// The ray.
+    pub ray: Ray,
+    /// `1 / ray.dir`, per component.
+    pub inv_dir: glam::Vec3,
+    pub(crate) k: [usize; 3],
+    pub(crate) shear: glam::Vec3,
+}
+
+impl RayQuery {
+    /// Prepares `ray`.
+    #[inline]
+    pub fn new(ray: Ray) -> Self {
+        let d = ray.dir;
+        let a = d.abs();
+        let kz = if a.x > a.y && a.x > a.z {
+            0
+        } else if a.y > a.z {
+            1
+        } else {
+            2
+        };
+        let mut kx = (kz + 1) % 3;
+        let mut ky = (kx + 1) % 3;
+        if d[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        let shear = glam::Vec3::new(-d[kx] / d[kz], -d[ky] / d[kz], 1.0 / d[kz]);
+        RayQuery { ray, inv_dir: d.recip(), k: [kx, ky, kz], shear }
+    }
+}
+
+/// A shape of the scene format, in world space.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// A sphere.
+    Sphere(Sphere),
+    /// A disc or ring (the paper's "daire").
+    Disc(Disc),
+    /// An infinite plane: unbounded, kept outside the BVH.
+    Plane(Plane),
+    /// A triangle, alone or from a mesh.
+    Triangle(Triangle),
+    /// An axis-aligned box.
+    AaBox(AaBox),
+    /// A shape under a transform that could not be folded into its parameters.
+    Transformed(Box<Transformed>),
+}
+
+impl Shape {
+    /// World-space bounds; `None` for unbounded shapes (planes).
+    pub fn bounds(&self) -> Option<Bounds3> {
+        match self {
+            Shape::Sphere(s) => Some(s.bounds()),
+            Shape::Disc(d) => Some(d.bounds()),
+            Shape::Plane(_) => None,
+            Shape::Triangle(t) => Some(t.bounds()),
+            Shape::AaBox(b) => Some(b.bounds()),
+            Shape::Transformed(t) => t.bounds(),
+        }
+    }
+
+    /// The closest hit in `(0, t_max)`: the ray parameter and shape-specific parameters.
+    #[inline]
+    pub fn intersect(&self, q: &RayQuery, t_max: f32) -> Option<(f32, Vec2)> {
+        match self {
+            Shape::Sphere(s) => s.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Disc(d) => d.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Plane(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Triangle(t) => t.intersect(q, t_max),
+            Shape::AaBox(b) => b.intersect(&q.ray, q.inv_dir, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Transformed(t) => t.intersect(&q.ray, t_max),
+        }
+    }
+
+    /// The surface interaction at a hit found by [`Shape::intersect`].
+    pub fn interaction(&self, ray: &Ray, t: f32, uv: Vec2, meshes: &[Mesh]) -> SurfaceInteraction {
+        match self {
+            Shape::Sphere(s) => s.interaction(ray, t),
+            Shape::Disc(d) => d.interaction(ray, t),
+            Shape::Plane(p) => p.interaction(ray, t),
+            Shape::Triangle(tri) => tri.interaction(ray, t, uv, meshes),
+            Shape::AaBox(b) => b.interaction(ray, t),
+            Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes),
+        }
+    }
+}
+
+/// Fills in `front_face` and returns the interaction, given the outward geometric normal.
+#[inline]
+pub(crate) fn oriented(
+    ray: &Ray,
+    p: glam::Vec3,
+    ng: glam::Vec3,
+    ns: glam::Vec3,
+    uv: Vec2,
+) -> SurfaceInteraction {
+    SurfaceInteraction { p, ng, ns, uv, front_face: ray.dir.dot(ng) < 0.0 }
+}
+
+#[cfg(test)]
+pub(crate) mod testutil {
+    use glam::Vec3;
+    use proptest::prelude::*;
+
+    /// A unit vector from two numbers in [0, 1).
+    pub fn unit(u: f32, v: f32) -> Vec3 {
+        let z = 1.0 - 2.0 * u;
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        let phi = std::f32::consts::TAU * v;
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    }
+
+    pub fn vec3(range: f32) -> impl Strategy<Value = Vec3> {
+        (-range..range, -range..range, -range..range).prop_map(|(x, y, z)| Vec3::new(x, y, z))
+    }
+
+    pub fn dir() -> impl Strategy<Value = Vec3> {
+        (0.0f32..1.0, 0.0f32..1.0).prop_map(|(u, v)| unit(u, v))
+    }
+}

@@ -1,0 +1,87 @@
+use glam::Vec2;
+
+use super::{Mesh, RayQuery, Shape};
+use crate::geometry::{Ray, SurfaceInteraction};
+use crate::math::{Bounds3, Transform};
+
+/// A shape seen through an affine transform that could not be folded into the shape's own
+/// parameters (a non-uniformly scaled sphere, a rotated box). Rays are mapped into object space;
+/// an affine map keeps the ray parameter, so `t` is the same in both spaces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Transformed {
+    /// The shape in object space.
+    pub shape: Shape,
+    /// Object to world.
+    pub world_from_object: Transform,
+    /// World to object.
+    pub object_from_world: Transform,
+}
+
+impl Transformed {
+    /// Wraps `shape` under `world_from_object`.
+    pub fn new(shape: Shape, world_from_object: Transform) -> Self {
+        Transformed { shape, object_from_world: world_from_object.inverse(), world_from_object }
+    }
+
+    /// World-space bounds, `None` when the shape is unbounded.
+    pub fn bounds(&self) -> Option<Bounds3> {
+        self.shape.bounds().map(|b| self.world_from_object.bounds(&b))
+    }
+
+    fn object_ray(&self, ray: &Ray) -> Ray {
+        Ray::new(self.object_from_world.point(ray.origin), self.object_from_world.vector(ray.dir))
+    }
+
+    /// The closest hit in `(0, t_max)`.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<(f32, Vec2)> {
+        self.shape.intersect(&RayQuery::new(self.object_ray(ray)), t_max)
+    }
+
+    /// The surface interaction, mapped back to world space.
+    pub fn interaction(&self, ray: &Ray, t: f32, uv: Vec2, meshes: &[Mesh]) -> SurfaceInteraction {
+        let local = self.shape.interaction(&self.object_ray(ray), t, uv, meshes);
+        let w = &self.world_from_object;
+        let ng = w.normal(local.ng).normalize();
+        let ns = w.normal(local.ns).normalize();
+        SurfaceInteraction { p: w.point(local.p), ng, ns, uv: local.uv, front_face: ray.dir.dot(ng) < 0.0 }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::testutil::{dir, vec3};
+    use crate::shape::{AaBox, Sphere};
+    use glam::Vec3;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn transformed_shape_matches_inverse_transformed_ray(
+            s in (0.2f32..3.0, 0.2f32..3.0, 0.2f32..3.0), r in vec3(3.0), tr in vec3(5.0),
+            o in vec3(20.0), d in dir(),
+        ) {
+            let xf = Transform::from_srt(Vec3::new(s.0, s.1, s.2), r, tr).unwrap();
+            for inner in [
+                Shape::Sphere(Sphere { center: Vec3::new(0.1, 0.2, 0.0), radius: 1.0 }),
+                Shape::AaBox(AaBox { min: Vec3::splat(-1.0), max: Vec3::new(1.0, 0.5, 2.0) }),
+            ] {
+                let t = Transformed::new(inner.clone(), xf);
+                let ray = Ray::new(o, d);
+                let world = t.intersect(&ray, f32::INFINITY);
+                let local_ray = Ray::new(xf.inverse().point(o), xf.inverse().vector(d));
+                let local = inner.intersect(&RayQuery::new(local_ray), f32::INFINITY);
+                prop_assert_eq!(world.is_some(), local.is_some());
+                if let (Some((tw, _)), Some((tl, _))) = (world, local) {
+                    prop_assert!((tw - tl).abs() < 1e-4 * tw.max(1.0));
+                    // the hit point lies on the transformed surface
+                    let si = t.interaction(&ray, tw, Vec2::ZERO, &[]);
+                    prop_assert!((si.p - ray.at(tw)).length() < 1e-3 * tw.max(1.0));
+                    prop_assert!(t.bounds().unwrap().contains(si.p.clamp(si.p - 1e-3, si.p + 1e-3)) ||
+                        (t.bounds().unwrap().min - 1e-3).cmple(si.p).all() && (t.bounds().unwrap().max + 1e-3).cmpge(si.p).all());
+                }
+            }
+        }
+    }
+}

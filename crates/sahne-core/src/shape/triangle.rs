@@ -1,0 +1,178 @@
+use glam::{Vec2, Vec3};
+
+use super::{oriented, RayQuery};
+use crate::geometry::{Ray, SurfaceInteraction};
+use crate::math::Bounds3;
+
+/// Shading data of a triangle mesh: per-corner normals and texture coordinates, indexed per
+/// triangle. Positions live in the [`Triangle`]s themselves. Empty `normals` means flat shading,
+/// empty `uvs` means barycentric texture coordinates.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Mesh {
+    /// World-space vertex normals (unit).
+    pub normals: Vec<Vec3>,
+    /// Vertex texture coordinates.
+    pub uvs: Vec<Vec2>,
+    /// For each triangle, the indices of its three corners into `normals` and `uvs`.
+    pub indices: Vec<[u32; 3]>,
+}
+
+/// A triangle in world space, with the mesh and index that hold its shading data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Triangle {
+    /// The corners, counter-clockwise seen from the front.
+    pub p: [Vec3; 3],
+    /// Index of the mesh in the scene's mesh list.
+    pub mesh: u32,
+    /// Index of the triangle in its mesh.
+    pub index: u32,
+}
+
+impl Triangle {
+    /// World-space bounds.
+    pub fn bounds(&self) -> Bounds3 {
+        Bounds3::from_points(self.p)
+    }
+
+    /// Twice the area is `|e1 x e2|`; zero-area triangles are never hit.
+    pub fn area(&self) -> f32 {
+        0.5 * (self.p[1] - self.p[0]).cross(self.p[2] - self.p[0]).length()
+    }
+
+    /// Watertight ray-triangle intersection (Woop, Benthin and Wald, "Watertight Ray/Triangle
+    /// Intersection", JCGT 2(1), 2013): edge functions in a sheared space where the ray is the
+    /// +z axis, recomputed in f64 when one is exactly zero, so a ray through an edge or a vertex
+    /// shared by several triangles hits at least one of them. Returns t and the barycentric
+    /// coordinates (b1, b2) of corners 1 and 2.
+    #[inline]
+    pub fn intersect(&self, q: &RayQuery, t_max: f32) -> Option<(f32, Vec2)> {
+        let [kx, ky, kz] = q.k;
+        let s = q.shear;
+        let o = q.ray.origin;
+        let a = self.p[0] - o;
+        let b = self.p[1] - o;
+        let c = self.p[2] - o;
+        let (ax, ay) = (a[kx] + s.x * a[kz], a[ky] + s.y * a[kz]);
+        let (bx, by) = (b[kx] + s.x * b[kz], b[ky] + s.y * b[kz]);
+        let (cx, cy) = (c[kx] + s.x * c[kz], c[ky] + s.y * c[kz]);
+        let mut u = cx * by - cy * bx;
+        let mut v = ax * cy - ay * cx;
+        let mut w = bx * ay - by * ax;
+        if u == 0.0 || v == 0.0 || w == 0.0 {
+            let f = |p: f32, q: f32, r: f32, s: f32| (p as f64 * q as f64 - r as f64 * s as f64) as f32;
+            u = f(cx, by, cy, bx);
+            v = f(ax, cy, ay, cx);
+            w = f(bx, ay, by, ax);
+        }
+        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+            return None;
+        }
+        let det = u + v + w;
+        if det == 0.0 {
+            return None;
+        }
+        let (az, bz, cz) = (s.z * a[kz], s.z * b[kz], s.z * c[kz]);
+        let t_scaled = u * az + v * bz + w * cz;
+        let inside = if det < 0.0 {
+            t_scaled < 0.0 && t_scaled > t_max * det
+        } else {
+            t_scaled > 0.0 && t_scaled < t_max * det
+        };
+        if !inside {
+            return None;
+        }
+        let inv = 1.0 / det;
+        Some((t_scaled * inv, Vec2::new(v * inv, w * inv)))
+    }
+
+    /// The surface interaction at a hit with barycentrics `bary` = (b1, b2).
+    pub fn interaction(&self, ray: &Ray, _t: f32, bary: Vec2, meshes: &[Mesh]) -> SurfaceInteraction {
+        let [p0, p1, p2] = self.p;
+        let b0 = 1.0 - bary.x - bary.y;
+        let p = b0 * p0 + bary.x * p1 + bary.y * p2;
+        let mut ng = (p1 - p0).cross(p2 - p0).normalize();
+        let mut ns = ng;
+        let mut uv = bary;
+        if let Some(mesh) = meshes.get(self.mesh as usize) {
+            if let Some(&[i0, i1, i2]) = mesh.indices.get(self.index as usize) {
+                let (i0, i1, i2) = (i0 as usize, i1 as usize, i2 as usize);
+                if !mesh.normals.is_empty() {
+                    let n = b0 * mesh.normals[i0] + bary.x * mesh.normals[i1] + bary.y * mesh.normals[i2];
+                    if let Some(n) = n.try_normalize() {
+                        ns = n;
+                        // the vertex normals say where the outside is
+                        if ng.dot(ns) < 0.0 {
+                            ng = -ng;
+                        }
+                    }
+                }
+                if !mesh.uvs.is_empty() {
+                    uv = b0 * mesh.uvs[i0] + bary.x * mesh.uvs[i1] + bary.y * mesh.uvs[i2];
+                }
+            }
+        }
+        oriented(ray, p, ng, ns, uv)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::testutil::{dir, vec3};
+    use proptest::prelude::*;
+
+    fn tri(p: [Vec3; 3]) -> Triangle {
+        Triangle { p, mesh: u32::MAX, index: 0 }
+    }
+
+    #[test]
+    fn ray_through_triangle_centre_hits_with_barycentrics() {
+        let t = tri([Vec3::ZERO, Vec3::X, Vec3::Y]);
+        let centre = (Vec3::X + Vec3::Y) / 3.0;
+        let q = RayQuery::new(Ray::new(centre + Vec3::Z * 2.0, -Vec3::Z));
+        let (hit_t, b) = t.intersect(&q, f32::INFINITY).unwrap();
+        assert!((hit_t - 2.0).abs() < 1e-6);
+        assert!((b - Vec2::splat(1.0 / 3.0)).length() < 1e-6);
+        let si = t.interaction(&q.ray, hit_t, b, &[]);
+        assert_eq!(si.ng, Vec3::Z);
+        assert!(si.front_face);
+    }
+
+    #[test]
+    fn ray_outside_edges_misses() {
+        let t = tri([Vec3::ZERO, Vec3::X, Vec3::Y]);
+        let q = RayQuery::new(Ray::new(Vec3::new(0.8, 0.8, 1.0), -Vec3::Z));
+        assert_eq!(t.intersect(&q, f32::INFINITY), None);
+    }
+
+    #[test]
+    fn ray_through_shared_edge_hits_one_of_two_triangles() {
+        let a = tri([Vec3::ZERO, Vec3::X, Vec3::Y]);
+        let b = tri([Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y]);
+        let q = RayQuery::new(Ray::new(Vec3::new(0.5, 0.5, 1.0), -Vec3::Z));
+        assert!(a.intersect(&q, 10.0).is_some() || b.intersect(&q, 10.0).is_some());
+    }
+
+    proptest! {
+        #[test]
+        fn ray_aimed_at_random_triangle_point_hits_it(
+            p0 in vec3(10.0), p1 in vec3(10.0), p2 in vec3(10.0),
+            u in 0.01f32..0.98, v in 0.01f32..0.98, w in dir(), dist in 0.5f32..20.0,
+        ) {
+            let t = tri([p0, p1, p2]);
+            let n = (p1 - p0).cross(p2 - p0);
+            prop_assume!(n.length() > 0.5);
+            let n = n.normalize();
+            prop_assume!(u + v < 0.98);
+            prop_assume!(w.dot(n).abs() > 0.1);
+            let target = p0 + u * (p1 - p0) + v * (p2 - p0);
+            let origin = target + w * dist;
+            let q = RayQuery::new(Ray::new(origin, -w));
+            let hit = t.intersect(&q, f32::INFINITY);
+            prop_assert!(hit.is_some());
+            let (ht, b) = hit.unwrap();
+            prop_assert!((ht - dist).abs() < 1e-3 * dist.max(10.0));
+            prop_assert!((b - Vec2::new(u, v)).length() < 1e-2);
+        }
+    }
+}

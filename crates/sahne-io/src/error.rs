@@ -1,0 +1,27 @@
+/// What can go wrong while reading or writing assets.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum IoError {
+    /// An asset could not be found or read.
+    #[error("cannot read `{path}` (resolved to {resolved}): {reason}")]
+    NotFound {
+        /// The path as written in the scene.
+        path: String,
+        /// Where it was looked for.
+        resolved: String,
+        /// Why it failed.
+        reason: String,
+    },
+    /// The path leaves the folder that assets may come from.
+    #[error("`{path}` is outside the scene's folder; assets must be inside it")]
+    OutsideRoot {
+        /// The path as written in the scene.
+        path: String,
+    },
+    /// An image could not be decoded or encoded.
+    #[error("image: {0}")]
+    Image(String),
+    /// A mesh file is malformed.
+    #[error("mesh: {0}")]
+    Mesh(String),
+}

@@ -1,0 +1,124 @@
+use std::io::Cursor;
+
+use sahne_core::film::Image;
+use sahne_core::math::Rgb;
+
+use crate::IoError;
+
+/// Output image formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// 8-bit sRGB PNG, clamped to [0, 1].
+    Png,
+    /// Linear 32-bit float OpenEXR.
+    Exr,
+}
+
+impl ImageFormat {
+    /// The format a file name's extension asks for.
+    pub fn from_path(path: &str) -> Option<ImageFormat> {
+        let lower = path.to_ascii_lowercase();
+        if lower.ends_with(".png") {
+            Some(ImageFormat::Png)
+        } else if lower.ends_with(".exr") {
+            Some(ImageFormat::Exr)
+        } else {
+            None
+        }
+    }
+
+    /// Encodes `img` in this format.
+    pub fn encode(self, img: &Image) -> Result<Vec<u8>, IoError> {
+        match self {
+            ImageFormat::Png => encode_png(img),
+            ImageFormat::Exr => encode_exr(img),
+        }
+    }
+}
+
+/// The image as an 8-bit sRGB PNG (RGB, no alpha).
+pub fn encode_png(img: &Image) -> Result<Vec<u8>, IoError> {
+    let mut rgb = Vec::with_capacity(img.pixels.len() * 3);
+    for p in &img.pixels {
+        rgb.extend_from_slice(&p.to_srgb8());
+    }
+    let mut out = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut out)
+        .write_image_rgb(&rgb, img.width, img.height)
+        .map_err(|e| IoError::Image(e.to_string()))?;
+    Ok(out)
+}
+
+trait WriteRgb {
+    fn write_image_rgb(self, rgb: &[u8], w: u32, h: u32) -> image::ImageResult<()>;
+}
+
+impl<W: std::io::Write> WriteRgb for image::codecs::png::PngEncoder<W> {
+    fn write_image_rgb(self, rgb: &[u8], w: u32, h: u32) -> image::ImageResult<()> {
+        use image::ImageEncoder;
+        self.write_image(rgb, w, h, image::ExtendedColorType::Rgb8)
+    }
+}
+
+/// The image as a linear float OpenEXR file (RGB, 32-bit float).
+pub fn encode_exr(img: &Image) -> Result<Vec<u8>, IoError> {
+    use exr::prelude::*;
+    let (w, h) = (img.width as usize, img.height as usize);
+    let channels = SpecificChannels::rgb(|Vec2(x, y): Vec2<usize>| {
+        let p = img.pixels[y * w + x];
+        (p.r, p.g, p.b)
+    });
+    let image = exr::prelude::Image::from_channels((w, h), channels);
+    let mut cursor = Cursor::new(Vec::new());
+    image.write().to_buffered(&mut cursor).map_err(|e| IoError::Image(e.to_string()))?;
+    Ok(cursor.into_inner())
+}
+
+/// Decodes a PNG or JPEG texture to linear RGB: 8-bit texels are taken as sRGB-encoded, 16-bit
+/// PNG texels too.
+pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
+    let reader = image::ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| IoError::Image(e.to_string()))?;
+    match reader.format() {
+        Some(image::ImageFormat::Png) | Some(image::ImageFormat::Jpeg) => {}
+        _ => return Err(IoError::Image("not a PNG or JPEG file".into())),
+    }
+    let decoded = reader.decode().map_err(|e| IoError::Image(e.to_string()))?;
+    let rgb = decoded.to_rgb32f();
+    let (w, h) = (rgb.width(), rgb.height());
+    let pixels = rgb
+        .pixels()
+        .map(|p| Rgb::new(Rgb::srgb_to_linear(p[0]), Rgb::srgb_to_linear(p[1]), Rgb::srgb_to_linear(p[2])))
+        .collect();
+    Ok(Image::from_pixels(w, h, pixels))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exr_keeps_linear_values_above_one() {
+        let img = Image::from_pixels(1, 1, vec![Rgb::new(2.5, 0.25, 0.0)]);
+        let bytes = encode_exr(&img).unwrap();
+        // the OpenEXR magic number, and room for three f32 channels
+        assert_eq!(&bytes[..4], &[0x76, 0x2f, 0x31, 0x01]);
+        assert!(bytes.len() > 12);
+        let f = 2.5f32.to_le_bytes();
+        assert!(bytes.windows(4).any(|w| w == f), "the value above 1 is stored as it is");
+    }
+
+    #[test]
+    fn garbage_is_not_a_texture() {
+        assert!(decode_texture(b"not an image").is_err());
+        assert!(decode_texture(&[0x89, b'P', b'N', b'G', 0, 0]).is_err());
+    }
+
+    #[test]
+    fn format_follows_the_extension() {
+        assert_eq!(ImageFormat::from_path("a/b.PNG"), Some(ImageFormat::Png));
+        assert_eq!(ImageFormat::from_path("x.exr"), Some(ImageFormat::Exr));
+        assert_eq!(ImageFormat::from_path("x.jpg"), None);
+    }
+}

@@ -1,0 +1,25 @@
+//! Codecs for Sahne, bytes to data and back: PNG and EXR output, PNG and JPEG textures,
+//! Wavefront OBJ meshes, and the [`AssetResolver`]s that hand a scene's files over as bytes (a
+//! folder on disk behind the `fs` feature, or memory for the browser and the server).
+//!
+//! ```
+//! use sahne_core::{film::Image, math::Rgb};
+//! let img = Image::from_pixels(2, 1, vec![Rgb::new(1.0, 0.0, 0.0), Rgb::splat(0.5)]);
+//! let png = sahne_io::encode_png(&img).unwrap();
+//! let back = sahne_io::decode_texture(&png).unwrap();
+//! assert_eq!(back.width, 2);
+//! assert!((back.get(1, 0).g - 0.5).abs() < 0.01);
+//! ```
+#![deny(missing_docs)]
+
+mod error;
+mod image_codec;
+mod obj;
+mod resolver;
+
+pub use error::IoError;
+pub use image_codec::{decode_texture, encode_exr, encode_png, ImageFormat};
+pub use obj::{parse_obj, MeshData};
+#[cfg(feature = "fs")]
+pub use resolver::DirResolver;
+pub use resolver::{AssetResolver, MemoryResolver};

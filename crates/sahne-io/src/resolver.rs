@@ -1,0 +1,134 @@
+use std::collections::HashMap;
+
+use crate::IoError;
+
+/// Hands over the files a scene refers to (meshes, textures) as bytes, by the path written in
+/// the scene (relative to the scene's folder, `/`-separated).
+pub trait AssetResolver: Sync {
+    /// The bytes of the asset at `path`.
+    fn load(&self, path: &str) -> Result<Vec<u8>, IoError>;
+}
+
+/// Assets held in memory, keyed by path: for the browser and the server, where a scene's files
+/// arrive with it.
+#[derive(Clone, Debug, Default)]
+pub struct MemoryResolver {
+    files: HashMap<String, Vec<u8>>,
+}
+
+impl MemoryResolver {
+    /// An empty set of assets.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds (or replaces) the file at `path`.
+    pub fn insert(&mut self, path: impl Into<String>, bytes: Vec<u8>) {
+        self.files.insert(normalize(&path.into()), bytes);
+    }
+
+    /// The paths held.
+    pub fn paths(&self) -> impl Iterator<Item = &str> {
+        self.files.keys().map(String::as_str)
+    }
+}
+
+/// `./a//b` and `a/b` name the same file.
+fn normalize(p: &str) -> String {
+    p.split('/').filter(|s| !s.is_empty() && *s != ".").collect::<Vec<_>>().join("/")
+}
+
+impl AssetResolver for MemoryResolver {
+    fn load(&self, path: &str) -> Result<Vec<u8>, IoError> {
+        let key = normalize(path);
+        self.files.get(&key).cloned().ok_or_else(|| IoError::NotFound {
+            path: path.to_string(),
+            resolved: format!("`{key}` among the files sent with the scene"),
+            reason: "no such file was sent".into(),
+        })
+    }
+}
+
+/// Assets from a folder on disk. Paths are taken relative to the folder and may not leave it:
+/// `..` past the top, absolute paths and links that point outside are refused.
+#[cfg(feature = "fs")]
+#[derive(Clone, Debug)]
+pub struct DirResolver {
+    root: std::path::PathBuf,
+}
+
+#[cfg(feature = "fs")]
+impl DirResolver {
+    /// Assets from the folder `root`.
+    pub fn new(root: impl Into<std::path::PathBuf>) -> Self {
+        DirResolver { root: root.into() }
+    }
+}
+
+#[cfg(feature = "fs")]
+impl AssetResolver for DirResolver {
+    fn load(&self, path: &str) -> Result<Vec<u8>, IoError> {
+        use std::path::{Component, Path};
+        // resolve `.` and `..` by hand first: `..` past the top, and absolute paths, leave
+        let mut rel = std::path::PathBuf::new();
+        for c in Path::new(path).components() {
+            match c {
+                Component::Normal(s) => rel.push(s),
+                Component::CurDir => {}
+                Component::ParentDir => {
+                    if !rel.pop() {
+                        return Err(IoError::OutsideRoot { path: path.to_string() });
+                    }
+                }
+                Component::RootDir | Component::Prefix(_) => {
+                    return Err(IoError::OutsideRoot { path: path.to_string() });
+                }
+            }
+        }
+        let full = self.root.join(&rel);
+        let not_found = |e: std::io::Error| IoError::NotFound {
+            path: path.to_string(),
+            resolved: full.display().to_string(),
+            reason: e.to_string(),
+        };
+        // a link inside the folder may still point outside it
+        let real = full.canonicalize().map_err(not_found)?;
+        let root = self.root.canonicalize().map_err(not_found)?;
+        if !real.starts_with(&root) {
+            return Err(IoError::OutsideRoot { path: path.to_string() });
+        }
+        std::fs::read(&real).map_err(not_found)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn memory_resolver_normalizes_paths_and_names_missing_files() {
+        let mut m = MemoryResolver::new();
+        m.insert("./meshes//a.obj", b"x".to_vec());
+        assert_eq!(m.load("meshes/a.obj").unwrap(), b"x");
+        let e = m.load("b.obj").unwrap_err().to_string();
+        assert!(e.contains("b.obj"), "{e}");
+    }
+
+    #[cfg(feature = "fs")]
+    #[test]
+    fn dir_resolver_refuses_paths_outside_its_folder() {
+        let dir = std::env::temp_dir().join(format!("sahne-io-test-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("sub")).unwrap();
+        std::fs::write(dir.join("sub/a.txt"), b"hello").unwrap();
+        let r = DirResolver::new(dir.join("sub"));
+        assert_eq!(r.load("a.txt").unwrap(), b"hello");
+        assert_eq!(r.load("./x/../a.txt").unwrap(), b"hello");
+        assert!(matches!(r.load("../sub/a.txt"), Err(IoError::OutsideRoot { .. })));
+        assert!(matches!(r.load("/etc/passwd"), Err(IoError::OutsideRoot { .. })));
+        match r.load("missing.png") {
+            Err(IoError::NotFound { resolved, .. }) => assert!(resolved.contains("missing.png")),
+            other => panic!("{other:?}"),
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,287 @@
+//! From a validated description to a renderable [`Scene`]: materials resolved, assets loaded
+//! through an [`AssetResolver`] and decoded, transforms applied, lights and camera made.
+
+use std::collections::{BTreeMap, HashMap};
+use std::sync::Arc;
+
+use sahne_core::camera::Camera;
+use sahne_core::film::Image;
+use sahne_core::integrator::Whitted;
+use sahne_core::light::{Falloff, Light};
+use sahne_core::material::Material;
+use sahne_core::math::{Rgb, Transform, Vec2, Vec3};
+use sahne_core::primitive::Primitive;
+use sahne_core::render::RenderSettings;
+use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
+use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
+use sahne_core::texture::Texture;
+use sahne_io::{decode_texture, parse_obj, AssetResolver, IoError};
+
+use crate::desc::*;
+use crate::error::{KeyPath, SceneError};
+use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
+
+/// Default side of a render tile, in pixels.
+pub const TILE_SIZE: u32 = 16;
+
+/// A scene ready to render, with the settings and integrator its file asks for.
+#[derive(Debug)]
+pub struct Built {
+    /// The scene.
+    pub scene: Scene,
+    /// Resolution, samples, seed.
+    pub settings: RenderSettings,
+    /// The integrator with its depth limit.
+    pub integrator: Whitted,
+}
+
+fn v3(a: &[f64; 3]) -> Vec3 {
+    Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
+}
+
+fn rgb(c: &ColorDesc) -> Rgb {
+    Rgb::new(c.0[0] as f32, c.0[1] as f32, c.0[2] as f32)
+}
+
+struct Builder<'a> {
+    assets: &'a dyn AssetResolver,
+    file: &'a str,
+    images: HashMap<String, Arc<Image>>,
+    problems: Vec<(KeyPath, String)>,
+}
+
+impl Builder<'_> {
+    fn asset_problem(&mut self, path: KeyPath, e: IoError) {
+        self.problems.push((path, e.to_string()));
+    }
+
+    fn texture(&mut self, t: &TextureDesc, path: &KeyPath) -> Texture {
+        match t {
+            TextureDesc::Color(c) => Texture::Constant(rgb(c)),
+            TextureDesc::Table(TextureTableDesc::Checker { even, odd, scale }) => {
+                Texture::Checker { even: rgb(even), odd: rgb(odd), scale: *scale as f32 }
+            }
+            TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
+                let scale = Vec2::new(scale[0] as f32, scale[1] as f32);
+                if let Some(img) = self.images.get(file) {
+                    return Texture::Image { image: img.clone(), scale };
+                }
+                let decoded = self.assets.load(file).and_then(|bytes| {
+                    decode_texture(&bytes).map_err(|e| IoError::Image(format!("`{file}`: {e}")))
+                });
+                match decoded {
+                    Ok(img) => {
+                        let img = Arc::new(img);
+                        self.images.insert(file.clone(), img.clone());
+                        Texture::Image { image: img, scale }
+                    }
+                    Err(e) => {
+                        self.asset_problem(path.key("file"), e);
+                        Texture::Constant(Rgb::WHITE)
+                    }
+                }
+            }
+        }
+    }
+
+    fn material(&mut self, m: &MaterialDesc, path: &KeyPath) -> Material {
+        Material {
+            color: self.texture(&m.color, &path.key("color")),
+            ambient: m.ambient as f32,
+            diffuse: m.diffuse as f32,
+            specular: m.specular as f32,
+            shininess: m.shininess as f32,
+            reflection: m.reflection as f32,
+            transparency: m.transparency as f32,
+            ior: m.ior as f32,
+            emission: rgb(&m.emission),
+        }
+    }
+}
+
+fn transform_of(t: Option<&TransformDesc>) -> Transform {
+    let Some(t) = t else { return Transform::IDENTITY };
+    let scale = t.scale.map_or(Vec3::ONE, |s| v3(&s.0));
+    let rotate = t.rotate.map_or(Vec3::ZERO, |r| v3(&r) * (std::f32::consts::PI / 180.0));
+    let translate = t.translate.map_or(Vec3::ZERO, |v| v3(&v));
+    // validation refused zero scales
+    Transform::from_srt(scale, rotate, translate).unwrap_or(Transform::IDENTITY)
+}
+
+/// A shape under a transform: folded into the shape's parameters where the shape stays of its
+/// kind (spheres and discs under similarities, boxes under axis-aligned maps), wrapped otherwise.
+fn place(shape: Shape, t: &Transform) -> Shape {
+    if *t == Transform::IDENTITY {
+        return shape;
+    }
+    match (&shape, t.uniform_scale()) {
+        (Shape::Sphere(s), Some(k)) => Shape::Sphere(Sphere { center: t.point(s.center), radius: s.radius * k }),
+        (Shape::Disc(d), Some(k)) => Shape::Disc(Disc {
+            center: t.point(d.center),
+            normal: t.normal(d.normal).normalize(),
+            radius: d.radius * k,
+            inner_radius: d.inner_radius * k,
+        }),
+        (Shape::Plane(p), _) => {
+            Shape::Plane(Plane { point: t.point(p.point), normal: t.normal(p.normal).normalize() })
+        }
+        (Shape::AaBox(b), _) if t.is_axis_aligned() => {
+            let (a, c) = (t.point(b.min), t.point(b.max));
+            Shape::AaBox(AaBox { min: a.min(c), max: a.max(c) })
+        }
+        _ => Shape::Transformed(Box::new(Transformed::new(shape, *t))),
+    }
+}
+
+/// Builds a validated scene description. Assets (meshes, textures) come from `assets`; any that
+/// cannot be loaded is reported with the key path that names it.
+pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<Built, SceneError> {
+    let mut b = Builder { assets, file, images: HashMap::new(), problems: Vec::new() };
+    let root = KeyPath::root();
+    let mut materials = vec![Material::default()];
+    let mut named = BTreeMap::new();
+    for (name, m) in &desc.materials {
+        named.insert(name.as_str(), materials.len() as u32);
+        materials.push(b.material(m, &root.key("materials").key(name)));
+    }
+    let mut prims = Vec::new();
+    let mut meshes = Vec::new();
+    let mut objects = Vec::with_capacity(desc.objects.len());
+    for (i, o) in desc.objects.iter().enumerate() {
+        let path = root.key("objects").index(i);
+        let common = o.common();
+        let material = match common.material() {
+            None => 0,
+            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
+            Some(MaterialRef::Inline(m)) => {
+                materials.push(b.material(m, &path.key("material")));
+                materials.len() as u32 - 1
+            }
+        };
+        let t = transform_of(common.transform());
+        let object = i as u32;
+        let mut push = |shape: Shape| prims.push(Primitive { shape: place(shape, &t), material, object });
+        let mut triangles = 0;
+        match o {
+            ObjectDesc::Sphere(s) => push(Shape::Sphere(Sphere { center: v3(&s.center), radius: s.radius as f32 })),
+            ObjectDesc::Disc(d) => push(Shape::Disc(Disc {
+                center: v3(&d.center),
+                normal: v3(&d.normal).normalize(),
+                radius: d.radius as f32,
+                inner_radius: d.inner_radius as f32,
+            })),
+            ObjectDesc::Plane(p) => {
+                push(Shape::Plane(Plane { point: v3(&p.point), normal: v3(&p.normal).normalize() }))
+            }
+            ObjectDesc::Box(bx) => push(Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) })),
+            ObjectDesc::Triangle(tr) => {
+                let mesh = Mesh {
+                    normals: tr.normals.map_or(Vec::new(), |n| n.iter().map(|n| t.normal(v3(n)).normalize()).collect()),
+                    uvs: tr.uvs.map_or(Vec::new(), |u| u.iter().map(|u| Vec2::new(u[0] as f32, u[1] as f32)).collect()),
+                    indices: vec![[0, 1, 2]],
+                };
+                let p = tr.vertices.map(|v| t.point(v3(&v)));
+                prims.push(Primitive { shape: Shape::Triangle(Triangle { p, mesh: meshes.len() as u32, index: 0 }), material, object });
+                meshes.push(mesh);
+                triangles = 1;
+            }
+            ObjectDesc::Mesh(m) => {
+                let loaded = b.assets.load(&m.file).and_then(|bytes| {
+                    parse_obj(&bytes).map_err(|e| IoError::Mesh(format!("`{}`: {e}", m.file)))
+                });
+                match loaded {
+                    Ok(data) => {
+                        triangles = data.indices.len();
+                        let mesh_id = meshes.len() as u32;
+                        let positions: Vec<Vec3> = data.positions.iter().map(|&p| t.point(p)).collect();
+                        prims.reserve(data.indices.len());
+                        for (k, idx) in data.indices.iter().enumerate() {
+                            let p = idx.map(|i| positions[i as usize]);
+                            prims.push(Primitive {
+                                shape: Shape::Triangle(Triangle { p, mesh: mesh_id, index: k as u32 }),
+                                material,
+                                object,
+                            });
+                        }
+                        let shading = !data.normals.is_empty() || !data.uvs.is_empty();
+                        meshes.push(Mesh {
+                            normals: data.normals.iter().map(|&n| t.normal(n).normalize_or_zero()).collect(),
+                            uvs: data.uvs,
+                            indices: if shading { data.indices } else { Vec::new() },
+                        });
+                    }
+                    Err(e) => b.asset_problem(path.key("file"), e),
+                }
+            }
+        }
+        objects.push(ObjectInfo { name: common.name().map(str::to_string), kind: o.kind().to_string(), triangles });
+    }
+    let lights = desc.lights.iter().map(light).collect();
+    let r = &desc.render;
+    let c = &desc.camera;
+    let (pos, look) = (v3(&c.position), v3(&c.look_at));
+    let focus = c.focus_distance.map_or((look - pos).length(), |f| f as f32);
+    let camera = Camera::new(pos, look, v3(&c.up), (c.fov as f32).to_radians(), c.aperture as f32, focus, r.width, r.height);
+    let camera = match camera {
+        Ok(cam) => Some(cam),
+        Err(e) => {
+            b.problems.push((root.key("camera"), format!("cannot make a camera: {e:?}")));
+            None
+        }
+    };
+    if !b.problems.is_empty() || camera.is_none() {
+        let file = b.file.to_string();
+        let mut err = SceneError { file, problems: Vec::new(), more: 0 };
+        for (path, message) in b.problems {
+            err.problems.push(crate::error::Problem { path: path.to_string(), message, line: None, column: None });
+        }
+        return Err(err);
+    }
+    let scene = Scene::new(SceneParts {
+        primitives: prims,
+        meshes,
+        materials,
+        lights,
+        camera: camera.unwrap_or_else(|| unreachable!("checked above")),
+        background: rgb(&r.background),
+        ambient: rgb(&r.ambient),
+        objects,
+    });
+    let settings = RenderSettings { width: r.width, height: r.height, samples: r.samples, seed: r.seed, tile_size: TILE_SIZE };
+    Ok(Built { scene, settings, integrator: Whitted { max_depth: r.max_depth } })
+}
+
+fn light(l: &LightDesc) -> Light {
+    let (color, intensity) = l.color_intensity();
+    let power = rgb(color) * intensity as f32;
+    match l {
+        LightDesc::Point(p) => Light::Point {
+            position: v3(&p.position),
+            intensity: power,
+            falloff: match p.falloff {
+                FalloffDesc::None => Falloff::None,
+                FalloffDesc::InverseSquare => Falloff::InverseSquare,
+            },
+        },
+        LightDesc::Directional(d) => Light::Directional { to_light: -v3(&d.direction).normalize(), intensity: power },
+        LightDesc::Spot(s) => {
+            let outer = (s.angle as f32).to_radians();
+            let inner = s.falloff_angle.map_or(outer, |f| (f as f32).to_radians());
+            Light::Spot {
+                position: v3(&s.position),
+                axis: (v3(&s.look_at) - v3(&s.position)).normalize(),
+                cos_outer: outer.cos(),
+                cos_inner: inner.cos(),
+                intensity: power,
+            }
+        }
+        LightDesc::Area(a) => Light::Area {
+            center: v3(&a.position),
+            u: v3(&a.u),
+            v: v3(&a.v),
+            nu: a.samples[0],
+            nv: a.samples[1],
+            intensity: power,
+        },
+    }
+}

@@ -1,0 +1,266 @@
+//! Reading a scene document: a fast typed pass, and, only when that fails, a second pass that
+//! looks at every part on its own so that all problems of the file are reported at once.
+
+use std::collections::BTreeSet;
+
+use serde::de::DeserializeOwned;
+use serde_json::Value;
+
+use crate::desc::{CameraDesc, LightDesc, MaterialDesc, ObjectDesc, RenderDesc, SceneDesc};
+use crate::error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
+use crate::locate::{line_col, locate};
+use crate::validate::{nearest, newer_version, validate, Problems, FORMAT_VERSION};
+
+/// The two syntaxes of the format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// TOML (`.toml`).
+    Toml,
+    /// JSON (`.json`).
+    Json,
+}
+
+impl Format {
+    /// The format a file name's extension names.
+    pub fn from_path(path: &str) -> Option<Format> {
+        let lower = path.to_ascii_lowercase();
+        if lower.ends_with(".toml") {
+            Some(Format::Toml)
+        } else if lower.ends_with(".json") {
+            Some(Format::Json)
+        } else {
+            None
+        }
+    }
+}
+
+const TOP_KEYS: [&str; 6] = ["version", "render", "camera", "materials", "objects", "lights"];
+
+/// Parses and validates a scene document. `file` names it in messages.
+pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneError> {
+    let fast: Option<SceneDesc> = match format {
+        Format::Json => serde_json::from_str(text).ok(),
+        Format::Toml => toml::from_str(text).ok(),
+    };
+    match fast {
+        Some(desc) => {
+            let known: BTreeSet<String> = desc.materials.keys().cloned().collect();
+            let problems = validate(&desc, &known);
+            if problems.0.is_empty() {
+                Ok(desc)
+            } else {
+                Err(located(text, format, file, problems))
+            }
+        }
+        None => Err(diagnose(text, format, file)),
+    }
+}
+
+/// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns.
+fn located(text: &str, format: Format, file: &str, problems: Problems) -> SceneError {
+    let mut list: Vec<(Option<usize>, Problem)> = problems
+        .0
+        .into_iter()
+        .map(|(path, message)| {
+            let offset = locate(text, format, &path.0);
+            let (line, column) = match offset.map(|o| line_col(text, o)) {
+                Some((l, c)) => (Some(l), Some(c)),
+                None => (None, None),
+            };
+            (offset, Problem { path: path.to_string(), message, line, column })
+        })
+        .collect();
+    list.sort_by_key(|(o, _)| o.unwrap_or(usize::MAX));
+    list.dedup_by(|a, b| a.1 == b.1);
+    let more = list.len().saturating_sub(MAX_PROBLEMS);
+    SceneError { file: file.to_string(), problems: list.into_iter().take(MAX_PROBLEMS).map(|(_, p)| p).collect(), more }
+}
+
+/// The slow path: the document as a generic value, then each part deserialized on its own.
+fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
+    let root: Value = match format {
+        Format::Json => match serde_json::from_str(text) {
+            Ok(v) => v,
+            Err(e) => return syntax_error(file, e.line(), e.column(), &json_message(&e)),
+        },
+        Format::Toml => match toml::from_str::<toml::Table>(text) {
+            Ok(t) => serde_json::to_value(t).unwrap_or(Value::Null),
+            Err(e) => {
+                let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+                return syntax_error(file, line as usize, col as usize, e.message());
+            }
+        },
+    };
+    let mut problems = Problems::default();
+    let root_path = KeyPath::root();
+    let Some(obj) = root.as_object() else {
+        problems.0.push((root_path, "a scene must be a table of keys (version, render, objects, ...)".into()));
+        return located(text, format, file, problems);
+    };
+    for key in obj.keys().filter(|k| !TOP_KEYS.contains(&k.as_str())) {
+        problems.0.push((root_path.key(key), unknown_key_message(key, &TOP_KEYS)));
+    }
+    let version = match obj.get("version") {
+        None => {
+            problems.0.push((root_path.key("version"), format!("missing required key `version` (this Sahne reads version {FORMAT_VERSION})")));
+            FORMAT_VERSION
+        }
+        Some(v) => match v.as_u64() {
+            Some(n) if n > FORMAT_VERSION as u64 => {
+                // a newer file may use keys this Sahne does not know: say only that
+                let p = Problems(vec![(root_path.key("version"), newer_version(n.min(u32::MAX as u64) as u32))]);
+                return located(text, format, file, p);
+            }
+            Some(n) => n as u32,
+            None => {
+                problems.0.push((root_path.key("version"), format!("must be the integer {FORMAT_VERSION}, found {v}")));
+                FORMAT_VERSION
+            }
+        },
+    };
+    let mut desc = SceneDesc {
+        version,
+        render: part::<RenderDesc>(obj.get("render"), &root_path.key("render"), &mut problems).unwrap_or_default(),
+        camera: part::<CameraDesc>(obj.get("camera"), &root_path.key("camera"), &mut problems).unwrap_or_default(),
+        materials: Default::default(),
+        objects: Vec::new(),
+        lights: Vec::new(),
+    };
+    let mut known = BTreeSet::new();
+    if let Some(mats) = table(obj.get("materials"), &root_path.key("materials"), &mut problems) {
+        for (name, m) in mats {
+            known.insert(name.clone());
+            if let Some(m) = part::<MaterialDesc>(Some(m), &root_path.key("materials").key(name), &mut problems) {
+                desc.materials.insert(name.clone(), m);
+            }
+        }
+    }
+    for (key, is_objects) in [("objects", true), ("lights", false)] {
+        let Some(items) = list(obj.get(key), &root_path.key(key), &mut problems) else { continue };
+        for (i, item) in items.iter().enumerate() {
+            let path = root_path.key(key).index(i);
+            if is_objects {
+                desc.objects.extend(part::<ObjectDesc>(Some(item), &path, &mut problems));
+            } else {
+                desc.lights.extend(part::<LightDesc>(Some(item), &path, &mut problems));
+            }
+        }
+    }
+    problems.0.extend(validate(&desc, &known).0);
+    located(text, format, file, problems)
+}
+
+fn syntax_error(file: &str, line: usize, column: usize, message: &str) -> SceneError {
+    let mut e = SceneError::single(file, "", format!("syntax error: {message}"));
+    if line > 0 {
+        e.problems[0].line = Some(line as u32);
+        e.problems[0].column = Some(column as u32);
+    }
+    e
+}
+
+/// serde_json's message without its " at line L column C" tail (the position is given apart).
+fn json_message(e: &serde_json::Error) -> String {
+    let s = e.to_string();
+    match s.rfind(" at line ") {
+        Some(i) => s[..i].to_string(),
+        None => s,
+    }
+}
+
+fn table<'a>(v: Option<&'a Value>, path: &KeyPath, p: &mut Problems) -> Option<&'a serde_json::Map<String, Value>> {
+    let v = v?;
+    let t = v.as_object();
+    if t.is_none() {
+        p.0.push((path.clone(), format!("must be a table, found {}", kind_of(v))));
+    }
+    t
+}
+
+fn list<'a>(v: Option<&'a Value>, path: &KeyPath, p: &mut Problems) -> Option<&'a Vec<Value>> {
+    let v = v?;
+    let a = v.as_array();
+    if a.is_none() {
+        p.0.push((path.clone(), format!("must be an array of tables, found {}", kind_of(v))));
+    }
+    a
+}
+
+fn kind_of(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "nothing",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "a table",
+    }
+}
+
+/// Deserializes one part of the document, recording its problem (with the full key path).
+fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems) -> Option<T> {
+    let v = v?;
+    match serde_path_to_error::deserialize::<_, T>(v) {
+        Ok(t) => Some(t),
+        Err(e) => {
+            let mut full = path.clone();
+            for seg in e.path().iter() {
+                match seg {
+                    serde_path_to_error::Segment::Seq { index } => full.0.push(Seg::Index(*index)),
+                    serde_path_to_error::Segment::Map { key } => full.0.push(Seg::Key(key.clone())),
+                    serde_path_to_error::Segment::Enum { .. } | serde_path_to_error::Segment::Unknown => {}
+                }
+            }
+            let (extra, message) = friendly(&e.into_inner().to_string());
+            if let Some(k) = extra {
+                full.0.push(Seg::Key(k));
+            }
+            p.0.push((full, message));
+            None
+        }
+    }
+}
+
+/// Rewrites serde's messages in the words of the format; returns a key to add to the path
+/// where the message is about a key of the table at the path.
+fn friendly(msg: &str) -> (Option<String>, String) {
+    let ticked = |s: &str| -> Vec<String> { s.split('`').skip(1).step_by(2).map(str::to_string).collect() };
+    if let Some(rest) = msg.strip_prefix("unknown field ") {
+        let names = ticked(rest);
+        if let Some((key, valid)) = names.split_first() {
+            let valid: Vec<&str> = valid.iter().map(String::as_str).collect();
+            return (Some(key.clone()), unknown_key_message(key, &valid));
+        }
+    }
+    if let Some(rest) = msg.strip_prefix("unknown variant ") {
+        let names = ticked(rest);
+        if let Some((kind, valid)) = names.split_first() {
+            let mut m = format!("unknown type `{kind}`; valid types: {}", valid.join(", "));
+            if let Some(n) = nearest(kind, valid.iter().map(String::as_str)) {
+                m.push_str(&format!(" (did you mean `{n}`?)"));
+            }
+            return (Some("type".into()), m);
+        }
+    }
+    if let Some(rest) = msg.strip_prefix("missing field ") {
+        let names = ticked(rest);
+        if let Some(k) = names.first() {
+            let what = if k == "type" { "missing `type`" } else { "missing required key" };
+            return (None, format!("{what} `{k}`"));
+        }
+    }
+    if let Some(rest) = msg.strip_prefix("invalid type: ") {
+        if let Some((found, expected)) = rest.split_once(", expected ") {
+            return (None, format!("expected {expected}, found {found}"));
+        }
+    }
+    (None, msg.to_string())
+}
+
+fn unknown_key_message(key: &str, valid: &[&str]) -> String {
+    match nearest(key, valid.iter().copied()) {
+        Some(n) => format!("unknown key `{key}`; did you mean `{n}`?"),
+        None if valid.is_empty() => format!("unknown key `{key}`"),
+        None => format!("unknown key `{key}`; valid keys: {}", valid.join(", ")),
+    }
+}

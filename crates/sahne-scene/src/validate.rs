@@ -1,0 +1,299 @@
+//! Range and reference rules of the format, checked on the parsed description. Every problem is
+//! collected with its key path.
+
+use std::collections::BTreeSet;
+
+use crate::desc::*;
+use crate::error::KeyPath;
+use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
+
+/// The scene format version this Sahne reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// Largest image side accepted, in pixels.
+pub const MAX_IMAGE_SIDE: u32 = 1 << 15;
+
+/// Collects problems, each with its key path.
+#[derive(Debug, Default)]
+pub struct Problems(pub Vec<(KeyPath, String)>);
+
+impl Problems {
+    fn add(&mut self, path: KeyPath, msg: impl Into<String>) {
+        self.0.push((path, msg.into()));
+    }
+
+    fn finite(&mut self, path: &KeyPath, key: &str, v: f64) -> bool {
+        if v.is_finite() {
+            return true;
+        }
+        self.add(path.key(key), format!("must be a finite number, found {v}"));
+        false
+    }
+
+    fn non_negative(&mut self, path: &KeyPath, key: &str, v: f64) {
+        if self.finite(path, key, v) && v < 0.0 {
+            self.add(path.key(key), format!("must not be negative, found {v}"));
+        }
+    }
+
+    fn positive(&mut self, path: &KeyPath, key: &str, v: f64) {
+        if self.finite(path, key, v) && v <= 0.0 {
+            self.add(path.key(key), format!("must be positive, found {v}"));
+        }
+    }
+
+    fn vector(&mut self, path: &KeyPath, key: &str, v: &[f64; 3]) -> bool {
+        if v.iter().all(|c| c.is_finite()) {
+            return true;
+        }
+        self.add(path.key(key), format!("must hold finite numbers, found {v:?}"));
+        false
+    }
+
+    fn direction(&mut self, path: &KeyPath, key: &str, v: &[f64; 3]) {
+        if self.vector(path, key, v) && v.iter().all(|&c| c == 0.0) {
+            self.add(path.key(key), "must not be the zero vector");
+        }
+    }
+
+    fn color(&mut self, path: &KeyPath, key: &str, c: &ColorDesc) {
+        if !c.0.iter().all(|v| v.is_finite()) {
+            self.add(path.key(key), format!("must hold finite numbers, found {:?}", c.0));
+        } else if c.0.iter().any(|&v| v < 0.0) {
+            self.add(path.key(key), format!("colour components must be >= 0, found {:?}", c.0));
+        }
+    }
+}
+
+/// Checks a parsed scene. `known_materials` are names defined in `[materials]` (including any
+/// whose own table had errors, so that references to them are not reported twice).
+pub fn validate(desc: &SceneDesc, known_materials: &BTreeSet<String>) -> Problems {
+    let mut p = Problems::default();
+    let root = KeyPath::root();
+    if desc.version > FORMAT_VERSION {
+        p.add(root.key("version"), newer_version(desc.version));
+    } else if desc.version != FORMAT_VERSION {
+        p.add(root.key("version"), format!("must be {FORMAT_VERSION}, found {}", desc.version));
+    }
+    render(&mut p, &desc.render);
+    camera(&mut p, &desc.camera);
+    for (name, m) in &desc.materials {
+        material(&mut p, &root.key("materials").key(name), m);
+    }
+    for (i, o) in desc.objects.iter().enumerate() {
+        object(&mut p, &root.key("objects").index(i), o, known_materials);
+    }
+    for (i, l) in desc.lights.iter().enumerate() {
+        light(&mut p, &root.key("lights").index(i), l);
+    }
+    p
+}
+
+/// The message for a file of a newer format version.
+pub fn newer_version(found: u32) -> String {
+    format!(
+        "this scene is format version {found}, newer than this Sahne reads (version {FORMAT_VERSION}); update Sahne to render it"
+    )
+}
+
+fn render(p: &mut Problems, r: &RenderDesc) {
+    let path = KeyPath::root().key("render");
+    for (key, v) in [("width", r.width), ("height", r.height)] {
+        if v == 0 || v > MAX_IMAGE_SIDE {
+            p.add(path.key(key), format!("must be between 1 and {MAX_IMAGE_SIDE} pixels, found {v}"));
+        }
+    }
+    if r.samples == 0 {
+        p.add(path.key("samples"), "must be at least 1");
+    }
+    if r.max_depth == 0 {
+        p.add(path.key("max_depth"), "must be at least 1 (the primary ray has depth 1)");
+    }
+    p.color(&path, "background", &r.background);
+    p.color(&path, "ambient", &r.ambient);
+    if r.integrator == IntegratorDesc::Path {
+        p.add(path.key("integrator"), "\"path\" is not available in this version of Sahne; use \"whitted\"");
+    }
+}
+
+fn camera(p: &mut Problems, c: &CameraDesc) {
+    let path = KeyPath::root().key("camera");
+    let ok = p.vector(&path, "position", &c.position) & p.vector(&path, "look_at", &c.look_at);
+    p.direction(&path, "up", &c.up);
+    if ok && c.position == c.look_at {
+        p.add(path.key("look_at"), "must differ from position");
+    } else if ok {
+        let d = [c.look_at[0] - c.position[0], c.look_at[1] - c.position[1], c.look_at[2] - c.position[2]];
+        let u = c.up;
+        let cross = [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]];
+        let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if len(cross) <= 1e-9 * len(d) * len(u) && len(u) > 0.0 {
+            p.add(path.key("up"), "must not be parallel to the view direction (look_at - position)");
+        }
+    }
+    if p.finite(&path, "fov", c.fov) && !(c.fov > 0.0 && c.fov < 180.0) {
+        p.add(path.key("fov"), format!("must be between 0 and 180 degrees, found {}", c.fov));
+    }
+    p.non_negative(&path, "aperture", c.aperture);
+    if let Some(f) = c.focus_distance {
+        p.positive(&path, "focus_distance", f);
+    }
+}
+
+fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
+    match &m.color {
+        TextureDesc::Color(c) => p.color(path, "color", c),
+        TextureDesc::Table(TextureTableDesc::Checker { even, odd, scale }) => {
+            let t = path.key("color");
+            p.color(&t, "even", even);
+            p.color(&t, "odd", odd);
+            p.positive(&t, "scale", *scale);
+        }
+        TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
+            let t = path.key("color");
+            if file.is_empty() {
+                p.add(t.key("file"), "must name an image file");
+            }
+            for s in scale {
+                if !s.is_finite() || *s == 0.0 {
+                    p.add(t.key("scale"), format!("must hold finite, non-zero numbers, found {scale:?}"));
+                    break;
+                }
+            }
+        }
+    }
+    for (key, v) in [
+        ("ambient", m.ambient),
+        ("diffuse", m.diffuse),
+        ("specular", m.specular),
+        ("shininess", m.shininess),
+        ("reflection", m.reflection),
+        ("transparency", m.transparency),
+    ] {
+        p.non_negative(path, key, v);
+    }
+    p.positive(path, "ior", m.ior);
+    p.color(path, "emission", &m.emission);
+}
+
+fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<String>) {
+    let common = o.common();
+    match common.material() {
+        Some(MaterialRef::Named(n)) if !known.contains(n) => {
+            let mut msg = format!("material `{n}` is not defined in [materials]");
+            if let Some(near) = nearest(n, known.iter().map(String::as_str)) {
+                msg.push_str(&format!("; did you mean `{near}`?"));
+            }
+            p.add(path.key("material"), msg);
+        }
+        Some(MaterialRef::Inline(m)) => material(p, &path.key("material"), m),
+        _ => {}
+    }
+    if let Some(t) = common.transform() {
+        let tp = path.key("transform");
+        if let Some(v) = &t.translate {
+            p.vector(&tp, "translate", v);
+        }
+        if let Some(v) = &t.rotate {
+            p.vector(&tp, "rotate", v);
+        }
+        if let Some(s) = &t.scale {
+            if p.vector(&tp, "scale", &s.0) && s.0.contains(&0.0) {
+                p.add(tp.key("scale"), "must not be zero");
+            }
+        }
+    }
+    match o {
+        ObjectDesc::Sphere(s) => {
+            p.vector(path, "center", &s.center);
+            p.positive(path, "radius", s.radius);
+        }
+        ObjectDesc::Disc(d) => {
+            p.vector(path, "center", &d.center);
+            p.direction(path, "normal", &d.normal);
+            p.positive(path, "radius", d.radius);
+            p.non_negative(path, "inner_radius", d.inner_radius);
+            if d.inner_radius >= d.radius && d.radius > 0.0 {
+                p.add(path.key("inner_radius"), format!("must be less than radius ({}), found {}", d.radius, d.inner_radius));
+            }
+        }
+        ObjectDesc::Plane(pl) => {
+            p.vector(path, "point", &pl.point);
+            p.direction(path, "normal", &pl.normal);
+        }
+        ObjectDesc::Triangle(t) => {
+            for (i, v) in t.vertices.iter().enumerate() {
+                p.vector(&path.key("vertices"), &i.to_string(), v);
+            }
+            if let Some(ns) = &t.normals {
+                for (i, n) in ns.iter().enumerate() {
+                    p.direction(&path.key("normals"), &i.to_string(), n);
+                }
+            }
+            if let Some(uvs) = &t.uvs {
+                if uvs.iter().flatten().any(|c| !c.is_finite()) {
+                    p.add(path.key("uvs"), "must hold finite numbers");
+                }
+            }
+        }
+        ObjectDesc::Box(b) => {
+            if p.vector(path, "min", &b.min) & p.vector(path, "max", &b.max)
+                && (0..3).any(|i| b.min[i] >= b.max[i])
+            {
+                p.add(path.key("max"), format!("must be greater than min on every axis (min {:?}, max {:?})", b.min, b.max));
+            }
+        }
+        ObjectDesc::Mesh(m) => {
+            let lower = m.file.to_ascii_lowercase();
+            if !lower.ends_with(".obj") {
+                p.add(path.key("file"), format!("`{}`: only Wavefront .obj meshes are supported", m.file));
+            }
+        }
+    }
+}
+
+fn light(p: &mut Problems, path: &KeyPath, l: &LightDesc) {
+    let (color, intensity) = l.color_intensity();
+    p.color(path, "color", color);
+    p.non_negative(path, "intensity", intensity);
+    match l {
+        LightDesc::Point(pl) => {
+            p.vector(path, "position", &pl.position);
+        }
+        LightDesc::Directional(d) => p.direction(path, "direction", &d.direction),
+        LightDesc::Spot(s) => {
+            let ok = p.vector(path, "position", &s.position) & p.vector(path, "look_at", &s.look_at);
+            if ok && s.position == s.look_at {
+                p.add(path.key("look_at"), "must differ from position");
+            }
+            if p.finite(path, "angle", s.angle) && !(s.angle > 0.0 && s.angle < 180.0) {
+                p.add(path.key("angle"), format!("must be between 0 and 180 degrees, found {}", s.angle));
+            }
+            if let Some(f) = s.falloff_angle {
+                if p.finite(path, "falloff_angle", f) && !(0.0..=s.angle).contains(&f) {
+                    p.add(path.key("falloff_angle"), format!("must be between 0 and angle ({}), found {f}", s.angle));
+                }
+            }
+        }
+        LightDesc::Area(a) => {
+            p.vector(path, "position", &a.position);
+            p.direction(path, "u", &a.u);
+            p.direction(path, "v", &a.v);
+            if a.samples.contains(&0) {
+                p.add(path.key("samples"), format!("must be at least [1, 1], found {:?}", a.samples));
+            } else if a.samples[0] as u64 * a.samples[1] as u64 > 4096 {
+                p.add(path.key("samples"), format!("at most 4096 samples per light, found {:?}", a.samples));
+            }
+        }
+    }
+}
+
+/// The candidate nearest to `word` by edit distance, when it is near enough to be a typo.
+pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+    candidates
+        .into_iter()
+        .map(|c| (strsim::levenshtein(word, c), c))
+        .filter(|(d, c)| *d <= 2.max(c.len() / 3))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}

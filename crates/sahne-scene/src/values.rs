@@ -1,0 +1,229 @@
+//! Values that take more than one form in a scene file: colours (`[r, g, b]` or `"#rrggbb"`),
+//! textures (a colour or a texture table), material references (a name or an inline table) and
+//! scales (a number or one per axis). Their deserializers say what forms they accept.
+
+use std::fmt;
+
+use serde::de::{self, MapAccess, SeqAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::desc::MaterialDesc;
+
+/// A colour: linear RGB. In files, `[r, g, b]` (linear, each >= 0) or `"#rrggbb"` (sRGB-encoded,
+/// converted to linear when read).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColorDesc(pub [f64; 3]);
+
+impl Serialize for ColorDesc {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.0.serialize(s)
+    }
+}
+
+/// Parses `#rrggbb` into linear RGB.
+pub fn parse_hex_color(text: &str) -> Option<[f64; 3]> {
+    let hex = text.strip_prefix('#')?;
+    if hex.len() != 6 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+        return None;
+    }
+    let ch = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).ok().map(|v| v as f32 / 255.0);
+    let lin = |c: f32| sahne_core::math::Rgb::srgb_to_linear(c) as f64;
+    Some([lin(ch(0)?), lin(ch(2)?), lin(ch(4)?)])
+}
+
+struct ColorVisitor;
+
+impl<'de> Visitor<'de> for ColorVisitor {
+    type Value = ColorDesc;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a colour: [r, g, b] or \"#rrggbb\"")
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<ColorDesc, E> {
+        parse_hex_color(v)
+            .map(ColorDesc)
+            .ok_or_else(|| E::custom(format!("`{v}` is not a colour: expected \"#rrggbb\" or [r, g, b]")))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<ColorDesc, A::Error> {
+        <[f64; 3]>::deserialize(de::value::SeqAccessDeserializer::new(seq)).map(ColorDesc)
+    }
+}
+
+impl<'de> Deserialize<'de> for ColorDesc {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(ColorVisitor)
+    }
+}
+
+/// A texture table, tagged by `type`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum TextureTableDesc {
+    /// A 3D checker of cubes of side `scale`, in world space.
+    Checker {
+        /// Colour where the sum of the cube indices is even.
+        even: ColorDesc,
+        /// Colour where it is odd.
+        odd: ColorDesc,
+        /// Side of a cube, default 1.
+        #[serde(default = "one")]
+        scale: f64,
+    },
+    /// An image looked up with the surface's (u, v), tiled.
+    Image {
+        /// A PNG or JPEG file, relative to the scene's folder.
+        file: String,
+        /// Repeats per unit of (u, v), default `[1, 1]`.
+        #[serde(default = "ones")]
+        scale: [f64; 2],
+    },
+}
+
+fn one() -> f64 {
+    1.0
+}
+fn ones() -> [f64; 2] {
+    [1.0, 1.0]
+}
+
+/// Where a material expects a colour: a colour, or a texture table.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TextureDesc {
+    /// One colour.
+    Color(ColorDesc),
+    /// A texture.
+    Table(TextureTableDesc),
+}
+
+impl Serialize for TextureDesc {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            TextureDesc::Color(c) => c.serialize(s),
+            TextureDesc::Table(t) => t.serialize(s),
+        }
+    }
+}
+
+struct TextureVisitor;
+
+impl<'de> Visitor<'de> for TextureVisitor {
+    type Value = TextureDesc;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a colour ([r, g, b] or \"#rrggbb\") or a texture table ({ type = \"checker\" | \"image\", ... })")
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<TextureDesc, E> {
+        ColorVisitor.visit_str(v).map(TextureDesc::Color)
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<TextureDesc, A::Error> {
+        ColorVisitor.visit_seq(seq).map(TextureDesc::Color)
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<TextureDesc, A::Error> {
+        TextureTableDesc::deserialize(de::value::MapAccessDeserializer::new(map)).map(TextureDesc::Table)
+    }
+}
+
+impl<'de> Deserialize<'de> for TextureDesc {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(TextureVisitor)
+    }
+}
+
+/// An object's `material`: the name of a `[materials]` entry, or an inline table.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MaterialRef {
+    /// A name from `[materials]`.
+    Named(String),
+    /// A material given in place.
+    Inline(Box<MaterialDesc>),
+}
+
+impl Serialize for MaterialRef {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            MaterialRef::Named(n) => n.serialize(s),
+            MaterialRef::Inline(m) => m.serialize(s),
+        }
+    }
+}
+
+struct MaterialRefVisitor;
+
+impl<'de> Visitor<'de> for MaterialRefVisitor {
+    type Value = MaterialRef;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a material name or an inline material table")
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<MaterialRef, E> {
+        Ok(MaterialRef::Named(v.to_string()))
+    }
+
+    fn visit_string<E: de::Error>(self, v: String) -> Result<MaterialRef, E> {
+        Ok(MaterialRef::Named(v))
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<MaterialRef, A::Error> {
+        MaterialDesc::deserialize(de::value::MapAccessDeserializer::new(map))
+            .map(|m| MaterialRef::Inline(Box::new(m)))
+    }
+}
+
+impl<'de> Deserialize<'de> for MaterialRef {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(MaterialRefVisitor)
+    }
+}
+
+/// A transform's `scale`: one factor for all axes, or `[x, y, z]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScaleDesc(pub [f64; 3]);
+
+impl Serialize for ScaleDesc {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let [x, y, z] = self.0;
+        if x == y && y == z {
+            x.serialize(s)
+        } else {
+            self.0.serialize(s)
+        }
+    }
+}
+
+struct ScaleVisitor;
+
+impl<'de> Visitor<'de> for ScaleVisitor {
+    type Value = ScaleDesc;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number or [x, y, z]")
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc([v; 3]))
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc([v as f64; 3]))
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<ScaleDesc, E> {
+        Ok(ScaleDesc([v as f64; 3]))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<ScaleDesc, A::Error> {
+        <[f64; 3]>::deserialize(de::value::SeqAccessDeserializer::new(seq)).map(ScaleDesc)
+    }
+}
+
+impl<'de> Deserialize<'de> for ScaleDesc {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(ScaleVisitor)
+    }
+}

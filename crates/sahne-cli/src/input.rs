@@ -1,0 +1,60 @@
+//! Loading a scene file with the command line's overrides.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::anyhow;
+use clap::Args;
+use sahne_scene::{Built, Format, SceneDesc};
+
+use crate::{bad_input, Failure};
+
+/// Options that override the scene file's `[render]` table.
+#[derive(Args, Debug, Clone, Default)]
+pub struct Overrides {
+    /// Image width in pixels.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=sahne_scene::MAX_IMAGE_SIDE as i64))]
+    pub width: Option<u32>,
+    /// Image height in pixels.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=sahne_scene::MAX_IMAGE_SIDE as i64))]
+    pub height: Option<u32>,
+    /// Samples per pixel.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub samples: Option<u32>,
+    /// Depth limit of the ray tree (the primary ray has depth 1).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub max_depth: Option<u32>,
+    /// Random seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
+}
+
+impl Overrides {
+    fn apply(&self, d: &mut SceneDesc) {
+        let r = &mut d.render;
+        r.width = self.width.unwrap_or(r.width);
+        r.height = self.height.unwrap_or(r.height);
+        r.samples = self.samples.unwrap_or(r.samples);
+        r.max_depth = self.max_depth.unwrap_or(r.max_depth);
+        r.seed = self.seed.unwrap_or(r.seed);
+    }
+}
+
+/// Reads, validates and builds the scene at `path` with `overrides`; every problem is bad input.
+pub fn load(path: &Path, overrides: &Overrides) -> Result<Built, Failure> {
+    let name = path.display().to_string();
+    let format = Format::from_path(&name)
+        .ok_or_else(|| bad_input(anyhow!("{name}: unknown scene format: expected a .toml or .json file")))?;
+    let text = std::fs::read_to_string(path).map_err(|e| bad_input(anyhow!("{name}: cannot read the scene file: {e}")))?;
+    let mut desc = sahne_scene::parse(&text, format, &name).map_err(bad_input)?;
+    overrides.apply(&mut desc);
+    let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
+    let assets = sahne_io::DirResolver::new(dir);
+    sahne_scene::build(&desc, &assets, &name).map_err(bad_input)
+}
+
+/// Runs `f` on a rayon pool of `threads` threads (all cores when `None`).
+pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T, Failure> {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build()?;
+    Ok(pool.install(f))
+}

@@ -1,0 +1,79 @@
+//! `sahne`: render, check and inspect scene files. Exit codes: 0 done, 2 bad input (scene or
+//! arguments), 1 anything else.
+
+mod check;
+mod input;
+mod progress;
+mod raytree;
+mod render;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// A failure, sorted by whose it is: the user's input, or anything else.
+#[derive(Debug)]
+pub enum Failure {
+    /// A bad scene or argument: exit code 2.
+    Input(anyhow::Error),
+    /// A render or I/O failure: exit code 1.
+    Other(anyhow::Error),
+}
+
+impl<E: Into<anyhow::Error>> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Failure::Other(e.into())
+    }
+}
+
+/// Makes any error a bad-input failure.
+pub fn bad_input(e: impl Into<anyhow::Error>) -> Failure {
+    Failure::Input(e.into())
+}
+
+const EXAMPLES: &str = "\
+Examples:
+  sahne render scenes/paper.toml -o paper.png
+  sahne render scenes/paper.toml -o paper.exr --width 1920 --height 1080 --samples 16
+  sahne check scenes/textures.toml
+  sahne raytree scenes/paper.toml --pixel 400,300 --json";
+
+#[derive(Parser)]
+#[command(name = "sahne", version, about = "Sahne: a ray tracer for scene files (TOML or JSON)", after_help = EXAMPLES)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a scene to a PNG (8-bit sRGB) or EXR (linear float) image.
+    #[command(after_help = "Examples:\n  sahne render scenes/paper.toml -o paper.png\n  sahne render scene.json -o out.exr --samples 64 --threads 2")]
+    Render(render::RenderArgs),
+    /// Validate a scene and print a summary (objects, triangles, lights, bounds).
+    #[command(after_help = "Example:\n  sahne check scenes/mesh.toml")]
+    Check(check::CheckArgs),
+    /// Print the ray tree that the Whitted integrator traced for one pixel.
+    #[command(after_help = "Examples:\n  sahne raytree scenes/paper.toml --pixel 400,300\n  sahne raytree scenes/paper.toml --pixel 400,300 --samples 1 --json")]
+    Raytree(raytree::RaytreeArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Render(a) => render::run(a),
+        Command::Check(a) => check::run(a),
+        Command::Raytree(a) => raytree::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Other(e)) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,121 @@
+//! `sahne raytree`: the ray tree of one pixel sample, as text or JSON.
+
+use std::path::PathBuf;
+
+use anyhow::anyhow;
+use clap::Args;
+use sahne_core::integrator::RayStats;
+use sahne_core::math::{Rgb, Vec3};
+use sahne_core::raytree::{RayKind, RayNode};
+use sahne_core::render::pixel_sample;
+use sahne_core::scene::Scene;
+use serde_json::{json, Value};
+
+use crate::input::{load, Overrides};
+use crate::{bad_input, Failure};
+
+/// Arguments of `sahne raytree`.
+#[derive(Args, Debug)]
+pub struct RaytreeArgs {
+    /// The scene file (.toml or .json).
+    pub scene: PathBuf,
+    /// The pixel, as X,Y from the top-left corner.
+    #[arg(long, value_name = "X,Y", value_parser = parse_pixel)]
+    pub pixel: (u32, u32),
+    /// Which of the pixel's samples (0-based).
+    #[arg(long, default_value_t = 0)]
+    pub sample: u32,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub overrides: Overrides,
+}
+
+fn parse_pixel(s: &str) -> Result<(u32, u32), String> {
+    let (x, y) = s.split_once(',').ok_or("expected X,Y (for example 400,300)")?;
+    let p = |v: &str| v.trim().parse::<u32>().map_err(|e| format!("`{v}`: {e}"));
+    Ok((p(x)?, p(y)?))
+}
+
+/// Traces and prints the tree.
+pub fn run(args: RaytreeArgs) -> Result<(), Failure> {
+    let built = load(&args.scene, &args.overrides)?;
+    let s = built.settings;
+    let (x, y) = args.pixel;
+    if x >= s.width || y >= s.height {
+        return Err(bad_input(anyhow!("--pixel {x},{y} is outside the {}x{} image", s.width, s.height)));
+    }
+    if args.sample >= s.samples {
+        return Err(bad_input(anyhow!("--sample {} but the pixel has {} samples (0..{})", args.sample, s.samples, s.samples)));
+    }
+    let (ray, mut rng) = pixel_sample(&built.scene, &s, x, y, args.sample);
+    let (_, root) = built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&node_json(&built.scene, &root))?);
+    } else {
+        println!("pixel ({x}, {y}), sample {} of {}: {} rays", args.sample, s.samples, root.len());
+        print_text(&built.scene, &root, 0);
+    }
+    Ok(())
+}
+
+fn v(p: Vec3) -> Value {
+    json!([p.x, p.y, p.z])
+}
+
+fn c(c: Rgb) -> Value {
+    json!([c.r, c.g, c.b])
+}
+
+fn label(scene: &Scene, object: u32) -> String {
+    scene.objects().get(object as usize).map_or(format!("#{object}"), |o| o.label(object as usize))
+}
+
+/// The JSON form of a node: `kind`, `depth`, `color` (linear RGB) and `children`, with the ray,
+/// its hit, its weight and, for shadow rays, the light sample tested.
+pub fn node_json(scene: &Scene, n: &RayNode) -> Value {
+    let hit = n.hit.map(|h| {
+        json!({"object": h.object, "name": label(scene, h.object), "t": h.t, "point": v(h.point),
+               "normal": v(h.normal), "inside": h.inside})
+    });
+    let shadow = n.shadow.map(|s| {
+        json!({"light": s.light, "sample": s.sample, "light_point": s.light_point.map(v),
+               "transmittance": s.transmittance, "blocked": s.transmittance == 0.0,
+               "blocked_by": s.first_occluder.filter(|_| s.transmittance == 0.0).map(|o| label(scene, o))})
+    });
+    json!({
+        "kind": n.kind.name(), "depth": n.depth, "origin": v(n.origin), "direction": v(n.dir),
+        "hit": hit, "weight": c(n.weight), "color": c(n.color), "local": c(n.local), "shadow": shadow,
+        "children": n.children.iter().map(|ch| node_json(scene, ch)).collect::<Vec<_>>(),
+    })
+}
+
+fn rgb_text(c: Rgb) -> String {
+    format!("({:.4}, {:.4}, {:.4})", c.r, c.g, c.b)
+}
+
+fn print_text(scene: &Scene, n: &RayNode, indent: usize) {
+    let pad = "  ".repeat(indent);
+    let what = match (n.kind, &n.hit, &n.shadow) {
+        (RayKind::Shadow, _, Some(s)) => {
+            let to = s.light_point.map_or("direction".into(), |p| format!("[{:.3}, {:.3}, {:.3}]", p.x, p.y, p.z));
+            let state = match (s.transmittance, s.first_occluder) {
+                (t, Some(o)) if t == 0.0 => format!("blocked by {}", label(scene, o)),
+                (t, Some(o)) => format!("through {} (S = {t:.4})", label(scene, o)),
+                _ => "unblocked".to_string(),
+            };
+            format!("light {} sample {} at {to}: {state}", s.light, s.sample)
+        }
+        (_, Some(h), _) => format!(
+            "hit {} at t = {:.4}, p = [{:.3}, {:.3}, {:.3}]{}",
+            label(scene, h.object), h.t, h.point.x, h.point.y, h.point.z,
+            if h.inside { " (from inside)" } else { "" }
+        ),
+        _ => "missed: background".to_string(),
+    };
+    println!("{pad}{} depth {} weight {} -> color {}: {what}", n.kind.name(), n.depth, rgb_text(n.weight), rgb_text(n.color));
+    for ch in &n.children {
+        print_text(scene, ch, indent + 1);
+    }
+}

@@ -1,0 +1,90 @@
+//! `sahne render`.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
+use anyhow::{anyhow, Context};
+use clap::Args;
+use sahne_core::film::Tile;
+use sahne_core::render::render;
+use sahne_io::ImageFormat;
+
+use crate::input::{load, with_threads, Overrides};
+use crate::progress::Progress;
+use crate::{bad_input, Failure};
+
+/// Arguments of `sahne render`.
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// The scene file (.toml or .json).
+    pub scene: PathBuf,
+    /// The image to write: .png (8-bit sRGB) or .exr (linear float); default: the scene's name
+    /// with .png, in the current folder.
+    #[arg(short, long, value_name = "OUT")]
+    pub output: Option<PathBuf>,
+    #[command(flatten)]
+    pub overrides: Overrides,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
+    pub threads: Option<u64>,
+    /// Print nothing but errors.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+/// Renders and writes the image.
+pub fn run(args: RenderArgs) -> Result<(), Failure> {
+    let out = args.output.clone().unwrap_or_else(|| {
+        let stem = args.scene.file_stem().map_or("render".into(), |s| s.to_string_lossy().into_owned());
+        PathBuf::from(format!("{stem}.png"))
+    });
+    let format = ImageFormat::from_path(&out.to_string_lossy())
+        .ok_or_else(|| bad_input(anyhow!("{}: the output must end in .png or .exr", out.display())))?;
+    let start = Instant::now();
+    let built = load(&args.scene, &args.overrides)?;
+    let load_s = start.elapsed().as_secs_f64();
+    let s = built.settings;
+    let tiles = Tile::grid(s.width, s.height, s.tile_size).len();
+    let progress = Progress::new(tiles, args.quiet);
+    let cancel = AtomicBool::new(false);
+    let render_start = Instant::now();
+    let result = with_threads(args.threads.map(|t| t as usize), || {
+        render(&built.scene, &built.integrator, &s, &cancel, &|_| progress.tick())
+    })?;
+    progress.finish();
+    let (image, stats) = result.ok_or_else(|| anyhow!("the render was cancelled"))?;
+    let render_s = render_start.elapsed().as_secs_f64();
+    let bytes = format.encode(&image).context("encoding the image")?;
+    write_atomically(&out, &bytes)?;
+    if !args.quiet {
+        let mrays = stats.rays as f64 / 1e6;
+        eprintln!(
+            "rendered {}x{}, {} spp in {:.2} s (scene {:.2} s, total {:.2} s), {:.2} Mrays traced, {:.2} Mrays/s -> {}",
+            s.width,
+            s.height,
+            s.samples,
+            render_s,
+            load_s,
+            start.elapsed().as_secs_f64(),
+            mrays,
+            mrays / render_s.max(1e-9),
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+/// Writes `bytes` to a temporary file beside `path` and renames it into place, so that a failure
+/// never leaves a truncated image or destroys an older one.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().map_or("out".into(), |n| n.to_string_lossy().into_owned());
+    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let written = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(Failure::Other(anyhow!("cannot write {}: {e}", path.display())));
+    }
+    Ok(())
+}

@@ -80,7 +80,7 @@ impl Whitted {
             node.local = total;
             t.open(node);
         }
-        total += self.direct(c, &si, n, -ray.dir, depth, &color, m);
+        self.direct(c, &si, n, -ray.dir, depth, &color, m, &mut total);
         if m.reflection > 0.0 && depth < self.max_depth {
             let r = reflect(ray.dir, n);
             let w = Rgb::splat(m.reflection);
@@ -102,7 +102,8 @@ impl Whitted {
         total
     }
 
-    /// The sum over every light sample of `S L (k_d C N.L + k_s (R.V)^n)`.
+    /// Adds `S L (k_d C N.L + k_s (R.V)^n)` of every light sample to `total`, one by one (the
+    /// order the ray tree's parts add up in).
     fn direct(
         &self,
         c: &mut Ctx,
@@ -112,8 +113,8 @@ impl Whitted {
         depth: u32,
         color: &Rgb,
         m: &crate::material::Material,
-    ) -> Rgb {
-        let mut total = Rgb::BLACK;
+        total: &mut Rgb,
+    ) {
         for (li, light) in c.scene.lights().iter().enumerate() {
             for k in 0..light.sample_count() {
                 let Some(ls) = light.sample(si.p, k, c.rng) else { continue };
@@ -131,7 +132,7 @@ impl Whitted {
                     continue;
                 }
                 let (s, ray, first) = self.shadow(c, si, &ls);
-                total += unshadowed * s;
+                *total += unshadowed * s;
                 if let Some(t) = c.tree.as_deref_mut() {
                     let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(s));
                     node.color = unshadowed;
@@ -147,7 +148,6 @@ impl Whitted {
                 }
             }
         }
-        total
     }
 
     /// The shadow term S towards a light sample: 1 when nothing is in between, multiplied by the

@@ -1,0 +1,76 @@
+//! The ray tree of a pixel adds up to that pixel's value in a 1-sample render.
+
+use sahne_core::integrator::RayStats;
+use sahne_core::raytree::{RayKind, RayNode};
+use sahne_core::render::pixel_sample;
+use sahne_testkit::{load_scene, render_built, repo_root};
+
+fn check_sums(n: &RayNode) {
+    assert_eq!(n.sum_of_parts(), n.color, "a {} ray at depth {}", n.kind.name(), n.depth);
+    for c in &n.children {
+        check_sums(c);
+    }
+}
+
+fn kinds(n: &RayNode, out: &mut Vec<RayKind>) {
+    out.push(n.kind);
+    for c in &n.children {
+        kinds(c, out);
+    }
+}
+
+#[test]
+fn ray_trees_add_up_to_the_pixels_of_a_one_sample_render() {
+    let built = load_scene(&repo_root().join("scenes/paper.toml"), |d| {
+        d.render.width = 160;
+        d.render.height = 120;
+        d.render.samples = 1;
+    })
+    .unwrap();
+    let img = render_built(&built, 2);
+    let mut seen = Vec::new();
+    let mut blocked = false;
+    for y in (0..120).step_by(3) {
+        for x in (0..160).step_by(3) {
+            let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, x, y, 0);
+            let (c, tree) = built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+            assert_eq!(c, img.get(x, y), "pixel ({x}, {y})");
+            assert_eq!(tree.color, img.get(x, y));
+            check_sums(&tree);
+            kinds(&tree, &mut seen);
+            blocked |= tree.children.iter().any(|c| c.shadow.is_some_and(|s| s.transmittance == 0.0));
+        }
+    }
+    for k in [RayKind::Primary, RayKind::Shadow, RayKind::Reflected, RayKind::Refracted, RayKind::TotalInternalReflection] {
+        assert!(seen.contains(&k), "no {} ray in the sampled pixels", k.name());
+    }
+    assert!(blocked, "some pixel lies in shadow");
+    assert!(seen.iter().filter(|k| **k == RayKind::Primary).count() > 0);
+}
+
+#[test]
+fn shadow_rays_through_glass_carry_its_transparency() {
+    let built = load_scene(&repo_root().join("scenes/paper.toml"), |d| {
+        d.render.width = 160;
+        d.render.height = 120;
+    })
+    .unwrap();
+    let mut found = false;
+    for y in 60..120 {
+        for x in 0..80 {
+            let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, x, y, 0);
+            let (_, tree) = built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+            for c in &tree.children {
+                if let Some(s) = c.shadow {
+                    // through the glass sphere (k_t 0.9): two crossings
+                    if s.transmittance > 0.0 && s.transmittance < 1.0 {
+                        assert!((s.transmittance - 0.81).abs() < 1e-6, "{}", s.transmittance);
+                        assert_eq!(c.weight.r, s.transmittance);
+                        found = true;
+                    }
+                }
+            }
+        }
+    }
+    assert!(found, "no shadow ray passed through the glass sphere");
+}

@@ -140,14 +140,66 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
         for (i, item) in items.iter().enumerate() {
             let path = root_path.key(key).index(i);
             if is_objects {
-                desc.objects.extend(part::<ObjectDesc>(Some(item), &path, &mut problems));
+                tagged::<ObjectDesc>(item, &path, &mut problems, object_variant, |d| desc.objects.push(d));
             } else {
-                desc.lights.extend(part::<LightDesc>(Some(item), &path, &mut problems));
+                tagged::<LightDesc>(item, &path, &mut problems, light_variant, |d| desc.lights.push(d));
             }
         }
     }
     problems.0.extend(validate(&desc, &known).0);
     located(text, format, file, problems)
+}
+
+/// Deserializes an entry tagged by `type`. serde reads such entries through a buffer that loses
+/// the path inside them, so on failure the entry is read again as its variant's own struct
+/// (through `variant`), which gives the key path of the problem.
+fn tagged<T: DeserializeOwned>(
+    item: &Value,
+    path: &KeyPath,
+    p: &mut Problems,
+    variant: fn(&str, &Value, &KeyPath, &mut Problems) -> bool,
+    mut keep: impl FnMut(T),
+) {
+    if let Ok(t) = serde_json::from_value::<T>(item.clone()) {
+        keep(t);
+        return;
+    }
+    if let Some(kind) = item.get("type").and_then(Value::as_str) {
+        let mut rest = item.clone();
+        if let Some(map) = rest.as_object_mut() {
+            map.remove("type");
+        }
+        if variant(kind, &rest, path, p) {
+            return;
+        }
+    }
+    let _ = part::<T>(Some(item), path, p);
+}
+
+fn object_variant(kind: &str, v: &Value, path: &KeyPath, p: &mut Problems) -> bool {
+    use crate::desc::*;
+    let v = Some(v);
+    match kind {
+        "sphere" => part::<SphereDesc>(v, path, p).is_none(),
+        "disc" => part::<DiscDesc>(v, path, p).is_none(),
+        "plane" => part::<PlaneDesc>(v, path, p).is_none(),
+        "triangle" => part::<TriangleDesc>(v, path, p).is_none(),
+        "box" => part::<BoxDesc>(v, path, p).is_none(),
+        "mesh" => part::<MeshDesc>(v, path, p).is_none(),
+        _ => false,
+    }
+}
+
+fn light_variant(kind: &str, v: &Value, path: &KeyPath, p: &mut Problems) -> bool {
+    use crate::desc::*;
+    let v = Some(v);
+    match kind {
+        "point" => part::<PointLightDesc>(v, path, p).is_none(),
+        "directional" => part::<DirectionalLightDesc>(v, path, p).is_none(),
+        "spot" => part::<SpotLightDesc>(v, path, p).is_none(),
+        "area" => part::<AreaLightDesc>(v, path, p).is_none(),
+        _ => false,
+    }
 }
 
 fn syntax_error(file: &str, line: usize, column: usize, message: &str) -> SceneError {
@@ -213,7 +265,9 @@ fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems
             }
             let (extra, message) = friendly(&e.into_inner().to_string());
             if let Some(k) = extra {
-                full.0.push(Seg::Key(k));
+                if full.0.last() != Some(&Seg::Key(k.clone())) {
+                    full.0.push(Seg::Key(k));
+                }
             }
             p.0.push((full, message));
             None

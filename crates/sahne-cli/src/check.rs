@@ -21,7 +21,7 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     let scene = &built.scene;
     let mut kinds: BTreeMap<&str, usize> = BTreeMap::new();
     for o in scene.objects() {
-        *kinds.entry(o.kind.as_str()).or_default() += 1;
+        *kinds.entry(o.kind).or_default() += 1;
     }
     let triangles: usize = scene.objects().iter().map(|o| o.triangles).sum();
     let kinds: Vec<String> = kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
@@ -30,14 +30,25 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     println!("{}: ok", args.scene.display());
     println!("  objects:    {} ({})", scene.objects().len(), kinds.join(", "));
     println!("  triangles:  {triangles}");
-    println!("  primitives: {} ({} in the BVH, {} planes)", scene.primitive_count(), scene.primitive_count() - scene.unbounded_count(), scene.unbounded_count());
+    println!(
+        "  primitives: {} ({} in the BVH, {} planes)",
+        scene.primitive_count(),
+        scene.primitive_count() - scene.unbounded_count(),
+        scene.unbounded_count()
+    );
     println!("  materials:  {}", scene.materials().len() - 1);
     println!("  lights:     {}", scene.lights().len());
     if b.is_empty() {
         println!("  bounds:     none (only unbounded objects)");
     } else {
-        println!("  bounds:     [{:.4}, {:.4}, {:.4}] .. [{:.4}, {:.4}, {:.4}]", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z);
+        println!(
+            "  bounds:     [{:.4}, {:.4}, {:.4}] .. [{:.4}, {:.4}, {:.4}]",
+            b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z
+        );
     }
-    println!("  render:     {}x{}, {} spp, max depth {}, seed {}", s.width, s.height, s.samples, built.integrator.max_depth, s.seed);
+    println!(
+        "  render:     {}x{}, {} spp, max depth {}, seed {}",
+        s.width, s.height, s.samples, built.integrator.max_depth, s.seed
+    );
     Ok(())
 }

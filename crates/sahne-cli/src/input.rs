@@ -41,20 +41,43 @@ impl Overrides {
 
 /// Reads, validates and builds the scene at `path` with `overrides`; every problem is bad input.
 pub fn load(path: &Path, overrides: &Overrides) -> Result<Built, Failure> {
+    load_timed(path, overrides).map(|(b, _)| b)
+}
+
+/// Seconds spent reading and parsing, and building (assets and BVH).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LoadTimes {
+    /// Reading and parsing the file, with validation.
+    pub parse: f64,
+    /// Loading assets, making primitives and building the BVH.
+    pub build: f64,
+}
+
+/// As [`load`], with the time each step took.
+pub fn load_timed(path: &Path, overrides: &Overrides) -> Result<(Built, LoadTimes), Failure> {
+    let start = std::time::Instant::now();
     let name = path.display().to_string();
-    let format = Format::from_path(&name)
-        .ok_or_else(|| bad_input(anyhow!("{name}: unknown scene format: expected a .toml or .json file")))?;
-    let text = std::fs::read_to_string(path).map_err(|e| bad_input(anyhow!("{name}: cannot read the scene file: {e}")))?;
+    let format = Format::from_path(&name).ok_or_else(|| {
+        bad_input(anyhow!("{name}: unknown scene format: expected a .toml or .json file"))
+    })?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| bad_input(anyhow!("{name}: cannot read the scene file: {e}")))?;
     let mut desc = sahne_scene::parse(&text, format, &name).map_err(bad_input)?;
+    drop(text);
     overrides.apply(&mut desc);
     let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
     let assets = sahne_io::DirResolver::new(dir);
-    sahne_scene::build(&desc, &assets, &name).map_err(bad_input)
+    let parse = start.elapsed().as_secs_f64();
+    let built = sahne_scene::build(desc, &assets, &name).map_err(bad_input)?;
+    Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 
 /// Runs `f` on a rayon pool of `threads` threads (all cores when `None`).
-pub fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T, Failure> {
+pub fn with_threads<T: Send>(
+    threads: Option<usize>,
+    f: impl FnOnce() -> T + Send,
+) -> Result<T, Failure> {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads.unwrap_or(0)).build()?;
     Ok(pool.install(f))
 }

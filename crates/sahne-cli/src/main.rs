@@ -48,13 +48,17 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Render a scene to a PNG (8-bit sRGB) or EXR (linear float) image.
-    #[command(after_help = "Examples:\n  sahne render scenes/paper.toml -o paper.png\n  sahne render scene.json -o out.exr --samples 64 --threads 2")]
+    #[command(
+        after_help = "Examples:\n  sahne render scenes/paper.toml -o paper.png\n  sahne render scene.json -o out.exr --samples 64 --threads 2"
+    )]
     Render(render::RenderArgs),
     /// Validate a scene and print a summary (objects, triangles, lights, bounds).
     #[command(after_help = "Example:\n  sahne check scenes/mesh.toml")]
     Check(check::CheckArgs),
     /// Print the ray tree that the Whitted integrator traced for one pixel.
-    #[command(after_help = "Examples:\n  sahne raytree scenes/paper.toml --pixel 400,300\n  sahne raytree scenes/paper.toml --pixel 400,300 --samples 1 --json")]
+    #[command(
+        after_help = "Examples:\n  sahne raytree scenes/paper.toml --pixel 400,300\n  sahne raytree scenes/paper.toml --pixel 400,300 --samples 1 --json"
+    )]
     Raytree(raytree::RaytreeArgs),
 }
 

@@ -23,13 +23,22 @@ impl Progress {
         let tty = std::io::stderr().is_terminal();
         let bar = (!quiet && tty).then(|| {
             let b = ProgressBar::new(total as u64);
-            let style = ProgressStyle::with_template("{spinner} rendering [{bar:40}] {percent:>3}% {elapsed_precise} ETA {eta}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar())
-                .progress_chars("=> ");
+            let style = ProgressStyle::with_template(
+                "{spinner} rendering [{bar:40}] {percent:>3}% {elapsed_precise} ETA {eta}",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> ");
             b.set_style(style);
             b
         });
-        Progress { bar, plain: !quiet && !tty, total, done: AtomicUsize::new(0), last_percent: Mutex::new(0), start: Instant::now() }
+        Progress {
+            bar,
+            plain: !quiet && !tty,
+            total,
+            done: AtomicUsize::new(0),
+            last_percent: Mutex::new(0),
+            start: Instant::now(),
+        }
     }
 
     /// One more tile is done.
@@ -42,7 +51,11 @@ impl Progress {
             let mut last = self.last_percent.lock().unwrap_or_else(|e| e.into_inner());
             if percent / 10 > *last / 10 || done == self.total {
                 *last = percent;
-                eprintln!("rendering: {percent:>3}% ({done}/{} tiles, {:.1} s)", self.total, self.start.elapsed().as_secs_f64());
+                eprintln!(
+                    "rendering: {percent:>3}% ({done}/{} tiles, {:.1} s)",
+                    self.total,
+                    self.start.elapsed().as_secs_f64()
+                );
             }
         }
     }

@@ -44,13 +44,23 @@ pub fn run(args: RaytreeArgs) -> Result<(), Failure> {
     let s = built.settings;
     let (x, y) = args.pixel;
     if x >= s.width || y >= s.height {
-        return Err(bad_input(anyhow!("--pixel {x},{y} is outside the {}x{} image", s.width, s.height)));
+        return Err(bad_input(anyhow!(
+            "--pixel {x},{y} is outside the {}x{} image",
+            s.width,
+            s.height
+        )));
     }
     if args.sample >= s.samples {
-        return Err(bad_input(anyhow!("--sample {} but the pixel has {} samples (0..{})", args.sample, s.samples, s.samples)));
+        return Err(bad_input(anyhow!(
+            "--sample {} but the pixel has {} samples (0..{})",
+            args.sample,
+            s.samples,
+            s.samples
+        )));
     }
     let (ray, mut rng) = pixel_sample(&built.scene, &s, x, y, args.sample);
-    let (_, root) = built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+    let (_, root) =
+        built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
     if args.json {
         println!("{}", serde_json::to_string_pretty(&node_json(&built.scene, &root))?);
     } else {
@@ -99,9 +109,11 @@ fn print_text(scene: &Scene, n: &RayNode, indent: usize) {
     let pad = "  ".repeat(indent);
     let what = match (n.kind, &n.hit, &n.shadow) {
         (RayKind::Shadow, _, Some(s)) => {
-            let to = s.light_point.map_or("direction".into(), |p| format!("[{:.3}, {:.3}, {:.3}]", p.x, p.y, p.z));
+            let to = s
+                .light_point
+                .map_or("direction".into(), |p| format!("[{:.3}, {:.3}, {:.3}]", p.x, p.y, p.z));
             let state = match (s.transmittance, s.first_occluder) {
-                (t, Some(o)) if t == 0.0 => format!("blocked by {}", label(scene, o)),
+                (0.0, Some(o)) => format!("blocked by {}", label(scene, o)),
                 (t, Some(o)) => format!("through {} (S = {t:.4})", label(scene, o)),
                 _ => "unblocked".to_string(),
             };
@@ -109,12 +121,22 @@ fn print_text(scene: &Scene, n: &RayNode, indent: usize) {
         }
         (_, Some(h), _) => format!(
             "hit {} at t = {:.4}, p = [{:.3}, {:.3}, {:.3}]{}",
-            label(scene, h.object), h.t, h.point.x, h.point.y, h.point.z,
+            label(scene, h.object),
+            h.t,
+            h.point.x,
+            h.point.y,
+            h.point.z,
             if h.inside { " (from inside)" } else { "" }
         ),
         _ => "missed: background".to_string(),
     };
-    println!("{pad}{} depth {} weight {} -> color {}: {what}", n.kind.name(), n.depth, rgb_text(n.weight), rgb_text(n.color));
+    println!(
+        "{pad}{} depth {} weight {} -> color {}: {what}",
+        n.kind.name(),
+        n.depth,
+        rgb_text(n.weight),
+        rgb_text(n.color)
+    );
     for ch in &n.children {
         print_text(scene, ch, indent + 1);
     }

@@ -10,7 +10,7 @@ use sahne_core::film::Tile;
 use sahne_core::render::render;
 use sahne_io::ImageFormat;
 
-use crate::input::{load, with_threads, Overrides};
+use crate::input::{load_timed, with_threads, Overrides};
 use crate::progress::Progress;
 use crate::{bad_input, Failure};
 
@@ -36,14 +36,15 @@ pub struct RenderArgs {
 /// Renders and writes the image.
 pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let out = args.output.clone().unwrap_or_else(|| {
-        let stem = args.scene.file_stem().map_or("render".into(), |s| s.to_string_lossy().into_owned());
+        let stem =
+            args.scene.file_stem().map_or("render".into(), |s| s.to_string_lossy().into_owned());
         PathBuf::from(format!("{stem}.png"))
     });
-    let format = ImageFormat::from_path(&out.to_string_lossy())
-        .ok_or_else(|| bad_input(anyhow!("{}: the output must end in .png or .exr", out.display())))?;
+    let format = ImageFormat::from_path(&out.to_string_lossy()).ok_or_else(|| {
+        bad_input(anyhow!("{}: the output must end in .png or .exr", out.display()))
+    })?;
     let start = Instant::now();
-    let built = load(&args.scene, &args.overrides)?;
-    let load_s = start.elapsed().as_secs_f64();
+    let (built, times) = load_timed(&args.scene, &args.overrides)?;
     let s = built.settings;
     let tiles = Tile::grid(s.width, s.height, s.tile_size).len();
     let progress = Progress::new(tiles, args.quiet);
@@ -60,12 +61,13 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     if !args.quiet {
         let mrays = stats.rays as f64 / 1e6;
         eprintln!(
-            "rendered {}x{}, {} spp in {:.2} s (scene {:.2} s, total {:.2} s), {:.2} Mrays traced, {:.2} Mrays/s -> {}",
+            "rendered {}x{}, {} spp in {:.2} s (parse {:.2} s, build {:.2} s, total {:.2} s), {:.2} Mrays traced, {:.2} Mrays/s -> {}",
             s.width,
             s.height,
             s.samples,
             render_s,
-            load_s,
+            times.parse,
+            times.build,
             start.elapsed().as_secs_f64(),
             mrays,
             mrays / render_s.max(1e-9),

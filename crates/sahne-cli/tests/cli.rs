@@ -34,7 +34,18 @@ fn renders_the_example_scenes_to_png_and_exr() {
     for name in ["paper", "area", "textures", "mesh"] {
         let scene = repo().join(format!("scenes/{name}.toml"));
         let out = tmp(&format!("{name}.png"));
-        let o = sahne(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--width", "64", "--height", "48", "--samples", "1"]);
+        let o = sahne(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--samples",
+            "1",
+        ]);
         assert!(o.status.success(), "{name}: {}", stderr(&o));
         let img = image::open(&out).unwrap();
         assert_eq!((img.width(), img.height()), (64, 48));
@@ -43,7 +54,17 @@ fn renders_the_example_scenes_to_png_and_exr() {
     }
     let exr = tmp("paper.exr");
     let scene = repo().join("scenes/paper.toml");
-    let o = sahne(&["render", scene.to_str().unwrap(), "-o", exr.to_str().unwrap(), "--width", "16", "--height", "12", "--quiet"]);
+    let o = sahne(&[
+        "render",
+        scene.to_str().unwrap(),
+        "-o",
+        exr.to_str().unwrap(),
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--quiet",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).is_empty(), "--quiet prints nothing: {}", stderr(&o));
     assert_eq!(&std::fs::read(&exr).unwrap()[..4], &[0x76, 0x2f, 0x31, 0x01]);
@@ -54,7 +75,19 @@ fn threads_do_not_change_the_bytes() {
     let scene = repo().join("scenes/area.toml");
     let (a, b) = (tmp("t1.png"), tmp("t2.png"));
     for (out, t) in [(&a, "1"), (&b, "2")] {
-        let o = sahne(&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--width", "48", "--height", "32", "--threads", t, "-q"]);
+        let o = sahne(&[
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--width",
+            "48",
+            "--height",
+            "32",
+            "--threads",
+            t,
+            "-q",
+        ]);
         assert!(o.status.success());
     }
     assert_eq!(std::fs::read(&a).unwrap(), std::fs::read(&b).unwrap());
@@ -110,12 +143,21 @@ fn all_problems_of_a_file_are_reported_at_once() {
     let o = check_text("many.toml", text);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2));
-    for part in ["render.widht", "objects[0].radius", "objects[1].normal", "objects[1].material", "lights[0].position"] {
+    for part in [
+        "render.widht",
+        "objects[0].radius",
+        "objects[1].normal",
+        "objects[1].material",
+        "lights[0].position",
+    ] {
         assert!(err.contains(part), "`{part}` missing in:\n{err}");
     }
     // sorted by position in the file
     let lines: Vec<&str> = err.lines().collect();
-    assert!(lines[0].contains("render.widht") && lines.last().unwrap().contains("lights[0]"), "{err}");
+    assert!(
+        lines[0].contains("render.widht") && lines.last().unwrap().contains("lights[0]"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -143,7 +185,19 @@ fn bad_arguments_exit_2_and_keep_an_older_image() {
 fn raytree_json_has_kind_depth_color_and_children() {
     let scene = repo().join("scenes/paper.toml");
     let o = Command::new(env!("CARGO_BIN_EXE_sahne"))
-        .args(["raytree", scene.to_str().unwrap(), "--pixel", "30,36", "--width", "80", "--height", "60", "--samples", "1", "--json"])
+        .args([
+            "raytree",
+            scene.to_str().unwrap(),
+            "--pixel",
+            "30,36",
+            "--width",
+            "80",
+            "--height",
+            "60",
+            "--samples",
+            "1",
+            "--json",
+        ])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));

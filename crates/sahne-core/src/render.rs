@@ -43,7 +43,13 @@ pub struct TileOutput {
 
 /// The primary ray of sample `k` of pixel `(x, y)`, and the generator that its tracing goes on
 /// with: the one definition of a pixel sample, shared by rendering and by the ray-tree view.
-pub fn pixel_sample(scene: &Scene, settings: &RenderSettings, x: u32, y: u32, k: u32) -> (Ray, Rng) {
+pub fn pixel_sample(
+    scene: &Scene,
+    settings: &RenderSettings,
+    x: u32,
+    y: u32,
+    k: u32,
+) -> (Ray, Rng) {
     let pixel = y as u64 * settings.width as u64 + x as u64;
     let mut rng = Rng::new(settings.seed, pixel, k as u64);
     let offset = pixel_offset(k, settings.samples, &mut rng);

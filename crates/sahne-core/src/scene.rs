@@ -16,7 +16,7 @@ pub struct ObjectInfo {
     /// The object's `name`, if it has one.
     pub name: Option<String>,
     /// Its `type` in the format (`sphere`, `mesh`, ...).
-    pub kind: String,
+    pub kind: &'static str,
     /// Number of triangles it contributes (meshes and triangles).
     pub triangles: usize,
 }
@@ -52,6 +52,27 @@ pub struct SceneParts {
     pub objects: Vec<ObjectInfo>,
 }
 
+/// Reorders `v` in place so that `v[i]` becomes the old `v[order[i]]`, following the
+/// permutation's cycles with swaps (no copy of the elements).
+fn permute<T>(v: &mut [T], mut order: Vec<u32>) {
+    const DONE: u32 = u32::MAX;
+    for i in 0..v.len() {
+        if order[i] == DONE {
+            continue;
+        }
+        let mut j = i;
+        loop {
+            let k = order[j] as usize;
+            order[j] = DONE;
+            if k == i {
+                break;
+            }
+            v.swap(j, k);
+            j = k;
+        }
+    }
+}
+
 /// A scene ready to render.
 #[derive(Clone, Debug)]
 pub struct Scene {
@@ -72,14 +93,14 @@ pub struct Scene {
 impl Scene {
     /// Builds the BVH over the bounded primitives and keeps planes in a short list beside it.
     pub fn new(parts: SceneParts) -> Scene {
-        let (bounded, unbounded): (Vec<_>, Vec<_>) =
-            parts.primitives.into_iter().partition(|p| p.shape.bounds().is_some());
-        let bounds: Vec<Bounds3> = bounded.iter().filter_map(|p| p.shape.bounds()).collect();
-        let (bvh, order) = Bvh::build(&bounds);
-        drop(bounds);
-        let mut slots: Vec<Option<Primitive>> = bounded.into_iter().map(Some).collect();
-        let mut prims: Vec<Primitive> = order.iter().filter_map(|&i| slots[i as usize].take()).collect();
-        drop(slots);
+        // planes are few: take them out, and reorder the rest in place (scenes may hold millions)
+        let mut prims = parts.primitives;
+        let unbounded: Vec<Primitive> =
+            prims.iter().filter(|p| p.shape.bounds().is_none()).cloned().collect();
+        prims.retain(|p| p.shape.bounds().is_some());
+        let (bvh, order) =
+            Bvh::build_with(prims.len(), |i| prims[i].shape.bounds().unwrap_or_default());
+        permute(&mut prims, order);
         let bounded = prims.len();
         prims.extend(unbounded);
         let any_transparent = parts.materials.iter().any(|m| m.transparency > 0.0);
@@ -128,9 +149,37 @@ impl Scene {
             })
     }
 
-    /// The surface interaction at a hit of `ray`.
-    pub fn interaction(&self, ray: &Ray, hit: &Hit) -> SurfaceInteraction {
-        self.prims[hit.prim as usize].shape.interaction(ray, hit.t, hit.uv, &self.meshes)
+    /// The format's shadow term along the segment `(0, t_max)` of the ray: the product of the
+    /// k_t of every surface crossed (0 as soon as an opaque one is met).
+    #[inline]
+    pub fn transmittance(&self, ray: &Ray, t_max: f32) -> f32 {
+        let q = RayQuery::new(*ray);
+        let mut s = 1.0f32;
+        let mut cross = |p: &Primitive, t_max: f32| {
+            let n = p.shape.crossings(&q, t_max);
+            if n > 0 {
+                let kt = self.materials[p.material as usize].transparency;
+                s *= if n == 1 { kt } else { kt.powi(n as i32) };
+            }
+            s == 0.0
+        };
+        for p in &self.prims[self.bounded..] {
+            if cross(p, t_max) {
+                return 0.0;
+            }
+        }
+        if self
+            .bvh
+            .any(ray.origin, q.inv_dir, t_max, |i, t_max| cross(&self.prims[i as usize], t_max))
+        {
+            return 0.0;
+        }
+        s
+    }
+
+    /// The surface interaction at a hit of `ray`; texture coordinates only when `want_uv`.
+    pub fn interaction(&self, ray: &Ray, hit: &Hit, want_uv: bool) -> SurfaceInteraction {
+        self.prims[hit.prim as usize].shape.interaction(ray, hit.t, hit.uv, &self.meshes, want_uv)
     }
 
     /// The primitive at an index reported by a hit.
@@ -226,5 +275,21 @@ impl Scene {
     /// True when the primitive is a plane.
     pub fn is_unbounded(&self, prim: u32) -> bool {
         matches!(self.prims[prim as usize].shape, Shape::Plane(_))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::permute;
+
+    #[test]
+    fn permute_applies_the_order_in_place() {
+        let mut v = vec!['a', 'b', 'c', 'd', 'e'];
+        permute(&mut v, vec![3, 0, 4, 1, 2]);
+        assert_eq!(v, vec!['d', 'a', 'e', 'b', 'c']);
+        let mut w: Vec<u32> = (0..1000).collect();
+        let order: Vec<u32> = (0..1000).map(|i| (i * 7919) % 1000).collect();
+        permute(&mut w, order.clone());
+        assert_eq!(w, order);
     }
 }

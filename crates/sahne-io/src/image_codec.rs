@@ -43,9 +43,14 @@ pub fn encode_png(img: &Image) -> Result<Vec<u8>, IoError> {
         rgb.extend_from_slice(&p.to_srgb8());
     }
     let mut out = Vec::new();
-    image::codecs::png::PngEncoder::new(&mut out)
-        .write_image_rgb(&rgb, img.width, img.height)
-        .map_err(|e| IoError::Image(e.to_string()))?;
+    // fast deflate: a 1920x1080 image encodes in a few milliseconds, at a size close to the best
+    image::codecs::png::PngEncoder::new_with_quality(
+        &mut out,
+        image::codecs::png::CompressionType::Fast,
+        image::codecs::png::FilterType::Sub,
+    )
+    .write_image_rgb(&rgb, img.width, img.height)
+    .map_err(|e| IoError::Image(e.to_string()))?;
     Ok(out)
 }
 
@@ -89,7 +94,13 @@ pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
     let (w, h) = (rgb.width(), rgb.height());
     let pixels = rgb
         .pixels()
-        .map(|p| Rgb::new(Rgb::srgb_to_linear(p[0]), Rgb::srgb_to_linear(p[1]), Rgb::srgb_to_linear(p[2])))
+        .map(|p| {
+            Rgb::new(
+                Rgb::srgb_to_linear(p[0]),
+                Rgb::srgb_to_linear(p[1]),
+                Rgb::srgb_to_linear(p[2]),
+            )
+        })
         .collect();
     Ok(Image::from_pixels(w, h, pixels))
 }

@@ -24,10 +24,9 @@ pub struct MeshData {
 pub fn parse_obj(bytes: &[u8]) -> Result<MeshData, IoError> {
     let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let mut reader = BufReader::new(Cursor::new(bytes));
-    let (models, _materials) = tobj::load_obj_buf(&mut reader, &opts, |_| {
-        Err(tobj::LoadError::OpenFileFailed)
-    })
-    .map_err(|e| IoError::Mesh(format!("not a valid OBJ file: {e}")))?;
+    let (models, _materials) =
+        tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+            .map_err(|e| IoError::Mesh(format!("not a valid OBJ file: {e}")))?;
     let all_normals = models.iter().all(|m| !m.mesh.normals.is_empty());
     let all_uvs = models.iter().all(|m| !m.mesh.texcoords.is_empty());
     let mut out = MeshData::default();
@@ -38,20 +37,31 @@ pub fn parse_obj(bytes: &[u8]) -> Result<MeshData, IoError> {
         out.positions.extend(mesh.positions.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])));
         if all_normals {
             if mesh.normals.len() != 3 * n {
-                return Err(IoError::Mesh(format!("object `{}` has {} normals for {n} vertices", m.name, mesh.normals.len() / 3)));
+                return Err(IoError::Mesh(format!(
+                    "object `{}` has {} normals for {n} vertices",
+                    m.name,
+                    mesh.normals.len() / 3
+                )));
             }
             out.normals.extend(mesh.normals.chunks_exact(3).map(|p| Vec3::new(p[0], p[1], p[2])));
         }
         if all_uvs {
             if mesh.texcoords.len() != 2 * n {
-                return Err(IoError::Mesh(format!("object `{}` has {} texture coordinates for {n} vertices", m.name, mesh.texcoords.len() / 2)));
+                return Err(IoError::Mesh(format!(
+                    "object `{}` has {} texture coordinates for {n} vertices",
+                    m.name,
+                    mesh.texcoords.len() / 2
+                )));
             }
             out.uvs.extend(mesh.texcoords.chunks_exact(2).map(|p| Vec2::new(p[0], p[1])));
         }
         for tri in mesh.indices.chunks_exact(3) {
             let t = [tri[0], tri[1], tri[2]];
             if t.iter().any(|&i| i as usize >= n) {
-                return Err(IoError::Mesh(format!("object `{}`: a face refers to a vertex that does not exist", m.name)));
+                return Err(IoError::Mesh(format!(
+                    "object `{}`: a face refers to a vertex that does not exist",
+                    m.name
+                )));
             }
             out.indices.push(t.map(|i| i + base));
         }

@@ -115,7 +115,9 @@ fn place(shape: Shape, t: &Transform) -> Shape {
         return shape;
     }
     match (&shape, t.uniform_scale()) {
-        (Shape::Sphere(s), Some(k)) => Shape::Sphere(Sphere { center: t.point(s.center), radius: s.radius * k }),
+        (Shape::Sphere(s), Some(k)) => {
+            Shape::Sphere(Sphere { center: t.point(s.center), radius: s.radius * k })
+        }
         (Shape::Disc(d), Some(k)) => Shape::Disc(Disc {
             center: t.point(d.center),
             normal: t.normal(d.normal).normalize(),
@@ -135,7 +137,7 @@ fn place(shape: Shape, t: &Transform) -> Shape {
 
 /// Builds a validated scene description. Assets (meshes, textures) come from `assets`; any that
 /// cannot be loaded is reported with the key path that names it.
-pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<Built, SceneError> {
+pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<Built, SceneError> {
     let mut b = Builder { assets, file, images: HashMap::new(), problems: Vec::new() };
     let root = KeyPath::root();
     let mut materials = vec![Material::default()];
@@ -144,7 +146,7 @@ pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result
         named.insert(name.as_str(), materials.len() as u32);
         materials.push(b.material(m, &root.key("materials").key(name)));
     }
-    let mut prims = Vec::new();
+    let mut prims = Vec::with_capacity(desc.objects.len());
     let mut meshes = Vec::new();
     let mut objects = Vec::with_capacity(desc.objects.len());
     for (i, o) in desc.objects.iter().enumerate() {
@@ -160,10 +162,13 @@ pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result
         };
         let t = transform_of(common.transform());
         let object = i as u32;
-        let mut push = |shape: Shape| prims.push(Primitive { shape: place(shape, &t), material, object });
+        let mut push =
+            |shape: Shape| prims.push(Primitive { shape: place(shape, &t), material, object });
         let mut triangles = 0;
         match o {
-            ObjectDesc::Sphere(s) => push(Shape::Sphere(Sphere { center: v3(&s.center), radius: s.radius as f32 })),
+            ObjectDesc::Sphere(s) => {
+                push(Shape::Sphere(Sphere { center: v3(&s.center), radius: s.radius as f32 }))
+            }
             ObjectDesc::Disc(d) => push(Shape::Disc(Disc {
                 center: v3(&d.center),
                 normal: v3(&d.normal).normalize(),
@@ -176,12 +181,20 @@ pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result
             ObjectDesc::Box(bx) => push(Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) })),
             ObjectDesc::Triangle(tr) => {
                 let mesh = Mesh {
-                    normals: tr.normals.map_or(Vec::new(), |n| n.iter().map(|n| t.normal(v3(n)).normalize()).collect()),
-                    uvs: tr.uvs.map_or(Vec::new(), |u| u.iter().map(|u| Vec2::new(u[0] as f32, u[1] as f32)).collect()),
+                    normals: tr.normals.map_or(Vec::new(), |n| {
+                        n.iter().map(|n| t.normal(v3(n)).normalize()).collect()
+                    }),
+                    uvs: tr.uvs.map_or(Vec::new(), |u| {
+                        u.iter().map(|u| Vec2::new(u[0] as f32, u[1] as f32)).collect()
+                    }),
                     indices: vec![[0, 1, 2]],
                 };
                 let p = tr.vertices.map(|v| t.point(v3(&v)));
-                prims.push(Primitive { shape: Shape::Triangle(Triangle { p, mesh: meshes.len() as u32, index: 0 }), material, object });
+                prims.push(Primitive {
+                    shape: Shape::Triangle(Triangle { p, mesh: meshes.len() as u32, index: 0 }),
+                    material,
+                    object,
+                });
                 meshes.push(mesh);
                 triangles = 1;
             }
@@ -193,19 +206,28 @@ pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result
                     Ok(data) => {
                         triangles = data.indices.len();
                         let mesh_id = meshes.len() as u32;
-                        let positions: Vec<Vec3> = data.positions.iter().map(|&p| t.point(p)).collect();
+                        let positions: Vec<Vec3> =
+                            data.positions.iter().map(|&p| t.point(p)).collect();
                         prims.reserve(data.indices.len());
                         for (k, idx) in data.indices.iter().enumerate() {
                             let p = idx.map(|i| positions[i as usize]);
                             prims.push(Primitive {
-                                shape: Shape::Triangle(Triangle { p, mesh: mesh_id, index: k as u32 }),
+                                shape: Shape::Triangle(Triangle {
+                                    p,
+                                    mesh: mesh_id,
+                                    index: k as u32,
+                                }),
                                 material,
                                 object,
                             });
                         }
                         let shading = !data.normals.is_empty() || !data.uvs.is_empty();
                         meshes.push(Mesh {
-                            normals: data.normals.iter().map(|&n| t.normal(n).normalize_or_zero()).collect(),
+                            normals: data
+                                .normals
+                                .iter()
+                                .map(|&n| t.normal(n).normalize_or_zero())
+                                .collect(),
                             uvs: data.uvs,
                             indices: if shading { data.indices } else { Vec::new() },
                         });
@@ -214,14 +236,27 @@ pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result
                 }
             }
         }
-        objects.push(ObjectInfo { name: common.name().map(str::to_string), kind: o.kind().to_string(), triangles });
+        objects.push(ObjectInfo {
+            name: common.name().map(str::to_string),
+            kind: o.kind(),
+            triangles,
+        });
     }
     let lights = desc.lights.iter().map(light).collect();
     let r = &desc.render;
     let c = &desc.camera;
     let (pos, look) = (v3(&c.position), v3(&c.look_at));
     let focus = c.focus_distance.map_or((look - pos).length(), |f| f as f32);
-    let camera = Camera::new(pos, look, v3(&c.up), (c.fov as f32).to_radians(), c.aperture as f32, focus, r.width, r.height);
+    let camera = Camera::new(
+        pos,
+        look,
+        v3(&c.up),
+        (c.fov as f32).to_radians(),
+        c.aperture as f32,
+        focus,
+        r.width,
+        r.height,
+    );
     let camera = match camera {
         Ok(cam) => Some(cam),
         Err(e) => {
@@ -233,22 +268,36 @@ pub fn build(desc: &SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result
         let file = b.file.to_string();
         let mut err = SceneError { file, problems: Vec::new(), more: 0 };
         for (path, message) in b.problems {
-            err.problems.push(crate::error::Problem { path: path.to_string(), message, line: None, column: None });
+            err.problems.push(crate::error::Problem {
+                path: path.to_string(),
+                message,
+                line: None,
+                column: None,
+            });
         }
         return Err(err);
     }
+    let settings = RenderSettings {
+        width: r.width,
+        height: r.height,
+        samples: r.samples,
+        seed: r.seed,
+        tile_size: TILE_SIZE,
+    };
+    let (background, ambient, max_depth) = (rgb(&r.background), rgb(&r.ambient), r.max_depth);
+    // the description may be large (a million objects): free it before the BVH is built
+    drop(desc);
     let scene = Scene::new(SceneParts {
         primitives: prims,
         meshes,
         materials,
         lights,
         camera: camera.unwrap_or_else(|| unreachable!("checked above")),
-        background: rgb(&r.background),
-        ambient: rgb(&r.ambient),
+        background,
+        ambient,
         objects,
     });
-    let settings = RenderSettings { width: r.width, height: r.height, samples: r.samples, seed: r.seed, tile_size: TILE_SIZE };
-    Ok(Built { scene, settings, integrator: Whitted { max_depth: r.max_depth } })
+    Ok(Built { scene, settings, integrator: Whitted { max_depth } })
 }
 
 fn light(l: &LightDesc) -> Light {
@@ -263,7 +312,9 @@ fn light(l: &LightDesc) -> Light {
                 FalloffDesc::InverseSquare => Falloff::InverseSquare,
             },
         },
-        LightDesc::Directional(d) => Light::Directional { to_light: -v3(&d.direction).normalize(), intensity: power },
+        LightDesc::Directional(d) => {
+            Light::Directional { to_light: -v3(&d.direction).normalize(), intensity: power }
+        }
         LightDesc::Spot(s) => {
             let outer = (s.angle as f32).to_radians();
             let inner = s.falloff_angle.map_or(outer, |f| (f as f32).to_radians());

@@ -205,14 +205,14 @@ macro_rules! object_desc {
             pub material: Option<MaterialRef>,
             /// Optional transform.
             #[serde(default, skip_serializing_if = "Option::is_none")]
-            pub transform: Option<TransformDesc>,
+            pub transform: Option<Box<TransformDesc>>,
             $($(#[$fattr])* pub $field: $ty,)*
         }
 
         impl ObjectCommon for $name {
             fn name(&self) -> Option<&str> { self.name.as_deref() }
             fn material(&self) -> Option<&MaterialRef> { self.material.as_ref() }
-            fn transform(&self) -> Option<&TransformDesc> { self.transform.as_ref() }
+            fn transform(&self) -> Option<&TransformDesc> { self.transform.as_deref() }
         }
     };
 }
@@ -286,7 +286,7 @@ object_desc!(
 );
 
 /// An entry of `[[objects]]`, tagged by its `type`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "type", rename_all = "lowercase")]
 pub enum ObjectDesc {
     /// A sphere.
@@ -295,8 +295,8 @@ pub enum ObjectDesc {
     Disc(DiscDesc),
     /// An infinite plane.
     Plane(PlaneDesc),
-    /// One triangle.
-    Triangle(TriangleDesc),
+    /// One triangle (boxed: it is the largest entry, and scenes may hold millions of others).
+    Triangle(Box<TriangleDesc>),
     /// An axis-aligned box.
     Box(BoxDesc),
     /// A triangle mesh from a file.
@@ -310,7 +310,7 @@ impl ObjectDesc {
             ObjectDesc::Sphere(o) => o,
             ObjectDesc::Disc(o) => o,
             ObjectDesc::Plane(o) => o,
-            ObjectDesc::Triangle(o) => o,
+            ObjectDesc::Triangle(o) => o.as_ref(),
             ObjectDesc::Box(o) => o,
             ObjectDesc::Mesh(o) => o,
         }
@@ -416,7 +416,7 @@ light_desc!(
 );
 
 /// An entry of `[[lights]]`, tagged by its `type`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(tag = "type", rename_all = "lowercase")]
 pub enum LightDesc {
     /// A point light.
@@ -450,3 +450,19 @@ impl LightDesc {
         }
     }
 }
+
+crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
+    Sphere => sphere(SphereDesc),
+    Disc => disc(DiscDesc),
+    Plane => plane(PlaneDesc),
+    Triangle => triangle(Box<TriangleDesc>),
+    Box => r#box(BoxDesc),
+    Mesh => mesh(MeshDesc),
+});
+
+crate::tagged::tagged_enum!(LightDesc, LightKind, "light", {
+    Point => point(PointLightDesc),
+    Directional => directional(DirectionalLightDesc),
+    Spot => spot(SpotLightDesc),
+    Area => area(AreaLightDesc),
+});

@@ -83,7 +83,12 @@ impl SceneError {
     pub fn single(file: &str, path: impl Into<String>, message: impl Into<String>) -> Self {
         SceneError {
             file: file.to_string(),
-            problems: vec![Problem { path: path.into(), message: message.into(), line: None, column: None }],
+            problems: vec![Problem {
+                path: path.into(),
+                message: message.into(),
+                line: None,
+                column: None,
+            }],
             more: 0,
         }
     }

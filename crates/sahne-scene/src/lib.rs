@@ -29,6 +29,7 @@ pub mod desc;
 mod error;
 mod locate;
 mod parse;
+mod tagged;
 mod validate;
 pub mod values;
 
@@ -47,5 +48,5 @@ pub fn load(
     assets: &dyn sahne_io::AssetResolver,
 ) -> Result<Built, SceneError> {
     let desc = parse(text, format, file)?;
-    build(&desc, assets, file)
+    build(desc, assets, file)
 }

@@ -32,7 +32,9 @@ fn locate_toml(text: &str, path: &[Seg]) -> Option<usize> {
     let mut cur = &root;
     for seg in path {
         let next = match (seg, cur) {
-            (Seg::Key(k), DeValue::Table(t)) => t.iter().find(|(key, _)| key.get_ref().as_ref() == k.as_str()).map(|(_, v)| v),
+            (Seg::Key(k), DeValue::Table(t)) => {
+                t.iter().find(|(key, _)| key.get_ref().as_ref() == k.as_str()).map(|(_, v)| v)
+            }
             (Seg::Index(i), DeValue::Array(a)) => a.get(*i),
             _ => None,
         };
@@ -107,7 +109,8 @@ fn skip_value(b: &[u8], pos: usize) -> Option<usize> {
         }
         _ => {
             let mut i = pos;
-            while i < b.len() && !matches!(b[i], b',' | b'}' | b']') && !b[i].is_ascii_whitespace() {
+            while i < b.len() && !matches!(b[i], b',' | b'}' | b']') && !b[i].is_ascii_whitespace()
+            {
                 i += 1;
             }
             Some(i)

@@ -73,7 +73,11 @@ fn located(text: &str, format: Format, file: &str, problems: Problems) -> SceneE
     list.sort_by_key(|(o, _)| o.unwrap_or(usize::MAX));
     list.dedup_by(|a, b| a.1 == b.1);
     let more = list.len().saturating_sub(MAX_PROBLEMS);
-    SceneError { file: file.to_string(), problems: list.into_iter().take(MAX_PROBLEMS).map(|(_, p)| p).collect(), more }
+    SceneError {
+        file: file.to_string(),
+        problems: list.into_iter().take(MAX_PROBLEMS).map(|(_, p)| p).collect(),
+        more,
+    }
 }
 
 /// The slow path: the document as a generic value, then each part deserialized on its own.
@@ -94,7 +98,10 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
     let mut problems = Problems::default();
     let root_path = KeyPath::root();
     let Some(obj) = root.as_object() else {
-        problems.0.push((root_path, "a scene must be a table of keys (version, render, objects, ...)".into()));
+        problems.0.push((
+            root_path,
+            "a scene must be a table of keys (version, render, objects, ...)".into(),
+        ));
         return located(text, format, file, problems);
     };
     for key in obj.keys().filter(|k| !TOP_KEYS.contains(&k.as_str())) {
@@ -102,26 +109,39 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
     }
     let version = match obj.get("version") {
         None => {
-            problems.0.push((root_path.key("version"), format!("missing required key `version` (this Sahne reads version {FORMAT_VERSION})")));
+            problems.0.push((
+                root_path.key("version"),
+                format!(
+                    "missing required key `version` (this Sahne reads version {FORMAT_VERSION})"
+                ),
+            ));
             FORMAT_VERSION
         }
         Some(v) => match v.as_u64() {
             Some(n) if n > FORMAT_VERSION as u64 => {
                 // a newer file may use keys this Sahne does not know: say only that
-                let p = Problems(vec![(root_path.key("version"), newer_version(n.min(u32::MAX as u64) as u32))]);
+                let p = Problems(vec![(
+                    root_path.key("version"),
+                    newer_version(n.min(u32::MAX as u64) as u32),
+                )]);
                 return located(text, format, file, p);
             }
             Some(n) => n as u32,
             None => {
-                problems.0.push((root_path.key("version"), format!("must be the integer {FORMAT_VERSION}, found {v}")));
+                problems.0.push((
+                    root_path.key("version"),
+                    format!("must be the integer {FORMAT_VERSION}, found {v}"),
+                ));
                 FORMAT_VERSION
             }
         },
     };
     let mut desc = SceneDesc {
         version,
-        render: part::<RenderDesc>(obj.get("render"), &root_path.key("render"), &mut problems).unwrap_or_default(),
-        camera: part::<CameraDesc>(obj.get("camera"), &root_path.key("camera"), &mut problems).unwrap_or_default(),
+        render: part::<RenderDesc>(obj.get("render"), &root_path.key("render"), &mut problems)
+            .unwrap_or_default(),
+        camera: part::<CameraDesc>(obj.get("camera"), &root_path.key("camera"), &mut problems)
+            .unwrap_or_default(),
         materials: Default::default(),
         objects: Vec::new(),
         lights: Vec::new(),
@@ -130,7 +150,9 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
     if let Some(mats) = table(obj.get("materials"), &root_path.key("materials"), &mut problems) {
         for (name, m) in mats {
             known.insert(name.clone());
-            if let Some(m) = part::<MaterialDesc>(Some(m), &root_path.key("materials").key(name), &mut problems) {
+            if let Some(m) =
+                part::<MaterialDesc>(Some(m), &root_path.key("materials").key(name), &mut problems)
+            {
                 desc.materials.insert(name.clone(), m);
             }
         }
@@ -140,9 +162,13 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
         for (i, item) in items.iter().enumerate() {
             let path = root_path.key(key).index(i);
             if is_objects {
-                tagged::<ObjectDesc>(item, &path, &mut problems, object_variant, |d| desc.objects.push(d));
+                tagged::<ObjectDesc>(item, &path, &mut problems, object_variant, |d| {
+                    desc.objects.push(d)
+                });
             } else {
-                tagged::<LightDesc>(item, &path, &mut problems, light_variant, |d| desc.lights.push(d));
+                tagged::<LightDesc>(item, &path, &mut problems, light_variant, |d| {
+                    desc.lights.push(d)
+                });
             }
         }
     }
@@ -220,7 +246,11 @@ fn json_message(e: &serde_json::Error) -> String {
     }
 }
 
-fn table<'a>(v: Option<&'a Value>, path: &KeyPath, p: &mut Problems) -> Option<&'a serde_json::Map<String, Value>> {
+fn table<'a>(
+    v: Option<&'a Value>,
+    path: &KeyPath,
+    p: &mut Problems,
+) -> Option<&'a serde_json::Map<String, Value>> {
     let v = v?;
     let t = v.as_object();
     if t.is_none() {
@@ -260,7 +290,8 @@ fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems
                 match seg {
                     serde_path_to_error::Segment::Seq { index } => full.0.push(Seg::Index(*index)),
                     serde_path_to_error::Segment::Map { key } => full.0.push(Seg::Key(key.clone())),
-                    serde_path_to_error::Segment::Enum { .. } | serde_path_to_error::Segment::Unknown => {}
+                    serde_path_to_error::Segment::Enum { .. }
+                    | serde_path_to_error::Segment::Unknown => {}
                 }
             }
             let (extra, message) = friendly(&e.into_inner().to_string());
@@ -278,7 +309,8 @@ fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems
 /// Rewrites serde's messages in the words of the format; returns a key to add to the path
 /// where the message is about a key of the table at the path.
 fn friendly(msg: &str) -> (Option<String>, String) {
-    let ticked = |s: &str| -> Vec<String> { s.split('`').skip(1).step_by(2).map(str::to_string).collect() };
+    let ticked =
+        |s: &str| -> Vec<String> { s.split('`').skip(1).step_by(2).map(str::to_string).collect() };
     if let Some(rest) = msg.strip_prefix("unknown field ") {
         let names = ticked(rest);
         if let Some((key, valid)) = names.split_first() {

@@ -100,7 +100,10 @@ fn render(p: &mut Problems, r: &RenderDesc) {
     let path = KeyPath::root().key("render");
     for (key, v) in [("width", r.width), ("height", r.height)] {
         if v == 0 || v > MAX_IMAGE_SIDE {
-            p.add(path.key(key), format!("must be between 1 and {MAX_IMAGE_SIDE} pixels, found {v}"));
+            p.add(
+                path.key(key),
+                format!("must be between 1 and {MAX_IMAGE_SIDE} pixels, found {v}"),
+            );
         }
     }
     if r.samples == 0 {
@@ -112,7 +115,10 @@ fn render(p: &mut Problems, r: &RenderDesc) {
     p.color(&path, "background", &r.background);
     p.color(&path, "ambient", &r.ambient);
     if r.integrator == IntegratorDesc::Path {
-        p.add(path.key("integrator"), "\"path\" is not available in this version of Sahne; use \"whitted\"");
+        p.add(
+            path.key("integrator"),
+            "\"path\" is not available in this version of Sahne; use \"whitted\"",
+        );
     }
 }
 
@@ -123,12 +129,20 @@ fn camera(p: &mut Problems, c: &CameraDesc) {
     if ok && c.position == c.look_at {
         p.add(path.key("look_at"), "must differ from position");
     } else if ok {
-        let d = [c.look_at[0] - c.position[0], c.look_at[1] - c.position[1], c.look_at[2] - c.position[2]];
+        let d = [
+            c.look_at[0] - c.position[0],
+            c.look_at[1] - c.position[1],
+            c.look_at[2] - c.position[2],
+        ];
         let u = c.up;
-        let cross = [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]];
+        let cross =
+            [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2], d[0] * u[1] - d[1] * u[0]];
         let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         if len(cross) <= 1e-9 * len(d) * len(u) && len(u) > 0.0 {
-            p.add(path.key("up"), "must not be parallel to the view direction (look_at - position)");
+            p.add(
+                path.key("up"),
+                "must not be parallel to the view direction (look_at - position)",
+            );
         }
     }
     if p.finite(&path, "fov", c.fov) && !(c.fov > 0.0 && c.fov < 180.0) {
@@ -156,7 +170,10 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
             }
             for s in scale {
                 if !s.is_finite() || *s == 0.0 {
-                    p.add(t.key("scale"), format!("must hold finite, non-zero numbers, found {scale:?}"));
+                    p.add(
+                        t.key("scale"),
+                        format!("must hold finite, non-zero numbers, found {scale:?}"),
+                    );
                     break;
                 }
             }
@@ -214,7 +231,10 @@ fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<Str
             p.positive(path, "radius", d.radius);
             p.non_negative(path, "inner_radius", d.inner_radius);
             if d.inner_radius >= d.radius && d.radius > 0.0 {
-                p.add(path.key("inner_radius"), format!("must be less than radius ({}), found {}", d.radius, d.inner_radius));
+                p.add(
+                    path.key("inner_radius"),
+                    format!("must be less than radius ({}), found {}", d.radius, d.inner_radius),
+                );
             }
         }
         ObjectDesc::Plane(pl) => {
@@ -240,13 +260,22 @@ fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<Str
             if p.vector(path, "min", &b.min) & p.vector(path, "max", &b.max)
                 && (0..3).any(|i| b.min[i] >= b.max[i])
             {
-                p.add(path.key("max"), format!("must be greater than min on every axis (min {:?}, max {:?})", b.min, b.max));
+                p.add(
+                    path.key("max"),
+                    format!(
+                        "must be greater than min on every axis (min {:?}, max {:?})",
+                        b.min, b.max
+                    ),
+                );
             }
         }
         ObjectDesc::Mesh(m) => {
             let lower = m.file.to_ascii_lowercase();
             if !lower.ends_with(".obj") {
-                p.add(path.key("file"), format!("`{}`: only Wavefront .obj meshes are supported", m.file));
+                p.add(
+                    path.key("file"),
+                    format!("`{}`: only Wavefront .obj meshes are supported", m.file),
+                );
             }
         }
     }
@@ -262,16 +291,23 @@ fn light(p: &mut Problems, path: &KeyPath, l: &LightDesc) {
         }
         LightDesc::Directional(d) => p.direction(path, "direction", &d.direction),
         LightDesc::Spot(s) => {
-            let ok = p.vector(path, "position", &s.position) & p.vector(path, "look_at", &s.look_at);
+            let ok =
+                p.vector(path, "position", &s.position) & p.vector(path, "look_at", &s.look_at);
             if ok && s.position == s.look_at {
                 p.add(path.key("look_at"), "must differ from position");
             }
             if p.finite(path, "angle", s.angle) && !(s.angle > 0.0 && s.angle < 180.0) {
-                p.add(path.key("angle"), format!("must be between 0 and 180 degrees, found {}", s.angle));
+                p.add(
+                    path.key("angle"),
+                    format!("must be between 0 and 180 degrees, found {}", s.angle),
+                );
             }
             if let Some(f) = s.falloff_angle {
                 if p.finite(path, "falloff_angle", f) && !(0.0..=s.angle).contains(&f) {
-                    p.add(path.key("falloff_angle"), format!("must be between 0 and angle ({}), found {f}", s.angle));
+                    p.add(
+                        path.key("falloff_angle"),
+                        format!("must be between 0 and angle ({}), found {f}", s.angle),
+                    );
                 }
             }
         }
@@ -280,9 +316,15 @@ fn light(p: &mut Problems, path: &KeyPath, l: &LightDesc) {
             p.direction(path, "u", &a.u);
             p.direction(path, "v", &a.v);
             if a.samples.contains(&0) {
-                p.add(path.key("samples"), format!("must be at least [1, 1], found {:?}", a.samples));
+                p.add(
+                    path.key("samples"),
+                    format!("must be at least [1, 1], found {:?}", a.samples),
+                );
             } else if a.samples[0] as u64 * a.samples[1] as u64 > 4096 {
-                p.add(path.key("samples"), format!("at most 4096 samples per light, found {:?}", a.samples));
+                p.add(
+                    path.key("samples"),
+                    format!("at most 4096 samples per light, found {:?}", a.samples),
+                );
             }
         }
     }

@@ -41,9 +41,9 @@ impl<'de> Visitor<'de> for ColorVisitor {
     }
 
     fn visit_str<E: de::Error>(self, v: &str) -> Result<ColorDesc, E> {
-        parse_hex_color(v)
-            .map(ColorDesc)
-            .ok_or_else(|| E::custom(format!("`{v}` is not a colour: expected \"#rrggbb\" or [r, g, b]")))
+        parse_hex_color(v).map(ColorDesc).ok_or_else(|| {
+            E::custom(format!("`{v}` is not a colour: expected \"#rrggbb\" or [r, g, b]"))
+        })
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<ColorDesc, A::Error> {
@@ -124,7 +124,8 @@ impl<'de> Visitor<'de> for TextureVisitor {
     }
 
     fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<TextureDesc, A::Error> {
-        TextureTableDesc::deserialize(de::value::MapAccessDeserializer::new(map)).map(TextureDesc::Table)
+        TextureTableDesc::deserialize(de::value::MapAccessDeserializer::new(map))
+            .map(TextureDesc::Table)
     }
 }
 

@@ -16,23 +16,30 @@ use sahne_scene::{Built, Format};
 
 /// The repository's root folder.
 pub fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap_or_else(|_| PathBuf::from("../.."))
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap_or_else(|_| PathBuf::from("../.."))
 }
 
 /// Loads a scene file from disk with its assets, with the render settings adjusted by `adjust`.
-pub fn load_scene(path: &Path, adjust: impl FnOnce(&mut sahne_scene::SceneDesc)) -> Result<Built, String> {
+pub fn load_scene(
+    path: &Path,
+    adjust: impl FnOnce(&mut sahne_scene::SceneDesc),
+) -> Result<Built, String> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
     let format = Format::from_path(&name).ok_or("not a scene file")?;
     let mut desc = sahne_scene::parse(&text, format, &name).map_err(|e| e.to_string())?;
     adjust(&mut desc);
     let dir = path.parent().unwrap_or(Path::new("."));
-    sahne_scene::build(&desc, &sahne_io::DirResolver::new(dir), &name).map_err(|e| e.to_string())
+    sahne_scene::build(desc, &sahne_io::DirResolver::new(dir), &name).map_err(|e| e.to_string())
 }
 
 /// Loads a scene from text, with assets from `dir`.
 pub fn load_text(text: &str, format: Format, dir: &Path) -> Result<Built, String> {
-    sahne_scene::load(text, format, "<test>", &sahne_io::DirResolver::new(dir)).map_err(|e| e.to_string())
+    sahne_scene::load(text, format, "<test>", &sahne_io::DirResolver::new(dir))
+        .map_err(|e| e.to_string())
 }
 
 /// Renders a built scene on a pool of `threads` threads.
@@ -98,17 +105,29 @@ pub fn check_golden(name: &str, img: &Image) -> Result<Difference, String> {
         return Ok(Difference { fraction_over_one: 0.0, max: 0 });
     }
     let expected = image::open(&golden)
-        .map_err(|e| format!("no reference {} ({e}); run with SAHNE_BLESS=1 to make it", golden.display()))?
+        .map_err(|e| {
+            format!("no reference {} ({e}); run with SAHNE_BLESS=1 to make it", golden.display())
+        })?
         .to_rgb8();
     if expected.width() != img.width || expected.height() != img.height {
-        return Err(format!("{name}: reference is {}x{}, render is {}x{}", expected.width(), expected.height(), img.width, img.height));
+        return Err(format!(
+            "{name}: reference is {}x{}, render is {}x{}",
+            expected.width(),
+            expected.height(),
+            img.width,
+            img.height
+        ));
     }
     let diff = compare_rgb8(&actual, expected.as_raw());
     if !diff.passes() {
         let out = repo_root().join("target/golden").join(name);
         save_rgb8(&out.join("actual.png"), img.width, img.height, &actual);
         save_rgb8(&out.join("expected.png"), img.width, img.height, expected.as_raw());
-        let amplified: Vec<u8> = actual.iter().zip(expected.as_raw()).map(|(a, b)| a.abs_diff(*b).saturating_mul(16)).collect();
+        let amplified: Vec<u8> = actual
+            .iter()
+            .zip(expected.as_raw())
+            .map(|(a, b)| a.abs_diff(*b).saturating_mul(16))
+            .collect();
         save_rgb8(&out.join("diff.png"), img.width, img.height, &amplified);
         return Err(format!(
             "{name}: {:.3}% of channels differ by more than 1, max difference {}; see {}",

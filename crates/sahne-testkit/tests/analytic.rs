@@ -118,9 +118,15 @@ material = {{ color = [1, 0, 0], ambient = 1, diffuse = 0 }}
 fn glass_refracts_below_the_critical_angle_and_reflects_totally_above_it() {
     // critical angle of glass (ior 1.5) to air: asin(1/1.5) = 41.8 degrees
     let out = glass_box(30.0);
-    assert!(close(render_built(&out, 1).get(0, 0), Rgb::new(0.0, 0.0, 1.0), 1e-6), "escapes to the background");
+    assert!(
+        close(render_built(&out, 1).get(0, 0), Rgb::new(0.0, 0.0, 1.0), 1e-6),
+        "escapes to the background"
+    );
     let tir = glass_box(60.0);
-    assert!(close(render_built(&tir, 1).get(0, 0), Rgb::new(1.0, 0.0, 0.0), 1e-6), "reflected down onto the red floor");
+    assert!(
+        close(render_built(&tir, 1).get(0, 0), Rgb::new(1.0, 0.0, 0.0), 1e-6),
+        "reflected down onto the red floor"
+    );
     let (ray, mut rng) = pixel_sample(&tir.scene, &tir.settings, 0, 0, 0);
     let (_, tree) = tir.integrator.trace_tree(&tir.scene, ray, &mut rng, &mut RayStats::default());
     assert_eq!(tree.children[0].kind, RayKind::TotalInternalReflection);
@@ -153,7 +159,8 @@ fn depth_limit_cuts_the_ray_tree() {
         .unwrap();
         // the centre of the glass sphere
         let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, 30, 36, 0);
-        let (_, tree) = built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+        let (_, tree) =
+            built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
         assert_eq!(tree.max_depth(), max_depth, "max_depth {max_depth}");
     }
 }

@@ -16,8 +16,8 @@ const MAX_LEAF: usize = 8;
 const TRAVERSAL_COST: f32 = 1.0;
 /// Deeper than this, nodes split at the median of their primitives, so the tree's depth stays
 /// within the traversal stack whatever the input.
-const SAH_DEPTH_LIMIT: usize = 64;
-const STACK: usize = 96;
+const SAH_DEPTH_LIMIT: usize = 40;
+const STACK: usize = 64;
 /// Subtrees with more primitives than this are built on another thread.
 #[cfg(feature = "parallel")]
 const PARALLEL_THRESHOLD: usize = 8192;
@@ -61,14 +61,22 @@ impl Bvh {
     /// order of the primitives: the caller stores primitive `order[i]` at position `i`, and
     /// queries report positions.
     pub fn build(bounds: &[Bounds3]) -> (Bvh, Vec<u32>) {
-        let mut items: Vec<Item> = bounds
-            .iter()
-            .enumerate()
-            .map(|(i, b)| Item { bounds: *b, centroid: b.centroid(), index: i as u32 })
+        Bvh::build_with(bounds.len(), |i| bounds[i])
+    }
+
+    /// As [`Bvh::build`], with the box of primitive `i` given by `bounds(i)` for `i` in
+    /// `0..count`.
+    pub fn build_with(count: usize, bounds: impl Fn(usize) -> Bounds3) -> (Bvh, Vec<u32>) {
+        let mut items: Vec<Item> = (0..count)
+            .map(|i| {
+                let b = bounds(i);
+                Item { bounds: b, centroid: b.centroid(), index: i as u32 }
+            })
             .collect();
         let mut nodes = Vec::with_capacity(2 * items.len().max(1));
         if !items.is_empty() {
-            build_node(&mut items, 0, 0, &mut nodes);
+            let nb = NodeBounds::of(&items);
+            build_node(&mut items, nb, 0, 0, &mut nodes);
         }
         (Bvh { nodes }, items.iter().map(|i| i.index).collect())
     }
@@ -94,7 +102,7 @@ impl Bvh {
         mut hit: impl FnMut(u32, f32) -> Option<(f32, H)>,
     ) -> Option<(f32, H)> {
         let mut best = None;
-        let Some(root) = self.nodes.first() else { return None };
+        let root = self.nodes.first()?;
         root.hit(origin, inv_dir, t_max)?;
         let mut stack = [0u32; STACK];
         let mut sp = 0;
@@ -148,7 +156,13 @@ impl Bvh {
 
     /// Any hit: true as soon as `hit(i, t_max)` says primitive `i` blocks the ray.
     #[inline]
-    pub fn any(&self, origin: Vec3, inv_dir: Vec3, t_max: f32, mut hit: impl FnMut(u32, f32) -> bool) -> bool {
+    pub fn any(
+        &self,
+        origin: Vec3,
+        inv_dir: Vec3,
+        t_max: f32,
+        mut hit: impl FnMut(u32, f32) -> bool,
+    ) -> bool {
         let Some(root) = self.nodes.first() else { return false };
         if root.hit(origin, inv_dir, t_max).is_none() {
             return false;
@@ -201,12 +215,15 @@ impl Bvh {
         }
         let mut seen = vec![false; count];
         let inside = |inner: Bounds3, outer: Bounds3| {
-            inner.is_empty() || (outer.min.cmple(inner.min).all() && outer.max.cmpge(inner.max).all())
+            inner.is_empty()
+                || (outer.min.cmple(inner.min).all() && outer.max.cmpge(inner.max).all())
         };
         let mut stack = vec![(0usize, 0usize)];
         while let Some((i, depth)) = stack.pop() {
             if depth >= STACK {
-                return Err(format!("node {i} at depth {depth} is deeper than the traversal stack"));
+                return Err(format!(
+                    "node {i} at depth {depth} is deeper than the traversal stack"
+                ));
             }
             let n = self.nodes.get(i).ok_or(format!("node {i} out of range"))?;
             if n.count > 0 {
@@ -221,7 +238,8 @@ impl Bvh {
                 }
             } else {
                 for c in [i + 1, i + n.offset as usize] {
-                    let child = self.nodes.get(c).ok_or(format!("child {c} of {i} out of range"))?;
+                    let child =
+                        self.nodes.get(c).ok_or(format!("child {c} of {i} out of range"))?;
                     if !inside(child.bounds(), n.bounds()) {
                         return Err(format!("child {c} sticks out of node {i}"));
                     }
@@ -236,20 +254,44 @@ impl Bvh {
     }
 }
 
+/// Boxes of a node's items and of their centroids.
+#[derive(Clone, Copy)]
+struct NodeBounds {
+    bounds: Bounds3,
+    centroids: Bounds3,
+}
+
+impl NodeBounds {
+    fn of(items: &[Item]) -> Self {
+        items.iter().fold(
+            NodeBounds { bounds: Bounds3::EMPTY, centroids: Bounds3::EMPTY },
+            |nb, i| NodeBounds {
+                bounds: nb.bounds.union(i.bounds),
+                centroids: nb.centroids.grow(i.centroid),
+            },
+        )
+    }
+}
+
 /// Builds the subtree over `items` (which sit at positions `base..` of the final order) and
 /// appends its nodes, depth first, to `out`.
-fn build_node(items: &mut [Item], base: usize, depth: usize, out: &mut Vec<Node>) {
-    let bounds = items.iter().fold(Bounds3::EMPTY, |b, i| b.union(i.bounds));
+fn build_node(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize, out: &mut Vec<Node>) {
     let me = out.len();
-    out.push(Node { min: bounds.min, offset: base as u32, max: bounds.max, count: items.len() as u32 });
-    let Some(mid) = choose_split(items, &bounds, depth) else { return };
+    let bounds = nb.bounds;
+    out.push(Node {
+        min: bounds.min,
+        offset: base as u32,
+        max: bounds.max,
+        count: items.len() as u32,
+    });
+    let Some((mid, lb, rb)) = choose_split(items, &nb, depth) else { return };
     let (left, right) = items.split_at_mut(mid);
     #[cfg(feature = "parallel")]
     if left.len().min(right.len()) > PARALLEL_THRESHOLD {
         let (mut l, mut r) = (Vec::new(), Vec::new());
         rayon::join(
-            || build_node(left, base, depth + 1, &mut l),
-            || build_node(right, base + mid, depth + 1, &mut r),
+            || build_node(left, lb, base, depth + 1, &mut l),
+            || build_node(right, rb, base + mid, depth + 1, &mut r),
         );
         out[me].count = 0;
         out[me].offset = (1 + l.len()) as u32;
@@ -257,105 +299,121 @@ fn build_node(items: &mut [Item], base: usize, depth: usize, out: &mut Vec<Node>
         out.extend_from_slice(&r);
         return;
     }
-    build_node(left, base, depth + 1, out);
+    build_node(left, lb, base, depth + 1, out);
     out[me].count = 0;
     out[me].offset = (out.len() - me) as u32;
-    build_node(right, base + mid, depth + 1, out);
+    build_node(right, rb, base + mid, depth + 1, out);
 }
 
-/// Partitions `items` for a split and returns the size of the left part, or `None` for a leaf.
-fn choose_split(items: &mut [Item], bounds: &Bounds3, depth: usize) -> Option<usize> {
+/// Partitions `items` for a split and returns the size of the left part with the bounds of both
+/// parts, or `None` for a leaf.
+fn choose_split(
+    items: &mut [Item],
+    nb: &NodeBounds,
+    depth: usize,
+) -> Option<(usize, NodeBounds, NodeBounds)> {
     let n = items.len();
     if n <= 1 {
         return None;
     }
-    let cb = items.iter().fold(Bounds3::EMPTY, |b, i| b.grow(i.centroid));
+    let cb = nb.centroids;
     let extent = cb.diagonal();
-    if depth >= SAH_DEPTH_LIMIT || extent.max_element() <= 0.0 {
-        // no spatial information left (or too deep): split in the middle, or stop when small
-        if n <= MAX_LEAF {
-            return None;
-        }
-        let axis = cb.max_extent();
+    let median = |items: &mut [Item], axis: usize| {
         let mid = n / 2;
         items.select_nth_unstable_by(mid, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
-        return Some(mid);
+        Some((mid, NodeBounds::of(&items[..mid]), NodeBounds::of(&items[mid..])))
+    };
+    if depth >= SAH_DEPTH_LIMIT || extent.max_element() <= 0.0 {
+        // no spatial information left (or too deep): split in the middle, or stop when small
+        return if n <= MAX_LEAF { None } else { median(items, cb.max_extent()) };
     }
-    let (axis, bin, cost) = best_binned_split(items, &cb);
-    let leaf_cost = n as f32;
-    if cost >= leaf_cost && n <= MAX_LEAF {
+    let axis = cb.max_extent();
+    let split = best_binned_split(items, &cb, axis, nb.bounds.surface_area());
+    if split.cost >= n as f32 && n <= MAX_LEAF {
         return None;
     }
-    let _ = bounds;
     let scale = BINS as f32 / extent[axis];
     let lo = cb.min[axis];
     let bin_of = |c: f32| (((c - lo) * scale) as usize).min(BINS - 1);
-    let mid = partition(items, |i| bin_of(i.centroid[axis]) <= bin);
+    let (mid, lc, rc) = partition(items, |i| bin_of(i.centroid[axis]) <= split.bin);
     if mid == 0 || mid == n {
-        let mid = n / 2;
-        items.select_nth_unstable_by(mid, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
-        return Some(mid);
+        return median(items, axis);
     }
-    Some(mid)
+    Some((
+        mid,
+        NodeBounds { bounds: split.left, centroids: lc },
+        NodeBounds { bounds: split.right, centroids: rc },
+    ))
 }
 
-/// The best (axis, last left bin, SAH cost) over all axes with a non-zero centroid extent. The
-/// cost is in units of primitive intersections, relative to the parent box's area.
-fn best_binned_split(items: &[Item], cb: &Bounds3) -> (usize, usize, f32) {
-    let extent = cb.diagonal();
-    let mut best = (0, 0, f32::INFINITY);
-    let parent_area = items.iter().fold(Bounds3::EMPTY, |b, i| b.union(i.bounds)).surface_area();
-    for axis in 0..3 {
-        if extent[axis] <= 0.0 {
+struct Split {
+    /// The last bin on the left.
+    bin: usize,
+    cost: f32,
+    left: Bounds3,
+    right: Bounds3,
+}
+
+/// The split with the lowest SAH cost along `axis` (the longest extent of the centroids, as in
+/// Wald 2007: one axis bins three times faster than all three, at a small cost in tree quality).
+/// The cost is in units of primitive intersections.
+fn best_binned_split(items: &[Item], cb: &Bounds3, axis: usize, parent_area: f32) -> Split {
+    let scale = BINS as f32 / cb.diagonal()[axis];
+    let lo = cb.min[axis];
+    let mut counts = [0u32; BINS];
+    let mut boxes = [Bounds3::EMPTY; BINS];
+    for it in items {
+        let b = (((it.centroid[axis] - lo) * scale) as usize).min(BINS - 1);
+        counts[b] += 1;
+        boxes[b] = boxes[b].union(it.bounds);
+    }
+    let mut best =
+        Split { bin: 0, cost: f32::INFINITY, left: Bounds3::EMPTY, right: Bounds3::EMPTY };
+    let inv_area = 1.0 / parent_area.max(f32::MIN_POSITIVE);
+    // sweep from the right, keeping the box and count right of each bin boundary
+    let mut right_box = [Bounds3::EMPTY; BINS];
+    let mut right_count = [0u32; BINS];
+    let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+    for b in (1..BINS).rev() {
+        acc_b = acc_b.union(boxes[b]);
+        acc_n += counts[b];
+        right_box[b] = acc_b;
+        right_count[b] = acc_n;
+    }
+    let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+    for b in 0..BINS - 1 {
+        acc_b = acc_b.union(boxes[b]);
+        acc_n += counts[b];
+        if acc_n == 0 || right_count[b + 1] == 0 {
             continue;
         }
-        let scale = BINS as f32 / extent[axis];
-        let lo = cb.min[axis];
-        let mut counts = [0u32; BINS];
-        let mut boxes = [Bounds3::EMPTY; BINS];
-        for it in items {
-            let b = (((it.centroid[axis] - lo) * scale) as usize).min(BINS - 1);
-            counts[b] += 1;
-            boxes[b] = boxes[b].union(it.bounds);
-        }
-        // sweep from the right, then from the left
-        let mut right_area = [0.0f32; BINS];
-        let mut right_count = [0u32; BINS];
-        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
-        for b in (1..BINS).rev() {
-            acc_b = acc_b.union(boxes[b]);
-            acc_n += counts[b];
-            right_area[b] = acc_b.surface_area();
-            right_count[b] = acc_n;
-        }
-        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
-        for b in 0..BINS - 1 {
-            acc_b = acc_b.union(boxes[b]);
-            acc_n += counts[b];
-            if acc_n == 0 || right_count[b + 1] == 0 {
-                continue;
-            }
-            let cost = TRAVERSAL_COST
-                + (acc_b.surface_area() * acc_n as f32 + right_area[b + 1] * right_count[b + 1] as f32)
-                    / parent_area.max(f32::MIN_POSITIVE);
-            if cost < best.2 {
-                best = (axis, b, cost);
-            }
+        let cost = TRAVERSAL_COST
+            + (acc_b.surface_area() * acc_n as f32
+                + right_box[b + 1].surface_area() * right_count[b + 1] as f32)
+                * inv_area;
+        if cost < best.cost {
+            best = Split { bin: b, cost, left: acc_b, right: right_box[b + 1] };
         }
     }
     best
 }
 
-/// Moves the items for which `left` holds to the front; returns how many there are.
-fn partition(items: &mut [Item], left: impl Fn(&Item) -> bool) -> usize {
+/// Moves the items for which `left` holds to the front; returns how many there are and the
+/// centroid bounds of both parts.
+fn partition(items: &mut [Item], left: impl Fn(&Item) -> bool) -> (usize, Bounds3, Bounds3) {
+    let (mut lc, mut rc) = (Bounds3::EMPTY, Bounds3::EMPTY);
     let mut i = 0;
     for j in 0..items.len() {
+        let c = items[j].centroid;
         if left(&items[j]) {
+            lc = lc.grow(c);
             items.swap(i, j);
             i += 1;
+        } else {
+            rc = rc.grow(c);
         }
     }
-    i
+    (i, lc, rc)
 }
 
 #[cfg(test)]
@@ -367,18 +425,20 @@ mod tests {
     use proptest::prelude::*;
 
     fn brute_force(shapes: &[Shape], q: &RayQuery) -> Option<f32> {
-        shapes.iter().filter_map(|s| s.intersect(q, f32::INFINITY).map(|h| h.0)).min_by(f32::total_cmp)
+        shapes
+            .iter()
+            .filter_map(|s| s.intersect(q, f32::INFINITY).map(|h| h.0))
+            .min_by(f32::total_cmp)
     }
 
     fn shapes_strategy() -> impl Strategy<Value = Vec<Shape>> {
         prop::collection::vec(
             prop_oneof![
-                (vec3(10.0), 0.05f32..2.0).prop_map(|(c, r)| Shape::Sphere(Sphere { center: c, radius: r })),
-                (vec3(10.0), vec3(1.5), vec3(1.5)).prop_map(|(a, b, c)| Shape::Triangle(Triangle {
-                    p: [a, a + b, a + c],
-                    mesh: u32::MAX,
-                    index: 0
-                })),
+                (vec3(10.0), 0.05f32..2.0)
+                    .prop_map(|(c, r)| Shape::Sphere(Sphere { center: c, radius: r })),
+                (vec3(10.0), vec3(1.5), vec3(1.5)).prop_map(|(a, b, c)| Shape::Triangle(
+                    Triangle { p: [a, a + b, a + c], mesh: u32::MAX, index: 0 }
+                )),
             ],
             1..200,
         )

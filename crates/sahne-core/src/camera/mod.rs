@@ -108,13 +108,16 @@ mod tests {
     use super::*;
 
     fn cam(aperture: f32) -> Camera {
-        Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 90f32.to_radians(), aperture, 2.0, 200, 100).unwrap()
+        Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 90f32.to_radians(), aperture, 2.0, 200, 100)
+            .unwrap()
     }
 
     #[test]
     fn centre_ray_looks_along_view_direction_and_corners_span_the_fov() {
         let c = cam(0.0);
-        assert!((c.generate_ray(Vec2::new(100.0, 50.0), Vec2::ZERO).dir - -Vec3::Z).length() < 1e-6);
+        assert!(
+            (c.generate_ray(Vec2::new(100.0, 50.0), Vec2::ZERO).dir - -Vec3::Z).length() < 1e-6
+        );
         let top = c.generate_ray(Vec2::new(100.0, 0.0), Vec2::ZERO).dir;
         assert!((top.y / -top.z - 1.0).abs() < 1e-5, "vertical half-angle 45 degrees");
         let left = c.generate_ray(Vec2::new(0.0, 50.0), Vec2::ZERO).dir;

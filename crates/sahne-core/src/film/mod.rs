@@ -78,7 +78,12 @@ impl Tile {
         let mut tiles = Vec::new();
         for y0 in (0..height).step_by(size as usize) {
             for x0 in (0..width).step_by(size as usize) {
-                tiles.push(Tile { x0, y0, x1: (x0 + size).min(width), y1: (y0 + size).min(height) });
+                tiles.push(Tile {
+                    x0,
+                    y0,
+                    x1: (x0 + size).min(width),
+                    y1: (y0 + size).min(height),
+                });
             }
         }
         tiles

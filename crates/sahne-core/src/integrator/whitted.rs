@@ -1,16 +1,12 @@
 use glam::Vec3;
 
 use super::{Integrator, RayStats};
-use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Ray, SurfaceInteraction};
+use crate::geometry::{spawn_ray, spawn_ray_to, Ray, SurfaceInteraction};
 use crate::light::LightSample;
 use crate::math::Rgb;
 use crate::raytree::{RayHit, RayKind, RayNode, Recorder, ShadowTest};
 use crate::sampler::Rng;
 use crate::scene::Scene;
-
-/// Crossings after which a shadow ray through transparent surfaces gives up (and keeps the
-/// transmittance found so far).
-const MAX_SHADOW_CROSSINGS: u32 = 64;
 
 /// The recursive ray tracer of Whitted ("An Improved Illumination Model for Shaded Display",
 /// CACM 23(6), 1980), exactly as `scene-format.md` defines it:
@@ -45,11 +41,18 @@ impl Integrator for Whitted {
 impl Whitted {
     /// Traces a primary ray exactly as [`Integrator::radiance`] does (same random numbers,
     /// same result to the bit), and records its ray tree.
-    pub fn trace_tree(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> (Rgb, RayNode) {
+    pub fn trace_tree(
+        &self,
+        scene: &Scene,
+        ray: Ray,
+        rng: &mut Rng,
+        stats: &mut RayStats,
+    ) -> (Rgb, RayNode) {
         let mut rec = Recorder::default();
         let mut ctx = Ctx { scene, rng, stats, tree: Some(&mut rec) };
         let color = self.trace(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE);
-        let root = rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
+        let root =
+            rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
         (color, root)
     }
 
@@ -68,15 +71,16 @@ impl Whitted {
             }
             return bg;
         };
-        let si = c.scene.interaction(&ray, &hit);
         let m = c.scene.material_of(hit.prim);
+        let si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
         let color = m.color.eval(si.p, si.uv);
         let mut total = m.emission + c.scene.ambient() * color * m.ambient;
         if let Some(t) = c.tree.as_deref_mut() {
             let mut node = empty_node(kind, depth, ray, weight);
             let object = c.scene.primitive(hit.prim).object;
-            node.hit = Some(RayHit { object, t: hit.t, point: si.p, normal: n, inside: !si.front_face });
+            node.hit =
+                Some(RayHit { object, t: hit.t, point: si.p, normal: n, inside: !si.front_face });
             node.local = total;
             t.open(node);
         }
@@ -125,7 +129,10 @@ impl Whitted {
                 let mut local = *color * (m.diffuse * ndl);
                 if m.specular > 0.0 {
                     let r = 2.0 * ndl * n - ls.wi;
-                    local += Rgb::splat(m.specular * r.dot(v).max(0.0).powf(m.shininess));
+                    let rv = r.dot(v);
+                    if rv > 0.0 {
+                        local += Rgb::splat(m.specular * rv.powf(m.shininess));
+                    }
                 }
                 let unshadowed = ls.li * local;
                 if unshadowed.is_black() {
@@ -151,44 +158,36 @@ impl Whitted {
     }
 
     /// The shadow term S towards a light sample: 1 when nothing is in between, multiplied by the
-    /// k_t of every surface crossed. Returns S, the first shadow ray, and its first hit.
-    fn shadow(&self, c: &mut Ctx, si: &SurfaceInteraction, ls: &LightSample) -> (f32, Ray, Option<RayHit>) {
-        let (mut ray, mut t_max) = match ls.point {
+    /// k_t of every surface crossed (`Scene::transmittance`). Returns S, the shadow ray, and,
+    /// when a ray tree is being recorded, the first surface the ray meets.
+    fn shadow(
+        &self,
+        c: &mut Ctx,
+        si: &SurfaceInteraction,
+        ls: &LightSample,
+    ) -> (f32, Ray, Option<RayHit>) {
+        let (ray, t_max) = match ls.point {
             Some(q) => spawn_ray_to(si.p, si.ng, q),
             None => (spawn_ray(si.p, si.ng, ls.wi), f32::INFINITY),
         };
-        let first_ray = ray;
         c.stats.rays += 1;
         let scene = c.scene;
-        if !scene.any_transparent() && c.tree.is_none() {
-            let blocked = scene.occluded(&ray, t_max);
-            return (if blocked { 0.0 } else { 1.0 }, first_ray, None);
-        }
-        let mut s = 1.0f32;
-        let mut first = None;
-        for _ in 0..MAX_SHADOW_CROSSINGS {
-            let Some(h) = scene.intersect(&ray, t_max) else { break };
-            let hsi = scene.interaction(&ray, &h);
-            first.get_or_insert(RayHit {
-                object: scene.primitive(h.prim).object,
-                t: h.t,
-                point: hsi.p,
-                normal: if hsi.ng.dot(ray.dir) > 0.0 { -hsi.ng } else { hsi.ng },
-                inside: !hsi.front_face,
-            });
-            s *= scene.material_of(h.prim).transparency;
-            if s == 0.0 {
-                break;
-            }
-            let next = offset_point(hsi.p, hsi.ng, ray.dir);
-            t_max -= (next - ray.origin).dot(ray.dir);
-            if t_max <= 0.0 {
-                break;
-            }
-            ray.origin = next;
-            c.stats.rays += 1;
-        }
-        (s, first_ray, first)
+        let s = scene.transmittance(&ray, t_max);
+        let first = if c.tree.is_some() {
+            scene.intersect(&ray, t_max).map(|h| {
+                let hsi = scene.interaction(&ray, &h, false);
+                RayHit {
+                    object: scene.primitive(h.prim).object,
+                    t: h.t,
+                    point: hsi.p,
+                    normal: if hsi.ng.dot(ray.dir) > 0.0 { -hsi.ng } else { hsi.ng },
+                    inside: !hsi.front_face,
+                }
+            })
+        } else {
+            None
+        };
+        (s, ray, first)
     }
 }
 

@@ -143,7 +143,11 @@ mod tests {
 
     #[test]
     fn inverse_square_point_light_dims_with_distance() {
-        let l = Light::Point { position: Vec3::new(0.0, 2.0, 0.0), intensity: Rgb::WHITE, falloff: Falloff::InverseSquare };
+        let l = Light::Point {
+            position: Vec3::new(0.0, 2.0, 0.0),
+            intensity: Rgb::WHITE,
+            falloff: Falloff::InverseSquare,
+        };
         let s = l.sample(Vec3::ZERO, 0, &mut Rng::new(0, 0, 0)).unwrap();
         assert_eq!(s.li, Rgb::splat(0.25));
         assert_eq!(s.wi, Vec3::Y);
@@ -167,10 +171,18 @@ mod tests {
 
     #[test]
     fn area_light_samples_cover_its_strata_and_split_the_intensity() {
-        let l = Light::Area { center: Vec3::ZERO, u: Vec3::X * 2.0, v: Vec3::Z * 2.0, nu: 2, nv: 2, intensity: Rgb::WHITE };
+        let l = Light::Area {
+            center: Vec3::ZERO,
+            u: Vec3::X * 2.0,
+            v: Vec3::Z * 2.0,
+            nu: 2,
+            nv: 2,
+            intensity: Rgb::WHITE,
+        };
         let mut rng = Rng::new(1, 2, 3);
         let p = Vec3::new(0.0, -1.0, 0.0);
-        let pts: Vec<Vec3> = (0..4).map(|k| l.sample(p, k, &mut rng).unwrap().point.unwrap()).collect();
+        let pts: Vec<Vec3> =
+            (0..4).map(|k| l.sample(p, k, &mut rng).unwrap().point.unwrap()).collect();
         assert!(pts[0].x < 0.0 && pts[0].z < 0.0 && pts[3].x > 0.0 && pts[3].z > 0.0);
         assert_eq!(l.sample(p, 0, &mut rng).unwrap().li, Rgb::splat(0.25));
     }

@@ -17,7 +17,8 @@ impl Default for Bounds3 {
 
 impl Bounds3 {
     /// The empty box: the identity of [`Bounds3::union`].
-    pub const EMPTY: Bounds3 = Bounds3 { min: Vec3::splat(f32::INFINITY), max: Vec3::splat(f32::NEG_INFINITY) };
+    pub const EMPTY: Bounds3 =
+        Bounds3 { min: Vec3::splat(f32::INFINITY), max: Vec3::splat(f32::NEG_INFINITY) };
 
     /// The box spanned by two corners, in any order.
     pub fn new(a: Vec3, b: Vec3) -> Self {
@@ -101,9 +102,14 @@ impl Bounds3 {
     pub fn hit_interval(&self, origin: Vec3, inv_dir: Vec3, t_max: f32) -> Option<(f32, f32)> {
         let t_lo = (self.min - origin) * inv_dir;
         let t_hi = (self.max - origin) * inv_dir;
-        // min/max of glam ignore NaN from 0 * inf on one side, keeping the other operand
-        let t0 = t_lo.min(t_hi).max_element().max(0.0);
-        let t1 = t_lo.max(t_hi).min_element().min(t_max);
+        // plain comparisons compile to single min/max instructions; a NaN (0 * inf, a ray in
+        // the plane of a face) picks the other operand, which keeps the test conservative
+        let near = |a: f32, b: f32| if a < b { a } else { b };
+        let far = |a: f32, b: f32| if a > b { a } else { b };
+        let t0 =
+            far(far(near(t_lo.x, t_hi.x), near(t_lo.y, t_hi.y)), far(near(t_lo.z, t_hi.z), 0.0));
+        let t1 =
+            near(near(far(t_lo.x, t_hi.x), far(t_lo.y, t_hi.y)), near(far(t_lo.z, t_hi.z), t_max));
         (t0 <= t1).then_some((t0, t1))
     }
 }

@@ -44,7 +44,9 @@ mod tests {
             let f = Frame::from_z(n);
             assert!((f.x.length() - 1.0).abs() < 1e-5);
             assert!((f.y.length() - 1.0).abs() < 1e-5);
-            assert!(f.x.dot(f.y).abs() < 1e-5 && f.x.dot(n).abs() < 1e-5 && f.y.dot(n).abs() < 1e-5);
+            assert!(
+                f.x.dot(f.y).abs() < 1e-5 && f.x.dot(n).abs() < 1e-5 && f.y.dot(n).abs() < 1e-5
+            );
             assert!((f.x.cross(f.y) - n).length() < 1e-5);
         }
     }

@@ -105,11 +105,14 @@ mod tests {
 
     #[test]
     fn rotations_follow_the_right_hand_rule() {
-        let ry = Transform::from_srt(Vec3::ONE, Vec3::new(0.0, FRAC_PI_2, 0.0), Vec3::ZERO).unwrap();
+        let ry =
+            Transform::from_srt(Vec3::ONE, Vec3::new(0.0, FRAC_PI_2, 0.0), Vec3::ZERO).unwrap();
         assert!(close(ry.vector(Vec3::Z), Vec3::X), "+y turns +z towards +x");
-        let rx = Transform::from_srt(Vec3::ONE, Vec3::new(FRAC_PI_2, 0.0, 0.0), Vec3::ZERO).unwrap();
+        let rx =
+            Transform::from_srt(Vec3::ONE, Vec3::new(FRAC_PI_2, 0.0, 0.0), Vec3::ZERO).unwrap();
         assert!(close(rx.vector(Vec3::Y), Vec3::Z), "+x turns +y towards +z");
-        let rz = Transform::from_srt(Vec3::ONE, Vec3::new(0.0, 0.0, FRAC_PI_2), Vec3::ZERO).unwrap();
+        let rz =
+            Transform::from_srt(Vec3::ONE, Vec3::new(0.0, 0.0, FRAC_PI_2), Vec3::ZERO).unwrap();
         assert!(close(rz.vector(Vec3::X), Vec3::Y), "+z turns +x towards +y");
     }
 

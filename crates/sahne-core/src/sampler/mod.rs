@@ -95,14 +95,18 @@ mod tests {
 
     #[test]
     fn same_key_gives_same_stream_and_other_keys_differ() {
-        let a: Vec<u32> = (0..4).map({
-            let mut r = Rng::new(7, 100, 3);
-            move |_| r.next_u32()
-        }).collect();
-        let b: Vec<u32> = (0..4).map({
-            let mut r = Rng::new(7, 100, 3);
-            move |_| r.next_u32()
-        }).collect();
+        let a: Vec<u32> = (0..4)
+            .map({
+                let mut r = Rng::new(7, 100, 3);
+                move |_| r.next_u32()
+            })
+            .collect();
+        let b: Vec<u32> = (0..4)
+            .map({
+                let mut r = Rng::new(7, 100, 3);
+                move |_| r.next_u32()
+            })
+            .collect();
         assert_eq!(a, b);
         assert_ne!(Rng::new(7, 100, 4).next_u32(), a[0]);
         assert_ne!(Rng::new(8, 100, 3).next_u32(), a[0]);

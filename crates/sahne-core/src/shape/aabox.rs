@@ -20,16 +20,20 @@ impl AaBox {
         Bounds3 { min: self.min, max: self.max }
     }
 
-    /// The closest hit in `(0, t_max)`: the entry point, or the exit point from inside.
+    /// The parameters where the ray's line enters and leaves the box, if it meets it.
     #[inline]
-    pub fn intersect(&self, ray: &Ray, inv_dir: Vec3, t_max: f32) -> Option<f32> {
+    pub fn interval(&self, ray: &Ray, inv_dir: Vec3) -> Option<(f32, f32)> {
         let t_lo = (self.min - ray.origin) * inv_dir;
         let t_hi = (self.max - ray.origin) * inv_dir;
         let t0 = t_lo.min(t_hi).max_element();
         let t1 = t_lo.max(t_hi).min_element();
-        if t0 > t1 {
-            return None;
-        }
+        (t0 <= t1).then_some((t0, t1))
+    }
+
+    /// The closest hit in `(0, t_max)`: the entry point, or the exit point from inside.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, inv_dir: Vec3, t_max: f32) -> Option<f32> {
+        let (t0, t1) = self.interval(ray, inv_dir)?;
         if t0 > 0.0 && t0 < t_max {
             Some(t0)
         } else if t1 > 0.0 && t1 < t_max {
@@ -44,7 +48,7 @@ impl AaBox {
         let p = ray.at(t);
         let size = self.max - self.min;
         let rel = (p - self.min) / size; // 0..1 inside the box
-        // distance to each face, relative to the box size, picks the face hit
+                                         // distance to each face, relative to the box size, picks the face hit
         let d_lo = rel;
         let d_hi = Vec3::ONE - rel;
         let mut best = (f32::INFINITY, 0usize, -1.0f32);

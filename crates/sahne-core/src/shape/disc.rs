@@ -1,7 +1,7 @@
 use glam::Vec3;
 
 use super::oriented;
-use super::plane::{plane_t, planar_uv};
+use super::plane::{planar_uv, plane_t};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 

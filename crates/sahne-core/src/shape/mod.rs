@@ -32,6 +32,8 @@ pub struct RayQuery {
     pub ray: Ray,
     /// `1 / ray.dir`, per component.
     pub inv_dir: glam::Vec3,
+    /// `1 / |dir|^2`.
+    pub inv_len2: f32,
     pub(crate) k: [usize; 3],
     pub(crate) shear: glam::Vec3,
 }
@@ -54,8 +56,9 @@ impl RayQuery {
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let shear = glam::Vec3::new(-d[kx] / d[kz], -d[ky] / d[kz], 1.0 / d[kz]);
-        RayQuery { ray, inv_dir: d.recip(), k: [kx, ky, kz], shear }
+        let inv_dir = d.recip();
+        let shear = glam::Vec3::new(-d[kx] * inv_dir[kz], -d[ky] * inv_dir[kz], inv_dir[kz]);
+        RayQuery { ray, inv_dir, inv_len2: 1.0 / d.length_squared(), k: [kx, ky, kz], shear }
     }
 }
 
@@ -93,7 +96,7 @@ impl Shape {
     #[inline]
     pub fn intersect(&self, q: &RayQuery, t_max: f32) -> Option<(f32, Vec2)> {
         match self {
-            Shape::Sphere(s) => s.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Sphere(s) => s.intersect_query(q, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Disc(d) => d.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Plane(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Triangle(t) => t.intersect(q, t_max),
@@ -102,15 +105,43 @@ impl Shape {
         }
     }
 
-    /// The surface interaction at a hit found by [`Shape::intersect`].
-    pub fn interaction(&self, ray: &Ray, t: f32, uv: Vec2, meshes: &[Mesh]) -> SurfaceInteraction {
+    /// How many times the segment `(0, t_max)` of the ray crosses the surface: 0, 1, or 2 for a
+    /// closed shape the segment passes through. The shadow term multiplies one k_t per crossing.
+    #[inline]
+    pub fn crossings(&self, q: &RayQuery, t_max: f32) -> u32 {
+        let inside = |t: f32| (t > 0.0 && t < t_max) as u32;
         match self {
-            Shape::Sphere(s) => s.interaction(ray, t),
+            Shape::Sphere(s) => match s.roots(&q.ray) {
+                sphere::Roots::None => 0,
+                sphere::Roots::One(t) => inside(t),
+                sphere::Roots::Two(a, b) => inside(a) + inside(b),
+            },
+            Shape::AaBox(b) => {
+                b.interval(&q.ray, q.inv_dir).map_or(0, |(t0, t1)| inside(t0) + inside(t1))
+            }
+            Shape::Transformed(t) => t.crossings(&q.ray, t_max),
+            _ => self.intersect(q, t_max).is_some() as u32,
+        }
+    }
+
+    /// The surface interaction at a hit found by [`Shape::intersect`]. Texture coordinates are
+    /// computed only when `want_uv` is set (they cost trigonometry on spheres); otherwise `uv`
+    /// may be zero.
+    pub fn interaction(
+        &self,
+        ray: &Ray,
+        t: f32,
+        uv: Vec2,
+        meshes: &[Mesh],
+        want_uv: bool,
+    ) -> SurfaceInteraction {
+        match self {
+            Shape::Sphere(s) => s.interaction(ray, t, want_uv),
             Shape::Disc(d) => d.interaction(ray, t),
             Shape::Plane(p) => p.interaction(ray, t),
             Shape::Triangle(tri) => tri.interaction(ray, t, uv, meshes),
             Shape::AaBox(b) => b.interaction(ray, t),
-            Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes),
+            Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
         }
     }
 }

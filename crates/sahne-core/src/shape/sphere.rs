@@ -1,6 +1,7 @@
 use glam::{Vec2, Vec3};
 
 use super::oriented;
+use super::RayQuery;
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -68,13 +69,42 @@ impl Sphere {
         }
     }
 
-    /// The surface interaction at parameter `t`.
-    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
+    /// The closest root in `(0, t_max)` for a prepared ray: as [`Sphere::intersect`], with an
+    /// early exit when the ray starts outside and points away, and the ray's `1 / |dir|^2`
+    /// computed once for all the spheres it meets.
+    #[inline]
+    pub fn intersect_query(&self, q: &RayQuery, t_max: f32) -> Option<f32> {
+        let f = q.ray.origin - self.center;
+        let d = q.ray.dir;
+        let b = -f.dot(d);
+        let r2 = self.radius * self.radius;
+        let c = f.dot(f) - r2;
+        if c > 0.0 && b <= 0.0 {
+            return None;
+        }
+        let l = f + (b * q.inv_len2) * d;
+        let a = d.dot(d);
+        let disc = a * (r2 - l.dot(l));
+        if disc < 0.0 {
+            return None;
+        }
+        let q = b + disc.sqrt().copysign(b);
+        let (t0, t1) = (c / q, q * (1.0 / a));
+        let (t0, t1) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+        if t0 > 0.0 && t0 < t_max {
+            Some(t0)
+        } else {
+            (t1 > 0.0 && t1 < t_max).then_some(t1)
+        }
+    }
+
+    /// The surface interaction at parameter `t`; (u, v) only when `want_uv`.
+    pub fn interaction(&self, ray: &Ray, t: f32, want_uv: bool) -> SurfaceInteraction {
         let p = ray.at(t);
         let n = ((p - self.center) / self.radius).normalize();
         // project onto the sphere: the hit point is then exact to the last bits
         let p = self.center + n * self.radius;
-        oriented(ray, p, n, n, sphere_uv(n))
+        oriented(ray, p, n, n, if want_uv { sphere_uv(n) } else { Vec2::ZERO })
     }
 }
 
@@ -136,7 +166,7 @@ mod tests {
     fn ray_from_inside_sphere_hits_far_side() {
         let r = Ray::new(Vec3::ZERO, Vec3::X);
         assert_eq!(unit_sphere().intersect(&r, f32::INFINITY), Some(1.0));
-        let si = unit_sphere().interaction(&r, 1.0);
+        let si = unit_sphere().interaction(&r, 1.0, true);
         assert!(!si.front_face);
         assert_eq!(si.ng, Vec3::X);
     }
@@ -189,7 +219,8 @@ mod tests {
             let ray = Ray::new(c + a * (f * r), w);
             let t = s.intersect(&ray, f32::INFINITY);
             prop_assert!(t.is_some());
-            prop_assert!(!s.interaction(&ray, t.unwrap()).front_face);
+            prop_assert!(!s.interaction(&ray, t.unwrap(), false).front_face);
+            prop_assert_eq!(s.intersect_query(&RayQuery::new(ray), f32::INFINITY), t);
         }
     }
 }

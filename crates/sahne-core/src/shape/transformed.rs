@@ -38,13 +38,31 @@ impl Transformed {
         self.shape.intersect(&RayQuery::new(self.object_ray(ray)), t_max)
     }
 
+    /// Crossings of the segment `(0, t_max)` with the surface.
+    pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
+        self.shape.crossings(&RayQuery::new(self.object_ray(ray)), t_max)
+    }
+
     /// The surface interaction, mapped back to world space.
-    pub fn interaction(&self, ray: &Ray, t: f32, uv: Vec2, meshes: &[Mesh]) -> SurfaceInteraction {
-        let local = self.shape.interaction(&self.object_ray(ray), t, uv, meshes);
+    pub fn interaction(
+        &self,
+        ray: &Ray,
+        t: f32,
+        uv: Vec2,
+        meshes: &[Mesh],
+        want_uv: bool,
+    ) -> SurfaceInteraction {
+        let local = self.shape.interaction(&self.object_ray(ray), t, uv, meshes, want_uv);
         let w = &self.world_from_object;
         let ng = w.normal(local.ng).normalize();
         let ns = w.normal(local.ns).normalize();
-        SurfaceInteraction { p: w.point(local.p), ng, ns, uv: local.uv, front_face: ray.dir.dot(ng) < 0.0 }
+        SurfaceInteraction {
+            p: w.point(local.p),
+            ng,
+            ns,
+            uv: local.uv,
+            front_face: ray.dir.dot(ng) < 0.0,
+        }
     }
 }
 
@@ -76,7 +94,7 @@ mod tests {
                 if let (Some((tw, _)), Some((tl, _))) = (world, local) {
                     prop_assert!((tw - tl).abs() < 1e-4 * tw.max(1.0));
                     // the hit point lies on the transformed surface
-                    let si = t.interaction(&ray, tw, Vec2::ZERO, &[]);
+                    let si = t.interaction(&ray, tw, Vec2::ZERO, &[], true);
                     prop_assert!((si.p - ray.at(tw)).length() < 1e-3 * tw.max(1.0));
                     prop_assert!(t.bounds().unwrap().contains(si.p.clamp(si.p - 1e-3, si.p + 1e-3)) ||
                         (t.bounds().unwrap().min - 1e-3).cmple(si.p).all() && (t.bounds().unwrap().max + 1e-3).cmpge(si.p).all());

@@ -59,7 +59,8 @@ impl Triangle {
         let mut v = ax * cy - ay * cx;
         let mut w = bx * ay - by * ax;
         if u == 0.0 || v == 0.0 || w == 0.0 {
-            let f = |p: f32, q: f32, r: f32, s: f32| (p as f64 * q as f64 - r as f64 * s as f64) as f32;
+            let f =
+                |p: f32, q: f32, r: f32, s: f32| (p as f64 * q as f64 - r as f64 * s as f64) as f32;
             u = f(cx, by, cy, bx);
             v = f(ax, cy, ay, cx);
             w = f(bx, ay, by, ax);
@@ -86,7 +87,13 @@ impl Triangle {
     }
 
     /// The surface interaction at a hit with barycentrics `bary` = (b1, b2).
-    pub fn interaction(&self, ray: &Ray, _t: f32, bary: Vec2, meshes: &[Mesh]) -> SurfaceInteraction {
+    pub fn interaction(
+        &self,
+        ray: &Ray,
+        _t: f32,
+        bary: Vec2,
+        meshes: &[Mesh],
+    ) -> SurfaceInteraction {
         let [p0, p1, p2] = self.p;
         let b0 = 1.0 - bary.x - bary.y;
         let p = b0 * p0 + bary.x * p1 + bary.y * p2;
@@ -97,7 +104,9 @@ impl Triangle {
             if let Some(&[i0, i1, i2]) = mesh.indices.get(self.index as usize) {
                 let (i0, i1, i2) = (i0 as usize, i1 as usize, i2 as usize);
                 if !mesh.normals.is_empty() {
-                    let n = b0 * mesh.normals[i0] + bary.x * mesh.normals[i1] + bary.y * mesh.normals[i2];
+                    let n = b0 * mesh.normals[i0]
+                        + bary.x * mesh.normals[i1]
+                        + bary.y * mesh.normals[i2];
                     if let Some(n) = n.try_normalize() {
                         ns = n;
                         // the vertex normals say where the outside is

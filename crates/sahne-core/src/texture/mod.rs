@@ -36,6 +36,11 @@ pub enum Texture {
 }
 
 impl Texture {
+    /// True when [`Texture::eval`] reads the texture coordinates.
+    pub fn needs_uv(&self) -> bool {
+        matches!(self, Texture::Image { .. })
+    }
+
     /// The colour at world point `p` with texture coordinates `uv`.
     #[inline]
     pub fn eval(&self, p: Vec3, uv: Vec2) -> Rgb {
@@ -87,7 +92,11 @@ mod tests {
 
     #[test]
     fn image_lookup_wraps_and_flips_v() {
-        let img = Image::from_pixels(2, 2, vec![Rgb::WHITE, Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.25)]);
+        let img = Image::from_pixels(
+            2,
+            2,
+            vec![Rgb::WHITE, Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.25)],
+        );
         let t = Texture::Image { image: Arc::new(img), scale: Vec2::ONE };
         // top-left texel is at v near 1
         assert_eq!(t.eval(Vec3::ZERO, Vec2::new(0.25, 0.75)), Rgb::WHITE);

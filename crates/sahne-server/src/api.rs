@@ -1,0 +1,223 @@
+//! `POST /api/render` (a scene in, an image out) and `POST /api/check` (a scene in, its
+//! problems or a summary out).
+
+use std::sync::Arc;
+use std::time::Instant;
+
+use axum::extract::{Query, Request, State};
+use axum::http::{header, HeaderMap, HeaderValue};
+use axum::response::{IntoResponse, Response};
+use axum::Json;
+use serde_json::{json, Value};
+
+use sahne_core::render::{render, RenderStats};
+use sahne_core::scene::Scene;
+
+use crate::error::{problem_json, ApiError};
+use crate::input::read_scene;
+use crate::prepare::{limit_problems, prepare, RenderQuery};
+use crate::AppState;
+
+/// The image formats `/api/render` answers with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ImageKind {
+    Png,
+    Exr,
+}
+
+impl ImageKind {
+    fn media_type(self) -> &'static str {
+        match self {
+            ImageKind::Png => "image/png",
+            ImageKind::Exr => "image/x-exr",
+        }
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            ImageKind::Png => "png",
+            ImageKind::Exr => "exr",
+        }
+    }
+
+    /// `format=` wins; else `Accept` asking for EXR; else PNG.
+    fn choose(query: Option<&str>, headers: &HeaderMap) -> Result<ImageKind, ApiError> {
+        match query.map(str::to_ascii_lowercase).as_deref() {
+            Some("png") => return Ok(ImageKind::Png),
+            Some("exr") => return Ok(ImageKind::Exr),
+            Some(other) => {
+                return Err(ApiError::bad_request(
+                    "bad_query",
+                    format!("format `{other}` is not one of `png`, `exr`"),
+                ))
+            }
+            None => {}
+        }
+        let accept = headers.get(header::ACCEPT).and_then(|v| v.to_str().ok()).unwrap_or("");
+        let wants_exr = accept.split(',').any(|m| {
+            let m = m.split(';').next().unwrap_or("").trim().to_ascii_lowercase();
+            m == "image/x-exr" || m == "image/exr" || m == "image/aces"
+        });
+        Ok(if wants_exr { ImageKind::Exr } else { ImageKind::Png })
+    }
+}
+
+/// The query string, parsed; its errors answer 400.
+pub(crate) fn query(req: &Request) -> Result<RenderQuery, ApiError> {
+    Query::<RenderQuery>::try_from_uri(req.uri())
+        .map(|q| q.0)
+        .map_err(|e| ApiError::bad_request("bad_query", e.body_text()))
+}
+
+/// `POST /api/render`.
+pub(crate) async fn render_handler(State(state): State<Arc<AppState>>, req: Request) -> Response {
+    match render_image(state, req).await {
+        Ok(res) => res,
+        Err(e) => e.into_response(),
+    }
+}
+
+async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, ApiError> {
+    let q = query(&req)?;
+    let kind = ImageKind::choose(q.format.as_deref(), req.headers())?;
+    let input = read_scene(req, state.limits.max_request_bytes).await?;
+    let ticket = state.engine.admit()?;
+    let limits = state.limits.clone();
+    let started = Instant::now();
+    let (bytes, stats) =
+        state
+            .engine
+            .run(ticket, move |cancel| {
+                let desc = match prepare(&input, &q, &limits) {
+                    Ok(d) => d,
+                    Err(e) => return Some(Err(e)),
+                };
+                let built = match sahne_scene::build(desc, &input.assets, &input.file) {
+                    Ok(b) => b,
+                    Err(e) => return Some(Err(ApiError::scene(&e))),
+                };
+                let (image, stats) =
+                    render(&built.scene, &built.integrator, &built.settings, cancel, &|_| {})?;
+                let encoded = match kind {
+                    ImageKind::Png => sahne_io::encode_png(&image),
+                    ImageKind::Exr => sahne_io::encode_exr(&image),
+                };
+                Some(encoded.map(|b| (b, stats)).map_err(|e| {
+                    ApiError::internal(&format!("encoding a rendered image failed: {e}"))
+                }))
+            })
+            .await??;
+    Ok(image_response(kind, bytes, stats, started))
+}
+
+fn image_response(
+    kind: ImageKind,
+    bytes: Vec<u8>,
+    stats: RenderStats,
+    started: Instant,
+) -> Response {
+    let mut res = bytes.into_response();
+    let h = res.headers_mut();
+    h.insert(header::CONTENT_TYPE, HeaderValue::from_static(kind.media_type()));
+    h.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+    let disposition = format!("inline; filename=\"render.{}\"", kind.extension());
+    if let Ok(v) = HeaderValue::from_str(&disposition) {
+        h.insert(header::CONTENT_DISPOSITION, v);
+    }
+    h.insert("x-sahne-rays", HeaderValue::from(stats.rays));
+    h.insert("x-sahne-tiles", HeaderValue::from(stats.tiles as u64));
+    h.insert("x-sahne-millis", HeaderValue::from(started.elapsed().as_millis() as u64));
+    res
+}
+
+/// `POST /api/check`: 200 with `ok: true` and a summary, or `ok: false` and every problem.
+/// Errors of the request itself (media type, size, a full server) answer as everywhere else.
+pub(crate) async fn check_handler(State(state): State<Arc<AppState>>, req: Request) -> Response {
+    match check(state, req).await {
+        Ok(v) => Json(v).into_response(),
+        Err(e) => e.into_response(),
+    }
+}
+
+async fn check(state: Arc<AppState>, req: Request) -> Result<Value, ApiError> {
+    let q = query(&req)?;
+    let input = read_scene(req, state.limits.max_request_bytes).await?;
+    let ticket = state.engine.admit()?;
+    let limits = state.limits.clone();
+    state
+        .engine
+        .run(ticket, move |_cancel| {
+            // limits are reported as warnings here, not as failures: the scene itself is fine
+            let unlimited = crate::config::Limits {
+                max_pixels: u64::MAX,
+                max_side: u32::MAX,
+                max_samples: u32::MAX,
+                max_depth: u32::MAX,
+                ..limits.clone()
+            };
+            let desc = match prepare(&input, &q, &unlimited) {
+                Ok(d) => d,
+                Err(e) if e.status().is_client_error() => return Some(Ok(not_ok(&e))),
+                Err(e) => return Some(Err(e)),
+            };
+            let warnings: Vec<Value> =
+                limit_problems(&desc, &limits).iter().map(|e| e.body()["error"].clone()).collect();
+            let r = desc.render.clone();
+            Some(Ok(match sahne_scene::build(desc, &input.assets, &input.file) {
+                Ok(built) => {
+                    let mut summary = summary(&built.scene);
+                    summary["width"] = r.width.into();
+                    summary["height"] = r.height.into();
+                    summary["samples"] = r.samples.into();
+                    summary["max_depth"] = r.max_depth.into();
+                    summary["assets"] = input.assets.names().into();
+                    json!({ "ok": true, "summary": summary, "warnings": warnings })
+                }
+                Err(e) => {
+                    let errors: Vec<Value> = e.problems.iter().map(problem_json).collect();
+                    json!({ "ok": false, "errors": errors, "text": e.to_string() })
+                }
+            }))
+        })
+        .await?
+}
+
+/// `ok: false` for a scene refused before building (parse errors, a path outside the folder).
+fn not_ok(e: &ApiError) -> Value {
+    let body = e.body();
+    let errors = match body.get("errors") {
+        Some(list) => list.clone(),
+        None => {
+            let err = &body["error"];
+            json!([{
+                "message": err["message"],
+                "path": err.get("path").cloned().unwrap_or(Value::Null),
+                "line": err.get("line").cloned().unwrap_or(Value::Null),
+                "column": err.get("column").cloned().unwrap_or(Value::Null),
+            }])
+        }
+    };
+    let text = body["error"].get("text").cloned().unwrap_or(body["error"]["message"].clone());
+    json!({ "ok": false, "errors": errors, "text": text })
+}
+
+/// What a built scene holds: counts and world bounds (`null` when nothing is bounded).
+fn summary(scene: &Scene) -> Value {
+    let objects = scene.objects();
+    let triangles: usize = objects.iter().map(|o| o.triangles).sum();
+    let b = scene.bounds();
+    let bounds = if b.is_empty() {
+        Value::Null
+    } else {
+        json!({ "min": [b.min.x, b.min.y, b.min.z], "max": [b.max.x, b.max.y, b.max.z] })
+    };
+    json!({
+        "objects": objects.len(),
+        "triangles": triangles,
+        "primitives": scene.primitive_count(),
+        "planes": scene.unbounded_count(),
+        "lights": scene.lights().len(),
+        "materials": scene.materials().len(),
+        "bounds": bounds,
+    })
+}

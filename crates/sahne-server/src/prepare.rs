@@ -1,0 +1,196 @@
+//! From a sent scene to a description ready to build: parse it, apply the query's overrides,
+//! check the server's limits, and refuse file paths that leave the scene's folder. Runs on the
+//! render pool (parsing a large document is CPU work).
+
+use serde::Deserialize;
+use serde_json::Value;
+
+use sahne_scene::{Format, SceneDesc};
+
+use crate::config::Limits;
+use crate::error::ApiError;
+use crate::input::{relative_path, SceneInput};
+
+/// What the query string of `/api/render`, `/api/render/stream` and `/api/check` may say.
+/// Unknown keys are refused, so a misspelt `sample=` does not pass unnoticed.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RenderQuery {
+    /// Overrides `render.width`.
+    pub width: Option<u32>,
+    /// Overrides `render.height`.
+    pub height: Option<u32>,
+    /// Overrides `render.samples`.
+    pub samples: Option<u32>,
+    /// Overrides `render.seed`.
+    pub seed: Option<u64>,
+    /// `png` or `exr` (only for `/api/render`).
+    pub format: Option<String>,
+}
+
+/// Parses the scene and applies `query`; `Err` is the answer to give.
+pub(crate) fn prepare(
+    input: &SceneInput,
+    query: &RenderQuery,
+    limits: &Limits,
+) -> Result<SceneDesc, ApiError> {
+    // paths first: a traversal is named as such, whatever else is wrong with the scene
+    check_paths(&input.text, input.format, &input.file)?;
+    let mut desc = sahne_scene::parse(&input.text, input.format, &input.file)
+        .map_err(|e| ApiError::scene(&e))?;
+    apply_overrides(&mut desc, query)?;
+    check_limits(&desc, limits)?;
+    Ok(desc)
+}
+
+fn apply_overrides(desc: &mut SceneDesc, q: &RenderQuery) -> Result<(), ApiError> {
+    for (name, value) in [("width", q.width), ("height", q.height), ("samples", q.samples)] {
+        if value == Some(0) {
+            return Err(ApiError::bad_request("bad_query", format!("`{name}` must be at least 1")));
+        }
+    }
+    let r = &mut desc.render;
+    r.width = q.width.unwrap_or(r.width);
+    r.height = q.height.unwrap_or(r.height);
+    r.samples = q.samples.unwrap_or(r.samples);
+    r.seed = q.seed.unwrap_or(r.seed);
+    Ok(())
+}
+
+/// The limits that apply before rendering: 422 for the first one passed.
+pub(crate) fn check_limits(desc: &SceneDesc, limits: &Limits) -> Result<(), ApiError> {
+    limit_problems(desc, limits).into_iter().next().map_or(Ok(()), Err)
+}
+
+/// Every limit that `desc` passes, as 422 answers.
+pub(crate) fn limit_problems(desc: &SceneDesc, limits: &Limits) -> Vec<ApiError> {
+    let r = &desc.render;
+    let mut out = Vec::new();
+    let pixels = r.width as u64 * r.height as u64;
+    // the query's overrides come after the parser's own check of the size, so repeat it here
+    let max_side = limits.max_side.min(sahne_scene::MAX_IMAGE_SIDE);
+    if r.width > max_side || r.height > max_side || pixels > limits.max_pixels {
+        out.push(
+            ApiError::limit(
+                "too_many_pixels",
+                format!(
+                    "{}x{} pixels is more than this server renders (at most {} pixels, and {} \
+                     on a side)",
+                    r.width, r.height, limits.max_pixels, max_side
+                ),
+            )
+            .with("limit", limits.max_pixels)
+            .with("requested", pixels),
+        );
+    }
+    if r.samples > limits.max_samples {
+        out.push(
+            ApiError::limit(
+                "too_many_samples",
+                format!(
+                    "{} samples per pixel is more than this server renders (at most {})",
+                    r.samples, limits.max_samples
+                ),
+            )
+            .with("limit", limits.max_samples)
+            .with("requested", r.samples),
+        );
+    }
+    if r.max_depth > limits.max_depth {
+        out.push(
+            ApiError::limit(
+                "too_deep",
+                format!(
+                    "render.max_depth = {} is deeper than this server renders (at most {})",
+                    r.max_depth, limits.max_depth
+                ),
+            )
+            .with("limit", limits.max_depth)
+            .with("requested", r.max_depth),
+        );
+    }
+    out
+}
+
+/// Refuses every `file` in the document that is absolute or leaves the scene's folder, naming
+/// its key path and position: the server never reads its own files for a scene, and says so
+/// clearly. Reads the document loosely (any keys), so the check does not depend on the rest of
+/// the scene being valid; a document that does not even parse is left to the parser's message.
+fn check_paths(text: &str, format: Format, file: &str) -> Result<(), ApiError> {
+    let tree: Option<Value> = match format {
+        Format::Toml => toml::from_str(text).ok(),
+        Format::Json => serde_json::from_str(text).ok(),
+    };
+    let Some(tree) = tree else { return Ok(()) };
+    let mut bad = Vec::new();
+    walk(&tree, String::new(), &mut bad);
+    let Some((path, value, why)) = bad.into_iter().next() else { return Ok(()) };
+    let message = format!(
+        "`{value}` {why}: a scene sent to the server can only use the files sent with it, by \
+         paths relative to the scene's folder and inside it"
+    );
+    let (line, column) = match position_of(text, &value) {
+        Some((l, c)) => (Value::from(l), Value::from(c)),
+        None => (Value::Null, Value::Null),
+    };
+    let where_ = match (line.as_u64(), column.as_u64()) {
+        (Some(l), Some(c)) => format!("{file}:{l}:{c}"),
+        _ => file.to_string(),
+    };
+    Err(ApiError::bad_request("path_outside", message.clone())
+        .with("path", path.clone())
+        .with("line", line)
+        .with("column", column)
+        .with("text", format!("{where_}: {path}: {message}")))
+}
+
+/// Line and column of the first quoted occurrence of `value` (where its string starts).
+fn position_of(text: &str, value: &str) -> Option<(u32, u32)> {
+    let offset = ['"', '\'']
+        .iter()
+        .find_map(|q| text.find(&format!("{q}{value}{q}")))
+        .or_else(|| text.find(value))?;
+    Some(sahne_scene::line_col(text, offset))
+}
+
+fn walk(v: &Value, at: String, bad: &mut Vec<(String, String, &'static str)>) {
+    match v {
+        Value::Object(map) => {
+            for (k, child) in map {
+                let here = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
+                match child {
+                    Value::String(s) if k == "file" => {
+                        if let Err(why) = relative_path(s) {
+                            bad.push((here, s.clone(), why));
+                        }
+                    }
+                    _ => walk(child, here, bad),
+                }
+            }
+        }
+        Value::Array(items) => {
+            for (i, child) in items.iter().enumerate() {
+                walk(child, format!("{at}[{i}]"), bad);
+            }
+        }
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn walk_names_the_key_path_of_a_file_that_leaves_the_folder() {
+        let tree = serde_json::json!({
+            "objects": [{ "type": "sphere" }, { "type": "mesh", "file": "../../etc/passwd" }],
+            "materials": { "wood": { "color": { "type": "image", "file": "ok/wood.png" } } },
+        });
+        let mut bad = Vec::new();
+        walk(&tree, String::new(), &mut bad);
+        assert_eq!(bad.len(), 1);
+        assert_eq!(bad[0].0, "objects[1].file");
+        assert_eq!(bad[0].1, "../../etc/passwd");
+    }
+}

@@ -1,0 +1,8 @@
+//! End-to-end tests of the render server: a real server on 127.0.0.1 (port 0), real HTTP.
+
+mod errors;
+mod load;
+mod render;
+mod stream;
+mod util;
+mod web;

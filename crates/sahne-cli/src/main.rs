@@ -6,6 +6,7 @@ mod input;
 mod progress;
 mod raytree;
 mod render;
+mod serve;
 
 use std::process::ExitCode;
 
@@ -60,6 +61,9 @@ enum Command {
         after_help = "Examples:\n  sahne raytree scenes/paper.toml --pixel 400,300\n  sahne raytree scenes/paper.toml --pixel 400,300 --samples 1 --json"
     )]
     Raytree(raytree::RaytreeArgs),
+    /// Serve the web app (viewer and editor) and the HTTP render API.
+    #[command(after_help = "Examples:\n  sahne serve\n  sahne serve --addr 127.0.0.1:9000 --threads 2 --max-samples 256")]
+    Serve(serve::ServeArgs),
 }
 
 fn main() -> ExitCode {
@@ -68,6 +72,7 @@ fn main() -> ExitCode {
         Command::Render(a) => render::run(a),
         Command::Check(a) => check::run(a),
         Command::Raytree(a) => raytree::run(a),
+        Command::Serve(a) => serve::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

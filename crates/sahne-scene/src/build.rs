@@ -95,6 +95,7 @@ impl Builder<'_> {
             transparency: m.transparency as f32,
             ior: m.ior as f32,
             emission: rgb(&m.emission),
+            metallic: m.metallic as f32,
         }
     }
 }
@@ -188,6 +189,7 @@ pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<
                         u.iter().map(|u| Vec2::new(u[0] as f32, u[1] as f32)).collect()
                     }),
                     indices: vec![[0, 1, 2]],
+                    colors: Vec::new(),
                 };
                 let p = tr.vertices.map(|v| t.point(v3(&v)));
                 prims.push(Primitive {
@@ -229,6 +231,7 @@ pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<
                                 .map(|&n| t.normal(n).normalize_or_zero())
                                 .collect(),
                             uvs: data.uvs,
+                            colors: Vec::new(),
                             indices: if shading { data.indices } else { Vec::new() },
                         });
                     }

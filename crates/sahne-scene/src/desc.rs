@@ -145,6 +145,14 @@ pub struct MaterialDesc {
     pub ior: f64,
     /// Light the surface gives off, default black (seen directly; used by "path").
     pub emission: ColorDesc,
+    /// An addition to the format: how metallic the surface is, in [0, 1], default 0. Highlights
+    /// and reflections of a metal take the surface colour (`lerp(white, C, metallic)`).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub metallic: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
 }
 
 impl Default for MaterialDesc {
@@ -159,6 +167,7 @@ impl Default for MaterialDesc {
             transparency: 0.0,
             ior: 1.0,
             emission: d_black(),
+            metallic: 0.0,
         }
     }
 }

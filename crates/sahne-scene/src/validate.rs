@@ -190,6 +190,9 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         p.non_negative(path, key, v);
     }
     p.positive(path, "ior", m.ior);
+    if p.finite(path, "metallic", m.metallic) && !(0.0..=1.0).contains(&m.metallic) {
+        p.add(path.key("metallic"), format!("must be between 0 and 1, found {}", m.metallic));
+    }
     p.color(path, "emission", &m.emission);
 }
 

@@ -86,4 +86,7 @@ pub struct SurfaceInteraction {
     pub uv: Vec2,
     /// True when the ray arrived on the side that `ng` points to (from outside).
     pub front_face: bool,
+    /// A colour the surface's own vertices give, multiplying the material's colour (meshes with
+    /// vertex colours; white elsewhere).
+    pub vertex_color: crate::math::Rgb,
 }

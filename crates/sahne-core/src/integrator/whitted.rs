@@ -74,7 +74,8 @@ impl Whitted {
         let m = c.scene.material_of(hit.prim);
         let si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
-        let color = m.color.eval(si.p, si.uv);
+        let color = m.color.eval(si.p, si.uv) * si.vertex_color;
+        let tint = m.reflection_tint(color);
         let mut total = m.emission + c.scene.ambient() * color * m.ambient;
         if let Some(t) = c.tree.as_deref_mut() {
             let mut node = empty_node(kind, depth, ray, weight);
@@ -87,7 +88,7 @@ impl Whitted {
         self.direct(c, &si, n, -ray.dir, depth, &color, m, &mut total);
         if m.reflection > 0.0 && depth < self.max_depth {
             let r = reflect(ray.dir, n);
-            let w = Rgb::splat(m.reflection);
+            let w = tint * m.reflection;
             total += self.trace(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
         }
         if m.transparency > 0.0 && depth < self.max_depth {
@@ -119,6 +120,7 @@ impl Whitted {
         m: &crate::material::Material,
         total: &mut Rgb,
     ) {
+        let tint = m.reflection_tint(*color);
         for (li, light) in c.scene.lights().iter().enumerate() {
             for k in 0..light.sample_count() {
                 let Some(ls) = light.sample(si.p, k, c.rng) else { continue };
@@ -131,7 +133,7 @@ impl Whitted {
                     let r = 2.0 * ndl * n - ls.wi;
                     let rv = r.dot(v);
                     if rv > 0.0 {
-                        local += Rgb::splat(m.specular * rv.powf(m.shininess));
+                        local += tint * (m.specular * rv.powf(m.shininess));
                     }
                 }
                 let unshadowed = ls.li * local;

@@ -25,6 +25,22 @@ pub struct Material {
     pub ior: f32,
     /// Light the surface gives off.
     pub emission: Rgb,
+    /// How metallic the surface is, in [0, 1] (an addition to the format): a metal's highlight
+    /// and mirror reflection take the surface colour, `lerp(white, C, metallic)`, as light
+    /// reflected by gold or copper does.
+    pub metallic: f32,
+}
+
+impl Material {
+    /// The tint of highlights and reflections for surface colour `c`.
+    #[inline]
+    pub fn reflection_tint(&self, c: Rgb) -> Rgb {
+        if self.metallic == 0.0 {
+            Rgb::WHITE
+        } else {
+            Rgb::WHITE * (1.0 - self.metallic) + c * self.metallic
+        }
+    }
 }
 
 impl Default for Material {
@@ -39,6 +55,7 @@ impl Default for Material {
             transparency: 0.0,
             ior: 1.0,
             emission: Rgb::BLACK,
+            metallic: 0.0,
         }
     }
 }

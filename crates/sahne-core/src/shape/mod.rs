@@ -155,7 +155,14 @@ pub(crate) fn oriented(
     ns: glam::Vec3,
     uv: Vec2,
 ) -> SurfaceInteraction {
-    SurfaceInteraction { p, ng, ns, uv, front_face: ray.dir.dot(ng) < 0.0 }
+    SurfaceInteraction {
+        p,
+        ng,
+        ns,
+        uv,
+        front_face: ray.dir.dot(ng) < 0.0,
+        vertex_color: crate::math::Rgb::WHITE,
+    }
 }
 
 #[cfg(test)]

@@ -22,13 +22,25 @@ impl Sphere {
         Bounds3::new(self.center - Vec3::splat(self.radius), self.center + Vec3::splat(self.radius))
     }
 
-    /// The roots of |o + t d - c|^2 = r^2 in increasing order: none (the ray misses), one (it
-    /// touches), or two. This is the paper's quadratic, solved in the numerically robust form of
-    /// Haines et al., "Precision Improvements for Ray/Sphere Intersection", Ray Tracing Gems
-    /// ch. 7: the discriminant comes from the distance of the line to the centre, and the
-    /// smaller root from `c / q`, which avoids cancellation.
+    /// The roots of |o + t d - c|^2 = r^2 that may lie ahead of the ray's origin, in increasing
+    /// order: none (the ray misses, or starts outside and points away), one (it touches), or two
+    /// (see [`Sphere::all_roots`]).
     #[inline]
     pub fn roots(&self, ray: &Ray) -> Roots {
+        let f = ray.origin - self.center;
+        if f.dot(f) > self.radius * self.radius && f.dot(ray.dir) >= 0.0 {
+            return Roots::None;
+        }
+        self.all_roots(ray)
+    }
+
+    /// All real roots of |o + t d - c|^2 = r^2 in increasing order, also those behind the
+    /// origin: none (the line misses), one (it touches), or two. This is the paper's quadratic,
+    /// solved in the numerically robust form of Haines et al., "Precision Improvements for
+    /// Ray/Sphere Intersection", Ray Tracing Gems ch. 7: the discriminant comes from the distance
+    /// of the line to the centre, and the smaller root from `c / q`, which avoids cancellation.
+    #[inline]
+    pub fn all_roots(&self, ray: &Ray) -> Roots {
         let f = ray.origin - self.center;
         let d = ray.dir;
         let a = d.dot(d);
@@ -88,8 +100,9 @@ impl Sphere {
         if disc < 0.0 {
             return None;
         }
+        let q_inv_len2 = q.inv_len2;
         let q = b + disc.sqrt().copysign(b);
-        let (t0, t1) = (c / q, q * (1.0 / a));
+        let (t0, t1) = (c / q, q * q_inv_len2);
         let (t0, t1) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
         if t0 > 0.0 && t0 < t_max {
             Some(t0)
@@ -101,7 +114,7 @@ impl Sphere {
     /// The surface interaction at parameter `t`; (u, v) only when `want_uv`.
     pub fn interaction(&self, ray: &Ray, t: f32, want_uv: bool) -> SurfaceInteraction {
         let p = ray.at(t);
-        let n = ((p - self.center) / self.radius).normalize();
+        let n = (p - self.center).normalize();
         // project onto the sphere: the hit point is then exact to the last bits
         let p = self.center + n * self.radius;
         oriented(ray, p, n, n, if want_uv { sphere_uv(n) } else { Vec2::ZERO })
@@ -220,7 +233,8 @@ mod tests {
             let t = s.intersect(&ray, f32::INFINITY);
             prop_assert!(t.is_some());
             prop_assert!(!s.interaction(&ray, t.unwrap(), false).front_face);
-            prop_assert_eq!(s.intersect_query(&RayQuery::new(ray), f32::INFINITY), t);
+            let tq = s.intersect_query(&RayQuery::new(ray), f32::INFINITY).unwrap();
+            prop_assert!((tq - t.unwrap()).abs() <= 1e-5 * tq.max(1.0));
         }
     }
 }

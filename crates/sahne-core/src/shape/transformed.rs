@@ -62,6 +62,7 @@ impl Transformed {
             ns,
             uv: local.uv,
             front_face: ray.dir.dot(ng) < 0.0,
+            vertex_color: local.vertex_color,
         }
     }
 }

@@ -4,15 +4,17 @@ use super::{oriented, RayQuery};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
-/// Shading data of a triangle mesh: per-corner normals and texture coordinates, indexed per
-/// triangle. Positions live in the [`Triangle`]s themselves. Empty `normals` means flat shading,
-/// empty `uvs` means barycentric texture coordinates.
+/// Shading data of a triangle mesh: per-corner normals, texture coordinates and colours, indexed
+/// per triangle. Positions live in the [`Triangle`]s themselves. Empty `normals` means flat
+/// shading, empty `uvs` barycentric texture coordinates, empty `colors` white.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     /// World-space vertex normals (unit).
     pub normals: Vec<Vec3>,
     /// Vertex texture coordinates.
     pub uvs: Vec<Vec2>,
+    /// Vertex colours (linear RGB), multiplying the material's colour; or empty.
+    pub colors: Vec<crate::math::Rgb>,
     /// For each triangle, the indices of its three corners into `normals` and `uvs`.
     pub indices: Vec<[u32; 3]>,
 }
@@ -100,6 +102,7 @@ impl Triangle {
         let mut ng = (p1 - p0).cross(p2 - p0).normalize();
         let mut ns = ng;
         let mut uv = bary;
+        let mut vertex_color = crate::math::Rgb::WHITE;
         if let Some(mesh) = meshes.get(self.mesh as usize) {
             if let Some(&[i0, i1, i2]) = mesh.indices.get(self.index as usize) {
                 let (i0, i1, i2) = (i0 as usize, i1 as usize, i2 as usize);
@@ -118,9 +121,13 @@ impl Triangle {
                 if !mesh.uvs.is_empty() {
                     uv = b0 * mesh.uvs[i0] + bary.x * mesh.uvs[i1] + bary.y * mesh.uvs[i2];
                 }
+                if !mesh.colors.is_empty() {
+                    vertex_color =
+                        mesh.colors[i0] * b0 + mesh.colors[i1] * bary.x + mesh.colors[i2] * bary.y;
+                }
             }
         }
-        oriented(ray, p, ng, ns, uv)
+        SurfaceInteraction { vertex_color, ..oriented(ray, p, ng, ns, uv) }
     }
 }
 

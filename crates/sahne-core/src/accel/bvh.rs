@@ -468,6 +468,56 @@ mod tests {
         }
     }
 
+    /// A closed UV sphere of triangles around the origin.
+    fn tessellated_sphere(n: usize) -> (Vec<Shape>, Vec<Vec3>) {
+        let mut verts = Vec::new();
+        for i in 0..=n {
+            let theta = std::f32::consts::PI * i as f32 / n as f32;
+            for j in 0..2 * n {
+                let phi = std::f32::consts::PI * j as f32 / n as f32;
+                verts.push(Vec3::new(
+                    theta.sin() * phi.cos(),
+                    theta.cos(),
+                    theta.sin() * phi.sin(),
+                ));
+            }
+        }
+        let at = |i: usize, j: usize| verts[i * 2 * n + j % (2 * n)];
+        let mut tris = Vec::new();
+        for i in 0..n {
+            for j in 0..2 * n {
+                let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                for p in [[a, b, c], [a, c, d]] {
+                    if (p[1] - p[0]).cross(p[2] - p[0]).length() > 0.0 {
+                        tris.push(Shape::Triangle(Triangle { p, mesh: u32::MAX, index: 0 }));
+                    }
+                }
+            }
+        }
+        (tris, verts)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+        #[test]
+        fn rays_from_inside_a_closed_tessellated_sphere_always_hit(
+            o in vec3(0.5), d in dir(), vertex in 0usize..10_000, aim_at_vertex in any::<bool>(),
+        ) {
+            let (tris, verts) = tessellated_sphere(12);
+            let bounds: Vec<_> = tris.iter().map(|s| s.bounds().unwrap()).collect();
+            let (bvh, order) = Bvh::build(&bounds);
+            let ordered: Vec<Shape> = order.iter().map(|&i| tris[i as usize].clone()).collect();
+            let dir = if aim_at_vertex { (verts[vertex % verts.len()] - o).normalize() } else { d };
+            let q = RayQuery::new(Ray::new(o, dir));
+            let hit = bvh.closest(q.ray.origin, q.inv_dir, f32::INFINITY, |i, t_max| {
+                ordered[i as usize].intersect(&q, t_max).map(|h| (h.0, i))
+            });
+            let brute = tris.iter().any(|t| t.intersect(&q, f32::INFINITY).is_some());
+            prop_assert!(brute, "brute force: ray from {o:?} along {dir:?} escaped");
+            prop_assert!(hit.is_some(), "ray from {o:?} along {dir:?} escaped");
+        }
+    }
+
     #[test]
     fn many_identical_boxes_still_build_a_shallow_valid_tree() {
         let b = Bounds3::new(Vec3::ZERO, Vec3::ONE);

@@ -1,5 +1,9 @@
 use glam::Vec3;
 
+/// `gamma(3) = 3 eps / (1 - 3 eps)`, the bound on the relative error of three float operations
+/// (Higham; pbrt-v4 section 6.8).
+const GAMMA_3: f32 = 3.0 * (f32::EPSILON * 0.5) / (1.0 - 3.0 * (f32::EPSILON * 0.5));
+
 /// An axis-aligned box `[min, max]`; empty when any `min` component exceeds `max`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bounds3 {
@@ -108,8 +112,12 @@ impl Bounds3 {
         let far = |a: f32, b: f32| if a > b { a } else { b };
         let t0 =
             far(far(near(t_lo.x, t_hi.x), near(t_lo.y, t_hi.y)), far(near(t_lo.z, t_hi.z), 0.0));
-        let t1 =
-            near(near(far(t_lo.x, t_hi.x), far(t_lo.y, t_hi.y)), near(far(t_lo.z, t_hi.z), t_max));
+        // the exit grows by 2 gamma(3) so that a ray through a corner or an edge, where the two
+        // parameters are equal in exact arithmetic, is not lost to rounding (Ize, "Robust BVH
+        // Ray Traversal", JCGT 2(2), 2013)
+        let t1 = near(near(far(t_lo.x, t_hi.x), far(t_lo.y, t_hi.y)), far(t_lo.z, t_hi.z))
+            * (1.0 + 2.0 * GAMMA_3);
+        let t1 = near(t1, t_max);
         (t0 <= t1).then_some((t0, t1))
     }
 }
@@ -132,7 +140,7 @@ mod tests {
         let o = Vec3::new(0.0, 0.0, 5.0);
         let d = Vec3::new(0.0, 0.0, -1.0);
         let (t0, t1) = b.hit_interval(o, d.recip(), f32::INFINITY).unwrap();
-        assert!((t0 - 4.0).abs() < 1e-6 && (t1 - 6.0).abs() < 1e-6);
+        assert!((t0 - 4.0).abs() < 1e-6 && (t1 - 6.0).abs() < 1e-5);
         assert!(b.hit_interval(o, d.recip(), 3.0).is_none());
         assert!(b.hit_interval(Vec3::new(3.0, 0.0, 5.0), d.recip(), 100.0).is_none());
     }

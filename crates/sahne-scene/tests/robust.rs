@@ -1,0 +1,107 @@
+//! Fuzzing the parser with proptest: mutated example scenes and random documents never panic,
+//! and every error names a place (a key path, or a line for syntax errors).
+
+use proptest::prelude::*;
+use sahne_io::MemoryResolver;
+use sahne_scene::{load, Format};
+
+const SCENES: [&str; 4] = [
+    include_str!("../../../scenes/paper.toml"),
+    include_str!("../../../scenes/area.toml"),
+    include_str!("../../../scenes/textures.toml"),
+    include_str!("../../../scenes/mesh.toml"),
+];
+
+fn check(text: &str, format: Format) {
+    match load(text, format, "fuzz", &MemoryResolver::new()) {
+        Ok(b) => assert!(b.settings.width > 0),
+        Err(e) => {
+            assert!(!e.problems.is_empty());
+            for p in &e.problems {
+                assert!(!p.message.is_empty());
+                assert!(
+                    !p.path.is_empty() || p.line.is_some() || p.message.contains("table"),
+                    "{p:?}"
+                );
+            }
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Edit {
+    Delete(usize, usize),
+    Insert(usize, String),
+    Replace(usize, char),
+}
+
+fn edits() -> impl Strategy<Value = Vec<Edit>> {
+    let tokens = prop_oneof![
+        Just("-1".to_string()),
+        Just("nan".to_string()),
+        Just("\"x\"".to_string()),
+        Just("[".to_string()),
+        Just("]".to_string()),
+        Just("{".to_string()),
+        Just("\n[[objects]]\n".to_string()),
+        Just("type = \"disc\"\n".to_string()),
+        Just("1e40".to_string()),
+        Just("0".to_string()),
+        "[a-z_]{1,8} = [0-9.]{1,4}\n",
+    ];
+    prop::collection::vec(
+        prop_oneof![
+            (any::<usize>(), 1usize..40).prop_map(|(a, n)| Edit::Delete(a, n)),
+            (any::<usize>(), tokens).prop_map(|(a, t)| Edit::Insert(a, t)),
+            (any::<usize>(), any::<char>()).prop_map(|(a, c)| Edit::Replace(a, c)),
+        ],
+        1..6,
+    )
+}
+
+fn apply(text: &str, edits: &[Edit]) -> String {
+    let mut chars: Vec<char> = text.chars().collect();
+    for e in edits {
+        let n = chars.len().max(1);
+        match e {
+            Edit::Delete(a, len) => {
+                let a = a % n;
+                let b = (a + len).min(chars.len());
+                chars.drain(a.min(b)..b);
+            }
+            Edit::Insert(a, t) => {
+                let a = a % (chars.len() + 1);
+                chars.splice(a..a, t.chars());
+            }
+            Edit::Replace(a, c) => {
+                if !chars.is_empty() {
+                    let a = a % chars.len();
+                    chars[a] = *c;
+                }
+            }
+        }
+    }
+    chars.into_iter().collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn mutated_toml_scenes_never_panic(which in 0usize..4, e in edits()) {
+        check(&apply(SCENES[which], &e), Format::Toml);
+    }
+
+    #[test]
+    fn mutated_json_scenes_never_panic(which in 0usize..4, e in edits()) {
+        let desc = sahne_scene::parse(SCENES[which], Format::Toml, "x").unwrap();
+        let json = serde_json::to_string_pretty(&desc).unwrap();
+        check(&apply(&json, &e), Format::Json);
+    }
+
+    #[test]
+    fn arbitrary_text_never_panics(s in "\\PC{0,200}") {
+        check(&s, Format::Toml);
+        check(&s, Format::Json);
+    }
+}

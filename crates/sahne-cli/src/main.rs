@@ -62,7 +62,9 @@ enum Command {
     )]
     Raytree(raytree::RaytreeArgs),
     /// Serve the web app (viewer and editor) and the HTTP render API.
-    #[command(after_help = "Examples:\n  sahne serve\n  sahne serve --addr 127.0.0.1:9000 --threads 2 --max-samples 256")]
+    #[command(
+        after_help = "Examples:\n  sahne serve\n  sahne serve --addr 127.0.0.1:9000 --threads 2 --max-samples 256"
+    )]
     Serve(serve::ServeArgs),
 }
 

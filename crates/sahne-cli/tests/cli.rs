@@ -220,7 +220,11 @@ fn serve_answers_on_the_address_it_prints() {
         .unwrap();
     let mut line = String::new();
     BufReader::new(child.stdout.take().unwrap()).read_line(&mut line).unwrap();
-    let addr = line.trim().trim_start_matches("Sahne is serving on http://").trim_end_matches('/').to_string();
+    let addr = line
+        .trim()
+        .trim_start_matches("Sahne is serving on http://")
+        .trim_end_matches('/')
+        .to_string();
     let get = |path: &str| {
         let mut s = std::net::TcpStream::connect(&addr).unwrap();
         write!(s, "GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n").unwrap();
@@ -233,5 +237,9 @@ fn serve_answers_on_the_address_it_prints() {
     let _ = child.kill();
     let _ = child.wait();
     assert!(health.starts_with("HTTP/1.1 200") && health.ends_with("ok"), "{health}");
-    assert!(page.starts_with("HTTP/1.1 200") && page.contains("text/html"), "{}", &page[..page.len().min(300)]);
+    assert!(
+        page.starts_with("HTTP/1.1 200") && page.contains("text/html"),
+        "{}",
+        &page[..page.len().min(300)]
+    );
 }

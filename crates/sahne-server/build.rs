@@ -83,7 +83,8 @@ fn collect(
     for entry in entries.flatten() {
         let path = entry.path();
         let name = entry.file_name().to_string_lossy().into_owned();
-        if name.starts_with('.') {
+        // dot-files, and the half-built folders of a web build in progress (`pkg.tmp`)
+        if name.starts_with('.') || name.ends_with(".tmp") {
             continue;
         }
         // follows links, so a linked `pkg/` is served like a copied one

@@ -13,7 +13,7 @@ use crate::math::Bounds3;
 const BINS: usize = 16;
 const MAX_LEAF: usize = 8;
 /// Cost of visiting a node, relative to intersecting one primitive.
-const TRAVERSAL_COST: f32 = 1.0;
+const TRAVERSAL_COST: f32 = 2.0;
 /// Deeper than this, nodes split at the median of their primitives, so the tree's depth stays
 /// within the traversal stack whatever the input.
 const SAH_DEPTH_LIMIT: usize = 40;

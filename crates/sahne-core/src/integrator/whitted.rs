@@ -34,7 +34,7 @@ struct Ctx<'a> {
 impl Integrator for Whitted {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None };
-        self.trace(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
+        self.trace::<false>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
     }
 }
 
@@ -50,20 +50,21 @@ impl Whitted {
     ) -> (Rgb, RayNode) {
         let mut rec = Recorder::default();
         let mut ctx = Ctx { scene, rng, stats, tree: Some(&mut rec) };
-        let color = self.trace(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE);
+        let color = self.trace::<true>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE);
         let root =
             rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
         (color, root)
     }
 
-    fn trace(&self, c: &mut Ctx, ray: Ray, depth: u32, kind: RayKind, weight: Rgb) -> Rgb {
+    /// Traces one ray; `R` says whether its tree is recorded (compiled away when not).
+    fn trace<const R: bool>(&self, c: &mut Ctx, ray: Ray, depth: u32, kind: RayKind, weight: Rgb) -> Rgb {
         if depth > self.max_depth {
             return Rgb::BLACK;
         }
         c.stats.rays += 1;
         let Some(hit) = c.scene.intersect(&ray, f32::INFINITY) else {
             let bg = c.scene.background();
-            if let Some(t) = c.tree.as_deref_mut() {
+            if let Some(t) = recorder::<R>(c) {
                 let mut node = empty_node(kind, depth, ray, weight);
                 node.local = bg;
                 node.color = bg;
@@ -77,19 +78,20 @@ impl Whitted {
         let color = m.color.eval(si.p, si.uv) * si.vertex_color;
         let tint = m.reflection_tint(color);
         let mut total = m.emission + c.scene.ambient() * color * m.ambient;
-        if let Some(t) = c.tree.as_deref_mut() {
+        let scene = c.scene;
+        if let Some(t) = recorder::<R>(c) {
             let mut node = empty_node(kind, depth, ray, weight);
-            let object = c.scene.primitive(hit.prim).object;
+            let object = scene.primitive(hit.prim).object;
             node.hit =
                 Some(RayHit { object, t: hit.t, point: si.p, normal: n, inside: !si.front_face });
             node.local = total;
             t.open(node);
         }
-        self.direct(c, &si, n, -ray.dir, depth, &color, m, &mut total);
+        self.direct::<R>(c, &si, n, -ray.dir, depth, &color, m, &mut total);
         if m.reflection > 0.0 && depth < self.max_depth {
             let r = reflect(ray.dir, n);
             let w = tint * m.reflection;
-            total += self.trace(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
+            total += self.trace::<R>(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
         }
         if m.transparency > 0.0 && depth < self.max_depth {
             // Snell's law with the ratio decided by the geometric side the ray arrives from
@@ -99,9 +101,9 @@ impl Whitted {
                 Some(t) => (t, RayKind::Refracted),
                 None => (reflect(ray.dir, n), RayKind::TotalInternalReflection),
             };
-            total += self.trace(c, spawn_ray(si.p, si.ng, dir), depth + 1, kind, w) * w;
+            total += self.trace::<R>(c, spawn_ray(si.p, si.ng, dir), depth + 1, kind, w) * w;
         }
-        if let Some(t) = c.tree.as_deref_mut() {
+        if let Some(t) = recorder::<R>(c) {
             t.close(total);
         }
         total
@@ -109,7 +111,7 @@ impl Whitted {
 
     /// Adds `S L (k_d C N.L + k_s (R.V)^n)` of every light sample to `total`, one by one (the
     /// order the ray tree's parts add up in).
-    fn direct(
+    fn direct<const R: bool>(
         &self,
         c: &mut Ctx,
         si: &SurfaceInteraction,
@@ -140,9 +142,9 @@ impl Whitted {
                 if unshadowed.is_black() {
                     continue;
                 }
-                let (s, ray, first) = self.shadow(c, si, &ls);
+                let (s, ray, first) = self.shadow::<R>(c, si, &ls);
                 *total += unshadowed * s;
-                if let Some(t) = c.tree.as_deref_mut() {
+                if let Some(t) = recorder::<R>(c) {
                     let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(s));
                     node.color = unshadowed;
                     node.hit = first;
@@ -162,7 +164,7 @@ impl Whitted {
     /// The shadow term S towards a light sample: 1 when nothing is in between, multiplied by the
     /// k_t of every surface crossed (`Scene::transmittance`). Returns S, the shadow ray, and,
     /// when a ray tree is being recorded, the first surface the ray meets.
-    fn shadow(
+    fn shadow<const R: bool>(
         &self,
         c: &mut Ctx,
         si: &SurfaceInteraction,
@@ -175,7 +177,7 @@ impl Whitted {
         c.stats.rays += 1;
         let scene = c.scene;
         let s = scene.transmittance(&ray, t_max);
-        let first = if c.tree.is_some() {
+        let first = if R && c.tree.is_some() {
             scene.intersect(&ray, t_max).map(|h| {
                 let hsi = scene.interaction(&ray, &h, false);
                 RayHit {
@@ -190,6 +192,16 @@ impl Whitted {
             None
         };
         (s, ray, first)
+    }
+}
+
+/// The recorder, when this trace records one.
+#[inline(always)]
+fn recorder<'a, const R: bool>(c: &'a mut Ctx) -> Option<&'a mut Recorder> {
+    if R {
+        c.tree.as_deref_mut()
+    } else {
+        None
     }
 }
 

@@ -1,0 +1,401 @@
+//! Sahne in the browser. Each Web Worker of the page holds one [`Renderer`]: a scene loaded from
+//! its text and the files sent with it, which renders any tile it is handed and answers which
+//! object lies under a pixel. No clocks and no threads: the page times and schedules the work.
+//!
+//! From JavaScript (after `wasm-bindgen --target web`):
+//!
+//! ```js
+//! import init, { Renderer, srgb8Thresholds } from './pkg/sahne_wasm.js';
+//! await init();
+//! const r = new Renderer(text, 'toml', { 'meshes/bunny.obj': bytes }, 'bunny.toml',
+//!     { width: 160 });
+//! const sums = r.renderTile(r.width(), r.height(), r.samples(), 0, 0, 64, 64, 0, 1);
+//! // sums: Float32Array of 64 * 64 * 3 linear RGB sums of sample 0 of every pixel
+//! ```
+//!
+//! The same calls work natively on the rlib, which the unit tests use:
+//!
+//! ```
+//! let text = "version = 1\n[render]\nwidth = 8\nheight = 6\n\
+//!     [[objects]]\ntype = \"sphere\"\ncenter = [0, 0, -3]\nradius = 1\n\
+//!     [[lights]]\ntype = \"point\"\nposition = [0, 5, 0]\n";
+//! let mut r = sahne_wasm::Renderer::load(text, "toml", Default::default(), "a.toml",
+//!     &Default::default()).unwrap();
+//! let sums = r.render_tile_sums(8, 6, 1, 0, 0, 8, 6, 0, 1).unwrap();
+//! assert_eq!(sums.len(), 8 * 6 * 3);
+//! assert_eq!(r.pick(4.0, 3.0), 0);
+//! ```
+#![deny(missing_docs)]
+
+mod assets;
+mod convert;
+mod overrides;
+mod srgb;
+mod view;
+
+use sahne_core::camera::Camera;
+use sahne_core::film::Tile;
+use sahne_core::integrator::Whitted;
+use sahne_core::math::{Vec2, Vec3};
+use sahne_core::render::{render_tile, RenderSettings};
+use sahne_core::scene::Scene;
+use sahne_io::MemoryResolver;
+use wasm_bindgen::prelude::*;
+
+pub use convert::Syntax;
+pub use overrides::Overrides;
+pub use view::View;
+
+/// Installs the panic hook, so that a bug shows its message in the console instead of
+/// `RuntimeError: unreachable`.
+#[wasm_bindgen(start)]
+pub fn start() {
+    #[cfg(feature = "console_error_panic_hook")]
+    console_error_panic_hook::set_once();
+}
+
+fn syntax(format: &str) -> Result<Syntax, String> {
+    Syntax::parse(format)
+        .ok_or_else(|| format!("unknown scene format `{format}`: expected `toml` or `json`"))
+}
+
+fn scene_format(s: Syntax) -> sahne_scene::Format {
+    match s {
+        Syntax::Toml => sahne_scene::Format::Toml,
+        Syntax::Json => sahne_scene::Format::Json,
+    }
+}
+
+fn default_file(s: Syntax) -> String {
+    format!("scene.{}", s.name())
+}
+
+/// A loaded scene, ready to render tiles. The camera can be moved (orbit, zoom, pan) and the
+/// image resized without rebuilding the BVH.
+#[wasm_bindgen]
+pub struct Renderer {
+    scene: Scene,
+    integrator: Whitted,
+    settings: RenderSettings,
+    /// The camera as the scene built it, and the size it was built for.
+    built_camera: Camera,
+    built_size: (u32, u32),
+    /// The file's camera keys, and the page's view (`None`: the file's camera).
+    file_view: View,
+    view: Option<View>,
+    /// What `scene.camera()` was made for: view and image size.
+    current: (Option<View>, u32, u32),
+    last_rays: u64,
+}
+
+impl Renderer {
+    /// Loads a scene from its text (`format`: `toml`, `json` or a file name), with the files it
+    /// refers to. `file` names the scene in error messages, and `overrides` replace `[render]`
+    /// keys as the CLI's options do. The error is the text the CLI prints.
+    pub fn load(
+        text: &str,
+        format: &str,
+        assets: MemoryResolver,
+        file: &str,
+        overrides: &Overrides,
+    ) -> Result<Renderer, String> {
+        let syn = syntax(format)?;
+        let mut desc =
+            sahne_scene::parse(text, scene_format(syn), file).map_err(|e| e.to_string())?;
+        overrides.apply(&mut desc);
+        let file_view = View::from_desc(&desc.camera);
+        let built = sahne_scene::build(desc, &assets, file).map_err(|e| e.to_string())?;
+        let settings = built.settings;
+        let built_camera = built.scene.camera().clone();
+        let size = (settings.width, settings.height);
+        Ok(Renderer {
+            scene: built.scene,
+            integrator: built.integrator,
+            settings,
+            built_camera,
+            built_size: size,
+            file_view,
+            view: None,
+            current: (None, size.0, size.1),
+            last_rays: 0,
+        })
+    }
+
+    /// Makes `scene.camera()` the camera of the current view for a `width x height` image.
+    fn use_camera(&mut self, width: u32, height: u32) -> Result<(), String> {
+        let key = (self.view, width, height);
+        if key == self.current {
+            return Ok(());
+        }
+        let camera = if self.view.is_none() && (width, height) == self.built_size {
+            self.built_camera.clone()
+        } else {
+            self.view.unwrap_or(self.file_view).camera(width, height)?
+        };
+        self.scene.set_camera(camera);
+        self.current = key;
+        Ok(())
+    }
+
+    /// The linear RGB sums (3 floats per pixel, tile rows from the top) of samples
+    /// `sample_start..sample_end` of `total` for the pixels `[x0, x1) x [y0, y1)` of the image
+    /// rendered at `width x height`. `total` decides the jitter pattern: 1 takes pixel centres.
+    pub fn render_tile_sums(
+        &mut self,
+        width: u32,
+        height: u32,
+        total: u32,
+        x0: u32,
+        y0: u32,
+        x1: u32,
+        y1: u32,
+        sample_start: u32,
+        sample_end: u32,
+    ) -> Result<Vec<f32>, String> {
+        if width == 0 || height == 0 || x0 >= x1 || y0 >= y1 || x1 > width || y1 > height {
+            return Err(format!(
+                "tile [{x0}, {x1}) x [{y0}, {y1}) does not fit an image of {width}x{height}"
+            ));
+        }
+        if sample_start >= sample_end || total == 0 {
+            return Err(format!("empty sample range {sample_start}..{sample_end} of {total}"));
+        }
+        self.use_camera(width, height)?;
+        let settings = RenderSettings { width, height, samples: total, ..self.settings };
+        let tile = Tile { x0, y0, x1, y1 };
+        let out =
+            render_tile(&self.scene, &self.integrator, &settings, tile, sample_start..sample_end);
+        self.last_rays = out.stats.rays;
+        Ok(out.sums.iter().flat_map(|c| c.to_array()).collect())
+    }
+
+    /// The closest hit under the film point `(x, y)` of the full-size image: hit point, object
+    /// index and distance along the ray.
+    pub fn hit(&mut self, x: f32, y: f32) -> Option<(Vec3, u32, f32)> {
+        self.use_camera(self.settings.width, self.settings.height).ok()?;
+        let ray = self.scene.camera().generate_ray(Vec2::new(x, y), Vec2::splat(0.5));
+        let hit = self.scene.intersect(&ray, f32::INFINITY)?;
+        Some((ray.at(hit.t), self.scene.primitive(hit.prim).object, hit.t))
+    }
+}
+
+#[wasm_bindgen]
+impl Renderer {
+    /// Loads a scene: `format` is `"toml"`, `"json"` or a file name; `assets` a `Map` or object
+    /// from the paths the scene refers to (meshes, textures) to `Uint8Array`s; `file` (optional)
+    /// names the scene in messages; `overrides` (optional) is an object with any of `width`,
+    /// `height`, `samples`, `max_depth`, `seed`, like the CLI's options. Throws an `Error` whose
+    /// message is the CLI's text.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        text: &str,
+        format: &str,
+        assets: JsValue,
+        file: Option<String>,
+        overrides: JsValue,
+    ) -> Result<Renderer, JsError> {
+        let files = assets::from_js(&assets).map_err(|e| JsError::new(&e))?;
+        let overrides = Overrides::from_js(&overrides).map_err(|e| JsError::new(&e))?;
+        let syn = syntax(format).map_err(|e| JsError::new(&e))?;
+        let file = file.unwrap_or_else(|| default_file(syn));
+        Renderer::load(text, format, files, &file, &overrides).map_err(|e| JsError::new(&e))
+    }
+
+    /// Image width in pixels (the file's `render.width`, or its override).
+    pub fn width(&self) -> u32 {
+        self.settings.width
+    }
+
+    /// Image height in pixels.
+    pub fn height(&self) -> u32 {
+        self.settings.height
+    }
+
+    /// Samples per pixel of the final image.
+    pub fn samples(&self) -> u32 {
+        self.settings.samples
+    }
+
+    /// See [`Renderer::render_tile_sums`]: a `Float32Array` of 3 linear sums per pixel.
+    #[wasm_bindgen(js_name = renderTile)]
+    pub fn render_tile(
+        &mut self,
+        width: u32,
+        height: u32,
+        total: u32,
+        x0: u32,
+        y0: u32,
+        x1: u32,
+        y1: u32,
+        sample_start: u32,
+        sample_end: u32,
+    ) -> Result<Vec<f32>, JsError> {
+        self.render_tile_sums(width, height, total, x0, y0, x1, y1, sample_start, sample_end)
+            .map_err(|e| JsError::new(&e))
+    }
+
+    /// Rays cast by the last `renderTile` call.
+    #[wasm_bindgen(js_name = lastRays)]
+    pub fn last_rays(&self) -> f64 {
+        self.last_rays as f64
+    }
+
+    /// Moves the camera: 12 numbers, `[position, look_at, up, fov (degrees), aperture,
+    /// focus_distance]`. Only the camera is rebuilt. Throws on a degenerate view.
+    #[wasm_bindgen(js_name = setView)]
+    pub fn set_view(&mut self, view: &[f32]) -> Result<(), JsError> {
+        let v =
+            View::from_array(view).ok_or_else(|| JsError::new("a view is 12 finite numbers"))?;
+        v.camera(self.settings.width, self.settings.height).map_err(|e| JsError::new(&e))?;
+        self.view = Some(v);
+        Ok(())
+    }
+
+    /// The same as `setView`, under the name of `Scene::set_camera`.
+    #[wasm_bindgen(js_name = setCamera)]
+    pub fn set_camera(&mut self, view: &[f32]) -> Result<(), JsError> {
+        self.set_view(view)
+    }
+
+    /// Back to the scene file's own camera.
+    #[wasm_bindgen(js_name = resetView)]
+    pub fn reset_view(&mut self) {
+        self.view = None;
+    }
+
+    /// The current view as 12 numbers (see `setView`); the file's camera until one is set.
+    pub fn view(&self) -> Vec<f32> {
+        self.view.unwrap_or(self.file_view).to_array()
+    }
+
+    /// The file's camera as 12 numbers.
+    #[wasm_bindgen(js_name = fileView)]
+    pub fn file_view(&self) -> Vec<f32> {
+        self.file_view.to_array()
+    }
+
+    /// Index (in the file's `objects`) of the object under pixel position `(x, y)` of the
+    /// full-size image (continuous coordinates: the centre of pixel (i, j) is (i + 0.5,
+    /// j + 0.5)), or -1 where the ray hits nothing.
+    pub fn pick(&mut self, x: f32, y: f32) -> i32 {
+        self.hit(x, y).map_or(-1, |(_, object, _)| object as i32)
+    }
+
+    /// `[x, y, z, object, t]` of the closest hit under `(x, y)`, or `undefined`.
+    #[wasm_bindgen(js_name = hitPoint)]
+    pub fn hit_point(&mut self, x: f32, y: f32) -> Option<Vec<f32>> {
+        self.hit(x, y).map(|(p, object, t)| vec![p.x, p.y, p.z, object as f32, t])
+    }
+
+    /// Number of objects in the file.
+    #[wasm_bindgen(js_name = objectCount)]
+    pub fn object_count(&self) -> u32 {
+        self.scene.objects().len() as u32
+    }
+
+    /// Number of primitives (a mesh counts one per triangle).
+    #[wasm_bindgen(js_name = primitiveCount)]
+    pub fn primitive_count(&self) -> u32 {
+        self.scene.primitive_count() as u32
+    }
+}
+
+/// Checks a scene's syntax and keys without building it (no assets needed). Throws the CLI's
+/// message.
+#[wasm_bindgen(js_name = checkScene)]
+pub fn check_scene(text: &str, format: &str, file: Option<String>) -> Result<(), JsError> {
+    let syn = syntax(format).map_err(|e| JsError::new(&e))?;
+    let file = file.unwrap_or_else(|| default_file(syn));
+    sahne_scene::parse(text, scene_format(syn), &file)
+        .map(|_| ())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// The scene document as JSON text with the same keys (TOML is converted, JSON normalised):
+/// what the editor keeps and edits.
+#[wasm_bindgen(js_name = sceneToJson)]
+pub fn scene_to_json(text: &str, format: &str) -> Result<String, JsError> {
+    let syn = syntax(format).map_err(|e| JsError::new(&e))?;
+    convert::to_json_value(text, syn).map(|v| v.to_string()).map_err(|e| JsError::new(&e))
+}
+
+/// `t[v]` (v = 0..=255): the smallest linear value that 8-bit sRGB encodes to at least `v`, as
+/// `Rgb::to_srgb8` does; the page encodes its accumulated pixels with it.
+#[wasm_bindgen(js_name = srgb8Thresholds)]
+pub fn srgb8_thresholds() -> Vec<f32> {
+    srgb::thresholds()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SCENE: &str = "version = 1\n[render]\nwidth = 16\nheight = 12\n\
+        [camera]\nposition = [0, 0, 4]\nlook_at = [0, 0, 0]\n\
+        [[objects]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\n\
+        [[lights]]\ntype = \"point\"\nposition = [0, 5, 5]\n";
+
+    fn load() -> Renderer {
+        Renderer::load(SCENE, "toml", MemoryResolver::new(), "t.toml", &Overrides::default())
+            .unwrap()
+    }
+
+    #[test]
+    fn a_view_equal_to_the_file_camera_renders_the_same_pixels() {
+        let mut r = load();
+        let a = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        r.view = Some(r.file_view);
+        let b = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        assert_eq!(a, b);
+    }
+
+    #[test]
+    fn pick_finds_the_sphere_in_the_middle_and_nothing_in_the_corner() {
+        let mut r = load();
+        assert_eq!(r.pick(8.0, 6.0), 0);
+        assert_eq!(r.pick(0.5, 0.5), -1);
+        let (p, _, t) = r.hit(8.0, 6.0).unwrap();
+        assert!((p.z - 1.0).abs() < 1e-3 && (t - 3.0).abs() < 1e-3, "{p} {t}");
+    }
+
+    #[test]
+    fn moving_the_view_changes_the_picture_and_resetting_restores_it() {
+        let mut r = load();
+        let a = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        let mut v = r.file_view;
+        v.position = Vec3::new(2.0, 0.0, 4.0);
+        r.view = Some(v);
+        let b = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        assert_ne!(a, b);
+        r.reset_view();
+        assert_eq!(a, r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap());
+    }
+
+    #[test]
+    fn previews_render_at_any_size_and_bad_tiles_are_refused() {
+        let mut r = load();
+        assert_eq!(r.render_tile_sums(4, 3, 1, 0, 0, 4, 3, 0, 1).unwrap().len(), 36);
+        assert!(r.render_tile_sums(16, 12, 1, 0, 0, 17, 12, 0, 1).is_err());
+        assert!(r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 1, 1).is_err());
+    }
+
+    #[test]
+    fn overrides_change_the_size_as_the_cli_options_do() {
+        let o =
+            Overrides { width: Some(8), height: Some(6), samples: Some(4), ..Overrides::default() };
+        let mut r = Renderer::load(SCENE, "toml", MemoryResolver::new(), "t.toml", &o).unwrap();
+        assert_eq!((r.width(), r.height(), r.samples()), (8, 6, 4));
+        assert_eq!(r.pick(4.0, 3.0), 0);
+    }
+
+    #[test]
+    fn scene_errors_carry_the_file_name() {
+        let bad = SCENE.replace("radius = 1", "radius = -1");
+        let e =
+            Renderer::load(&bad, "toml", MemoryResolver::new(), "bad.toml", &Overrides::default())
+                .err()
+                .unwrap();
+        assert!(e.starts_with("bad.toml:"), "{e}");
+        assert!(e.contains("radius"), "{e}");
+    }
+}

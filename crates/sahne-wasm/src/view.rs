@@ -1,0 +1,115 @@
+//! The camera keys of a scene, kept apart from the built camera so that the page can orbit,
+//! zoom and pan, and render previews at a lower resolution, without rebuilding the scene.
+
+use sahne_core::camera::{Camera, CameraError};
+use sahne_core::math::Vec3;
+use sahne_scene::desc::CameraDesc;
+
+/// Where the camera is and how it sees: the format's `[camera]` keys, angles in degrees.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    /// The eye.
+    pub position: Vec3,
+    /// The point looked at.
+    pub look_at: Vec3,
+    /// The up direction (need not be unit length or orthogonal to the view).
+    pub up: Vec3,
+    /// Vertical field of view, degrees.
+    pub fov: f32,
+    /// Lens radius; 0 for a pinhole.
+    pub aperture: f32,
+    /// Distance in focus, along the view direction.
+    pub focus_distance: f32,
+}
+
+impl View {
+    /// The view of a scene's `[camera]`, made exactly as `sahne_scene::build` makes the camera
+    /// (same conversions, same default focus distance), so that equal views give equal pixels.
+    pub fn from_desc(c: &CameraDesc) -> View {
+        let v3 = |a: &[f64; 3]| Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32);
+        let (position, look_at) = (v3(&c.position), v3(&c.look_at));
+        View {
+            position,
+            look_at,
+            up: v3(&c.up),
+            fov: c.fov as f32,
+            aperture: c.aperture as f32,
+            focus_distance: c.focus_distance.map_or((look_at - position).length(), |f| f as f32),
+        }
+    }
+
+    /// The view from the 12 numbers of [`View::to_array`].
+    pub fn from_array(a: &[f32]) -> Option<View> {
+        if a.len() != 12 || a.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        Some(View {
+            position: Vec3::new(a[0], a[1], a[2]),
+            look_at: Vec3::new(a[3], a[4], a[5]),
+            up: Vec3::new(a[6], a[7], a[8]),
+            fov: a[9],
+            aperture: a[10],
+            focus_distance: a[11],
+        })
+    }
+
+    /// `[position, look_at, up, fov, aperture, focus_distance]` as 12 numbers.
+    pub fn to_array(&self) -> Vec<f32> {
+        let mut v = Vec::with_capacity(12);
+        v.extend_from_slice(&self.position.to_array());
+        v.extend_from_slice(&self.look_at.to_array());
+        v.extend_from_slice(&self.up.to_array());
+        v.extend_from_slice(&[self.fov, self.aperture, self.focus_distance]);
+        v
+    }
+
+    /// The camera of this view for an image of `width x height` pixels.
+    pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
+        Camera::new(
+            self.position,
+            self.look_at,
+            self.up,
+            self.fov.to_radians(),
+            self.aperture,
+            self.focus_distance,
+            width.max(1),
+            height.max(1),
+        )
+        .map_err(|e| match e {
+            CameraError::NoViewDirection => "camera: look_at equals position".to_string(),
+            CameraError::UpParallelToView => {
+                "camera: up is zero or parallel to the view direction".to_string()
+            }
+            CameraError::BadFov => "camera: fov must lie strictly between 0 and 180".to_string(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn missing_camera_keys_take_the_format_defaults() {
+        let c = CameraDesc { position: [0.0, 0.0, 5.0], ..CameraDesc::default() };
+        let v = View::from_desc(&c);
+        assert_eq!(v.look_at, Vec3::new(0.0, 0.0, -1.0));
+        assert_eq!(v.up, Vec3::Y);
+        assert_eq!(v.fov, 60.0);
+        assert_eq!(v.focus_distance, 6.0);
+    }
+
+    #[test]
+    fn views_round_trip_through_arrays() {
+        let c = CameraDesc { position: [1.0, 2.0, 3.0], fov: 45.5, ..CameraDesc::default() };
+        let v = View::from_desc(&c);
+        assert_eq!(View::from_array(&v.to_array()), Some(v));
+        assert_eq!(View::from_array(&[0.0; 11]), None);
+    }
+
+    #[test]
+    fn a_degenerate_view_names_its_problem() {
+        let c = CameraDesc { look_at: [0.0; 3], ..CameraDesc::default() };
+        assert!(View::from_desc(&c).camera(10, 10).unwrap_err().contains("look_at"));
+    }
+}

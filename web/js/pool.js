@@ -1,0 +1,123 @@
+// The worker pool: one module Worker per core, each with its own wasm instance. Scenes are
+// loaded into every worker; tiles are handed out from one queue, a few in flight per worker, so
+// no worker waits for a message round trip between tiles.
+
+const IN_FLIGHT = 2;
+
+export class Pool {
+  constructor(count, url = new URL('./worker.js', import.meta.url)) {
+    this.workers = [];
+    this.queue = [];
+    this.pending = new Map(); // task id -> { task, worker, onDone }
+    this.loads = new Map(); // scene id -> { replies, resolve }
+    this.picks = new Map();
+    this.seq = 0;
+    this.onFatal = (msg) => console.error(msg);
+    const ready = [];
+    for (let i = 0; i < count; i++) {
+      const w = new Worker(url, { type: 'module', name: `sahne-${i}` });
+      const slot = { w, inflight: 0, index: i };
+      ready.push(new Promise((resolve, reject) => {
+        slot.ready = resolve;
+        slot.fail = reject;
+      }));
+      w.onmessage = (ev) => this.onMessage(slot, ev.data);
+      w.onerror = (ev) => {
+        const msg = `worker ${i}: ${ev.message || 'failed to start'}`;
+        slot.fail(new Error(msg));
+        this.onFatal(msg);
+      };
+      this.workers.push(slot);
+    }
+    this.ready = Promise.all(ready);
+  }
+
+  get size() {
+    return this.workers.length;
+  }
+
+  broadcast(msg) {
+    for (const s of this.workers) s.w.postMessage(msg);
+  }
+
+  setAssets(files) {
+    this.broadcast({ type: 'assets', files });
+  }
+
+  /** Loads scene `id` in every worker; resolves with the first reply once all agree. */
+  load(id, text, format, file, view, overrides) {
+    return new Promise((resolve) => {
+      this.loads.set(id, { replies: [], resolve });
+      this.broadcast({ type: 'load', id, text, format, file, view, overrides });
+    });
+  }
+
+  /** Frees every scene but `ids` in the workers. */
+  retain(ids) {
+    this.broadcast({ type: 'retain', ids });
+  }
+
+  /** `[x, y, z, object, t]` under film point (x, y) of scene `id`, or null. */
+  pick(id, view, x, y) {
+    const req = ++this.seq;
+    return new Promise((resolve) => {
+      this.picks.set(req, resolve);
+      this.workers[0].w.postMessage({ type: 'pick', req, id, view, x, y });
+    });
+  }
+
+  /** Replaces the queue with `tasks`; `onDone(task, reply)` gets each result. */
+  run(tasks, onDone) {
+    this.queue = tasks.map((t) => ({ t, onDone }));
+    this.pump();
+  }
+
+  /** Drops the queued tiles; the ones in flight still report, to their own `onDone`. */
+  clear() {
+    this.queue = [];
+  }
+
+  pump() {
+    for (const s of this.workers) {
+      while (s.inflight < IN_FLIGHT && this.queue.length) {
+        const { t, onDone } = this.queue.shift();
+        const task = ++this.seq;
+        this.pending.set(task, { t, s, onDone });
+        s.inflight++;
+        s.w.postMessage({ type: 'tile', task, ...t });
+      }
+    }
+  }
+
+  onMessage(slot, m) {
+    switch (m.type) {
+      case 'ready': slot.ready(); break;
+      case 'fatal': slot.fail(new Error(m.error)); this.onFatal(m.error); break;
+      case 'loaded': {
+        const l = this.loads.get(m.id);
+        if (!l) break;
+        l.replies.push(m);
+        if (l.replies.length === this.workers.length) {
+          this.loads.delete(m.id);
+          l.resolve(l.replies.find((r) => !r.ok) || l.replies[0]);
+        }
+        break;
+      }
+      case 'pick': {
+        const r = this.picks.get(m.req);
+        this.picks.delete(m.req);
+        if (r) r(m.hit);
+        break;
+      }
+      case 'tile': {
+        const p = this.pending.get(m.task);
+        this.pending.delete(m.task);
+        slot.inflight--;
+        this.pump();
+        if (p) p.onDone(p.t, m);
+        break;
+      }
+      default: break;
+    }
+  }
+}

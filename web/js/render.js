@@ -1,0 +1,238 @@
+// Progressive rendering into the canvas: a coarse preview (1 sample at 1/4 or 1/8 of the
+// resolution), then the full image at 1 sample, then more samples (1, 2, 4, ... at a time)
+// until the scene's `render.samples`. Each pixel's linear sums and sample count are kept, and
+// shown as 8-bit sRGB exactly as the CLI's PNG.
+
+import { encodeRect } from './srgb.js';
+
+const TILE_FIRST = 32;
+const TILE_MORE = 64;
+
+/** The preview's divisor: about 160 pixels across, between 1 (no preview) and 8. */
+export function previewLevel(width) {
+  const l = 2 ** Math.round(Math.log2(width / 160));
+  return Math.max(1, Math.min(8, l));
+}
+
+// A preview should take about this long in the workers; a scene whose last preview took longer
+// gets a coarser one (down to 1/32), so edits stay interactive in heavy scenes too.
+const PREVIEW_BUDGET_MS = 25;
+
+function adaptiveLevel(width, height, msPerPixel, workers) {
+  let level = previewLevel(width);
+  if (level === 1 || !msPerPixel) return level;
+  const pixels = (l) => Math.round(width / l) * Math.round(height / l);
+  while (level < 32 && (pixels(level) * msPerPixel) / workers > PREVIEW_BUDGET_MS) level *= 2;
+  return level;
+}
+
+/** Sample ranges of the full-resolution passes: [0,1), [1,2), [2,4), [4,8), ... up to n. */
+export function passRanges(n) {
+  const out = [];
+  let s = 0, step = 1;
+  while (s < n) {
+    const e = Math.min(n, s + step);
+    out.push([s, e]);
+    if (out.length > 1) step *= 2;
+    s = e;
+  }
+  return out;
+}
+
+function tilesByDistance(w, h, size) {
+  const tiles = [];
+  for (let y = 0; y < h; y += size) {
+    for (let x = 0; x < w; x += size) {
+      tiles.push([x, y, Math.min(w, x + size), Math.min(h, y + size)]);
+    }
+  }
+  const cx = w / 2, cy = h / 2;
+  const d = (t) => ((t[0] + t[2]) / 2 - cx) ** 2 + ((t[1] + t[3]) / 2 - cy) ** 2;
+  return tiles.sort((a, b) => d(a) - d(b));
+}
+
+export class Progressive {
+  constructor(canvas, pool) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.pool = pool;
+    this.frame = null;
+    this.last = null; // the last frame that completed
+    this.gen = 0;
+    this.onStatus = () => {};
+    this.previewCanvas = document.createElement('canvas');
+    this.previewCost = 0; // worker milliseconds per preview pixel, from the last preview
+  }
+
+  /** Starts rendering `spec` = { id, view, width, height, samples }; returns the frame, whose
+   * `done` promise settles with true when complete, false when cancelled or failed. */
+  start(spec) {
+    this.cancel();
+    const gen = ++this.gen;
+    const { width: w, height: h, samples: n } = spec;
+    const f = {
+      gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
+      samplesDone: 0, drawn: false, sawFull: false, state: 'rendering', error: null,
+      acc: new Float32Array(w * h * 3), counts: new Uint32Array(w * h),
+    };
+    f.done = new Promise((resolve) => { f.resolve = resolve; });
+    const tasks = [];
+    const base = { id: spec.id, view: spec.view };
+    const level = spec.preview === false ? 1 : adaptiveLevel(w, h, this.previewCost, this.pool.size);
+    if (level > 1) {
+      const pw = Math.max(1, Math.round(w / level)), ph = Math.max(1, Math.round(h / level));
+      f.preview = { w: pw, h: ph, level, remaining: 0, workMs: 0 };
+      const bands = Math.max(1, Math.min(ph, this.pool.size * 2));
+      for (let b = 0; b < bands; b++) {
+        const y0 = Math.floor((b * ph) / bands), y1 = Math.floor(((b + 1) * ph) / bands);
+        if (y1 > y0) {
+          tasks.push({ ...base, kind: 'preview', w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
+          f.preview.remaining++;
+        }
+      }
+    }
+    f.passes = passRanges(n).map(([s0, s1], p) => {
+      const tiles = tilesByDistance(w, h, p === 0 ? TILE_FIRST : TILE_MORE);
+      for (const [x0, y0, x1, y1] of tiles) {
+        tasks.push({ ...base, kind: 'full', pass: p, w, h, total: n, x0, y0, x1, y1, s0, s1 });
+      }
+      return { s0, s1, remaining: tiles.length };
+    });
+    this.frame = f;
+    this.canvas.dataset.state = 'rendering';
+    this.canvas.dataset.samples = '0';
+    this.pool.run(tasks, (t, reply) => this.onTile(f, t, reply));
+    this.status();
+    return f;
+  }
+
+  cancel() {
+    const f = this.frame;
+    if (f && f.state === 'rendering') {
+      f.state = 'cancelled';
+      this.pool.clear();
+      f.resolve(false);
+    }
+  }
+
+  /** After a failed frame (a scene that did not load): the previous picture stands. */
+  revert() {
+    const f = this.frame;
+    if (f && f.state === 'rendering') {
+      f.state = 'failed';
+      this.pool.clear();
+      f.resolve(false);
+    }
+    if (this.last && f && !f.drawn) {
+      this.frame = this.last;
+      this.canvas.dataset.state = 'done';
+      this.canvas.dataset.samples = String(this.last.samplesDone);
+      this.status();
+      return this.last;
+    }
+    if (this.last) return this.start(this.last.spec);
+    this.canvas.dataset.state = 'done';
+    return null;
+  }
+
+  ensureSize(w, h) {
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+  }
+
+  onTile(f, t, reply) {
+    if (f.state !== 'rendering' || f.gen !== this.gen) return;
+    if (reply.error) {
+      f.state = 'failed';
+      f.error = reply.error;
+      this.pool.clear();
+      f.resolve(false);
+      this.status();
+      return;
+    }
+    const m0 = performance.now();
+    f.rays += reply.rays;
+    this.ensureSize(f.spec.width, f.spec.height);
+    if (!f.drawn) f.firstDrawMs = performance.now() - f.t0;
+    f.drawn = true;
+    if (t.kind === 'preview') this.onPreview(f, t, reply.data, reply);
+    else this.onFull(f, t, reply.data);
+    f.mainMs += performance.now() - m0;
+    if (f.passes.every((p) => p.remaining === 0)) {
+      f.state = 'done';
+      f.renderMs = performance.now() - f.t0;
+      this.last = f;
+      this.canvas.dataset.state = 'done';
+      f.resolve(true);
+    }
+    this.status();
+  }
+
+  onPreview(f, t, data, reply) {
+    const p = f.preview;
+    p.remaining--;
+    p.workMs += reply.ms;
+    if (p.remaining === 0 && f.previewMs === null) {
+      f.previewMs = performance.now() - f.t0;
+      this.previewCost = p.workMs / (p.w * p.h);
+    }
+    if (f.sawFull) return; // the full image is already coming in
+    const tw = t.x1 - t.x0, th = t.y1 - t.y0;
+    const img = new ImageData(tw, th);
+    const counts = new Uint32Array(tw * th).fill(1);
+    encodeRect(data, counts, tw, 0, 0, tw, th, img.data);
+    const pc = this.previewCanvas;
+    if (pc.width !== p.w || pc.height !== p.h) {
+      pc.width = p.w;
+      pc.height = p.h;
+    }
+    pc.getContext('2d').putImageData(img, t.x0, t.y0);
+    const sy = f.spec.height / p.h;
+    const y0 = Math.floor(t.y0 * sy), y1 = Math.ceil(t.y1 * sy);
+    this.ctx.imageSmoothingEnabled = true;
+    this.ctx.drawImage(pc, 0, t.y0, p.w, th, 0, y0, f.spec.width, y1 - y0);
+  }
+
+  onFull(f, t, data) {
+    f.sawFull = true;
+    const w = f.spec.width;
+    const n = t.s1 - t.s0;
+    let k = 0;
+    for (let y = t.y0; y < t.y1; y++) {
+      for (let x = t.x0; x < t.x1; x++) {
+        const i = y * w + x;
+        f.acc[3 * i] += data[k++];
+        f.acc[3 * i + 1] += data[k++];
+        f.acc[3 * i + 2] += data[k++];
+        f.counts[i] += n;
+      }
+    }
+    const tw = t.x1 - t.x0, th = t.y1 - t.y0;
+    const img = new ImageData(tw, th);
+    encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, img.data);
+    this.ctx.putImageData(img, t.x0, t.y0);
+    const pass = f.passes[t.pass];
+    pass.remaining--;
+    let done = 0;
+    for (const p of f.passes) {
+      if (p.remaining) break;
+      done = p.s1;
+    }
+    if (done !== f.samplesDone) {
+      f.samplesDone = done;
+      if (f.firstFullMs === null) f.firstFullMs = performance.now() - f.t0;
+      this.canvas.dataset.samples = String(done);
+    }
+  }
+
+  status() {
+    if (this.statusQueued) return;
+    this.statusQueued = true;
+    requestAnimationFrame(() => {
+      this.statusQueued = false;
+      this.onStatus(this.frame);
+    });
+  }
+}

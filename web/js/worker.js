@@ -1,0 +1,134 @@
+// One render worker: its own wasm instance, one Renderer per scene version, tiles on demand.
+// Replies to every message that asks for one, errors included (an async exception in a module
+// worker would otherwise vanish).
+
+import init, { Renderer } from '../pkg/sahne_wasm.js';
+
+// A tiny scene rendered once at start-up: the engine compiles the renderer's hot code then,
+// not during the first real preview.
+const WARM_UP = `version = 1
+[render]
+width = 16
+height = 16
+samples = 2
+[camera]
+position = [0, 1, 4]
+look_at = [0, 0.5, 0]
+[materials.glass]
+color = [1, 1, 1]
+reflection = 0.2
+transparency = 0.8
+ior = 1.5
+specular = 0.5
+[[objects]]
+type = "plane"
+normal = [0, 1, 0]
+material = { color = { type = "checker", even = [0.9, 0.9, 0.9], odd = [0.1, 0.1, 0.1] }, reflection = 0.2 }
+[[objects]]
+type = "sphere"
+center = [0, 0.5, 0]
+radius = 0.5
+material = "glass"
+[[objects]]
+type = "box"
+min = [0.8, 0, -0.5]
+max = [1.4, 0.6, 0.1]
+[[objects]]
+type = "disc"
+center = [-1, 0.5, 0]
+normal = [0, 0, 1]
+radius = 0.4
+[[lights]]
+type = "point"
+position = [2, 4, 3]
+[[lights]]
+type = "area"
+position = [-2, 4, 2]
+u = [1, 0, 0]
+v = [0, 0, 1]
+samples = [2, 2]
+`;
+
+const ready = init().then(() => {
+  try {
+    const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
+    for (let i = 0; i < 3; i++) r.renderTile(16, 16, 2, 0, 0, 16, 16, 0, 2);
+    r.free();
+  } catch (err) {
+    console.warn('warm-up failed', err);
+  }
+});
+let assets = new Map();
+const renderers = new Map(); // scene id -> { r: Renderer, view: string | null }
+
+function useView(entry, view) {
+  const key = view ? view.join(',') : null;
+  if (key === entry.view) return;
+  if (view) entry.r.setView(Float32Array.from(view)); else entry.r.resetView();
+  entry.view = key;
+}
+
+function scene(id) {
+  const e = renderers.get(id);
+  if (!e) throw new Error(`scene ${id} is not loaded in this worker`);
+  return e;
+}
+
+const handlers = {
+  assets(m) { assets = m.files; },
+  load(m) {
+    try {
+      const r = new Renderer(m.text, m.format, assets, m.file, m.overrides || undefined);
+      const e = { r, view: null };
+      renderers.set(m.id, e);
+      if (m.view) useView(e, m.view);
+      postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
+        samples: r.samples(), fileView: Array.from(r.fileView()), objects: r.objectCount(),
+        primitives: r.primitiveCount() });
+    } catch (err) {
+      postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
+    }
+  },
+  retain(m) {
+    for (const [id, e] of renderers) {
+      if (!m.ids.includes(id)) { e.r.free(); renderers.delete(id); }
+    }
+  },
+  tile(m) {
+    try {
+      const e = scene(m.id);
+      useView(e, m.view);
+      const t0 = performance.now();
+      const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
+      postMessage({ type: 'tile', task: m.task, data, rays: e.r.lastRays(), ms: performance.now() - t0 },
+        [data.buffer]);
+    } catch (err) {
+      postMessage({ type: 'tile', task: m.task, error: String(err && err.message || err) });
+    }
+  },
+  pick(m) {
+    try {
+      const e = scene(m.id);
+      useView(e, m.view);
+      const h = e.r.hitPoint(m.x, m.y);
+      postMessage({ type: 'pick', req: m.req, hit: h ? Array.from(h) : null });
+    } catch (err) {
+      postMessage({ type: 'pick', req: m.req, hit: null, error: String(err && err.message || err) });
+    }
+  },
+};
+
+self.onmessage = async (ev) => {
+  try {
+    await ready;
+  } catch (err) {
+    postMessage({ type: 'fatal', error: `could not start the wasm module: ${err && err.message || err}` });
+    return;
+  }
+  const m = ev.data;
+  const h = handlers[m.type];
+  if (h) h(m); else postMessage({ type: 'fatal', error: `unknown message ${m.type}` });
+};
+
+ready.then(() => postMessage({ type: 'ready' }),
+  (err) => postMessage({ type: 'fatal', error: `could not start the wasm module: ${err && err.message || err}` }));

@@ -1,0 +1,100 @@
+// What the tests share: opening the page, waiting for pictures, reading pixels, the CLI.
+import { execFile } from 'node:child_process';
+import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { openPage } from './browser.mjs';
+import { decodePng, compare } from './png.mjs';
+
+const here = dirname(fileURLToPath(import.meta.url));
+export const ROOT = resolve(here, '../../..');
+export const WEB = join(ROOT, 'web');
+export const FIXTURES = resolve(here, '../fixtures');
+export const SAHNE_BIN = resolve(ROOT, process.env.SAHNE_BIN || 'target/release/sahne');
+
+// Messages the page may log that are not failures: the static server has no /api/scenes.
+const EXPECTED = [/Failed to load resource: the server responded with a status of (404|400)/];
+
+export function context(browser, base) {
+  return {
+    browser, base,
+    /** A fresh page at `query` (e.g. `?scene=paper`); `?empty=1` opens no scene. */
+    async open(query = '?empty=1', opts) {
+      const page = await openPage(browser, base + query, opts);
+      page.unexpected = () => page.problems.filter((p) => !EXPECTED.some((re) => re.test(p)));
+      return page;
+    },
+  };
+}
+
+export function assert(cond, msg) {
+  if (!cond) throw new Error(`assertion failed: ${msg}`);
+}
+
+export const fixture = (name) => readFileSync(join(FIXTURES, name), 'utf8');
+
+/** Waits for the current picture to finish; returns it as { width, height, data }. */
+export async function picture(page) {
+  await page.evaluate(() => window.sahne.whenDone());
+  return page.evaluate(() => {
+    const i = window.sahne.image();
+    return { width: i.width, height: i.height, data: Array.from(i.data) };
+  });
+}
+
+/** Loads scene text and waits for its picture. */
+export async function show(page, text, opts = {}) {
+  await page.evaluate(([t, o]) => window.sahne.loadScene(t, o), [text, opts]);
+  return picture(page);
+}
+
+export const pixel = (img, x, y) => {
+  const o = (y * img.width + x) * 4;
+  return [img.data[o], img.data[o + 1], img.data[o + 2]];
+};
+
+/** Fraction of the pixels of the rectangle whose colour differs by more than `tol` in a channel. */
+export function changedIn(a, b, x0, y0, x1, y1, tol = 2) {
+  let n = 0, changed = 0;
+  for (let y = y0; y < y1; y++) {
+    for (let x = x0; x < x1; x++) {
+      n++;
+      const p = pixel(a, x, y), q = pixel(b, x, y);
+      if (p.some((v, c) => Math.abs(v - q[c]) > tol)) changed++;
+    }
+  }
+  return changed / n;
+}
+
+export const sameImage = (a, b) => a.width === b.width && a.height === b.height && a.data.every((v, i) => v === b.data[i]);
+
+export { compare, decodePng };
+
+/** Runs the CLI; resolves with { code, stdout, stderr }. */
+export function cli(args, cwd = ROOT) {
+  return new Promise((ok) => {
+    execFile(SAHNE_BIN, args, { cwd }, (err, stdout, stderr) => ok({ code: err ? err.code ?? 1 : 0, stdout, stderr }));
+  });
+}
+
+export function requireCli() {
+  if (!existsSync(SAHNE_BIN)) throw new Error(`the CLI is missing at ${SAHNE_BIN} (cargo build --release -p sahne-cli, or set SAHNE_BIN)`);
+}
+
+/** The CLI's render of `scene` (a path relative to `cwd`) as { width, height, data }. */
+export async function cliRender(scene, args = [], cwd = ROOT) {
+  requireCli();
+  const out = join(mkdtempSync(join(tmpdir(), 'sahne-web-')), 'out.png');
+  const r = await cli(['render', scene, '-o', out, '-q', ...args], cwd);
+  if (r.code !== 0) throw new Error(`sahne render ${scene} failed: ${r.stderr}`);
+  return decodePng(readFileSync(out));
+}
+
+/** Asserts the browser's picture matches the CLI's: >= 99% of channels within 2/255. */
+export function assertMatches(img, ref, what) {
+  const c = compare(img, ref, 2);
+  assert(c.sameSize, `${what}: size ${img.width}x${img.height} vs ${ref.width}x${ref.height}`);
+  assert(c.within >= 0.99, `${what}: only ${(c.within * 100).toFixed(2)}% of channels within 2/255 (max difference ${c.max})`);
+  return c;
+}

@@ -13,11 +13,13 @@ use crate::math::Bounds3;
 const BINS: usize = 16;
 const MAX_LEAF: usize = 8;
 /// Cost of visiting a node, relative to intersecting one primitive.
-const TRAVERSAL_COST: f32 = 2.0;
+const TRAVERSAL_COST: f32 = 1.0;
 /// Deeper than this, nodes split at the median of their primitives, so the tree's depth stays
 /// within the traversal stack whatever the input.
 const SAH_DEPTH_LIMIT: usize = 40;
 const STACK: usize = 64;
+/// Nodes with more primitives than this bin only along their longest axis.
+const SINGLE_AXIS_ABOVE: usize = 65_536;
 /// Subtrees with more primitives than this are built on another thread.
 #[cfg(feature = "parallel")]
 const PARALLEL_THRESHOLD: usize = 8192;
@@ -327,8 +329,11 @@ fn choose_split(
         // no spatial information left (or too deep): split in the middle, or stop when small
         return if n <= MAX_LEAF { None } else { median(items, cb.max_extent()) };
     }
-    let axis = cb.max_extent();
-    let split = best_binned_split(items, &cb, axis, nb.bounds.surface_area());
+    // the few huge nodes at the top bin only their longest axis (three times cheaper, and the
+    // choice of axis hardly matters there); the many smaller ones below bin all three
+    let axes = if n > SINGLE_AXIS_ABOVE { AxisChoice::Longest } else { AxisChoice::All };
+    let split = best_binned_split(items, &cb, nb.bounds.surface_area(), axes);
+    let axis = split.axis;
     if split.cost >= n as f32 && n <= MAX_LEAF {
         return None;
     }
@@ -346,7 +351,15 @@ fn choose_split(
     ))
 }
 
+/// Which axes a node's split considers.
+#[derive(Clone, Copy)]
+enum AxisChoice {
+    All,
+    Longest,
+}
+
 struct Split {
+    axis: usize,
     /// The last bin on the left.
     bin: usize,
     cost: f32,
@@ -354,45 +367,62 @@ struct Split {
     right: Bounds3,
 }
 
-/// The split with the lowest SAH cost along `axis` (the longest extent of the centroids, as in
-/// Wald 2007: one axis bins three times faster than all three, at a small cost in tree quality).
-/// The cost is in units of primitive intersections.
-fn best_binned_split(items: &[Item], cb: &Bounds3, axis: usize, parent_area: f32) -> Split {
-    let scale = BINS as f32 / cb.diagonal()[axis];
-    let lo = cb.min[axis];
-    let mut counts = [0u32; BINS];
-    let mut boxes = [Bounds3::EMPTY; BINS];
+/// The split with the lowest SAH cost over the three axes (those with a non-zero centroid
+/// extent), binning every item once for all three. The cost is in units of primitive
+/// intersections.
+fn best_binned_split(items: &[Item], cb: &Bounds3, parent_area: f32, axes: AxisChoice) -> Split {
+    let extent = cb.diagonal();
+    let scale =
+        Vec3::select(extent.cmpgt(Vec3::ZERO), Vec3::splat(BINS as f32) / extent, Vec3::ZERO);
+    let mut counts = [[0u32; BINS]; 3];
+    let mut boxes = [[Bounds3::EMPTY; BINS]; 3];
+    let axes = match axes {
+        AxisChoice::All => 0..3,
+        AxisChoice::Longest => {
+            let a = cb.max_extent();
+            a..a + 1
+        }
+    };
     for it in items {
-        let b = (((it.centroid[axis] - lo) * scale) as usize).min(BINS - 1);
-        counts[b] += 1;
-        boxes[b] = boxes[b].union(it.bounds);
+        let rel = (it.centroid - cb.min) * scale;
+        for axis in axes.clone() {
+            let b = (rel[axis] as usize).min(BINS - 1);
+            counts[axis][b] += 1;
+            boxes[axis][b] = boxes[axis][b].union(it.bounds);
+        }
     }
     let mut best =
-        Split { bin: 0, cost: f32::INFINITY, left: Bounds3::EMPTY, right: Bounds3::EMPTY };
+        Split { axis: 0, bin: 0, cost: f32::INFINITY, left: Bounds3::EMPTY, right: Bounds3::EMPTY };
     let inv_area = 1.0 / parent_area.max(f32::MIN_POSITIVE);
-    // sweep from the right, keeping the box and count right of each bin boundary
-    let mut right_box = [Bounds3::EMPTY; BINS];
-    let mut right_count = [0u32; BINS];
-    let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
-    for b in (1..BINS).rev() {
-        acc_b = acc_b.union(boxes[b]);
-        acc_n += counts[b];
-        right_box[b] = acc_b;
-        right_count[b] = acc_n;
-    }
-    let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
-    for b in 0..BINS - 1 {
-        acc_b = acc_b.union(boxes[b]);
-        acc_n += counts[b];
-        if acc_n == 0 || right_count[b + 1] == 0 {
+    for axis in axes {
+        if extent[axis] <= 0.0 {
             continue;
         }
-        let cost = TRAVERSAL_COST
-            + (acc_b.surface_area() * acc_n as f32
-                + right_box[b + 1].surface_area() * right_count[b + 1] as f32)
-                * inv_area;
-        if cost < best.cost {
-            best = Split { bin: b, cost, left: acc_b, right: right_box[b + 1] };
+        let (counts, boxes) = (&counts[axis], &boxes[axis]);
+        // sweep from the right, keeping the box and count right of each bin boundary
+        let mut right_box = [Bounds3::EMPTY; BINS];
+        let mut right_count = [0u32; BINS];
+        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+        for b in (1..BINS).rev() {
+            acc_b = acc_b.union(boxes[b]);
+            acc_n += counts[b];
+            right_box[b] = acc_b;
+            right_count[b] = acc_n;
+        }
+        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+        for b in 0..BINS - 1 {
+            acc_b = acc_b.union(boxes[b]);
+            acc_n += counts[b];
+            if acc_n == 0 || right_count[b + 1] == 0 {
+                continue;
+            }
+            let cost = TRAVERSAL_COST
+                + (acc_b.surface_area() * acc_n as f32
+                    + right_box[b + 1].surface_area() * right_count[b + 1] as f32)
+                    * inv_area;
+            if cost < best.cost {
+                best = Split { axis, bin: b, cost, left: acc_b, right: right_box[b + 1] };
+            }
         }
     }
     best

@@ -93,7 +93,7 @@ impl Shape {
     }
 
     /// The closest hit in `(0, t_max)`: the ray parameter and shape-specific parameters.
-    #[inline]
+    #[inline(always)]
     pub fn intersect(&self, q: &RayQuery, t_max: f32) -> Option<(f32, Vec2)> {
         match self {
             Shape::Sphere(s) => s.intersect_query(q, t_max).map(|t| (t, Vec2::ZERO)),

@@ -57,7 +57,14 @@ impl Whitted {
     }
 
     /// Traces one ray; `R` says whether its tree is recorded (compiled away when not).
-    fn trace<const R: bool>(&self, c: &mut Ctx, ray: Ray, depth: u32, kind: RayKind, weight: Rgb) -> Rgb {
+    fn trace<const R: bool>(
+        &self,
+        c: &mut Ctx,
+        ray: Ray,
+        depth: u32,
+        kind: RayKind,
+        weight: Rgb,
+    ) -> Rgb {
         if depth > self.max_depth {
             return Rgb::BLACK;
         }
@@ -91,7 +98,8 @@ impl Whitted {
         if m.reflection > 0.0 && depth < self.max_depth {
             let r = reflect(ray.dir, n);
             let w = tint * m.reflection;
-            total += self.trace::<R>(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
+            total +=
+                self.trace::<R>(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
         }
         if m.transparency > 0.0 && depth < self.max_depth {
             // Snell's law with the ratio decided by the geometric side the ray arrives from

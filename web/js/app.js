@@ -129,7 +129,7 @@ export class App {
       // render at once, before the workers answer: a failed load cancels it
       const rs = renderSettings(r.doc);
       this.renderId = id;
-      if (!r.edit) this.view = null;
+      if (!r.edit) { this.view = null; this.layer = 0; }
       this.dims = { width: rs.width, height: rs.height, samples: rs.samples };
       this.startFrame(r.doc);
     }
@@ -154,7 +154,9 @@ export class App {
       throw new Error(reply.error);
     }
     this.committed = { id, width: reply.width, height: reply.height, samples: reply.samples,
-      objects: reply.objects, primitives: reply.primitives };
+      objects: reply.objects, primitives: reply.primitives, maxDepth: reply.maxDepth,
+      layers: reply.layers || ['beauty'] };
+    if (!r.edit) this.layer = 0;
     this.assets = r.assets;
     this.doc = r.doc || this.doc;
     this.fileView = viewFromArray(reply.fileView);
@@ -174,6 +176,24 @@ export class App {
     return reply;
   }
 
+  /** The terms of the Whitted sum the picture traces (the lesson mode): null for all, or
+   * `[flat, local, shadows, reflection, refraction, max_depth]` (max_depth 0: the scene's). */
+  setTerms(terms) {
+    const key = (t) => (t ? t.join(',') : '');
+    if (key(terms) === key(this.terms)) return this.frame;
+    this.terms = terms ? [...terms] : null;
+    return this.startFrame(this.doc);
+  }
+
+  /** Shows layer `i` of `committed.layers` (0: the picture; see `sahne render --layers`). */
+  setLayer(i) {
+    const n = this.committed ? this.committed.layers.length : 1;
+    const l = Math.max(0, Math.min(n - 1, i | 0));
+    if (l === (this.layer || 0)) return this.frame;
+    this.layer = l;
+    return this.startFrame(this.doc);
+  }
+
   /** Restarts the picture of the current scene and view. */
   startFrame(doc = this.doc) {
     if (!this.dims) return null;
@@ -183,6 +203,7 @@ export class App {
     }
     const spec = {
       id: this.renderId, view: this.view ? viewToArray(this.view) : null, ...this.dims,
+      terms: this.terms || null, layer: this.layer || 0,
     };
     this.frame = this.progressive.start(spec);
     this.emit('frame', this.frame);

@@ -171,6 +171,10 @@ export class Controls {
   }
 
   async click(p) {
+    if (this.inspector && this.inspector.enabled) {
+      await this.inspector.inspect(p);
+      return;
+    }
     const hit = await this.app.pick(p[0], p[1]);
     this.app.select(hit ? { kind: 'object', index: hit[3] } : null);
   }
@@ -223,6 +227,7 @@ export class Controls {
     const [w, h] = this.size();
     const px = w / (c.getBoundingClientRect().width || w);
     const sel = app.selection;
+    if (this.inspector) this.inspector.draw(ctx, px);
     ctx.lineWidth = 1.5 * px;
     (app.doc.lights || []).forEach((l, i) => {
       const a = lightAnchor(l);

@@ -10,6 +10,8 @@ import { Inspector, el } from './inspector.js';
 import { Controls } from './controls.js';
 import { toTomlText, toJsonText, assetPaths, label } from './scene-doc.js';
 import { encodeScene, decodeScene } from './share.js';
+import { RayInspector } from './raytree.js';
+import { Lesson } from './lesson.js';
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -246,6 +248,33 @@ const app = new App(pool, progressive);
 const inspector = new Inspector(app, $('inspector'), $('inspector-title'));
 const controls = new Controls(app, canvas, $('overlay'));
 pool.onFatal = (msg) => app.showError(msg);
+const rays = new RayInspector(app, pool, $('raytree'));
+controls.inspector = rays;
+rays.onDraw = () => controls.draw();
+$('inspect-mode').checked = false;
+$('inspect-mode').onchange = (e) => rays.setEnabled(e.target.checked);
+const lesson = new Lesson(app, $('lesson'));
+const LAYER_TITLES = { beauty: 'Picture (all layers)', ambient: 'Ambient + emission', reflection: 'Reflection (k_r)',
+  refraction: 'Refraction (k_t)', background: 'Background', depth: 'Depth of the ray tree' };
+let layersShown = '';
+function showLayers() {
+  const sel = $('layer-select');
+  const names = (app.committed && app.committed.layers) || ['beauty'];
+  const labels = (app.doc && app.doc.lights) || [];
+  const key = JSON.stringify([names, labels.map((l, i) => label(l, i)), app.layer || 0]);
+  if (key === layersShown) return;
+  layersShown = key;
+  sel.replaceChildren(...names.map((n, i) => el('option', { value: String(i) }, LAYER_TITLES[n]
+    || (n.startsWith('light-') ? `Direct light: ${label(labels[Number(n.slice(6))] || {}, Number(n.slice(6)))}` : n))));
+  sel.value = String(app.layer || 0);
+  canvas.dataset.layer = names[app.layer || 0];
+}
+$('layer-select').onchange = (e) => {
+  app.setLayer(Number(e.target.value));
+  canvas.dataset.layer = ((app.committed && app.committed.layers) || ['beauty'])[app.layer || 0];
+};
+$('lesson-mode').checked = false;
+$('lesson-mode').onchange = (e) => lesson.setEnabled(e.target.checked);
 
 let shape = '';
 app.on('change', (c) => {
@@ -257,9 +286,11 @@ app.on('change', (c) => {
   shape = now;
   if (!c.view) showOutline();
   $('scene-name').textContent = app.name || 'no scene';
+  if ((c.loaded || c.edited || c.view) && rays.tree) rays.clear();
+  if (c.loaded) { lesson.reset(); showLayers(); }
   controls.draw();
 });
-app.on('frame', (f) => { showStatus(f); controls.draw(); });
+app.on('frame', (f) => { showStatus(f); controls.draw(); showLayers(); });
 app.on('error', (text) => {
   $('error').hidden = text === null;
   $('error-text').textContent = text || '';
@@ -332,6 +363,24 @@ Object.assign(window.sahne, {
       samples: f.samplesDone, rays: f.rays, width: f.spec.width, height: f.spec.height, error: f.error };
   },
   workers: pool.size,
+  /** Inspect mode on or off. */
+  setInspect: (on) => { $('inspect-mode').checked = on; rays.setEnabled(on); },
+  /** Traces the ray tree of pixel (x, y) and shows it; resolves with { pixel, sample, root }. */
+  inspect: (x, y, sample = 0) => rays.inspect([x + 0.5, y + 0.5], sample),
+  /** The tree shown in inspect mode, or null. */
+  rayTree: () => rays.tree,
+  /** Lesson mode: `on` turns it on or off; `step(i)` shows step i (0-based); `steps()` lists them. */
+  lesson: {
+    set: (on) => { $('lesson-mode').checked = on; return lesson.setEnabled(on); },
+    step: (i) => lesson.go(i),
+    steps: () => lesson.steps.map((s) => ({ title: s.title, text: s.text, terms: s.terms })),
+    index: () => lesson.index,
+  },
+  /** The layers of the picture (`sahne render --layers`): `layers()` names them, `setLayer(i)`
+   * shows one (0: the picture); resolves when it is done. */
+  layers: () => [...((app.committed && app.committed.layers) || ['beauty'])],
+  setLayer: (i) => { app.setLayer(i); $('layer-select').value = String(app.layer || 0);
+    canvas.dataset.layer = ((app.committed && app.committed.layers) || ['beauty'])[app.layer || 0]; return app.whenDone(); },
 });
 
 try {

@@ -66,6 +66,17 @@ export class Pool {
     });
   }
 
+  /** The ray tree of sample `sample` of pixel (x, y) of scene `id`: `{ tree }` (the JSON of
+   * `sahne raytree --json`, each node with `seg`: its ray in image pixels, or null) or
+   * `{ error }`. */
+  rayTree(id, view, x, y, sample) {
+    const req = ++this.seq;
+    return new Promise((resolve) => {
+      this.picks.set(req, resolve);
+      this.workers[0].w.postMessage({ type: 'raytree', req, id, view, x, y, sample });
+    });
+  }
+
   /** Replaces the queue with `tasks`; `onDone(task, reply)` gets each result. */
   run(tasks, onDone) {
     this.queue = tasks.map((t) => ({ t, onDone }));

@@ -77,7 +77,7 @@ export class Progressive {
     };
     f.done = new Promise((resolve) => { f.resolve = resolve; });
     const tasks = [];
-    const base = { id: spec.id, view: spec.view };
+    const base = { id: spec.id, view: spec.view, terms: spec.terms || null, layer: spec.layer || 0 };
     const level = spec.preview === false ? 1 : adaptiveLevel(w, h, this.previewCost, this.pool.size);
     if (level > 1) {
       const pw = Math.max(1, Math.round(w / level)), ph = Math.max(1, Math.round(h / level));

@@ -68,6 +68,21 @@ function useView(entry, view) {
   entry.view = key;
 }
 
+function useTerms(entry, terms) {
+  const key = terms ? terms.join(',') : null;
+  if (key === (entry.terms ?? null)) return;
+  const t = terms || [0, 1, 1, 1, 1, 0];
+  entry.r.setTerms(!!t[0], !!t[1], !!t[2], !!t[3], !!t[4], t[5]);
+  entry.terms = key;
+}
+
+function useLayer(entry, layer) {
+  const l = layer || 0;
+  if (l === (entry.layer || 0)) return;
+  entry.r.setLayer(l);
+  entry.layer = l;
+}
+
 function scene(id) {
   const e = renderers.get(id);
   if (!e) throw new Error(`scene ${id} is not loaded in this worker`);
@@ -83,7 +98,7 @@ const handlers = {
       renderers.set(m.id, e);
       if (m.view) useView(e, m.view);
       postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
-        samples: r.samples(), fileView: Array.from(r.fileView()), objects: r.objectCount(),
+        samples: r.samples(), maxDepth: r.maxDepth(), layers: JSON.parse(r.layerNames()), fileView: Array.from(r.fileView()), objects: r.objectCount(),
         primitives: r.primitiveCount() });
     } catch (err) {
       postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
@@ -98,12 +113,35 @@ const handlers = {
     try {
       const e = scene(m.id);
       useView(e, m.view);
+      useTerms(e, m.terms);
+      useLayer(e, m.layer);
       const t0 = performance.now();
       const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
       postMessage({ type: 'tile', task: m.task, data, rays: e.r.lastRays(), ms: performance.now() - t0 },
         [data.buffer]);
     } catch (err) {
       postMessage({ type: 'tile', task: m.task, error: String(err && err.message || err) });
+    }
+  },
+  raytree(m) {
+    try {
+      const e = scene(m.id);
+      useView(e, m.view);
+      const tree = JSON.parse(e.r.rayTree(m.x, m.y, m.sample));
+      // each ray as a segment of the image: to its light (shadow rays), its hit, or far away
+      const far = 1e4;
+      const project = (n) => {
+        const end = n.kind === 'shadow'
+          ? (n.shadow && n.shadow.light_point) || n.origin.map((o, i) => o + n.direction[i] * far)
+          : n.hit ? n.hit.point : n.origin.map((o, i) => o + n.direction[i] * far);
+        const s = e.r.projectSegment(Float32Array.from([...n.origin, ...end]));
+        n.seg = s ? Array.from(s) : null;
+        n.children.forEach(project);
+      };
+      project(tree);
+      postMessage({ type: 'pick', req: m.req, hit: { tree } });
+    } catch (err) {
+      postMessage({ type: 'pick', req: m.req, hit: { error: String(err && err.message || err) } });
     }
   },
   pick(m) {

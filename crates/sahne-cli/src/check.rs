@@ -5,18 +5,24 @@ use std::path::PathBuf;
 
 use clap::Args;
 
+use sahne_io::gltf::{AlphaMode, PbrMaterial, Projection};
+
 use crate::input::{load, Overrides};
+use crate::model::load_model;
 use crate::Failure;
 
 /// Arguments of `sahne check`.
 #[derive(Args, Debug)]
 pub struct CheckArgs {
-    /// The scene file (.toml or .json).
+    /// The scene file (.toml or .json), or a glTF model (.gltf or .glb).
     pub scene: PathBuf,
 }
 
 /// Validates, builds and prints a summary.
 pub fn run(args: CheckArgs) -> Result<(), Failure> {
+    if sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy()) {
+        return check_model(&args);
+    }
     let built = load(&args.scene, &Overrides::default())?;
     let scene = &built.scene;
     let mut kinds: BTreeMap<&str, usize> = BTreeMap::new();
@@ -51,4 +57,82 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
         s.width, s.height, s.samples, built.integrator.max_depth, s.seed
     );
     Ok(())
+}
+
+/// Reads a glTF model and prints what it holds.
+fn check_model(args: &CheckArgs) -> Result<(), Failure> {
+    let loaded = load_model(&args.scene)?;
+    let m = &loaded.model;
+    let b = m.bounds();
+    println!("{}: ok", args.scene.display());
+    println!("  triangles:  {} (in {} parts)", m.triangle_count(), m.parts.len());
+    if b.is_empty() {
+        println!("  bounds:     none (no triangles)");
+    } else {
+        println!(
+            "  bounds:     [{:.4}, {:.4}, {:.4}] .. [{:.4}, {:.4}, {:.4}]",
+            b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z
+        );
+    }
+    println!("  materials:  {}", m.materials.len());
+    for (i, p) in m.materials.iter().enumerate() {
+        println!("    {i}: {}", describe(p));
+    }
+    if m.variants.is_empty() {
+        println!("  variants:   none");
+    } else {
+        let names: Vec<String> = m.variants.iter().map(|v| format!("`{v}`")).collect();
+        println!("  variants:   {} ({})", m.variants.len(), names.join(", "));
+    }
+    println!("  lights:     {}", m.lights.len());
+    for l in &m.lights {
+        let name = l.name.as_deref().map_or(String::new(), |n| format!(" `{n}`"));
+        println!("    {:?}{name}, intensity {}", l.kind, l.intensity);
+    }
+    println!("  cameras:    {}", m.cameras.len());
+    for (i, c) in m.cameras.iter().enumerate() {
+        let name = c.name.as_ref().or(c.node_name.as_ref());
+        let name = name.map_or(String::new(), |n| format!(" `{n}`"));
+        let kind = match c.projection {
+            Projection::Perspective { yfov, .. } => {
+                format!("perspective, vertical fov {:.1} degrees", yfov.to_degrees())
+            }
+            Projection::Orthographic { xmag, ymag } => format!("orthographic {xmag} x {ymag}"),
+        };
+        println!("    {i}{name}: {kind}");
+    }
+    for w in &m.warnings {
+        println!("  warning:    {w}");
+    }
+    Ok(())
+}
+
+fn describe(p: &PbrMaterial) -> String {
+    let mut s = match &p.name {
+        Some(n) => format!("`{n}`"),
+        None => "(unnamed)".into(),
+    };
+    let [r, g, b, a] = p.base_color;
+    s.push_str(&format!(
+        ": base colour [{r:.3}, {g:.3}, {b:.3}, {a:.3}], metallic {}, roughness {}",
+        p.metallic, p.roughness
+    ));
+    if let Some(t) = &p.base_color_texture {
+        s.push_str(&format!(", texture images[{}]", t.image));
+    }
+    if p.alpha_mode != AlphaMode::Opaque {
+        s.push_str(
+            &format!(", alpha {:?}", p.alpha_mode).to_ascii_uppercase().replace("ALPHA", "alpha"),
+        );
+    }
+    if p.transmission > 0.0 {
+        s.push_str(&format!(", transmission {}, ior {}", p.transmission, p.ior));
+    }
+    if p.emissive.iter().any(|&e| e > 0.0) {
+        s.push_str(&format!(", emissive {:?}", p.emissive));
+    }
+    if p.unlit {
+        s.push_str(", unlit");
+    }
+    s
 }

@@ -3,10 +3,13 @@
 
 mod check;
 mod input;
+mod layers;
+mod model;
 mod progress;
 mod raytree;
 mod render;
 mod serve;
+mod turntable;
 
 use std::process::ExitCode;
 
@@ -37,6 +40,8 @@ Examples:
   sahne render scenes/paper.toml -o paper.png
   sahne render scenes/paper.toml -o paper.exr --width 1920 --height 1080 --samples 16
   sahne check scenes/textures.toml
+  sahne render shoe.glb -o shoe.png --orbit 45,20 --variant beach
+  sahne turntable shoe.glb --frames 36 -o spin
   sahne raytree scenes/paper.toml --pixel 400,300 --json";
 
 #[derive(Parser)]
@@ -48,19 +53,26 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Render a scene to a PNG (8-bit sRGB) or EXR (linear float) image.
+    /// Render a scene, or a glTF model in a studio, to a PNG (8-bit sRGB) or EXR (linear float)
+    /// image.
     #[command(
-        after_help = "Examples:\n  sahne render scenes/paper.toml -o paper.png\n  sahne render scene.json -o out.exr --samples 64 --threads 2"
+        after_help = "Examples:\n  sahne render scenes/paper.toml -o paper.png\n  sahne render scene.json -o out.exr --samples 64 --threads 2\n  sahne render shoe.glb -o shoe.png --orbit 45,20 --zoom 1.2 --variant beach\n  sahne render lamp.gltf -o lamp.png --camera 0 --background '#ffffff'"
     )]
     Render(render::RenderArgs),
-    /// Validate a scene and print a summary (objects, triangles, lights, bounds).
-    #[command(after_help = "Example:\n  sahne check scenes/mesh.toml")]
+    /// Validate a scene and print a summary (objects, triangles, lights, bounds); for a glTF
+    /// model, its triangles, bounds, materials, variants, lights and cameras.
+    #[command(after_help = "Examples:\n  sahne check scenes/mesh.toml\n  sahne check shoe.glb")]
     Check(check::CheckArgs),
     /// Print the ray tree that the Whitted integrator traced for one pixel.
     #[command(
         after_help = "Examples:\n  sahne raytree scenes/paper.toml --pixel 400,300\n  sahne raytree scenes/paper.toml --pixel 400,300 --samples 1 --json"
     )]
     Raytree(raytree::RaytreeArgs),
+    /// Render a glTF model spinning: one PNG per frame and a sprite sheet for a web page.
+    #[command(
+        after_help = "Examples:\n  sahne turntable shoe.glb --frames 36 -o spin\n  sahne turntable shoe.gltf --frames 24 -o spin --orbit 0,15 --variant beach"
+    )]
+    Turntable(turntable::TurntableArgs),
     /// Serve the web app (viewer and editor) and the HTTP render API.
     #[command(
         after_help = "Examples:\n  sahne serve\n  sahne serve --addr 127.0.0.1:9000 --threads 2 --max-samples 256"
@@ -75,6 +87,7 @@ fn main() -> ExitCode {
         Command::Check(a) => check::run(a),
         Command::Raytree(a) => raytree::run(a),
         Command::Serve(a) => serve::run(a),
+        Command::Turntable(a) => turntable::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

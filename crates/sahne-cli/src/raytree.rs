@@ -5,11 +5,11 @@ use std::path::PathBuf;
 use anyhow::anyhow;
 use clap::Args;
 use sahne_core::integrator::RayStats;
-use sahne_core::math::{Rgb, Vec3};
+use sahne_core::math::Rgb;
+use sahne_core::raytree::json::{label, node_json};
 use sahne_core::raytree::{RayKind, RayNode};
 use sahne_core::render::pixel_sample;
 use sahne_core::scene::Scene;
-use serde_json::{json, Value};
 
 use crate::input::{load, Overrides};
 use crate::{bad_input, Failure};
@@ -68,37 +68,6 @@ pub fn run(args: RaytreeArgs) -> Result<(), Failure> {
         print_text(&built.scene, &root, 0);
     }
     Ok(())
-}
-
-fn v(p: Vec3) -> Value {
-    json!([p.x, p.y, p.z])
-}
-
-fn c(c: Rgb) -> Value {
-    json!([c.r, c.g, c.b])
-}
-
-fn label(scene: &Scene, object: u32) -> String {
-    scene.objects().get(object as usize).map_or(format!("#{object}"), |o| o.label(object as usize))
-}
-
-/// The JSON form of a node: `kind`, `depth`, `color` (linear RGB) and `children`, with the ray,
-/// its hit, its weight and, for shadow rays, the light sample tested.
-pub fn node_json(scene: &Scene, n: &RayNode) -> Value {
-    let hit = n.hit.map(|h| {
-        json!({"object": h.object, "name": label(scene, h.object), "t": h.t, "point": v(h.point),
-               "normal": v(h.normal), "inside": h.inside})
-    });
-    let shadow = n.shadow.map(|s| {
-        json!({"light": s.light, "sample": s.sample, "light_point": s.light_point.map(v),
-               "transmittance": s.transmittance, "blocked": s.transmittance == 0.0,
-               "blocked_by": s.first_occluder.filter(|_| s.transmittance == 0.0).map(|o| label(scene, o))})
-    });
-    json!({
-        "kind": n.kind.name(), "depth": n.depth, "origin": v(n.origin), "direction": v(n.dir),
-        "hit": hit, "weight": c(n.weight), "color": c(n.color), "local": c(n.local), "shadow": shadow,
-        "children": n.children.iter().map(|ch| node_json(scene, ch)).collect::<Vec<_>>(),
-    })
 }
 
 fn rgb_text(c: Rgb) -> String {

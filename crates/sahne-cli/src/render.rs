@@ -10,14 +10,15 @@ use sahne_core::film::Tile;
 use sahne_core::render::render;
 use sahne_io::ImageFormat;
 
-use crate::input::{load_timed, with_threads, Overrides};
+use crate::input::{load_timed, with_threads, LoadTimes, Overrides};
+use crate::model::{load_model, ModelArgs};
 use crate::progress::Progress;
 use crate::{bad_input, Failure};
 
 /// Arguments of `sahne render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// The scene file (.toml or .json).
+    /// The scene file (.toml or .json), or a glTF model (.gltf or .glb) to show in a studio.
     pub scene: PathBuf,
     /// The image to write: .png (8-bit sRGB) or .exr (linear float); default: the scene's name
     /// with .png, in the current folder.
@@ -25,12 +26,18 @@ pub struct RenderArgs {
     pub output: Option<PathBuf>,
     #[command(flatten)]
     pub overrides: Overrides,
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
     pub threads: Option<u64>,
     /// Print nothing but errors.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Also write the picture taken apart (ambient, each light, reflection, refraction,
+    /// background, ray-tree depth) into DIR, as .exr and .png.
+    #[arg(long, value_name = "DIR")]
+    pub layers: Option<PathBuf>,
 }
 
 /// Renders and writes the image.
@@ -44,7 +51,16 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         bad_input(anyhow!("{}: the output must end in .png or .exr", out.display()))
     })?;
     let start = Instant::now();
-    let (built, times) = load_timed(&args.scene, &args.overrides)?;
+    let is_model = sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy());
+    if !is_model && args.model.any() {
+        return Err(bad_input(anyhow!(
+            "{}: --orbit, --zoom, --background, --variant, --camera, --studio and --no-floor \
+             apply to glTF models (.gltf, .glb) only",
+            args.scene.display()
+        )));
+    }
+    let (built, times) =
+        if is_model { model_built(&args)? } else { load_timed(&args.scene, &args.overrides)? };
     let s = built.settings;
     let tiles = Tile::grid(s.width, s.height, s.tile_size).len();
     let progress = Progress::new(tiles, args.quiet);
@@ -58,6 +74,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let render_s = render_start.elapsed().as_secs_f64();
     let bytes = format.encode(&image).context("encoding the image")?;
     write_atomically(&out, &bytes)?;
+    crate::layers::write(args.layers.as_deref(), &built, args.threads, args.quiet)?;
     if !args.quiet {
         let mrays = stats.rays as f64 / 1e6;
         eprintln!(
@@ -75,6 +92,28 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
         );
     }
     Ok(())
+}
+
+/// Reads a glTF model and builds its studio scene.
+fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Failure> {
+    let start = Instant::now();
+    let loaded = load_model(&args.scene)?;
+    loaded.warn(args.quiet);
+    let parse = start.elapsed().as_secs_f64();
+    let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;
+    studio.desc.render.seed = args.overrides.seed.unwrap_or(0);
+    if !args.quiet {
+        match &studio.file_camera {
+            Some(c) => eprintln!("camera: the file's camera `{c}`"),
+            None => eprintln!("camera: fitted to the model"),
+        }
+        match studio.file_lights {
+            0 => eprintln!("lights: the studio's key, fill and rim lights"),
+            n => eprintln!("lights: the file's {n} light{}", if n > 1 { "s" } else { "" }),
+        }
+    }
+    let built = loaded.build(&studio)?;
+    Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 
 /// Writes `bytes` to a temporary file beside `path` and renames it into place, so that a failure

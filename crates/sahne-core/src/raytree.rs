@@ -152,3 +152,49 @@ impl Recorder {
         }
     }
 }
+
+/// The JSON form of a tree, shared by `sahne raytree --json` and the web app's inspect mode.
+#[cfg(feature = "json")]
+pub mod json {
+    use glam::Vec3;
+    use serde_json::{json, Value};
+
+    use super::RayNode;
+    use crate::math::Rgb;
+    use crate::scene::Scene;
+
+    fn v(p: Vec3) -> Value {
+        json!([p.x, p.y, p.z])
+    }
+
+    fn c(c: Rgb) -> Value {
+        json!([c.r, c.g, c.b])
+    }
+
+    /// The name of object `object` of the scene file, or `type #index`.
+    pub fn label(scene: &Scene, object: u32) -> String {
+        scene
+            .objects()
+            .get(object as usize)
+            .map_or(format!("#{object}"), |o| o.label(object as usize))
+    }
+
+    /// The JSON form of a node: `kind`, `depth`, `color` (linear RGB) and `children`, with the
+    /// ray, its hit, its weight and, for shadow rays, the light sample tested.
+    pub fn node_json(scene: &Scene, n: &RayNode) -> Value {
+        let hit = n.hit.map(|h| {
+            json!({"object": h.object, "name": label(scene, h.object), "t": h.t, "point": v(h.point),
+                   "normal": v(h.normal), "inside": h.inside})
+        });
+        let shadow = n.shadow.map(|s| {
+            json!({"light": s.light, "sample": s.sample, "light_point": s.light_point.map(v),
+                   "transmittance": s.transmittance, "blocked": s.transmittance == 0.0,
+                   "blocked_by": s.first_occluder.filter(|_| s.transmittance == 0.0).map(|o| label(scene, o))})
+        });
+        json!({
+            "kind": n.kind.name(), "depth": n.depth, "origin": v(n.origin), "direction": v(n.dir),
+            "hit": hit, "weight": c(n.weight), "color": c(n.color), "local": c(n.local), "shadow": shadow,
+            "children": n.children.iter().map(|ch| node_json(scene, ch)).collect::<Vec<_>>(),
+        })
+    }
+}

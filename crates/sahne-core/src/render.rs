@@ -8,7 +8,7 @@ use glam::Vec2;
 
 use crate::film::{Film, Image, Tile};
 use crate::geometry::Ray;
-use crate::integrator::{Integrator, RayStats};
+use crate::integrator::{Integrator, RayStats, SampleLayers, Whitted};
 use crate::math::Rgb;
 use crate::sampler::{pixel_offset, Rng};
 use crate::scene::Scene;
@@ -132,4 +132,130 @@ pub fn render(
         return None;
     }
     Some((film.image(), stats))
+}
+
+/// A render taken apart at the primary hit ([`SampleLayers`]), one image per part: each the mean
+/// of the pixel's samples, so that the colour layers add up to `beauty` up to float rounding.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LayerImages {
+    /// The picture itself: the same pixels as [`render`] gives.
+    pub beauty: Image,
+    /// Ambient light and emission at the primary hit.
+    pub ambient: Image,
+    /// Direct light at the primary hit, one image per light of the scene.
+    pub lights: Vec<Image>,
+    /// What the primary hit's reflected ray brings back, times k_r.
+    pub reflection: Image,
+    /// What the primary hit's refracted ray brings back, times k_t.
+    pub refraction: Image,
+    /// The background where primary rays hit nothing.
+    pub background: Image,
+    /// The depth of the ray tree (mean over the pixel's samples), in every channel.
+    pub depth: Image,
+}
+
+impl LayerImages {
+    /// The colour layers with their names, in the order they add up: `ambient`, `light-0`, ...,
+    /// `reflection`, `refraction`, `background` (not `beauty` nor `depth`).
+    pub fn colour_layers(&self) -> Vec<(String, &Image)> {
+        let mut v = vec![("ambient".to_string(), &self.ambient)];
+        for (i, l) in self.lights.iter().enumerate() {
+            v.push((format!("light-{i}"), l));
+        }
+        v.push(("reflection".into(), &self.reflection));
+        v.push(("refraction".into(), &self.refraction));
+        v.push(("background".into(), &self.background));
+        v
+    }
+}
+
+/// The per-pixel sums of the [`SampleLayers`] of samples `samples` of the pixels of `tile`, in
+/// tile row order (the `beauty` sums are those of [`render_tile`], to the bit), and the rays
+/// cast.
+pub fn render_tile_layers(
+    scene: &Scene,
+    integrator: &Whitted,
+    settings: &RenderSettings,
+    tile: Tile,
+    samples: Range<u32>,
+) -> (Vec<SampleLayers>, RayStats) {
+    let mut stats = RayStats::default();
+    let lights = scene.lights().len();
+    let mut out = Vec::with_capacity(tile.area());
+    for y in tile.y0..tile.y1 {
+        for x in tile.x0..tile.x1 {
+            let mut sum = SampleLayers::zero(lights);
+            for k in samples.clone() {
+                let (ray, mut rng) = pixel_sample(scene, settings, x, y, k);
+                let l = integrator.radiance_layers(scene, ray, &mut rng, &mut stats);
+                // skipped as the render skips it
+                let b = l.beauty;
+                if b.r.is_finite() && b.g.is_finite() && b.b.is_finite() {
+                    sum.add(&l);
+                }
+            }
+            out.push(sum);
+        }
+    }
+    (out, stats)
+}
+
+/// Renders the whole image taken apart into layers, in parallel as [`render`] does; `None` when
+/// `cancel` became true.
+pub fn render_layers(
+    scene: &Scene,
+    integrator: &Whitted,
+    settings: &RenderSettings,
+    cancel: &AtomicBool,
+    on_tile: &(dyn Fn(&Tile) + Sync),
+) -> Option<(LayerImages, RenderStats)> {
+    let tiles = Tile::grid(settings.width, settings.height, settings.tile_size);
+    let work = |tile: &Tile| {
+        if cancel.load(Ordering::Relaxed) {
+            return None;
+        }
+        let out = render_tile_layers(scene, integrator, settings, *tile, 0..settings.samples);
+        on_tile(tile);
+        Some((*tile, out))
+    };
+    #[cfg(feature = "parallel")]
+    let outputs: Vec<_> = {
+        use rayon::prelude::*;
+        tiles.par_iter().map(work).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let outputs: Vec<_> = tiles.iter().map(work).collect();
+    let (w, h) = (settings.width, settings.height);
+    let n = w as usize * h as usize;
+    let lights = scene.lights().len();
+    let mut px = vec![SampleLayers::zero(lights); n];
+    let mut stats = RenderStats::default();
+    for out in outputs {
+        let (tile, (layers, s)) = out?;
+        for (row, y) in (tile.y0..tile.y1).enumerate() {
+            for (col, x) in (tile.x0..tile.x1).enumerate() {
+                px[y as usize * w as usize + x as usize] =
+                    layers[row * tile.width() as usize + col].scaled(settings.samples as f32);
+            }
+        }
+        stats.rays += s.rays;
+        stats.tiles += 1;
+    }
+    if cancel.load(Ordering::Relaxed) {
+        return None;
+    }
+    let image =
+        |f: &dyn Fn(&SampleLayers) -> Rgb| Image::from_pixels(w, h, px.iter().map(f).collect());
+    Some((
+        LayerImages {
+            beauty: image(&|l| l.beauty),
+            ambient: image(&|l| l.ambient),
+            lights: (0..lights).map(|i| image(&|l: &SampleLayers| l.lights[i])).collect(),
+            reflection: image(&|l| l.reflection),
+            refraction: image(&|l| l.refraction),
+            background: image(&|l| l.background),
+            depth: image(&|l| Rgb::splat(l.depth)),
+        },
+        stats,
+    ))
 }

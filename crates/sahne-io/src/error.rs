@@ -24,4 +24,12 @@ pub enum IoError {
     /// A mesh file is malformed.
     #[error("mesh: {0}")]
     Mesh(String),
+    /// A glTF file is malformed or asks for what Sahne cannot do.
+    #[error("`{file}`: {message}")]
+    Gltf {
+        /// The glTF file, as the scene names it.
+        file: String,
+        /// What is wrong, and where in the file.
+        message: String,
+    },
 }

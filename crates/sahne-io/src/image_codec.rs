@@ -82,6 +82,63 @@ pub fn encode_exr(img: &Image) -> Result<Vec<u8>, IoError> {
 /// Decodes a PNG or JPEG texture to linear RGB: 8-bit texels are taken as sRGB-encoded, 16-bit
 /// PNG texels too.
 pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
+    Ok(srgb_image(&decode_any(bytes)?))
+}
+
+/// A texture decoded for a material: its colours (sRGB-decoded to linear) and, for textures that
+/// hold data rather than colour (glTF's metallic-roughness, transmission) or coverage (alpha),
+/// the plain means of the stored channels.
+#[derive(Clone, Debug)]
+pub struct DecodedTexture {
+    /// The texels as linear RGB, taken as sRGB-encoded.
+    pub image: std::sync::Arc<Image>,
+    /// The mean of each stored channel R, G, B, A in [0, 1], not decoded from sRGB; alpha is 1
+    /// for images without it.
+    pub raw_mean: [f32; 4],
+    /// True when the image has an alpha channel.
+    pub has_alpha: bool,
+    /// How many texels have each alpha value, in 256 bins of [0, 1].
+    pub alpha_histogram: Vec<u32>,
+}
+
+impl DecodedTexture {
+    /// The fraction of texels whose alpha is at least `cutoff`.
+    pub fn coverage(&self, cutoff: f32) -> f32 {
+        let total: u64 = self.alpha_histogram.iter().map(|&n| n as u64).sum();
+        if total == 0 {
+            return 1.0;
+        }
+        let first = ((cutoff.clamp(0.0, 1.0) * 255.0).ceil() as usize).min(255);
+        let over: u64 = self.alpha_histogram[first..].iter().map(|&n| n as u64).sum();
+        over as f32 / total as f32
+    }
+}
+
+/// Decodes a PNG or JPEG texture as [`decode_texture`] does, with the raw channel statistics of
+/// [`DecodedTexture`].
+pub fn decode_texture_with_stats(bytes: &[u8]) -> Result<DecodedTexture, IoError> {
+    let decoded = decode_any(bytes)?;
+    let has_alpha = decoded.color().has_alpha();
+    let rgba = decoded.to_rgba32f();
+    let mut sum = [0f64; 4];
+    let mut alpha_histogram = vec![0u32; 256];
+    for p in rgba.pixels() {
+        for (s, v) in sum.iter_mut().zip(p.0) {
+            *s += v as f64;
+        }
+        alpha_histogram[(p[3].clamp(0.0, 1.0) * 255.0).round() as usize] += 1;
+    }
+    let n = (rgba.width() as f64 * rgba.height() as f64).max(1.0);
+    let raw_mean = sum.map(|s| (s / n) as f32);
+    Ok(DecodedTexture {
+        image: std::sync::Arc::new(srgb_image(&decoded)),
+        raw_mean,
+        has_alpha,
+        alpha_histogram,
+    })
+}
+
+fn decode_any(bytes: &[u8]) -> Result<image::DynamicImage, IoError> {
     let reader = image::ImageReader::new(Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| IoError::Image(e.to_string()))?;
@@ -89,7 +146,10 @@ pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
         Some(image::ImageFormat::Png) | Some(image::ImageFormat::Jpeg) => {}
         _ => return Err(IoError::Image("not a PNG or JPEG file".into())),
     }
-    let decoded = reader.decode().map_err(|e| IoError::Image(e.to_string()))?;
+    reader.decode().map_err(|e| IoError::Image(e.to_string()))
+}
+
+fn srgb_image(decoded: &image::DynamicImage) -> Image {
     let rgb = decoded.to_rgb32f();
     let (w, h) = (rgb.width(), rgb.height());
     let pixels = rgb
@@ -102,7 +162,7 @@ pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
             )
         })
         .collect();
-    Ok(Image::from_pixels(w, h, pixels))
+    Image::from_pixels(w, h, pixels)
 }
 
 #[cfg(test)]
@@ -124,6 +184,21 @@ mod tests {
     fn garbage_is_not_a_texture() {
         assert!(decode_texture(b"not an image").is_err());
         assert!(decode_texture(&[0x89, b'P', b'N', b'G', 0, 0]).is_err());
+    }
+
+    #[test]
+    fn stats_give_raw_means_and_alpha_coverage() {
+        let mut rgba = image::RgbaImage::new(2, 1);
+        rgba.put_pixel(0, 0, image::Rgba([255, 128, 0, 255]));
+        rgba.put_pixel(1, 0, image::Rgba([255, 0, 0, 0]));
+        let mut png = Vec::new();
+        rgba.write_to(&mut Cursor::new(&mut png), image::ImageFormat::Png).unwrap();
+        let t = decode_texture_with_stats(&png).unwrap();
+        assert!(t.has_alpha);
+        assert!((t.raw_mean[1] - 64.0 / 255.0).abs() < 0.01, "{:?}", t.raw_mean);
+        assert!((t.raw_mean[3] - 0.5).abs() < 0.01);
+        assert_eq!(t.coverage(0.5), 0.5);
+        assert_eq!(t.image.width, 2);
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! Codecs for Sahne, bytes to data and back: PNG and EXR output, PNG and JPEG textures,
-//! Wavefront OBJ meshes, and the [`AssetResolver`]s that hand a scene's files over as bytes (a
+//! Wavefront OBJ meshes, glTF 2.0 models ([`gltf`]), and the [`AssetResolver`]s that hand a scene's files over as bytes (a
 //! folder on disk behind the `fs` feature, or memory for the browser and the server).
 //!
 //! ```
@@ -13,12 +13,15 @@
 #![deny(missing_docs)]
 
 mod error;
+pub mod gltf;
 mod image_codec;
 mod obj;
 mod resolver;
 
 pub use error::IoError;
-pub use image_codec::{decode_texture, encode_exr, encode_png, ImageFormat};
+pub use image_codec::{
+    decode_texture, decode_texture_with_stats, encode_exr, encode_png, DecodedTexture, ImageFormat,
+};
 pub use obj::{parse_obj, MeshData};
 #[cfg(feature = "fs")]
 pub use resolver::DirResolver;

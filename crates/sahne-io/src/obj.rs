@@ -4,8 +4,8 @@ use sahne_core::math::{Vec2, Vec3};
 
 use crate::IoError;
 
-/// A triangle mesh read from a file, in object space. `normals` and `uvs` are either empty or as
-/// long as `positions`; all three share `indices`.
+/// A triangle mesh read from a file, in object space. `normals`, `uvs` and `colors` are either
+/// empty or as long as `positions`; all share `indices`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MeshData {
     /// Vertex positions.
@@ -14,6 +14,8 @@ pub struct MeshData {
     pub normals: Vec<Vec3>,
     /// Vertex texture coordinates, or empty.
     pub uvs: Vec<Vec2>,
+    /// Vertex colours (linear RGB), multiplying the material's colour; or empty.
+    pub colors: Vec<sahne_core::math::Rgb>,
     /// Triangles, as indices of their three corners.
     pub indices: Vec<[u32; 3]>,
 }

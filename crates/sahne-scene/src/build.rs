@@ -15,10 +15,12 @@ use sahne_core::render::RenderSettings;
 use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
 use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
 use sahne_core::texture::Texture;
+use sahne_io::gltf::{import_gltf, Model};
 use sahne_io::{decode_texture, parse_obj, AssetResolver, IoError};
 
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
+use crate::model::{place_model, Sink};
 use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
 
 /// Default side of a render tile, in pixels.
@@ -47,10 +49,41 @@ struct Builder<'a> {
     assets: &'a dyn AssetResolver,
     file: &'a str,
     images: HashMap<String, Arc<Image>>,
+    models: Models,
     problems: Vec<(KeyPath, String)>,
 }
 
+/// The message for a variant the model does not have.
+fn unknown_variant(v: &str, model: &Model) -> String {
+    if model.variants.is_empty() {
+        return format!("`{v}`: the file has no material variants");
+    }
+    let names: Vec<String> = model.variants.iter().map(|n| format!("`{n}`")).collect();
+    format!("the file has no variant `{v}`; its variants are {}", names.join(", "))
+}
+
 impl Builder<'_> {
+    /// The glTF model at `file`, read once per build; `None` (with the problem noted) when it
+    /// cannot be read.
+    fn model(&mut self, file: &str, path: &KeyPath) -> Option<Arc<Model>> {
+        if let Some(m) = self.models.get(file) {
+            return Some(m.clone());
+        }
+        let loaded =
+            self.assets.load(file).and_then(|bytes| import_gltf(&bytes, file, self.assets));
+        match loaded {
+            Ok(m) => {
+                let m = Arc::new(m);
+                self.models.insert(file.to_string(), m.clone());
+                Some(m)
+            }
+            Err(e) => {
+                self.asset_problem(path.clone(), e);
+                None
+            }
+        }
+    }
+
     fn asset_problem(&mut self, path: KeyPath, e: IoError) {
         self.problems.push((path, e.to_string()));
     }
@@ -136,10 +169,30 @@ fn place(shape: Shape, t: &Transform) -> Shape {
     }
 }
 
+/// glTF models already read, by the path a scene's `mesh` object names them with.
+pub type Models = HashMap<String, Arc<Model>>;
+
 /// Builds a validated scene description. Assets (meshes, textures) come from `assets`; any that
 /// cannot be loaded is reported with the key path that names it.
 pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<Built, SceneError> {
-    let mut b = Builder { assets, file, images: HashMap::new(), problems: Vec::new() };
+    build_with(desc, assets, file, &Models::new())
+}
+
+/// As [`build`], with glTF models that have been read already (so that a model whose bounds
+/// placed the camera is not read twice); any other comes from `assets`.
+pub fn build_with(
+    desc: SceneDesc,
+    assets: &dyn AssetResolver,
+    file: &str,
+    models: &Models,
+) -> Result<Built, SceneError> {
+    let mut b = Builder {
+        assets,
+        file,
+        images: HashMap::new(),
+        models: models.clone(),
+        problems: Vec::new(),
+    };
     let root = KeyPath::root();
     let mut materials = vec![Material::default()];
     let mut named = BTreeMap::new();
@@ -200,6 +253,30 @@ pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<
                 meshes.push(mesh);
                 triangles = 1;
             }
+            ObjectDesc::Mesh(m) if sahne_io::gltf::is_gltf_path(&m.file) => {
+                let Some(model) = b.model(&m.file, &path.key("file")) else {
+                    objects.push(ObjectInfo {
+                        name: common.name().map(str::to_string),
+                        kind: o.kind(),
+                        triangles: 0,
+                    });
+                    continue;
+                };
+                let variant = match &m.variant {
+                    None => None,
+                    Some(v) => match model.variant_index(v) {
+                        Some(i) => Some(i),
+                        None => {
+                            b.problems.push((path.key("variant"), unknown_variant(v, &model)));
+                            None
+                        }
+                    },
+                };
+                let overriding = common.material().is_some().then_some(material);
+                let sink =
+                    Sink { prims: &mut prims, meshes: &mut meshes, materials: &mut materials };
+                triangles = place_model(&model, &t, overriding, variant, object, sink);
+            }
             ObjectDesc::Mesh(m) => {
                 let loaded = b.assets.load(&m.file).and_then(|bytes| {
                     parse_obj(&bytes).map_err(|e| IoError::Mesh(format!("`{}`: {e}", m.file)))
@@ -223,7 +300,9 @@ pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<
                                 object,
                             });
                         }
-                        let shading = !data.normals.is_empty() || !data.uvs.is_empty();
+                        let shading = !data.normals.is_empty()
+                            || !data.uvs.is_empty()
+                            || !data.colors.is_empty();
                         meshes.push(Mesh {
                             normals: data
                                 .normals
@@ -231,7 +310,7 @@ pub fn build(desc: SceneDesc, assets: &dyn AssetResolver, file: &str) -> Result<
                                 .map(|&n| t.normal(n).normalize_or_zero())
                                 .collect(),
                             uvs: data.uvs,
-                            colors: Vec::new(),
+                            colors: data.colors,
                             indices: if shading { data.indices } else { Vec::new() },
                         });
                     }

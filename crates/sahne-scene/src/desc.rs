@@ -289,8 +289,12 @@ object_desc!(
 object_desc!(
     /// `type = "mesh"`.
     MeshDesc {
-        /// A Wavefront `.obj` file, relative to the scene's folder.
+        /// A Wavefront `.obj`, or a glTF `.gltf` or `.glb` file, relative to the scene's folder.
         file: String,
+        /// An addition to the format, for glTF files: the `KHR_materials_variants` variant
+        /// whose materials to use, by name; default the file's default materials.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        variant: Option<String>,
     }
 );
 

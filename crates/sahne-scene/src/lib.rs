@@ -28,12 +28,14 @@ mod build;
 pub mod desc;
 mod error;
 mod locate;
+mod model;
 mod parse;
+pub mod studio;
 mod tagged;
 mod validate;
 pub mod values;
 
-pub use build::{build, Built, TILE_SIZE};
+pub use build::{build, build_with, Built, Models, TILE_SIZE};
 pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
 pub use locate::line_col;

@@ -274,11 +274,20 @@ fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<Str
         }
         ObjectDesc::Mesh(m) => {
             let lower = m.file.to_ascii_lowercase();
-            if !lower.ends_with(".obj") {
+            let gltf = sahne_io::gltf::is_gltf_path(&m.file);
+            if !lower.ends_with(".obj") && !gltf {
                 p.add(
                     path.key("file"),
-                    format!("`{}`: only Wavefront .obj meshes are supported", m.file),
+                    format!("`{}`: meshes must be Wavefront .obj or glTF .gltf/.glb files", m.file),
                 );
+            }
+            match &m.variant {
+                Some(_) if !gltf => p.add(
+                    path.key("variant"),
+                    "material variants exist only in glTF files (.gltf, .glb)",
+                ),
+                Some(v) if v.is_empty() => p.add(path.key("variant"), "must name a variant"),
+                _ => {}
             }
         }
     }

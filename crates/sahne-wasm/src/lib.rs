@@ -33,11 +33,14 @@ mod overrides;
 mod srgb;
 mod view;
 
+use std::ops::Range;
+
 use sahne_core::camera::Camera;
 use sahne_core::film::Tile;
-use sahne_core::integrator::Whitted;
-use sahne_core::math::{Vec2, Vec3};
-use sahne_core::render::{render_tile, RenderSettings};
+use sahne_core::integrator::{RayStats, Whitted, WhittedOptions, WhittedWith};
+use sahne_core::math::{Rgb, Vec2, Vec3};
+use sahne_core::raytree::json::node_json;
+use sahne_core::render::{pixel_sample, render_tile, render_tile_layers, RenderSettings};
 use sahne_core::scene::Scene;
 use sahne_io::MemoryResolver;
 use wasm_bindgen::prelude::*;
@@ -86,6 +89,11 @@ pub struct Renderer {
     /// What `scene.camera()` was made for: view and image size.
     current: (Option<View>, u32, u32),
     last_rays: u64,
+    /// The terms traced and the depth limit of the lesson mode (`None`: the scene's own).
+    terms: WhittedOptions,
+    lesson_depth: Option<u32>,
+    /// Which layer tiles render: 0 the picture, else an index into [`Renderer::layer_names`].
+    layer: u32,
 }
 
 impl Renderer {
@@ -118,6 +126,9 @@ impl Renderer {
             view: None,
             current: (None, size.0, size.1),
             last_rays: 0,
+            terms: WhittedOptions::default(),
+            lesson_depth: None,
+            layer: 0,
         })
     }
 
@@ -163,8 +174,18 @@ impl Renderer {
         self.use_camera(width, height)?;
         let settings = RenderSettings { width, height, samples: total, ..self.settings };
         let tile = Tile { x0, y0, x1, y1 };
-        let out =
-            render_tile(&self.scene, &self.integrator, &settings, tile, sample_start..sample_end);
+        let samples = sample_start..sample_end;
+        if self.layer > 0 {
+            return Ok(self.layer_sums(&settings, tile, samples));
+        }
+        let out = if self.terms == WhittedOptions::default() && self.lesson_depth.is_none() {
+            render_tile(&self.scene, &self.integrator, &settings, tile, samples)
+        } else {
+            let whitted =
+                Whitted { max_depth: self.lesson_depth.unwrap_or(self.integrator.max_depth) };
+            let integrator = WhittedWith { whitted, options: self.terms };
+            render_tile(&self.scene, &integrator, &settings, tile, samples)
+        };
         self.last_rays = out.stats.rays;
         Ok(out.sums.iter().flat_map(|c| c.to_array()).collect())
     }
@@ -179,8 +200,96 @@ impl Renderer {
     }
 }
 
+impl Renderer {
+    /// The names of the layers: `beauty` (the picture), `ambient` (with emission), `light-N`
+    /// per light, `reflection`, `refraction`, `background` and `depth` (the ray tree's depth
+    /// over `max_depth`, grey), as `sahne render --layers` writes them.
+    pub fn layer_names(&self) -> Vec<String> {
+        let mut v = vec!["beauty".to_string(), "ambient".to_string()];
+        v.extend((0..self.scene.lights().len()).map(|i| format!("light-{i}")));
+        v.extend(["reflection", "refraction", "background", "depth"].map(String::from));
+        v
+    }
+
+    /// The sums of layer `self.layer` over `samples` for the pixels of `tile`.
+    fn layer_sums(
+        &mut self,
+        settings: &RenderSettings,
+        tile: Tile,
+        samples: Range<u32>,
+    ) -> Vec<f32> {
+        let (sums, stats) =
+            render_tile_layers(&self.scene, &self.integrator, settings, tile, samples);
+        self.last_rays = stats.rays;
+        let lights = self.scene.lights().len() as u32;
+        let depth_scale = 1.0 / self.integrator.max_depth.max(1) as f32;
+        let k = self.layer;
+        sums.iter()
+            .flat_map(|l| {
+                let c = if k == 1 {
+                    l.ambient
+                } else if k < 2 + lights {
+                    l.lights[(k - 2) as usize]
+                } else if k == 2 + lights {
+                    l.reflection
+                } else if k == 3 + lights {
+                    l.refraction
+                } else if k == 4 + lights {
+                    l.background
+                } else if k == 5 + lights {
+                    Rgb::splat(l.depth * depth_scale)
+                } else {
+                    l.beauty
+                };
+                c.to_array()
+            })
+            .collect()
+    }
+
+    /// The ray tree of sample `sample` of pixel `(x, y)` of the full-size image in the current
+    /// view, as `sahne raytree --json` prints it (the same object, compact).
+    pub fn ray_tree_json(&mut self, x: u32, y: u32, sample: u32) -> Result<String, String> {
+        let s = self.settings;
+        if x >= s.width || y >= s.height {
+            return Err(format!("pixel ({x}, {y}) is outside the {}x{} image", s.width, s.height));
+        }
+        if sample >= s.samples {
+            return Err(format!("sample {sample} but the pixel has {} samples", s.samples));
+        }
+        self.use_camera(s.width, s.height)?;
+        let (ray, mut rng) = pixel_sample(&self.scene, &s, x, y, sample);
+        let (_, root) =
+            self.integrator.trace_tree(&self.scene, ray, &mut rng, &mut RayStats::default());
+        Ok(node_json(&self.scene, &root).to_string())
+    }
+}
+
 #[wasm_bindgen]
 impl Renderer {
+    /// The ray tree of sample `sample` of pixel `(x, y)` (integer pixel of the full-size image,
+    /// in the current view) as JSON text in the shape of `sahne raytree --json`: every node has
+    /// `kind`, `depth`, `origin`, `direction`, `hit`, `weight`, `color`, `local`, `shadow` and
+    /// `children`. Throws for a pixel or sample outside the image.
+    #[wasm_bindgen(js_name = rayTree)]
+    pub fn ray_tree(&mut self, x: u32, y: u32, sample: u32) -> Result<String, JsError> {
+        self.ray_tree_json(x, y, sample).map_err(|e| JsError::new(&e))
+    }
+
+    /// The world segment `a`-`b` (6 numbers) projected into the full-size image of the current
+    /// view: `[x0, y0, x1, y1]` in pixels, clipped where it passes behind the camera, or
+    /// `undefined` when it lies wholly behind.
+    #[wasm_bindgen(js_name = projectSegment)]
+    pub fn project_segment(&mut self, seg: &[f32]) -> Option<Vec<f32>> {
+        if seg.len() != 6 || seg.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        self.use_camera(self.settings.width, self.settings.height).ok()?;
+        let a = Vec3::new(seg[0], seg[1], seg[2]);
+        let b = Vec3::new(seg[3], seg[4], seg[5]);
+        let (p, q) = self.scene.camera().project_segment(a, b)?;
+        Some(vec![p.x, p.y, q.x, q.y])
+    }
+
     /// Loads a scene: `format` is `"toml"`, `"json"` or a file name; `assets` a `Map` or object
     /// from the paths the scene refers to (meshes, textures) to `Uint8Array`s; `file` (optional)
     /// names the scene in messages; `overrides` (optional) is an object with any of `width`,
@@ -232,6 +341,43 @@ impl Renderer {
     ) -> Result<Vec<f32>, JsError> {
         self.render_tile_sums(width, height, total, x0, y0, x1, y1, sample_start, sample_end)
             .map_err(|e| JsError::new(&e))
+    }
+
+    /// Which terms of the Whitted sum the next tiles trace (the lesson mode): `flat` (the
+    /// surface colour, unlit), `local` (ambient, emission, direct light), `shadows`,
+    /// `reflection`, `refraction`; `max_depth` 0 keeps the scene's depth limit. All on with 0
+    /// is the normal render.
+    #[wasm_bindgen(js_name = setTerms)]
+    pub fn set_terms(
+        &mut self,
+        flat: bool,
+        local: bool,
+        shadows: bool,
+        reflection: bool,
+        refraction: bool,
+        max_depth: u32,
+    ) {
+        self.terms = WhittedOptions { flat, local, shadows, reflection, refraction };
+        self.lesson_depth = (max_depth > 0).then_some(max_depth);
+    }
+
+    /// Which layer the next tiles render: an index into `layerNames()` (0: the picture).
+    #[wasm_bindgen(js_name = setLayer)]
+    pub fn set_layer(&mut self, layer: u32) {
+        self.layer = layer.min(self.layer_names().len() as u32 - 1);
+    }
+
+    /// The layers' names as a JSON array (see `sahne render --layers`): `beauty`, `ambient`,
+    /// `light-0`..., `reflection`, `refraction`, `background`, `depth`.
+    #[wasm_bindgen(js_name = layerNames)]
+    pub fn layer_names_json(&self) -> String {
+        serde_json::Value::from(self.layer_names()).to_string()
+    }
+
+    /// The scene's depth limit of the ray tree (`render.max_depth`, or its override).
+    #[wasm_bindgen(js_name = maxDepth)]
+    pub fn max_depth(&self) -> u32 {
+        self.integrator.max_depth
     }
 
     /// Rays cast by the last `renderTile` call.
@@ -386,6 +532,66 @@ mod tests {
         let mut r = Renderer::load(SCENE, "toml", MemoryResolver::new(), "t.toml", &o).unwrap();
         assert_eq!((r.width(), r.height(), r.samples()), (8, 6, 4));
         assert_eq!(r.pick(4.0, 3.0), 0);
+    }
+
+    #[test]
+    fn the_ray_tree_of_a_pixel_is_its_colour_in_a_one_sample_render() {
+        let mut r = load();
+        let sums = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        for (x, y) in [(8, 6), (0, 0), (10, 4)] {
+            let tree: serde_json::Value =
+                serde_json::from_str(&r.ray_tree_json(x, y, 0).unwrap()).unwrap();
+            assert_eq!(tree["kind"], "primary");
+            let i = (y * 16 + x) as usize * 3;
+            for c in 0..3 {
+                assert_eq!(tree["color"][c].as_f64().unwrap() as f32, sums[i + c], "({x}, {y})");
+            }
+        }
+        assert!(r.ray_tree_json(16, 0, 0).is_err());
+        assert!(r.ray_tree_json(0, 0, 1).is_err());
+        // the eye ray of the centre projects onto the centre pixel; behind the camera, nothing
+        let seg = r.project_segment(&[0.0, 0.0, 3.0, 0.0, 0.0, 0.0]).unwrap();
+        assert!((seg[2] - 8.0).abs() < 1e-3 && (seg[3] - 6.0).abs() < 1e-3, "{seg:?}");
+        assert!(r.project_segment(&[0.0, 0.0, 5.0, 1.0, 0.0, 6.0]).is_none());
+        let clipped = r.project_segment(&[0.0, 0.0, 0.0, 0.0, 0.0, 8.0]).unwrap();
+        assert!(clipped.iter().all(|v| v.is_finite()), "{clipped:?}");
+    }
+
+    #[test]
+    fn lesson_terms_change_the_picture_and_all_on_is_the_render() {
+        let mut r = load();
+        let full = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        r.set_terms(true, false, false, false, false, 0);
+        let flat = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+        assert_ne!(flat, full);
+        // the sphere is white and unlit: exactly its colour
+        let i = (6 * 16 + 8) * 3;
+        assert_eq!(&flat[i..i + 3], &[1.0, 1.0, 1.0]);
+        r.set_terms(false, true, true, true, true, 5);
+        assert_eq!(r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap(), full);
+        r.set_terms(false, true, true, true, true, 0);
+        assert_eq!(r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap(), full);
+    }
+
+    #[test]
+    fn layers_add_up_to_the_picture() {
+        let mut r = load();
+        let full = r.render_tile_sums(16, 12, 2, 0, 0, 16, 12, 0, 2).unwrap();
+        let names = r.layer_names();
+        assert_eq!(names.len(), 7, "{names:?}");
+        let mut sum = vec![0f32; full.len()];
+        for (i, name) in names.iter().enumerate() {
+            r.set_layer(i as u32);
+            let l = r.render_tile_sums(16, 12, 2, 0, 0, 16, 12, 0, 2).unwrap();
+            if name == "beauty" {
+                assert_eq!(l, full);
+            } else if name != "depth" {
+                sum.iter_mut().zip(&l).for_each(|(s, v)| *s += v);
+            }
+        }
+        for (s, f) in sum.iter().zip(&full) {
+            assert!((s - f).abs() <= 1e-5 * f.max(1.0), "{s} {f}");
+        }
     }
 
     #[test]

@@ -101,6 +101,30 @@ impl Camera {
         let sy = d.dot(self.up) / z / self.half_height;
         Some(Vec2::new((sx + 1.0) * 0.5 * self.width, (1.0 - sy) * 0.5 * self.height))
     }
+
+    /// The unit viewing direction.
+    pub fn forward(&self) -> Vec3 {
+        self.forward
+    }
+
+    /// The segment from `a` to `b` projected into the image: the part in front of the camera
+    /// (clipped at a small distance before the eye), or `None` when all of it lies behind.
+    pub fn project_segment(&self, a: Vec3, b: Vec3) -> Option<(Vec2, Vec2)> {
+        const NEAR: f32 = 1e-3;
+        let (za, zb) = ((a - self.origin).dot(self.forward), (b - self.origin).dot(self.forward));
+        if za < NEAR && zb < NEAR {
+            return None;
+        }
+        let clip = |p: Vec3, zp: f32, q: Vec3, zq: f32| {
+            if zp >= NEAR {
+                p
+            } else {
+                p + (q - p) * ((NEAR - zp) / (zq - zp))
+            }
+        };
+        let (a2, b2) = (clip(a, za, b, zb), clip(b, zb, a, za));
+        Some((self.project(a2)?, self.project(b2)?))
+    }
 }
 
 #[cfg(test)]

@@ -1,8 +1,10 @@
 //! Integrators: how a ray's radiance is estimated.
 
+mod layers;
 mod whitted;
 
-pub use whitted::Whitted;
+pub use layers::SampleLayers;
+pub use whitted::{Whitted, WhittedOptions, WhittedWith};
 
 use crate::geometry::Ray;
 use crate::math::Rgb;

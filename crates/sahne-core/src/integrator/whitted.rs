@@ -24,7 +24,52 @@ pub struct Whitted {
     pub max_depth: u32,
 }
 
+/// Which terms of the Whitted sum are traced: all of them by default. Turning terms off shows,
+/// step by step, what each adds (the web page's lesson mode).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WhittedOptions {
+    /// Shade with the surface colour alone (no light at all): what the primary rays see.
+    pub flat: bool,
+    /// Ambient, emission and the direct light of every light (diffuse and specular).
+    pub local: bool,
+    /// Shadow rays: without them every light sample counts as unblocked (S = 1).
+    pub shadows: bool,
+    /// The reflected ray (k_r).
+    pub reflection: bool,
+    /// The refracted ray (k_t).
+    pub refraction: bool,
+}
+
+impl Default for WhittedOptions {
+    fn default() -> Self {
+        WhittedOptions {
+            flat: false,
+            local: true,
+            shadows: true,
+            reflection: true,
+            refraction: true,
+        }
+    }
+}
+
+/// [`Whitted`] with some terms turned off ([`WhittedOptions`]), as an [`Integrator`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WhittedWith {
+    /// The integrator and its depth limit.
+    pub whitted: Whitted,
+    /// The terms traced.
+    pub options: WhittedOptions,
+}
+
+impl Integrator for WhittedWith {
+    fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        let mut ctx = Ctx { scene, rng, stats, tree: None, opts: self.options };
+        self.whitted.trace::<false>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
+    }
+}
+
 struct Ctx<'a> {
+    opts: WhittedOptions,
     scene: &'a Scene,
     rng: &'a mut Rng,
     stats: &'a mut RayStats,
@@ -33,7 +78,7 @@ struct Ctx<'a> {
 
 impl Integrator for Whitted {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
-        let mut ctx = Ctx { scene, rng, stats, tree: None };
+        let mut ctx = Ctx { scene, rng, stats, tree: None, opts: WhittedOptions::default() };
         self.trace::<false>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
     }
 }
@@ -49,7 +94,8 @@ impl Whitted {
         stats: &mut RayStats,
     ) -> (Rgb, RayNode) {
         let mut rec = Recorder::default();
-        let mut ctx = Ctx { scene, rng, stats, tree: Some(&mut rec) };
+        let mut ctx =
+            Ctx { scene, rng, stats, tree: Some(&mut rec), opts: WhittedOptions::default() };
         let color = self.trace::<true>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE);
         let root =
             rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
@@ -84,7 +130,13 @@ impl Whitted {
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
         let color = m.color.eval(si.p, si.uv) * si.vertex_color;
         let tint = m.reflection_tint(color);
-        let mut total = m.emission + c.scene.ambient() * color * m.ambient;
+        let mut total = if c.opts.flat {
+            color
+        } else if c.opts.local {
+            m.emission + c.scene.ambient() * color * m.ambient
+        } else {
+            Rgb::BLACK
+        };
         let scene = c.scene;
         if let Some(t) = recorder::<R>(c) {
             let mut node = empty_node(kind, depth, ray, weight);
@@ -94,14 +146,16 @@ impl Whitted {
             node.local = total;
             t.open(node);
         }
-        self.direct::<R>(c, &si, n, -ray.dir, depth, &color, m, &mut total);
-        if m.reflection > 0.0 && depth < self.max_depth {
+        if c.opts.local && !c.opts.flat {
+            self.direct::<R>(c, &si, n, -ray.dir, depth, &color, m, &mut total);
+        }
+        if m.reflection > 0.0 && depth < self.max_depth && c.opts.reflection {
             let r = reflect(ray.dir, n);
             let w = tint * m.reflection;
             total +=
                 self.trace::<R>(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
         }
-        if m.transparency > 0.0 && depth < self.max_depth {
+        if m.transparency > 0.0 && depth < self.max_depth && c.opts.refraction {
             // Snell's law with the ratio decided by the geometric side the ray arrives from
             let eta = if si.front_face { 1.0 / m.ior } else { m.ior };
             let w = Rgb::splat(m.transparency);
@@ -182,6 +236,9 @@ impl Whitted {
             Some(q) => spawn_ray_to(si.p, si.ng, q),
             None => (spawn_ray(si.p, si.ng, ls.wi), f32::INFINITY),
         };
+        if !c.opts.shadows {
+            return (1.0, ray, None);
+        }
         c.stats.rays += 1;
         let scene = c.scene;
         let s = scene.transmittance(&ray, t_max);

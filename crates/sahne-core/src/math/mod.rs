@@ -16,6 +16,6 @@ mod transform;
 
 pub use bounds::Bounds3;
 pub use frame::Frame;
-pub use glam::{Mat3, Vec2, Vec3};
+pub use glam::{Affine2, Mat3, Vec2, Vec3};
 pub use rgb::Rgb;
 pub use transform::Transform;

@@ -2,7 +2,7 @@
 
 use std::sync::Arc;
 
-use glam::{Vec2, Vec3};
+use glam::{Affine2, Vec2, Vec3};
 
 use crate::film::Image;
 use crate::math::Rgb;
@@ -33,12 +33,85 @@ pub enum Texture {
         /// How many times the image repeats per unit of (u, v).
         scale: Vec2,
     },
+    /// An image looked up through an affine map of (u, v) and per-axis wrap modes (glTF's
+    /// samplers and `KHR_texture_transform`), bilinearly filtered in linear RGB. The same
+    /// convention as [`Texture::Image`]: after the map, `v = 0` is the bottom row.
+    MappedImage {
+        /// Decoded texels, linear RGB.
+        image: Arc<Image>,
+        /// The map and wrap modes.
+        map: UvMap,
+    },
+}
+
+/// What an image lookup does with a coordinate outside [0, 1].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Wrap {
+    /// Tiles the image (the default).
+    #[default]
+    Repeat,
+    /// Repeats the edge texels.
+    Clamp,
+    /// Tiles the image, every other copy mirrored.
+    Mirror,
+}
+
+impl Wrap {
+    /// The coordinate taken into [0, 1].
+    #[inline]
+    fn apply(self, x: f32) -> f32 {
+        match self {
+            Wrap::Repeat => x.rem_euclid(1.0),
+            Wrap::Clamp => x.clamp(0.0, 1.0),
+            Wrap::Mirror => {
+                let t = x.rem_euclid(2.0);
+                if t > 1.0 {
+                    2.0 - t
+                } else {
+                    t
+                }
+            }
+        }
+    }
+
+    /// A texel index taken into `0..n`.
+    #[inline]
+    fn texel(self, i: i64, n: i64) -> i64 {
+        match self {
+            Wrap::Repeat => i.rem_euclid(n),
+            Wrap::Clamp => i.clamp(0, n - 1),
+            Wrap::Mirror => {
+                let t = i.rem_euclid(2 * n);
+                if t >= n {
+                    2 * n - 1 - t
+                } else {
+                    t
+                }
+            }
+        }
+    }
+}
+
+/// An affine map of texture coordinates, `uv' = matrix * uv`, and the wrap modes of the lookup
+/// along u and v.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UvMap {
+    /// The map from surface (u, v) to image (u, v).
+    pub matrix: Affine2,
+    /// Wrap modes along u and along v.
+    pub wrap: [Wrap; 2],
+}
+
+impl Default for UvMap {
+    fn default() -> Self {
+        UvMap { matrix: Affine2::IDENTITY, wrap: [Wrap::Repeat; 2] }
+    }
 }
 
 impl Texture {
     /// True when [`Texture::eval`] reads the texture coordinates.
     pub fn needs_uv(&self) -> bool {
-        matches!(self, Texture::Image { .. })
+        matches!(self, Texture::Image { .. } | Texture::MappedImage { .. })
     }
 
     /// The colour at world point `p` with texture coordinates `uv`.
@@ -56,8 +129,30 @@ impl Texture {
                 }
             }
             Texture::Image { image, scale } => bilinear(image, uv * *scale),
+            Texture::MappedImage { image, map } => mapped(image, map, uv),
         }
     }
+}
+
+fn mapped(img: &Image, map: &UvMap, uv: Vec2) -> Rgb {
+    let (w, h) = (img.width as i64, img.height as i64);
+    if w == 0 || h == 0 {
+        return Rgb::BLACK;
+    }
+    let uv = map.matrix.transform_point2(uv);
+    let [wu, wv] = map.wrap;
+    let x = wu.apply(uv.x) * w as f32 - 0.5;
+    let y = (1.0 - wv.apply(uv.y)) * h as f32 - 0.5;
+    if !(x.is_finite() && y.is_finite()) {
+        return Rgb::BLACK;
+    }
+    let (x0, y0) = (x.floor(), y.floor());
+    let (fx, fy) = (x - x0, y - y0);
+    let texel = |i: i64, j: i64| img.get(wu.texel(i, w) as u32, wv.texel(j, h) as u32);
+    let (i, j) = (x0 as i64, y0 as i64);
+    let top = texel(i, j) * (1.0 - fx) + texel(i + 1, j) * fx;
+    let bottom = texel(i, j + 1) * (1.0 - fx) + texel(i + 1, j + 1) * fx;
+    top * (1.0 - fy) + bottom * fy
 }
 
 fn bilinear(img: &Image, uv: Vec2) -> Rgb {
@@ -102,5 +197,31 @@ mod tests {
         assert_eq!(t.eval(Vec3::ZERO, Vec2::new(0.25, 0.75)), Rgb::WHITE);
         assert_eq!(t.eval(Vec3::ZERO, Vec2::new(1.25, -0.25)), Rgb::WHITE);
         assert_eq!(t.eval(Vec3::ZERO, Vec2::new(0.75, 0.25)), Rgb::splat(0.25));
+    }
+
+    #[test]
+    fn mapped_image_applies_its_map_and_clamps_or_mirrors() {
+        let img = Image::from_pixels(
+            2,
+            2,
+            vec![Rgb::WHITE, Rgb::BLACK, Rgb::splat(0.5), Rgb::splat(0.25)],
+        );
+        let image = Arc::new(img);
+        let shift = UvMap {
+            matrix: Affine2::from_translation(Vec2::new(0.5, 0.0)),
+            wrap: [Wrap::Repeat; 2],
+        };
+        let t = Texture::MappedImage { image: image.clone(), map: shift };
+        assert!(t.needs_uv());
+        // (0.25, 0.75) moves to (0.75, 0.75): the top-right texel
+        assert_eq!(t.eval(Vec3::ZERO, Vec2::new(0.25, 0.75)), Rgb::BLACK);
+        let clamp = UvMap { matrix: Affine2::IDENTITY, wrap: [Wrap::Clamp; 2] };
+        let t = Texture::MappedImage { image: image.clone(), map: clamp };
+        assert_eq!(t.eval(Vec3::ZERO, Vec2::new(-3.0, 5.0)), Rgb::WHITE);
+        assert_eq!(t.eval(Vec3::ZERO, Vec2::new(7.0, -2.0)), Rgb::splat(0.25));
+        let mirror = UvMap { matrix: Affine2::IDENTITY, wrap: [Wrap::Mirror; 2] };
+        let t = Texture::MappedImage { image, map: mirror };
+        // u = 1.25 mirrors back to 0.75
+        assert_eq!(t.eval(Vec3::ZERO, Vec2::new(1.25, 0.75)), Rgb::BLACK);
     }
 }

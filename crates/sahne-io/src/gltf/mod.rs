@@ -1,0 +1,128 @@
+//! glTF 2.0 import: `.gltf` (with `.bin` and image files through the [`AssetResolver`], or
+//! base64 `data:` URIs) and `.glb`, into a [`Model`]: triangles in scene space, the file's
+//! materials, decoded textures, punctual lights, cameras and material variants.
+//!
+//! Nothing in a file makes the importer panic: the document is validated, every accessor's type
+//! and byte range is checked before it is read, and every index is checked against its vertex
+//! count. Errors name the file and the part of it (`meshes[0].primitives[1].indices: ...`).
+
+mod data;
+mod materials;
+mod model;
+mod nodes;
+mod whitted;
+
+pub use materials::texture_transform_map;
+pub use model::{
+    AlphaMode, LightKind, Model, ModelCamera, ModelLight, Part, PbrMaterial, Projection, TextureRef,
+};
+pub use whitted::{coverage, whitted_material};
+
+use crate::{AssetResolver, IoError};
+
+/// The glTF extensions Sahne reads. A file that requires any other is refused; one that only
+/// uses another gets a warning.
+pub const SUPPORTED_EXTENSIONS: &[&str] = &[
+    "KHR_lights_punctual",
+    "KHR_materials_emissive_strength",
+    "KHR_materials_ior",
+    "KHR_materials_transmission",
+    "KHR_materials_unlit",
+    "KHR_materials_variants",
+    "KHR_materials_volume",
+    "KHR_texture_transform",
+];
+
+/// True when `path` names a glTF file (`.gltf` or `.glb`, any case).
+pub fn is_gltf_path(path: &str) -> bool {
+    let lower = path.to_ascii_lowercase();
+    lower.ends_with(".gltf") || lower.ends_with(".glb")
+}
+
+/// Reads the glTF file `bytes`, which the resolver knows as `file` (its `.bin` and image files
+/// are looked up beside it through `assets`).
+pub fn import_gltf(bytes: &[u8], file: &str, assets: &dyn AssetResolver) -> Result<Model, IoError> {
+    let src = data::Source { file, assets };
+    let gltf = gltf::Gltf::from_slice_without_validation(bytes)
+        .map_err(|e| src.error(format!("not a valid glTF file: {e}")))?;
+    let doc = &gltf.document;
+    let mut model = Model::default();
+    check_extensions(doc, &src, &mut model.warnings)?;
+    validate(doc, &src)?;
+    let buffers = data::load_buffers(doc, gltf.blob.as_deref(), &src)?;
+    model.materials = doc.materials().map(|m| materials::read_material(&m)).collect();
+    model.images = materials::decode_images(doc, &model.materials, &buffers, &src)?;
+    model.variants =
+        doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());
+    nodes::walk(doc, &buffers, &src, &mut model)?;
+    if model.parts.iter().all(|p| p.mesh.indices.is_empty()) {
+        model.warnings.push("the scene holds no triangles".into());
+    }
+    Ok(model)
+}
+
+fn check_extensions(
+    doc: &gltf::Document,
+    src: &data::Source,
+    warnings: &mut Vec<String>,
+) -> Result<(), IoError> {
+    let unsupported: Vec<&str> =
+        doc.extensions_required().filter(|e| !SUPPORTED_EXTENSIONS.contains(e)).collect();
+    if !unsupported.is_empty() {
+        let names: Vec<String> = unsupported.iter().map(|e| format!("`{e}`")).collect();
+        return Err(src.error(format!(
+            "requires the glTF extension{} {}, which Sahne does not support (it supports {})",
+            if names.len() > 1 { "s" } else { "" },
+            names.join(", "),
+            SUPPORTED_EXTENSIONS.join(", ")
+        )));
+    }
+    for e in doc.extensions_used() {
+        if !SUPPORTED_EXTENSIONS.contains(&e) {
+            warnings.push(format!("uses the glTF extension `{e}`, which Sahne ignores"));
+        }
+    }
+    Ok(())
+}
+
+/// The glTF crate's validation (references in range, required properties), less its own view
+/// of which extensions may be required: [`check_extensions`] has decided that.
+fn validate(doc: &gltf::Document, src: &data::Source) -> Result<(), IoError> {
+    use gltf::json::validation::Validate;
+    let root = doc.as_json();
+    let mut problems = Vec::new();
+    // the crate's own check of POSITION indexes the accessors without looking first
+    for (i, mesh) in root.meshes.iter().enumerate() {
+        for (j, p) in mesh.primitives.iter().enumerate() {
+            let pos = gltf::json::validation::Checked::Valid(gltf::Semantic::Positions);
+            if let Some(a) = p.attributes.get(&pos) {
+                if a.value() >= root.accessors.len() {
+                    problems.push(format!(
+                        "meshes[{i}].primitives[{j}].attributes[\"POSITION\"]: accessor {} does not exist (the file has {})",
+                        a.value(),
+                        root.accessors.len()
+                    ));
+                }
+            }
+        }
+    }
+    if !problems.is_empty() {
+        return Err(src.error(format!("invalid glTF: {}", problems.join("; "))));
+    }
+    root.validate(root, gltf::json::Path::new, &mut |path, error| {
+        let path = path().to_string();
+        if !path.starts_with("extensionsRequired") {
+            problems.push(format!("{path}: {error}"));
+        }
+    });
+    if problems.is_empty() {
+        return Ok(());
+    }
+    let more = problems.len().saturating_sub(10);
+    problems.truncate(10);
+    let mut msg = format!("invalid glTF: {}", problems.join("; "));
+    if more > 0 {
+        msg.push_str(&format!("; and {more} more"));
+    }
+    Err(src.error(msg))
+}

@@ -1,0 +1,282 @@
+//! The scene's node hierarchy walked: meshes become parts in scene space, lights and cameras
+//! are placed.
+
+use gltf::accessor::{DataType as D, Dimensions as N};
+use gltf::mesh::Mode;
+use sahne_core::math::{Mat3, Rgb, Vec2, Vec3};
+
+use super::data::{check_accessor, Source};
+use super::model::{LightKind, Model, ModelCamera, ModelLight, Part, Projection};
+use crate::{IoError, MeshData};
+
+/// How deep a node hierarchy may go: deeper is taken as a cycle.
+const MAX_DEPTH: usize = 256;
+
+type Mat4 = glam::Mat4;
+
+/// Walks the default scene (or scene 0; or, in a file without scenes, every root node).
+pub(crate) fn walk(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    src: &Source,
+    model: &mut Model,
+) -> Result<(), IoError> {
+    let roots: Vec<gltf::Node> = match doc.default_scene().or_else(|| doc.scenes().next()) {
+        Some(scene) => scene.nodes().collect(),
+        None => {
+            let mut child = vec![false; doc.nodes().len()];
+            for n in doc.nodes() {
+                for c in n.children() {
+                    child[c.index()] = true;
+                }
+            }
+            doc.nodes().filter(|n| !child[n.index()]).collect()
+        }
+    };
+    let mut w = Walker { buffers, src, model, path: Vec::new() };
+    for n in roots {
+        w.node(&n, Mat4::IDENTITY)?;
+    }
+    Ok(())
+}
+
+struct Walker<'a, 'b> {
+    buffers: &'a [Vec<u8>],
+    src: &'a Source<'b>,
+    model: &'a mut Model,
+    path: Vec<usize>,
+}
+
+impl Walker<'_, '_> {
+    fn node(&mut self, n: &gltf::Node, parent: Mat4) -> Result<(), IoError> {
+        if self.path.contains(&n.index()) || self.path.len() > MAX_DEPTH {
+            return Err(self.src.error(format!(
+                "nodes[{}] is its own ancestor: the node hierarchy has a cycle",
+                n.index()
+            )));
+        }
+        let local = Mat4::from_cols_array_2d(&n.transform().matrix());
+        let world = parent * local;
+        if !world.is_finite() {
+            return Err(self
+                .src
+                .error(format!("nodes[{}]: its transform is not finite", n.index())));
+        }
+        self.path.push(n.index());
+        if let Some(mesh) = n.mesh() {
+            for p in mesh.primitives() {
+                let what = format!("meshes[{}].primitives[{}]", mesh.index(), p.index());
+                let name = n.name().or(mesh.name()).map(str::to_string);
+                if let Some(part) = self.primitive(&p, &world, &what, name)? {
+                    self.model.parts.push(part);
+                }
+            }
+        }
+        if let Some(l) = n.light() {
+            self.model.lights.push(light(&l, &world));
+        }
+        if let Some(c) = n.camera() {
+            self.model.cameras.push(camera(&c, n, &world));
+        }
+        for c in n.children() {
+            self.node(&c, world)?;
+        }
+        self.path.pop();
+        Ok(())
+    }
+
+    fn primitive(
+        &mut self,
+        p: &gltf::Primitive,
+        world: &Mat4,
+        what: &str,
+        name: Option<String>,
+    ) -> Result<Option<Part>, IoError> {
+        let mode = p.mode();
+        if matches!(mode, Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip) {
+            self.model.warnings.push(format!("{what}: {mode:?} primitives are not rendered"));
+            return Ok(None);
+        }
+        let Some(pos) = p.get(&gltf::Semantic::Positions) else {
+            self.model.warnings.push(format!("{what}: no POSITION attribute, skipped"));
+            return Ok(None);
+        };
+        let (src, buffers) = (self.src, self.buffers);
+        let check = |attr: &str, a: &gltf::Accessor, t: &[(D, N)]| {
+            check_accessor(&format!("{what}.attributes.{attr}"), a, t, buffers, src)
+        };
+        check("POSITION", &pos, &[(D::F32, N::Vec3)])?;
+        let uv_types = [(D::F32, N::Vec2), (D::U8, N::Vec2), (D::U16, N::Vec2)];
+        let color_types = [
+            (D::F32, N::Vec3),
+            (D::U8, N::Vec3),
+            (D::U16, N::Vec3),
+            (D::F32, N::Vec4),
+            (D::U8, N::Vec4),
+            (D::U16, N::Vec4),
+        ];
+        let normals_acc = p.get(&gltf::Semantic::Normals);
+        if let Some(a) = &normals_acc {
+            check("NORMAL", a, &[(D::F32, N::Vec3)])?;
+        }
+        for set in 0..2 {
+            if let Some(a) = p.get(&gltf::Semantic::TexCoords(set)) {
+                check(&format!("TEXCOORD_{set}"), &a, &uv_types)?;
+            }
+        }
+        if let Some(a) = p.get(&gltf::Semantic::Colors(0)) {
+            check("COLOR_0", &a, &color_types)?;
+        }
+        if let Some(a) = p.indices() {
+            let types = [(D::U8, N::Scalar), (D::U16, N::Scalar), (D::U32, N::Scalar)];
+            check_accessor(&format!("{what}.indices"), &a, &types, buffers, src)?;
+        }
+        let reader = p.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
+        let unreadable = |attr: &str| src.error(format!("{what}: cannot read {attr}"));
+        let local: Vec<Vec3> = reader
+            .read_positions()
+            .ok_or_else(|| unreadable("POSITION"))?
+            .map(Vec3::from)
+            .collect();
+        let n = local.len();
+        if local.iter().any(|v| !v.is_finite()) {
+            return Err(src.error(format!("{what}: a POSITION is not a finite number")));
+        }
+        let mut mesh = MeshData {
+            positions: local.iter().map(|&v| world.transform_point3(v)).collect(),
+            ..MeshData::default()
+        };
+        let normal_matrix = Mat3::from_mat4(*world).inverse().transpose();
+        if normals_acc.is_some() {
+            let normals: Vec<Vec3> = reader
+                .read_normals()
+                .ok_or_else(|| unreadable("NORMAL"))?
+                .map(|v| (normal_matrix * Vec3::from(v)).normalize_or_zero())
+                .collect();
+            same_count(src, what, "NORMAL", normals.len(), n)?;
+            mesh.normals = normals;
+        }
+        let uv_set = |set: u32| -> Result<Vec<Vec2>, IoError> {
+            match reader.read_tex_coords(set) {
+                None => Ok(Vec::new()),
+                Some(r) => {
+                    let uvs: Vec<Vec2> = r.into_f32().map(|[u, v]| Vec2::new(u, 1.0 - v)).collect();
+                    same_count(src, what, &format!("TEXCOORD_{set}"), uvs.len(), n)?;
+                    Ok(uvs)
+                }
+            }
+        };
+        mesh.uvs = uv_set(0)?;
+        let uvs1 = uv_set(1)?;
+        if let Some(r) = reader.read_colors(0) {
+            let colors: Vec<Rgb> = r.into_rgb_f32().map(|[r, g, b]| Rgb::new(r, g, b)).collect();
+            same_count(src, what, "COLOR_0", colors.len(), n)?;
+            mesh.colors = colors;
+        }
+        let indices: Vec<u32> = match reader.read_indices() {
+            Some(r) => r.into_u32().collect(),
+            None => (0..n as u32).collect(),
+        };
+        if let Some(&bad) = indices.iter().find(|&&i| i as usize >= n) {
+            return Err(src.error(format!(
+                "{what}.indices: index {bad} is out of range (the primitive has {n} vertices)"
+            )));
+        }
+        // a mirroring transform turns the triangles over: keep them counter-clockwise
+        let flip = world.determinant() < 0.0;
+        mesh.indices = triangles(mode, &indices)
+            .into_iter()
+            .map(|[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
+            .collect();
+        let mut variant_materials = Vec::new();
+        for m in p.mappings() {
+            if let Some(mat) = m.material().index() {
+                for &v in m.variants() {
+                    variant_materials.push((v as usize, mat));
+                }
+            }
+        }
+        Ok(Some(Part { name, mesh, uvs1, material: p.material().index(), variant_materials }))
+    }
+}
+
+fn same_count(src: &Source, what: &str, attr: &str, found: usize, n: usize) -> Result<(), IoError> {
+    if found != n {
+        return Err(src.error(format!(
+            "{what}.attributes.{attr} has {found} elements, but POSITION has {n}"
+        )));
+    }
+    Ok(())
+}
+
+/// The triangles of a triangle list, strip or fan.
+fn triangles(mode: Mode, idx: &[u32]) -> Vec<[u32; 3]> {
+    match mode {
+        Mode::TriangleStrip => (2..idx.len())
+            .map(|i| {
+                // every other triangle of a strip is wound the other way
+                if i % 2 == 0 {
+                    [idx[i - 2], idx[i - 1], idx[i]]
+                } else {
+                    [idx[i - 1], idx[i - 2], idx[i]]
+                }
+            })
+            .collect(),
+        Mode::TriangleFan => (2..idx.len()).map(|i| [idx[0], idx[i - 1], idx[i]]).collect(),
+        _ => idx.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
+    }
+}
+
+fn light(l: &gltf::khr_lights_punctual::Light, world: &Mat4) -> ModelLight {
+    use gltf::khr_lights_punctual::Kind;
+    let kind = match l.kind() {
+        Kind::Directional => LightKind::Directional,
+        Kind::Point => LightKind::Point,
+        Kind::Spot { inner_cone_angle, outer_cone_angle } => {
+            LightKind::Spot { inner_cone_angle, outer_cone_angle }
+        }
+    };
+    let [r, g, b] = l.color();
+    ModelLight {
+        name: l.name().map(str::to_string),
+        kind,
+        color: Rgb::new(r, g, b),
+        intensity: l.intensity(),
+        range: l.range(),
+        position: world.transform_point3(Vec3::ZERO),
+        direction: world.transform_vector3(-Vec3::Z).try_normalize().unwrap_or(-Vec3::Y),
+    }
+}
+
+fn camera(c: &gltf::Camera, n: &gltf::Node, world: &Mat4) -> ModelCamera {
+    let projection = match c.projection() {
+        gltf::camera::Projection::Perspective(p) => {
+            Projection::Perspective { yfov: p.yfov(), aspect_ratio: p.aspect_ratio() }
+        }
+        gltf::camera::Projection::Orthographic(o) => {
+            Projection::Orthographic { xmag: o.xmag(), ymag: o.ymag() }
+        }
+    };
+    ModelCamera {
+        name: c.name().map(str::to_string),
+        node_name: n.name().map(str::to_string),
+        position: world.transform_point3(Vec3::ZERO),
+        forward: world.transform_vector3(-Vec3::Z).try_normalize().unwrap_or(-Vec3::Z),
+        up: world.transform_vector3(Vec3::Y).try_normalize().unwrap_or(Vec3::Y),
+        projection,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn strips_and_fans_become_counter_clockwise_triangles() {
+        let s = triangles(Mode::TriangleStrip, &[0, 1, 2, 3, 4]);
+        assert_eq!(s, vec![[0, 1, 2], [2, 1, 3], [2, 3, 4]]);
+        let f = triangles(Mode::TriangleFan, &[0, 1, 2, 3]);
+        assert_eq!(f, vec![[0, 1, 2], [0, 2, 3]]);
+        assert!(triangles(Mode::Triangles, &[0, 1]).is_empty());
+    }
+}

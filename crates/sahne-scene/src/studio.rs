@@ -1,0 +1,410 @@
+//! A zero-configuration studio for a glTF model: a camera fitted to its bounds, three soft area
+//! lights (key, fill and rim) that keep their places around the camera, and a floor that
+//! catches the model's shadow, coloured so that where it is lit it matches the background.
+//! A file's own lights and cameras are used instead, where it has them.
+//!
+//! The studio is an ordinary [`SceneDesc`] with the model as a `mesh` object, so it can be
+//! written out as a scene file and edited.
+
+use sahne_core::math::{Bounds3, Vec3};
+use sahne_io::gltf::{LightKind, Model, ModelCamera, Projection};
+
+use crate::desc::*;
+use crate::values::{ColorDesc, MaterialRef, TextureDesc};
+
+/// The vertical field of view of the fitted camera, degrees: a long lens, as product shots use.
+pub const STUDIO_FOV: f64 = 30.0;
+/// The default view: degrees of azimuth (from +z towards +x) and elevation.
+pub const DEFAULT_ORBIT: [f64; 2] = [30.0, 20.0];
+/// The default background, linear RGB (sRGB `#e6e6e6`).
+pub const DEFAULT_BACKGROUND: [f64; 3] = [0.791, 0.791, 0.791];
+/// The ambient coefficient of the floor (as the models' materials, see `docs/gltf.md`).
+const FLOOR_AMBIENT: f64 = 0.15;
+/// The diffuse coefficient of the floor.
+const FLOOR_DIFFUSE: f64 = 0.8;
+
+/// How to set up the studio.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StudioOptions {
+    /// Image width, pixels.
+    pub width: u32,
+    /// Image height, pixels; `None`: from the file camera's aspect ratio, or 3/4 of the width.
+    pub height: Option<u32>,
+    /// Samples per pixel.
+    pub samples: u32,
+    /// Depth limit of the ray tree.
+    pub max_depth: u32,
+    /// Camera azimuth and elevation around the model, degrees; `None`: the file's camera if it
+    /// has one, else [`DEFAULT_ORBIT`].
+    pub orbit: Option<[f64; 2]>,
+    /// Moves the fitted camera closer (> 1) or further (< 1).
+    pub zoom: f64,
+    /// Background colour, linear RGB; `None`: [`DEFAULT_BACKGROUND`].
+    pub background: Option<[f64; 3]>,
+    /// The material variant to show.
+    pub variant: Option<String>,
+    /// The file's camera to use, by name or index.
+    pub camera: Option<String>,
+    /// Ignore the file's own lights and cameras.
+    pub studio_only: bool,
+    /// Leave the floor out.
+    pub no_floor: bool,
+    /// Frame the model for every turn about its vertical axis (a turntable), not only this one.
+    pub turntable: bool,
+}
+
+impl Default for StudioOptions {
+    fn default() -> Self {
+        StudioOptions {
+            width: 800,
+            height: None,
+            samples: 4,
+            max_depth: 5,
+            orbit: None,
+            zoom: 1.0,
+            background: None,
+            variant: None,
+            camera: None,
+            studio_only: false,
+            no_floor: false,
+            turntable: false,
+        }
+    }
+}
+
+/// A studio scene for a model, and what it took from the file.
+#[derive(Clone, Debug)]
+pub struct Studio {
+    /// The scene; its one `mesh` object names the model's file.
+    pub desc: SceneDesc,
+    /// The file camera used, as `name` or `#index`; `None`: the fitted one.
+    pub file_camera: Option<String>,
+    /// How many of the file's lights are used (0: the studio's three).
+    pub file_lights: usize,
+}
+
+fn v3(v: Vec3) -> [f64; 3] {
+    [v.x as f64, v.y as f64, v.z as f64]
+}
+
+/// The unit direction from the model towards a camera at `azimuth` and `elevation` degrees.
+pub fn orbit_direction(azimuth: f64, elevation: f64) -> Vec3 {
+    let (az, el) = (azimuth.to_radians(), elevation.to_radians());
+    Vec3::new((az.sin() * el.cos()) as f32, el.sin() as f32, (az.cos() * el.cos()) as f32)
+}
+
+/// The distance from `target` along `dir` at which a camera with vertical field of view `fov`
+/// (degrees) and aspect ratio `aspect` sees every point, with a margin of 8%.
+pub fn fit_distance(points: &[Vec3], target: Vec3, dir: Vec3, fov: f64, aspect: f64) -> f32 {
+    let forward = -dir;
+    let right = forward.cross(Vec3::Y).try_normalize().unwrap_or(Vec3::X);
+    let up = right.cross(forward);
+    let ty = (fov.to_radians() * 0.5).tan() as f32 * 0.92;
+    let tx = ty * aspect as f32;
+    let fits = |d: f32| {
+        let eye = target + dir * d;
+        points.iter().all(|&p| {
+            let q = p - eye;
+            let z = q.dot(forward);
+            z > 0.0 && q.dot(right).abs() <= tx * z && q.dot(up).abs() <= ty * z
+        })
+    };
+    let radius = points.iter().map(|p| (*p - target).length()).fold(0.0f32, f32::max).max(1e-6);
+    let (mut lo, mut hi) = (0.0f32, radius * 1e3);
+    if !fits(hi) {
+        return radius / (ty.min(tx).atan().sin().max(1e-3));
+    }
+    for _ in 0..48 {
+        let mid = 0.5 * (lo + hi);
+        if fits(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// The eight corners of a box; for a turntable, of the box that holds it at every turn about
+/// the vertical axis through its centre.
+fn frame_points(b: &Bounds3, turntable: bool) -> Vec<Vec3> {
+    let (mut lo, mut hi) = (b.min, b.max);
+    if turntable {
+        let c = b.centroid();
+        let r = Vec3::new(b.max.x - c.x, 0.0, b.max.z - c.z).length();
+        lo = Vec3::new(c.x - r, lo.y, c.z - r);
+        hi = Vec3::new(c.x + r, hi.y, c.z + r);
+    }
+    Bounds3::new(lo, hi).corners().to_vec()
+}
+
+/// The studio scene for `model`, read from `file` (as the scene's `mesh` object names it).
+pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, String> {
+    let b = model.bounds();
+    if b.is_empty() {
+        return Err(format!("{file}: the model has no triangles to render"));
+    }
+    if let Some(v) = &o.variant {
+        if model.variant_index(v).is_none() {
+            let names: Vec<String> = model.variants.iter().map(|n| format!("`{n}`")).collect();
+            return Err(if names.is_empty() {
+                format!("{file}: no variant `{v}`: the file has no material variants")
+            } else {
+                format!("{file}: no variant `{v}`; the file's variants are {}", names.join(", "))
+            });
+        }
+    }
+    let file_camera = match (&o.camera, o.studio_only || o.orbit.is_some()) {
+        (Some(key), _) => Some(model.camera(key).ok_or_else(|| no_camera(model, file, key))?),
+        (None, false) => model.cameras.first(),
+        (None, true) => None,
+    };
+    let aspect_of = |c: &ModelCamera| match c.projection {
+        Projection::Perspective { aspect_ratio: Some(a), .. } if a > 0.0 => Some(a as f64),
+        Projection::Orthographic { xmag, ymag } if xmag > 0.0 && ymag > 0.0 => {
+            Some((xmag / ymag) as f64)
+        }
+        _ => None,
+    };
+    let width = o.width.max(1);
+    let height = o.height.unwrap_or_else(|| {
+        let aspect = file_camera.and_then(aspect_of).unwrap_or(4.0 / 3.0);
+        ((width as f64 / aspect).round() as u32).clamp(1, crate::MAX_IMAGE_SIDE)
+    });
+    let aspect = width as f64 / height as f64;
+    let centre = b.centroid();
+    let [az, el] = o.orbit.unwrap_or(DEFAULT_ORBIT);
+    // straight above or below, the camera's up (+y) would be its view direction
+    let el = el.clamp(-89.0, 89.0);
+    let camera = match file_camera {
+        Some(c) => camera_from_file(c, &b),
+        None => {
+            let dir = orbit_direction(az, el);
+            let d = fit_distance(&frame_points(&b, o.turntable), centre, dir, STUDIO_FOV, aspect)
+                / o.zoom.max(1e-3) as f32;
+            CameraDesc {
+                position: v3(centre + dir * d),
+                look_at: v3(centre),
+                fov: STUDIO_FOV,
+                ..CameraDesc::default()
+            }
+        }
+    };
+    let background = o.background.unwrap_or(DEFAULT_BACKGROUND);
+    let use_file_lights = !o.studio_only && !model.lights.is_empty();
+    let lights = if use_file_lights {
+        model.lights.iter().map(|l| file_light(l, centre)).collect()
+    } else {
+        studio_lights(&b, az)
+    };
+    let mut objects = vec![ObjectDesc::Mesh(MeshDesc {
+        name: Some(file.rsplit('/').next().unwrap_or(file).to_string()),
+        material: None,
+        transform: None,
+        file: file.to_string(),
+        variant: o.variant.clone(),
+    })];
+    if !o.no_floor {
+        objects.push(floor(&b, &lights, background, use_file_lights));
+    }
+    let desc = SceneDesc {
+        version: crate::FORMAT_VERSION,
+        render: RenderDesc {
+            width,
+            height,
+            samples: o.samples.max(1),
+            max_depth: o.max_depth.max(1),
+            background: ColorDesc(background),
+            ..RenderDesc::default()
+        },
+        camera,
+        materials: Default::default(),
+        objects,
+        lights,
+    };
+    let file_camera = file_camera.map(|c| {
+        let i = model.cameras.iter().position(|k| k == c).unwrap_or(0);
+        c.name.clone().or_else(|| c.node_name.clone()).unwrap_or_else(|| format!("#{i}"))
+    });
+    let file_lights = if use_file_lights { model.lights.len() } else { 0 };
+    Ok(Studio { desc, file_camera, file_lights })
+}
+
+fn no_camera(model: &Model, file: &str, key: &str) -> String {
+    if model.cameras.is_empty() {
+        return format!("{file}: no camera `{key}`: the file has no cameras");
+    }
+    let names: Vec<String> = model
+        .cameras
+        .iter()
+        .enumerate()
+        .map(|(i, c)| match c.name.as_ref().or(c.node_name.as_ref()) {
+            Some(n) => format!("{i} (`{n}`)"),
+            None => i.to_string(),
+        })
+        .collect();
+    format!("{file}: no camera `{key}`; the file's cameras are {}", names.join(", "))
+}
+
+/// A file's camera. An orthographic one becomes a distant perspective camera with the same
+/// view of the model (Sahne's cameras are perspective).
+fn camera_from_file(c: &ModelCamera, b: &Bounds3) -> CameraDesc {
+    let centre = b.centroid();
+    let radius = 0.5 * b.diagonal().length();
+    let depth = (centre - c.position).dot(c.forward);
+    let up = if c.up.cross(c.forward).length() > 1e-6 { c.up } else { Vec3::Y };
+    match c.projection {
+        Projection::Perspective { yfov, .. } => {
+            let fov = (yfov as f64).to_degrees().clamp(0.1, 179.0);
+            let d = if depth > 1e-6 { depth } else { 1.0 };
+            CameraDesc {
+                position: v3(c.position),
+                look_at: v3(c.position + c.forward * d),
+                up: v3(up),
+                fov,
+                ..CameraDesc::default()
+            }
+        }
+        Projection::Orthographic { ymag, .. } => {
+            let back = 20.0 * depth.max(radius).max(ymag.abs()).max(1e-3);
+            let eye = c.position + c.forward * depth.max(0.0) - c.forward * back;
+            let fov = (2.0 * (ymag.abs().max(1e-6) / back).atan() as f64).to_degrees();
+            CameraDesc {
+                position: v3(eye),
+                look_at: v3(eye + c.forward * back),
+                up: v3(up),
+                fov: fov.clamp(0.01, 179.0),
+                ..CameraDesc::default()
+            }
+        }
+    }
+}
+
+/// A punctual light of the file. Candela and lux become Sahne's intensity divided by pi (the
+/// radiance of a white Lambertian surface under them); a spot light, which has no distance
+/// fall-off in Sahne, takes the fall-off it has at the model's centre.
+fn file_light(l: &sahne_io::gltf::ModelLight, centre: Vec3) -> LightDesc {
+    let color = ColorDesc([l.color.r as f64, l.color.g as f64, l.color.b as f64]);
+    let i = l.intensity.max(0.0) as f64 / std::f64::consts::PI;
+    let name = l.name.clone();
+    match l.kind {
+        LightKind::Directional => LightDesc::Directional(DirectionalLightDesc {
+            name,
+            color,
+            intensity: i,
+            direction: v3(l.direction),
+        }),
+        LightKind::Point => LightDesc::Point(PointLightDesc {
+            name,
+            color,
+            intensity: i,
+            position: v3(l.position),
+            falloff: FalloffDesc::InverseSquare,
+        }),
+        LightKind::Spot { inner_cone_angle, outer_cone_angle } => {
+            let d2 = (centre - l.position).length_squared().max(1e-6) as f64;
+            let outer = (outer_cone_angle as f64).to_degrees().clamp(0.01, 89.99);
+            let inner = (inner_cone_angle as f64).to_degrees().clamp(0.0, outer);
+            LightDesc::Spot(SpotLightDesc {
+                name,
+                color,
+                intensity: i / d2,
+                position: v3(l.position),
+                look_at: v3(l.position + l.direction),
+                angle: outer,
+                falloff_angle: Some(inner),
+            })
+        }
+    }
+}
+
+/// The studio's three area lights, placed around the model relative to the camera's azimuth
+/// (sizes are in model radii as seen from 4 radii away):
+/// a key light high on the camera's left, a weaker fill low on its right, and a rim light
+/// behind the model.
+fn studio_lights(b: &Bounds3, azimuth: f64) -> Vec<LightDesc> {
+    let centre = b.centroid();
+    let r = (0.5 * b.diagonal().length()).max(1e-3);
+    let light = |name: &str, daz: f64, el: f64, intensity: f64, size: f32, n: u32| {
+        let dir = orbit_direction(azimuth + daz, el);
+        // far away and large: the same soft shadows as a light at 4 r of a tenth the size, but
+        // a floor lit almost alike everywhere in view, so that it fades into the background
+        let (size, distance) = (size * 10.0, 40.0 * r);
+        let pos = centre + dir * distance;
+        let u = dir.cross(Vec3::Y).try_normalize().unwrap_or(Vec3::X) * (size * r);
+        let v = u.cross(dir).normalize() * (size * r);
+        LightDesc::Area(AreaLightDesc {
+            name: Some(name.to_string()),
+            color: ColorDesc([1.0, 1.0, 1.0]),
+            intensity,
+            position: v3(pos),
+            u: v3(u),
+            v: v3(v),
+            samples: [n, n],
+        })
+    };
+    vec![
+        light("key", -40.0, 45.0, 0.85, 2.5, 4),
+        light("fill", 55.0, 15.0, 0.3, 3.0, 3),
+        light("rim", 165.0, 55.0, 0.45, 2.0, 3),
+    ]
+}
+
+/// A matte floor under the model. Under the studio lights its colour makes a lit patch right
+/// under the model match the background, so the floor shows little but the shadow.
+fn floor(b: &Bounds3, lights: &[LightDesc], background: [f64; 3], file_lights: bool) -> ObjectDesc {
+    let centre = Vec3::new(b.centroid().x, b.min.y, b.centroid().z);
+    let color = if file_lights {
+        [0.5; 3]
+    } else {
+        let irradiance: f64 = lights
+            .iter()
+            .map(|l| match l {
+                LightDesc::Area(a) => {
+                    let to =
+                        Vec3::new(a.position[0] as f32, a.position[1] as f32, a.position[2] as f32)
+                            - centre;
+                    a.intensity * to.normalize_or_zero().y.max(0.0) as f64
+                }
+                _ => 0.0,
+            })
+            .sum();
+        let k = FLOOR_AMBIENT + FLOOR_DIFFUSE * irradiance;
+        background.map(|c| (c / k).clamp(0.0, 1.0))
+    };
+    // a disc, not a plane: far out, the lights stand low and the floor would darken into a
+    // band at the horizon; beyond the disc the background shows instead
+    let radius = 10.0 * (0.5 * b.diagonal().length()).max(1e-3) as f64;
+    ObjectDesc::Disc(DiscDesc {
+        name: Some("floor".into()),
+        material: Some(MaterialRef::Inline(Box::new(MaterialDesc {
+            color: TextureDesc::Color(ColorDesc(color)),
+            ambient: FLOOR_AMBIENT,
+            diffuse: FLOOR_DIFFUSE,
+            ..MaterialDesc::default()
+        }))),
+        transform: None,
+        center: v3(centre),
+        normal: [0.0, 1.0, 0.0],
+        radius,
+        inner_radius: 0.0,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fitted_camera_sees_every_corner_and_no_more_than_needed() {
+        let b = Bounds3::new(Vec3::splat(-1.0), Vec3::splat(1.0));
+        let pts = frame_points(&b, false);
+        let dir = orbit_direction(0.0, 0.0);
+        let d = fit_distance(&pts, Vec3::ZERO, dir, 30.0, 1.0);
+        // the front face at distance d - 1 must span at most the view: tan(15) * 0.92 * (d - 1) >= 1
+        let t = (15f64.to_radians().tan() * 0.92) as f32;
+        assert!(t * (d - 1.0) >= 1.0 - 1e-3, "{d}");
+        assert!(t * (d - 1.0) <= 1.01, "{d}: tight");
+        assert!(orbit_direction(90.0, 0.0).x > 0.99, "positive azimuth turns +z towards +x");
+    }
+}

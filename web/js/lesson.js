@@ -1,0 +1,79 @@
+// Lesson mode: the current scene rendered again step by step, one term of Whitted's sum at a
+// time (primary rays, local lighting, shadows, reflection, refraction, then depth 1..N), each
+// step with a sentence of what it adds. The workers render with `Renderer.setTerms`.
+
+import { el } from './inspector.js';
+
+/** The steps for a scene whose depth limit is `n`: `{ title, text, terms }`, `terms` being
+ * `[flat, local, shadows, reflection, refraction, max_depth]` (max_depth 0: the scene's). */
+export function lessonSteps(n) {
+  const steps = [
+    { title: 'Primary rays', terms: [1, 0, 0, 0, 0, 1],
+      text: 'One ray from the eye through each pixel finds the nearest surface, and the pixel takes that surface\'s colour: visibility only, no light yet.' },
+    { title: 'Local lighting', terms: [0, 1, 0, 0, 0, 1],
+      text: 'Ambient light plus, for each light, diffuse k_d C (N·L) and specular k_s (R·V)^n shading give the objects their shape, but every light still reaches every point.' },
+    { title: 'Shadows', terms: [0, 1, 1, 0, 0, 1],
+      text: 'A shadow ray from each hit towards each light: a light that an object blocks adds nothing there (S = 0), and glass lets only k_t of it through.' },
+    { title: 'Reflection', terms: [0, 1, 1, 1, 0, 0],
+      text: 'A mirror-like surface sends a reflected ray and adds k_r times the colour it brings back, so mirrors show the rest of the scene.' },
+    { title: 'Refraction', terms: [0, 1, 1, 1, 1, 0],
+      text: 'A transparent surface also sends a ray bent by Snell\'s law (reflected totally past the critical angle) and adds k_t times what it sees through the object.' },
+  ];
+  for (let d = 1; d <= n; d++) {
+    steps.push({ title: `Depth ${d} of ${n}`, terms: [0, 1, 1, 1, 1, d],
+      text: d === 1 ? 'With a depth limit of 1 the tree stops at the primary ray and its shadow rays: no reflected or refracted light at all.'
+        : d === n ? `Depth ${d}, the scene's own limit: this is the full picture; rays deeper than ${n} add nothing.`
+          : `Depth ${d}: light may bounce ${d - 1} time${d > 2 ? 's' : ''} after the first hit, so reflections show reflections and glass shows what lies behind it.` });
+  }
+  return steps;
+}
+
+export class Lesson {
+  constructor(app, panel) {
+    this.app = app;
+    this.panel = panel;
+    this.enabled = false;
+    this.index = 0;
+    this.steps = [];
+  }
+
+  setEnabled(on) {
+    this.enabled = on;
+    this.panel.hidden = !on;
+    if (on) {
+      this.steps = lessonSteps((this.app.committed && this.app.committed.maxDepth) || 5);
+      return this.go(0);
+    }
+    this.panel.replaceChildren();
+    return this.app.setTerms(null);
+  }
+
+  /** After a new scene: the steps of its depth limit, from the first. */
+  reset() {
+    if (!this.enabled) return;
+    this.steps = lessonSteps((this.app.committed && this.app.committed.maxDepth) || 5);
+    this.go(0);
+  }
+
+  go(i) {
+    this.index = Math.max(0, Math.min(this.steps.length - 1, i));
+    const s = this.steps[this.index];
+    this.show();
+    return this.app.setTerms(s.terms);
+  }
+
+  show() {
+    const s = this.steps[this.index];
+    const dots = el('span', { class: 'lesson-dots' }, ...this.steps.map((x, i) => el('button', {
+      class: `lesson-dot${i === this.index ? ' on' : ''}`, title: x.title, 'aria-label': `step ${i + 1}: ${x.title}`,
+      onclick: () => this.go(i),
+    })));
+    this.panel.dataset.step = String(this.index);
+    this.panel.replaceChildren(
+      el('button', { id: 'lesson-prev', onclick: () => this.go(this.index - 1), disabled: this.index === 0 ? '' : null }, '◀ Back'),
+      el('div', { class: 'lesson-text' },
+        el('b', { id: 'lesson-title' }, `${this.index + 1}. ${s.title}`), ' ',
+        el('span', { id: 'lesson-sentence' }, s.text), el('br'), dots),
+      el('button', { id: 'lesson-next', onclick: () => this.go(this.index + 1), disabled: this.index === this.steps.length - 1 ? '' : null }, 'Next ▶'));
+  }
+}

@@ -88,6 +88,8 @@ pub struct Scene {
     ambient: Rgb,
     objects: Vec<ObjectInfo>,
     any_transparent: bool,
+    /// Whether any primitive is a triangle.
+    triangles: bool,
 }
 
 impl Scene {
@@ -104,6 +106,7 @@ impl Scene {
         let bounded = prims.len();
         prims.extend(unbounded);
         let any_transparent = parts.materials.iter().any(|m| m.transparency > 0.0);
+        let triangles = prims.iter().any(|p| matches!(p.shape, Shape::Triangle(_)));
         Scene {
             prims,
             bounded,
@@ -116,13 +119,25 @@ impl Scene {
             ambient: parts.ambient,
             objects: parts.objects,
             any_transparent,
+            triangles,
+        }
+    }
+
+    /// `ray` prepared for the shapes of this scene (the triangle test's set-up only when there
+    /// are triangles).
+    #[inline]
+    fn query(&self, ray: &Ray) -> RayQuery {
+        if self.triangles {
+            RayQuery::new(*ray)
+        } else {
+            RayQuery::for_quadrics(*ray)
         }
     }
 
     /// The closest hit in `(0, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Hit> {
-        let q = RayQuery::new(*ray);
+        let q = self.query(ray);
         let mut best = self
             .bvh
             .closest(ray.origin, q.inv_dir, t_max, |i, t_max| {
@@ -142,7 +157,7 @@ impl Scene {
     /// True when anything lies on the ray in `(0, t_max)`.
     #[inline]
     pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        let q = RayQuery::new(*ray);
+        let q = self.query(ray);
         self.prims[self.bounded..].iter().any(|p| p.shape.intersect(&q, t_max).is_some())
             || self.bvh.any(ray.origin, q.inv_dir, t_max, |i, t_max| {
                 self.prims[i as usize].shape.intersect(&q, t_max).is_some()
@@ -153,7 +168,7 @@ impl Scene {
     /// k_t of every surface crossed (0 as soon as an opaque one is met).
     #[inline]
     pub fn transmittance(&self, ray: &Ray, t_max: f32) -> f32 {
-        let q = RayQuery::new(*ray);
+        let q = self.query(ray);
         let mut s = 1.0f32;
         let mut cross = |p: &Primitive, t_max: f32| {
             let n = p.shape.crossings(&q, t_max);
@@ -261,7 +276,7 @@ impl Scene {
 
     /// Brute-force closest hit over every primitive, for tests of the BVH.
     pub fn intersect_brute_force(&self, ray: &Ray, mut t_max: f32) -> Option<Hit> {
-        let q = RayQuery::new(*ray);
+        let q = self.query(ray);
         let mut best = None;
         for (i, p) in self.prims.iter().enumerate() {
             if let Some((t, uv)) = p.shape.intersect(&q, t_max) {

@@ -42,8 +42,11 @@ impl RayQuery {
     /// Prepares `ray`.
     #[inline]
     pub fn new(ray: Ray) -> Self {
+        let mut q = RayQuery::for_quadrics(ray);
         let d = ray.dir;
         let a = d.abs();
+        // the axis along which the direction is largest becomes z; x and y follow it in cyclic
+        // order, swapped when the direction points down that axis (to keep the winding)
         let kz = if a.x > a.y && a.x > a.z {
             0
         } else if a.y > a.z {
@@ -51,14 +54,29 @@ impl RayQuery {
         } else {
             2
         };
-        let mut kx = (kz + 1) % 3;
-        let mut ky = (kx + 1) % 3;
+        const NEXT: [[usize; 2]; 3] = [[1, 2], [2, 0], [0, 1]];
+        let [mut kx, mut ky] = NEXT[kz];
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let inv_dir = d.recip();
-        let shear = glam::Vec3::new(-d[kx] * inv_dir[kz], -d[ky] * inv_dir[kz], inv_dir[kz]);
-        RayQuery { ray, inv_dir, inv_len2: 1.0 / d.length_squared(), k: [kx, ky, kz], shear }
+        let iz = q.inv_dir[kz];
+        q.k = [kx, ky, kz];
+        q.shear = glam::Vec3::new(-d[kx] * iz, -d[ky] * iz, iz);
+        q
+    }
+
+    /// Prepares `ray` for every shape but triangles: the shear of the triangle test is left out
+    /// (a triangle test with this query is wrong). For scenes without triangles.
+    #[inline]
+    pub fn for_quadrics(ray: Ray) -> Self {
+        let d = ray.dir;
+        RayQuery {
+            ray,
+            inv_dir: d.recip(),
+            inv_len2: 1.0 / d.length_squared(),
+            k: [0, 1, 2],
+            shear: glam::Vec3::ZERO,
+        }
     }
 }
 

@@ -8,6 +8,7 @@
 
 use glam::Vec3;
 
+use super::wide::{self, Wide};
 use crate::math::Bounds3;
 
 const BINS: usize = 16;
@@ -17,7 +18,6 @@ const TRAVERSAL_COST: f32 = 1.0;
 /// Deeper than this, nodes split at the median of their primitives, so the tree's depth stays
 /// within the traversal stack whatever the input.
 const SAH_DEPTH_LIMIT: usize = 40;
-const STACK: usize = 64;
 /// Nodes with more primitives than this bin only along their longest axis.
 const SINGLE_AXIS_ABOVE: usize = 65_536;
 /// Subtrees with more primitives than this are built on another thread.
@@ -38,11 +38,6 @@ impl Node {
     fn bounds(&self) -> Bounds3 {
         Bounds3 { min: self.min, max: self.max }
     }
-
-    #[inline]
-    fn hit(&self, origin: Vec3, inv_dir: Vec3, t_max: f32) -> Option<f32> {
-        self.bounds().hit_interval(origin, inv_dir, t_max).map(|(t0, _)| t0)
-    }
 }
 
 #[derive(Clone, Copy)]
@@ -52,10 +47,11 @@ struct Item {
     index: u32,
 }
 
-/// A bounding volume hierarchy over primitives given by their boxes.
+/// A bounding volume hierarchy over primitives given by their boxes. It is built as a binary
+/// tree and queried as a 4-wide one (see [`wide`](super::wide)).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Bvh {
-    nodes: Vec<Node>,
+    nodes: Vec<Wide>,
 }
 
 impl Bvh {
@@ -75,22 +71,27 @@ impl Bvh {
                 Item { bounds: b, centroid: b.centroid(), index: i as u32 }
             })
             .collect();
-        let mut nodes = Vec::with_capacity(2 * items.len().max(1));
+        let mut binary = Vec::with_capacity(2 * items.len().max(1));
         if !items.is_empty() {
             let nb = NodeBounds::of(&items);
-            build_node(&mut items, nb, 0, 0, &mut nodes);
+            build_node(&mut items, nb, 0, 0, &mut binary);
         }
-        (Bvh { nodes }, items.iter().map(|i| i.index).collect())
+        let order = items.iter().map(|i| i.index).collect();
+        drop(items);
+        let nodes = wide::collapse(&BinaryTree(&binary), binary.len());
+        (Bvh { nodes }, order)
     }
 
-    /// The number of nodes.
+    /// The number of (4-wide) nodes.
     pub fn node_count(&self) -> usize {
         self.nodes.len()
     }
 
     /// The box around everything, empty for an empty hierarchy.
     pub fn bounds(&self) -> Bounds3 {
-        self.nodes.first().map_or(Bounds3::EMPTY, Node::bounds)
+        self.nodes.first().map_or(Bounds3::EMPTY, |root| {
+            root.children().fold(Bounds3::EMPTY, |u, (b, _)| u.union(b))
+        })
     }
 
     /// The closest hit: `hit(i, t_max)` intersects primitive `i` and returns its hit parameter
@@ -100,60 +101,10 @@ impl Bvh {
         &self,
         origin: Vec3,
         inv_dir: Vec3,
-        mut t_max: f32,
-        mut hit: impl FnMut(u32, f32) -> Option<(f32, H)>,
+        t_max: f32,
+        hit: impl FnMut(u32, f32) -> Option<(f32, H)>,
     ) -> Option<(f32, H)> {
-        let mut best = None;
-        let root = self.nodes.first()?;
-        root.hit(origin, inv_dir, t_max)?;
-        let mut stack = [0u32; STACK];
-        let mut sp = 0;
-        let mut index = 0usize;
-        loop {
-            let node = &self.nodes[index];
-            if node.count > 0 {
-                for i in node.offset..node.offset + node.count {
-                    if let Some((t, h)) = hit(i, t_max) {
-                        t_max = t;
-                        best = Some((t, h));
-                    }
-                }
-            } else {
-                let (a, b) = (index + 1, index + node.offset as usize);
-                let ta = self.nodes[a].hit(origin, inv_dir, t_max);
-                let tb = self.nodes[b].hit(origin, inv_dir, t_max);
-                match (ta, tb) {
-                    (Some(ta), Some(tb)) => {
-                        let (near, far) = if ta <= tb { (a, b) } else { (b, a) };
-                        stack[sp] = far as u32;
-                        sp += 1;
-                        index = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        index = a;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        index = b;
-                        continue;
-                    }
-                    (None, None) => {}
-                }
-            }
-            // pop the next node that may still hold a nearer hit
-            loop {
-                if sp == 0 {
-                    return best;
-                }
-                sp -= 1;
-                let next = stack[sp] as usize;
-                if self.nodes[next].hit(origin, inv_dir, t_max).is_some() {
-                    index = next;
-                    break;
-                }
-            }
-        }
+        wide::closest(&self.nodes, origin, inv_dir, t_max, hit)
     }
 
     /// Any hit: true as soon as `hit(i, t_max)` says primitive `i` blocks the ray.
@@ -163,96 +114,34 @@ impl Bvh {
         origin: Vec3,
         inv_dir: Vec3,
         t_max: f32,
-        mut hit: impl FnMut(u32, f32) -> bool,
+        hit: impl FnMut(u32, f32) -> bool,
     ) -> bool {
-        let Some(root) = self.nodes.first() else { return false };
-        if root.hit(origin, inv_dir, t_max).is_none() {
-            return false;
-        }
-        let mut stack = [0u32; STACK];
-        let mut sp = 0;
-        let mut index = 0usize;
-        loop {
-            let node = &self.nodes[index];
-            if node.count > 0 {
-                if (node.offset..node.offset + node.count).any(|i| hit(i, t_max)) {
-                    return true;
-                }
-            } else {
-                let (a, b) = (index + 1, index + node.offset as usize);
-                let ha = self.nodes[a].hit(origin, inv_dir, t_max).is_some();
-                let hb = self.nodes[b].hit(origin, inv_dir, t_max).is_some();
-                match (ha, hb) {
-                    (true, true) => {
-                        stack[sp] = b as u32;
-                        sp += 1;
-                        index = a;
-                        continue;
-                    }
-                    (true, false) => {
-                        index = a;
-                        continue;
-                    }
-                    (false, true) => {
-                        index = b;
-                        continue;
-                    }
-                    (false, false) => {}
-                }
-            }
-            if sp == 0 {
-                return false;
-            }
-            sp -= 1;
-            index = stack[sp] as usize;
-        }
+        wide::any(&self.nodes, origin, inv_dir, t_max, hit)
     }
 
     /// Checks the structure: every primitive position in `0..count` is in exactly one leaf, the
-    /// children's boxes lie inside their parent's, and every primitive's box inside its leaf's.
+    /// children's boxes lie inside their parent's, every primitive's box inside its leaf's, and
+    /// no path is deeper than the traversal allows.
     pub fn validate(&self, bounds_in_order: &[Bounds3]) -> Result<(), String> {
-        let count = bounds_in_order.len();
-        if self.nodes.is_empty() {
-            return if count == 0 { Ok(()) } else { Err("empty tree over primitives".into()) };
-        }
-        let mut seen = vec![false; count];
-        let inside = |inner: Bounds3, outer: Bounds3| {
-            inner.is_empty()
-                || (outer.min.cmple(inner.min).all() && outer.max.cmpge(inner.max).all())
-        };
-        let mut stack = vec![(0usize, 0usize)];
-        while let Some((i, depth)) = stack.pop() {
-            if depth >= STACK {
-                return Err(format!(
-                    "node {i} at depth {depth} is deeper than the traversal stack"
-                ));
-            }
-            let n = self.nodes.get(i).ok_or(format!("node {i} out of range"))?;
-            if n.count > 0 {
-                for p in n.offset..n.offset + n.count {
-                    let p = p as usize;
-                    if p >= count || std::mem::replace(&mut seen[p], true) {
-                        return Err(format!("primitive {p} out of range or in two leaves"));
-                    }
-                    if !inside(bounds_in_order[p], n.bounds()) {
-                        return Err(format!("primitive {p} sticks out of leaf {i}"));
-                    }
-                }
-            } else {
-                for c in [i + 1, i + n.offset as usize] {
-                    let child =
-                        self.nodes.get(c).ok_or(format!("child {c} of {i} out of range"))?;
-                    if !inside(child.bounds(), n.bounds()) {
-                        return Err(format!("child {c} sticks out of node {i}"));
-                    }
-                    stack.push((c, depth + 1));
-                }
-            }
-        }
-        match seen.iter().position(|s| !s) {
-            Some(p) => Err(format!("primitive {p} is in no leaf")),
-            None => Ok(()),
-        }
+        wide::validate(&self.nodes, bounds_in_order)
+    }
+}
+
+/// The binary nodes of the build, as the collapse into wide nodes reads them.
+struct BinaryTree<'a>(&'a [Node]);
+
+impl wide::Binary for BinaryTree<'_> {
+    fn bounds(&self, i: usize) -> Bounds3 {
+        self.0[i].bounds()
+    }
+
+    fn children(&self, i: usize) -> Option<(usize, usize)> {
+        let n = &self.0[i];
+        (n.count == 0).then(|| (i + 1, i + n.offset as usize))
+    }
+
+    fn leaf(&self, i: usize) -> (u32, u32) {
+        (self.0[i].offset, self.0[i].count)
     }
 }
 

@@ -1,5 +1,6 @@
 //! Acceleration structures: a bounding volume hierarchy over bounded primitives.
 
 mod bvh;
+mod wide;
 
 pub use bvh::Bvh;

@@ -2,7 +2,9 @@ use glam::Vec3;
 
 /// `gamma(3) = 3 eps / (1 - 3 eps)`, the bound on the relative error of three float operations
 /// (Higham; pbrt-v4 section 6.8).
-const GAMMA_3: f32 = 3.0 * (f32::EPSILON * 0.5) / (1.0 - 3.0 * (f32::EPSILON * 0.5));
+/// Bound on the relative rounding error of three floating-point operations (gamma(3) of
+/// "Physically Based Rendering", section 6.8.1).
+pub const GAMMA_3: f32 = 3.0 * (f32::EPSILON * 0.5) / (1.0 - 3.0 * (f32::EPSILON * 0.5));
 
 /// An axis-aligned box `[min, max]`; empty when any `min` component exceeds `max`.
 #[derive(Clone, Copy, Debug, PartialEq)]

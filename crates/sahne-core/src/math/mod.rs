@@ -14,7 +14,7 @@ mod frame;
 mod rgb;
 mod transform;
 
-pub use bounds::Bounds3;
+pub use bounds::{Bounds3, GAMMA_3};
 pub use frame::Frame;
 pub use glam::{Affine2, Mat3, Vec2, Vec3};
 pub use rgb::Rgb;

@@ -66,9 +66,40 @@ pub fn render_tile(
     tile: Tile,
     samples: Range<u32>,
 ) -> TileOutput {
+    render_rows(scene, integrator, settings, tile, samples, &AtomicBool::new(false))
+}
+
+/// [`render_tile`] that can be stopped: `cancel` is read before each row of the tile, so a tile
+/// of deep ray trees stops within one row of being cancelled (a server's time limit, a client
+/// that went away). `None` when `cancel` was raised before the tile's last row began; otherwise
+/// exactly the output of [`render_tile`], to the bit.
+pub fn render_tile_cancellable(
+    scene: &Scene,
+    integrator: &impl Integrator,
+    settings: &RenderSettings,
+    tile: Tile,
+    samples: Range<u32>,
+    cancel: &AtomicBool,
+) -> Option<TileOutput> {
+    let out = render_rows(scene, integrator, settings, tile, samples, cancel);
+    (out.sums.len() == tile.area()).then_some(out)
+}
+
+/// The rows of `tile`, top to bottom, until `cancel` is raised: then `sums` is short.
+fn render_rows(
+    scene: &Scene,
+    integrator: &impl Integrator,
+    settings: &RenderSettings,
+    tile: Tile,
+    samples: Range<u32>,
+    cancel: &AtomicBool,
+) -> TileOutput {
     let mut stats = RayStats::default();
     let mut sums = Vec::with_capacity(tile.area());
     for y in tile.y0..tile.y1 {
+        if cancel.load(Ordering::Relaxed) {
+            break;
+        }
         for x in tile.x0..tile.x1 {
             let mut sum = Rgb::BLACK;
             for k in samples.clone() {
@@ -96,7 +127,8 @@ pub struct RenderStats {
 
 /// Renders the whole image, tile by tile, on all threads of the current rayon pool when the
 /// `parallel` feature is on. `on_tile` is called once per finished tile, from any thread. When
-/// `cancel` becomes true, the remaining tiles are skipped and `None` is returned.
+/// `cancel` becomes true, every tile stops within a row (see [`render_tile_cancellable`]) and
+/// `None` is returned.
 pub fn render(
     scene: &Scene,
     integrator: &impl Integrator,
@@ -106,10 +138,8 @@ pub fn render(
 ) -> Option<(Image, RenderStats)> {
     let tiles = Tile::grid(settings.width, settings.height, settings.tile_size);
     let work = |tile: &Tile| {
-        if cancel.load(Ordering::Relaxed) {
-            return None;
-        }
-        let out = render_tile(scene, integrator, settings, *tile, 0..settings.samples);
+        let all = 0..settings.samples;
+        let out = render_tile_cancellable(scene, integrator, settings, *tile, all, cancel)?;
         on_tile(&out);
         Some(out)
     };
@@ -258,4 +288,116 @@ pub fn render_layers(
         },
         stats,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::AtomicUsize;
+
+    use super::*;
+    use crate::camera::Camera;
+    use crate::light::{Falloff, Light};
+    use crate::material::Material;
+    use crate::math::Vec3;
+    use crate::primitive::Primitive;
+    use crate::scene::SceneParts;
+    use crate::shape::{Shape, Sphere};
+
+    const W: u32 = 24;
+    const H: u32 = 16;
+
+    fn sphere_scene() -> Scene {
+        let camera =
+            Camera::new(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y, 1.0, 0.0, 3.0, W, H)
+                .unwrap();
+        Scene::new(SceneParts {
+            primitives: vec![Primitive {
+                shape: Shape::Sphere(Sphere { center: Vec3::ZERO, radius: 1.0 }),
+                material: 0,
+                object: 0,
+            }],
+            meshes: vec![],
+            materials: vec![Material::default()],
+            lights: vec![Light::Point {
+                position: Vec3::new(5.0, 5.0, 5.0),
+                intensity: Rgb::WHITE,
+                falloff: Falloff::None,
+            }],
+            camera,
+            background: Rgb::BLACK,
+            ambient: Rgb::WHITE,
+            objects: vec![],
+        })
+    }
+
+    fn settings(samples: u32) -> RenderSettings {
+        RenderSettings { width: W, height: H, samples, seed: 7, tile_size: 8 }
+    }
+
+    /// Counts its samples and raises `cancel` at the first one, as a client that goes away
+    /// while the tile's first row is being rendered.
+    struct CancelAtFirstSample<'a> {
+        cancel: &'a AtomicBool,
+        calls: AtomicUsize,
+    }
+
+    impl Integrator for CancelAtFirstSample<'_> {
+        fn radiance(&self, _: &Scene, _: Ray, _: &mut Rng, _: &mut RayStats) -> Rgb {
+            self.calls.fetch_add(1, Ordering::Relaxed);
+            self.cancel.store(true, Ordering::Relaxed);
+            Rgb::WHITE
+        }
+    }
+
+    #[test]
+    fn a_tile_cancelled_in_its_first_row_stops_after_that_row() {
+        let scene = sphere_scene();
+        let cancel = AtomicBool::new(false);
+        let counting = CancelAtFirstSample { cancel: &cancel, calls: AtomicUsize::new(0) };
+        let tile = Tile { x0: 0, y0: 0, x1: W, y1: H };
+        let out = render_tile_cancellable(&scene, &counting, &settings(3), tile, 0..3, &cancel);
+        assert!(out.is_none(), "a cancelled tile has no output");
+        // one row of W pixels, 3 samples each; not the W x H x 3 of the whole tile
+        assert_eq!(counting.calls.load(Ordering::Relaxed), W as usize * 3);
+    }
+
+    #[test]
+    fn a_tile_cancelled_before_it_starts_renders_no_sample() {
+        let scene = sphere_scene();
+        let cancel = AtomicBool::new(true);
+        let counting = CancelAtFirstSample { cancel: &cancel, calls: AtomicUsize::new(0) };
+        let tile = Tile { x0: 0, y0: 0, x1: W, y1: H };
+        assert!(
+            render_tile_cancellable(&scene, &counting, &settings(1), tile, 0..1, &cancel).is_none()
+        );
+        assert_eq!(counting.calls.load(Ordering::Relaxed), 0);
+        let cancelled = render(&scene, &Whitted { max_depth: 5 }, &settings(1), &cancel, &|_| {});
+        assert!(cancelled.is_none());
+    }
+
+    #[test]
+    fn a_tile_not_cancelled_is_the_same_as_render_tile_to_the_bit() {
+        let scene = sphere_scene();
+        let whitted = Whitted { max_depth: 5 };
+        let s = settings(4);
+        let tile = Tile { x0: 8, y0: 0, x1: 16, y1: 8 };
+        let plain = render_tile(&scene, &whitted, &s, tile, 1..4);
+        let watched =
+            render_tile_cancellable(&scene, &whitted, &s, tile, 1..4, &AtomicBool::new(false));
+        assert_eq!(watched.as_ref(), Some(&plain));
+        assert!(plain.sums.iter().any(|p| p.r > 0.0), "the tile shows the lit sphere");
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn a_render_is_bit_identical_at_any_thread_count() {
+        let scene = sphere_scene();
+        let whitted = Whitted { max_depth: 5 };
+        let go = || render(&scene, &whitted, &settings(2), &AtomicBool::new(false), &|_| {});
+        let pool = |n| rayon::ThreadPoolBuilder::new().num_threads(n).build().unwrap();
+        let one = pool(1).install(go).unwrap();
+        let three = pool(3).install(go).unwrap();
+        assert_eq!(one.0, three.0);
+        assert_eq!(one.1, three.1);
+    }
 }

@@ -30,7 +30,8 @@ pub struct Limits {
     /// Most samples per pixel (422 above it).
     pub max_samples: u32,
     /// Deepest ray tree, `render.max_depth` (422 above it): a Whitted ray tree with mirrors
-    /// and glass doubles at each level, and a render only checks its cancel flag between tiles.
+    /// and glass doubles at each level, and a render checks its cancel flag only between rows
+    /// of pixels, so one row must stay short.
     pub max_depth: u32,
     /// Longest a render (or a check) may take, building the scene included; past it the
     /// render is cancelled and the request answered 503.

@@ -23,7 +23,7 @@ use tokio::time::Instant as TokioInstant;
 
 use sahne_core::film::Tile;
 use sahne_core::math::Rgb;
-use sahne_core::render::render_tile;
+use sahne_core::render::render_tile_cancellable;
 use sahne_scene::Built;
 
 use crate::api::query;
@@ -194,10 +194,7 @@ fn progressive(built: &Built, cancel: &AtomicBool, tx: &mpsc::Sender<Msg>) -> Op
     for (pass, &to) in passes.iter().enumerate() {
         let job = TilePass { built, from, to, pass, rays: &rays };
         let sent = tiles.par_iter().zip(&sums).try_for_each(|(tile, sum)| {
-            if cancel.load(Ordering::Relaxed) {
-                return None;
-            }
-            let data = job.run(*tile, sum)?;
+            let data = job.run(*tile, sum, cancel)?;
             tx.blocking_send(Msg::Tile(data)).ok()
         });
         if sent.is_none() {
@@ -226,10 +223,13 @@ struct TilePass<'a> {
 
 impl TilePass<'_> {
     /// Renders and returns the tile event's JSON: the tile's bounds, the samples its pixels
-    /// now average, and their sRGB RGBA8 bytes in base64, row by row.
-    fn run(&self, tile: Tile, sum: &Mutex<Vec<Rgb>>) -> Option<String> {
+    /// now average, and their sRGB RGBA8 bytes in base64, row by row. `None` when `cancel` was
+    /// raised (it is read before each row).
+    fn run(&self, tile: Tile, sum: &Mutex<Vec<Rgb>>, cancel: &AtomicBool) -> Option<String> {
         let b = self.built;
-        let out = render_tile(&b.scene, &b.integrator, &b.settings, tile, self.from..self.to);
+        let samples = self.from..self.to;
+        let out =
+            render_tile_cancellable(&b.scene, &b.integrator, &b.settings, tile, samples, cancel)?;
         self.rays.fetch_add(out.stats.rays, Ordering::Relaxed);
         let mut sum = sum.lock().ok()?;
         let mut rgba = Vec::with_capacity(tile.area() * 4);

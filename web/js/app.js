@@ -9,7 +9,7 @@ import {
   renderSettings, toJsonText, newObject, newLight, translateObject, translateLight,
 } from './scene-doc.js';
 import { sceneToJson } from '../pkg/sahne_wasm.js';
-import { renderOnServer } from './server.js';
+import { streamOnServer } from './server.js';
 
 /** `toml` or `json`, from the file name or else the text. */
 export function detectFormat(name, text) {
@@ -196,6 +196,8 @@ export class App {
 
   /** Restarts the picture of the current scene and view. */
   startFrame(doc = this.doc) {
+    if (this.serverStream) this.serverStream.abort();
+    this.serverStream = null;
     if (!this.dims) return null;
     if (this.serverMode && doc) {
       this.frame = this.serverRender(doc);
@@ -210,40 +212,78 @@ export class App {
     return this.frame;
   }
 
-  /** A frame rendered by the server's `POST /api/render` (the view baked into the camera). */
+  /** A frame streamed by the server's `POST /api/render/stream` (the view baked into the
+   * camera): its tiles are drawn as they arrive, pass after pass of more samples. Any new
+   * frame aborts it. On an error the last good picture comes back. */
   serverRender(doc) {
+    const before = this.frame;
+    if (!before || before.state === 'done') this.good = this.snapshot();
     this.progressive.cancel();
     const f = { server: true, t0: performance.now(), state: 'rendering', samplesDone: 0, rays: 0,
-      spec: { ...this.dims } };
+      spec: { ...this.dims }, passes: [], tilesIn: [], tiles: 0 };
     this.frame = f;
     const sent = JSON.parse(JSON.stringify(doc));
     if (this.view) sent.camera = { ...(sent.camera || {}), ...viewToDoc(this.view) };
+    const abort = new AbortController();
+    this.serverStream = abort;
     this.canvas.dataset.state = 'rendering';
     this.canvas.dataset.samples = '0';
     this.emit('frame', f);
-    f.done = renderOnServer(sent, this.assets, this.name, this.dims).then(async (res) => {
-      if (this.frame !== f) return false;
+    const ctx = this.progressive.ctx;
+    const on = {
+      start: (s) => {
+        f.spec = { width: s.width, height: s.height, samples: s.samples };
+        f.passes = s.passes;
+        f.tiles = s.tiles;
+        this.progressive.ensureSize(s.width, s.height);
+      },
+      tile: (t, image) => {
+        ctx.putImageData(image, t.x0, t.y0);
+        f.tilesIn[t.pass] = (f.tilesIn[t.pass] || 0) + 1;
+        // a pass is complete when every tile has sent it (and every pass before it)
+        let p = f.passes.indexOf(f.samplesDone) + 1;
+        while (p < f.passes.length && f.tilesIn[p] === f.tiles) f.samplesDone = f.passes[p++];
+        if (this.canvas.dataset.samples !== String(f.samplesDone)) {
+          this.canvas.dataset.samples = String(f.samplesDone);
+          this.emit('frame', f);
+        }
+      },
+    };
+    f.done = streamOnServer(sent, this.assets, this.name, this.dims, abort.signal, on).then((res) => {
+      if (abort.signal.aborted) return false;
+      this.serverStream = null;
+      f.renderMs = performance.now() - f.t0;
+      this.canvas.dataset.state = 'done';
       if (res.error) {
         f.state = 'failed';
-        this.canvas.dataset.state = 'done';
+        this.restore(this.good);
         this.showError(`server: ${res.error}`);
         this.emit('frame', f);
         return false;
       }
-      const ctx = this.progressive.ctx;
-      this.progressive.ensureSize(res.bitmap.width, res.bitmap.height);
-      ctx.drawImage(res.bitmap, 0, 0);
       f.state = 'done';
-      f.rays = res.rays;
-      f.renderMs = performance.now() - f.t0;
-      f.samplesDone = this.dims.samples;
-      this.canvas.dataset.state = 'done';
+      f.rays = res.done.rays;
+      f.samplesDone = res.done.samples;
       this.canvas.dataset.samples = String(f.samplesDone);
       this.clearError();
       this.emit('frame', f);
       return true;
-    });
+    }, () => false);
     return f;
+  }
+
+  /** The picture on the canvas, to put back with `restore`. */
+  snapshot() {
+    const c = this.canvas;
+    if (!c.width || !c.height) return null;
+    return { image: this.progressive.ctx.getImageData(0, 0, c.width, c.height), samples: c.dataset.samples };
+  }
+
+  restore(shot) {
+    if (!shot) return;
+    this.progressive.ensureSize(shot.image.width, shot.image.height);
+    this.progressive.ctx.putImageData(shot.image, 0, 0);
+    this.canvas.dataset.samples = shot.samples;
   }
 
   setServerMode(on) {

@@ -220,7 +220,8 @@ function showStatus(f) {
   const mrays = f.rays / Math.max(1e-3, ms / 1000) / 1e6;
   const parts = [];
   if (f.server) {
-    parts.push(f.state === 'done' ? `<b>Done on the server</b> ${w}×${h}, ${f.samplesDone} spp` : '<b>Rendering on the server…</b>');
+    const what = { done: 'Done', rendering: 'Rendering', failed: 'Failed' }[f.state] || f.state;
+    parts.push(`<b>${what} on the server</b> ${w}×${h}, ${f.state === 'done' ? f.samplesDone : `${f.samplesDone}/${f.spec.samples}`} spp`);
   } else if (f.state === 'done') {
     parts.push(`<b>Done</b> ${w}×${h}, ${f.samplesDone} spp`);
   } else if (f.state === 'rendering') {

@@ -13,15 +13,16 @@ export const WEB = join(ROOT, 'web');
 export const FIXTURES = resolve(here, '../fixtures');
 export const SAHNE_BIN = resolve(ROOT, process.env.SAHNE_BIN || 'target/release/sahne');
 
-// Messages the page may log that are not failures: the static server has no /api/scenes.
-const EXPECTED = [/Failed to load resource: the server responded with a status of (404|400)/];
+// Messages the page may log that are not failures: the static server has no /api/scenes, and
+// the render server refuses scenes that the tests of its errors send.
+const EXPECTED = [/Failed to load resource: the server responded with a status of (404|400|422)/];
 
 export function context(browser, base) {
   return {
     browser, base,
-    /** A fresh page at `query` (e.g. `?scene=paper`); `?empty=1` opens no scene. */
-    async open(query = '?empty=1', opts) {
-      const page = await openPage(browser, base + query, opts);
+    /** A fresh page at `query` (e.g. `?scene=paper`) of `at`; `?empty=1` opens no scene. */
+    async open(query = '?empty=1', opts, at = base) {
+      const page = await openPage(browser, at + query, opts);
       page.unexpected = () => page.problems.filter((p) => !EXPECTED.some((re) => re.test(p)));
       return page;
     },

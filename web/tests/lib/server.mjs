@@ -1,6 +1,7 @@
 // A tiny static server for web/ (tests and benchmarks): 127.0.0.1 on a free port, the right media
 // types (application/wasm for instantiateStreaming) and cross-origin isolation headers, so the
-// browser tests do not depend on the Rust server. `routes` adds handlers (e.g. a fake API).
+// browser tests see today's web/ without rebuilding the Rust server. `/api/` answers 404 (the
+// page then reads web/scenes/); the tests of server rendering use the real server.
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
@@ -20,13 +21,11 @@ const ISOLATION = {
 };
 
 /** Serves `root`; resolves with { url, close() }. */
-export function serve(root, routes = {}) {
+export function serve(root) {
   const top = resolve(root);
   const server = createServer(async (req, res) => {
     const url = new URL(req.url, 'http://x');
-    const route = routes[`${req.method} ${url.pathname}`];
     try {
-      if (route) return await route(req, res, url);
       if (url.pathname.startsWith('/api/')) {
         res.writeHead(404, { 'Content-Type': 'application/json', ...ISOLATION });
         return res.end(JSON.stringify({ error: { message: `no API at ${url.pathname}` } }));
@@ -52,5 +51,3 @@ export function serve(root, routes = {}) {
     });
   });
 }
-
-export { ISOLATION };

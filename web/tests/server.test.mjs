@@ -149,4 +149,22 @@ export const tests = [
       assert(eventsIn(sse, 'start').length === 1 && eventsIn(sse, 'error')[0]?.status === 503, `the stream ended with an error event: ${sse.slice(0, 200)}`);
     },
   },
+  {
+    name: 'a scene with a mesh goes to the server as multipart, its file with it',
+    async run({ sahneServe }) {
+      const srv = await sahneServe();
+      const page = await srv.open();
+      // the real server's gallery: the example and its OBJ come from /api/scenes and /api/scene-files
+      await page.evaluate(() => window.sahne.openExample('mesh', { overrides: { width: 160, height: 120, samples: 1 } }));
+      const local = await picture(page);
+      const [req] = await Promise.all([
+        page.waitForRequest((r) => r.url().includes(STREAM)),
+        page.check('#server-mode'),
+      ]);
+      assert(/^multipart\/form-data/.test(req.headers()['content-type']), `body type ${req.headers()['content-type']}`);
+      // the server reads no files of its own: without the OBJ in the form it answers 400
+      assertMatches(await picture(page), local, 'the mesh on the server');
+      assert(await page.evaluate(() => window.sahne.app.error === null), 'no error');
+    },
+  },
 ];

@@ -99,7 +99,9 @@ export const tests = [
       page.on('requestfailed', (r) => { if (r.url().includes(STREAM)) failed.push(r.url()); });
       // 1024 samples at 320x240: many seconds of work even for a release build on 2 threads
       await page.evaluate((t) => { window.sahne.loadScene(t, { name: 'simple.toml', overrides: { width: 320, height: 240, samples: 1024 } }); }, SIMPLE);
-      await page.waitForFunction(() => document.getElementById('render').dataset.samples === '1', null, { timeout: 30_000 });
+      // a pass or more has come, and the render goes on
+      await page.waitForFunction(() => Number(document.getElementById('render').dataset.samples) >= 1, null, { timeout: 30_000 });
+      assert(await page.getAttribute('#render', 'data-state') === 'rendering', 'the long render is still streaming');
       const busy = await serverStats(srv);
       assert(busy.active === 1, `the long render runs on the server: ${JSON.stringify(busy)}`);
       await page.evaluate(() => window.sahne.app.edit((d) => { d.render.samples = 1; }));

@@ -204,13 +204,14 @@ pub fn build_with(
     let mut meshes = Vec::new();
     let mut objects = Vec::with_capacity(desc.objects.len());
     for (i, o) in desc.objects.iter().enumerate() {
-        let path = root.key("objects").index(i);
+        // the key path, made only for a problem
+        let path = || root.key("objects").index(i);
         let common = o.common();
         let material = match common.material() {
             None => 0,
             Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
             Some(MaterialRef::Inline(m)) => {
-                materials.push(b.material(m, &path.key("material")));
+                materials.push(b.material(m, &path().key("material")));
                 materials.len() as u32 - 1
             }
         };
@@ -254,7 +255,7 @@ pub fn build_with(
                 triangles = 1;
             }
             ObjectDesc::Mesh(m) if sahne_io::gltf::is_gltf_path(&m.file) => {
-                let Some(model) = b.model(&m.file, &path.key("file")) else {
+                let Some(model) = b.model(&m.file, &path().key("file")) else {
                     objects.push(ObjectInfo {
                         name: common.name().map(str::to_string),
                         kind: o.kind(),
@@ -267,7 +268,7 @@ pub fn build_with(
                     Some(v) => match model.variant_index(v) {
                         Some(i) => Some(i),
                         None => {
-                            b.problems.push((path.key("variant"), unknown_variant(v, &model)));
+                            b.problems.push((path().key("variant"), unknown_variant(v, &model)));
                             None
                         }
                     },
@@ -314,7 +315,7 @@ pub fn build_with(
                             indices: if shading { data.indices } else { Vec::new() },
                         });
                     }
-                    Err(e) => b.asset_problem(path.key("file"), e),
+                    Err(e) => b.asset_problem(path().key("file"), e),
                 }
             }
         }

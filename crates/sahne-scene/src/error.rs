@@ -27,16 +27,19 @@ impl KeyPath {
 
     /// This path with a key added.
     pub fn key(&self, k: &str) -> KeyPath {
-        let mut p = self.clone();
-        p.0.push(Seg::Key(k.to_string()));
-        p
+        self.with(Seg::Key(k.to_string()))
     }
 
     /// This path with an index added.
     pub fn index(&self, i: usize) -> KeyPath {
-        let mut p = self.clone();
-        p.0.push(Seg::Index(i));
-        p
+        self.with(Seg::Index(i))
+    }
+
+    fn with(&self, last: Seg) -> KeyPath {
+        let mut segs = Vec::with_capacity(self.0.len() + 1);
+        segs.extend_from_slice(&self.0);
+        segs.push(last);
+        KeyPath(segs)
     }
 }
 

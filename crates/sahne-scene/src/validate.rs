@@ -80,11 +80,13 @@ pub fn validate(desc: &SceneDesc, known_materials: &BTreeSet<String>) -> Problem
     for (name, m) in &desc.materials {
         material(&mut p, &root.key("materials").key(name), m);
     }
+    let objects = root.key("objects");
     for (i, o) in desc.objects.iter().enumerate() {
-        object(&mut p, &root.key("objects").index(i), o, known_materials);
+        object(&mut p, &objects.index(i), o, known_materials);
     }
+    let lights = root.key("lights");
     for (i, l) in desc.lights.iter().enumerate() {
-        light(&mut p, &root.key("lights").index(i), l);
+        light(&mut p, &lights.index(i), l);
     }
     p
 }

@@ -39,12 +39,7 @@ pub(super) struct Ref {
 
 impl Wide {
     fn new() -> Wide {
-        Wide {
-            min: [Vec4::INFINITY; 3],
-            max: [Vec4::INFINITY; 3],
-            child: [0; 4],
-            count: [0; 4],
-        }
+        Wide { min: [Vec4::INFINITY; 3], max: [Vec4::INFINITY; 3], child: [0; 4], count: [0; 4] }
     }
 
     fn set(&mut self, lane: usize, b: Bounds3, r: Ref) {

@@ -20,7 +20,7 @@ use sahne_io::{decode_texture, parse_obj, AssetResolver, IoError};
 
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
-use crate::model::{place_model, Sink};
+use crate::model::{material_colors, place_model, Look, Sink};
 use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
 
 /// Default side of a render tile, in pixels.
@@ -272,10 +272,16 @@ pub fn build_with(
                         }
                     },
                 };
-                let overriding = common.material().is_some().then_some(material);
+                let wanted = m.material_colors.iter().map(|(k, c)| (k.clone(), rgb(c))).collect();
+                let colors = material_colors(&model, &wanted).unwrap_or_else(|(key, e)| {
+                    b.problems.push((path.key("material_colors").key(&key), e));
+                    HashMap::new()
+                });
+                let material = common.material().is_some().then_some(material);
+                let look = Look { material, variant, colors: &colors };
                 let sink =
                     Sink { prims: &mut prims, meshes: &mut meshes, materials: &mut materials };
-                triangles = place_model(&model, &t, overriding, variant, object, sink);
+                triangles = place_model(&model, &t, look, object, sink);
             }
             ObjectDesc::Mesh(m) => {
                 let loaded = b.assets.load(&m.file).and_then(|bytes| {

@@ -295,6 +295,12 @@ object_desc!(
         /// whose materials to use, by name; default the file's default materials.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         variant: Option<String>,
+        /// An addition to the format, for glTF files: colours that replace the base colour
+        /// factor (RGB) of the file's materials, keyed by material name (every material of that
+        /// name) or `#index`; a base-colour texture is multiplied by the colour. Applied to the
+        /// materials the variant shows. Default: none.
+        #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+        material_colors: BTreeMap<String, ColorDesc>,
     }
 );
 

@@ -1,10 +1,11 @@
 //! A glTF [`Model`] placed in a scene: its parts become triangles under the object's transform,
-//! with the file's materials mapped to Whitted ones (or the object's material instead).
+//! with the file's materials mapped to Whitted ones (or the object's material instead), and the
+//! base colours of `material_colors` put in.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 
 use sahne_core::material::Material;
-use sahne_core::math::{Transform, Vec2};
+use sahne_core::math::{Rgb, Transform, Vec2};
 use sahne_core::primitive::Primitive;
 use sahne_core::shape::{Mesh, Shape, Triangle};
 use sahne_io::gltf::{whitted_material, Model, PbrMaterial};
@@ -19,17 +20,92 @@ pub(crate) struct Sink<'a> {
     pub materials: &'a mut Vec<Material>,
 }
 
-/// Adds the model's triangles under `t`, for scene object `object`. `material` overrides every
-/// material of the file; otherwise the materials of `variant` (or the defaults) are used.
-/// Returns the number of triangles added.
+/// How a key of `material_colors` names a glTF material.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum MaterialKey<'a> {
+    /// `#3`: the material at that index.
+    Index(usize),
+    /// Every material of that name.
+    Name(&'a str),
+}
+
+impl<'a> MaterialKey<'a> {
+    /// Reads a key: `#` and a decimal index, or a name.
+    pub(crate) fn parse(key: &'a str) -> Result<MaterialKey<'a>, String> {
+        if key.is_empty() {
+            return Err("a material key must be a name or `#index`, found an empty key".into());
+        }
+        match key.strip_prefix('#') {
+            None => Ok(MaterialKey::Name(key)),
+            Some(n) => match n.parse::<usize>() {
+                Ok(i) if n.bytes().all(|b| b.is_ascii_digit()) => Ok(MaterialKey::Index(i)),
+                _ => Err(format!("`{key}`: `#` must be followed by a material index, as in `#0`")),
+            },
+        }
+    }
+}
+
+/// The glTF material indices whose base colour `colors` (keys as [`MaterialKey`]) replace, with
+/// their colours; or, for a key the model does not have, the message.
+pub(crate) fn material_colors(
+    model: &Model,
+    colors: &BTreeMap<String, Rgb>,
+) -> Result<HashMap<usize, Rgb>, (String, String)> {
+    let mut out = HashMap::new();
+    for (key, &c) in colors {
+        let found: Vec<usize> = match MaterialKey::parse(key).map_err(|e| (key.clone(), e))? {
+            MaterialKey::Index(i) if i < model.materials.len() => vec![i],
+            MaterialKey::Index(_) => Vec::new(),
+            MaterialKey::Name(n) => (0..model.materials.len())
+                .filter(|&i| model.materials[i].name.as_deref() == Some(n))
+                .collect(),
+        };
+        if found.is_empty() {
+            return Err((key.clone(), unknown_material(key, model)));
+        }
+        out.extend(found.into_iter().map(|i| (i, c)));
+    }
+    Ok(out)
+}
+
+/// The message for a material key the model does not have: its materials by index and name.
+fn unknown_material(key: &str, model: &Model) -> String {
+    if model.materials.is_empty() {
+        return format!("no material `{key}`: the file has no materials");
+    }
+    let names: Vec<String> = model
+        .materials
+        .iter()
+        .enumerate()
+        .map(|(i, m)| match &m.name {
+            Some(n) => format!("#{i} (`{n}`)"),
+            None => format!("#{i}"),
+        })
+        .collect();
+    format!("the file has no material `{key}`; its materials are {}", names.join(", "))
+}
+
+/// What to place: the object's material (overriding every material of the file), the variant
+/// whose materials to use otherwise, and the base colours replaced by `material_colors`.
+pub(crate) struct Look<'a> {
+    /// The scene material that replaces every one of the file's.
+    pub material: Option<u32>,
+    /// The `KHR_materials_variants` variant index.
+    pub variant: Option<usize>,
+    /// Base colour factors (linear RGB) by glTF material index.
+    pub colors: &'a HashMap<usize, Rgb>,
+}
+
+/// Adds the model's triangles under `t`, for scene object `object`, as `look` asks. Returns the
+/// number of triangles added.
 pub(crate) fn place_model(
     model: &Model,
     t: &Transform,
-    material: Option<u32>,
-    variant: Option<usize>,
+    look: Look,
     object: u32,
     out: Sink,
 ) -> usize {
+    let Look { material, variant, colors } = look;
     // one Whitted material per glTF material used, `None` standing for glTF's default one
     let mut mapped: HashMap<Option<usize>, u32> = HashMap::new();
     let mut triangles = 0;
@@ -42,9 +118,14 @@ pub(crate) fn place_model(
         let id = match material {
             Some(id) => id,
             None => *mapped.entry(gltf_material).or_insert_with(|| {
-                let m = match pbr {
-                    Some(p) => whitted_material(model, p),
-                    None => whitted_material(model, &PbrMaterial::default()),
+                let recoloured =
+                    gltf_material.and_then(|i| colors.get(&i)).zip(pbr).map(|(c, p)| {
+                        let a = p.base_color[3];
+                        PbrMaterial { base_color: [c.r, c.g, c.b, a], ..p.clone() }
+                    });
+                let m = match (&recoloured, pbr) {
+                    (Some(p), _) | (None, Some(p)) => whitted_material(model, p),
+                    (None, None) => whitted_material(model, &PbrMaterial::default()),
                 };
                 out.materials.push(m);
                 out.materials.len() as u32 - 1

@@ -203,6 +203,7 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
         transform: None,
         file: file.to_string(),
         variant: o.variant.clone(),
+        material_colors: Default::default(),
     })];
     if !o.no_floor {
         objects.push(floor(&b, &lights, background, use_file_lights));

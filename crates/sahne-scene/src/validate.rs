@@ -289,6 +289,31 @@ fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<Str
                 Some(v) if v.is_empty() => p.add(path.key("variant"), "must name a variant"),
                 _ => {}
             }
+            material_colors(p, path, m, gltf);
+        }
+    }
+}
+
+/// The `material_colors` of a mesh object: glTF only, keys that name a material or an index,
+/// valid colours.
+fn material_colors(p: &mut Problems, path: &KeyPath, m: &MeshDesc, gltf: bool) {
+    if m.material_colors.is_empty() {
+        return;
+    }
+    let colors = path.key("material_colors");
+    if !gltf {
+        p.add(colors, "material colours exist only for glTF files (.gltf, .glb)");
+        return;
+    }
+    if m.material.is_some() {
+        p.add(colors, "has no effect: `material` replaces every material of the file");
+        return;
+    }
+    for (key, c) in &m.material_colors {
+        if let Err(e) = crate::model::MaterialKey::parse(key) {
+            p.add(colors.key(key), e);
+        } else {
+            p.color(&colors, key, c);
         }
     }
 }

@@ -29,6 +29,7 @@
 
 mod assets;
 mod convert;
+mod model;
 mod overrides;
 mod srgb;
 mod view;
@@ -42,10 +43,11 @@ use sahne_core::math::{Rgb, Vec2, Vec3};
 use sahne_core::raytree::json::node_json;
 use sahne_core::render::{pixel_sample, render_tile, render_tile_layers, RenderSettings};
 use sahne_core::scene::Scene;
-use sahne_io::MemoryResolver;
+use sahne_io::{AssetResolver, MemoryResolver};
 use wasm_bindgen::prelude::*;
 
 pub use convert::Syntax;
+pub use model::{ModelFile, ModelOptions};
 pub use overrides::Overrides;
 pub use view::View;
 
@@ -111,8 +113,20 @@ impl Renderer {
         let mut desc =
             sahne_scene::parse(text, scene_format(syn), file).map_err(|e| e.to_string())?;
         overrides.apply(&mut desc);
+        Renderer::from_desc(desc, &assets, file, &sahne_scene::Models::new())
+    }
+
+    /// Builds a parsed scene description, with glTF `models` read already (a studio's model);
+    /// its other files come from `assets`.
+    pub fn from_desc(
+        desc: sahne_scene::SceneDesc,
+        assets: &dyn AssetResolver,
+        file: &str,
+        models: &sahne_scene::Models,
+    ) -> Result<Renderer, String> {
         let file_view = View::from_desc(&desc.camera);
-        let built = sahne_scene::build(desc, &assets, file).map_err(|e| e.to_string())?;
+        let built =
+            sahne_scene::build_with(desc, assets, file, models).map_err(|e| e.to_string())?;
         let settings = built.settings;
         let built_camera = built.scene.camera().clone();
         let size = (settings.width, settings.height);

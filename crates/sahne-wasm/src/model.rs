@@ -1,0 +1,312 @@
+//! glTF models in the browser (the `<sahne-viewer>` element): a [`ModelFile`] is a model
+//! imported from its bytes and the files beside it (`.bin`, images), which tells the page what
+//! it offers (variants, materials with their base colours, warnings) and sets up the same studio
+//! around it as `sahne render model.glb` does (`sahne_scene::studio`).
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use sahne_io::gltf::{import_gltf, Model};
+use sahne_io::MemoryResolver;
+use sahne_scene::studio::{studio, StudioOptions};
+use sahne_scene::values::ColorDesc;
+use sahne_scene::Models;
+use serde::Deserialize;
+use serde_json::{json, Value};
+use wasm_bindgen::prelude::*;
+
+use crate::Renderer;
+
+/// What the page may ask of the studio: the CLI's model options, and material colours.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ModelOptions {
+    /// Image width in pixels (default 800, as the CLI).
+    pub width: Option<u32>,
+    /// Image height in pixels (default: 3/4 of the width, or the file camera's aspect).
+    pub height: Option<u32>,
+    /// Samples per pixel (default 4, as the CLI).
+    pub samples: Option<u32>,
+    /// Camera azimuth and elevation, degrees (`--orbit`).
+    pub orbit: Option<[f64; 2]>,
+    /// Moves the fitted camera closer (`--zoom`).
+    pub zoom: Option<f64>,
+    /// Background colour: `[r, g, b]` linear or `"#rrggbb"` (`--background`).
+    pub background: Option<ColorDesc>,
+    /// The material variant (`--variant`).
+    pub variant: Option<String>,
+    /// Base colours by material name or `#index`: the mesh object's `material_colors`.
+    pub material_colors: BTreeMap<String, ColorDesc>,
+}
+
+/// A glTF model read into memory, with the name its studio scene's `mesh` object uses.
+#[wasm_bindgen]
+pub struct ModelFile {
+    model: Arc<Model>,
+    file: String,
+}
+
+impl ModelFile {
+    /// Imports the glTF file `bytes` called `file` (`.gltf` or `.glb`); its other files come
+    /// from `assets`, by their paths relative to it. The error is the text the CLI prints.
+    pub fn import(bytes: &[u8], file: &str, assets: &MemoryResolver) -> Result<ModelFile, String> {
+        let model = import_gltf(bytes, file, assets).map_err(|e| e.to_string())?;
+        Ok(ModelFile { model: Arc::new(model), file: file.to_string() })
+    }
+
+    /// The file name the scene's `mesh` object names.
+    pub fn file(&self) -> &str {
+        &self.file
+    }
+
+    /// The model under its name, as `sahne_scene::build_with` takes it.
+    pub fn models(&self) -> Models {
+        Models::from([(self.file.clone(), self.model.clone())])
+    }
+
+    /// What the model offers: `variants` (names), `materials` (`index`, `key` to use in
+    /// `material_colors`, `name`, `color`: the base colour factor as sRGB `#rrggbb`,
+    /// `textured`), `warnings` and `triangles`.
+    pub fn info_value(&self) -> Value {
+        let m = &self.model;
+        let materials: Vec<Value> = m
+            .materials
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let [r, g, b, _] = p.base_color;
+                json!({
+                    "index": i,
+                    "key": format!("#{i}"),
+                    "name": p.name,
+                    "color": hex(r, g, b),
+                    "textured": p.base_color_texture.is_some(),
+                })
+            })
+            .collect();
+        json!({
+            "file": self.file,
+            "variants": m.variants,
+            "materials": materials,
+            "warnings": m.warnings,
+            "triangles": m.triangle_count(),
+        })
+    }
+
+    /// The studio scene for `options`, with its `material_colors`: the same scene as
+    /// `sahne render FILE` with the same options. Errors are the CLI's text.
+    pub fn studio_desc(&self, o: &ModelOptions) -> Result<sahne_scene::SceneDesc, String> {
+        let defaults = StudioOptions::default();
+        let options = StudioOptions {
+            width: o.width.unwrap_or(defaults.width),
+            height: o.height,
+            samples: o.samples.unwrap_or(defaults.samples),
+            orbit: o.orbit,
+            zoom: o.zoom.unwrap_or(1.0),
+            background: o.background.map(|c| c.0),
+            variant: o.variant.clone(),
+            ..defaults
+        };
+        let mut desc = studio(&self.model, &self.file, &options)?.desc;
+        if let Some(sahne_scene::desc::ObjectDesc::Mesh(mesh)) = desc.objects.first_mut() {
+            mesh.material_colors = o.material_colors.clone();
+        }
+        Ok(desc)
+    }
+
+    /// As [`ModelFile::studio_desc`], from the options as JSON text, as JSON text.
+    pub fn studio_json(&self, options: &str) -> Result<String, String> {
+        let desc = self.studio_desc(&parse_options(options)?)?;
+        serde_json::to_string(&desc).map_err(|e| format!("cannot write the studio scene: {e}"))
+    }
+
+    /// A renderer of the studio for `options` (JSON text), built from the description itself:
+    /// the very scene the CLI builds (a trip through JSON text may move a float by one unit in
+    /// the last place).
+    pub fn studio_renderer(&self, options: &str) -> Result<Renderer, String> {
+        let desc = self.studio_desc(&parse_options(options)?)?;
+        Renderer::from_desc(desc, &MemoryResolver::new(), &self.file, &self.models())
+    }
+}
+
+fn parse_options(options: &str) -> Result<ModelOptions, String> {
+    if options.trim().is_empty() {
+        return Ok(ModelOptions::default());
+    }
+    serde_json::from_str(options).map_err(|e| format!("viewer options: {e}"))
+}
+
+/// A linear colour as sRGB `#rrggbb`, as the CLI's PNG encodes it.
+fn hex(r: f32, g: f32, b: f32) -> String {
+    let c = sahne_core::math::Rgb::new(r, g, b).to_srgb8();
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+}
+
+#[wasm_bindgen]
+impl ModelFile {
+    /// Imports a glTF model: `bytes` (a `Uint8Array`) of the file called `file`, and `assets`
+    /// (a `Map` or object from paths relative to it to bytes: its `.bin` and image files).
+    /// Throws an `Error` whose message is the CLI's text.
+    #[wasm_bindgen(constructor)]
+    pub fn new(bytes: &[u8], file: &str, assets: JsValue) -> Result<ModelFile, JsError> {
+        let files = crate::assets::from_js(&assets).map_err(|e| JsError::new(&e))?;
+        ModelFile::import(bytes, file, &files).map_err(|e| JsError::new(&e))
+    }
+
+    /// See [`ModelFile::info_value`]: JSON text.
+    pub fn info(&self) -> String {
+        self.info_value().to_string()
+    }
+
+    /// The studio scene (JSON text of the scene description) for `options`, JSON text with any
+    /// of `width`, `height`, `samples`, `orbit`, `zoom`, `background`, `variant`,
+    /// `material_colors`. Throws the CLI's message (an unknown variant, say).
+    pub fn studio(&self, options: &str) -> Result<String, JsError> {
+        self.studio_json(options).map_err(|e| JsError::new(&e))
+    }
+
+    /// A `Renderer` of the studio for `options` (as `studio`), ready for `renderTile`; the
+    /// model is not read again. Throws the CLI's message.
+    pub fn renderer(&self, options: &str) -> Result<Renderer, JsError> {
+        self.studio_renderer(options).map_err(|e| JsError::new(&e))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A glTF with one triangle and two variants that map material #0 (`body`, red) to #1
+    /// (`body`, blue): names need not be unique.
+    fn tiny() -> (Vec<u8>, MemoryResolver) {
+        let mut bin = Vec::new();
+        for v in [0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] {
+            bin.extend_from_slice(&v.to_le_bytes());
+        }
+        for i in [0u16, 1, 2, 0] {
+            bin.extend_from_slice(&i.to_le_bytes());
+        }
+        let pbr = |c: [f32; 4]| json!({ "name": "body", "pbrMetallicRoughness": { "baseColorFactor": c } });
+        let doc = json!({
+            "asset": { "version": "2.0" },
+            "extensionsUsed": ["KHR_materials_variants"],
+            "extensions": { "KHR_materials_variants": { "variants": [{ "name": "red" }, { "name": "blue" }] } },
+            "scene": 0,
+            "scenes": [{ "nodes": [0] }],
+            "nodes": [{ "mesh": 0 }],
+            "meshes": [{ "primitives": [{
+                "attributes": { "POSITION": 0 }, "indices": 1, "material": 0,
+                "extensions": { "KHR_materials_variants": { "mappings": [
+                    { "material": 0, "variants": [0] }, { "material": 1, "variants": [1] }
+                ] } }
+            }] }],
+            "materials": [pbr([1.0, 0.0, 0.0, 1.0]), pbr([0.0, 0.0, 1.0, 1.0])],
+            "buffers": [{ "uri": "parts/tri.bin", "byteLength": 44 }],
+            "bufferViews": [
+                { "buffer": 0, "byteOffset": 0, "byteLength": 36 },
+                { "buffer": 0, "byteOffset": 36, "byteLength": 6 }
+            ],
+            "accessors": [
+                { "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                  "min": [0, 0, 0], "max": [1, 1, 0] },
+                { "bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR" }
+            ]
+        });
+        let mut assets = MemoryResolver::new();
+        assets.insert("parts/tri.bin", bin);
+        (serde_json::to_vec(&doc).unwrap(), assets)
+    }
+
+    fn import() -> ModelFile {
+        let (bytes, assets) = tiny();
+        ModelFile::import(&bytes, "tri.gltf", &assets).unwrap()
+    }
+
+    #[test]
+    fn a_model_offers_its_variants_and_materials_with_their_colours() {
+        let info = import().info_value();
+        assert_eq!(info["variants"], json!(["red", "blue"]));
+        assert_eq!(info["triangles"], 1);
+        let m = &info["materials"];
+        assert_eq!(
+            m[0],
+            json!({ "index": 0, "key": "#0", "name": "body", "color": "#ff0000", "textured": false })
+        );
+        assert_eq!(m[1]["color"], "#0000ff");
+        assert_eq!(info["warnings"], json!([]));
+    }
+
+    #[test]
+    fn the_studio_is_the_clis_studio_and_its_json_parses_as_a_scene() {
+        let model = import();
+        let o = ModelOptions { width: Some(64), ..Default::default() };
+        let desc = model.studio_desc(&o).unwrap();
+        let cli =
+            studio(&model.model, "tri.gltf", &StudioOptions { width: 64, ..Default::default() })
+                .unwrap()
+                .desc;
+        assert_eq!(desc, cli);
+        assert_eq!((desc.render.width, desc.render.height, desc.render.samples), (64, 48, 4));
+        let text = model
+            .studio_json(r##"{ "width": 64, "material_colors": { "body": "#808080" } }"##)
+            .unwrap();
+        let parsed = sahne_scene::parse(&text, sahne_scene::Format::Json, "tri.gltf").unwrap();
+        assert_eq!(parsed.objects.len(), cli.objects.len());
+        let sahne_scene::desc::ObjectDesc::Mesh(m) = &parsed.objects[0] else {
+            panic!("{parsed:?}")
+        };
+        assert_eq!((m.file.as_str(), m.material_colors.len()), ("tri.gltf", 1));
+    }
+
+    #[test]
+    fn variants_and_colours_reach_the_built_scene() {
+        let model = import();
+        let colour_of = |options: &str| {
+            let text = model.studio_json(options).unwrap();
+            let desc = sahne_scene::parse(&text, sahne_scene::Format::Json, "tri.gltf").unwrap();
+            let built =
+                sahne_scene::build_with(desc, &MemoryResolver::new(), "tri.gltf", &model.models())
+                    .unwrap();
+            let s = &built.scene;
+            let triangle = (0..s.primitive_count() as u32).find(|&p| s.primitive(p).object == 0);
+            match &s.material_of(triangle.unwrap()).color {
+                sahne_core::texture::Texture::Constant(c) => *c,
+                other => panic!("{other:?}"),
+            }
+        };
+        assert_eq!(colour_of("{}").r, 1.0);
+        assert_eq!(colour_of(r#"{ "variant": "blue" }"#).b, 1.0);
+        let green = colour_of(r##"{ "variant": "blue", "material_colors": { "#1": "#00ff00" } }"##);
+        assert_eq!((green.r, green.g, green.b), (0.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn a_renderer_of_the_studio_shows_the_model_in_its_variant_colour() {
+        let model = import();
+        let render = |options: &str| {
+            let mut r = model.studio_renderer(options).unwrap();
+            let hits =
+                (0..16 * 12).filter(|i| r.pick((i % 16) as f32 + 0.5, (i / 16) as f32 + 0.5) == 0);
+            assert!(hits.count() > 10, "the model fills part of the frame");
+            r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap()
+        };
+        let red = render(r#"{ "width": 16, "height": 12 }"#);
+        let blue = render(r#"{ "width": 16, "height": 12, "variant": "blue" }"#);
+        let redder = (0..red.len() / 3).filter(|&i| red[3 * i] > blue[3 * i] + 0.05).count();
+        let bluer = (0..red.len() / 3).filter(|&i| blue[3 * i + 2] > red[3 * i + 2] + 0.05).count();
+        assert!(redder > 10 && bluer > 10, "{redder} {bluer}");
+    }
+
+    #[test]
+    fn errors_are_the_clis_text() {
+        let model = import();
+        let e = model.studio_json(r#"{ "variant": "green" }"#).unwrap_err();
+        assert_eq!(e, "tri.gltf: no variant `green`; the file's variants are `red`, `blue`");
+        assert!(model.studio_json(r#"{ "colour": 1 }"#).unwrap_err().contains("unknown field"));
+        let (bytes, _) = tiny();
+        let e = ModelFile::import(&bytes, "tri.gltf", &MemoryResolver::new()).err().unwrap();
+        assert!(e.starts_with("`tri.gltf`: buffers[0] (`parts/tri.bin`): "), "{e}");
+        let e = ModelFile::import(&bytes[..40], "cut.glb", &MemoryResolver::new()).err().unwrap();
+        assert!(e.starts_with("`cut.glb`: not a valid glTF file"), "{e}");
+    }
+}

@@ -118,6 +118,11 @@ impl DecodedTexture {
 /// [`DecodedTexture`].
 pub fn decode_texture_with_stats(bytes: &[u8]) -> Result<DecodedTexture, IoError> {
     let decoded = decode_any(bytes)?;
+    if let image::DynamicImage::ImageRgb8(_) | image::DynamicImage::ImageRgba8(_) = decoded {
+        let has_alpha = decoded.color().has_alpha();
+        let (w, h) = (decoded.width(), decoded.height());
+        return Ok(texture_from_rgba8(w, h, decoded.to_rgba8().as_raw(), has_alpha));
+    }
     let has_alpha = decoded.color().has_alpha();
     let rgba = decoded.to_rgba32f();
     let mut sum = [0f64; 4];
@@ -136,6 +141,39 @@ pub fn decode_texture_with_stats(bytes: &[u8]) -> Result<DecodedTexture, IoError
         has_alpha,
         alpha_histogram,
     })
+}
+
+/// A texture from 8-bit RGBA texels (rows from the top, 4 bytes each, sRGB-encoded colour and
+/// linear alpha), as [`decode_texture_with_stats`] makes it from a file: the same values, from a
+/// table of the 256 codes instead of a power per texel. Texels missing from a short `rgba`
+/// are black.
+pub fn texture_from_rgba8(width: u32, height: u32, rgba: &[u8], has_alpha: bool) -> DecodedTexture {
+    // each code's value exactly as the image crate converts it (`to_rgb32f`), then decoded
+    let codes = image::RgbImage::from_fn(256, 1, |x, _| image::Rgb([x as u8; 3])).into();
+    let unit: Vec<f32> = image::DynamicImage::to_rgb32f(&codes).pixels().map(|p| p[0]).collect();
+    let linear: Vec<f32> = unit.iter().map(|&c| Rgb::srgb_to_linear(c)).collect();
+    let n = width as usize * height as usize;
+    let mut counts = [[0u64; 256]; 4];
+    let mut pixels = Vec::with_capacity(n);
+    for k in 0..n {
+        let p = rgba.get(4 * k..4 * k + 4).unwrap_or(&[0, 0, 0, 255]);
+        for c in 0..4 {
+            counts[c][p[c] as usize] += 1;
+        }
+        pixels.push(Rgb::new(linear[p[0] as usize], linear[p[1] as usize], linear[p[2] as usize]));
+    }
+    let total = (n as f64).max(1.0);
+    let raw_mean = [0, 1, 2, 3].map(|c| {
+        let sum: f64 = counts[c].iter().zip(&unit).map(|(&k, &v)| k as f64 * v as f64).sum();
+        (sum / total) as f32
+    });
+    let alpha_histogram = counts[3].iter().map(|&k| k as u32).collect();
+    DecodedTexture {
+        image: std::sync::Arc::new(Image::from_pixels(width, height, pixels)),
+        raw_mean,
+        has_alpha,
+        alpha_histogram,
+    }
 }
 
 fn decode_any(bytes: &[u8]) -> Result<image::DynamicImage, IoError> {
@@ -199,6 +237,26 @@ mod tests {
         assert!((t.raw_mean[3] - 0.5).abs() < 0.01);
         assert_eq!(t.coverage(0.5), 0.5);
         assert_eq!(t.image.width, 2);
+    }
+
+    #[test]
+    fn the_table_of_codes_gives_the_values_of_the_power_per_texel() {
+        let rgba: Vec<u8> = (0..=255u8).flat_map(|v| [v, 255 - v, v / 2, 255 - v / 3]).collect();
+        let img = image::RgbaImage::from_raw(16, 16, rgba.clone()).unwrap();
+        let mut png = Vec::new();
+        image::DynamicImage::ImageRgba8(img)
+            .write_to(&mut Cursor::new(&mut png), image::ImageFormat::Png)
+            .unwrap();
+        let t = texture_from_rgba8(16, 16, &rgba, true);
+        let dynamic = decode_any(&png).unwrap();
+        assert_eq!(t.image.pixels, srgb_image(&dynamic).pixels);
+        let f = dynamic.to_rgba32f();
+        for c in 0..4 {
+            let mean = f.pixels().map(|p| p[c] as f64).sum::<f64>() / 256.0;
+            assert!((t.raw_mean[c] as f64 - mean).abs() < 1e-6, "{c}: {} {mean}", t.raw_mean[c]);
+        }
+        assert_eq!(decode_texture_with_stats(&png).unwrap().image.pixels, t.image.pixels);
+        assert_eq!(t.coverage(0.5), decode_texture_with_stats(&png).unwrap().coverage(0.5));
     }
 
     #[test]

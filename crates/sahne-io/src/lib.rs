@@ -20,7 +20,8 @@ mod resolver;
 
 pub use error::IoError;
 pub use image_codec::{
-    decode_texture, decode_texture_with_stats, encode_exr, encode_png, DecodedTexture, ImageFormat,
+    decode_texture, decode_texture_with_stats, encode_exr, encode_png, texture_from_rgba8,
+    DecodedTexture, ImageFormat,
 };
 pub use obj::{parse_obj, MeshData};
 #[cfg(feature = "fs")]

@@ -1,5 +1,6 @@
 //! glTF materials as their files give them, and the images they use, decoded once each.
 
+use std::collections::HashMap;
 use std::sync::Arc;
 
 use gltf::texture::WrappingMode;
@@ -100,6 +101,7 @@ pub(crate) fn decode_images(
     materials: &[PbrMaterial],
     buffers: &[Vec<u8>],
     src: &Source,
+    mut decoded: HashMap<usize, DecodedTexture>,
 ) -> Result<Vec<Option<Arc<DecodedTexture>>>, IoError> {
     let mut used = vec![false; doc.images().len()];
     for m in materials {
@@ -119,6 +121,10 @@ pub(crate) fn decode_images(
     for (img, used) in doc.images().zip(used) {
         if !used {
             out.push(None);
+            continue;
+        }
+        if let Some(t) = decoded.remove(&img.index()) {
+            out.push(Some(Arc::new(t)));
             continue;
         }
         let what = format!("images[{}]", img.index());

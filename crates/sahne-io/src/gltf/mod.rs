@@ -18,7 +18,9 @@ pub use model::{
 };
 pub use whitted::{coverage, whitted_material};
 
-use crate::{AssetResolver, IoError};
+use std::collections::HashMap;
+
+use crate::{AssetResolver, DecodedTexture, IoError};
 
 /// The glTF extensions Sahne reads. A file that requires any other is refused; one that only
 /// uses another gets a warning.
@@ -42,6 +44,17 @@ pub fn is_gltf_path(path: &str) -> bool {
 /// Reads the glTF file `bytes`, which the resolver knows as `file` (its `.bin` and image files
 /// are looked up beside it through `assets`).
 pub fn import_gltf(bytes: &[u8], file: &str, assets: &dyn AssetResolver) -> Result<Model, IoError> {
+    import_gltf_with(bytes, file, assets, HashMap::new())
+}
+
+/// As [`import_gltf`], with some images decoded already, by glTF image index (a browser decodes
+/// JPEG and PNG faster than wasm can); the others are decoded here.
+pub fn import_gltf_with(
+    bytes: &[u8],
+    file: &str,
+    assets: &dyn AssetResolver,
+    decoded: HashMap<usize, DecodedTexture>,
+) -> Result<Model, IoError> {
     let src = data::Source { file, assets };
     let gltf = gltf::Gltf::from_slice_without_validation(bytes)
         .map_err(|e| src.error(format!("not a valid glTF file: {e}")))?;
@@ -51,7 +64,7 @@ pub fn import_gltf(bytes: &[u8], file: &str, assets: &dyn AssetResolver) -> Resu
     validate(doc, &src)?;
     let buffers = data::load_buffers(doc, gltf.blob.as_deref(), &src)?;
     model.materials = doc.materials().map(|m| materials::read_material(&m)).collect();
-    model.images = materials::decode_images(doc, &model.materials, &buffers, &src)?;
+    model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded)?;
     model.variants =
         doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());
     nodes::walk(doc, &buffers, &src, &mut model)?;

@@ -3,11 +3,12 @@
 //! it offers (variants, materials with their base colours, warnings) and sets up the same studio
 //! around it as `sahne render model.glb` does (`sahne_scene::studio`).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
-use sahne_io::gltf::{import_gltf, Model};
-use sahne_io::MemoryResolver;
+use js_sys::{Array, Map, Reflect, Uint8ClampedArray};
+use sahne_io::gltf::{import_gltf_with, Model};
+use sahne_io::{texture_from_rgba8, DecodedTexture, MemoryResolver};
 use sahne_scene::studio::{studio, StudioOptions};
 use sahne_scene::values::ColorDesc;
 use sahne_scene::Models;
@@ -50,7 +51,17 @@ impl ModelFile {
     /// Imports the glTF file `bytes` called `file` (`.gltf` or `.glb`); its other files come
     /// from `assets`, by their paths relative to it. The error is the text the CLI prints.
     pub fn import(bytes: &[u8], file: &str, assets: &MemoryResolver) -> Result<ModelFile, String> {
-        let model = import_gltf(bytes, file, assets).map_err(|e| e.to_string())?;
+        ModelFile::import_with(bytes, file, assets, HashMap::new())
+    }
+
+    /// As [`ModelFile::import`], with images the page has decoded already, by glTF image index.
+    pub fn import_with(
+        bytes: &[u8],
+        file: &str,
+        assets: &MemoryResolver,
+        decoded: HashMap<usize, DecodedTexture>,
+    ) -> Result<ModelFile, String> {
+        let model = import_gltf_with(bytes, file, assets, decoded).map_err(|e| e.to_string())?;
         Ok(ModelFile { model: Arc::new(model), file: file.to_string() })
     }
 
@@ -136,6 +147,28 @@ fn parse_options(options: &str) -> Result<ModelOptions, String> {
     serde_json::from_str(options).map_err(|e| format!("viewer options: {e}"))
 }
 
+/// The images of a JS `Map` from image index to `{ width, height, data, alpha }`.
+fn decoded_from_js(images: &JsValue) -> Result<HashMap<usize, DecodedTexture>, String> {
+    let mut out = HashMap::new();
+    let Some(map) = images.dyn_ref::<Map>() else { return Ok(out) };
+    let get = |v: &JsValue, k: &str| Reflect::get(v, &JsValue::from_str(k)).unwrap_or_default();
+    for entry in map.entries().into_iter().flatten() {
+        let pair: Array = entry.unchecked_into();
+        let (key, value) = (pair.get(0), pair.get(1));
+        let index = key.as_f64().filter(|i| *i >= 0.0 && i.fract() == 0.0);
+        let (w, h) = (get(&value, "width").as_f64(), get(&value, "height").as_f64());
+        let data = get(&value, "data").dyn_into::<Uint8ClampedArray>().ok();
+        match (index, w, h, data) {
+            (Some(i), Some(w), Some(h), Some(d)) if d.length() as f64 == 4.0 * w * h => {
+                let alpha = get(&value, "alpha").is_truthy();
+                out.insert(i as usize, texture_from_rgba8(w as u32, h as u32, &d.to_vec(), alpha));
+            }
+            _ => return Err("images: expected index -> { width, height, data (RGBA) }".into()),
+        }
+    }
+    Ok(out)
+}
+
 /// A linear colour as sRGB `#rrggbb`, as the CLI's PNG encodes it.
 fn hex(r: f32, g: f32, b: f32) -> String {
     let c = sahne_core::math::Rgb::new(r, g, b).to_srgb8();
@@ -146,11 +179,20 @@ fn hex(r: f32, g: f32, b: f32) -> String {
 impl ModelFile {
     /// Imports a glTF model: `bytes` (a `Uint8Array`) of the file called `file`, and `assets`
     /// (a `Map` or object from paths relative to it to bytes: its `.bin` and image files).
+    /// `images` (optional) is a `Map` from glTF image index to `{ width, height, data, alpha }`
+    /// (`ImageData`-like: 8-bit RGBA rows from the top, not premultiplied; `alpha`: the file
+    /// has an alpha channel) for images the page has decoded; the others are decoded here.
     /// Throws an `Error` whose message is the CLI's text.
     #[wasm_bindgen(constructor)]
-    pub fn new(bytes: &[u8], file: &str, assets: JsValue) -> Result<ModelFile, JsError> {
+    pub fn new(
+        bytes: &[u8],
+        file: &str,
+        assets: JsValue,
+        images: JsValue,
+    ) -> Result<ModelFile, JsError> {
         let files = crate::assets::from_js(&assets).map_err(|e| JsError::new(&e))?;
-        ModelFile::import(bytes, file, &files).map_err(|e| JsError::new(&e))
+        let decoded = decoded_from_js(&images).map_err(|e| JsError::new(&e))?;
+        ModelFile::import_with(bytes, file, &files, decoded).map_err(|e| JsError::new(&e))
     }
 
     /// See [`ModelFile::info_value`]: JSON text.

@@ -52,6 +52,15 @@ export class Pool {
     });
   }
 
+  /** Loads the studio scene `id` of a glTF model in every worker (see worker.js `model`):
+   * `fields` = { key, options, view, and with a new model file, bytes, file, assets }. */
+  loadModel(id, fields) {
+    return new Promise((resolve) => {
+      this.loads.set(id, { replies: [], resolve });
+      this.broadcast({ type: 'model', id, ...fields });
+    });
+  }
+
   /** Frees every scene but `ids` in the workers. */
   retain(ids) {
     this.broadcast({ type: 'retain', ids });

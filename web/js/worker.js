@@ -2,7 +2,7 @@
 // Replies to every message that asks for one, errors included (an async exception in a module
 // worker would otherwise vanish).
 
-import init, { Renderer } from '../pkg/sahne_wasm.js';
+import init, { Renderer, ModelFile } from '../pkg/sahne_wasm.js';
 
 // A tiny scene rendered once at start-up: the engine compiles the renderer's hot code then,
 // not during the first real preview.
@@ -60,6 +60,8 @@ const ready = init().then(() => {
 });
 let assets = new Map();
 const renderers = new Map(); // scene id -> { r: Renderer, view: string | null }
+let model = null; // the glTF model of <sahne-viewer>: { key, m: ModelFile, importMs }
+let models = Promise.resolve(); // its messages, one after the other
 
 function useView(entry, view) {
   const key = view ? view.join(',') : null;
@@ -89,6 +91,49 @@ function scene(id) {
   return e;
 }
 
+// <sahne-viewer>'s images, decoded by the browser: { width, height, data (RGBA), alpha }.
+async function decodeImages(files) {
+  const out = new Map();
+  await Promise.all([...(files || [])].map(async ([index, bytes]) => {
+    try {
+      const bmp = await createImageBitmap(new Blob([bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+      const ctx = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d', { willReadFrequently: true });
+      ctx.drawImage(bmp, 0, 0);
+      const d = ctx.getImageData(0, 0, bmp.width, bmp.height);
+      bmp.close();
+      out.set(index, { width: d.width, height: d.height, data: d.data, alpha: false });
+    } catch {
+      // left to the importer, which names what is wrong with the image
+    }
+  }));
+  return out;
+}
+
+async function loadModel(m) {
+  try {
+    if (m.bytes) {
+      if (model) model.m.free();
+      model = null;
+      const t0 = performance.now();
+      const images = await decodeImages(m.images);
+      const mf = new ModelFile(m.bytes, m.file, m.assets, images);
+      model = { key: m.key, m: mf, importMs: performance.now() - t0 };
+    }
+    if (!model || model.key !== m.key) throw new Error(`model ${m.key} is not imported in this worker`);
+    const options = JSON.stringify(m.options || {});
+    const r = model.m.renderer(options);
+    const scene = model.m.studio(options);
+    const e = { r, view: null };
+    renderers.set(m.id, e);
+    if (m.view) useView(e, m.view);
+    postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
+      samples: r.samples(), fileView: Array.from(r.fileView()), scene,
+      info: JSON.parse(model.m.info()), importMs: model.importMs });
+  } catch (err) {
+    postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
+  }
+}
+
 const handlers = {
   assets(m) { assets = m.files; },
   load(m) {
@@ -103,6 +148,12 @@ const handlers = {
     } catch (err) {
       postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
     }
+  },
+  // A glTF model's studio scene (<sahne-viewer>): imports the model when `bytes` come with
+  // it (every worker imports its own copy, in parallel; the browser decodes its JPEG and PNG
+  // images), then builds the studio for `options`. One at a time, in order.
+  model(m) {
+    models = models.then(() => loadModel(m));
   },
   retain(m) {
     for (const [id, e] of renderers) {

@@ -1,0 +1,388 @@
+// <sahne-viewer src="product.glb">: an embeddable product viewer for glTF models, added to a page
+// with one script tag (`<script type="module" src=".../viewer/sahne-viewer.js">`). Every other
+// file it needs (js/, pkg/) is found relative to this script, so web/ can be copied anywhere.
+//
+// The model is fetched here and imported in the workers of the editor's pool (each in parallel);
+// its studio is the CLI's (`sahne render product.glb`: the same scene, so the same pixels), and
+// it renders with the editor's progressive renderer. Attributes: src, variant, color-material +
+// color, poster, auto-rotate, server[=URL], samples, orbit="AZ,EL", zoom, background. See
+// web/README.md for the JS API and the events (ready, preview, rendered, error).
+
+import init, { srgb8Thresholds } from '../pkg/sahne_wasm.js';
+import { Pool } from '../js/pool.js';
+import { Progressive } from '../js/render.js';
+import { setThresholds } from '../js/srgb.js';
+import { add, length, orbit, scale, sub, viewFromArray, viewToArray } from '../js/camera.js';
+import { fetchModel } from './load-model.js';
+import { Gestures } from './gestures.js';
+import { renderOnServer } from './server-render.js';
+
+const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
+const MAX_DPR = 2;
+const STYLE = `
+:host { display: block; position: relative; width: 480px; height: 360px; overflow: hidden;
+  background: #e6e6e6; contain: content; font: 13px system-ui, sans-serif; }
+canvas, .poster { position: absolute; inset: 0; width: 100%; height: 100%; }
+canvas { touch-action: none; cursor: grab; }
+canvas:active { cursor: grabbing; }
+.poster { object-fit: contain; }
+[hidden] { display: none !important; }
+.bar { position: absolute; left: 8px; bottom: 8px; display: flex; gap: 6px; }
+.bar select, .bar input { font: inherit; }
+.error { position: absolute; inset: auto 8px 8px 8px; padding: 8px; background: #fff3f0;
+  color: #8a1c0c; border: 1px solid #e3a393; white-space: pre-wrap; }
+`;
+
+// the page shows pixels with the wasm module's 8-bit sRGB thresholds, exactly as the CLI's PNG
+const thresholds = init().then(() => setThresholds(srgb8Thresholds()));
+
+let nextId = 0;
+let nextKey = 0;
+
+/** The unit direction from the target towards a camera at azimuth/elevation (degrees), as
+ * sahne_scene::studio::orbit_direction. */
+function orbitDirection(az, el) {
+  const a = (az * Math.PI) / 180, e = (el * Math.PI) / 180;
+  return [Math.sin(a) * Math.cos(e), Math.sin(e), Math.cos(a) * Math.cos(e)];
+}
+
+export class SahneViewer extends HTMLElement {
+  static observedAttributes = ['src', 'variant', 'color-material', 'color', 'poster', 'auto-rotate',
+    'server', 'samples', 'orbit', 'zoom', 'background'];
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: 'open' });
+    root.innerHTML = `<style>${STYLE}</style><canvas part="canvas"></canvas>
+      <img class="poster" part="poster" alt="" hidden>
+      <div class="bar" part="controls"><select part="variants" aria-label="Variant" hidden></select>
+      <input type="color" part="color" aria-label="Colour" hidden></div>
+      <div class="error" part="error" role="alert" hidden></div>`;
+    this.canvas = root.querySelector('canvas');
+    this.posterEl = root.querySelector('.poster');
+    this.variantEl = root.querySelector('select');
+    this.colorEl = root.querySelector('input');
+    this.errorEl = root.querySelector('.error');
+    this.variantEl.addEventListener('change', () => { this.variant = this.variantEl.value; });
+    this.colorEl.addEventListener('input', () => this.setAttribute('color', this.colorEl.value));
+    this.gestures = new Gestures(this.canvas, this);
+    // a new size renders again at that size, with the same view
+    new ResizeObserver(() => {
+      const [w, h] = this.size();
+      const f = this.progressive && this.progressive.frame;
+      if (this.doc && f && (f.spec.width !== w || f.spec.height !== h)) this.render();
+    }).observe(this);
+    this.model = null; // what the file offers: { variants, materials, warnings, triangles }
+    this.doc = null; // the studio scene, as the workers built it
+    this.view = null; // the camera (js/camera.js), moved by orbit, zoom and pan
+    this.timings = {};
+    this.colors = {}; // material key -> colour, from setColor()
+    this.loadGen = 0;
+    this.buildGen = 0;
+    this.serverGen = 0;
+    this.dragging = false;
+  }
+
+  connectedCallback() {
+    if (!this.pool) {
+      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)));
+      this.pool.onFatal = (msg) => this.fail(msg);
+      this.progressive = new Progressive(this.canvas, this.pool);
+      this.progressive.onStatus = (f) => this.onStatus(f);
+    }
+    if (this.getAttribute('src') && this.loadedSrc !== this.getAttribute('src')) this.load();
+  }
+
+  disconnectedCallback() {
+    if (this.progressive) this.progressive.cancel();
+  }
+
+  attributeChangedCallback(name, old, value) {
+    if (old === value) return;
+    if (name === 'poster') {
+      this.posterEl.src = value || '';
+      this.posterEl.hidden = !value || this.dataset.state === 'done' || this.progressive?.frame?.drawn;
+      return;
+    }
+    if (name === 'color-material') this.colorEl.hidden = !value;
+    if (name === 'color' && value) this.colorEl.value = /^#[0-9a-f]{6}$/i.test(value) ? value : this.colorEl.value;
+    if (!this.isConnected || !this.pool) return;
+    if (name === 'src') this.load();
+    else if (name === 'auto-rotate') this.spin(this.progressive.frame);
+    else if (name === 'server') this.render();
+    else if (name === 'orbit' || name === 'zoom') this.rebuild({ reframe: true });
+    else this.rebuild();
+  }
+
+  // ---- the JS API ----
+
+  /** The names of the file's material variants. */
+  get variants() { return this.model ? this.model.variants.slice() : []; }
+  get variant() { return this.getAttribute('variant') || ''; }
+  set variant(v) { if (v) this.setAttribute('variant', v); else this.removeAttribute('variant'); }
+  /** The file's materials: { index, key, name, color, textured }. */
+  get materials() { return this.model ? this.model.materials.map((m) => ({ ...m })) : []; }
+  get autoRotate() { return this.hasAttribute('auto-rotate'); }
+  set autoRotate(on) { this.toggleAttribute('auto-rotate', !!on); }
+
+  /** The view around the model: { azimuth, elevation (degrees), distance, target }. */
+  get orbit() {
+    if (!this.view) return null;
+    const off = sub(this.view.position, this.view.lookAt);
+    const r = length(off);
+    return { azimuth: (Math.atan2(off[0], off[2]) * 180) / Math.PI,
+      elevation: (Math.asin(Math.max(-1, Math.min(1, off[1] / r))) * 180) / Math.PI,
+      distance: r, target: this.view.lookAt.slice() };
+  }
+
+  set orbit(o) {
+    if (!this.view || !o) return;
+    const cur = this.orbit;
+    const d = orbitDirection(o.azimuth ?? cur.azimuth, Math.max(-89, Math.min(89, o.elevation ?? cur.elevation)));
+    this.setView({ ...this.view, position: add(this.view.lookAt, scale(d, o.distance ?? cur.distance)) });
+  }
+
+  /** Replaces the base colour of material `key` (its name, or `#index`) with `color`
+   * ("#rrggbb" sRGB, or [r, g, b] linear); null restores the file's. Resolves when rebuilt. */
+  setColor(key, color) {
+    if (color === null || color === undefined) delete this.colors[key]; else this.colors[key] = color;
+    return this.rebuild();
+  }
+
+  /** Moves the camera (a js/camera.js view) and renders. */
+  setView(v) {
+    this.view = v;
+    this.render();
+  }
+
+  /** Back to the studio's framing. */
+  resetView() {
+    if (this.doc) this.setView(viewFromArray(this.fileView));
+  }
+
+  /** Resolves when the current picture is complete (true) or replaced (false). */
+  whenDone() {
+    if (this.serverFrame) return this.serverFrame;
+    const f = this.progressive && this.progressive.frame;
+    return f ? f.done : Promise.resolve(false);
+  }
+
+  /** The picture as ImageData (8-bit sRGB, as the CLI's PNG). */
+  image() {
+    return this.canvas.getContext('2d').getImageData(0, 0, this.canvas.width, this.canvas.height);
+  }
+
+  /** The studio scene (JSON document) as it renders now: the camera is the current view. */
+  scene() {
+    if (!this.doc) return null;
+    const doc = JSON.parse(JSON.stringify(this.doc));
+    const v = this.view;
+    doc.camera = { ...doc.camera, position: v.position, look_at: v.lookAt, up: v.up, fov: v.fov };
+    [doc.render.width, doc.render.height] = this.size();
+    return doc;
+  }
+
+  // ---- loading ----
+
+  /** The render size: the element's size in device pixels (at most 2 per CSS pixel). */
+  size() {
+    const dpr = Math.min(window.devicePixelRatio || 1, MAX_DPR);
+    return [Math.max(1, Math.round((this.clientWidth || 480) * dpr)), Math.max(1, Math.round((this.clientHeight || 360) * dpr))];
+  }
+
+  /** The studio options (ModelFile.studio) the attributes and setColor() ask for. */
+  options() {
+    const [width, height] = this.size();
+    const o = { width, height, material_colors: { ...this.colors } };
+    const samples = parseInt(this.getAttribute('samples'), 10);
+    if (samples > 0) o.samples = samples;
+    const orbitAttr = (this.getAttribute('orbit') || '').split(',').map(Number);
+    if (orbitAttr.length === 2 && orbitAttr.every(Number.isFinite)) o.orbit = orbitAttr;
+    const zoom = Number(this.getAttribute('zoom'));
+    if (zoom > 0) o.zoom = zoom;
+    if (this.getAttribute('background')) o.background = this.getAttribute('background');
+    if (this.variant) o.variant = this.variant;
+    const cm = this.getAttribute('color-material'), c = this.getAttribute('color');
+    if (cm && c) o.material_colors[cm] = c;
+    return o;
+  }
+
+  async load() {
+    const src = this.getAttribute('src');
+    this.loadedSrc = src;
+    const gen = ++this.loadGen;
+    if (this.abort) this.abort.abort();
+    this.abort = new AbortController();
+    this.progressive.cancel();
+    this.model = null;
+    this.doc = null;
+    this.timings = {};
+    this.showError(null);
+    this.posterEl.hidden = !this.getAttribute('poster');
+    this.dataset.state = 'loading';
+    if (!src) return;
+    let files;
+    try {
+      files = await fetchModel(src, document.baseURI, { signal: this.abort.signal });
+    } catch (err) {
+      if (gen === this.loadGen) this.fail(err.message);
+      return;
+    }
+    if (gen !== this.loadGen) return;
+    this.bytesAt = performance.now();
+    this.timings.fetchMs = files.fetchMs;
+    this.files = files;
+    this.modelKey = `model-${++nextKey}`;
+    await this.rebuild({ files, reframe: true });
+  }
+
+  /** (Re)builds the studio in the workers, for new options or a new file; keeps the view unless
+   * `reframe`. */
+  async rebuild({ files, reframe = false } = {}) {
+    if (!this.files || (!files && !this.doc)) return;
+    const gen = ++this.buildGen;
+    const id = `viewer-${++nextId}`;
+    const fields = { key: this.modelKey, options: this.options() };
+    if (files) Object.assign(fields, { bytes: files.bytes, file: files.file, assets: files.assets, images: files.images });
+    const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
+    if (gen !== this.buildGen) return;
+    if (!reply.ok) {
+      this.fail(reply.error);
+      return;
+    }
+    this.showError(null);
+    this.pool.retain([id]);
+    this.sceneId = id;
+    this.samples = reply.samples;
+    this.doc = JSON.parse(reply.scene);
+    this.fileView = reply.fileView;
+    if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
+    if (files) {
+      this.model = reply.info;
+      this.timings.importMs = reply.importMs;
+      this.fillPickers();
+      this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
+    }
+    this.render();
+  }
+
+  fillPickers() {
+    const names = this.model.variants;
+    this.variantEl.replaceChildren(...names.map((n) => new Option(n, n)));
+    this.variantEl.hidden = names.length < 2;
+    if (this.variant) this.variantEl.value = this.variant;
+    const cm = this.getAttribute('color-material');
+    const m = this.model.materials.find((x) => x.key === cm || x.name === cm);
+    if (m && !this.getAttribute('color')) this.colorEl.value = m.color;
+  }
+
+  // ---- rendering ----
+
+  render() {
+    if (!this.sceneId || !this.view) return;
+    if (this.hasAttribute('server')) {
+      this.renderOnServer();
+      return;
+    }
+    this.serverFrame = null;
+    const [width, height] = this.size();
+    const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height, samples: this.samples });
+    f.fromBytes = this.bytesAt;
+    this.bytesAt = null;
+    this.dataset.state = 'rendering';
+    f.done.then((ok) => {
+      if (!ok || f !== this.progressive.frame) return;
+      this.dataset.state = 'done';
+      this.dataset.samples = String(f.samplesDone);
+      this.timings.renderMs = f.renderMs;
+      this.dispatchEvent(new CustomEvent('rendered', { detail: { samples: f.samplesDone, timings: { ...this.timings } } }));
+    });
+  }
+
+  onStatus(f) {
+    if (!f || f !== this.progressive.frame) return;
+    if (f.error) this.fail(f.error);
+    if (f.drawn) this.posterEl.hidden = true;
+    this.dataset.samples = String(f.samplesDone);
+    const previewed = f.previewMs !== null || f.samplesDone > 0;
+    if (f.fromBytes && previewed) {
+      // the first picture of a model: from its bytes' arrival to a whole coarse preview
+      const at = f.previewMs !== null ? f.t0 + f.previewMs : f.t0 + f.firstFullMs;
+      this.timings.firstPreviewMs = at - f.fromBytes;
+      f.fromBytes = null;
+      this.dispatchEvent(new CustomEvent('preview', { detail: { timings: { ...this.timings } } }));
+    }
+    if (previewed) this.spin(f);
+  }
+
+  /** Auto-rotate: once the frame has a preview, turn on by the time passed, and render again. */
+  spin(f) {
+    if (!this.autoRotate || this.dragging || !this.view || !f || f.spun || this.hasAttribute('server')) return;
+    if (f.previewMs === null && f.samplesDone === 0) return;
+    f.spun = true;
+    const now = performance.now();
+    const dt = this.lastSpin ? Math.min(0.25, (now - this.lastSpin) / 1000) : 1 / 30;
+    this.lastSpin = now;
+    requestAnimationFrame(() => {
+      if (!this.autoRotate || this.dragging || f !== this.progressive.frame) return;
+      this.setView(orbit(this.view, SPIN_RAD_PER_S * dt, 0));
+    });
+  }
+
+  /** Called by the gestures: a drag stops the spin until it ends. */
+  onGesture(active) {
+    this.dragging = active;
+    this.lastSpin = null;
+    if (!active) this.spin(this.progressive.frame);
+  }
+
+  async renderOnServer() {
+    const gen = ++this.serverGen;
+    this.progressive.cancel();
+    this.dataset.state = 'rendering';
+    let resolve;
+    this.serverFrame = new Promise((r) => { resolve = r; });
+    const attr = this.getAttribute('server');
+    const endpoint = attr ? new URL('api/render', new URL(attr, document.baseURI).href.replace(/\/?$/, '/'))
+      : new URL('../api/render', import.meta.url);
+    if (this.serverAbort) this.serverAbort.abort();
+    this.serverAbort = new AbortController();
+    let r;
+    try {
+      r = await renderOnServer(endpoint, this.scene(), this.files, { signal: this.serverAbort.signal });
+    } catch {
+      resolve(false);
+      return;
+    }
+    if (gen !== this.serverGen) { resolve(false); return; }
+    if (r.error) {
+      this.fail(`server: ${r.error}`);
+      resolve(false);
+      return;
+    }
+    this.showError(null);
+    this.canvas.width = r.bitmap.width;
+    this.canvas.height = r.bitmap.height;
+    this.canvas.getContext('2d').drawImage(r.bitmap, 0, 0);
+    this.posterEl.hidden = true;
+    this.dataset.state = 'done';
+    this.dataset.samples = String(this.doc.render.samples);
+    this.dispatchEvent(new CustomEvent('rendered', { detail: { samples: this.doc.render.samples, server: true } }));
+    resolve(true);
+  }
+
+  // ---- errors ----
+
+  showError(msg) {
+    this.errorEl.hidden = !msg;
+    this.errorEl.textContent = msg || '';
+  }
+
+  fail(msg) {
+    this.showError(msg);
+    this.dataset.state = 'error';
+    this.dispatchEvent(new CustomEvent('error', { detail: { message: msg } }));
+  }
+}
+
+if (!customElements.get('sahne-viewer')) customElements.define('sahne-viewer', SahneViewer);

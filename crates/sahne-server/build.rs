@@ -30,6 +30,11 @@ const WEB_EXTENSIONS: &[&str] = &[
     "map",
     "toml",
     "obj",
+    // glTF models of the product viewer's demo (web/viewer/models), with their licences
+    "gltf",
+    "glb",
+    "bin",
+    "md",
 ];
 /// Folders of `web/` that belong to development, not to the page.
 const WEB_SKIP_DIRS: &[&str] =

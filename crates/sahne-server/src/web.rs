@@ -64,6 +64,9 @@ pub(crate) fn media_type(path: &str) -> &'static str {
         "woff2" => "font/woff2",
         "txt" | "obj" => "text/plain; charset=utf-8",
         "toml" => "application/toml",
+        "gltf" => "model/gltf+json",
+        "glb" => "model/gltf-binary",
+        "md" => "text/markdown; charset=utf-8",
         _ => "application/octet-stream",
     }
 }

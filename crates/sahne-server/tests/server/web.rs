@@ -70,6 +70,28 @@ async fn the_web_app_is_served_with_isolation_headers_and_wasm_as_application_wa
     assert_isolated(&res);
 }
 
+#[tokio::test]
+async fn the_product_viewer_its_demo_and_its_models_are_served() {
+    let s = start().await;
+    let get = |path: &str| s.client.get(s.url(path)).send();
+    let page = get("/viewer/").await.unwrap();
+    assert_eq!(page.status(), StatusCode::OK);
+    assert!(page.text().await.unwrap().contains("<sahne-viewer"));
+    let script = get("/viewer/sahne-viewer.js").await.unwrap();
+    assert_eq!(script.headers()["content-type"], "text/javascript; charset=utf-8");
+    let shoe = "/viewer/models/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe";
+    for (ext, media) in [("gltf", "model/gltf+json"), ("bin", "application/octet-stream")] {
+        let res = get(&format!("{shoe}.{ext}")).await.unwrap();
+        assert_eq!(res.status(), StatusCode::OK, "{ext}");
+        assert_eq!(res.headers()["content-type"], media, "{ext}");
+        assert_isolated(&res);
+    }
+    let jpg = get("/viewer/models/MaterialsVariantsShoe/glTF/diffuseBeach.jpg").await.unwrap();
+    assert_eq!(jpg.headers()["content-type"], "image/jpeg");
+    let licence = get("/viewer/models/MaterialsVariantsShoe/LICENSE.md").await.unwrap();
+    assert!(licence.text().await.unwrap().contains("CC BY 4.0"));
+}
+
 #[test]
 fn the_default_config_binds_loopback_only() {
     let cfg = ServerConfig::default();

@@ -44,6 +44,7 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use serde_json::json;
 use tower_http::catch_panic::CatchPanicLayer;
+use tower_http::cors::{Any, CorsLayer};
 
 pub use config::{Limits, ServerConfig};
 
@@ -82,7 +83,21 @@ pub fn router(config: &ServerConfig) -> anyhow::Result<Router> {
         .with_state(state)
         .layer(DefaultBodyLimit::max(body_limit))
         .layer(CatchPanicLayer::custom(error::panic_response))
-        .layer(axum::middleware::map_response(isolation_headers)))
+        .layer(axum::middleware::map_response(isolation_headers))
+        .layer(cors()))
+}
+
+/// Any page may call the API and load the web app's files: a shop's page on its own origin
+/// renders on this server with `<sahne-viewer server="...">`.
+fn cors() -> CorsLayer {
+    use axum::http::{header, HeaderName, Method};
+    CorsLayer::new()
+        .allow_origin(Any)
+        .allow_methods([Method::GET, Method::POST])
+        .allow_headers([header::CONTENT_TYPE])
+        .expose_headers(
+            ["x-sahne-rays", "x-sahne-tiles", "x-sahne-millis"].map(HeaderName::from_static),
+        )
 }
 
 /// A server bound to its address, not yet answering.

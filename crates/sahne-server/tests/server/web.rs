@@ -70,9 +70,70 @@ async fn the_web_app_is_served_with_isolation_headers_and_wasm_as_application_wa
     assert_isolated(&res);
 }
 
+#[tokio::test]
+async fn the_product_viewer_its_demo_and_its_models_are_served() {
+    let s = start().await;
+    let get = |path: &str| s.client.get(s.url(path)).send();
+    let page = get("/viewer/").await.unwrap();
+    assert_eq!(page.status(), StatusCode::OK);
+    assert!(page.text().await.unwrap().contains("<sahne-viewer"));
+    let script = get("/viewer/sahne-viewer.js").await.unwrap();
+    assert_eq!(script.headers()["content-type"], "text/javascript; charset=utf-8");
+    let shoe = "/viewer/models/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe";
+    for (ext, media) in [("gltf", "model/gltf+json"), ("bin", "application/octet-stream")] {
+        let res = get(&format!("{shoe}.{ext}")).await.unwrap();
+        assert_eq!(res.status(), StatusCode::OK, "{ext}");
+        assert_eq!(res.headers()["content-type"], media, "{ext}");
+        assert_isolated(&res);
+    }
+    let jpg = get("/viewer/models/MaterialsVariantsShoe/glTF/diffuseBeach.jpg").await.unwrap();
+    assert_eq!(jpg.headers()["content-type"], "image/jpeg");
+    let licence = get("/viewer/models/MaterialsVariantsShoe/LICENSE.md").await.unwrap();
+    assert!(licence.text().await.unwrap().contains("CC BY 4.0"));
+}
+
 #[test]
 fn the_default_config_binds_loopback_only() {
     let cfg = ServerConfig::default();
     assert!(cfg.addr.ip().is_loopback());
     assert_eq!(cfg.addr.port(), 8080);
+}
+
+#[tokio::test]
+async fn pages_of_other_origins_may_call_the_api() {
+    let s = start().await;
+    let origin = "https://shop.example";
+    // the browser's preflight for a POST with a JSON body
+    let res = s
+        .client
+        .request(reqwest::Method::OPTIONS, s.url("/api/render"))
+        .header("Origin", origin)
+        .header("Access-Control-Request-Method", "POST")
+        .header("Access-Control-Request-Headers", "content-type")
+        .send()
+        .await
+        .unwrap();
+    assert!(res.status().is_success(), "{}", res.status());
+    let h = res.headers();
+    assert_eq!(h["access-control-allow-origin"], "*");
+    assert!(h["access-control-allow-methods"].to_str().unwrap().contains("POST"));
+    assert!(h["access-control-allow-headers"].to_str().unwrap().contains("content-type"));
+    // the render itself, with the statistics headers readable by the page
+    let scene = "version = 1\n[render]\nwidth = 4\nheight = 3\n[[objects]]\ntype = \"sphere\"\n\
+                 center = [0, 0, -3]\nradius = 1\n";
+    let res = s
+        .client
+        .post(s.url("/api/render"))
+        .header("Origin", origin)
+        .header("Content-Type", "application/toml")
+        .body(scene)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(res.status(), StatusCode::OK);
+    assert_eq!(res.headers()["access-control-allow-origin"], "*");
+    assert!(res.headers()["access-control-expose-headers"]
+        .to_str()
+        .unwrap()
+        .contains("x-sahne-rays"));
 }

@@ -48,7 +48,7 @@ struct Item {
 }
 
 /// A bounding volume hierarchy over primitives given by their boxes. It is built as a binary
-/// tree and queried as a 4-wide one (see [`wide`](super::wide)).
+/// tree and queried as a 4-wide one, whose nodes test four child boxes at once.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Bvh {
     nodes: Vec<Wide>,

@@ -35,6 +35,11 @@ impl KeyPath {
         self.with(Seg::Index(i))
     }
 
+    /// This path followed by `rest`.
+    pub fn join(&self, rest: &KeyPath) -> KeyPath {
+        KeyPath([self.0.as_slice(), rest.0.as_slice()].concat())
+    }
+
     fn with(&self, last: Seg) -> KeyPath {
         let mut segs = Vec::with_capacity(self.0.len() + 1);
         segs.extend_from_slice(&self.0);

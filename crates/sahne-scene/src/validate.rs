@@ -80,9 +80,16 @@ pub fn validate(desc: &SceneDesc, known_materials: &BTreeSet<String>) -> Problem
     for (name, m) in &desc.materials {
         material(&mut p, &root.key("materials").key(name), m);
     }
+    // an object is checked with paths relative to it, which are made whole only for a problem
+    // (scenes may hold millions of objects, nearly all of them fine)
     let objects = root.key("objects");
+    let mut found = Problems::default();
     for (i, o) in desc.objects.iter().enumerate() {
-        object(&mut p, &objects.index(i), o, known_materials);
+        object(&mut found, &KeyPath::root(), o, known_materials);
+        if !found.0.is_empty() {
+            let path = objects.index(i);
+            p.0.extend(found.0.drain(..).map(|(rel, msg)| (path.join(&rel), msg)));
+        }
     }
     let lights = root.key("lights");
     for (i, l) in desc.lights.iter().enumerate() {

@@ -19,7 +19,7 @@ const TRAVERSAL_COST: f32 = 1.0;
 /// within the traversal stack whatever the input.
 const SAH_DEPTH_LIMIT: usize = 40;
 /// Nodes with more primitives than this bin only along their longest axis.
-const SINGLE_AXIS_ABOVE: usize = 65_536;
+const SINGLE_AXIS_ABOVE: usize = 4096;
 /// Subtrees with more primitives than this are built on another thread.
 #[cfg(feature = "parallel")]
 const PARALLEL_THRESHOLD: usize = 8192;
@@ -288,33 +288,47 @@ fn best_binned_split(items: &[Item], cb: &Bounds3, parent_area: f32, axes: AxisC
             continue;
         }
         let (counts, boxes) = (&counts[axis], &boxes[axis]);
-        // sweep from the right, keeping the box and count right of each bin boundary
+        // sweep from the right, keeping the box, its area and the count right of each boundary
         let mut right_box = [Bounds3::EMPTY; BINS];
+        let mut right_cost = [0.0f32; BINS];
         let mut right_count = [0u32; BINS];
-        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+        let (mut acc_b, mut acc_n, mut acc_cost) = (Bounds3::EMPTY, 0, 0.0);
         for b in (1..BINS).rev() {
-            acc_b = acc_b.union(boxes[b]);
-            acc_n += counts[b];
+            if counts[b] > 0 {
+                acc_b = acc_b.union(boxes[b]);
+                acc_n += counts[b];
+                acc_cost = half_area(&acc_b) * acc_n as f32;
+            }
             right_box[b] = acc_b;
             right_count[b] = acc_n;
+            right_cost[b] = acc_cost;
         }
         let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
         for b in 0..BINS - 1 {
-            acc_b = acc_b.union(boxes[b]);
-            acc_n += counts[b];
-            if acc_n == 0 || right_count[b + 1] == 0 {
+            // past an empty bin nothing changes: the cost is that of the boundary before it
+            if counts[b] == 0 {
                 continue;
             }
+            acc_b = acc_b.union(boxes[b]);
+            acc_n += counts[b];
+            if right_count[b + 1] == 0 {
+                break;
+            }
             let cost = TRAVERSAL_COST
-                + (acc_b.surface_area() * acc_n as f32
-                    + right_box[b + 1].surface_area() * right_count[b + 1] as f32)
-                    * inv_area;
+                + 2.0 * (half_area(&acc_b) * acc_n as f32 + right_cost[b + 1]) * inv_area;
             if cost < best.cost {
                 best = Split { axis, bin: b, cost, left: acc_b, right: right_box[b + 1] };
             }
         }
     }
     best
+}
+
+/// Half the surface area of a box that is not empty.
+#[inline(always)]
+fn half_area(b: &Bounds3) -> f32 {
+    let d = b.max - b.min;
+    d.x * d.y + d.y * d.z + d.z * d.x
 }
 
 /// Moves the items for which `left` holds to the front; returns how many there are and the

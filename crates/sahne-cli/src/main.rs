@@ -15,9 +15,6 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-#[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 /// A failure, sorted by whose it is: the user's input, or anything else.
 #[derive(Debug)]
 pub enum Failure {

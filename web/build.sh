@@ -30,8 +30,11 @@ if [ "$OPT" = 1 ] && [ ! -x node_modules/.bin/wasm-opt ]; then
   if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi
 fi
 
-step "cargo build -p sahne-wasm (wasm32, release)"
-cargo build --release --target wasm32-unknown-unknown -p sahne-wasm
+step "cargo build -p sahne-wasm (wasm32 with 128-bit SIMD, release)"
+# simd128 (in every current browser) makes glam's Vec4 lanes real vector instructions: the
+# BVH tests four boxes at once, as natively
+CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUSTFLAGS="-C target-feature=+simd128" \
+  cargo build --release --target wasm32-unknown-unknown -p sahne-wasm
 WASM="$CARGO_TARGET_DIR/wasm32-unknown-unknown/release/sahne_wasm.wasm"
 
 step "wasm-bindgen --target web"
@@ -40,7 +43,7 @@ wasm-bindgen --target web --no-typescript --out-dir web/pkg.tmp "$WASM"
 if [ "$OPT" = 1 ]; then
   step "wasm-opt -O3 (npm binaryen; never Debian's, which breaks wasm-bindgen output)"
   npx --no-install wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
-    --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
+    --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
     web/pkg.tmp/sahne_wasm_bg.wasm -o web/pkg.tmp/sahne_wasm_bg.opt.wasm
   mv web/pkg.tmp/sahne_wasm_bg.opt.wasm web/pkg.tmp/sahne_wasm_bg.wasm
 fi

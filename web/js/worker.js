@@ -91,12 +91,17 @@ function scene(id) {
   return e;
 }
 
-// <sahne-viewer>'s images, decoded by the browser: { width, height, data (RGBA), alpha }.
-async function decodeImages(files) {
+// <sahne-viewer>'s images, decoded by the browser: { width, height, data (RGBA), alpha };
+// scaled down to `maxSide` texels when given (the textures of a quick first preview).
+async function decodeImages(files, maxSide) {
   const out = new Map();
+  const raw = { colorSpaceConversion: 'none', premultiplyAlpha: 'none' };
   await Promise.all([...(files || [])].map(async ([index, bytes]) => {
     try {
-      const bmp = await createImageBitmap(new Blob([bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+      // a width alone keeps the aspect ratio, and lets the decoder skip detail (JPEG's DCT
+      // scaling) instead of decoding every texel and then scaling down
+      const small = Number.isFinite(maxSide) ? { resizeWidth: maxSide, resizeQuality: 'medium' } : {};
+      const bmp = await createImageBitmap(new Blob([bytes]), { ...raw, ...small });
       const ctx = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d', { willReadFrequently: true });
       ctx.drawImage(bmp, 0, 0);
       const d = ctx.getImageData(0, 0, bmp.width, bmp.height);
@@ -115,7 +120,7 @@ async function loadModel(m) {
       if (model) model.m.free();
       model = null;
       const t0 = performance.now();
-      const images = await decodeImages(m.images);
+      const images = await decodeImages(m.images, m.previewSide || Infinity);
       const mf = new ModelFile(m.bytes, m.file, m.assets, images);
       model = { key: m.key, m: mf, importMs: performance.now() - t0 };
     }

@@ -18,6 +18,9 @@ import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
 
 const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
+// The first preview of a model uses its textures scaled down to this many texels a side: they
+// take a fraction of the time to import, and a coarse preview cannot show more.
+const PREVIEW_TEXELS = 128;
 const MAX_DPR = 2;
 const STYLE = `
 :host { display: block; position: relative; width: 480px; height: 360px; overflow: hidden;
@@ -233,7 +236,36 @@ export class SahneViewer extends HTMLElement {
     this.timings.fetchMs = files.fetchMs;
     this.files = files;
     this.modelKey = `model-${++nextKey}`;
-    await this.rebuild({ files, reframe: true });
+    this.view = null;
+    this.fullBuilt = false;
+    // the workers import a quick copy with small textures and show its coarse preview first,
+    // then import the model itself
+    if (!this.hasAttribute('server')) await this.previewBuild(files);
+    if (gen !== this.loadGen) return;
+    await this.rebuild({ files });
+  }
+
+  /** Shows a coarse preview of the model imported with small textures (resolves once it is on
+   * the canvas, or failed), unless another build came first. */
+  async previewBuild(files) {
+    const gen = this.buildGen;
+    const id = `viewer-${++nextId}`;
+    const fields = { key: `${this.modelKey}-preview`, options: this.options(), previewSide: PREVIEW_TEXELS,
+      bytes: files.bytes, file: files.file, assets: files.assets, images: files.images };
+    const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
+    if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
+    this.sceneId = id;
+    this.samples = reply.samples;
+    this.doc = JSON.parse(reply.scene);
+    this.fileView = reply.fileView;
+    this.view = viewFromArray(reply.fileView);
+    this.model = reply.info;
+    this.timings.previewImportMs = reply.importMs;
+    this.fillPickers();
+    this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
+    this.previewing = true;
+    this.render();
+    await new Promise((resolve) => { this.previewShown = resolve; setTimeout(resolve, 2000); });
   }
 
   /** (Re)builds the studio in the workers, for new options or a new file; keeps the view unless
@@ -252,16 +284,20 @@ export class SahneViewer extends HTMLElement {
     }
     this.showError(null);
     this.pool.retain([id]);
+    this.fullBuilt = true;
+    this.previewing = false;
     this.sceneId = id;
     this.samples = reply.samples;
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
     if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
     if (files) {
+      const first = !this.model;
       this.model = reply.info;
       this.timings.importMs = reply.importMs;
       this.fillPickers();
-      this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
+      // once per file: after the quick preview's import, when there was one
+      if (first) this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
     }
     this.render();
   }
@@ -288,10 +324,10 @@ export class SahneViewer extends HTMLElement {
     const [width, height] = this.size();
     const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height, samples: this.samples });
     f.fromBytes = this.bytesAt;
-    this.bytesAt = null;
     this.dataset.state = 'rendering';
     f.done.then((ok) => {
-      if (!ok || f !== this.progressive.frame) return;
+      // a preview with small textures is never the finished picture
+      if (!ok || f !== this.progressive.frame || this.previewing) return;
       this.dataset.state = 'done';
       this.dataset.samples = String(f.samplesDone);
       this.timings.renderMs = f.renderMs;
@@ -310,6 +346,9 @@ export class SahneViewer extends HTMLElement {
       const at = f.previewMs !== null ? f.t0 + f.previewMs : f.t0 + f.firstFullMs;
       this.timings.firstPreviewMs = at - f.fromBytes;
       f.fromBytes = null;
+      this.bytesAt = null;
+      if (this.previewShown) this.previewShown();
+      this.previewShown = null;
       this.dispatchEvent(new CustomEvent('preview', { detail: { timings: { ...this.timings } } }));
     }
     if (previewed) this.spin(f);

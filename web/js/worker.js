@@ -91,17 +91,12 @@ function scene(id) {
   return e;
 }
 
-// <sahne-viewer>'s images, decoded by the browser: { width, height, data (RGBA), alpha };
-// scaled down to `maxSide` texels when given (the textures of a quick first preview).
-async function decodeImages(files, maxSide) {
+// <sahne-viewer>'s images, decoded by the browser: { width, height, data (RGBA), alpha }.
+async function decodeImages(files) {
   const out = new Map();
-  const raw = { colorSpaceConversion: 'none', premultiplyAlpha: 'none' };
   await Promise.all([...(files || [])].map(async ([index, bytes]) => {
     try {
-      // a width alone keeps the aspect ratio, and lets the decoder skip detail (JPEG's DCT
-      // scaling) instead of decoding every texel and then scaling down
-      const small = Number.isFinite(maxSide) ? { resizeWidth: maxSide, resizeQuality: 'medium' } : {};
-      const bmp = await createImageBitmap(new Blob([bytes]), { ...raw, ...small });
+      const bmp = await createImageBitmap(new Blob([bytes]), { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
       const ctx = new OffscreenCanvas(bmp.width, bmp.height).getContext('2d', { willReadFrequently: true });
       ctx.drawImage(bmp, 0, 0);
       const d = ctx.getImageData(0, 0, bmp.width, bmp.height);
@@ -120,8 +115,9 @@ async function loadModel(m) {
       if (model) model.m.free();
       model = null;
       const t0 = performance.now();
-      const images = await decodeImages(m.images, m.previewSide || Infinity);
-      const mf = new ModelFile(m.bytes, m.file, m.assets, images);
+      // a quick import for the first preview uses no image at all
+      const images = m.untextured ? new Map() : await decodeImages(m.images);
+      const mf = new ModelFile(m.bytes, m.file, m.assets, images, Boolean(m.untextured));
       model = { key: m.key, m: mf, importMs: performance.now() - t0 };
     }
     if (!model || model.key !== m.key) throw new Error(`model ${m.key} is not imported in this worker`);

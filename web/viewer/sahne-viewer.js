@@ -18,9 +18,7 @@ import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
 
 const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
-// The first preview of a model uses its textures scaled down to this many texels a side: they
-// take a fraction of the time to import, and a coarse preview cannot show more.
-const PREVIEW_TEXELS = 128;
+
 const MAX_DPR = 2;
 const STYLE = `
 :host { display: block; position: relative; width: 480px; height: 360px; overflow: hidden;
@@ -238,20 +236,20 @@ export class SahneViewer extends HTMLElement {
     this.modelKey = `model-${++nextKey}`;
     this.view = null;
     this.fullBuilt = false;
-    // the workers import a quick copy with small textures and show its coarse preview first,
-    // then import the model itself
+    // the workers import a quick copy without textures (decoding them takes most of an import)
+    // and show its coarse preview first, then import the model itself
     if (!this.hasAttribute('server')) await this.previewBuild(files);
     if (gen !== this.loadGen) return;
     await this.rebuild({ files });
   }
 
-  /** Shows a coarse preview of the model imported with small textures (resolves once it is on
+  /** Shows a coarse preview of the model imported without its textures (resolves once it is on
    * the canvas, or failed), unless another build came first. */
   async previewBuild(files) {
     const gen = this.buildGen;
     const id = `viewer-${++nextId}`;
-    const fields = { key: `${this.modelKey}-preview`, options: this.options(), previewSide: PREVIEW_TEXELS,
-      bytes: files.bytes, file: files.file, assets: files.assets, images: files.images };
+    const fields = { key: `${this.modelKey}-preview`, options: this.options(), untextured: true,
+      bytes: files.bytes, file: files.file, assets: files.assets };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
     if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
     this.sceneId = id;
@@ -326,7 +324,7 @@ export class SahneViewer extends HTMLElement {
     f.fromBytes = this.bytesAt;
     this.dataset.state = 'rendering';
     f.done.then((ok) => {
-      // a preview with small textures is never the finished picture
+      // a preview without textures is never the finished picture
       if (!ok || f !== this.progressive.frame || this.previewing) return;
       this.dataset.state = 'done';
       this.dataset.samples = String(f.samplesDone);

@@ -268,3 +268,28 @@ fn truncated_and_corrupted_sample_files_give_errors_not_panics() {
         }
     }
 }
+
+#[test]
+fn an_import_may_leave_its_images_out() {
+    let Some(dir) = samples() else { return };
+    let path = dir.join("BoxTextured/glTF/BoxTextured.gltf");
+    let bytes = std::fs::read(&path).unwrap();
+    let assets = DirResolver::new(path.parent().unwrap());
+    let with = |other| {
+        sahne_io::gltf::import_gltf_with(
+            &bytes,
+            "BoxTextured.gltf",
+            &assets,
+            Default::default(),
+            other,
+        )
+        .unwrap()
+    };
+    let full = with(sahne_io::gltf::OtherImages::Decode);
+    let bare = with(sahne_io::gltf::OtherImages::Skip);
+    assert_eq!(full.images.iter().flatten().count(), 1, "the Cesium logo is decoded");
+    assert_eq!(bare.images.iter().flatten().count(), 0, "no image is decoded");
+    // the rest of the model is the same
+    assert_eq!(full.materials, bare.materials);
+    assert_eq!(full.parts.len(), bare.parts.len());
+}

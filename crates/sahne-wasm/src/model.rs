@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
 use js_sys::{Array, Map, Reflect, Uint8ClampedArray};
-use sahne_io::gltf::{import_gltf_with, Model};
+use sahne_io::gltf::{import_gltf_with, Model, OtherImages};
 use sahne_io::{texture_from_rgba8, DecodedTexture, MemoryResolver};
 use sahne_scene::studio::{studio, StudioOptions};
 use sahne_scene::values::ColorDesc;
@@ -51,17 +51,20 @@ impl ModelFile {
     /// Imports the glTF file `bytes` called `file` (`.gltf` or `.glb`); its other files come
     /// from `assets`, by their paths relative to it. The error is the text the CLI prints.
     pub fn import(bytes: &[u8], file: &str, assets: &MemoryResolver) -> Result<ModelFile, String> {
-        ModelFile::import_with(bytes, file, assets, HashMap::new())
+        ModelFile::import_with(bytes, file, assets, HashMap::new(), OtherImages::Decode)
     }
 
-    /// As [`ModelFile::import`], with images the page has decoded already, by glTF image index.
+    /// As [`ModelFile::import`], with images the page has decoded already, by glTF image index;
+    /// `other` says whether the rest are decoded here or left out.
     pub fn import_with(
         bytes: &[u8],
         file: &str,
         assets: &MemoryResolver,
         decoded: HashMap<usize, DecodedTexture>,
+        other: OtherImages,
     ) -> Result<ModelFile, String> {
-        let model = import_gltf_with(bytes, file, assets, decoded).map_err(|e| e.to_string())?;
+        let model =
+            import_gltf_with(bytes, file, assets, decoded, other).map_err(|e| e.to_string())?;
         Ok(ModelFile { model: Arc::new(model), file: file.to_string() })
     }
 
@@ -181,18 +184,24 @@ impl ModelFile {
     /// (a `Map` or object from paths relative to it to bytes: its `.bin` and image files).
     /// `images` (optional) is a `Map` from glTF image index to `{ width, height, data, alpha }`
     /// (`ImageData`-like: 8-bit RGBA rows from the top, not premultiplied; `alpha`: the file
-    /// has an alpha channel) for images the page has decoded; the others are decoded here.
-    /// Throws an `Error` whose message is the CLI's text.
+    /// has an alpha channel) for images the page has decoded; the others are decoded here,
+    /// unless `untextured` is true: then no image is used, and the materials keep their factors
+    /// (a quick import for a first preview). Throws an `Error` whose message is the CLI's text.
     #[wasm_bindgen(constructor)]
     pub fn new(
         bytes: &[u8],
         file: &str,
         assets: JsValue,
         images: JsValue,
+        untextured: Option<bool>,
     ) -> Result<ModelFile, JsError> {
         let files = crate::assets::from_js(&assets).map_err(|e| JsError::new(&e))?;
-        let decoded = decoded_from_js(&images).map_err(|e| JsError::new(&e))?;
-        ModelFile::import_with(bytes, file, &files, decoded).map_err(|e| JsError::new(&e))
+        let (decoded, other) = if untextured == Some(true) {
+            (HashMap::new(), OtherImages::Skip)
+        } else {
+            (decoded_from_js(&images).map_err(|e| JsError::new(&e))?, OtherImages::Decode)
+        };
+        ModelFile::import_with(bytes, file, &files, decoded, other).map_err(|e| JsError::new(&e))
     }
 
     /// See [`ModelFile::info_value`]: JSON text.

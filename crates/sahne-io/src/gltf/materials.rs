@@ -102,6 +102,7 @@ pub(crate) fn decode_images(
     buffers: &[Vec<u8>],
     src: &Source,
     mut decoded: HashMap<usize, DecodedTexture>,
+    other: super::OtherImages,
 ) -> Result<Vec<Option<Arc<DecodedTexture>>>, IoError> {
     let mut used = vec![false; doc.images().len()];
     for m in materials {
@@ -125,6 +126,10 @@ pub(crate) fn decode_images(
         }
         if let Some(t) = decoded.remove(&img.index()) {
             out.push(Some(Arc::new(t)));
+            continue;
+        }
+        if other == super::OtherImages::Skip {
+            out.push(None);
             continue;
         }
         let what = format!("images[{}]", img.index());

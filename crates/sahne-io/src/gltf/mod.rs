@@ -44,16 +44,26 @@ pub fn is_gltf_path(path: &str) -> bool {
 /// Reads the glTF file `bytes`, which the resolver knows as `file` (its `.bin` and image files
 /// are looked up beside it through `assets`).
 pub fn import_gltf(bytes: &[u8], file: &str, assets: &dyn AssetResolver) -> Result<Model, IoError> {
-    import_gltf_with(bytes, file, assets, HashMap::new())
+    import_gltf_with(bytes, file, assets, HashMap::new(), OtherImages::Decode)
+}
+
+/// What an import does with the images its materials use that it is not given decoded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OtherImages {
+    /// Decodes them.
+    Decode,
+    /// Leaves them out: their materials keep their factors alone (a quick first look).
+    Skip,
 }
 
 /// As [`import_gltf`], with some images decoded already, by glTF image index (a browser decodes
-/// JPEG and PNG faster than wasm can); the others are decoded here.
+/// JPEG and PNG faster than wasm can); `other` says what becomes of the rest.
 pub fn import_gltf_with(
     bytes: &[u8],
     file: &str,
     assets: &dyn AssetResolver,
     decoded: HashMap<usize, DecodedTexture>,
+    other: OtherImages,
 ) -> Result<Model, IoError> {
     let src = data::Source { file, assets };
     let gltf = gltf::Gltf::from_slice_without_validation(bytes)
@@ -64,7 +74,7 @@ pub fn import_gltf_with(
     validate(doc, &src)?;
     let buffers = data::load_buffers(doc, gltf.blob.as_deref(), &src)?;
     model.materials = doc.materials().map(|m| materials::read_material(&m)).collect();
-    model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded)?;
+    model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded, other)?;
     model.variants =
         doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());
     nodes::walk(doc, &buffers, &src, &mut model)?;

@@ -6,7 +6,7 @@
 //! independent of what it bounds: it is built from a list of boxes, returns the order in which the
 //! caller must store its primitives, and queries call back with primitive indices in that order.
 
-use glam::Vec3;
+use glam::{Vec3, Vec3A};
 
 use super::wide::{self, Wide};
 use crate::math::Bounds3;
@@ -264,7 +264,8 @@ fn best_binned_split(items: &[Item], cb: &Bounds3, parent_area: f32, axes: AxisC
     let scale =
         Vec3::select(extent.cmpgt(Vec3::ZERO), Vec3::splat(BINS as f32) / extent, Vec3::ZERO);
     let mut counts = [[0u32; BINS]; 3];
-    let mut boxes = [[Bounds3::EMPTY; BINS]; 3];
+    // the bins' boxes as 16-byte vectors: a union is one min and one max instruction
+    let mut lanes = [[(Vec3A::INFINITY, Vec3A::NEG_INFINITY); BINS]; 3];
     let axes = match axes {
         AxisChoice::All => 0..3,
         AxisChoice::Longest => {
@@ -274,12 +275,15 @@ fn best_binned_split(items: &[Item], cb: &Bounds3, parent_area: f32, axes: AxisC
     };
     for it in items {
         let rel = (it.centroid - cb.min) * scale;
+        let (lo, hi) = (Vec3A::from(it.bounds.min), Vec3A::from(it.bounds.max));
         for axis in axes.clone() {
             let b = (rel[axis] as usize).min(BINS - 1);
             counts[axis][b] += 1;
-            boxes[axis][b] = boxes[axis][b].union(it.bounds);
+            let bin = &mut lanes[axis][b];
+            *bin = (bin.0.min(lo), bin.1.max(hi));
         }
     }
+    let boxes = lanes.map(|a| a.map(|(lo, hi)| Bounds3 { min: lo.into(), max: hi.into() }));
     let mut best =
         Split { axis: 0, bin: 0, cost: f32::INFINITY, left: Bounds3::EMPTY, right: Bounds3::EMPTY };
     let inv_area = 1.0 / parent_area.max(f32::MIN_POSITIVE);

@@ -90,6 +90,31 @@ export function pan(v, w, h, dx, dy) {
   return { ...v, position: add(v.position, d), lookAt: add(v.lookAt, d) };
 }
 
+// The gestures of the editor and of <sahne-viewer>, on a `w x h` image.
+
+/** The orbit of a drag of (dx, dy) pixels: a drag across the image turns a full circle. */
+export function dragOrbit(v, w, h, dx, dy) {
+  const k = (2 * Math.PI) / Math.max(w, h);
+  return orbit(v, -dx * k, dy * k);
+}
+
+/** Two touch points as a pinch: their distance and midpoint. */
+export function pinchOf(a, b) {
+  return { dist: Math.hypot(a[0] - b[0], a[1] - b[1]), mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] };
+}
+
+/** The view after a pinch went from `start` to `now` (as `pinchOf` gives): spreading the
+ * fingers zooms in, moving them together pans. */
+export function pinchView(v, w, h, start, now) {
+  const z = dolly(v, start.dist / Math.max(1, now.dist));
+  return pan(z, w, h, now.mid[0] - start.mid[0], now.mid[1] - start.mid[1]);
+}
+
+/** The dolly factor of a wheel step (`deltaY` pixels), at most e either way. */
+export function wheelFactor(deltaY) {
+  return Math.exp(Math.max(-1, Math.min(1, deltaY * 0.0015)));
+}
+
 /** The world translation that follows a drag of (dx, dy) pixels at depth `z`. */
 export function dragDelta(v, w, h, z, dx, dy) {
   const f = frame(v, w, h);

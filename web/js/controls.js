@@ -2,7 +2,7 @@
 // selected object or a light to move it, Shift+wheel to resize. The overlay marks the selection
 // and the lights (which camera rays do not see).
 
-import { orbit, dolly, pan, project, dragDelta, frame, sub, dot } from './camera.js';
+import { dolly, pan, project, dragDelta, frame, sub, dot, dragOrbit, pinchOf, pinchView, wheelFactor } from './camera.js';
 import { objectAnchor, lightAnchor, translateObject, translateLight, resizeObject } from './scene-doc.js';
 
 const CLICK_PX = 4;
@@ -63,9 +63,7 @@ export class Controls {
     this.pointers.set(e.pointerId, p);
     if (this.pointers.size === 2) {
       // a second finger: pinch and pan, whatever the first one was doing
-      const [a, b] = [...this.pointers.values()];
-      this.gesture = { mode: 'pinch', dist: Math.hypot(a[0] - b[0], a[1] - b[1]), mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2],
-        view: this.app.currentView, moved: true };
+      this.gesture = { mode: 'pinch', pinch: pinchOf(...this.pointers.values()), view: this.app.currentView, moved: true };
       return;
     }
     if (this.pointers.size > 2) return;
@@ -111,12 +109,7 @@ export class Controls {
     if (!g) return;
     if (g.mode === 'pinch') {
       if (this.pointers.size < 2) return;
-      const [a, b] = [...this.pointers.values()];
-      const dist = Math.hypot(a[0] - b[0], a[1] - b[1]);
-      const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
-      let v = dolly(g.view, g.dist / Math.max(1, dist));
-      v = pan(v, ...this.size(), mid[0] - g.mid[0], mid[1] - g.mid[1]);
-      this.app.setView(v);
+      this.app.setView(pinchView(g.view, ...this.size(), g.pinch, pinchOf(...this.pointers.values())));
       return;
     }
     if (!g.moved && Math.hypot(p[0] - g.start[0], p[1] - g.start[1]) < CLICK_PX) return;
@@ -130,8 +123,7 @@ export class Controls {
     const [w, h] = this.size();
     const dx = p[0] - g.start[0], dy = p[1] - g.start[1];
     if (g.mode === 'orbit') {
-      const k = (2 * Math.PI) / Math.max(w, h);
-      this.app.setView(orbit(g.view, -dx * k, dy * k));
+      this.app.setView(dragOrbit(g.view, w, h, dx, dy));
     } else if (g.mode === 'pan') {
       this.app.setView(pan(g.view, w, h, dx, dy));
     } else if (g.mode === 'object' || g.mode === 'light') {
@@ -183,7 +175,7 @@ export class Controls {
     if (!this.app.currentView) return;
     e.preventDefault();
     const sel = this.app.selection;
-    const f = Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.0015)));
+    const f = wheelFactor(e.deltaY);
     if (e.shiftKey && sel && sel.kind === 'object') {
       this.app.edit((doc) => resizeObject(doc.objects[sel.index], 1 / f));
       return;

@@ -3,7 +3,7 @@
 // (js/camera.js); `target` has `view` (or null before a model is shown), `setView(v)` and
 // `onGesture(active)`.
 
-import { orbit, dolly, pan } from '../js/camera.js';
+import { dolly, pan, dragOrbit, pinchOf, pinchView, wheelFactor } from '../js/camera.js';
 
 export class Gestures {
   constructor(canvas, target) {
@@ -37,8 +37,7 @@ export class Gestures {
     const p = this.pos(e);
     this.pointers.set(e.pointerId, p);
     if (this.pointers.size === 2) {
-      const [a, b] = [...this.pointers.values()];
-      this.gesture = { mode: 'pinch', dist: Math.hypot(a[0] - b[0], a[1] - b[1]), mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], view };
+      this.gesture = { mode: 'pinch', pinch: pinchOf(...this.pointers.values()), view };
     } else if (this.pointers.size === 1) {
       const panning = e.button === 2 || e.button === 1 || e.shiftKey;
       this.gesture = { mode: panning ? 'pan' : 'orbit', start: p, view };
@@ -55,17 +54,12 @@ export class Gestures {
     const w = this.canvas.width, h = this.canvas.height;
     if (g.mode === 'pinch') {
       if (this.pointers.size < 2) return;
-      const [a, b] = [...this.pointers.values()];
-      const dist = Math.hypot(a[0] - b[0], a[1] - b[1]);
-      const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
-      const v = dolly(g.view, g.dist / Math.max(1, dist));
-      this.target.setView(pan(v, w, h, mid[0] - g.mid[0], mid[1] - g.mid[1]));
+      this.target.setView(pinchView(g.view, w, h, g.pinch, pinchOf(...this.pointers.values())));
       return;
     }
     const dx = p[0] - g.start[0], dy = p[1] - g.start[1];
     if (g.mode === 'orbit') {
-      const k = (2 * Math.PI) / Math.max(w, h);
-      this.target.setView(orbit(g.view, -dx * k, dy * k));
+      this.target.setView(dragOrbit(g.view, w, h, dx, dy));
     } else {
       this.target.setView(pan(g.view, w, h, dx, dy));
     }
@@ -88,6 +82,6 @@ export class Gestures {
     const view = this.target.view;
     if (!view) return;
     e.preventDefault();
-    this.target.setView(dolly(view, Math.exp(Math.max(-1, Math.min(1, e.deltaY * 0.0015)))));
+    this.target.setView(dolly(view, wheelFactor(e.deltaY)));
   }
 }

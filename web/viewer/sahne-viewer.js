@@ -252,17 +252,9 @@ export class SahneViewer extends HTMLElement {
       bytes: files.bytes, file: files.file, assets: files.assets };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
     if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
-    this.sceneId = id;
-    this.samples = reply.samples;
-    this.doc = JSON.parse(reply.scene);
-    this.fileView = reply.fileView;
-    this.view = viewFromArray(reply.fileView);
-    this.model = reply.info;
     this.timings.previewImportMs = reply.importMs;
-    this.fillPickers();
-    this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
     this.previewing = true;
-    this.render();
+    this.adopt(id, reply, { imported: true, reframe: true });
     await new Promise((resolve) => { this.previewShown = resolve; setTimeout(resolve, 2000); });
   }
 
@@ -284,17 +276,23 @@ export class SahneViewer extends HTMLElement {
     this.pool.retain([id]);
     this.fullBuilt = true;
     this.previewing = false;
+    if (files) this.timings.importMs = reply.importMs;
+    this.adopt(id, reply, { imported: Boolean(files), reframe });
+  }
+
+  /** Shows the studio scene `id` the workers built (`reply`): a new import when `imported`
+   * (the file's variants and materials, and `ready` once per file), the studio's framing when
+   * `reframe` or there is no view yet. */
+  adopt(id, reply, { imported, reframe }) {
     this.sceneId = id;
     this.samples = reply.samples;
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
     if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
-    if (files) {
+    if (imported) {
       const first = !this.model;
       this.model = reply.info;
-      this.timings.importMs = reply.importMs;
       this.fillPickers();
-      // once per file: after the quick preview's import, when there was one
       if (first) this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
     }
     this.render();

@@ -38,9 +38,9 @@ impl ImageFormat {
 
 /// The image as an 8-bit sRGB PNG (RGB, no alpha).
 pub fn encode_png(img: &Image) -> Result<Vec<u8>, IoError> {
-    let mut rgb = Vec::with_capacity(img.pixels.len() * 3);
-    for p in &img.pixels {
-        rgb.extend_from_slice(&p.to_srgb8());
+    let mut rgb = vec![0u8; img.pixels.len() * 3];
+    for (out, p) in rgb.chunks_exact_mut(3).zip(&img.pixels) {
+        out.copy_from_slice(&p.to_srgb8());
     }
     let mut out = Vec::new();
     // fast deflate: a 1920x1080 image encodes in a few milliseconds, at a size close to the best

@@ -87,6 +87,7 @@ impl Light {
 
     /// Sample `k` (of [`Light::sample_count`]) as seen from `p`. Area lights draw their jitter
     /// from `rng`; `None` when the sample brings no light to `p`.
+    #[inline]
     pub fn sample(&self, p: Vec3, k: u32, rng: &mut Rng) -> Option<LightSample> {
         match *self {
             Light::Point { position, intensity, falloff } => {
@@ -119,6 +120,7 @@ impl Light {
     }
 }
 
+#[inline]
 fn point_sample(q: Vec3, d: Vec3, li: Rgb) -> Option<LightSample> {
     let wi = d.try_normalize()?;
     Some(LightSample { point: Some(q), wi, li })

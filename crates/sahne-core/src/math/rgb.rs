@@ -63,28 +63,58 @@ impl Rgb {
     }
 
     /// The colour as 8-bit sRGB, clamped to [0, 1] first: each channel is the 8-bit code whose
-    /// interval of sRGB values holds the channel's encoding, found among the 255 boundaries
-    /// between codes (in linear values) by binary search, which is as exact as encoding with
-    /// `powf` and rounding, and much faster.
+    /// interval of sRGB values holds the channel's encoding, which is as exact as encoding with
+    /// `powf` and rounding, and much faster (see [`Srgb8Table`]).
     #[inline]
     pub fn to_srgb8(self) -> [u8; 3] {
-        let t = srgb8_boundaries();
-        let q = |c: f32| t.partition_point(|&b| b <= c) as u8;
-        [q(self.r), q(self.g), q(self.b)]
+        let t = Srgb8Table::get();
+        [t.code(self.r), t.code(self.g), t.code(self.b)]
     }
 }
 
-/// The linear values where 8-bit sRGB codes change: code `k` begins at `srgb_to_linear((k -
-/// 0.5) / 255)`, for `k` in 1..=255.
-fn srgb8_boundaries() -> &'static [f32; 255] {
-    static TABLE: std::sync::OnceLock<[f32; 255]> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        let mut t = [0.0; 255];
-        for (k, b) in t.iter_mut().enumerate() {
-            *b = ((k as f64 + 0.5) / 255.0).pipe_srgb_to_linear() as f32;
+/// Buckets of the linear range [0, 1] in [`Srgb8Table`]: enough that no bucket holds more than
+/// one boundary between codes (the steepest part of the curve, 12.92 x 255 codes per unit, puts
+/// 0.8 of a code in a bucket).
+const SRGB8_BUCKETS: usize = 4096;
+
+/// What 8-bit sRGB encoding needs: the 255 linear values where codes change (code `k` begins at
+/// `srgb_to_linear((k - 0.5) / 255)`), and the code at the start of each of
+/// [`SRGB8_BUCKETS`] equal buckets of [0, 1], so that a value's code is its bucket's code or,
+/// past the one boundary the bucket may hold, the next.
+struct Srgb8Table {
+    bounds: [f32; 255],
+    start: [u8; SRGB8_BUCKETS + 1],
+}
+
+impl Srgb8Table {
+    fn get() -> &'static Srgb8Table {
+        static TABLE: std::sync::OnceLock<Srgb8Table> = std::sync::OnceLock::new();
+        TABLE.get_or_init(|| {
+            let mut bounds = [0.0; 255];
+            for (k, b) in bounds.iter_mut().enumerate() {
+                *b = ((k as f64 + 0.5) / 255.0).pipe_srgb_to_linear() as f32;
+            }
+            let mut start = [0; SRGB8_BUCKETS + 1];
+            for (i, s) in start.iter_mut().enumerate() {
+                let c = i as f32 / SRGB8_BUCKETS as f32;
+                *s = bounds.partition_point(|&b| b <= c) as u8;
+            }
+            Srgb8Table { bounds, start }
+        })
+    }
+
+    /// The code of linear value `c`: the number of boundaries at or below it. `c * BUCKETS` is
+    /// exact (a power of two), so `c` lies in its bucket and its code is at least the bucket's;
+    /// NaN and negative values fall in bucket 0 and stay at code 0.
+    #[inline]
+    fn code(&self, c: f32) -> u8 {
+        let i = ((c * SRGB8_BUCKETS as f32) as usize).min(SRGB8_BUCKETS);
+        let mut k = self.start[i] as usize;
+        while k < 255 && self.bounds[k] <= c {
+            k += 1;
         }
-        t
-    })
+        k as u8
+    }
 }
 
 /// sRGB decoding in f64, for the boundaries of the 8-bit codes.
@@ -180,6 +210,31 @@ mod tests {
         assert!(worst <= 1, "codes differ by {worst}");
         assert_eq!(Rgb::splat(f32::NAN).to_srgb8(), [0, 0, 0]);
         assert_eq!(Rgb::splat(1.0).to_srgb8(), [255, 255, 255]);
+    }
+
+    #[test]
+    fn srgb8_buckets_give_the_codes_of_a_search_among_all_boundaries() {
+        let t = Srgb8Table::get();
+        let search = |c: f32| t.bounds.partition_point(|&b| b <= c) as u8;
+        // every boundary and the floats just beside it
+        for &b in &t.bounds {
+            for c in [f32::from_bits(b.to_bits() - 1), b, f32::from_bits(b.to_bits() + 1)] {
+                assert_eq!(t.code(c), search(c), "{c:e}");
+            }
+        }
+        // a sweep over the float bit patterns of [0, 1.01]
+        let end = 1.01f32.to_bits();
+        for bits in (0..end).step_by(331) {
+            let c = f32::from_bits(bits);
+            assert_eq!(t.code(c), search(c), "{c:e}");
+        }
+        // no bucket holds two boundaries
+        for w in t.start.windows(2) {
+            assert!(w[1] - w[0] <= 1);
+        }
+        for c in [f32::INFINITY, f32::NEG_INFINITY, f32::MAX, -0.0, f32::MIN_POSITIVE] {
+            assert_eq!(t.code(c), search(c), "{c:e}");
+        }
     }
 
     #[test]

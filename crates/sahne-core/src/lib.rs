@@ -38,6 +38,7 @@ pub mod integrator;
 pub mod light;
 pub mod material;
 pub mod math;
+pub mod par;
 pub mod primitive;
 pub mod raytree;
 pub mod render;

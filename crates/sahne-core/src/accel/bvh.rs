@@ -6,7 +6,7 @@
 //! independent of what it bounds: it is built from a list of boxes, returns the order in which the
 //! caller must store its primitives, and queries call back with primitive indices in that order.
 
-use glam::{Vec3, Vec3A};
+use glam::{UVec3, Vec3, Vec3A, Vec4};
 
 use super::wide::{self, Wide};
 use crate::math::Bounds3;
@@ -40,11 +40,73 @@ impl Node {
     }
 }
 
+/// A primitive as the build sees it: its box as two 16-byte vectors (so that unions and
+/// centroids are single vector instructions), with the primitive's index kept in the bits of the
+/// fourth lane of `lo`. No result is read from that lane, but the vector arithmetic computes it:
+/// the bits are offset by [`INDEX_BITS`] so that they make an ordinary float, never a subnormal
+/// one (which costs the processor a hundred cycles per operation).
 #[derive(Clone, Copy)]
 struct Item {
-    bounds: Bounds3,
-    centroid: Vec3,
-    index: u32,
+    lo: Vec4,
+    hi: Vec4,
+}
+
+/// The bits of 2.0: indices from 0 to [`MAX_PRIMITIVES`] are stored as the floats from 2.0 up.
+const INDEX_BITS: u32 = 0x4000_0000;
+/// The most primitives a hierarchy holds (the float with the largest bits is `f32::MAX`).
+pub const MAX_PRIMITIVES: usize = (0x7F7F_FFFF - INDEX_BITS) as usize;
+
+impl Item {
+    fn new(b: Bounds3, index: u32) -> Item {
+        let w = f32::from_bits(INDEX_BITS + index);
+        Item { lo: b.min.extend(w), hi: b.max.extend(0.0) }
+    }
+
+    fn index(&self) -> u32 {
+        self.lo.w.to_bits() - INDEX_BITS
+    }
+
+    #[inline(always)]
+    fn aabb(&self) -> Aabb {
+        Aabb { lo: Vec3A::from_vec4(self.lo), hi: Vec3A::from_vec4(self.hi) }
+    }
+
+    #[inline(always)]
+    fn centroid(&self) -> Vec3A {
+        (Vec3A::from_vec4(self.lo) + Vec3A::from_vec4(self.hi)) * 0.5
+    }
+}
+
+/// A box in 16-byte vectors, for the build's unions.
+#[derive(Clone, Copy)]
+struct Aabb {
+    lo: Vec3A,
+    hi: Vec3A,
+}
+
+impl Aabb {
+    const EMPTY: Aabb = Aabb { lo: Vec3A::INFINITY, hi: Vec3A::NEG_INFINITY };
+
+    #[inline(always)]
+    fn union(self, o: Aabb) -> Aabb {
+        Aabb { lo: self.lo.min(o.lo), hi: self.hi.max(o.hi) }
+    }
+
+    #[inline(always)]
+    fn grow(self, p: Vec3A) -> Aabb {
+        Aabb { lo: self.lo.min(p), hi: self.hi.max(p) }
+    }
+
+    /// Half the surface area of a box that is not empty.
+    #[inline(always)]
+    fn half_area(&self) -> f32 {
+        let d = self.hi - self.lo;
+        d.x * d.y + d.y * d.z + d.z * d.x
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        Bounds3 { min: self.lo.into(), max: self.hi.into() }
+    }
 }
 
 /// A bounding volume hierarchy over primitives given by their boxes. It is built as a binary
@@ -64,19 +126,18 @@ impl Bvh {
 
     /// As [`Bvh::build`], with the box of primitive `i` given by `bounds(i)` for `i` in
     /// `0..count`.
+    ///
+    /// # Panics
+    /// When `count` is above [`MAX_PRIMITIVES`] (about a billion, beyond any memory).
     pub fn build_with(count: usize, bounds: impl Fn(usize) -> Bounds3) -> (Bvh, Vec<u32>) {
-        let mut items: Vec<Item> = (0..count)
-            .map(|i| {
-                let b = bounds(i);
-                Item { bounds: b, centroid: b.centroid(), index: i as u32 }
-            })
-            .collect();
+        assert!(count <= MAX_PRIMITIVES, "a BVH holds at most {MAX_PRIMITIVES} primitives");
+        let mut items: Vec<Item> = (0..count).map(|i| Item::new(bounds(i), i as u32)).collect();
         let mut binary = Vec::with_capacity(2 * items.len().max(1));
         if !items.is_empty() {
             let nb = NodeBounds::of(&items);
             build_node(&mut items, nb, 0, 0, &mut binary);
         }
-        let order = items.iter().map(|i| i.index).collect();
+        let order = items.iter().map(Item::index).collect();
         drop(items);
         let nodes = wide::collapse(&BinaryTree(&binary), binary.len());
         (Bvh { nodes }, order)
@@ -148,19 +209,18 @@ impl wide::Binary for BinaryTree<'_> {
 /// Boxes of a node's items and of their centroids.
 #[derive(Clone, Copy)]
 struct NodeBounds {
-    bounds: Bounds3,
-    centroids: Bounds3,
+    bounds: Aabb,
+    centroids: Aabb,
 }
 
 impl NodeBounds {
     fn of(items: &[Item]) -> Self {
-        items.iter().fold(
-            NodeBounds { bounds: Bounds3::EMPTY, centroids: Bounds3::EMPTY },
-            |nb, i| NodeBounds {
-                bounds: nb.bounds.union(i.bounds),
-                centroids: nb.centroids.grow(i.centroid),
-            },
-        )
+        items.iter().fold(NodeBounds { bounds: Aabb::EMPTY, centroids: Aabb::EMPTY }, |nb, i| {
+            NodeBounds {
+                bounds: nb.bounds.union(i.aabb()),
+                centroids: nb.centroids.grow(i.centroid()),
+            }
+        })
     }
 }
 
@@ -168,7 +228,7 @@ impl NodeBounds {
 /// appends its nodes, depth first, to `out`.
 fn build_node(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize, out: &mut Vec<Node>) {
     let me = out.len();
-    let bounds = nb.bounds;
+    let bounds = nb.bounds.bounds();
     out.push(Node {
         min: bounds.min,
         offset: base as u32,
@@ -208,28 +268,28 @@ fn choose_split(
         return None;
     }
     let cb = nb.centroids;
-    let extent = cb.diagonal();
+    let extent = cb.hi - cb.lo;
     let median = |items: &mut [Item], axis: usize| {
         let mid = n / 2;
-        items.select_nth_unstable_by(mid, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
+        items.select_nth_unstable_by(mid, |a, b| a.centroid()[axis].total_cmp(&b.centroid()[axis]));
         Some((mid, NodeBounds::of(&items[..mid]), NodeBounds::of(&items[mid..])))
     };
     if depth >= SAH_DEPTH_LIMIT || extent.max_element() <= 0.0 {
         // no spatial information left (or too deep): split in the middle, or stop when small
-        return if n <= MAX_LEAF { None } else { median(items, cb.max_extent()) };
+        return if n <= MAX_LEAF { None } else { median(items, cb.bounds().max_extent()) };
     }
     // the few huge nodes at the top bin only their longest axis (three times cheaper, and the
     // choice of axis hardly matters there); the many smaller ones below bin all three
     let axes = if n > SINGLE_AXIS_ABOVE { AxisChoice::Longest } else { AxisChoice::All };
-    let split = best_binned_split(items, &cb, nb.bounds.surface_area(), axes);
+    let split = best_binned_split(items, &cb, nb.bounds.bounds().surface_area(), axes);
     let axis = split.axis;
     if split.cost >= n as f32 && n <= MAX_LEAF {
         return None;
     }
     let scale = BINS as f32 / extent[axis];
-    let lo = cb.min[axis];
+    let lo = cb.lo[axis];
     let bin_of = |c: f32| (((c - lo) * scale) as usize).min(BINS - 1);
-    let (mid, lc, rc) = partition(items, |i| bin_of(i.centroid[axis]) <= split.bin);
+    let (mid, lc, rc) = partition(items, |c| bin_of(c[axis]) <= split.bin);
     if mid == 0 || mid == n {
         return median(items, axis);
     }
@@ -252,97 +312,104 @@ struct Split {
     /// The last bin on the left.
     bin: usize,
     cost: f32,
-    left: Bounds3,
-    right: Bounds3,
+    left: Aabb,
+    right: Aabb,
 }
 
-/// The split with the lowest SAH cost over the three axes (those with a non-zero centroid
-/// extent), binning every item once for all three. The cost is in units of primitive
+/// The split with the lowest SAH cost over the axes chosen (those with a non-zero centroid
+/// extent), binning every item once for all of them. The cost is in units of primitive
 /// intersections.
-fn best_binned_split(items: &[Item], cb: &Bounds3, parent_area: f32, axes: AxisChoice) -> Split {
-    let extent = cb.diagonal();
+fn best_binned_split(items: &[Item], cb: &Aabb, parent_area: f32, axes: AxisChoice) -> Split {
+    let extent = cb.hi - cb.lo;
     let scale =
-        Vec3::select(extent.cmpgt(Vec3::ZERO), Vec3::splat(BINS as f32) / extent, Vec3::ZERO);
+        Vec3A::select(extent.cmpgt(Vec3A::ZERO), Vec3A::splat(BINS as f32) / extent, Vec3A::ZERO);
     let mut counts = [[0u32; BINS]; 3];
-    // the bins' boxes as 16-byte vectors: a union is one min and one max instruction
-    let mut lanes = [[(Vec3A::INFINITY, Vec3A::NEG_INFINITY); BINS]; 3];
+    let mut boxes = [[Aabb::EMPTY; BINS]; 3];
+    let last = UVec3::splat(BINS as u32 - 1);
+    let bins_of = |it: &Item| ((it.centroid() - cb.lo) * scale).as_uvec3().min(last);
+    let mut add = |axis: usize, k: u32, b: Aabb| {
+        let k = k as usize;
+        counts[axis][k] += 1;
+        boxes[axis][k] = boxes[axis][k].union(b);
+    };
+    // one loop for each choice, so that the axes are constants in it
     let axes = match axes {
-        AxisChoice::All => 0..3,
+        AxisChoice::All => {
+            for it in items {
+                let (bin, b) = (bins_of(it), it.aabb());
+                add(0, bin.x, b);
+                add(1, bin.y, b);
+                add(2, bin.z, b);
+            }
+            0..3
+        }
         AxisChoice::Longest => {
-            let a = cb.max_extent();
+            let a = cb.bounds().max_extent();
+            for it in items {
+                add(a, bins_of(it)[a], it.aabb());
+            }
             a..a + 1
         }
     };
-    for it in items {
-        let rel = (it.centroid - cb.min) * scale;
-        let (lo, hi) = (Vec3A::from(it.bounds.min), Vec3A::from(it.bounds.max));
-        for axis in axes.clone() {
-            let b = (rel[axis] as usize).min(BINS - 1);
-            counts[axis][b] += 1;
-            let bin = &mut lanes[axis][b];
-            *bin = (bin.0.min(lo), bin.1.max(hi));
-        }
-    }
-    let boxes = lanes.map(|a| a.map(|(lo, hi)| Bounds3 { min: lo.into(), max: hi.into() }));
     let mut best =
-        Split { axis: 0, bin: 0, cost: f32::INFINITY, left: Bounds3::EMPTY, right: Bounds3::EMPTY };
+        Split { axis: 0, bin: 0, cost: f32::INFINITY, left: Aabb::EMPTY, right: Aabb::EMPTY };
     let inv_area = 1.0 / parent_area.max(f32::MIN_POSITIVE);
     for axis in axes {
         if extent[axis] <= 0.0 {
             continue;
         }
         let (counts, boxes) = (&counts[axis], &boxes[axis]);
-        // sweep from the right, keeping the box, its area and the count right of each boundary
-        let mut right_box = [Bounds3::EMPTY; BINS];
+        // sweep from the right, keeping the cost (half area times count) and the count right of
+        // each boundary
         let mut right_cost = [0.0f32; BINS];
         let mut right_count = [0u32; BINS];
-        let (mut acc_b, mut acc_n, mut acc_cost) = (Bounds3::EMPTY, 0, 0.0);
+        let (mut acc, mut acc_n, mut acc_cost) = (Aabb::EMPTY, 0, 0.0);
         for b in (1..BINS).rev() {
             if counts[b] > 0 {
-                acc_b = acc_b.union(boxes[b]);
+                acc = acc.union(boxes[b]);
                 acc_n += counts[b];
-                acc_cost = half_area(&acc_b) * acc_n as f32;
+                acc_cost = acc.half_area() * acc_n as f32;
             }
-            right_box[b] = acc_b;
             right_count[b] = acc_n;
             right_cost[b] = acc_cost;
         }
-        let (mut acc_b, mut acc_n) = (Bounds3::EMPTY, 0);
+        let (mut acc, mut acc_n) = (Aabb::EMPTY, 0);
         for b in 0..BINS - 1 {
             // past an empty bin nothing changes: the cost is that of the boundary before it
             if counts[b] == 0 {
                 continue;
             }
-            acc_b = acc_b.union(boxes[b]);
+            acc = acc.union(boxes[b]);
             acc_n += counts[b];
             if right_count[b + 1] == 0 {
                 break;
             }
             let cost = TRAVERSAL_COST
-                + 2.0 * (half_area(&acc_b) * acc_n as f32 + right_cost[b + 1]) * inv_area;
+                + 2.0 * (acc.half_area() * acc_n as f32 + right_cost[b + 1]) * inv_area;
             if cost < best.cost {
-                best = Split { axis, bin: b, cost, left: acc_b, right: right_box[b + 1] };
+                best.axis = axis;
+                best.bin = b;
+                best.cost = cost;
             }
         }
+    }
+    // the boxes of the two sides of the best split (unions are exact, so in any order)
+    if best.cost < f32::INFINITY {
+        let bins = &boxes[best.axis];
+        best.left = bins[..=best.bin].iter().fold(Aabb::EMPTY, |a, &b| a.union(b));
+        best.right = bins[best.bin + 1..].iter().fold(Aabb::EMPTY, |a, &b| a.union(b));
     }
     best
 }
 
-/// Half the surface area of a box that is not empty.
-#[inline(always)]
-fn half_area(b: &Bounds3) -> f32 {
-    let d = b.max - b.min;
-    d.x * d.y + d.y * d.z + d.z * d.x
-}
-
-/// Moves the items for which `left` holds to the front; returns how many there are and the
-/// centroid bounds of both parts.
-fn partition(items: &mut [Item], left: impl Fn(&Item) -> bool) -> (usize, Bounds3, Bounds3) {
-    let (mut lc, mut rc) = (Bounds3::EMPTY, Bounds3::EMPTY);
+/// Moves the items whose centroid `left` accepts to the front; returns how many there are and
+/// the centroid bounds of both parts.
+fn partition(items: &mut [Item], left: impl Fn(Vec3A) -> bool) -> (usize, Aabb, Aabb) {
+    let (mut lc, mut rc) = (Aabb::EMPTY, Aabb::EMPTY);
     let mut i = 0;
     for j in 0..items.len() {
-        let c = items[j].centroid;
-        if left(&items[j]) {
+        let c = items[j].centroid();
+        if left(c) {
             lc = lc.grow(c);
             items.swap(i, j);
             i += 1;

@@ -1,0 +1,39 @@
+//! Data parallelism that front ends and loaders share: on all threads of the current rayon pool
+//! with the `parallel` feature, in order on the calling thread without it (WebAssembly, where
+//! workers share the work at a coarser grain).
+
+/// `f` applied to every item, results in the items' order.
+pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> Vec<R> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        items.iter().map(f).collect()
+    }
+}
+
+/// How many threads [`map`] spreads work over.
+pub fn threads() -> usize {
+    #[cfg(feature = "parallel")]
+    {
+        rayon::current_num_threads()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn map_keeps_the_order_of_the_items() {
+        let v: Vec<u32> = (0..10_000).collect();
+        let squares = super::map(&v, |x| x * x);
+        assert!(squares.iter().enumerate().all(|(i, &s)| s == (i * i) as u32));
+        assert!(super::threads() >= 1);
+    }
+}

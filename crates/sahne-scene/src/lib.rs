@@ -30,6 +30,7 @@ mod error;
 mod locate;
 mod model;
 mod parse;
+mod split;
 pub mod studio;
 mod tagged;
 mod validate;

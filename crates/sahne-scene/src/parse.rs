@@ -39,6 +39,9 @@ const TOP_KEYS: [&str; 6] = ["version", "render", "camera", "materials", "object
 /// Parses and validates a scene document. `file` names it in messages.
 pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneError> {
     let fast: Option<SceneDesc> = match format {
+        Format::Json if text.len() > crate::split::PARALLEL_ABOVE => {
+            crate::split::parse_json(text).or_else(|| serde_json::from_str(text).ok())
+        }
         Format::Json => serde_json::from_str(text).ok(),
         Format::Toml => toml::from_str(text).ok(),
     };

@@ -91,8 +91,13 @@ pub(crate) fn parse_json(text: &str) -> Option<SceneDesc> {
     if !desc.objects.is_empty() {
         return None;
     }
-    let mut objects = Vec::with_capacity(parsed.iter().flatten().map(Vec::len).sum());
-    for run in parsed {
+    // the runs joined in the first one's memory: growing a large block remaps its pages rather
+    // than copying them, and each run is freed once moved, so the entries are not held twice
+    let total = parsed.iter().flatten().map(Vec::len).sum::<usize>();
+    let mut runs = parsed.into_iter();
+    let mut objects = runs.next()??;
+    objects.reserve_exact(total - objects.len());
+    for run in runs {
         objects.extend(run?);
     }
     desc.objects = objects;

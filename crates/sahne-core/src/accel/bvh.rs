@@ -288,8 +288,10 @@ fn choose_split(
     }
     let scale = BINS as f32 / extent[axis];
     let lo = cb.lo[axis];
-    let bin_of = |c: f32| (((c - lo) * scale) as usize).min(BINS - 1);
-    let (mid, lc, rc) = partition(items, |c| bin_of(c[axis]) <= split.bin);
+    // `bin(c) <= split.bin`, with bin(c) = min(floor((c - lo) * scale), BINS - 1) as in the
+    // binning, and split.bin < BINS - 1: a float comparison (NaN goes left, as in bin 0)
+    let next = (split.bin + 1) as f32;
+    let (mid, lc, rc) = partition(items, |c| !((c[axis] - lo) * scale >= next));
     if mid == 0 || mid == n {
         return median(items, axis);
     }
@@ -359,33 +361,29 @@ fn best_binned_split(items: &[Item], cb: &Aabb, parent_area: f32, axes: AxisChoi
             continue;
         }
         let (counts, boxes) = (&counts[axis], &boxes[axis]);
-        // sweep from the right, keeping the cost (half area times count) and the count right of
-        // each boundary
+        // the non-empty bins in order: only the boundaries after them are candidates (past an
+        // empty bin nothing changes), so small nodes sweep a few bins rather than all
+        let mut full = [0usize; BINS];
+        let mut m = 0;
+        for (b, &c) in counts.iter().enumerate() {
+            full[m] = b;
+            m += (c > 0) as usize;
+        }
+        // sweep from the right, keeping the cost (half area times count) right of each of them
         let mut right_cost = [0.0f32; BINS];
-        let mut right_count = [0u32; BINS];
-        let (mut acc, mut acc_n, mut acc_cost) = (Aabb::EMPTY, 0, 0.0);
-        for b in (1..BINS).rev() {
-            if counts[b] > 0 {
-                acc = acc.union(boxes[b]);
-                acc_n += counts[b];
-                acc_cost = acc.half_area() * acc_n as f32;
-            }
-            right_count[b] = acc_n;
-            right_cost[b] = acc_cost;
+        let (mut acc, mut acc_n) = (Aabb::EMPTY, 0);
+        for j in (1..m).rev() {
+            acc = acc.union(boxes[full[j]]);
+            acc_n += counts[full[j]];
+            right_cost[j] = acc.half_area() * acc_n as f32;
         }
         let (mut acc, mut acc_n) = (Aabb::EMPTY, 0);
-        for b in 0..BINS - 1 {
-            // past an empty bin nothing changes: the cost is that of the boundary before it
-            if counts[b] == 0 {
-                continue;
-            }
+        for j in 0..m.saturating_sub(1) {
+            let b = full[j];
             acc = acc.union(boxes[b]);
             acc_n += counts[b];
-            if right_count[b + 1] == 0 {
-                break;
-            }
             let cost = TRAVERSAL_COST
-                + 2.0 * (acc.half_area() * acc_n as f32 + right_cost[b + 1]) * inv_area;
+                + 2.0 * (acc.half_area() * acc_n as f32 + right_cost[j + 1]) * inv_area;
             if cost < best.cost {
                 best.axis = axis;
                 best.bin = b;

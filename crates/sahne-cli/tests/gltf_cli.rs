@@ -1,22 +1,14 @@
 //! `sahne render`, `check` and `turntable` on glTF models, end to end. The models come from
 //! `shared/gltf/` beside the repository; without it these tests print a notice and pass.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn sahne(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_sahne")).args(args).output().expect("run sahne")
 }
 
-fn samples() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/gltf");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        println!("skipped: no sample models at {}", dir.display());
-        None
-    }
-}
+use sahne_testkit::gltf_samples as samples;
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("sahne-gltf-cli-{}", std::process::id()));

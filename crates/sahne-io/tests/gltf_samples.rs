@@ -9,15 +9,7 @@ use sahne_io::gltf::{import_gltf, AlphaMode, Model};
 use sahne_io::DirResolver;
 use serde_json::Value;
 
-fn samples() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/gltf");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        println!("skipped: no sample models at {}", dir.display());
-        None
-    }
-}
+use sahne_testkit::gltf_samples as samples;
 
 /// Every `.gltf` and `.glb` file under the samples folder.
 fn model_files(dir: &Path) -> Vec<PathBuf> {

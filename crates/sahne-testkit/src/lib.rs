@@ -22,6 +22,18 @@ pub fn repo_root() -> PathBuf {
         .unwrap_or_else(|_| PathBuf::from("../.."))
 }
 
+/// The folder of real glTF sample models, `shared/gltf/` beside the repository, or `None` (with
+/// a notice on stdout, so that a test without it passes visibly skipped) where it is absent.
+pub fn gltf_samples() -> Option<PathBuf> {
+    let dir = repo_root().join("../shared/gltf");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        println!("skipped: no sample models at {}", dir.display());
+        None
+    }
+}
+
 /// Loads a scene file from disk with its assets, with the render settings adjusted by `adjust`.
 pub fn load_scene(
     path: &Path,

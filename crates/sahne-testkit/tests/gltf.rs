@@ -12,15 +12,7 @@ use sahne_scene::studio::{studio, StudioOptions};
 use sahne_scene::{build_with, Format, Models};
 use sahne_testkit::{check_golden, compare_rgb8, load_text, render_built, to_rgb8};
 
-fn samples() -> Option<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/gltf");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        println!("skipped: no sample models at {}", dir.display());
-        None
-    }
-}
+use sahne_testkit::gltf_samples as samples;
 
 /// Renders `model` (a path under the samples folder) in its studio at 96 x 96.
 fn studio_render(dir: &Path, model: &str, adjust: impl FnOnce(&mut StudioOptions)) -> Image {

@@ -291,7 +291,10 @@ fn choose_split(
     // `bin(c) <= split.bin`, with bin(c) = min(floor((c - lo) * scale), BINS - 1) as in the
     // binning, and split.bin < BINS - 1: a float comparison (NaN goes left, as in bin 0)
     let next = (split.bin + 1) as f32;
-    let (mid, lc, rc) = partition(items, |c| !((c[axis] - lo) * scale >= next));
+    let (mid, lc, rc) = partition(items, |c| {
+        let x = (c[axis] - lo) * scale;
+        x < next || x.is_nan()
+    });
     if mid == 0 || mid == n {
         return median(items, axis);
     }

@@ -87,7 +87,7 @@ impl Light {
 
     /// Sample `k` (of [`Light::sample_count`]) as seen from `p`. Area lights draw their jitter
     /// from `rng`; `None` when the sample brings no light to `p`.
-    #[inline]
+    #[inline(always)]
     pub fn sample(&self, p: Vec3, k: u32, rng: &mut Rng) -> Option<LightSample> {
         match *self {
             Light::Point { position, intensity, falloff } => {

@@ -76,6 +76,7 @@ impl Camera {
 
     /// The ray through film point `film` (continuous pixel coordinates); `lens` in [0, 1)^2
     /// picks the point on the lens when the aperture is open.
+    #[inline]
     pub fn generate_ray(&self, film: Vec2, lens: Vec2) -> Ray {
         let sx = (2.0 * film.x / self.width - 1.0) * self.half_width;
         let sy = (1.0 - 2.0 * film.y / self.height) * self.half_height;

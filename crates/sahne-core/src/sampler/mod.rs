@@ -24,6 +24,7 @@ pub struct Rng {
 
 impl Rng {
     /// The generator of sample `sample` of pixel `pixel` under `seed`.
+    #[inline]
     pub fn new(seed: u64, pixel: u64, sample: u64) -> Self {
         let key = mix64(seed ^ mix64(pixel.wrapping_add(0x9E37_79B9_7F4A_7C15) ^ mix64(sample)));
         let mut rng = Rng { state: 0, inc: (mix64(key ^ 0xDA3E_39CB_94B9_5BDB) << 1) | 1 };

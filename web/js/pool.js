@@ -5,7 +5,10 @@
 const IN_FLIGHT = 2;
 
 export class Pool {
-  constructor(count, url = new URL('./worker.js', import.meta.url)) {
+  /** `count` workers of `url`. With `module` (a compiled `WebAssembly.Module`, or a promise of
+   * one), the workers instantiate that module instead of fetching and compiling their own: it is
+   * compiled once, and its compiled code is shared by all of them. */
+  constructor(count, url = new URL('./worker.js', import.meta.url), { module } = {}) {
     this.workers = [];
     this.queue = [];
     this.pending = new Map(); // task id -> { task, worker, onDone }
@@ -14,6 +17,10 @@ export class Pool {
     this.seq = 0;
     this.onFatal = (msg) => console.error(msg);
     const ready = [];
+    if (module) {
+      url = new URL(url);
+      url.searchParams.set('wasm', 'posted');
+    }
     for (let i = 0; i < count; i++) {
       const w = new Worker(url, { type: 'module', name: `sahne-${i}` });
       const slot = { w, inflight: 0, index: i };
@@ -30,6 +37,8 @@ export class Pool {
       this.workers.push(slot);
     }
     this.ready = Promise.all(ready);
+    // without a module (it failed to compile), each worker fetches its own
+    if (module) Promise.resolve(module).catch(() => null).then((m) => this.broadcast({ type: 'wasm', module: m }));
   }
 
   get size() {

@@ -49,7 +49,15 @@ v = [0, 0, 1]
 samples = [2, 2]
 `;
 
-const ready = init().then(() => {
+const params = new URL(import.meta.url).searchParams;
+// `wasm=posted`: the pool posts the module, compiled once for all its workers, as the first
+// message (null: fetch it here after all)
+const posted = params.get('wasm') === 'posted'
+  ? new Promise((resolve) => {
+    self.addEventListener('message', (ev) => { if (ev.data.type === 'wasm') resolve(ev.data.module); });
+  })
+  : Promise.resolve(null);
+const ready = posted.then((module) => init(module ? { module_or_path: module } : undefined)).then(() => {
   try {
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let i = 0; i < 3; i++) r.renderTile(16, 16, 2, 0, 0, 16, 16, 0, 2);
@@ -136,6 +144,7 @@ async function loadModel(m) {
 }
 
 const handlers = {
+  wasm() {}, // taken before `ready`
   assets(m) { assets = m.files; },
   load(m) {
     try {

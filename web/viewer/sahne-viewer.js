@@ -34,8 +34,16 @@ canvas:active { cursor: grabbing; }
   color: #8a1c0c; border: 1px solid #e3a393; white-space: pre-wrap; }
 `;
 
+// The wasm module, compiled once as this script loads: the page and the workers of every viewer
+// instantiate it (they get it posted), so it is neither fetched nor compiled again, and the code
+// each function is compiled to is shared.
+const wasmUrl = new URL('../pkg/sahne_wasm_bg.wasm', import.meta.url);
+const wasmModule = WebAssembly.compileStreaming(fetch(wasmUrl))
+  // a server that does not send application/wasm
+  .catch(() => fetch(wasmUrl).then((r) => r.arrayBuffer()).then((b) => WebAssembly.compile(b)));
 // the page shows pixels with the wasm module's 8-bit sRGB thresholds, exactly as the CLI's PNG
-const thresholds = init().then(() => setThresholds(srgb8Thresholds()));
+const thresholds = wasmModule.then((module) => init({ module_or_path: module }))
+  .then(() => setThresholds(srgb8Thresholds()));
 
 let nextId = 0;
 let nextKey = 0;
@@ -86,7 +94,8 @@ export class SahneViewer extends HTMLElement {
 
   connectedCallback() {
     if (!this.pool) {
-      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)));
+      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)), undefined,
+        { module: wasmModule });
       this.pool.onFatal = (msg) => this.fail(msg);
       this.progressive = new Progressive(this.canvas, this.pool);
       this.progressive.onStatus = (f) => this.onStatus(f);

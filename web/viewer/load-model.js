@@ -82,10 +82,11 @@ function imageFiles(doc, bin, file, assets) {
   return out;
 }
 
-/** The relative URIs of a glTF document's buffers and images (not `data:` URIs or URLs). */
-export function externalUris(doc) {
+/** The relative URIs of a glTF document's buffers and images (not `data:` URIs or URLs), or
+ * of its buffers alone. */
+export function externalUris(doc, { images = true } = {}) {
   if (!doc || typeof doc !== 'object') return [];
-  const uris = [...(doc.buffers || []), ...(doc.images || [])]
+  const uris = [...(doc.buffers || []), ...(images ? doc.images || [] : [])]
     .map((x) => x && x.uri)
     .filter((u) => typeof u === 'string' && !u.startsWith('data:') && !u.includes('://'));
   return [...new Set(uris)];
@@ -100,7 +101,8 @@ const decode = (s) => {
 };
 
 /** Fetches the model at `src` (resolved against `base`) and its files. Resolves with
- * { url, file, bytes, assets: Map(path -> Uint8Array), images: Map(image index -> encoded
+ * { url, file, bytes, assets: Map(path -> Uint8Array), buffers: the assets that are buffers
+ * (all that an import without textures reads), images: Map(image index -> encoded
  * bytes that the workers decode with the browser's decoder), fetchMs }; a file that cannot be
  * fetched is left out, so the importer names it. Rejects when the model itself cannot be
  * fetched. */
@@ -129,5 +131,10 @@ export async function fetchModel(src, base, { signal } = {}) {
     }
   }));
   const images = doc ? imageFiles(doc, bin, file, assets) : new Map();
-  return { url, file, bytes, assets, images, fetchMs: performance.now() - t0 };
+  const buffers = new Map();
+  for (const uri of externalUris(doc, { images: false })) {
+    const path = joinPath(file, decode(uri));
+    if (assets.has(path)) buffers.set(path, assets.get(path));
+  }
+  return { url, file, bytes, assets, buffers, images, fetchMs: performance.now() - t0 };
 }

@@ -257,8 +257,10 @@ export class SahneViewer extends HTMLElement {
   async previewBuild(files) {
     const gen = this.buildGen;
     const id = `viewer-${++nextId}`;
+    // an import without textures reads no image file: only the buffers are sent (and copied
+    // into each worker's memory), not the 7 MB of a shoe's pictures
     const fields = { key: `${this.modelKey}-preview`, options: this.options(), untextured: true,
-      bytes: files.bytes, file: files.file, assets: files.assets };
+      bytes: files.bytes, file: files.file, assets: files.buffers };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
     if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
     this.timings.previewImportMs = reply.importMs;

@@ -58,6 +58,8 @@ const posted = params.get('wasm') === 'posted'
   })
   : Promise.resolve(null);
 const ready = posted.then((module) => init(module ? { module_or_path: module } : undefined)).then(() => {
+  // `warm-up=none`: the page warms the worker up itself (<sahne-viewer>, with a model)
+  if (params.get('warm-up') === 'none') return;
   try {
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let i = 0; i < 3; i++) r.renderTile(16, 16, 2, 0, 0, 16, 16, 0, 2);

@@ -16,6 +16,7 @@ import { add, length, orbit, scale, sub, viewFromArray, viewToArray } from '../j
 import { fetchModel } from './load-model.js';
 import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
+import { warmUpModel } from './warm-up.js';
 
 const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
 
@@ -94,11 +95,13 @@ export class SahneViewer extends HTMLElement {
 
   connectedCallback() {
     if (!this.pool) {
-      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)), undefined,
-        { module: wasmModule });
+      // the workers skip their own warm-up (a scene of spheres): warmUp() gives them a model
+      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)),
+        new URL('../js/worker.js?warm-up=none', import.meta.url), { module: wasmModule });
       this.pool.onFatal = (msg) => this.fail(msg);
       this.progressive = new Progressive(this.canvas, this.pool);
       this.progressive.onStatus = (f) => this.onStatus(f);
+      if (!this.hasAttribute('server')) this.warmUp();
     }
     if (this.getAttribute('src') && this.loadedSrc !== this.getAttribute('src')) this.load();
   }
@@ -194,6 +197,27 @@ export class SahneViewer extends HTMLElement {
 
   // ---- loading ----
 
+  /** While the model downloads, the workers import, build and render a small one of their own
+   * (warm-up.js): a wasm function is compiled on its first call and optimized once it is hot,
+   * so the import, the BVH build and the shading are ready by the time the real model comes.
+   * The tiles are only rendered while there is nothing else to do. */
+  warmUp() {
+    const id = `viewer-${++nextId}`;
+    const [w, h] = [64, 48];
+    const fields = { key: 'warm-up', bytes: warmUpModel(), file: 'warm-up.glb', untextured: true,
+      options: { width: w, height: h, samples: 1 } };
+    this.pool.loadModel(id, fields).then((reply) => {
+      if (!reply.ok || this.files || this.progressive.frame) return;
+      const tasks = [];
+      for (let y = 0; y < h; y += h / 2) {
+        for (let x = 0; x < w; x += w / 2) {
+          tasks.push({ id, view: null, terms: null, layer: 0, w, h, total: 1, x0: x, y0: y, x1: x + w / 2, y1: y + h / 2, s0: 0, s1: 1 });
+        }
+      }
+      this.pool.run(tasks, () => {});
+    });
+  }
+
   /** The render size: the element's size in device pixels (at most 2 per CSS pixel). */
   size() {
     const dpr = Math.min(window.devicePixelRatio || 1, MAX_DPR);
@@ -240,6 +264,7 @@ export class SahneViewer extends HTMLElement {
     }
     if (gen !== this.loadGen) return;
     this.bytesAt = performance.now();
+    this.pool.clear(); // the warm-up's tiles
     this.timings.fetchMs = files.fetchMs;
     this.files = files;
     this.modelKey = `model-${++nextKey}`;

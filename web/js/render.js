@@ -72,7 +72,7 @@ export class Progressive {
     const { width: w, height: h, samples: n } = spec;
     const f = {
       gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
-      samplesDone: 0, drawn: false, sawFull: false, state: 'rendering', error: null,
+      samplesDone: 0, drawn: false, deferred: [], state: 'rendering', error: null,
       acc: new Float32Array(w * h * 3), counts: new Uint32Array(w * h),
     };
     f.done = new Promise((resolve) => { f.resolve = resolve; });
@@ -174,11 +174,6 @@ export class Progressive {
     const p = f.preview;
     p.remaining--;
     p.workMs += reply.ms;
-    if (p.remaining === 0 && f.previewMs === null) {
-      f.previewMs = performance.now() - f.t0;
-      this.previewCost = p.workMs / (p.w * p.h);
-    }
-    if (f.sawFull) return; // the full image is already coming in
     const tw = t.x1 - t.x0, th = t.y1 - t.y0;
     const img = new ImageData(tw, th);
     const counts = new Uint32Array(tw * th).fill(1);
@@ -187,16 +182,31 @@ export class Progressive {
     if (pc.width !== p.w || pc.height !== p.h) {
       pc.width = p.w;
       pc.height = p.h;
+    } else if (this.previewOf !== f) {
+      pc.getContext('2d').clearRect(0, 0, p.w, p.h); // the last frame's preview
     }
+    this.previewOf = f;
     pc.getContext('2d').putImageData(img, t.x0, t.y0);
-    const sy = f.spec.height / p.h;
-    const y0 = Math.floor(t.y0 * sy), y1 = Math.ceil(t.y1 * sy);
+    // the whole preview, scaled at once: bands scaled one by one show seams between them
     this.ctx.imageSmoothingEnabled = true;
-    this.ctx.drawImage(pc, 0, t.y0, p.w, th, 0, y0, f.spec.width, y1 - y0);
+    this.ctx.drawImage(pc, 0, 0, p.w, p.h, 0, 0, f.spec.width, f.spec.height);
+    if (p.remaining === 0) {
+      f.previewMs = performance.now() - f.t0;
+      this.previewCost = p.workMs / (p.w * p.h);
+      // the full tiles that came before it go over it
+      for (const d of f.deferred) this.putTile(f, d);
+      f.deferred = [];
+    }
+  }
+
+  /** Shows tile `t` of the full image as it stands. */
+  putTile(f, t) {
+    const img = new ImageData(t.x1 - t.x0, t.y1 - t.y0);
+    encodeRect(f.acc, f.counts, f.spec.width, t.x0, t.y0, t.x1, t.y1, img.data);
+    this.ctx.putImageData(img, t.x0, t.y0);
   }
 
   onFull(f, t, data) {
-    f.sawFull = true;
     const w = f.spec.width;
     const n = t.s1 - t.s0;
     let k = 0;
@@ -209,10 +219,9 @@ export class Progressive {
         f.counts[i] += n;
       }
     }
-    const tw = t.x1 - t.x0, th = t.y1 - t.y0;
-    const img = new ImageData(tw, th);
-    encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, img.data);
-    this.ctx.putImageData(img, t.x0, t.y0);
+    // a preview band still to come would cover it: shown with the preview's last band
+    if (f.preview && f.previewMs === null) f.deferred.push(t);
+    else this.putTile(f, t);
     const pass = f.passes[t.pass];
     pass.remaining--;
     let done = 0;

@@ -64,7 +64,8 @@ export class Progressive {
     this.previewCost = 0; // worker milliseconds per preview pixel, from the last preview
   }
 
-  /** Starts rendering `spec` = { id, view, width, height, samples }; returns the frame, whose
+  /** Starts rendering `spec` = { id, view, width, height, samples; optional: terms, layer,
+   * preview (false: none), previewTerms (the preview's own terms) }; returns the frame, whose
    * `done` promise settles with true when complete, false when cancelled or failed. */
   start(spec) {
     this.cancel();
@@ -86,7 +87,7 @@ export class Progressive {
       for (let b = 0; b < bands; b++) {
         const y0 = Math.floor((b * ph) / bands), y1 = Math.floor(((b + 1) * ph) / bands);
         if (y1 > y0) {
-          tasks.push({ ...base, kind: 'preview', w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
+          tasks.push({ ...base, terms: spec.previewTerms || base.terms, kind: 'preview', w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
           f.preview.remaining++;
         }
       }

@@ -354,7 +354,12 @@ export class SahneViewer extends HTMLElement {
     }
     this.serverFrame = null;
     const [width, height] = this.size();
-    const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height, samples: this.samples });
+    // A model's first preview traces no shadow rays: the studio's three area lights take 34 of
+    // them at every hit, most of a preview's work. It only has to show the model soon; the
+    // picture that follows has them.
+    const previewTerms = this.bytesAt ? [0, 1, 0, 1, 1, 0] : undefined;
+    const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height,
+      samples: this.samples, previewTerms });
     f.fromBytes = this.bytesAt;
     this.dataset.state = 'rendering';
     f.done.then((ok) => {

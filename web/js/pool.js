@@ -23,7 +23,7 @@ export class Pool {
     }
     for (let i = 0; i < count; i++) {
       const w = new Worker(url, { type: 'module', name: `sahne-${i}` });
-      const slot = { w, inflight: 0, index: i };
+      const slot = { w, inflight: 0, loading: 0, index: i };
       ready.push(new Promise((resolve, reject) => {
         slot.ready = resolve;
         slot.fail = reject;
@@ -62,10 +62,13 @@ export class Pool {
   }
 
   /** Loads the studio scene `id` of a glTF model in every worker (see worker.js `model`):
-   * `fields` = { key, options, view, and with a new model file, bytes, file, assets }. */
-  loadModel(id, fields) {
+   * `fields` = { key, options, view, and with a new model file, bytes, file, assets }. Resolves
+   * once all agree, or with the first reply when `first`. A worker takes no tile while it
+   * imports a model, so the first to be done renders alone until the others are. */
+  loadModel(id, fields, { first = false } = {}) {
     return new Promise((resolve) => {
-      this.loads.set(id, { replies: [], resolve });
+      this.loads.set(id, { replies: [], resolve, first, model: true });
+      for (const s of this.workers) s.loading++;
       this.broadcast({ type: 'model', id, ...fields });
     });
   }
@@ -108,7 +111,7 @@ export class Pool {
 
   pump() {
     for (const s of this.workers) {
-      while (s.inflight < IN_FLIGHT && this.queue.length) {
+      while (s.inflight < IN_FLIGHT && this.queue.length && !s.loading) {
         const { t, onDone } = this.queue.shift();
         const task = ++this.seq;
         this.pending.set(task, { t, s, onDone });
@@ -126,6 +129,11 @@ export class Pool {
         const l = this.loads.get(m.id);
         if (!l) break;
         l.replies.push(m);
+        if (l.first && l.replies.length === 1) l.resolve(m);
+        if (l.model) {
+          slot.loading--;
+          this.pump();
+        }
         if (l.replies.length === this.workers.length) {
           this.loads.delete(m.id);
           l.resolve(l.replies.find((r) => !r.ok) || l.replies[0]);

@@ -286,7 +286,8 @@ export class SahneViewer extends HTMLElement {
     // into each worker's memory), not the 7 MB of a shoe's pictures
     const fields = { key: `${this.modelKey}-preview`, options: this.options(), untextured: true,
       bytes: files.bytes, file: files.file, assets: files.buffers };
-    const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
+    // the first worker to have it renders the preview (the others join when they are done)
+    const [reply] = await Promise.all([this.pool.loadModel(id, fields, { first: true }), thresholds]);
     if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
     this.timings.previewImportMs = reply.importMs;
     this.previewing = true;

@@ -49,6 +49,9 @@ v = [0, 0, 1]
 samples = [2, 2]
 `;
 
+// times for <sahne-viewer>'s trace, comparable with the page's: timeOrigin + now
+const clock = () => performance.timeOrigin + performance.now();
+const startup = { start: clock() };
 const params = new URL(import.meta.url).searchParams;
 // `wasm=posted`: the pool posts the module, compiled once for all its workers, as the first
 // message (null: fetch it here after all)
@@ -58,6 +61,7 @@ const posted = params.get('wasm') === 'posted'
   })
   : Promise.resolve(null);
 const ready = posted.then((module) => init(module ? { module_or_path: module } : undefined)).then(() => {
+  startup.wasm = clock();
   // `warm-up=none`: the page warms the worker up itself (<sahne-viewer>, with a model)
   if (params.get('warm-up') === 'none') return;
   try {
@@ -129,6 +133,7 @@ async function loadModel(m) {
       const images = m.untextured ? new Map() : await decodeImages(m.images);
       const mf = new ModelFile(m.bytes, m.file, m.assets, images, Boolean(m.untextured));
       model = { key: m.key, m: mf, importMs: performance.now() - t0 };
+      m.imported = clock();
     }
     if (!model || model.key !== m.key) throw new Error(`model ${m.key} is not imported in this worker`);
     const options = JSON.stringify(m.options || {});
@@ -137,9 +142,10 @@ async function loadModel(m) {
     const e = { r, view: null };
     renderers.set(m.id, e);
     if (m.view) useView(e, m.view);
+    const trace = { ...startup, taken: m.taken, imported: m.imported, built: clock() };
     postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
       samples: r.samples(), fileView: Array.from(r.fileView()), scene,
-      info: JSON.parse(model.m.info()), importMs: model.importMs });
+      info: JSON.parse(model.m.info()), importMs: model.importMs, trace });
   } catch (err) {
     postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
   }
@@ -165,6 +171,7 @@ const handlers = {
   // it (every worker imports its own copy, in parallel; the browser decodes its JPEG and PNG
   // images), then builds the studio for `options`. One at a time, in order.
   model(m) {
+    m.taken = clock();
     models = models.then(() => loadModel(m));
   },
   retain(m) {

@@ -2,7 +2,12 @@
 // Measures <sahne-viewer>'s first preview: a fresh page per run (headless chromium) shows the
 // model, and the element's `timings` are collected. Prints one JSON line with the median of
 // each timing: fetch_ms (the model's files), import_ms (in a worker), first_preview_ms (from the
-// files' arrival to a whole coarse preview on the canvas) and render_ms (the complete picture).
+// files' arrival to a whole coarse preview on the canvas) and render_ms (the complete picture),
+// and trace_ms: the median of each mark of the element's own trace (timings.trace, ms from the
+// files' arrival; in order): pool (its workers created), worker.start and worker.wasm (the
+// first worker to reply: its script running, its wasm instance made), posted (the preview's
+// import sent), worker.taken, worker.imported, worker.built (its studio and BVH), replied (on
+// the page), renderStart, firstBand (the first preview band drawn), preview (= first_preview_ms).
 // Usage: node web/tools/viewer-timing.mjs [--src viewer/models/.../x.gltf] [--width 480]
 //                                         [--height 360] [--runs 5]
 // Needs web/build.sh done (the optimized build, for numbers worth quoting).
@@ -45,8 +50,14 @@ const median = (k) => {
   const v = all.map((t) => t[k]).sort((a, b) => a - b);
   return Math.round(v[Math.floor(v.length / 2)]);
 };
+const marks = Object.keys(all[0].trace || {});
+const trace = marks.map((k) => {
+  const v = all.map((t) => (t.trace || {})[k]).filter(Number.isFinite).sort((a, b) => a - b);
+  return [k, Math.round(v[Math.floor(v.length / 2)])];
+}).sort((a, b) => a[1] - b[1]);
 console.log(JSON.stringify({
   src, width, height, runs, fetch_ms: median('fetchMs'), import_ms: median('importMs'),
   first_preview_ms: median('firstPreviewMs'), render_ms: median('renderMs'),
   first_preview_all_ms: all.map((t) => Math.round(t.firstPreviewMs)),
+  trace_ms: Object.fromEntries(trace),
 }));

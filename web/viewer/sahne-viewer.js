@@ -95,6 +95,7 @@ export class SahneViewer extends HTMLElement {
 
   connectedCallback() {
     if (!this.pool) {
+      this.poolAt = performance.now();
       // the workers skip their own warm-up (a scene of spheres): warmUp() gives them a model
       this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)),
         new URL('../js/worker.js?warm-up=none', import.meta.url), { module: wasmModule });
@@ -287,8 +288,12 @@ export class SahneViewer extends HTMLElement {
     const fields = { key: `${this.modelKey}-preview`, options: this.options(), untextured: true,
       bytes: files.bytes, file: files.file, assets: files.buffers };
     // the first worker to have it renders the preview (the others join when they are done)
+    this.trace = { posted: performance.now() };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields, { first: true }), thresholds]);
     if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
+    this.trace.replied = performance.now();
+    // the worker's times are timeOrigin + now
+    for (const [k, t] of Object.entries(reply.trace || {})) if (t) this.trace[`worker.${k}`] = t - performance.timeOrigin;
     this.timings.previewImportMs = reply.importMs;
     this.previewing = true;
     this.adopt(id, reply, { imported: true, reframe: true });
@@ -383,6 +388,9 @@ export class SahneViewer extends HTMLElement {
       // the first picture of a model: from its bytes' arrival to a whole coarse preview
       const at = f.previewMs !== null ? f.t0 + f.previewMs : f.t0 + f.firstFullMs;
       this.timings.firstPreviewMs = at - f.fromBytes;
+      // where that time went: ms from the bytes' arrival (see web/tools/viewer-timing.mjs)
+      const trace = { ...this.trace, pool: this.poolAt, renderStart: f.t0, firstBand: f.t0 + f.firstDrawMs, preview: at };
+      this.timings.trace = Object.fromEntries(Object.entries(trace).map(([k, t]) => [k, Math.round((t - f.fromBytes) * 10) / 10]));
       f.fromBytes = null;
       this.bytesAt = null;
       if (this.previewShown) this.previewShown();

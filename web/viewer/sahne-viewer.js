@@ -331,13 +331,15 @@ export class SahneViewer extends HTMLElement {
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
     if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
+    // the tiles first: the pickers change the page, and the next read of its layout (the
+    // render's size) would wait for a new one
+    this.render();
     if (imported) {
       const first = !this.model;
       this.model = reply.info;
       this.fillPickers();
       if (first) this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
     }
-    this.render();
   }
 
   fillPickers() {

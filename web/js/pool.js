@@ -41,6 +41,12 @@ export class Pool {
     if (module) Promise.resolve(module).catch(() => null).then((m) => this.broadcast({ type: 'wasm', module: m }));
   }
 
+  /** Ends the workers: nothing more is answered. */
+  terminate() {
+    for (const s of this.workers) s.w.terminate();
+    this.queue = [];
+  }
+
   get size() {
     return this.workers.length;
   }

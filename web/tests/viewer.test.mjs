@@ -190,6 +190,42 @@ export const tests = [
     },
   },
   {
+    name: 'taken off the page, the element ends its workers; moved, it keeps them; put back, it shows the model again',
+    async run(ctx) {
+      await withViewer(ctx, { src }, async (page) => {
+        const first = await viewerPicture(page);
+        const n = page.workers().length;
+        assert(n > 0, 'the viewer renders in workers');
+        // moved into another parent: disconnected and connected at once
+        await page.evaluate(() => {
+          const box = document.createElement('div');
+          document.body.append(box);
+          box.append(document.getElementById('v'));
+        });
+        await page.waitForTimeout(300);
+        assert(page.workers().length === n, `a move keeps the workers: ${page.workers().length} of ${n}`);
+        // removed while it renders (a new view): the workers end
+        await page.evaluate(() => {
+          const v = document.getElementById('v');
+          v.orbit = { azimuth: 60 };
+          v.remove();
+          window.removed = v;
+        });
+        const t0 = Date.now();
+        while (page.workers().length > 0 && Date.now() - t0 < 10_000) await page.waitForTimeout(50);
+        assert(page.workers().length === 0, `workers left after removal: ${page.workers().length}`);
+        // back on the page: new workers, the same picture
+        await page.evaluate(() => {
+          window.removed.dataset.state = 'changing';
+          document.body.append(window.removed);
+        });
+        const again = await viewerPicture(page);
+        assert(page.workers().length === n, `new workers: ${page.workers().length}`);
+        assert(changedIn(first, again, 0, 0, 160, 120, 2) === 0, 'the same picture as before');
+      });
+    },
+  },
+  {
     name: 'the server attribute renders on a real sahne serve (another origin) with the model\'s files',
     async run(ctx) {
       const srv = await ctx.sahneServe();

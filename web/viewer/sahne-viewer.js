@@ -105,10 +105,29 @@ export class SahneViewer extends HTMLElement {
       if (!this.hasAttribute('server')) this.warmUp();
     }
     if (this.getAttribute('src') && this.loadedSrc !== this.getAttribute('src')) this.load();
+    else if (this.progressive.frame && this.progressive.frame.state === 'cancelled') this.render(); // moved
   }
 
   disconnectedCallback() {
     if (this.progressive) this.progressive.cancel();
+    // taken off the page, not moved (which connects it again at once): its workers end
+    queueMicrotask(() => { if (!this.isConnected) this.stop(); });
+  }
+
+  /** Ends the workers and all that is under way; connected again, the element starts anew. */
+  stop() {
+    if (!this.pool) return;
+    this.loadGen++;
+    this.buildGen++;
+    this.serverGen++;
+    if (this.abort) this.abort.abort();
+    if (this.serverAbort) this.serverAbort.abort();
+    this.progressive.cancel();
+    this.pool.terminate();
+    this.pool = null;
+    this.loadedSrc = null;
+    this.sceneId = null;
+    this.doc = null;
   }
 
   attributeChangedCallback(name, old, value) {

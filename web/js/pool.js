@@ -5,7 +5,10 @@
 const IN_FLIGHT = 2;
 
 export class Pool {
-  constructor(count, url = new URL('./worker.js', import.meta.url)) {
+  /** `count` workers of `url`. With `module` (a compiled `WebAssembly.Module`, or a promise of
+   * one), the workers instantiate that module instead of fetching and compiling their own: it is
+   * compiled once, and its compiled code is shared by all of them. */
+  constructor(count, url = new URL('./worker.js', import.meta.url), { module } = {}) {
     this.workers = [];
     this.queue = [];
     this.pending = new Map(); // task id -> { task, worker, onDone }
@@ -14,9 +17,13 @@ export class Pool {
     this.seq = 0;
     this.onFatal = (msg) => console.error(msg);
     const ready = [];
+    if (module) {
+      url = new URL(url);
+      url.searchParams.set('wasm', 'posted');
+    }
     for (let i = 0; i < count; i++) {
       const w = new Worker(url, { type: 'module', name: `sahne-${i}` });
-      const slot = { w, inflight: 0, index: i };
+      const slot = { w, inflight: 0, loading: 0, index: i };
       ready.push(new Promise((resolve, reject) => {
         slot.ready = resolve;
         slot.fail = reject;
@@ -30,6 +37,14 @@ export class Pool {
       this.workers.push(slot);
     }
     this.ready = Promise.all(ready);
+    // without a module (it failed to compile), each worker fetches its own
+    if (module) Promise.resolve(module).catch(() => null).then((m) => this.broadcast({ type: 'wasm', module: m }));
+  }
+
+  /** Ends the workers: nothing more is answered. */
+  terminate() {
+    for (const s of this.workers) s.w.terminate();
+    this.queue = [];
   }
 
   get size() {
@@ -53,10 +68,13 @@ export class Pool {
   }
 
   /** Loads the studio scene `id` of a glTF model in every worker (see worker.js `model`):
-   * `fields` = { key, options, view, and with a new model file, bytes, file, assets }. */
-  loadModel(id, fields) {
+   * `fields` = { key, options, view, and with a new model file, bytes, file, assets }. Resolves
+   * once all agree, or with the first reply when `first`. A worker takes no tile while it
+   * imports a model, so the first to be done renders alone until the others are. */
+  loadModel(id, fields, { first = false } = {}) {
     return new Promise((resolve) => {
-      this.loads.set(id, { replies: [], resolve });
+      this.loads.set(id, { replies: [], resolve, first, model: true });
+      for (const s of this.workers) s.loading++;
       this.broadcast({ type: 'model', id, ...fields });
     });
   }
@@ -99,7 +117,7 @@ export class Pool {
 
   pump() {
     for (const s of this.workers) {
-      while (s.inflight < IN_FLIGHT && this.queue.length) {
+      while (s.inflight < IN_FLIGHT && this.queue.length && !s.loading) {
         const { t, onDone } = this.queue.shift();
         const task = ++this.seq;
         this.pending.set(task, { t, s, onDone });
@@ -117,6 +135,11 @@ export class Pool {
         const l = this.loads.get(m.id);
         if (!l) break;
         l.replies.push(m);
+        if (l.first && l.replies.length === 1) l.resolve(m);
+        if (l.model) {
+          slot.loading--;
+          this.pump();
+        }
         if (l.replies.length === this.workers.length) {
           this.loads.delete(m.id);
           l.resolve(l.replies.find((r) => !r.ok) || l.replies[0]);

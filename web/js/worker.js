@@ -49,7 +49,21 @@ v = [0, 0, 1]
 samples = [2, 2]
 `;
 
-const ready = init().then(() => {
+// times for <sahne-viewer>'s trace, comparable with the page's: timeOrigin + now
+const clock = () => performance.timeOrigin + performance.now();
+const startup = { start: clock() };
+const params = new URL(import.meta.url).searchParams;
+// `wasm=posted`: the pool posts the module, compiled once for all its workers, as the first
+// message (null: fetch it here after all)
+const posted = params.get('wasm') === 'posted'
+  ? new Promise((resolve) => {
+    self.addEventListener('message', (ev) => { if (ev.data.type === 'wasm') resolve(ev.data.module); });
+  })
+  : Promise.resolve(null);
+const ready = posted.then((module) => init(module ? { module_or_path: module } : undefined)).then(() => {
+  startup.wasm = clock();
+  // `warm-up=none`: the page warms the worker up itself (<sahne-viewer>, with a model)
+  if (params.get('warm-up') === 'none') return;
   try {
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let i = 0; i < 3; i++) r.renderTile(16, 16, 2, 0, 0, 16, 16, 0, 2);
@@ -119,6 +133,7 @@ async function loadModel(m) {
       const images = m.untextured ? new Map() : await decodeImages(m.images);
       const mf = new ModelFile(m.bytes, m.file, m.assets, images, Boolean(m.untextured));
       model = { key: m.key, m: mf, importMs: performance.now() - t0 };
+      m.imported = clock();
     }
     if (!model || model.key !== m.key) throw new Error(`model ${m.key} is not imported in this worker`);
     const options = JSON.stringify(m.options || {});
@@ -127,15 +142,17 @@ async function loadModel(m) {
     const e = { r, view: null };
     renderers.set(m.id, e);
     if (m.view) useView(e, m.view);
+    const trace = { ...startup, taken: m.taken, imported: m.imported, built: clock() };
     postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
       samples: r.samples(), fileView: Array.from(r.fileView()), scene,
-      info: JSON.parse(model.m.info()), importMs: model.importMs });
+      info: JSON.parse(model.m.info()), importMs: model.importMs, trace });
   } catch (err) {
     postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
   }
 }
 
 const handlers = {
+  wasm() {}, // taken before `ready`
   assets(m) { assets = m.files; },
   load(m) {
     try {
@@ -154,6 +171,7 @@ const handlers = {
   // it (every worker imports its own copy, in parallel; the browser decodes its JPEG and PNG
   // images), then builds the studio for `options`. One at a time, in order.
   model(m) {
+    m.taken = clock();
     models = models.then(() => loadModel(m));
   },
   retain(m) {

@@ -16,6 +16,7 @@ import { add, length, orbit, scale, sub, viewFromArray, viewToArray } from '../j
 import { fetchModel } from './load-model.js';
 import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
+import { warmUpModel } from './warm-up.js';
 
 const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
 
@@ -34,8 +35,16 @@ canvas:active { cursor: grabbing; }
   color: #8a1c0c; border: 1px solid #e3a393; white-space: pre-wrap; }
 `;
 
+// The wasm module, compiled once as this script loads: the page and the workers of every viewer
+// instantiate it (they get it posted), so it is neither fetched nor compiled again, and the code
+// each function is compiled to is shared.
+const wasmUrl = new URL('../pkg/sahne_wasm_bg.wasm', import.meta.url);
+const wasmModule = WebAssembly.compileStreaming(fetch(wasmUrl))
+  // a server that does not send application/wasm
+  .catch(() => fetch(wasmUrl).then((r) => r.arrayBuffer()).then((b) => WebAssembly.compile(b)));
 // the page shows pixels with the wasm module's 8-bit sRGB thresholds, exactly as the CLI's PNG
-const thresholds = init().then(() => setThresholds(srgb8Thresholds()));
+const thresholds = wasmModule.then((module) => init({ module_or_path: module }))
+  .then(() => setThresholds(srgb8Thresholds()));
 
 let nextId = 0;
 let nextKey = 0;
@@ -86,16 +95,39 @@ export class SahneViewer extends HTMLElement {
 
   connectedCallback() {
     if (!this.pool) {
-      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)));
+      this.poolAt = performance.now();
+      // the workers skip their own warm-up (a scene of spheres): warmUp() gives them a model
+      this.pool = new Pool(Math.max(1, Math.min(navigator.hardwareConcurrency || 2, 8)),
+        new URL('../js/worker.js?warm-up=none', import.meta.url), { module: wasmModule });
       this.pool.onFatal = (msg) => this.fail(msg);
       this.progressive = new Progressive(this.canvas, this.pool);
       this.progressive.onStatus = (f) => this.onStatus(f);
+      if (!this.hasAttribute('server')) this.warmUp();
     }
     if (this.getAttribute('src') && this.loadedSrc !== this.getAttribute('src')) this.load();
+    else if (this.progressive.frame && this.progressive.frame.state === 'cancelled') this.render(); // moved
   }
 
   disconnectedCallback() {
     if (this.progressive) this.progressive.cancel();
+    // taken off the page, not moved (which connects it again at once): its workers end
+    queueMicrotask(() => { if (!this.isConnected) this.stop(); });
+  }
+
+  /** Ends the workers and all that is under way; connected again, the element starts anew. */
+  stop() {
+    if (!this.pool) return;
+    this.loadGen++;
+    this.buildGen++;
+    this.serverGen++;
+    if (this.abort) this.abort.abort();
+    if (this.serverAbort) this.serverAbort.abort();
+    this.progressive.cancel();
+    this.pool.terminate();
+    this.pool = null;
+    this.loadedSrc = null;
+    this.sceneId = null;
+    this.doc = null;
   }
 
   attributeChangedCallback(name, old, value) {
@@ -185,6 +217,27 @@ export class SahneViewer extends HTMLElement {
 
   // ---- loading ----
 
+  /** While the model downloads, the workers import, build and render a small one of their own
+   * (warm-up.js): a wasm function is compiled on its first call and optimized once it is hot,
+   * so the import, the BVH build and the shading are ready by the time the real model comes.
+   * The tiles are only rendered while there is nothing else to do. */
+  warmUp() {
+    const id = `viewer-${++nextId}`;
+    const [w, h] = [64, 48];
+    const fields = { key: 'warm-up', bytes: warmUpModel(), file: 'warm-up.glb', untextured: true,
+      options: { width: w, height: h, samples: 1 } };
+    this.pool.loadModel(id, fields).then((reply) => {
+      if (!reply.ok || this.files || this.progressive.frame) return;
+      const tasks = [];
+      for (let y = 0; y < h; y += h / 2) {
+        for (let x = 0; x < w; x += w / 2) {
+          tasks.push({ id, view: null, terms: null, layer: 0, w, h, total: 1, x0: x, y0: y, x1: x + w / 2, y1: y + h / 2, s0: 0, s1: 1 });
+        }
+      }
+      this.pool.run(tasks, () => {});
+    });
+  }
+
   /** The render size: the element's size in device pixels (at most 2 per CSS pixel). */
   size() {
     const dpr = Math.min(window.devicePixelRatio || 1, MAX_DPR);
@@ -231,6 +284,7 @@ export class SahneViewer extends HTMLElement {
     }
     if (gen !== this.loadGen) return;
     this.bytesAt = performance.now();
+    this.pool.clear(); // the warm-up's tiles
     this.timings.fetchMs = files.fetchMs;
     this.files = files;
     this.modelKey = `model-${++nextKey}`;
@@ -248,10 +302,17 @@ export class SahneViewer extends HTMLElement {
   async previewBuild(files) {
     const gen = this.buildGen;
     const id = `viewer-${++nextId}`;
+    // an import without textures reads no image file: only the buffers are sent (and copied
+    // into each worker's memory), not the 7 MB of a shoe's pictures
     const fields = { key: `${this.modelKey}-preview`, options: this.options(), untextured: true,
-      bytes: files.bytes, file: files.file, assets: files.assets };
-    const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
+      bytes: files.bytes, file: files.file, assets: files.buffers };
+    // the first worker to have it renders the preview (the others join when they are done)
+    this.trace = { posted: performance.now() };
+    const [reply] = await Promise.all([this.pool.loadModel(id, fields, { first: true }), thresholds]);
     if (gen !== this.buildGen || this.fullBuilt || !reply.ok) return;
+    this.trace.replied = performance.now();
+    // the worker's times are timeOrigin + now
+    for (const [k, t] of Object.entries(reply.trace || {})) if (t) this.trace[`worker.${k}`] = t - performance.timeOrigin;
     this.timings.previewImportMs = reply.importMs;
     this.previewing = true;
     this.adopt(id, reply, { imported: true, reframe: true });
@@ -289,13 +350,15 @@ export class SahneViewer extends HTMLElement {
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
     if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
+    // the tiles first: the pickers change the page, and the next read of its layout (the
+    // render's size) would wait for a new one
+    this.render();
     if (imported) {
       const first = !this.model;
       this.model = reply.info;
       this.fillPickers();
       if (first) this.dispatchEvent(new CustomEvent('ready', { detail: { ...reply.info, timings: { ...this.timings } } }));
     }
-    this.render();
   }
 
   fillPickers() {
@@ -318,7 +381,12 @@ export class SahneViewer extends HTMLElement {
     }
     this.serverFrame = null;
     const [width, height] = this.size();
-    const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height, samples: this.samples });
+    // A model's first preview traces no shadow rays: the studio's three area lights take 34 of
+    // them at every hit, most of a preview's work. It only has to show the model soon; the
+    // picture that follows has them.
+    const previewTerms = this.bytesAt ? [0, 1, 0, 1, 1, 0] : undefined;
+    const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height,
+      samples: this.samples, previewTerms });
     f.fromBytes = this.bytesAt;
     this.dataset.state = 'rendering';
     f.done.then((ok) => {
@@ -341,6 +409,9 @@ export class SahneViewer extends HTMLElement {
       // the first picture of a model: from its bytes' arrival to a whole coarse preview
       const at = f.previewMs !== null ? f.t0 + f.previewMs : f.t0 + f.firstFullMs;
       this.timings.firstPreviewMs = at - f.fromBytes;
+      // where that time went: ms from the bytes' arrival (see web/tools/viewer-timing.mjs)
+      const trace = { ...this.trace, pool: this.poolAt, renderStart: f.t0, firstBand: f.t0 + f.firstDrawMs, preview: at };
+      this.timings.trace = Object.fromEntries(Object.entries(trace).map(([k, t]) => [k, Math.round((t - f.fromBytes) * 10) / 10]));
       f.fromBytes = null;
       this.bytesAt = null;
       if (this.previewShown) this.previewShown();

@@ -2,7 +2,17 @@
 // loaded into every worker; tiles are handed out from one queue, a few in flight per worker, so
 // no worker waits for a message round trip between tiles.
 
+// Each worker has at least IN_FLIGHT tiles, and more (up to MAX_IN_FLIGHT) while the tiles it
+// holds come to less than AHEAD_MS of work by the pool's recent cost per pixel sample. The main
+// thread of a busy page (canvas commits, layout) can take several milliseconds to read a reply;
+// a worker holding only the next tile then waits. Tiles of a cancelled frame are still rendered,
+// so the lead is kept short: an edit's preview waits at most about AHEAD_MS behind them.
 const IN_FLIGHT = 2;
+const MAX_IN_FLIGHT = 16;
+const AHEAD_MS = 20;
+
+/** A tile's work in pixel samples. */
+const workOf = (t) => (t.x1 - t.x0) * (t.y1 - t.y0) * (t.s1 - t.s0);
 
 export class Pool {
   constructor(count, url = new URL('./worker.js', import.meta.url)) {
@@ -12,11 +22,12 @@ export class Pool {
     this.loads = new Map(); // scene id -> { replies, resolve }
     this.picks = new Map();
     this.seq = 0;
+    this.msPerWork = 0; // worker milliseconds per pixel sample, a running mean of the replies
     this.onFatal = (msg) => console.error(msg);
     const ready = [];
     for (let i = 0; i < count; i++) {
       const w = new Worker(url, { type: 'module', name: `sahne-${i}` });
-      const slot = { w, inflight: 0, index: i };
+      const slot = { w, inflight: 0, ahead: 0, index: i };
       ready.push(new Promise((resolve, reject) => {
         slot.ready = resolve;
         slot.fail = reject;
@@ -97,15 +108,28 @@ export class Pool {
     this.queue = [];
   }
 
+  /** May worker `s` take one more tile? */
+  wants(s) {
+    if (s.inflight >= MAX_IN_FLIGHT) return false;
+    return s.inflight < IN_FLIGHT || (this.msPerWork > 0 && s.ahead * this.msPerWork < AHEAD_MS);
+  }
+
   pump() {
-    for (const s of this.workers) {
-      while (s.inflight < IN_FLIGHT && this.queue.length) {
-        const { t, onDone } = this.queue.shift();
-        const task = ++this.seq;
-        this.pending.set(task, { t, s, onDone });
-        s.inflight++;
-        s.w.postMessage({ type: 'tile', task, ...t });
+    // one tile at a time to the worker with the least work ahead, so that all of them run dry
+    // at about the same time at the end of a frame
+    while (this.queue.length) {
+      let s = null;
+      for (const x of this.workers) {
+        if (this.wants(x) && (!s || x.ahead < s.ahead)) s = x;
       }
+      if (!s) break;
+      const { t, onDone } = this.queue.shift();
+      const task = ++this.seq;
+      const work = workOf(t);
+      this.pending.set(task, { t, s, onDone, work });
+      s.inflight++;
+      s.ahead += work;
+      s.w.postMessage({ type: 'tile', task, ...t });
     }
   }
 
@@ -133,6 +157,13 @@ export class Pool {
         const p = this.pending.get(m.task);
         this.pending.delete(m.task);
         slot.inflight--;
+        if (p) {
+          slot.ahead -= p.work;
+          if (p.work > 0 && m.ms > 0) {
+            const c = m.ms / p.work;
+            this.msPerWork = this.msPerWork ? 0.8 * this.msPerWork + 0.2 * c : c;
+          }
+        }
         this.pump();
         if (p) p.onDone(p.t, m);
         break;

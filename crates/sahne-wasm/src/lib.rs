@@ -479,6 +479,15 @@ pub fn scene_to_json(text: &str, format: &str) -> Result<String, JsError> {
     convert::to_json_value(text, syn).map(|v| v.to_string()).map_err(|e| JsError::new(&e))
 }
 
+/// The 8-bit sRGB RGBA pixels (alpha 255) of linear `sums` (3 floats a pixel, as `renderTile`
+/// returns them) of `samples` samples each: every sum divided by `samples`, then encoded as the
+/// CLI's PNG is (`Film::image`, `Rgb::to_srgb8`). A worker encodes a pass's first tiles with it,
+/// so the page's main thread only copies bytes.
+#[wasm_bindgen(js_name = srgb8Rgba)]
+pub fn srgb8_rgba(sums: &[f32], samples: u32) -> Vec<u8> {
+    srgb::rgba(sums, samples)
+}
+
 /// `t[v]` (v = 0..=255): the smallest linear value that 8-bit sRGB encodes to at least `v`, as
 /// `Rgb::to_srgb8` does; the page encodes its accumulated pixels with it.
 #[wasm_bindgen(js_name = srgb8Thresholds)]

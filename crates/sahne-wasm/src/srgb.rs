@@ -29,9 +29,34 @@ pub fn thresholds() -> Vec<f32> {
     t
 }
 
+/// RGBA8 of 3 sums a pixel over `samples` samples, as `Film::image` and `Rgb::to_srgb8` make it.
+pub fn rgba(sums: &[f32], samples: u32) -> Vec<u8> {
+    let n = samples.max(1) as f32;
+    let mut out = Vec::with_capacity(sums.len() / 3 * 4);
+    for c in sums.chunks_exact(3) {
+        let [r, g, b] = (Rgb::new(c[0], c[1], c[2]) / n).to_srgb8();
+        out.extend_from_slice(&[r, g, b, 255]);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn rgba_is_the_film_image_encoded() {
+        use sahne_core::film::{Film, Tile};
+        let sums: Vec<Rgb> = (0..24)
+            .map(|i| Rgb::new(i as f32 * 0.07, 1.5 - i as f32 * 0.05, (i * i) as f32 * 0.003))
+            .collect();
+        let flat: Vec<f32> = sums.iter().flat_map(|c| c.to_array()).collect();
+        for samples in [1, 3, 16] {
+            let mut film = Film::new(6, 4);
+            film.add_tile(&Tile { x0: 0, y0: 0, x1: 6, y1: 4 }, &sums, samples);
+            assert_eq!(rgba(&flat, samples), film.image().to_srgb8_rgba(), "{samples}");
+        }
+    }
 
     #[test]
     fn thresholds_reproduce_to_srgb8() {

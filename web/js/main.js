@@ -291,7 +291,17 @@ app.on('change', (c) => {
   if (c.loaded) { lesson.reset(); showLayers(); }
   controls.draw();
 });
-app.on('frame', (f) => { showStatus(f); controls.draw(); showLayers(); });
+// the overlay depends on the view, the scene and the canvas size, not on the tiles coming in:
+// redrawn when a frame starts, changes size or ends, not at every status update (a canvas
+// redrawn at every animation frame costs the page's main thread and the compositor)
+let overlayKey = null;
+app.on('frame', (f) => {
+  showStatus(f);
+  const key = [f, f && f.state, canvas.width, canvas.height];
+  if (!overlayKey || key.some((k, i) => k !== overlayKey[i])) controls.draw();
+  overlayKey = key;
+  showLayers();
+});
 app.on('error', (text) => {
   $('error').hidden = text === null;
   $('error-text').textContent = text || '';

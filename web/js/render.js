@@ -5,8 +5,18 @@
 
 import { encodeRect } from './srgb.js';
 
-const TILE_FIRST = 32;
-const TILE_MORE = 64;
+// Tiles are 64 pixels square; the first full pass of a scene whose last preview says a tile
+// that size takes longer than SMALL_TILE_MS comes in tiles of 32, so that it still fills in
+// steadily. (Each tile costs the page's main thread a message and a copy; small tiles in a
+// light scene cost more than they show.)
+const TILE_SMALL = 32;
+const TILE = 64;
+const SMALL_TILE_MS = 16;
+
+// While a pass comes in, its tiles reach the canvas at most every DRAW_MS (and when the pass
+// completes, at once): every change of the canvas costs the page a frame (the main thread's
+// commit, the compositor), which on a busy machine takes the CPU from the workers.
+const DRAW_MS = 50;
 
 /** The preview's divisor: about 160 pixels across, between 1 (no preview) and 8. */
 export function previewLevel(width) {
@@ -62,6 +72,10 @@ export class Progressive {
     this.onStatus = () => {};
     this.previewCanvas = document.createElement('canvas');
     this.previewCost = 0; // worker milliseconds per preview pixel, from the last preview
+    this.drawMs = DRAW_MS;
+    this.lastPaint = 0;
+    this.paintTimer = null;
+    this.paintFrame = null;
   }
 
   /** Starts rendering `spec` = { id, view, width, height, samples }; returns the frame, whose
@@ -74,6 +88,7 @@ export class Progressive {
       gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
       samplesDone: 0, drawn: false, sawFull: false, state: 'rendering', error: null,
       acc: new Float32Array(w * h * 3), counts: new Uint32Array(w * h),
+      image: null, dirty: [], // the picture's RGBA8, and its tiles not on the canvas yet
     };
     f.done = new Promise((resolve) => { f.resolve = resolve; });
     const tasks = [];
@@ -92,11 +107,12 @@ export class Progressive {
       }
     }
     f.passes = passRanges(n).map(([s0, s1], p) => {
-      const tiles = tilesByDistance(w, h, p === 0 ? TILE_FIRST : TILE_MORE);
+      const small = p === 0 && this.previewCost * TILE * TILE > SMALL_TILE_MS;
+      const tiles = tilesByDistance(w, h, small ? TILE_SMALL : TILE);
       for (const [x0, y0, x1, y1] of tiles) {
         tasks.push({ ...base, kind: 'full', pass: p, w, h, total: n, x0, y0, x1, y1, s0, s1 });
       }
-      return { s0, s1, remaining: tiles.length };
+      return { s0, s1, remaining: tiles.length, waiting: [] };
     });
     this.frame = f;
     this.canvas.dataset.state = 'rendering';
@@ -108,6 +124,7 @@ export class Progressive {
 
   cancel() {
     const f = this.frame;
+    this.flush();
     if (f && f.state === 'rendering') {
       f.state = 'cancelled';
       this.pool.clear();
@@ -118,6 +135,7 @@ export class Progressive {
   /** After a failed frame (a scene that did not load): the previous picture stands. */
   revert() {
     const f = this.frame;
+    this.flush();
     if (f && f.state === 'rendering') {
       f.state = 'failed';
       this.pool.clear();
@@ -155,10 +173,11 @@ export class Progressive {
     const m0 = performance.now();
     f.rays += reply.rays;
     this.ensureSize(f.spec.width, f.spec.height);
+    const before = [f.drawn, f.previewMs, f.samplesDone];
     if (!f.drawn) f.firstDrawMs = performance.now() - f.t0;
     f.drawn = true;
     if (t.kind === 'preview') this.onPreview(f, t, reply.data, reply);
-    else this.onFull(f, t, reply.data);
+    else this.onFull(f, t, reply.data, reply.rgba);
     f.mainMs += performance.now() - m0;
     if (f.passes.every((p) => p.remaining === 0)) {
       f.state = 'done';
@@ -166,8 +185,11 @@ export class Progressive {
       this.last = f;
       this.canvas.dataset.state = 'done';
       f.resolve(true);
+      this.status();
+    } else {
+      // the first picture, a whole preview and a whole pass are shown at once, other tiles later
+      this.status(!before[0] || (before[1] === null && f.previewMs !== null) || before[2] !== f.samplesDone);
     }
-    this.status();
   }
 
   onPreview(f, t, data, reply) {
@@ -180,9 +202,13 @@ export class Progressive {
     }
     if (f.sawFull) return; // the full image is already coming in
     const tw = t.x1 - t.x0, th = t.y1 - t.y0;
-    const img = new ImageData(tw, th);
-    const counts = new Uint32Array(tw * th).fill(1);
-    encodeRect(data, counts, tw, 0, 0, tw, th, img.data);
+    let img;
+    if (reply.rgba) {
+      img = new ImageData(new Uint8ClampedArray(reply.rgba.buffer), tw, th);
+    } else {
+      img = new ImageData(tw, th);
+      encodeRect(data, new Uint32Array(tw * th).fill(1), tw, 0, 0, tw, th, img.data);
+    }
     const pc = this.previewCanvas;
     if (pc.width !== p.w || pc.height !== p.h) {
       pc.width = p.w;
@@ -195,44 +221,93 @@ export class Progressive {
     this.ctx.drawImage(pc, 0, t.y0, p.w, th, 0, y0, f.spec.width, y1 - y0);
   }
 
-  onFull(f, t, data) {
+  onFull(f, t, data, rgba) {
     f.sawFull = true;
-    const w = f.spec.width;
-    const n = t.s1 - t.s0;
-    let k = 0;
-    for (let y = t.y0; y < t.y1; y++) {
-      for (let x = t.x0; x < t.x1; x++) {
-        const i = y * w + x;
-        f.acc[3 * i] += data[k++];
-        f.acc[3 * i + 1] += data[k++];
-        f.acc[3 * i + 2] += data[k++];
-        f.counts[i] += n;
-      }
+    // each pixel adds up its passes in order, so that the picture is the same every time: a
+    // tile of a pass that comes in before the pass before it is complete waits for it
+    const before = f.passes[t.pass - 1];
+    if (before && before.remaining > 0) {
+      f.passes[t.pass].waiting.push([t, data, rgba]);
+      return;
     }
-    const tw = t.x1 - t.x0, th = t.y1 - t.y0;
-    const img = new ImageData(tw, th);
-    encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, img.data);
-    this.ctx.putImageData(img, t.x0, t.y0);
-    const pass = f.passes[t.pass];
-    pass.remaining--;
+    this.addTile(f, t, data, rgba);
+    for (let p = t.pass; p + 1 < f.passes.length && f.passes[p].remaining === 0; p++) {
+      const next = f.passes[p + 1];
+      for (const [u, d, c] of next.waiting.splice(0)) this.addTile(f, u, d, c);
+    }
     let done = 0;
     for (const p of f.passes) {
       if (p.remaining) break;
       done = p.s1;
     }
     if (done !== f.samplesDone) {
+      // a pass is complete: the canvas shows it as data-samples says
+      this.flush();
       f.samplesDone = done;
       if (f.firstFullMs === null) f.firstFullMs = performance.now() - f.t0;
       this.canvas.dataset.samples = String(done);
     }
   }
 
-  status() {
-    if (this.statusQueued) return;
-    this.statusQueued = true;
-    requestAnimationFrame(() => {
-      this.statusQueued = false;
-      this.onStatus(this.frame);
-    });
+  /** Adds a tile of full-resolution samples to the picture. */
+  addTile(f, t, data, rgba) {
+    const w = f.spec.width;
+    const n = t.s1 - t.s0;
+    const tw = t.x1 - t.x0;
+    if (!f.image) f.image = new ImageData(w, f.spec.height);
+    if (rgba && t.s0 === 0) {
+      // the pixels' first samples (acc and counts are still 0): copies, row by row
+      const px = f.image.data;
+      for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
+        const i = y * w + t.x0;
+        f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
+        f.counts.fill(n, i, i + tw);
+        px.set(rgba.subarray(4 * k, 4 * (k + tw)), 4 * i);
+      }
+    } else {
+      let k = 0;
+      for (let y = t.y0; y < t.y1; y++) {
+        for (let x = t.x0; x < t.x1; x++) {
+          const i = y * w + x;
+          f.acc[3 * i] += data[k++];
+          f.acc[3 * i + 1] += data[k++];
+          f.acc[3 * i + 2] += data[k++];
+          f.counts[i] += n;
+        }
+      }
+      encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
+    }
+    f.dirty.push(t);
+    f.passes[t.pass].remaining--;
+  }
+
+  /** Puts the current frame's tiles that came in since the last time on the canvas. */
+  flush() {
+    const f = this.frame;
+    if (!f || !f.dirty || !f.dirty.length) return;
+    for (const t of f.dirty) this.ctx.putImageData(f.image, 0, 0, t.x0, t.y0, t.x1 - t.x0, t.y1 - t.y0);
+    f.dirty = [];
+  }
+
+  /** Shows the new tiles and the status at the next animation frame; with `soon` false (a
+   * tile came in), not before `drawMs` after the last time. */
+  status(soon = true) {
+    if (this.paintFrame !== null) return;
+    if (this.paintTimer !== null) {
+      if (!soon) return;
+      clearTimeout(this.paintTimer);
+      this.paintTimer = null;
+    }
+    const paint = () => {
+      this.paintTimer = null;
+      this.paintFrame = requestAnimationFrame(() => {
+        this.paintFrame = null;
+        this.lastPaint = performance.now();
+        this.flush();
+        this.onStatus(this.frame);
+      });
+    };
+    const wait = soon ? 0 : this.lastPaint + this.drawMs - performance.now();
+    if (wait > 0) this.paintTimer = setTimeout(paint, wait); else paint();
   }
 }

@@ -34,11 +34,13 @@ export function encode(c) {
 
 /**
  * Writes the RGBA8 pixels of the rectangle `[x0, x1) x [y0, y1)` of an image `width` wide
- * (sums: 3 floats per pixel, counts: 1 per pixel) into `out` (tile row order).
+ * (sums: 3 floats per pixel, counts: 1 per pixel) into `out`: in tile row order, or with
+ * `outWidth` into an image that wide, at the same place.
  */
-export function encodeRect(sums, counts, width, x0, y0, x1, y1, out) {
+export function encodeRect(sums, counts, width, x0, y0, x1, y1, out, outWidth = 0) {
   let o = 0;
   for (let y = y0; y < y1; y++) {
+    if (outWidth) o = 4 * (y * outWidth + x0);
     for (let x = x0; x < x1; x++) {
       const i = y * width + x;
       const n = counts[i];

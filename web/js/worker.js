@@ -2,7 +2,7 @@
 // Replies to every message that asks for one, errors included (an async exception in a module
 // worker would otherwise vanish).
 
-import init, { Renderer, ModelFile } from '../pkg/sahne_wasm.js';
+import init, { Renderer, ModelFile, srgb8Rgba } from '../pkg/sahne_wasm.js';
 
 // A tiny scene rendered once at start-up: the engine compiles the renderer's hot code then,
 // not during the first real preview.
@@ -169,8 +169,11 @@ const handlers = {
       useLayer(e, m.layer);
       const t0 = performance.now();
       const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
-      postMessage({ type: 'tile', task: m.task, data, rays: e.r.lastRays(), ms: performance.now() - t0 },
-        [data.buffer]);
+      // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
+      // the page's main thread only copies it to the canvas
+      const rgba = m.s0 === 0 ? srgb8Rgba(data, m.s1 - m.s0) : null;
+      postMessage({ type: 'tile', task: m.task, data, rgba, rays: e.r.lastRays(), ms: performance.now() - t0 },
+        rgba ? [data.buffer, rgba.buffer] : [data.buffer]);
     } catch (err) {
       postMessage({ type: 'tile', task: m.task, error: String(err && err.message || err) });
     }

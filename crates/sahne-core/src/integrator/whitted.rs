@@ -197,7 +197,7 @@ impl Whitted {
                     let r = 2.0 * ndl * n - ls.wi;
                     let rv = r.dot(v);
                     if rv > 0.0 {
-                        local += tint * (m.specular * rv.powf(m.shininess));
+                        local += tint * (m.specular * crate::math::powf(rv, m.shininess));
                     }
                 }
                 let unshadowed = ls.li * local;

@@ -11,7 +11,7 @@ import { encodeRect } from './srgb.js';
 // light scene cost more than they show.)
 const TILE_SMALL = 32;
 const TILE = 64;
-const SMALL_TILE_MS = 16;
+const SMALL_TILE_MS = 50;
 
 // While a pass comes in, its tiles reach the canvas at most every DRAW_MS (and when the pass
 // completes, at once): every change of the canvas costs the page a frame (the main thread's

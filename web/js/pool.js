@@ -6,9 +6,10 @@
 // holds come to less than AHEAD_MS of work by the pool's recent cost per pixel sample. The main
 // thread of a busy page (canvas commits, layout) can take several milliseconds to read a reply;
 // a worker holding only the next tile then waits. Tiles of a cancelled frame are still rendered,
-// so the lead is kept short: an edit's preview waits at most about AHEAD_MS behind them.
+// so the lead is kept short: an edit's preview waits about AHEAD_MS behind them, and at most
+// MAX_IN_FLIGHT tiles (the cost per pixel may be a lighter scene's, just after a switch).
 const IN_FLIGHT = 2;
-const MAX_IN_FLIGHT = 16;
+const MAX_IN_FLIGHT = 8;
 const AHEAD_MS = 20;
 
 /** A tile's work in pixel samples. */

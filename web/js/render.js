@@ -87,8 +87,9 @@ export class Progressive {
     const f = {
       gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
       samplesDone: 0, drawn: false, sawFull: false, state: 'rendering', error: null,
-      acc: new Float32Array(w * h * 3), counts: new Uint32Array(w * h),
-      image: null, dirty: [], // the picture's RGBA8, and its tiles not on the canvas yet
+      // the pixels' sums and sample counts (made when a tile needs them), the later passes'
+      // RGBA8, and the tiles not on the canvas yet
+      acc: null, counts: null, image: null, dirty: [],
     };
     f.done = new Promise((resolve) => { f.resolve = resolve; });
     const tasks = [];
@@ -251,41 +252,50 @@ export class Progressive {
 
   /** Adds a tile of full-resolution samples to the picture. */
   addTile(f, t, data, rgba) {
-    const w = f.spec.width;
+    const w = f.spec.width, h = f.spec.height;
     const n = t.s1 - t.s0;
     const tw = t.x1 - t.x0;
-    if (!f.image) f.image = new ImageData(w, f.spec.height);
+    f.passes[t.pass].remaining--;
     if (rgba && t.s0 === 0) {
-      // the pixels' first samples (acc and counts are still 0): copies, row by row
-      const px = f.image.data;
-      for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
-        const i = y * w + t.x0;
-        f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
-        f.counts.fill(n, i, i + tw);
-        px.set(rgba.subarray(4 * k, 4 * (k + tw)), 4 * i);
-      }
-    } else {
-      let k = 0;
-      for (let y = t.y0; y < t.y1; y++) {
-        for (let x = t.x0; x < t.x1; x++) {
-          const i = y * w + x;
-          f.acc[3 * i] += data[k++];
-          f.acc[3 * i + 1] += data[k++];
-          f.acc[3 * i + 2] += data[k++];
-          f.counts[i] += n;
+      // the pixels' first samples: the worker's pixels go to the canvas as they are, and the
+      // sums are kept only if more passes follow
+      if (f.passes.length > 1) {
+        f.acc ||= new Float32Array(w * h * 3);
+        f.counts ||= new Uint32Array(w * h);
+        for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
+          const i = y * w + t.x0;
+          f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
+          f.counts.fill(n, i, i + tw);
         }
       }
-      encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
+      f.dirty.push({ t, img: new ImageData(new Uint8ClampedArray(rgba.buffer), tw, t.y1 - t.y0) });
+      return;
     }
-    f.dirty.push(t);
-    f.passes[t.pass].remaining--;
+    f.acc ||= new Float32Array(w * h * 3);
+    f.counts ||= new Uint32Array(w * h);
+    f.image ||= new ImageData(w, h);
+    let k = 0;
+    for (let y = t.y0; y < t.y1; y++) {
+      for (let x = t.x0; x < t.x1; x++) {
+        const i = y * w + x;
+        f.acc[3 * i] += data[k++];
+        f.acc[3 * i + 1] += data[k++];
+        f.acc[3 * i + 2] += data[k++];
+        f.counts[i] += n;
+      }
+    }
+    encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
+    f.dirty.push({ t, img: null });
   }
 
   /** Puts the current frame's tiles that came in since the last time on the canvas. */
   flush() {
     const f = this.frame;
     if (!f || !f.dirty || !f.dirty.length) return;
-    for (const t of f.dirty) this.ctx.putImageData(f.image, 0, 0, t.x0, t.y0, t.x1 - t.x0, t.y1 - t.y0);
+    for (const { t, img } of f.dirty) {
+      if (img) this.ctx.putImageData(img, t.x0, t.y0);
+      else this.ctx.putImageData(f.image, 0, 0, t.x0, t.y0, t.x1 - t.x0, t.y1 - t.y0);
+    }
     f.dirty = [];
   }
 

@@ -5,8 +5,18 @@
 
 import { encodeRect } from './srgb.js';
 
-const TILE_FIRST = 32;
-const TILE_MORE = 64;
+// Tiles are 64 pixels square; the first full pass of a scene whose last preview says a tile
+// that size takes longer than SMALL_TILE_MS comes in tiles of 32, so that it still fills in
+// steadily. (Each tile costs the page's main thread a message and a copy; small tiles in a
+// light scene cost more than they show.)
+const TILE_SMALL = 32;
+const TILE = 64;
+const SMALL_TILE_MS = 50;
+
+// While a pass comes in, its tiles reach the canvas at most every DRAW_MS (and when the pass
+// completes, at once): every change of the canvas costs the page a frame (the main thread's
+// commit, the compositor), which on a busy machine takes the CPU from the workers.
+const DRAW_MS = 100;
 
 /** The preview's divisor: about 160 pixels across, between 1 (no preview) and 8. */
 export function previewLevel(width) {
@@ -62,6 +72,10 @@ export class Progressive {
     this.onStatus = () => {};
     this.previewCanvas = document.createElement('canvas');
     this.previewCost = 0; // worker milliseconds per preview pixel, from the last preview
+    this.drawMs = DRAW_MS;
+    this.lastPaint = 0;
+    this.paintTimer = null;
+    this.paintFrame = null;
   }
 
   /** Starts rendering `spec` = { id, view, width, height, samples; optional: terms, layer,
@@ -73,8 +87,10 @@ export class Progressive {
     const { width: w, height: h, samples: n } = spec;
     const f = {
       gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
-      samplesDone: 0, drawn: false, deferred: [], state: 'rendering', error: null,
-      acc: new Float32Array(w * h * 3), counts: new Uint32Array(w * h),
+      samplesDone: 0, drawn: false, sawFull: false, state: 'rendering', error: null,
+      // the pixels' sums and sample counts (made when a tile needs them), the later passes'
+      // RGBA8, and the tiles not on the canvas yet
+      acc: null, counts: null, image: null, dirty: [],
     };
     f.done = new Promise((resolve) => { f.resolve = resolve; });
     const tasks = [];
@@ -93,11 +109,12 @@ export class Progressive {
       }
     }
     f.passes = passRanges(n).map(([s0, s1], p) => {
-      const tiles = tilesByDistance(w, h, p === 0 ? TILE_FIRST : TILE_MORE);
+      const small = p === 0 && this.previewCost * TILE * TILE > SMALL_TILE_MS;
+      const tiles = tilesByDistance(w, h, small ? TILE_SMALL : TILE);
       for (const [x0, y0, x1, y1] of tiles) {
         tasks.push({ ...base, kind: 'full', pass: p, w, h, total: n, x0, y0, x1, y1, s0, s1 });
       }
-      return { s0, s1, remaining: tiles.length };
+      return { s0, s1, remaining: tiles.length, waiting: [] };
     });
     this.frame = f;
     this.canvas.dataset.state = 'rendering';
@@ -109,6 +126,7 @@ export class Progressive {
 
   cancel() {
     const f = this.frame;
+    this.flush();
     if (f && f.state === 'rendering') {
       f.state = 'cancelled';
       this.pool.clear();
@@ -119,6 +137,7 @@ export class Progressive {
   /** After a failed frame (a scene that did not load): the previous picture stands. */
   revert() {
     const f = this.frame;
+    this.flush();
     if (f && f.state === 'rendering') {
       f.state = 'failed';
       this.pool.clear();
@@ -156,10 +175,11 @@ export class Progressive {
     const m0 = performance.now();
     f.rays += reply.rays;
     this.ensureSize(f.spec.width, f.spec.height);
+    const before = [f.drawn, f.previewMs, f.samplesDone];
     if (!f.drawn) f.firstDrawMs = performance.now() - f.t0;
     f.drawn = true;
     if (t.kind === 'preview') this.onPreview(f, t, reply.data, reply);
-    else this.onFull(f, t, reply.data);
+    else this.onFull(f, t, reply.data, reply.rgba);
     f.mainMs += performance.now() - m0;
     if (f.passes.every((p) => p.remaining === 0)) {
       f.state = 'done';
@@ -167,8 +187,11 @@ export class Progressive {
       this.last = f;
       this.canvas.dataset.state = 'done';
       f.resolve(true);
+      this.status();
+    } else {
+      // the first picture, a whole preview and a whole pass are shown at once, other tiles later
+      this.status(!before[0] || (before[1] === null && f.previewMs !== null) || before[2] !== f.samplesDone);
     }
-    this.status();
   }
 
   onPreview(f, t, data, reply) {
@@ -176,9 +199,13 @@ export class Progressive {
     p.remaining--;
     p.workMs += reply.ms;
     const tw = t.x1 - t.x0, th = t.y1 - t.y0;
-    const img = new ImageData(tw, th);
-    const counts = new Uint32Array(tw * th).fill(1);
-    encodeRect(data, counts, tw, 0, 0, tw, th, img.data);
+    let img;
+    if (reply.rgba) {
+      img = new ImageData(new Uint8ClampedArray(reply.rgba.buffer), tw, th);
+    } else {
+      img = new ImageData(tw, th);
+      encodeRect(data, new Uint32Array(tw * th).fill(1), tw, 0, 0, tw, th, img.data);
+    }
     const pc = this.previewCanvas;
     if (pc.width !== p.w || pc.height !== p.h) {
       pc.width = p.w;
@@ -195,21 +222,62 @@ export class Progressive {
       f.previewMs = performance.now() - f.t0;
       this.previewCost = p.workMs / (p.w * p.h);
       // the full tiles that came before it go over it
-      for (const d of f.deferred) this.putTile(f, d);
-      f.deferred = [];
+      this.flush();
     }
   }
 
-  /** Shows tile `t` of the full image as it stands. */
-  putTile(f, t) {
-    const img = new ImageData(t.x1 - t.x0, t.y1 - t.y0);
-    encodeRect(f.acc, f.counts, f.spec.width, t.x0, t.y0, t.x1, t.y1, img.data);
-    this.ctx.putImageData(img, t.x0, t.y0);
+  onFull(f, t, data, rgba) {
+    f.sawFull = true;
+    // each pixel adds up its passes in order, so that the picture is the same every time: a
+    // tile of a pass that comes in before the pass before it is complete waits for it
+    const before = f.passes[t.pass - 1];
+    if (before && before.remaining > 0) {
+      f.passes[t.pass].waiting.push([t, data, rgba]);
+      return;
+    }
+    this.addTile(f, t, data, rgba);
+    for (let p = t.pass; p + 1 < f.passes.length && f.passes[p].remaining === 0; p++) {
+      const next = f.passes[p + 1];
+      for (const [u, d, c] of next.waiting.splice(0)) this.addTile(f, u, d, c);
+    }
+    let done = 0;
+    for (const p of f.passes) {
+      if (p.remaining) break;
+      done = p.s1;
+    }
+    if (done !== f.samplesDone) {
+      // a pass is complete: the canvas shows it as data-samples says
+      this.flush();
+      f.samplesDone = done;
+      if (f.firstFullMs === null) f.firstFullMs = performance.now() - f.t0;
+      this.canvas.dataset.samples = String(done);
+    }
   }
 
-  onFull(f, t, data) {
-    const w = f.spec.width;
+  /** Adds a tile of full-resolution samples to the picture. */
+  addTile(f, t, data, rgba) {
+    const w = f.spec.width, h = f.spec.height;
     const n = t.s1 - t.s0;
+    const tw = t.x1 - t.x0;
+    f.passes[t.pass].remaining--;
+    if (rgba && t.s0 === 0) {
+      // the pixels' first samples: the worker's pixels go to the canvas as they are, and the
+      // sums are kept only if more passes follow
+      if (f.passes.length > 1) {
+        f.acc ||= new Float32Array(w * h * 3);
+        f.counts ||= new Uint32Array(w * h);
+        for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
+          const i = y * w + t.x0;
+          f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
+          f.counts.fill(n, i, i + tw);
+        }
+      }
+      f.dirty.push({ t, img: new ImageData(new Uint8ClampedArray(rgba.buffer), tw, t.y1 - t.y0) });
+      return;
+    }
+    f.acc ||= new Float32Array(w * h * 3);
+    f.counts ||= new Uint32Array(w * h);
+    f.image ||= new ImageData(w, h);
     let k = 0;
     for (let y = t.y0; y < t.y1; y++) {
       for (let x = t.x0; x < t.x1; x++) {
@@ -220,29 +288,42 @@ export class Progressive {
         f.counts[i] += n;
       }
     }
-    // a preview band still to come would cover it: shown with the preview's last band
-    if (f.preview && f.previewMs === null) f.deferred.push(t);
-    else this.putTile(f, t);
-    const pass = f.passes[t.pass];
-    pass.remaining--;
-    let done = 0;
-    for (const p of f.passes) {
-      if (p.remaining) break;
-      done = p.s1;
-    }
-    if (done !== f.samplesDone) {
-      f.samplesDone = done;
-      if (f.firstFullMs === null) f.firstFullMs = performance.now() - f.t0;
-      this.canvas.dataset.samples = String(done);
-    }
+    encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
+    f.dirty.push({ t, img: null });
   }
 
-  status() {
-    if (this.statusQueued) return;
-    this.statusQueued = true;
-    requestAnimationFrame(() => {
-      this.statusQueued = false;
-      this.onStatus(this.frame);
-    });
+  /** Puts the current frame's tiles that came in since the last time on the canvas. */
+  flush() {
+    const f = this.frame;
+    if (!f || !f.dirty || !f.dirty.length) return;
+    // a preview band still to come would cover them: they go on with the preview's last band
+    if (f.preview && f.previewMs === null) return;
+    for (const { t, img } of f.dirty) {
+      if (img) this.ctx.putImageData(img, t.x0, t.y0);
+      else this.ctx.putImageData(f.image, 0, 0, t.x0, t.y0, t.x1 - t.x0, t.y1 - t.y0);
+    }
+    f.dirty = [];
+  }
+
+  /** Shows the new tiles and the status at the next animation frame; with `soon` false (a
+   * tile came in), not before `drawMs` after the last time. */
+  status(soon = true) {
+    if (this.paintFrame !== null) return;
+    if (this.paintTimer !== null) {
+      if (!soon) return;
+      clearTimeout(this.paintTimer);
+      this.paintTimer = null;
+    }
+    const paint = () => {
+      this.paintTimer = null;
+      this.paintFrame = requestAnimationFrame(() => {
+        this.paintFrame = null;
+        this.lastPaint = performance.now();
+        this.flush();
+        this.onStatus(this.frame);
+      });
+    };
+    const wait = soon ? 0 : this.lastPaint + this.drawMs - performance.now();
+    if (wait > 0) this.paintTimer = setTimeout(paint, wait); else paint();
   }
 }

@@ -128,7 +128,7 @@ impl Bvh {
     /// `0..count`.
     ///
     /// # Panics
-    /// When `count` is above [`MAX_PRIMITIVES`] (about a billion, beyond any memory).
+    /// When `count` is above `MAX_PRIMITIVES` (about a billion, beyond any memory).
     pub fn build_with(count: usize, bounds: impl Fn(usize) -> Bounds3) -> (Bvh, Vec<u32>) {
         assert!(count <= MAX_PRIMITIVES, "a BVH holds at most {MAX_PRIMITIVES} primitives");
         let mut items: Vec<Item> = (0..count).map(|i| Item::new(bounds(i), i as u32)).collect();

@@ -64,7 +64,8 @@ impl Rgb {
 
     /// The colour as 8-bit sRGB, clamped to [0, 1] first: each channel is the 8-bit code whose
     /// interval of sRGB values holds the channel's encoding, which is as exact as encoding with
-    /// `powf` and rounding, and much faster (see [`Srgb8Table`]).
+    /// `powf` and rounding, and much faster (a table of buckets of the linear range, each
+    /// holding at most one boundary between codes).
     #[inline]
     pub fn to_srgb8(self) -> [u8; 3] {
         let t = Srgb8Table::get();

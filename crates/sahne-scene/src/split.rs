@@ -36,9 +36,9 @@ pub(crate) fn parse_json(text: &str) -> Option<SceneDesc> {
     let mut cuts = Vec::new(); // commas between entries where runs begin
     let mut close = None;
     for (&s, scan) in starts.iter().zip(&scans) {
+        let piece = &b[s..(s + size).min(b.len())];
         if s > open + 1 {
-            let end = (s + size).min(b.len());
-            if let Some(c) = first_at_level(&b[s..end], odd, depth) {
+            if let Some(c) = at_level(piece, odd, depth, true) {
                 match c {
                     Mark::Comma(i) => cuts.push(s + i),
                     Mark::Close(i) => {
@@ -52,16 +52,15 @@ pub(crate) fn parse_json(text: &str) -> Option<SceneDesc> {
             if odd { (scan.depth_odd, scan.min_odd) } else { (scan.depth_even, scan.min_even) };
         if depth + min <= 0 {
             // the array closes in this piece
-            let end = (s + size).min(b.len());
-            close = Some(s + close_in(&b[s..end], odd, depth)?);
+            let Some(Mark::Close(i)) = at_level(piece, odd, depth, false) else { return None };
+            close = Some(s + i);
             break;
         }
         depth += d;
         odd ^= scan.quotes % 2 == 1;
     }
+    // at most one cut per piece, each before the close
     let close = close?;
-    cuts.retain(|&c| c < close);
-    cuts.dedup();
     // runs of entries between the cuts
     let mut bounds = vec![open + 1];
     for &c in &cuts {
@@ -204,9 +203,9 @@ enum Mark {
     Close(usize),
 }
 
-/// The first comma or closing bracket of the array's level in `piece`, which starts inside a
-/// string when `odd`, at `depth` (1 = among the array's entries).
-fn first_at_level(piece: &[u8], mut odd: bool, mut depth: i64) -> Option<Mark> {
+/// The first comma (when `commas`) or closing bracket of the array's level in `piece`, which
+/// starts inside a string when `odd`, at `depth` (1 = among the array's entries).
+fn at_level(piece: &[u8], mut odd: bool, mut depth: i64, commas: bool) -> Option<Mark> {
     for (i, &c) in piece.iter().enumerate() {
         match c {
             b'"' => odd = !odd,
@@ -218,27 +217,7 @@ fn first_at_level(piece: &[u8], mut odd: bool, mut depth: i64) -> Option<Mark> {
                     return Some(Mark::Close(i));
                 }
             }
-            b',' if depth == 1 => return Some(Mark::Comma(i)),
-            _ => {}
-        }
-    }
-    None
-}
-
-/// The offset of the bracket that closes the array in `piece` (starting as for
-/// [`first_at_level`]).
-fn close_in(piece: &[u8], mut odd: bool, mut depth: i64) -> Option<usize> {
-    for (i, &c) in piece.iter().enumerate() {
-        match c {
-            b'"' => odd = !odd,
-            _ if odd => {}
-            b'{' | b'[' => depth += 1,
-            b'}' | b']' => {
-                depth -= 1;
-                if depth == 0 {
-                    return Some(i);
-                }
-            }
+            b',' if commas && depth == 1 => return Some(Mark::Comma(i)),
             _ => {}
         }
     }
@@ -311,9 +290,10 @@ mod tests {
     fn pieces_scan_both_ways_and_the_level_is_found() {
         let s = scan(br#"{"a": [1, "]"]}, "#);
         assert_eq!((s.quotes, s.depth_even, s.min_even, s.backslash), (4, 0, 0, false));
-        assert_eq!(first_at_level(br#""x", {"a": [1, 2]}, {"#, false, 1), Some(Mark::Comma(3)));
-        assert_eq!(first_at_level(br#"x", {"a": 1}]"#, true, 1), Some(Mark::Comma(2)));
-        assert_eq!(first_at_level(br#"{"a": 1}]"#, false, 1), Some(Mark::Close(8)));
+        assert_eq!(at_level(br#""x", {"a": [1, 2]}, {"#, false, 1, true), Some(Mark::Comma(3)));
+        assert_eq!(at_level(br#"x", {"a": 1}]"#, true, 1, true), Some(Mark::Comma(2)));
+        assert_eq!(at_level(br#"{"a": 1}]"#, false, 1, true), Some(Mark::Close(8)));
+        assert_eq!(at_level(br#"1, 2]"#, false, 1, false), Some(Mark::Close(4)));
         assert_eq!(objects_array(br#"{"objects": "#), None);
     }
 }

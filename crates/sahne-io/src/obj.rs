@@ -35,7 +35,7 @@ const NONE: u32 = u32::MAX;
 pub fn parse_obj(bytes: &[u8]) -> Result<MeshData, IoError> {
     let chunks = split_lines(bytes, sahne_core::par::threads() * 4);
     let parts = sahne_core::par::map(&chunks, |&(a, b)| read_chunk(&bytes[a..b], a == 0));
-    join(bytes, &chunks, parts).map_err(|(line, message)| {
+    join(parts).map_err(|(line, message)| {
         IoError::Mesh(match line {
             Some(l) => format!("line {l}: {message}"),
             None => message,
@@ -84,6 +84,8 @@ struct Chunk {
     relative: Vec<(Attr, u32, i64, u32)>,
     /// The largest absolute index into each list, with its line, to check against the totals.
     largest: [Option<(u32, u32)>; 3],
+    /// Newlines in the chunk: the lines before the next one.
+    newlines: usize,
 }
 
 /// A face corner's index into one list, as written.
@@ -105,6 +107,7 @@ fn read_chunk(text: &[u8], first: bool) -> Result<Chunk, (usize, String)> {
     let mut c = Chunk::default();
     let mut corners: Vec<[Index; 3]> = Vec::new();
     for (i, line) in text.split(|&b| b == b'\n').enumerate() {
+        c.newlines = i;
         let at = |e: String| (i + 1, e);
         let mut tok = line.split(|b| b.is_ascii_whitespace()).filter(|t| !t.is_empty());
         let Some(key) = tok.next() else { continue };
@@ -247,14 +250,10 @@ impl Attr {
 }
 
 /// Joins the chunks in file order into one mesh; the first error in the file wins.
-fn join(
-    bytes: &[u8],
-    chunks: &[(usize, usize)],
-    parts: Vec<Result<Chunk, (usize, String)>>,
-) -> Result<MeshData, LineError> {
+fn join(parts: Vec<Result<Chunk, (usize, String)>>) -> Result<MeshData, LineError> {
     let mut line0 = 0; // lines before the chunk
     let mut all = Chunk::default();
-    for (&(a, b), part) in chunks.iter().zip(parts) {
+    for part in parts {
         let mut c = part.map_err(|(l, e)| (Some(line0 + l), e))?;
         let base = [all.positions.len(), all.uvs.len(), all.normals.len()];
         let corner0 = all.p.len();
@@ -291,7 +290,7 @@ fn join(
             }
         }
         all.p.append(&mut c.p);
-        line0 += bytes[a..b].iter().filter(|&&x| x == b'\n').count();
+        line0 += c.newlines;
     }
     let counts = [all.positions.len(), all.uvs.len(), all.normals.len()];
     for (slot, attr) in [Attr::Position, Attr::Uv, Attr::Normal].into_iter().enumerate() {
@@ -457,11 +456,7 @@ mod tests {
         for (relative, attrs) in [(false, false), (true, false), (false, true), (true, true)] {
             let text = grid(300, relative, attrs);
             assert!(text.len() > 2 * CHUNK_BYTES, "{} bytes", text.len());
-            let whole = {
-                let c = read_chunk(text.as_bytes(), true).unwrap();
-                let chunks = [(0, text.len())];
-                join(text.as_bytes(), &chunks, vec![Ok(c)]).unwrap()
-            };
+            let whole = join(vec![Ok(read_chunk(text.as_bytes(), true).unwrap())]).unwrap();
             let chunked = parse_obj(text.as_bytes()).unwrap();
             assert_eq!(chunked, whole, "relative {relative}, attributes {attrs}");
             assert_eq!(chunked.indices.len(), 2 * 300 * 300);

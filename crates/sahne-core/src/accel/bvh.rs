@@ -54,7 +54,7 @@ struct Item {
 /// The bits of 2.0: indices from 0 to [`MAX_PRIMITIVES`] are stored as the floats from 2.0 up.
 const INDEX_BITS: u32 = 0x4000_0000;
 /// The most primitives a hierarchy holds (the float with the largest bits is `f32::MAX`).
-pub const MAX_PRIMITIVES: usize = (0x7F7F_FFFF - INDEX_BITS) as usize;
+const MAX_PRIMITIVES: usize = (0x7F7F_FFFF - INDEX_BITS) as usize;
 
 impl Item {
     fn new(b: Bounds3, index: u32) -> Item {

@@ -87,7 +87,7 @@ export class Progressive {
     const { width: w, height: h, samples: n } = spec;
     const f = {
       gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
-      samplesDone: 0, drawn: false, sawFull: false, state: 'rendering', error: null,
+      samplesDone: 0, drawn: false, state: 'rendering', error: null,
       // the pixels' sums and sample counts (made when a tile needs them), the later passes'
       // RGBA8, and the tiles not on the canvas yet
       acc: null, counts: null, image: null, dirty: [],
@@ -227,7 +227,6 @@ export class Progressive {
   }
 
   onFull(f, t, data, rgba) {
-    f.sawFull = true;
     // each pixel adds up its passes in order, so that the picture is the same every time: a
     // tile of a pass that comes in before the pass before it is complete waits for it
     const before = f.passes[t.pass - 1];

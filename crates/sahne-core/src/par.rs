@@ -15,6 +15,23 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> 
     }
 }
 
+/// `f(index, chunk)` on every `size`-long chunk of `data` (the last one may be shorter).
+pub fn for_each_chunk_mut<T: Send>(
+    data: &mut [T],
+    size: usize,
+    f: impl Fn(usize, &mut [T]) + Sync + Send,
+) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        data.par_chunks_mut(size.max(1)).enumerate().for_each(|(i, c)| f(i, c));
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        data.chunks_mut(size.max(1)).enumerate().for_each(|(i, c)| f(i, c));
+    }
+}
+
 /// How many threads [`map`] spreads work over.
 pub fn threads() -> usize {
     #[cfg(feature = "parallel")]
@@ -35,5 +52,12 @@ mod tests {
         let squares = super::map(&v, |x| x * x);
         assert!(squares.iter().enumerate().all(|(i, &s)| s == (i * i) as u32));
         assert!(super::threads() >= 1);
+    }
+
+    #[test]
+    fn every_chunk_is_visited_once_with_its_index() {
+        let mut v = vec![0usize; 1003];
+        super::for_each_chunk_mut(&mut v, 10, |i, c| c.iter_mut().for_each(|x| *x += i + 1));
+        assert!(v.iter().enumerate().all(|(k, &x)| x == k / 10 + 1));
     }
 }

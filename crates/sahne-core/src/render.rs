@@ -3,6 +3,7 @@
 
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
 
 use glam::Vec2;
 
@@ -137,31 +138,37 @@ pub fn render(
     on_tile: &(dyn Fn(&TileOutput) + Sync),
 ) -> Option<(Image, RenderStats)> {
     let tiles = Tile::grid(settings.width, settings.height, settings.tile_size);
+    // every tile writes its means straight into the one image (no film of sums and counts, no
+    // list of all tiles' outputs: at 1920x1080 those were 60 MB of fresh pages to fault in)
+    let width = settings.width as usize;
+    let pixels = Mutex::new(vec![Rgb::BLACK; width * settings.height as usize]);
     let work = |tile: &Tile| {
         let all = 0..settings.samples;
         let out = render_tile_cancellable(scene, integrator, settings, *tile, all, cancel)?;
         on_tile(&out);
-        Some(out)
+        let mut px = pixels.lock().unwrap_or_else(|e| e.into_inner());
+        for (row, sums) in out.sums.chunks_exact(tile.width() as usize).enumerate() {
+            let start = (tile.y0 as usize + row) * width + tile.x0 as usize;
+            for (p, s) in px[start..start + sums.len()].iter_mut().zip(sums) {
+                *p = Film::mean(*s, out.samples);
+            }
+        }
+        Some(out.stats.rays)
     };
     #[cfg(feature = "parallel")]
-    let outputs: Vec<Option<TileOutput>> = {
+    let rays: Option<Vec<u64>> = {
         use rayon::prelude::*;
         tiles.par_iter().map(work).collect()
     };
     #[cfg(not(feature = "parallel"))]
-    let outputs: Vec<Option<TileOutput>> = tiles.iter().map(work).collect();
-    let mut film = Film::new(settings.width, settings.height);
-    let mut stats = RenderStats::default();
-    for out in outputs {
-        let out = out?;
-        film.add_tile(&out.tile, &out.sums, out.samples);
-        stats.rays += out.stats.rays;
-        stats.tiles += 1;
-    }
+    let rays: Option<Vec<u64>> = tiles.iter().map(work).collect();
+    let rays = rays?;
     if cancel.load(Ordering::Relaxed) {
         return None;
     }
-    Some((film.image(), stats))
+    let stats = RenderStats { rays: rays.iter().sum(), tiles: rays.len() };
+    let pixels = pixels.into_inner().unwrap_or_else(|e| e.into_inner());
+    Some((Image::from_pixels(settings.width, settings.height, pixels), stats))
 }
 
 /// A render taken apart at the primary hit ([`SampleLayers`]), one image per part: each the mean
@@ -386,6 +393,25 @@ mod tests {
             render_tile_cancellable(&scene, &whitted, &s, tile, 1..4, &AtomicBool::new(false));
         assert_eq!(watched.as_ref(), Some(&plain));
         assert!(plain.sums.iter().any(|p| p.r > 0.0), "the tile shows the lit sphere");
+    }
+
+    #[test]
+    fn a_render_is_the_film_of_its_tiles() {
+        let scene = sphere_scene();
+        let whitted = Whitted { max_depth: 5 };
+        let s = settings(3);
+        let (image, stats) =
+            render(&scene, &whitted, &s, &AtomicBool::new(false), &|_| {}).expect("not cancelled");
+        let mut film = Film::new(W, H);
+        let mut rays = 0;
+        for tile in Tile::grid(W, H, s.tile_size) {
+            let out = render_tile(&scene, &whitted, &s, tile, 0..3);
+            film.add_tile(&tile, &out.sums, out.samples);
+            rays += out.stats.rays;
+        }
+        assert_eq!(image, film.image());
+        assert_eq!(stats, RenderStats { rays, tiles: 6 });
+        assert!(image.pixels.iter().any(|p| p.g > 0.0), "the image shows the lit sphere");
     }
 
     #[cfg(feature = "parallel")]

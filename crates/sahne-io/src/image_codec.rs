@@ -38,10 +38,15 @@ impl ImageFormat {
 
 /// The image as an 8-bit sRGB PNG (RGB, no alpha).
 pub fn encode_png(img: &Image) -> Result<Vec<u8>, IoError> {
+    const ROWS: usize = 64;
+    let row = img.width as usize * 3;
     let mut rgb = vec![0u8; img.pixels.len() * 3];
-    for (out, p) in rgb.chunks_exact_mut(3).zip(&img.pixels) {
-        out.copy_from_slice(&p.to_srgb8());
-    }
+    sahne_core::par::for_each_chunk_mut(&mut rgb, ROWS * row, |i, chunk| {
+        let pixels = &img.pixels[i * ROWS * img.width as usize..];
+        for (out, p) in chunk.chunks_exact_mut(3).zip(pixels) {
+            out.copy_from_slice(&p.to_srgb8());
+        }
+    });
     let mut out = Vec::new();
     // fast deflate: a 1920x1080 image encodes in a few milliseconds, at a size close to the best
     image::codecs::png::PngEncoder::new_with_quality(

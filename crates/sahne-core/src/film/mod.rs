@@ -122,13 +122,19 @@ impl Film {
 
     /// The image so far: the mean of each pixel's samples, black where there are none.
     pub fn image(&self) -> Image {
-        let pixels = self
-            .sums
-            .iter()
-            .zip(&self.counts)
-            .map(|(s, &n)| if n == 0 { Rgb::BLACK } else { *s / n as f32 })
-            .collect();
+        let pixels = self.sums.iter().zip(&self.counts).map(|(s, &n)| Film::mean(*s, n)).collect();
         Image { width: self.width, height: self.height, pixels }
+    }
+
+    /// The pixel that `n` samples summing to `sum` give on a fresh film: exactly what
+    /// [`Film::image`] shows after one [`Film::add_tile`] (black when `n` is 0).
+    #[inline]
+    pub fn mean(sum: Rgb, n: u32) -> Rgb {
+        if n == 0 {
+            Rgb::BLACK
+        } else {
+            (Rgb::BLACK + sum) / n as f32
+        }
     }
 }
 

@@ -15,6 +15,19 @@ pub fn map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync + Send) -> 
     }
 }
 
+/// `f(i)` for every `i` in `0..n`, in order.
+pub fn map_indices<R: Send>(n: usize, f: impl Fn(usize) -> R + Sync + Send) -> Vec<R> {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        (0..n).into_par_iter().map(f).collect()
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        (0..n).map(f).collect()
+    }
+}
+
 /// `f(index, chunk)` on every `size`-long chunk of `data` (the last one may be shorter).
 pub fn for_each_chunk_mut<T: Send>(
     data: &mut [T],
@@ -52,6 +65,7 @@ mod tests {
         let squares = super::map(&v, |x| x * x);
         assert!(squares.iter().enumerate().all(|(i, &s)| s == (i * i) as u32));
         assert!(super::threads() >= 1);
+        assert_eq!(super::map_indices(5, |i| i * 10), vec![0, 10, 20, 30, 40]);
     }
 
     #[test]

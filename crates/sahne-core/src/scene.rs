@@ -52,27 +52,6 @@ pub struct SceneParts {
     pub objects: Vec<ObjectInfo>,
 }
 
-/// Reorders `v` in place so that `v[i]` becomes the old `v[order[i]]`, following the
-/// permutation's cycles with swaps (no copy of the elements).
-fn permute<T>(v: &mut [T], mut order: Vec<u32>) {
-    const DONE: u32 = u32::MAX;
-    for i in 0..v.len() {
-        if order[i] == DONE {
-            continue;
-        }
-        let mut j = i;
-        loop {
-            let k = order[j] as usize;
-            order[j] = DONE;
-            if k == i {
-                break;
-            }
-            v.swap(j, k);
-            j = k;
-        }
-    }
-}
-
 /// A scene ready to render.
 #[derive(Clone, Debug)]
 pub struct Scene {
@@ -102,7 +81,8 @@ impl Scene {
         prims.retain(|p| p.shape.bounds().is_some());
         let (bvh, order) =
             Bvh::build_with(prims.len(), |i| prims[i].shape.bounds().unwrap_or_default());
-        permute(&mut prims, order);
+        // gathered in parallel: a permutation in place follows its cycles one cache miss at a time
+        prims = crate::par::map(&order, |&i| prims[i as usize].clone());
         let bounded = prims.len();
         prims.extend(unbounded);
         let any_transparent = parts.materials.iter().any(|m| m.transparency > 0.0);
@@ -290,21 +270,5 @@ impl Scene {
     /// True when the primitive is a plane.
     pub fn is_unbounded(&self, prim: u32) -> bool {
         matches!(self.prims[prim as usize].shape, Shape::Plane(_))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::permute;
-
-    #[test]
-    fn permute_applies_the_order_in_place() {
-        let mut v = vec!['a', 'b', 'c', 'd', 'e'];
-        permute(&mut v, vec![3, 0, 4, 1, 2]);
-        assert_eq!(v, vec!['d', 'a', 'e', 'b', 'c']);
-        let mut w: Vec<u32> = (0..1000).collect();
-        let order: Vec<u32> = (0..1000).map(|i| (i * 7919) % 1000).collect();
-        permute(&mut w, order.clone());
-        assert_eq!(w, order);
     }
 }

@@ -129,15 +129,21 @@ impl Bvh {
     ///
     /// # Panics
     /// When `count` is above `MAX_PRIMITIVES` (about a billion, beyond any memory).
-    pub fn build_with(count: usize, bounds: impl Fn(usize) -> Bounds3) -> (Bvh, Vec<u32>) {
+    pub fn build_with(
+        count: usize,
+        bounds: impl Fn(usize) -> Bounds3 + Sync + Send,
+    ) -> (Bvh, Vec<u32>) {
         assert!(count <= MAX_PRIMITIVES, "a BVH holds at most {MAX_PRIMITIVES} primitives");
-        let mut items: Vec<Item> = (0..count).map(|i| Item::new(bounds(i), i as u32)).collect();
+        let mut items = crate::par::map_indices(count, |i| Item::new(bounds(i), i as u32));
         let mut binary = Vec::with_capacity(2 * items.len().max(1));
         if !items.is_empty() {
             let nb = NodeBounds::of(&items);
+            #[cfg(feature = "parallel")]
+            build_top(&mut items, nb, 0, 0).flatten_into(&mut binary);
+            #[cfg(not(feature = "parallel"))]
             build_node(&mut items, nb, 0, 0, &mut binary);
         }
-        let order = items.iter().map(Item::index).collect();
+        let order = crate::par::map(&items, Item::index);
         drop(items);
         let nodes = wide::collapse(&BinaryTree(&binary), binary.len());
         (Bvh { nodes }, order)
@@ -228,32 +234,72 @@ impl NodeBounds {
 /// appends its nodes, depth first, to `out`.
 fn build_node(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize, out: &mut Vec<Node>) {
     let me = out.len();
-    let bounds = nb.bounds.bounds();
-    out.push(Node {
-        min: bounds.min,
-        offset: base as u32,
-        max: bounds.max,
-        count: items.len() as u32,
-    });
+    out.push(leaf_node(&nb, base, items.len()));
     let Some((mid, lb, rb)) = choose_split(items, &nb, depth) else { return };
     let (left, right) = items.split_at_mut(mid);
-    #[cfg(feature = "parallel")]
-    if left.len().min(right.len()) > PARALLEL_THRESHOLD {
-        let (mut l, mut r) = (Vec::new(), Vec::new());
-        rayon::join(
-            || build_node(left, lb, base, depth + 1, &mut l),
-            || build_node(right, rb, base + mid, depth + 1, &mut r),
-        );
-        out[me].count = 0;
-        out[me].offset = (1 + l.len()) as u32;
-        out.extend_from_slice(&l);
-        out.extend_from_slice(&r);
-        return;
-    }
     build_node(left, lb, base, depth + 1, out);
     out[me].count = 0;
     out[me].offset = (out.len() - me) as u32;
     build_node(right, rb, base + mid, depth + 1, out);
+}
+
+/// The node over `count` items from position `base` on, as a leaf.
+fn leaf_node(nb: &NodeBounds, base: usize, count: usize) -> Node {
+    let bounds = nb.bounds.bounds();
+    Node { min: bounds.min, offset: base as u32, max: bounds.max, count: count as u32 }
+}
+
+/// The top of a tree built in parallel: the subtrees of both sides of a large enough split are
+/// built at once, each into its own list, and the lists are joined once at the end
+/// ([`Part::flatten_into`]), not copied up level by level.
+#[cfg(feature = "parallel")]
+enum Part {
+    /// A subtree built by [`build_node`], depth first.
+    Nodes(Vec<Node>),
+    /// An inner node over two parts.
+    Split(Node, Box<(Part, Part)>),
+}
+
+#[cfg(feature = "parallel")]
+impl Part {
+    /// Appends the part's nodes to `out` in the order [`build_node`] gives.
+    fn flatten_into(self, out: &mut Vec<Node>) {
+        match self {
+            Part::Nodes(nodes) => out.extend_from_slice(&nodes),
+            Part::Split(node, parts) => {
+                let me = out.len();
+                out.push(Node { count: 0, ..node });
+                let (left, right) = *parts;
+                left.flatten_into(out);
+                out[me].offset = (out.len() - me) as u32;
+                right.flatten_into(out);
+            }
+        }
+    }
+}
+
+/// [`build_node`], with the subtrees of splits whose smaller side holds more than
+/// [`PARALLEL_THRESHOLD`] items built on two threads.
+#[cfg(feature = "parallel")]
+fn build_top(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize) -> Part {
+    let node = leaf_node(&nb, base, items.len());
+    let Some((mid, lb, rb)) = choose_split(items, &nb, depth) else {
+        return Part::Nodes(vec![node]);
+    };
+    let (left, right) = items.split_at_mut(mid);
+    if left.len().min(right.len()) > PARALLEL_THRESHOLD {
+        let parts = rayon::join(
+            || build_top(left, lb, base, depth + 1),
+            || build_top(right, rb, base + mid, depth + 1),
+        );
+        return Part::Split(node, Box::new(parts));
+    }
+    let mut nodes = vec![node];
+    build_node(left, lb, base, depth + 1, &mut nodes);
+    nodes[0].count = 0;
+    nodes[0].offset = nodes.len() as u32;
+    build_node(right, rb, base + mid, depth + 1, &mut nodes);
+    Part::Nodes(nodes)
 }
 
 /// Partitions `items` for a split and returns the size of the left part with the bounds of both
@@ -530,6 +576,33 @@ mod tests {
         let (bvh, order) = Bvh::build(&bounds);
         let ordered: Vec<_> = order.iter().map(|&i| bounds[i as usize]).collect();
         bvh.validate(&ordered).unwrap();
+    }
+
+    #[cfg(feature = "parallel")]
+    #[test]
+    fn the_parallel_build_makes_the_serial_build_s_tree() {
+        // boxes on a jittered grid, many more than the threshold of a parallel split
+        let n = 40 * PARALLEL_THRESHOLD;
+        let mut rng = crate::sampler::Rng::new(3, 0, 0);
+        let items: Vec<Item> = (0..n)
+            .map(|i| {
+                let c = Vec3::new((i % 200) as f32, (i / 200 % 200) as f32, (i / 40_000) as f32)
+                    + Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32());
+                let r = 0.1 + rng.next_f32();
+                Item::new(Bounds3::new(c - Vec3::splat(r), c + Vec3::splat(r)), i as u32)
+            })
+            .collect();
+        let nb = NodeBounds::of(&items);
+        let (mut serial_items, mut parallel_items) = (items.clone(), items);
+        let mut serial = Vec::new();
+        build_node(&mut serial_items, nb, 0, 0, &mut serial);
+        let mut parallel = Vec::new();
+        let top = build_top(&mut parallel_items, nb, 0, 0);
+        assert!(matches!(top, Part::Split(..)), "the build went parallel");
+        top.flatten_into(&mut parallel);
+        assert_eq!(parallel, serial);
+        let order = |items: &[Item]| items.iter().map(Item::index).collect::<Vec<_>>();
+        assert_eq!(order(&parallel_items), order(&serial_items));
     }
 
     #[test]

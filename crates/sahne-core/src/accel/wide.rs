@@ -106,26 +106,66 @@ pub(super) trait Binary {
     fn leaf(&self, i: usize) -> (u32, u32);
 }
 
-/// Collapses the binary tree rooted at node 0 into wide nodes, root first.
-pub(super) fn collapse(tree: &impl Binary, node_count: usize) -> Vec<Wide> {
+/// Wide levels collapsed first, on one thread; the subtrees below them are collapsed in parallel.
+const TOP_LEVELS: usize = 4;
+
+/// A subtree left for later by [`fill`]: binary inner node `node`, whose wide node belongs in
+/// lane `lane` of wide node `parent`.
+struct Pending {
+    node: usize,
+    parent: usize,
+    lane: usize,
+}
+
+/// Collapses the binary tree rooted at node 0 into wide nodes, root first: the top
+/// [`TOP_LEVELS`] levels, then each subtree below them, collapsed on its own (in parallel with
+/// the others) and appended whole.
+pub(super) fn collapse(tree: &(impl Binary + Sync), node_count: usize) -> Vec<Wide> {
     let mut out = Vec::with_capacity(node_count / 2 + 1);
-    if node_count > 0 {
-        out.push(Wide::new());
-        match tree.children(0) {
-            // a tree that is one leaf: the root holds it as its only child
-            None => {
-                let (child, count) = tree.leaf(0);
-                out[0].set(0, tree.bounds(0), Ref { child, count });
+    if node_count == 0 {
+        return out;
+    }
+    out.push(Wide::new());
+    if tree.children(0).is_none() {
+        // a tree that is one leaf: the root holds it as its only child
+        let (child, count) = tree.leaf(0);
+        out[0].set(0, tree.bounds(0), Ref { child, count });
+        return out;
+    }
+    let mut pending = Vec::new();
+    fill(tree, 0, 0, &mut out, TOP_LEVELS, &mut pending);
+    let subtrees = crate::par::map(&pending, |p| {
+        let mut sub = vec![Wide::new()];
+        fill(tree, p.node, 0, &mut sub, usize::MAX, &mut Vec::new());
+        sub
+    });
+    for (p, sub) in pending.iter().zip(subtrees) {
+        // the subtree's inner references count from its own root, which now sits at `base`
+        let base = out.len() as u32;
+        out[p.parent].child[p.lane] = base;
+        out.extend(sub.into_iter().map(|mut n| {
+            for lane in 0..4 {
+                if n.count[lane] == INNER {
+                    n.child[lane] += base;
+                }
             }
-            Some(_) => fill(tree, 0, 0, &mut out),
-        }
+            n
+        }));
     }
     out
 }
 
 /// Fills wide node `w` with the (up to four) nearest descendants of binary inner node `i`, then
-/// the wide nodes below them.
-fn fill(tree: &impl Binary, i: usize, w: usize, out: &mut Vec<Wide>) {
+/// the wide nodes below them, `levels` deep: the inner descendants below that are left in
+/// `pending` (their lane's child index to be set).
+fn fill(
+    tree: &impl Binary,
+    i: usize,
+    w: usize,
+    out: &mut Vec<Wide>,
+    levels: usize,
+    pending: &mut Vec<Pending>,
+) {
     let mut kids: ArrayVec<usize, 4> = ArrayVec::new();
     let (a, b) = tree.children(i).expect("an inner node");
     kids.extend([a, b]);
@@ -147,6 +187,10 @@ fn fill(tree: &impl Binary, i: usize, w: usize, out: &mut Vec<Wide>) {
                 let (child, count) = tree.leaf(k);
                 Ref { child, count }
             }
+            Some(_) if levels == 0 => {
+                pending.push(Pending { node: k, parent: w, lane });
+                Ref { child: 0, count: INNER }
+            }
             Some(_) => {
                 out.push(Wide::new());
                 Ref { child: (out.len() - 1) as u32, count: INNER }
@@ -154,9 +198,12 @@ fn fill(tree: &impl Binary, i: usize, w: usize, out: &mut Vec<Wide>) {
         };
         out[w].set(lane, tree.bounds(k), r);
     }
+    if levels == 0 {
+        return;
+    }
     for (lane, &k) in kids.iter().enumerate() {
         if out[w].count[lane] == INNER {
-            fill(tree, k, out[w].child[lane] as usize, out);
+            fill(tree, k, out[w].child[lane] as usize, out, levels - 1, pending);
         }
     }
 }
@@ -406,5 +453,62 @@ mod tests {
         .is_some());
         // a primitive outside its leaf is found
         assert!(validate(&nodes, &[b(5.0, 1.0)]).is_err());
+    }
+
+    /// A complete binary tree of `2^depth` one-primitive leaves along x, node 0 the root.
+    fn complete(depth: u32) -> Tree {
+        fn node(nodes: &mut Vec<(Bounds3, Kids)>, first: u32, n: u32) -> usize {
+            let me = nodes.len();
+            let b = Bounds3::new(
+                Vec3::new(first as f32, 0.0, 0.0),
+                Vec3::new((first + n) as f32, 1.0, 1.0),
+            );
+            nodes.push((b, Err((first, 1))));
+            if n > 1 {
+                let l = node(nodes, first, n / 2);
+                let r = node(nodes, first + n / 2, n / 2);
+                nodes[me].1 = Ok((l, r));
+            }
+            me
+        }
+        let mut nodes = Vec::new();
+        node(&mut nodes, 0, 1 << depth);
+        Tree(nodes)
+    }
+
+    /// The wide tree from wide node `w` down, lane by lane, with the inner nodes' indices left
+    /// out: two trees that differ only in where their nodes are stored read the same.
+    fn shape(nodes: &[Wide], w: usize, out: &mut Vec<(Bounds3, Option<(u32, u32)>)>) {
+        for (b, r) in nodes[w].children() {
+            if r.count == INNER {
+                out.push((b, None));
+                shape(nodes, r.child as usize, out);
+            } else {
+                out.push((b, Some((r.child, r.count))));
+            }
+        }
+    }
+
+    #[test]
+    fn subtrees_collapsed_apart_make_the_tree_collapsed_in_one_go() {
+        let tree = complete(12);
+        let nodes = collapse(&tree, tree.0.len());
+        let mut whole = vec![Wide::new()];
+        fill(&tree, 0, 0, &mut whole, usize::MAX, &mut Vec::new());
+        assert_eq!(nodes.len(), whole.len());
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        shape(&nodes, 0, &mut a);
+        shape(&whole, 0, &mut b);
+        assert_eq!(a, b);
+        let leaves: Vec<Bounds3> = (0..1 << 12)
+            .map(|i| {
+                Bounds3::new(Vec3::new(i as f32, 0.0, 0.0), Vec3::new(i as f32 + 1.0, 1.0, 1.0))
+            })
+            .collect();
+        validate(&nodes, &leaves).unwrap();
+        // deeper than the levels collapsed first: some subtrees were left for later
+        let mut pending = Vec::new();
+        fill(&tree, 0, 0, &mut vec![Wide::new()], TOP_LEVELS, &mut pending);
+        assert!(!pending.is_empty());
     }
 }

@@ -45,6 +45,66 @@ fn rgb(c: &ColorDesc) -> Rgb {
     Rgb::new(c.0[0] as f32, c.0[1] as f32, c.0[2] as f32)
 }
 
+/// What the file's objects become, as they are built.
+struct Out {
+    materials: Vec<Material>,
+    prims: Vec<Primitive>,
+    meshes: Vec<Mesh>,
+    objects: Vec<ObjectInfo>,
+}
+
+/// Objects per run of [`simple_run`].
+const SIMPLE_RUN: usize = 8192;
+
+/// The shape of a sphere, disc, plane or box, before its transform; `None` for other objects.
+fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
+    Some(match o {
+        ObjectDesc::Sphere(s) => {
+            Shape::Sphere(Sphere { center: v3(&s.center), radius: s.radius as f32 })
+        }
+        ObjectDesc::Disc(d) => Shape::Disc(Disc {
+            center: v3(&d.center),
+            normal: v3(&d.normal).normalize(),
+            radius: d.radius as f32,
+            inner_radius: d.inner_radius as f32,
+        }),
+        ObjectDesc::Plane(p) => {
+            Shape::Plane(Plane { point: v3(&p.point), normal: v3(&p.normal).normalize() })
+        }
+        ObjectDesc::Box(bx) => Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) }),
+        ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) => return None,
+    })
+}
+
+/// The primitives and object records of `objects` (which begin at index `first` of the file),
+/// when every one is a simple shape ([`simple_shape`]) with a named material or none: exactly
+/// what [`Builder::object`] makes of them, without a builder, so that runs can be made in
+/// parallel. `None` when some object needs more (an inline material, a triangle, a mesh).
+fn simple_run(
+    objects: &[ObjectDesc],
+    first: usize,
+    named: &BTreeMap<&str, u32>,
+) -> Option<(Vec<Primitive>, Vec<ObjectInfo>)> {
+    let mut prims = Vec::with_capacity(objects.len());
+    let mut infos = Vec::with_capacity(objects.len());
+    for (k, o) in objects.iter().enumerate() {
+        let common = o.common();
+        let material = match common.material() {
+            None => 0,
+            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
+            Some(MaterialRef::Inline(_)) => return None,
+        };
+        let shape = place(simple_shape(o)?, &transform_of(common.transform()));
+        prims.push(Primitive { shape, material, object: (first + k) as u32 });
+        infos.push(ObjectInfo {
+            name: common.name().map(str::to_string),
+            kind: o.kind(),
+            triangles: 0,
+        });
+    }
+    Some((prims, infos))
+}
+
 struct Builder<'a> {
     assets: &'a dyn AssetResolver,
     file: &'a str,
@@ -63,6 +123,132 @@ fn unknown_variant(v: &str, model: &Model) -> String {
 }
 
 impl Builder<'_> {
+    /// Adds object `i` of the file to `out`, or its problems to `self.problems`.
+    fn object(&mut self, i: usize, o: &ObjectDesc, named: &BTreeMap<&str, u32>, out: &mut Out) {
+        let root = KeyPath::root();
+        let path = || root.key("objects").index(i);
+        let common = o.common();
+        let material = match common.material() {
+            None => 0,
+            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
+            Some(MaterialRef::Inline(m)) => {
+                out.materials.push(self.material(m, &path().key("material")));
+                out.materials.len() as u32 - 1
+            }
+        };
+        let t = transform_of(common.transform());
+        let object = i as u32;
+        let mut push =
+            |shape: Shape| out.prims.push(Primitive { shape: place(shape, &t), material, object });
+        let mut triangles = 0;
+        match o {
+            ObjectDesc::Sphere(_)
+            | ObjectDesc::Disc(_)
+            | ObjectDesc::Plane(_)
+            | ObjectDesc::Box(_) => {
+                push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
+            }
+            ObjectDesc::Triangle(tr) => {
+                let mesh = Mesh {
+                    normals: tr.normals.map_or(Vec::new(), |n| {
+                        n.iter().map(|n| t.normal(v3(n)).normalize()).collect()
+                    }),
+                    uvs: tr.uvs.map_or(Vec::new(), |u| {
+                        u.iter().map(|u| Vec2::new(u[0] as f32, u[1] as f32)).collect()
+                    }),
+                    indices: vec![[0, 1, 2]],
+                    colors: Vec::new(),
+                };
+                let p = tr.vertices.map(|v| t.point(v3(&v)));
+                out.prims.push(Primitive {
+                    shape: Shape::Triangle(Triangle { p, mesh: out.meshes.len() as u32, index: 0 }),
+                    material,
+                    object,
+                });
+                out.meshes.push(mesh);
+                triangles = 1;
+            }
+            ObjectDesc::Mesh(m) if sahne_io::gltf::is_gltf_path(&m.file) => {
+                let Some(model) = self.model(&m.file, &path().key("file")) else {
+                    out.objects.push(ObjectInfo {
+                        name: common.name().map(str::to_string),
+                        kind: o.kind(),
+                        triangles: 0,
+                    });
+                    return;
+                };
+                let variant = match &m.variant {
+                    None => None,
+                    Some(v) => match model.variant_index(v) {
+                        Some(i) => Some(i),
+                        None => {
+                            self.problems.push((path().key("variant"), unknown_variant(v, &model)));
+                            None
+                        }
+                    },
+                };
+                let wanted = m.material_colors.iter().map(|(k, c)| (k.clone(), rgb(c))).collect();
+                let colors = material_colors(&model, &wanted).unwrap_or_else(|(key, e)| {
+                    self.problems.push((path().key("material_colors").key(&key), e));
+                    HashMap::new()
+                });
+                let material = common.material().is_some().then_some(material);
+                let look = Look { material, variant, colors: &colors };
+                let sink = Sink {
+                    prims: &mut out.prims,
+                    meshes: &mut out.meshes,
+                    materials: &mut out.materials,
+                };
+                triangles = place_model(&model, &t, look, object, sink);
+            }
+            ObjectDesc::Mesh(m) => {
+                let loaded = self.assets.load(&m.file).and_then(|bytes| {
+                    parse_obj(&bytes).map_err(|e| IoError::Mesh(format!("`{}`: {e}", m.file)))
+                });
+                match loaded {
+                    Ok(data) => {
+                        triangles = data.indices.len();
+                        let mesh_id = out.meshes.len() as u32;
+                        let positions: Vec<Vec3> =
+                            data.positions.iter().map(|&p| t.point(p)).collect();
+                        out.prims.reserve(data.indices.len());
+                        for (k, idx) in data.indices.iter().enumerate() {
+                            let p = idx.map(|i| positions[i as usize]);
+                            out.prims.push(Primitive {
+                                shape: Shape::Triangle(Triangle {
+                                    p,
+                                    mesh: mesh_id,
+                                    index: k as u32,
+                                }),
+                                material,
+                                object,
+                            });
+                        }
+                        let shading = !data.normals.is_empty()
+                            || !data.uvs.is_empty()
+                            || !data.colors.is_empty();
+                        out.meshes.push(Mesh {
+                            normals: data
+                                .normals
+                                .iter()
+                                .map(|&n| t.normal(n).normalize_or_zero())
+                                .collect(),
+                            uvs: data.uvs,
+                            colors: data.colors,
+                            indices: if shading { data.indices } else { Vec::new() },
+                        });
+                    }
+                    Err(e) => self.asset_problem(path().key("file"), e),
+                }
+            }
+        }
+        out.objects.push(ObjectInfo {
+            name: common.name().map(str::to_string),
+            kind: o.kind(),
+            triangles,
+        });
+    }
+
     /// The glTF model at `file`, read once per build; `None` (with the problem noted) when it
     /// cannot be read.
     fn model(&mut self, file: &str, path: &KeyPath) -> Option<Arc<Model>> {
@@ -200,137 +386,35 @@ pub fn build_with(
         named.insert(name.as_str(), materials.len() as u32);
         materials.push(b.material(m, &root.key("materials").key(name)));
     }
-    let mut prims = Vec::with_capacity(desc.objects.len());
-    let mut meshes = Vec::new();
-    let mut objects = Vec::with_capacity(desc.objects.len());
-    for (i, o) in desc.objects.iter().enumerate() {
-        // the key path, made only for a problem
-        let path = || root.key("objects").index(i);
-        let common = o.common();
-        let material = match common.material() {
-            None => 0,
-            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
-            Some(MaterialRef::Inline(m)) => {
-                materials.push(b.material(m, &path().key("material")));
-                materials.len() as u32 - 1
+    let count = desc.objects.len();
+    let mut out = Out {
+        materials,
+        prims: Vec::with_capacity(count),
+        meshes: Vec::new(),
+        objects: Vec::with_capacity(count),
+    };
+    // runs of simple objects become primitives in parallel, a few runs at a time (so that the
+    // runs' own lists stay small beside the scene's); a run with any other object goes through
+    // the loop below, object by object
+    let runs: Vec<usize> = (0..count).step_by(SIMPLE_RUN).collect();
+    for wave in runs.chunks(4 * sahne_core::par::threads()) {
+        let fast = sahne_core::par::map(wave, |&start| {
+            let end = (start + SIMPLE_RUN).min(count);
+            simple_run(&desc.objects[start..end], start, &named)
+        });
+        for (&start, fast) in wave.iter().zip(fast) {
+            if let Some((p, o)) = fast {
+                out.prims.extend(p);
+                out.objects.extend(o);
+                continue;
             }
-        };
-        let t = transform_of(common.transform());
-        let object = i as u32;
-        let mut push =
-            |shape: Shape| prims.push(Primitive { shape: place(shape, &t), material, object });
-        let mut triangles = 0;
-        match o {
-            ObjectDesc::Sphere(s) => {
-                push(Shape::Sphere(Sphere { center: v3(&s.center), radius: s.radius as f32 }))
-            }
-            ObjectDesc::Disc(d) => push(Shape::Disc(Disc {
-                center: v3(&d.center),
-                normal: v3(&d.normal).normalize(),
-                radius: d.radius as f32,
-                inner_radius: d.inner_radius as f32,
-            })),
-            ObjectDesc::Plane(p) => {
-                push(Shape::Plane(Plane { point: v3(&p.point), normal: v3(&p.normal).normalize() }))
-            }
-            ObjectDesc::Box(bx) => push(Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) })),
-            ObjectDesc::Triangle(tr) => {
-                let mesh = Mesh {
-                    normals: tr.normals.map_or(Vec::new(), |n| {
-                        n.iter().map(|n| t.normal(v3(n)).normalize()).collect()
-                    }),
-                    uvs: tr.uvs.map_or(Vec::new(), |u| {
-                        u.iter().map(|u| Vec2::new(u[0] as f32, u[1] as f32)).collect()
-                    }),
-                    indices: vec![[0, 1, 2]],
-                    colors: Vec::new(),
-                };
-                let p = tr.vertices.map(|v| t.point(v3(&v)));
-                prims.push(Primitive {
-                    shape: Shape::Triangle(Triangle { p, mesh: meshes.len() as u32, index: 0 }),
-                    material,
-                    object,
-                });
-                meshes.push(mesh);
-                triangles = 1;
-            }
-            ObjectDesc::Mesh(m) if sahne_io::gltf::is_gltf_path(&m.file) => {
-                let Some(model) = b.model(&m.file, &path().key("file")) else {
-                    objects.push(ObjectInfo {
-                        name: common.name().map(str::to_string),
-                        kind: o.kind(),
-                        triangles: 0,
-                    });
-                    continue;
-                };
-                let variant = match &m.variant {
-                    None => None,
-                    Some(v) => match model.variant_index(v) {
-                        Some(i) => Some(i),
-                        None => {
-                            b.problems.push((path().key("variant"), unknown_variant(v, &model)));
-                            None
-                        }
-                    },
-                };
-                let wanted = m.material_colors.iter().map(|(k, c)| (k.clone(), rgb(c))).collect();
-                let colors = material_colors(&model, &wanted).unwrap_or_else(|(key, e)| {
-                    b.problems.push((path().key("material_colors").key(&key), e));
-                    HashMap::new()
-                });
-                let material = common.material().is_some().then_some(material);
-                let look = Look { material, variant, colors: &colors };
-                let sink =
-                    Sink { prims: &mut prims, meshes: &mut meshes, materials: &mut materials };
-                triangles = place_model(&model, &t, look, object, sink);
-            }
-            ObjectDesc::Mesh(m) => {
-                let loaded = b.assets.load(&m.file).and_then(|bytes| {
-                    parse_obj(&bytes).map_err(|e| IoError::Mesh(format!("`{}`: {e}", m.file)))
-                });
-                match loaded {
-                    Ok(data) => {
-                        triangles = data.indices.len();
-                        let mesh_id = meshes.len() as u32;
-                        let positions: Vec<Vec3> =
-                            data.positions.iter().map(|&p| t.point(p)).collect();
-                        prims.reserve(data.indices.len());
-                        for (k, idx) in data.indices.iter().enumerate() {
-                            let p = idx.map(|i| positions[i as usize]);
-                            prims.push(Primitive {
-                                shape: Shape::Triangle(Triangle {
-                                    p,
-                                    mesh: mesh_id,
-                                    index: k as u32,
-                                }),
-                                material,
-                                object,
-                            });
-                        }
-                        let shading = !data.normals.is_empty()
-                            || !data.uvs.is_empty()
-                            || !data.colors.is_empty();
-                        meshes.push(Mesh {
-                            normals: data
-                                .normals
-                                .iter()
-                                .map(|&n| t.normal(n).normalize_or_zero())
-                                .collect(),
-                            uvs: data.uvs,
-                            colors: data.colors,
-                            indices: if shading { data.indices } else { Vec::new() },
-                        });
-                    }
-                    Err(e) => b.asset_problem(path().key("file"), e),
-                }
+            for i in start..(start + SIMPLE_RUN).min(count) {
+                let o = &desc.objects[i];
+                b.object(i, o, &named, &mut out);
             }
         }
-        objects.push(ObjectInfo {
-            name: common.name().map(str::to_string),
-            kind: o.kind(),
-            triangles,
-        });
     }
+    let Out { materials, prims, meshes, objects } = out;
     let lights = desc.lights.iter().map(light).collect();
     let r = &desc.render;
     let c = &desc.camera;
@@ -423,5 +507,97 @@ fn light(l: &LightDesc) -> Light {
             nv: a.samples[1],
             intensity: power,
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_run_of_simple_objects_is_what_the_builder_makes_of_them() {
+        let text = r#"
+version = 1
+[materials.red]
+color = [1, 0, 0]
+[[objects]]
+type = "sphere"
+name = "ball"
+center = [1, 2, 3]
+radius = 0.5
+material = "red"
+[[objects]]
+type = "sphere"
+center = [0, 0, 0]
+radius = 1
+transform = { scale = [1, 2, 1], rotate = [0, 30, 0] }
+[[objects]]
+type = "disc"
+center = [0, 1, 0]
+normal = [0, 2, 0]
+radius = 2
+inner_radius = 1
+transform = { scale = 2, translate = [1, 0, 0] }
+[[objects]]
+type = "plane"
+normal = [0, 0, 3]
+material = "red"
+[[objects]]
+type = "box"
+min = [0, 0, 0]
+max = [1, 1, 1]
+transform = { rotate = [0, 0, 90] }
+"#;
+        let desc = crate::parse(text, crate::Format::Toml, "t.toml").unwrap();
+        let assets = sahne_io::MemoryResolver::new();
+        let mut b = Builder {
+            assets: &assets,
+            file: "t.toml",
+            images: HashMap::new(),
+            models: Models::new(),
+            problems: Vec::new(),
+        };
+        let named = BTreeMap::from([("red", 1)]);
+        let mut out = Out {
+            materials: vec![Material::default(); 2],
+            prims: vec![],
+            meshes: vec![],
+            objects: vec![],
+        };
+        for (i, o) in desc.objects.iter().enumerate().skip(1) {
+            b.object(i, o, &named, &mut out);
+        }
+        let (prims, infos) = simple_run(&desc.objects[1..], 1, &named).expect("all simple");
+        assert_eq!(prims, out.prims);
+        assert_eq!(infos, out.objects);
+        assert!(matches!(prims[0].shape, Shape::Transformed(_)), "a non-uniform scale wraps");
+        assert_eq!(prims[2].material, 1);
+        // the first object, named, with its named material, at its index
+        let (first, info) = simple_run(&desc.objects[..1], 0, &named).unwrap();
+        assert_eq!((first[0].material, first[0].object), (1, 0));
+        assert_eq!(info[0].name.as_deref(), Some("ball"));
+        assert!(b.problems.is_empty());
+    }
+
+    #[test]
+    fn a_run_with_an_inline_material_or_a_triangle_is_left_to_the_builder() {
+        let inline = r#"
+version = 1
+[[objects]]
+type = "sphere"
+center = [0, 0, 0]
+radius = 1
+material = { color = [0, 1, 0] }
+"#;
+        let triangle = r#"
+version = 1
+[[objects]]
+type = "triangle"
+vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+"#;
+        for text in [inline, triangle] {
+            let desc = crate::parse(text, crate::Format::Toml, "t.toml").unwrap();
+            assert!(simple_run(&desc.objects, 0, &BTreeMap::new()).is_none());
+        }
     }
 }

@@ -75,13 +75,8 @@ pub(crate) fn parse_json(text: &str) -> Option<SceneDesc> {
     if runs.len() > 1 && runs.iter().any(|&(a, z)| b[a..z].iter().all(u8::is_ascii_whitespace)) {
         return None;
     }
-    let parsed: Vec<Option<Vec<ObjectDesc>>> = sahne_core::par::map(&runs, |&(a, z)| {
-        let mut s = String::with_capacity(z - a + 2);
-        s.push('[');
-        s.push_str(&text[a..z]);
-        s.push(']');
-        from_str(&s)
-    });
+    let parsed: Vec<Option<Vec<ObjectDesc>>> =
+        sahne_core::par::map(&runs, |&(a, z)| entries(&text[a..z]));
     let mut rest = String::with_capacity(open + 2 + (b.len() - close));
     rest.push_str(&text[..open]);
     rest.push_str("[]");
@@ -101,6 +96,31 @@ pub(crate) fn parse_json(text: &str) -> Option<SceneDesc> {
     }
     desc.objects = objects;
     Some(desc)
+}
+
+/// The entries of a run, `entry, entry, ..., entry` with any white space, read where they lie
+/// in the document; `None` unless the run is exactly that (a comma too many or too few, an
+/// entry that is not an object's).
+fn entries(run: &str) -> Option<Vec<ObjectDesc>> {
+    let mut out = Vec::new();
+    let mut pos = 0;
+    loop {
+        let mut stream = serde_json::Deserializer::from_str(&run[pos..]).into_iter();
+        let entry: ObjectDesc = stream.next()?.ok()?;
+        let end = pos + stream.byte_offset();
+        if out.is_empty() {
+            // room for as many entries as the first one's size suggests, and half as many more:
+            // memory reserved but never written costs nothing, and the list is not regrown
+            out.reserve(run.len() / end.max(1) * 3 / 2 + 1);
+        }
+        out.push(entry);
+        let rest = run[end..].trim_start();
+        match rest.as_bytes().first() {
+            None => return Some(out),
+            Some(b',') => pos = run.len() - rest.len() + 1,
+            Some(_) => return None,
+        }
+    }
 }
 
 fn from_str<T: DeserializeOwned>(s: &str) -> Option<T> {
@@ -284,6 +304,19 @@ mod tests {
         // the array not closed
         let open = &text[..text.len() - 60];
         assert!(parse_json(open).is_none());
+    }
+
+    #[test]
+    fn a_run_is_entries_between_single_commas() {
+        let e = r#"{"type": "sphere", "center": [0, 0, 0], "radius": 1}"#;
+        let two = entries(&format!(" {e},\n  {e} ")).expect("two entries");
+        assert_eq!(two.len(), 2);
+        assert_eq!(two, serde_json::from_str::<Vec<ObjectDesc>>(&format!("[{e}, {e}]")).unwrap());
+        for bad in
+            [format!("{e} {e}"), format!("{e},"), format!("{e},, {e}"), " ".into(), "1".into()]
+        {
+            assert!(entries(&bad).is_none(), "{bad}");
+        }
     }
 
     #[test]

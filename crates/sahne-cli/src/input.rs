@@ -60,8 +60,9 @@ pub fn load_timed(path: &Path, overrides: &Overrides) -> Result<(Built, LoadTime
     let format = Format::from_path(&name).ok_or_else(|| {
         bad_input(anyhow!("{name}: unknown scene format: expected a .toml or .json file"))
     })?;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| bad_input(anyhow!("{name}: cannot read the scene file: {e}")))?;
+    let cannot = |e: &dyn std::fmt::Display| anyhow!("{name}: cannot read the scene file: {e}");
+    let bytes = sahne_io::read_file(path).map_err(|e| bad_input(cannot(&e)))?;
+    let text = String::from_utf8(bytes).map_err(|e| bad_input(cannot(&e)))?;
     let mut desc = sahne_scene::parse(&text, format, &name).map_err(bad_input)?;
     drop(text);
     overrides.apply(&mut desc);

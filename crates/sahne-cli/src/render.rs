@@ -91,6 +91,9 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
             out.display()
         );
     }
+    // the command ends here: the operating system takes the scene's memory back at once, where
+    // freeing a million objects one by one takes the last tens of milliseconds of a render
+    std::mem::forget(built);
     Ok(())
 }
 

@@ -45,6 +45,18 @@ pub fn for_each_chunk_mut<T: Send>(
     }
 }
 
+/// Drops the items of `v` on all threads (a million objects with strings of their own take
+/// tens of milliseconds to free on one).
+pub fn drop_vec<T: Send>(v: Vec<T>) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        v.into_par_iter().with_min_len(4096).for_each(drop);
+    }
+    #[cfg(not(feature = "parallel"))]
+    drop(v);
+}
+
 /// How many threads [`map`] spreads work over.
 pub fn threads() -> usize {
     #[cfg(feature = "parallel")]
@@ -66,6 +78,13 @@ mod tests {
         assert!(squares.iter().enumerate().all(|(i, &s)| s == (i * i) as u32));
         assert!(super::threads() >= 1);
         assert_eq!(super::map_indices(5, |i| i * 10), vec![0, 10, 20, 30, 40]);
+    }
+
+    #[test]
+    fn drop_vec_drops_every_item() {
+        let counter = std::sync::Arc::new(());
+        super::drop_vec(vec![counter.clone(); 10_000]);
+        assert_eq!(std::sync::Arc::strong_count(&counter), 1);
     }
 
     #[test]

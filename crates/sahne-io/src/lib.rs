@@ -25,5 +25,5 @@ pub use image_codec::{
 };
 pub use obj::{parse_obj, MeshData};
 #[cfg(feature = "fs")]
-pub use resolver::DirResolver;
+pub use resolver::{read_file, DirResolver};
 pub use resolver::{AssetResolver, MemoryResolver};

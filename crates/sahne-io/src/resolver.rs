@@ -97,7 +97,40 @@ impl AssetResolver for DirResolver {
         if !real.starts_with(&root) {
             return Err(IoError::OutsideRoot { path: path.to_string() });
         }
-        std::fs::read(&real).map_err(not_found)
+        read_file(&real).map_err(not_found)
+    }
+}
+
+/// The whole file at `path`, as [`std::fs::read`] gives it; a large file is read in parts on
+/// all threads, so that the fresh pages of the buffer are faulted in (zeroed, mapped) by
+/// several cores at once rather than by one.
+#[cfg(feature = "fs")]
+pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
+    #[cfg(not(unix))]
+    return std::fs::read(path);
+    #[cfg(unix)]
+    read_in_parts(path)
+}
+
+#[cfg(all(feature = "fs", unix))]
+fn read_in_parts(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
+    use std::os::unix::fs::FileExt;
+    const PART: usize = 8 << 20;
+    let file = std::fs::File::open(path)?;
+    let len = file.metadata()?.len();
+    if len < 2 * PART as u64 || sahne_core::par::threads() < 2 {
+        return std::fs::read(path);
+    }
+    let mut bytes = vec![0u8; usize::try_from(len).map_err(std::io::Error::other)?];
+    let failed = std::sync::Mutex::new(None);
+    sahne_core::par::for_each_chunk_mut(&mut bytes, PART, |i, part| {
+        if let Err(e) = file.read_exact_at(part, (i * PART) as u64) {
+            failed.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(e);
+        }
+    });
+    match failed.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        Some(e) => Err(e),
+        None => Ok(bytes),
     }
 }
 
@@ -130,5 +163,20 @@ mod tests {
             other => panic!("{other:?}"),
         }
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[cfg(feature = "fs")]
+    #[test]
+    fn a_large_file_read_in_parts_is_the_file() {
+        let path = std::env::temp_dir().join(format!("sahne-read-{}.bin", std::process::id()));
+        // 8 MiB parts: two whole ones and a short last one
+        let bytes: Vec<u8> = (0..(17u32 << 20) + 12345).map(|i| (i * 7 + i / 4093) as u8).collect();
+        std::fs::write(&path, &bytes).unwrap();
+        let read = read_file(&path);
+        let small = std::fs::write(&path, b"small").and_then(|()| read_file(&path));
+        std::fs::remove_file(&path).unwrap();
+        assert!(read.unwrap() == bytes, "the parts make the file");
+        assert_eq!(small.unwrap(), b"small");
+        assert!(read_file(&path).is_err(), "a missing file is an error");
     }
 }

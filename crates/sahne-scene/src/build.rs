@@ -459,7 +459,7 @@ pub fn build_with(
     };
     let (background, ambient, max_depth) = (rgb(&r.background), rgb(&r.ambient), r.max_depth);
     // the description may be large (a million objects): free it before the BVH is built
-    drop(desc);
+    sahne_core::par::drop_vec(desc.objects);
     let scene = Scene::new(SceneParts {
         primitives: prims,
         meshes,

@@ -81,14 +81,27 @@ pub fn validate(desc: &SceneDesc, known_materials: &BTreeSet<String>) -> Problem
         material(&mut p, &root.key("materials").key(name), m);
     }
     // an object is checked with paths relative to it, which are made whole only for a problem
-    // (scenes may hold millions of objects, nearly all of them fine)
+    // (scenes may hold millions of objects, nearly all of them fine); runs of objects are checked
+    // in parallel, and their problems kept in the objects' order
+    const RUN: usize = 8192;
+    let runs: Vec<&[ObjectDesc]> = desc.objects.chunks(RUN).collect();
+    let found = sahne_core::par::map(&runs, |run| {
+        // each object with problems: its index in the run, and the problems
+        let mut bad = Vec::new();
+        for (k, o) in run.iter().enumerate() {
+            let mut found = Problems::default();
+            object(&mut found, &KeyPath::root(), o, known_materials);
+            if !found.0.is_empty() {
+                bad.push((k, found.0));
+            }
+        }
+        bad
+    });
     let objects = root.key("objects");
-    let mut found = Problems::default();
-    for (i, o) in desc.objects.iter().enumerate() {
-        object(&mut found, &KeyPath::root(), o, known_materials);
-        if !found.0.is_empty() {
-            let path = objects.index(i);
-            p.0.extend(found.0.drain(..).map(|(rel, msg)| (path.join(&rel), msg)));
+    for (r, bad) in found.into_iter().enumerate() {
+        for (k, problems) in bad {
+            let path = objects.index(r * RUN + k);
+            p.0.extend(problems.into_iter().map(|(rel, msg)| (path.join(&rel), msg)));
         }
     }
     let lights = root.key("lights");

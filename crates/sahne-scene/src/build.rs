@@ -53,9 +53,6 @@ struct Out {
     objects: Vec<ObjectInfo>,
 }
 
-/// Objects per run of [`simple_run`].
-const SIMPLE_RUN: usize = 8192;
-
 /// The shape of a sphere, disc, plane or box, before its transform; `None` for other objects.
 fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
     Some(match o {
@@ -76,33 +73,32 @@ fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
     })
 }
 
-/// The primitives and object records of `objects` (which begin at index `first` of the file),
-/// when every one is a simple shape ([`simple_shape`]) with a named material or none: exactly
-/// what [`Builder::object`] makes of them, without a builder, so that runs can be made in
-/// parallel. `None` when some object needs more (an inline material, a triangle, a mesh).
-fn simple_run(
-    objects: &[ObjectDesc],
-    first: usize,
-    named: &BTreeMap<&str, u32>,
-) -> Option<(Vec<Primitive>, Vec<ObjectInfo>)> {
-    let mut prims = Vec::with_capacity(objects.len());
-    let mut infos = Vec::with_capacity(objects.len());
-    for (k, o) in objects.iter().enumerate() {
-        let common = o.common();
-        let material = match common.material() {
-            None => 0,
-            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
-            Some(MaterialRef::Inline(_)) => return None,
-        };
-        let shape = place(simple_shape(o)?, &transform_of(common.transform()));
-        prims.push(Primitive { shape, material, object: (first + k) as u32 });
-        infos.push(ObjectInfo {
-            name: common.name().map(str::to_string),
-            kind: o.kind(),
-            triangles: 0,
-        });
+/// The primitive that object `i` of the file makes when it is a simple shape
+/// ([`simple_shape`]) with a named material or none: exactly what [`Builder::object`] makes of
+/// it, without a builder, so that such objects can be made in parallel. `None` for any other
+/// object (an inline material, a triangle, a mesh).
+fn simple_primitive(o: &ObjectDesc, i: usize, named: &BTreeMap<&str, u32>) -> Option<Primitive> {
+    if !is_simple(o) {
+        return None;
     }
-    Some((prims, infos))
+    let common = o.common();
+    let material = match common.material() {
+        Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
+        _ => 0,
+    };
+    let shape = place(simple_shape(o)?, &transform_of(common.transform()));
+    Some(Primitive { shape, material, object: i as u32 })
+}
+
+/// Whether [`simple_primitive`] makes the object's primitive.
+fn is_simple(o: &ObjectDesc) -> bool {
+    !matches!(o, ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_))
+        && !matches!(o.common().material(), Some(MaterialRef::Inline(_)))
+}
+
+/// What the summaries and picking know of an object that makes `triangles` triangles.
+fn object_info(o: &ObjectDesc, triangles: usize) -> ObjectInfo {
+    ObjectInfo { name: o.common().name().map(str::to_string), kind: o.kind(), triangles }
 }
 
 struct Builder<'a> {
@@ -170,11 +166,7 @@ impl Builder<'_> {
             }
             ObjectDesc::Mesh(m) if sahne_io::gltf::is_gltf_path(&m.file) => {
                 let Some(model) = self.model(&m.file, &path().key("file")) else {
-                    out.objects.push(ObjectInfo {
-                        name: common.name().map(str::to_string),
-                        kind: o.kind(),
-                        triangles: 0,
-                    });
+                    out.objects.push(object_info(o, 0));
                     return;
                 };
                 let variant = match &m.variant {
@@ -242,11 +234,7 @@ impl Builder<'_> {
                 }
             }
         }
-        out.objects.push(ObjectInfo {
-            name: common.name().map(str::to_string),
-            kind: o.kind(),
-            triangles,
-        });
+        out.objects.push(object_info(o, triangles));
     }
 
     /// The glTF model at `file`, read once per build; `None` (with the problem noted) when it
@@ -386,32 +374,23 @@ pub fn build_with(
         named.insert(name.as_str(), materials.len() as u32);
         materials.push(b.material(m, &root.key("materials").key(name)));
     }
+    let mut out = Out { materials, prims: Vec::new(), meshes: Vec::new(), objects: Vec::new() };
     let count = desc.objects.len();
-    let mut out = Out {
-        materials,
-        prims: Vec::with_capacity(count),
-        meshes: Vec::new(),
-        objects: Vec::with_capacity(count),
-    };
-    // runs of simple objects become primitives in parallel, a few runs at a time (so that the
-    // runs' own lists stay small beside the scene's); a run with any other object goes through
-    // the loop below, object by object
-    let runs: Vec<usize> = (0..count).step_by(SIMPLE_RUN).collect();
-    for wave in runs.chunks(4 * sahne_core::par::threads()) {
-        let fast = sahne_core::par::map(wave, |&start| {
-            let end = (start + SIMPLE_RUN).min(count);
-            simple_run(&desc.objects[start..end], start, &named)
-        });
-        for (&start, fast) in wave.iter().zip(fast) {
-            if let Some((p, o)) = fast {
-                out.prims.extend(p);
-                out.objects.extend(o);
-                continue;
-            }
-            for i in start..(start + SIMPLE_RUN).min(count) {
-                let o = &desc.objects[i];
-                b.object(i, o, &named, &mut out);
-            }
+    let runs: Vec<&[ObjectDesc]> = desc.objects.chunks(4096).collect();
+    if sahne_core::par::map(&runs, |run| run.iter().all(is_simple)).iter().all(|&s| s) {
+        // spheres, discs, planes and boxes with named materials (a million of them, in the
+        // largest scenes): made on all threads, each straight into its place
+        let made = |i| {
+            simple_primitive(&desc.objects[i], i, &named)
+                .unwrap_or_else(|| unreachable!("a simple object"))
+        };
+        out.prims = sahne_core::par::map_indices(count, made);
+        out.objects = sahne_core::par::map_indices(count, |i| object_info(&desc.objects[i], 0));
+    } else {
+        out.prims.reserve(count);
+        out.objects.reserve(count);
+        for (i, o) in desc.objects.iter().enumerate() {
+            b.object(i, o, &named, &mut out);
         }
     }
     let Out { materials, prims, meshes, objects } = out;
@@ -515,7 +494,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_run_of_simple_objects_is_what_the_builder_makes_of_them() {
+    fn simple_objects_are_what_the_builder_makes_of_them() {
         let text = r#"
 version = 1
 [materials.red]
@@ -567,20 +546,23 @@ transform = { rotate = [0, 0, 90] }
         for (i, o) in desc.objects.iter().enumerate().skip(1) {
             b.object(i, o, &named, &mut out);
         }
-        let (prims, infos) = simple_run(&desc.objects[1..], 1, &named).expect("all simple");
-        assert_eq!(prims, out.prims);
+        let simple: Vec<_> = (1..desc.objects.len())
+            .map(|i| simple_primitive(&desc.objects[i], i, &named).expect("simple"))
+            .collect();
+        let infos: Vec<_> = desc.objects[1..].iter().map(|o| object_info(o, 0)).collect();
+        assert_eq!(simple, out.prims);
         assert_eq!(infos, out.objects);
-        assert!(matches!(prims[0].shape, Shape::Transformed(_)), "a non-uniform scale wraps");
-        assert_eq!(prims[2].material, 1);
+        assert!(matches!(simple[0].shape, Shape::Transformed(_)), "a non-uniform scale wraps");
+        assert_eq!(simple[2].material, 1);
         // the first object, named, with its named material, at its index
-        let (first, info) = simple_run(&desc.objects[..1], 0, &named).unwrap();
-        assert_eq!((first[0].material, first[0].object), (1, 0));
-        assert_eq!(info[0].name.as_deref(), Some("ball"));
+        let first = simple_primitive(&desc.objects[0], 0, &named).unwrap();
+        assert_eq!((first.material, first.object), (1, 0));
+        assert_eq!(object_info(&desc.objects[0], 0).name.as_deref(), Some("ball"));
         assert!(b.problems.is_empty());
     }
 
     #[test]
-    fn a_run_with_an_inline_material_or_a_triangle_is_left_to_the_builder() {
+    fn an_inline_material_or_a_triangle_is_left_to_the_builder() {
         let inline = r#"
 version = 1
 [[objects]]
@@ -597,7 +579,8 @@ vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
 "#;
         for text in [inline, triangle] {
             let desc = crate::parse(text, crate::Format::Toml, "t.toml").unwrap();
-            assert!(simple_run(&desc.objects, 0, &BTreeMap::new()).is_none());
+            assert!(!is_simple(&desc.objects[0]));
+            assert!(simple_primitive(&desc.objects[0], 0, &BTreeMap::new()).is_none());
         }
     }
 }

@@ -45,6 +45,21 @@ pub fn for_each_chunk_mut<T: Send>(
     }
 }
 
+/// Moves the items of `src` to the end of `dst`, on all threads: the copy, and the first
+/// writes to `dst`'s fresh pages, are shared out.
+pub fn append<T: Send>(dst: &mut Vec<T>, src: Vec<T>) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        dst.par_extend(src.into_par_iter().with_min_len(4096));
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        let mut src = src;
+        dst.append(&mut src);
+    }
+}
+
 /// Drops the items of `v` on all threads (a million objects with strings of their own take
 /// tens of milliseconds to free on one).
 pub fn drop_vec<T: Send>(v: Vec<T>) {
@@ -78,6 +93,13 @@ mod tests {
         assert!(squares.iter().enumerate().all(|(i, &s)| s == (i * i) as u32));
         assert!(super::threads() >= 1);
         assert_eq!(super::map_indices(5, |i| i * 10), vec![0, 10, 20, 30, 40]);
+    }
+
+    #[test]
+    fn append_keeps_the_order() {
+        let mut a: Vec<u32> = (0..10).collect();
+        super::append(&mut a, (10..100_000).collect());
+        assert!(a.iter().enumerate().all(|(i, &x)| x == i as u32));
     }
 
     #[test]

@@ -86,13 +86,14 @@ pub(crate) fn parse_json(text: &str) -> Option<SceneDesc> {
         return None;
     }
     // the runs joined in the first one's memory: growing a large block remaps its pages rather
-    // than copying them, and each run is freed once moved, so the entries are not held twice
+    // than copying them, and each run is freed once moved (on all threads), so the entries are
+    // not held twice
     let total = parsed.iter().flatten().map(Vec::len).sum::<usize>();
     let mut runs = parsed.into_iter();
     let mut objects = runs.next()??;
     objects.reserve_exact(total - objects.len());
     for run in runs {
-        objects.extend(run?);
+        sahne_core::par::append(&mut objects, run?);
     }
     desc.objects = objects;
     Some(desc)

@@ -242,7 +242,8 @@ function showStatus(f) {
 await init();
 setThresholds(srgb8Thresholds());
 const workers = Math.max(1, Math.min(16, Number(params.get('workers')) || navigator.hardwareConcurrency || 2));
-const pool = new Pool(workers);
+// `?shared=0`: tiles handed out by the page, as without cross-origin isolation (pool.js)
+const pool = new Pool(workers, undefined, { shared: params.get('shared') !== '0' });
 const canvas = $('render');
 const progressive = new Progressive(canvas, pool);
 const app = new App(pool, progressive);

@@ -1,5 +1,9 @@
 // The worker pool: one module Worker per core, each with its own wasm instance. Scenes are
-// loaded into every worker; tiles are handed out from one queue, a few in flight per worker, so
+// loaded into every worker. A frame's tiles are a job: in a cross-origin isolated page (COOP and
+// COEP, so SharedArrayBuffer exists) every worker gets the job's whole list and the workers claim
+// tiles themselves, in order, through a shared counter (Atomics.add), and post what they rendered
+// in batches: no worker waits for the main thread, which reads a few messages a frame instead of
+// one per tile. Elsewhere the tiles are handed out from one queue, a few in flight per worker, so
 // no worker waits for a message round trip between tiles.
 
 // Each worker has at least IN_FLIGHT tiles, and more (up to MAX_IN_FLIGHT) while the tiles it
@@ -12,6 +16,9 @@ const IN_FLIGHT = 2;
 const MAX_IN_FLIGHT = 8;
 const AHEAD_MS = 20;
 
+/** Shared tile claiming works in a cross-origin isolated page. */
+export const canShare = () => typeof SharedArrayBuffer === 'function' && globalThis.crossOriginIsolated === true;
+
 /** A tile's work in pixel samples. */
 const workOf = (t) => (t.x1 - t.x0) * (t.y1 - t.y0) * (t.s1 - t.s0);
 
@@ -19,9 +26,13 @@ export class Pool {
   /** `count` workers of `url`. With `module` (a compiled `WebAssembly.Module`, or a promise of
    * one), the workers instantiate that module instead of fetching and compiling their own: it is
    * compiled once, and its compiled code is shared by all of them. */
-  constructor(count, url = new URL('./worker.js', import.meta.url), { module } = {}) {
+  constructor(count, url = new URL('./worker.js', import.meta.url), { module, shared = canShare() } = {}) {
     this.workers = [];
     this.queue = [];
+    // with `shared`, the workers claim the tiles of a job themselves (see `run`)
+    this.shared = shared && canShare();
+    this.jobs = new Map(); // job id -> { tasks, onDone, claim, open }
+    this.job = null; // the job whose tiles are still being claimed
     this.pending = new Map(); // task id -> { task, worker, onDone }
     this.loads = new Map(); // scene id -> { replies, resolve }
     this.picks = new Map();
@@ -35,7 +46,7 @@ export class Pool {
     }
     for (let i = 0; i < count; i++) {
       const w = new Worker(url, { type: 'module', name: `sahne-${i}` });
-      const slot = { w, inflight: 0, ahead: 0, loading: 0, index: i };
+      const slot = { w, inflight: 0, ahead: 0, loading: 0, index: i, tiles: 0 };
       ready.push(new Promise((resolve, reject) => {
         slot.ready = resolve;
         slot.fail = reject;
@@ -55,8 +66,8 @@ export class Pool {
 
   /** Ends the workers: nothing more is answered. */
   terminate() {
+    this.clear();
     for (const s of this.workers) s.w.terminate();
-    this.queue = [];
   }
 
   get size() {
@@ -116,15 +127,34 @@ export class Pool {
     });
   }
 
-  /** Replaces the queue with `tasks`; `onDone(task, reply)` gets each result. */
+  /** Replaces the tiles to render with `tasks`; `onDone(task, reply)` gets each result. A task
+   * with `now` is posted back as soon as it is rendered; others may wait for a batch. */
   run(tasks, onDone) {
-    this.queue = tasks.map((t) => ({ t, onDone }));
-    this.pump();
+    this.clear();
+    if (!this.shared) {
+      this.queue = tasks.map((t) => ({ t, onDone }));
+      this.pump();
+      return;
+    }
+    // claim[0]: the next task to take; every worker takes tasks until it is past the end
+    const claim = new Int32Array(new SharedArrayBuffer(4));
+    const job = { id: ++this.seq, tasks, onDone, claim, open: this.workers.length };
+    this.jobs.set(job.id, job);
+    this.job = job;
+    this.broadcast({ type: 'job', job: job.id, tasks, claim });
   }
 
-  /** Drops the queued tiles; the ones in flight still report, to their own `onDone`. */
+  /** Drops the tiles not taken yet; the ones being rendered still report, to their own
+   * `onDone`. */
   clear() {
     this.queue = [];
+    if (this.job) {
+      // past the end: the workers' next claim finds nothing (Atomics.add returns the old
+      // value); `claimed` is how many tiles they had taken, all still to be reported
+      const n = this.job.tasks.length;
+      this.job.claimed = Math.min(n, Atomics.exchange(this.job.claim, 0, n));
+      this.job = null;
+    }
   }
 
   /** May worker `s` take one more tile? */
@@ -177,10 +207,21 @@ export class Pool {
         if (r) r(m.hit);
         break;
       }
+      case 'tiles': {
+        // a batch of a job's tiles, in the order this worker rendered them
+        const job = this.jobs.get(m.job);
+        if (!job) break;
+        if (m.last && --job.open === 0) this.jobs.delete(m.job);
+        slot.tiles += m.items.length;
+        job.received = (job.received || 0) + m.items.length;
+        for (const r of m.items) job.onDone(job.tasks[r.i], r);
+        break;
+      }
       case 'tile': {
         const p = this.pending.get(m.task);
         this.pending.delete(m.task);
         slot.inflight--;
+        slot.tiles++;
         if (p) {
           slot.ahead -= p.work;
           if (p.work > 0 && m.ms > 0) {

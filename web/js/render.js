@@ -103,7 +103,8 @@ export class Progressive {
       for (let b = 0; b < bands; b++) {
         const y0 = Math.floor((b * ph) / bands), y1 = Math.floor(((b + 1) * ph) / bands);
         if (y1 > y0) {
-          tasks.push({ ...base, terms: spec.previewTerms || base.terms, kind: 'preview', w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
+          // `now`: each band comes back as soon as it is rendered (pool.js)
+          tasks.push({ ...base, terms: spec.previewTerms || base.terms, kind: 'preview', now: true, w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
           f.preview.remaining++;
         }
       }

@@ -151,6 +151,63 @@ async function loadModel(m) {
   }
 }
 
+/** Renders tile `m` of its scene: [the reply's fields, the buffers to transfer]. */
+function renderTile(m) {
+  try {
+    const e = scene(m.id);
+    useView(e, m.view);
+    useTerms(e, m.terms);
+    useLayer(e, m.layer);
+    const t0 = performance.now();
+    const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
+    // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
+    // the page's main thread only copies it to the canvas
+    const rgba = m.s0 === 0 ? srgb8Rgba(data, m.s1 - m.s0) : null;
+    return [{ data, rgba, rays: e.r.lastRays(), ms: performance.now() - t0 }, rgba ? [data.buffer, rgba.buffer] : [data.buffer]];
+  } catch (err) {
+    return [{ error: String(err && err.message || err) }, []];
+  }
+}
+
+// A job's tiles go back in batches, at most BATCH_MS apart while tiles are taken (each message
+// costs the page's main thread a task), at once for a task marked `now` (the coarse preview) or
+// an error, and when no tile is left.
+const BATCH_MS = 40;
+
+// Between two tiles the worker lets its other messages in (a pick, the next scene, a newer job):
+// a macrotask through a channel of its own, which is not clamped as nested timeouts are.
+const turns = new MessageChannel();
+const waiting = [];
+turns.port1.onmessage = () => waiting.shift()();
+const nextTurn = () => new Promise((resolve) => {
+  waiting.push(resolve);
+  turns.port2.postMessage(0);
+});
+
+async function runJob(m) {
+  const { job, tasks, claim } = m;
+  let items = [], transfer = [], since = performance.now();
+  const send = (last) => {
+    postMessage({ type: 'tiles', job, items, last }, transfer);
+    items = [];
+    transfer = [];
+    since = performance.now();
+  };
+  for (;;) {
+    // no tile while this worker imports a model (<sahne-viewer>): the others take them
+    await models;
+    const i = Atomics.add(claim, 0, 1);
+    if (i >= tasks.length) break;
+    const t = tasks[i];
+    const [reply, buffers] = renderTile(t);
+    items.push({ i, ...reply });
+    transfer.push(...buffers);
+    if (t.now || reply.error || performance.now() - since >= BATCH_MS) send(false);
+    await nextTurn();
+  }
+  send(true);
+}
+
 const handlers = {
   wasm() {}, // taken before `ready`
   assets(m) { assets = m.files; },
@@ -180,21 +237,14 @@ const handlers = {
     }
   },
   tile(m) {
-    try {
-      const e = scene(m.id);
-      useView(e, m.view);
-      useTerms(e, m.terms);
-      useLayer(e, m.layer);
-      const t0 = performance.now();
-      const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
-      // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
-      // the page's main thread only copies it to the canvas
-      const rgba = m.s0 === 0 ? srgb8Rgba(data, m.s1 - m.s0) : null;
-      postMessage({ type: 'tile', task: m.task, data, rgba, rays: e.r.lastRays(), ms: performance.now() - t0 },
-        rgba ? [data.buffer, rgba.buffer] : [data.buffer]);
-    } catch (err) {
-      postMessage({ type: 'tile', task: m.task, error: String(err && err.message || err) });
-    }
+    const [reply, transfer] = renderTile(m);
+    postMessage({ type: 'tile', task: m.task, ...reply }, transfer);
+  },
+  // A job (pool.js, shared mode): the tiles of a frame, claimed one at a time through the
+  // shared counter `claim` by every worker of the pool until none is left or the job is
+  // cancelled (the counter set past the end).
+  job(m) {
+    runJob(m);
   },
   raytree(m) {
     try {

@@ -239,11 +239,17 @@ function showStatus(f) {
 
 // -------------------------------------------------------------------------- start ----
 
-await init();
-setThresholds(srgb8Thresholds());
+// The wasm module is compiled once, here, and posted to the workers: they start at once, and
+// they and the page share its compiled (and later optimized) code.
+const wasmUrl = new URL('../pkg/sahne_wasm_bg.wasm', import.meta.url);
+const wasmModule = WebAssembly.compileStreaming(fetch(wasmUrl))
+  // a server that does not send application/wasm
+  .catch(() => fetch(wasmUrl).then((r) => r.arrayBuffer()).then((b) => WebAssembly.compile(b)));
 const workers = Math.max(1, Math.min(16, Number(params.get('workers')) || navigator.hardwareConcurrency || 2));
 // `?shared=0`: tiles handed out by the page, as without cross-origin isolation (pool.js)
-const pool = new Pool(workers, undefined, { shared: params.get('shared') !== '0' });
+const pool = new Pool(workers, undefined, { module: wasmModule, shared: params.get('shared') !== '0' });
+await init({ module_or_path: await wasmModule });
+setThresholds(srgb8Thresholds());
 const canvas = $('render');
 const progressive = new Progressive(canvas, pool);
 const app = new App(pool, progressive);

@@ -4,8 +4,8 @@
 
 import init, { Renderer, ModelFile, srgb8Rgba } from '../pkg/sahne_wasm.js';
 
-// A tiny scene rendered once at start-up: the engine compiles the renderer's hot code then,
-// not during the first real preview.
+// A tiny scene loaded and rendered at start-up: the engine compiles and optimizes the
+// renderer's hot code then, not during the first real render.
 const WARM_UP = `version = 1
 [render]
 width = 16
@@ -49,6 +49,9 @@ v = [0, 0, 1]
 samples = [2, 2]
 `;
 
+const WARM_UP_LOADS = 20;
+const WARM_UP_SIZE = 64;
+
 // times for <sahne-viewer>'s trace, comparable with the page's: timeOrigin + now
 const clock = () => performance.timeOrigin + performance.now();
 const startup = { start: clock() };
@@ -65,8 +68,14 @@ const ready = posted.then((module) => init(module ? { module_or_path: module } :
   // `warm-up=none`: the page warms the worker up itself (<sahne-viewer>, with a model)
   if (params.get('warm-up') === 'none') return;
   try {
+    // a function is compiled on its first call and optimized once it has run enough: the
+    // scene's loading (parsing, the build) a few times, and a picture of 64x64 pixels, make
+    // the engine optimize them now, not during the first render
+    for (let i = 0; i < WARM_UP_LOADS; i++) new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined).free();
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
-    for (let i = 0; i < 3; i++) r.renderTile(16, 16, 2, 0, 0, 16, 16, 0, 2);
+    for (let y = 0; y < WARM_UP_SIZE; y += 16) {
+      for (let x = 0; x < WARM_UP_SIZE; x += 16) srgb8Rgba(r.renderTile(WARM_UP_SIZE, WARM_UP_SIZE, 2, x, y, x + 16, y + 16, 0, 2), 2);
+    }
     r.free();
   } catch (err) {
     console.warn('warm-up failed', err);

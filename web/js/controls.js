@@ -203,6 +203,17 @@ export class Controls {
     e.preventDefault();
   }
 
+  /** Draws the overlay at the next animation frame, once however often it is asked for: its
+   * size and place read the layout, which drawn at once after a change of the page would
+   * be laid out again for it, and then again for the frame. */
+  drawSoon() {
+    if (this.drawFrame) return;
+    this.drawFrame = requestAnimationFrame(() => {
+      this.drawFrame = 0;
+      this.draw();
+    });
+  }
+
   /** Lights as small suns, the selection as a ring or a box outline. */
   draw() {
     const o = this.overlay, c = this.canvas;

@@ -296,7 +296,7 @@ app.on('change', (c) => {
   $('scene-name').textContent = app.name || 'no scene';
   if ((c.loaded || c.edited || c.view) && rays.tree) rays.clear();
   if (c.loaded) { lesson.reset(); showLayers(); }
-  controls.draw();
+  controls.drawSoon();
 });
 // the overlay depends on the view, the scene and the canvas size, not on the tiles coming in:
 // redrawn when a frame starts, changes size or ends, not at every status update (a canvas
@@ -305,7 +305,7 @@ let overlayKey = null;
 app.on('frame', (f) => {
   showStatus(f);
   const key = [f, f && f.state, canvas.width, canvas.height];
-  if (!overlayKey || key.some((k, i) => k !== overlayKey[i])) controls.draw();
+  if (!overlayKey || key.some((k, i) => k !== overlayKey[i])) controls.drawSoon();
   overlayKey = key;
   showLayers();
 });

@@ -49,8 +49,7 @@ v = [0, 0, 1]
 samples = [2, 2]
 `;
 
-const WARM_UP_LOADS = 20;
-const WARM_UP_SIZE = 64;
+const WARM_UP_SIZE = 128;
 
 // times for <sahne-viewer>'s trace, comparable with the page's: timeOrigin + now
 const clock = () => performance.timeOrigin + performance.now();
@@ -68,10 +67,11 @@ const ready = posted.then((module) => init(module ? { module_or_path: module } :
   // `warm-up=none`: the page warms the worker up itself (<sahne-viewer>, with a model)
   if (params.get('warm-up') === 'none') return;
   try {
-    // a function is compiled on its first call and optimized once it has run enough: the
-    // scene's loading (parsing, the build) a few times, and a picture of 64x64 pixels, make
-    // the engine optimize them now, not during the first render
-    for (let i = 0; i < WARM_UP_LOADS; i++) new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined).free();
+    // a function is compiled on its first call and optimized once it has run enough: a
+    // picture of 128x128 pixels makes the engine optimize the shading now, not during the
+    // first render (loading the scene many times over is no good: the engine then optimizes
+    // a very large function of the loading path, 400 ms and more of the cores the workers
+    // render on)
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let y = 0; y < WARM_UP_SIZE; y += 16) {
       for (let x = 0; x < WARM_UP_SIZE; x += 16) srgb8Rgba(r.renderTile(WARM_UP_SIZE, WARM_UP_SIZE, 2, x, y, x + 16, y + 16, 0, 2), 2);

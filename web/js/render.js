@@ -15,8 +15,10 @@ const SMALL_TILE_MS = 50;
 
 // While a pass comes in, its tiles reach the canvas at most every DRAW_MS (and when the pass
 // completes, at once): every change of the canvas costs the page a frame (the main thread's
-// commit, the compositor), which on a busy machine takes the CPU from the workers.
-const DRAW_MS = 100;
+// commit, the compositor), which on a machine with as many cores as workers takes the CPU
+// from the workers. (The coarse preview is up by then; a light scene's first full pass is
+// complete before the next draw.)
+const DRAW_MS = 200;
 
 /** The preview's divisor: about 160 pixels across, between 1 (no preview) and 8. */
 export function previewLevel(width) {

@@ -50,6 +50,7 @@ samples = [2, 2]
 `;
 
 const WARM_UP_SIZE = 128;
+const WARM_UP_PAD = 800;
 
 // times for <sahne-viewer>'s trace, comparable with the page's: timeOrigin + now
 const clock = () => performance.timeOrigin + performance.now();
@@ -69,9 +70,13 @@ const ready = posted.then((module) => init(module ? { module_or_path: module } :
   try {
     // a function is compiled on its first call and optimized once it has run enough: a
     // picture of 128x128 pixels makes the engine optimize the shading now, not during the
-    // first render (loading the scene many times over is no good: the engine then optimizes
-    // a very large function of the loading path, 400 ms and more of the cores the workers
-    // render on)
+    // first render. The scene is read once more with WARM_UP_PAD comment lines after it:
+    // reading TOML text is then hot enough to be optimized now too (else a real scene's
+    // load sets that off, 40-100 ms of a core during its first render), while the scene's
+    // build, which comments do not reach, stays short of the point where the engine
+    // optimizes one very large function of it (0.7-1 s of a core; loading the whole scene
+    // four or more times does that). Seen with chromium --js-flags=--trace-wasm-compilation-times.
+    new Renderer(WARM_UP + '# warm-up: reading comments\n'.repeat(WARM_UP_PAD), 'toml', undefined, 'warm-up.toml', undefined).free();
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let y = 0; y < WARM_UP_SIZE; y += 16) {
       for (let x = 0; x < WARM_UP_SIZE; x += 16) srgb8Rgba(r.renderTile(WARM_UP_SIZE, WARM_UP_SIZE, 2, x, y, x + 16, y + 16, 0, 2), 2);

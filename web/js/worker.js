@@ -70,13 +70,13 @@ const ready = posted.then((module) => init(module ? { module_or_path: module } :
   try {
     // a function is compiled on its first call and optimized once it has run enough: a
     // picture of 128x128 pixels makes the engine optimize the shading now, not during the
-    // first render. The scene is read once more with WARM_UP_PAD comment lines after it:
-    // reading TOML text is then hot enough to be optimized now too (else a real scene's
-    // load sets that off, 40-100 ms of a core during its first render), while the scene's
-    // build, which comments do not reach, stays short of the point where the engine
-    // optimizes one very large function of it (0.7-1 s of a core; loading the whole scene
-    // four or more times does that). Seen with chromium --js-flags=--trace-wasm-compilation-times.
-    new Renderer(WARM_UP + '# warm-up: reading comments\n'.repeat(WARM_UP_PAD), 'toml', undefined, 'warm-up.toml', undefined).free();
+    // first render. An empty scene of WARM_UP_PAD comment lines is read first: reading TOML
+    // text is then hot enough to be optimized now too (else a real scene's load sets that
+    // off, 40-100 ms of a core during its first render), while building scenes, which an
+    // empty one hardly does, stays short of the point where the engine optimizes one very
+    // large function of it (0.7-1 s of a core; loading the warm-up scene four or more times
+    // does that). Seen with chromium --js-flags=--trace-wasm-compilation-times.
+    new Renderer('version = 1\n' + '# warm-up: reading comments\n'.repeat(WARM_UP_PAD), 'toml', undefined, 'warm-up.toml', undefined).free();
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let y = 0; y < WARM_UP_SIZE; y += 16) {
       for (let x = 0; x < WARM_UP_SIZE; x += 16) srgb8Rgba(r.renderTile(WARM_UP_SIZE, WARM_UP_SIZE, 2, x, y, x + 16, y + 16, 0, 2), 2);

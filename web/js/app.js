@@ -65,24 +65,19 @@ export class App {
   async loadScene(text, opts = {}) {
     const format = opts.format || detectFormat(opts.name, text);
     const name = opts.name || `scene.${format}`;
+    let doc = null;
+    try {
+      doc = JSON.parse(sceneToJson(text, format));
+    } catch {
+      // not even TOML/JSON: the workers' message says where, as the CLI does
+    }
     const overrides = opts.overrides || null;
-    // the page's own copy of the document is read once the workers have the text: they
-    // parse it at the same time
-    const parse = () => {
-      let doc = null;
-      try {
-        doc = JSON.parse(sceneToJson(text, format));
-      } catch {
-        // not even TOML/JSON: the workers' message says where, as the CLI does
-      }
-      if (doc && overrides) {
-        doc.render = doc.render || {};
-        for (const [k, v] of Object.entries(overrides)) if (v != null) doc.render[k === 'maxDepth' ? 'max_depth' : k] = v;
-      }
-      return doc;
-    };
+    if (doc && overrides) {
+      doc.render = doc.render || {};
+      for (const [k, v] of Object.entries(overrides)) if (v != null) doc.render[k === 'maxDepth' ? 'max_depth' : k] = v;
+    }
     const info = await this.request({
-      text, format, file: name, parse, assets: opts.assets || new Map(), overrides, edit: false,
+      text, format, file: name, doc, assets: opts.assets || new Map(), overrides, edit: false,
     });
     this.name = name;
     this.base = opts.base || null;
@@ -130,7 +125,6 @@ export class App {
     const before = { renderId: this.renderId, view: this.view };
     // the load goes first: each worker handles its messages in order
     const loaded = this.pool.load(id, r.text, r.format, r.file, view, r.overrides);
-    if (r.parse) r.doc = r.parse();
     if (r.doc && !this.serverMode) {
       // render at once, before the workers answer: a failed load cancels it
       const rs = renderSettings(r.doc);

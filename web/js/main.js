@@ -239,10 +239,17 @@ function showStatus(f) {
 
 // -------------------------------------------------------------------------- start ----
 
-await init();
-setThresholds(srgb8Thresholds());
+// The wasm module is compiled once, here, and posted to the workers: they start at once, and
+// they and the page share its compiled (and later optimized) code.
+const wasmUrl = new URL('../pkg/sahne_wasm_bg.wasm', import.meta.url);
+const wasmModule = WebAssembly.compileStreaming(fetch(wasmUrl))
+  // a server that does not send application/wasm
+  .catch(() => fetch(wasmUrl).then((r) => r.arrayBuffer()).then((b) => WebAssembly.compile(b)));
 const workers = Math.max(1, Math.min(16, Number(params.get('workers')) || navigator.hardwareConcurrency || 2));
-const pool = new Pool(workers);
+// `?shared=0`: tiles handed out by the page, as without cross-origin isolation (pool.js)
+const pool = new Pool(workers, undefined, { module: wasmModule, shared: params.get('shared') !== '0' });
+await init({ module_or_path: await wasmModule });
+setThresholds(srgb8Thresholds());
 const canvas = $('render');
 const progressive = new Progressive(canvas, pool);
 const app = new App(pool, progressive);
@@ -289,7 +296,7 @@ app.on('change', (c) => {
   $('scene-name').textContent = app.name || 'no scene';
   if ((c.loaded || c.edited || c.view) && rays.tree) rays.clear();
   if (c.loaded) { lesson.reset(); showLayers(); }
-  controls.draw();
+  controls.drawSoon();
 });
 // the overlay depends on the view, the scene and the canvas size, not on the tiles coming in:
 // redrawn when a frame starts, changes size or ends, not at every status update (a canvas
@@ -298,7 +305,7 @@ let overlayKey = null;
 app.on('frame', (f) => {
   showStatus(f);
   const key = [f, f && f.state, canvas.width, canvas.height];
-  if (!overlayKey || key.some((k, i) => k !== overlayKey[i])) controls.draw();
+  if (!overlayKey || key.some((k, i) => k !== overlayKey[i])) controls.drawSoon();
   overlayKey = key;
   showLayers();
 });

@@ -15,8 +15,10 @@ const SMALL_TILE_MS = 50;
 
 // While a pass comes in, its tiles reach the canvas at most every DRAW_MS (and when the pass
 // completes, at once): every change of the canvas costs the page a frame (the main thread's
-// commit, the compositor), which on a busy machine takes the CPU from the workers.
-const DRAW_MS = 100;
+// commit, the compositor), which on a machine with as many cores as workers takes the CPU
+// from the workers. (The coarse preview is up by then; a light scene's first full pass is
+// complete before the next draw.)
+const DRAW_MS = 200;
 
 /** The preview's divisor: about 160 pixels across, between 1 (no preview) and 8. */
 export function previewLevel(width) {
@@ -103,7 +105,8 @@ export class Progressive {
       for (let b = 0; b < bands; b++) {
         const y0 = Math.floor((b * ph) / bands), y1 = Math.floor(((b + 1) * ph) / bands);
         if (y1 > y0) {
-          tasks.push({ ...base, terms: spec.previewTerms || base.terms, kind: 'preview', w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
+          // `now`: each band comes back as soon as it is rendered (pool.js)
+          tasks.push({ ...base, terms: spec.previewTerms || base.terms, kind: 'preview', now: true, w: pw, h: ph, total: 1, x0: 0, y0, x1: pw, y1, s0: 0, s1: 1 });
           f.preview.remaining++;
         }
       }

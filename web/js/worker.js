@@ -4,8 +4,8 @@
 
 import init, { Renderer, ModelFile, srgb8Rgba } from '../pkg/sahne_wasm.js';
 
-// A tiny scene rendered once at start-up: the engine compiles the renderer's hot code then,
-// not during the first real preview.
+// A tiny scene loaded and rendered at start-up: the engine compiles and optimizes the
+// renderer's hot code then, not during the first real render.
 const WARM_UP = `version = 1
 [render]
 width = 16
@@ -49,6 +49,9 @@ v = [0, 0, 1]
 samples = [2, 2]
 `;
 
+const WARM_UP_SIZE = 128;
+const WARM_UP_PAD = 800;
+
 // times for <sahne-viewer>'s trace, comparable with the page's: timeOrigin + now
 const clock = () => performance.timeOrigin + performance.now();
 const startup = { start: clock() };
@@ -65,8 +68,19 @@ const ready = posted.then((module) => init(module ? { module_or_path: module } :
   // `warm-up=none`: the page warms the worker up itself (<sahne-viewer>, with a model)
   if (params.get('warm-up') === 'none') return;
   try {
+    // a function is compiled on its first call and optimized once it has run enough: a
+    // picture of 128x128 pixels makes the engine optimize the shading now, not during the
+    // first render. An empty scene of WARM_UP_PAD comment lines is read first: reading TOML
+    // text is then hot enough to be optimized now too (else a real scene's load sets that
+    // off, 40-100 ms of a core during its first render), while building scenes, which an
+    // empty one hardly does, stays short of the point where the engine optimizes one very
+    // large function of it (0.7-1 s of a core; loading the warm-up scene four or more times
+    // does that). Seen with chromium --js-flags=--trace-wasm-compilation-times.
+    new Renderer('version = 1\n' + '# warm-up: reading comments\n'.repeat(WARM_UP_PAD), 'toml', undefined, 'warm-up.toml', undefined).free();
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
-    for (let i = 0; i < 3; i++) r.renderTile(16, 16, 2, 0, 0, 16, 16, 0, 2);
+    for (let y = 0; y < WARM_UP_SIZE; y += 16) {
+      for (let x = 0; x < WARM_UP_SIZE; x += 16) srgb8Rgba(r.renderTile(WARM_UP_SIZE, WARM_UP_SIZE, 2, x, y, x + 16, y + 16, 0, 2), 2);
+    }
     r.free();
   } catch (err) {
     console.warn('warm-up failed', err);
@@ -151,6 +165,63 @@ async function loadModel(m) {
   }
 }
 
+/** Renders tile `m` of its scene: [the reply's fields, the buffers to transfer]. */
+function renderTile(m) {
+  try {
+    const e = scene(m.id);
+    useView(e, m.view);
+    useTerms(e, m.terms);
+    useLayer(e, m.layer);
+    const t0 = performance.now();
+    const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
+    // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
+    // the page's main thread only copies it to the canvas
+    const rgba = m.s0 === 0 ? srgb8Rgba(data, m.s1 - m.s0) : null;
+    return [{ data, rgba, rays: e.r.lastRays(), ms: performance.now() - t0 }, rgba ? [data.buffer, rgba.buffer] : [data.buffer]];
+  } catch (err) {
+    return [{ error: String(err && err.message || err) }, []];
+  }
+}
+
+// A job's tiles go back in batches, at most BATCH_MS apart while tiles are taken (each message
+// costs the page's main thread a task), at once for a task marked `now` (the coarse preview) or
+// an error, and when no tile is left.
+const BATCH_MS = 40;
+
+// Between two tiles the worker lets its other messages in (a pick, the next scene, a newer job):
+// a macrotask through a channel of its own, which is not clamped as nested timeouts are.
+const turns = new MessageChannel();
+const waiting = [];
+turns.port1.onmessage = () => waiting.shift()();
+const nextTurn = () => new Promise((resolve) => {
+  waiting.push(resolve);
+  turns.port2.postMessage(0);
+});
+
+async function runJob(m) {
+  const { job, tasks, claim } = m;
+  let items = [], transfer = [], since = performance.now();
+  const send = (last) => {
+    postMessage({ type: 'tiles', job, items, last }, transfer);
+    items = [];
+    transfer = [];
+    since = performance.now();
+  };
+  for (;;) {
+    // no tile while this worker imports a model (<sahne-viewer>): the others take them
+    await models;
+    const i = Atomics.add(claim, 0, 1);
+    if (i >= tasks.length) break;
+    const t = tasks[i];
+    const [reply, buffers] = renderTile(t);
+    items.push({ i, ...reply });
+    transfer.push(...buffers);
+    if (t.now || reply.error || performance.now() - since >= BATCH_MS) send(false);
+    await nextTurn();
+  }
+  send(true);
+}
+
 const handlers = {
   wasm() {}, // taken before `ready`
   assets(m) { assets = m.files; },
@@ -180,21 +251,14 @@ const handlers = {
     }
   },
   tile(m) {
-    try {
-      const e = scene(m.id);
-      useView(e, m.view);
-      useTerms(e, m.terms);
-      useLayer(e, m.layer);
-      const t0 = performance.now();
-      const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
-      // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
-      // the page's main thread only copies it to the canvas
-      const rgba = m.s0 === 0 ? srgb8Rgba(data, m.s1 - m.s0) : null;
-      postMessage({ type: 'tile', task: m.task, data, rgba, rays: e.r.lastRays(), ms: performance.now() - t0 },
-        rgba ? [data.buffer, rgba.buffer] : [data.buffer]);
-    } catch (err) {
-      postMessage({ type: 'tile', task: m.task, error: String(err && err.message || err) });
-    }
+    const [reply, transfer] = renderTile(m);
+    postMessage({ type: 'tile', task: m.task, ...reply }, transfer);
+  },
+  // A job (pool.js, shared mode): the tiles of a frame, claimed one at a time through the
+  // shared counter `claim` by every worker of the pool until none is left or the job is
+  // cancelled (the counter set past the end).
+  job(m) {
+    runJob(m);
   },
   raytree(m) {
     try {

@@ -11,6 +11,9 @@ use glam::{UVec3, Vec3, Vec3A, Vec4};
 use super::wide::{self, Wide};
 use crate::math::Bounds3;
 
+// the quick build for a first preview: `Bvh::build_quick_with`
+mod quick;
+
 const BINS: usize = 16;
 const MAX_LEAF: usize = 8;
 /// Cost of visiting a node, relative to intersecting one primitive.

@@ -95,13 +95,27 @@ pub struct Scene {
 impl Scene {
     /// Builds the BVH over the bounded primitives and keeps planes in a short list beside it.
     pub fn new(parts: SceneParts) -> Scene {
+        Scene::new_with(parts, false)
+    }
+
+    /// As [`Scene::new`] with the BVH built the quick way ([`Bvh::build_quick_with`]): the same
+    /// hits, found somewhat slower, for a scene rendered once at low resolution.
+    pub fn new_quick(parts: SceneParts) -> Scene {
+        Scene::new_with(parts, true)
+    }
+
+    fn new_with(parts: SceneParts, quick: bool) -> Scene {
         // planes are few: take them out, and reorder the rest in place (scenes may hold millions)
         let mut prims = parts.primitives;
         let unbounded: Vec<Primitive> =
             prims.iter().filter(|p| p.shape.bounds().is_none()).cloned().collect();
         prims.retain(|p| p.shape.bounds().is_some());
-        let (bvh, order) =
-            Bvh::build_with(prims.len(), |i| prims[i].shape.bounds().unwrap_or_default());
+        let bounds = |i: usize| prims[i].shape.bounds().unwrap_or_default();
+        let (bvh, order) = if quick {
+            Bvh::build_quick_with(prims.len(), bounds)
+        } else {
+            Bvh::build_with(prims.len(), bounds)
+        };
         permute(&mut prims, order);
         let bounded = prims.len();
         prims.extend(unbounded);

@@ -186,6 +186,27 @@ pub fn build_with(
     file: &str,
     models: &Models,
 ) -> Result<Built, SceneError> {
+    build_inner(desc, assets, file, models, Scene::new)
+}
+
+/// As [`build_with`], with the BVH built the quick way (`Scene::new_quick`): the same picture,
+/// sooner for a scene rendered once at low resolution (the web viewer's first preview).
+pub fn build_quick_with(
+    desc: SceneDesc,
+    assets: &dyn AssetResolver,
+    file: &str,
+    models: &Models,
+) -> Result<Built, SceneError> {
+    build_inner(desc, assets, file, models, Scene::new_quick)
+}
+
+fn build_inner(
+    desc: SceneDesc,
+    assets: &dyn AssetResolver,
+    file: &str,
+    models: &Models,
+    new_scene: fn(SceneParts) -> Scene,
+) -> Result<Built, SceneError> {
     let mut b = Builder {
         assets,
         file,
@@ -376,7 +397,7 @@ pub fn build_with(
     let (background, ambient, max_depth) = (rgb(&r.background), rgb(&r.ambient), r.max_depth);
     // the description may be large (a million objects): free it before the BVH is built
     drop(desc);
-    let scene = Scene::new(SceneParts {
+    let scene = new_scene(SceneParts {
         primitives: prims,
         meshes,
         materials,

@@ -36,7 +36,7 @@ mod tagged;
 mod validate;
 pub mod values;
 
-pub use build::{build, build_with, Built, Models, TILE_SIZE};
+pub use build::{build, build_quick_with, build_with, Built, Models, TILE_SIZE};
 pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
 pub use locate::line_col;

@@ -171,3 +171,24 @@ fn scene_errors_name_gltf_problems_by_key_path() {
     assert!(load("type = \"mesh\"\nfile = \"models/Box.glb\"").is_ok());
     std::fs::remove_dir_all(&folder).unwrap();
 }
+
+#[test]
+fn the_quick_bvh_of_a_first_preview_gives_the_same_picture() {
+    let Some(dir) = samples() else { return };
+    for model in
+        ["SheenChair/glTF/SheenChair.gltf", "MaterialsVariantsShoe/glTF/MaterialsVariantsShoe.gltf"]
+    {
+        let path = dir.join(model);
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let assets = DirResolver::new(path.parent().unwrap());
+        let m = import_gltf(&std::fs::read(&path).unwrap(), &name, &assets).unwrap();
+        let o = StudioOptions { width: 64, height: Some(48), samples: 1, ..Default::default() };
+        let desc = studio(&m, &name, &o).unwrap().desc;
+        let models = Models::from([(name.clone(), Arc::new(m))]);
+        let binned = build_with(desc.clone(), &assets, &name, &models).unwrap();
+        let quick = sahne_scene::build_quick_with(desc, &assets, &name, &models).unwrap();
+        let (a, b) = (render_built(&binned, 2), render_built(&quick, 2));
+        assert_eq!(a, b, "{model}: the quick BVH changed the picture");
+        assert!(a.pixels.iter().any(|p| p.r != a.pixels[0].r), "{model}: the model shows");
+    }
+}

@@ -70,6 +70,7 @@ fn all_terms_on_is_the_render_and_flat_is_the_surface_colour() {
         shadows: false,
         reflection: false,
         refraction: false,
+        one_sample_per_light: false,
     });
     assert_ne!(flat, img);
     // the sky is the background in both

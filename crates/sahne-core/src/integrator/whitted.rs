@@ -38,6 +38,9 @@ pub struct WhittedOptions {
     pub reflection: bool,
     /// The refracted ray (k_t).
     pub refraction: bool,
+    /// Each light once: an area light as a point at its centre with all of its intensity,
+    /// instead of its `nu x nv` samples (a cheap first preview); off by default.
+    pub one_sample_per_light: bool,
 }
 
 impl Default for WhittedOptions {
@@ -48,6 +51,7 @@ impl Default for WhittedOptions {
             shadows: true,
             reflection: true,
             refraction: true,
+            one_sample_per_light: false,
         }
     }
 }
@@ -186,8 +190,14 @@ impl Whitted {
     ) {
         let tint = m.reflection_tint(*color);
         for (li, light) in c.scene.lights().iter().enumerate() {
-            for k in 0..light.sample_count() {
-                let Some(ls) = light.sample(si.p, k, c.rng) else { continue };
+            let one = c.opts.one_sample_per_light;
+            for k in 0..if one { 1 } else { light.sample_count() } {
+                let ls = if one {
+                    light.sample_whole(si.p, c.rng)
+                } else {
+                    light.sample(si.p, k, c.rng)
+                };
+                let Some(ls) = ls else { continue };
                 let ndl = n.dot(ls.wi);
                 if ndl <= 0.0 {
                     continue;

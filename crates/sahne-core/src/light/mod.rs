@@ -120,6 +120,18 @@ impl Light {
     }
 }
 
+impl Light {
+    /// The light as one sample seen from `p`: an area light as a point at its centre carrying
+    /// all of its intensity, any other light as [`Light::sample`] 0.
+    #[inline]
+    pub fn sample_whole(&self, p: Vec3, rng: &mut Rng) -> Option<LightSample> {
+        match *self {
+            Light::Area { center, intensity, .. } => point_sample(center, center - p, intensity),
+            _ => self.sample(p, 0, rng),
+        }
+    }
+}
+
 #[inline]
 fn point_sample(q: Vec3, d: Vec3, li: Rgb) -> Option<LightSample> {
     let wi = d.try_normalize()?;
@@ -187,5 +199,11 @@ mod tests {
             (0..4).map(|k| l.sample(p, k, &mut rng).unwrap().point.unwrap()).collect();
         assert!(pts[0].x < 0.0 && pts[0].z < 0.0 && pts[3].x > 0.0 && pts[3].z > 0.0);
         assert_eq!(l.sample(p, 0, &mut rng).unwrap().li, Rgb::splat(0.25));
+        // as one sample: the centre, with all of the intensity
+        let whole = l.sample_whole(p, &mut rng).unwrap();
+        assert_eq!((whole.point, whole.wi, whole.li), (Some(Vec3::ZERO), Vec3::Y, Rgb::WHITE));
+        let point =
+            Light::Point { position: Vec3::Y, intensity: Rgb::WHITE, falloff: Falloff::None };
+        assert_eq!(point.sample_whole(Vec3::ZERO, &mut rng), point.sample(Vec3::ZERO, 0, &mut rng));
     }
 }

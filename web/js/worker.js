@@ -88,7 +88,7 @@ function useTerms(entry, terms) {
   const key = terms ? terms.join(',') : null;
   if (key === (entry.terms ?? null)) return;
   const t = terms || [0, 1, 1, 1, 1, 0];
-  entry.r.setTerms(!!t[0], !!t[1], !!t[2], !!t[3], !!t[4], t[5]);
+  entry.r.setTerms(!!t[0], !!t[1], !!t[2], !!t[3], !!t[4], t[5], !!t[6]);
   entry.terms = key;
 }
 

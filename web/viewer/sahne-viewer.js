@@ -19,6 +19,9 @@ import { renderOnServer } from './server-render.js';
 import { warmUpModel } from './warm-up.js';
 
 const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
+// the terms of a model's first preview (worker.js useTerms: flat, local, shadows, reflection,
+// refraction, depth, one sample per light)
+const PREVIEW_TERMS = [0, 1, 0, 1, 1, 0, 1];
 
 const MAX_DPR = 2;
 const STYLE = `
@@ -224,14 +227,16 @@ export class SahneViewer extends HTMLElement {
   warmUp() {
     const id = `viewer-${++nextId}`;
     const [w, h] = [64, 48];
+    // as a model's first preview: untextured, its BVH built the quick way, its tiles traced with
+    // the preview's terms
     const fields = { key: 'warm-up', bytes: warmUpModel(), file: 'warm-up.glb', untextured: true,
-      options: { width: w, height: h, samples: 1 } };
+      options: { width: w, height: h, samples: 1, preview: true } };
     this.pool.loadModel(id, fields).then((reply) => {
       if (!reply.ok || this.files || this.progressive.frame) return;
       const tasks = [];
       for (let y = 0; y < h; y += h / 2) {
         for (let x = 0; x < w; x += w / 2) {
-          tasks.push({ id, view: null, terms: null, layer: 0, w, h, total: 1, x0: x, y0: y, x1: x + w / 2, y1: y + h / 2, s0: 0, s1: 1 });
+          tasks.push({ id, view: null, terms: PREVIEW_TERMS, layer: 0, w, h, total: 1, x0: x, y0: y, x1: x + w / 2, y1: y + h / 2, s0: 0, s1: 1 });
         }
       }
       this.pool.run(tasks, () => {});
@@ -304,7 +309,8 @@ export class SahneViewer extends HTMLElement {
     const id = `viewer-${++nextId}`;
     // an import without textures reads no image file: only the buffers are sent (and copied
     // into each worker's memory), not the 7 MB of a shoe's pictures
-    const fields = { key: `${this.modelKey}-preview`, options: this.options(), untextured: true,
+    // (and its BVH is built the quick way: it is rendered once, small)
+    const fields = { key: `${this.modelKey}-preview`, options: { ...this.options(), preview: true }, untextured: true,
       bytes: files.bytes, file: files.file, assets: files.buffers };
     // the first worker to have it renders the preview (the others join when they are done)
     this.trace = { posted: performance.now() };
@@ -381,10 +387,10 @@ export class SahneViewer extends HTMLElement {
     }
     this.serverFrame = null;
     const [width, height] = this.size();
-    // A model's first preview traces no shadow rays: the studio's three area lights take 34 of
-    // them at every hit, most of a preview's work. It only has to show the model soon; the
-    // picture that follows has them.
-    const previewTerms = this.bytesAt ? [0, 1, 0, 1, 1, 0] : undefined;
+    // A model's first preview traces no shadow rays (the studio's three area lights take 34 of
+    // them at every hit, most of a preview's work) and takes each area light as one point at
+    // its centre. It only has to show the model soon; the picture that follows has them.
+    const previewTerms = this.bytesAt ? PREVIEW_TERMS : undefined;
     const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height,
       samples: this.samples, previewTerms });
     f.fromBytes = this.bytesAt;

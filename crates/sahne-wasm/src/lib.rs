@@ -124,9 +124,21 @@ impl Renderer {
         file: &str,
         models: &sahne_scene::Models,
     ) -> Result<Renderer, String> {
+        Renderer::from_desc_with(desc, assets, file, models, false)
+    }
+
+    /// As [`Renderer::from_desc`]; with `quick`, the BVH is built the quick way
+    /// (`sahne_scene::build_quick_with`: the same pictures, for a first preview).
+    pub fn from_desc_with(
+        desc: sahne_scene::SceneDesc,
+        assets: &dyn AssetResolver,
+        file: &str,
+        models: &sahne_scene::Models,
+        quick: bool,
+    ) -> Result<Renderer, String> {
         let file_view = View::from_desc(&desc.camera);
-        let built =
-            sahne_scene::build_with(desc, assets, file, models).map_err(|e| e.to_string())?;
+        let build = if quick { sahne_scene::build_quick_with } else { sahne_scene::build_with };
+        let built = build(desc, assets, file, models).map_err(|e| e.to_string())?;
         let settings = built.settings;
         let built_camera = built.scene.camera().clone();
         let size = (settings.width, settings.height);
@@ -360,7 +372,9 @@ impl Renderer {
     /// Which terms of the Whitted sum the next tiles trace (the lesson mode): `flat` (the
     /// surface colour, unlit), `local` (ambient, emission, direct light), `shadows`,
     /// `reflection`, `refraction`; `max_depth` 0 keeps the scene's depth limit. All on with 0
-    /// is the normal render.
+    /// is the normal render. `one_sample_per_light` (optional, default false) takes each area
+    /// light as one point at its centre (`WhittedOptions::one_sample_per_light`: a cheap
+    /// preview).
     #[wasm_bindgen(js_name = setTerms)]
     pub fn set_terms(
         &mut self,
@@ -370,8 +384,11 @@ impl Renderer {
         reflection: bool,
         refraction: bool,
         max_depth: u32,
+        one_sample_per_light: Option<bool>,
     ) {
-        self.terms = WhittedOptions { flat, local, shadows, reflection, refraction };
+        let one_sample_per_light = one_sample_per_light.unwrap_or(false);
+        self.terms =
+            WhittedOptions { flat, local, shadows, reflection, refraction, one_sample_per_light };
         self.lesson_depth = (max_depth > 0).then_some(max_depth);
     }
 
@@ -584,15 +601,15 @@ mod tests {
     fn lesson_terms_change_the_picture_and_all_on_is_the_render() {
         let mut r = load();
         let full = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
-        r.set_terms(true, false, false, false, false, 0);
+        r.set_terms(true, false, false, false, false, 0, None);
         let flat = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
         assert_ne!(flat, full);
         // the sphere is white and unlit: exactly its colour
         let i = (6 * 16 + 8) * 3;
         assert_eq!(&flat[i..i + 3], &[1.0, 1.0, 1.0]);
-        r.set_terms(false, true, true, true, true, 5);
+        r.set_terms(false, true, true, true, true, 5, None);
         assert_eq!(r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap(), full);
-        r.set_terms(false, true, true, true, true, 0);
+        r.set_terms(false, true, true, true, true, 0, None);
         assert_eq!(r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap(), full);
     }
 

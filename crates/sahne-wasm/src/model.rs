@@ -38,6 +38,9 @@ pub struct ModelOptions {
     pub variant: Option<String>,
     /// Base colours by material name or `#index`: the mesh object's `material_colors`.
     pub material_colors: BTreeMap<String, ColorDesc>,
+    /// A scene for a first preview: its BVH is built the quick way (the same picture, traced
+    /// somewhat slower); the studio scene itself is the same.
+    pub preview: bool,
 }
 
 /// A glTF model read into memory, with the name its studio scene's `mesh` object uses.
@@ -138,8 +141,10 @@ impl ModelFile {
     /// the very scene the CLI builds (a trip through JSON text may move a float by one unit in
     /// the last place).
     pub fn studio_renderer(&self, options: &str) -> Result<Renderer, String> {
-        let desc = self.studio_desc(&parse_options(options)?)?;
-        Renderer::from_desc(desc, &MemoryResolver::new(), &self.file, &self.models())
+        let o = parse_options(options)?;
+        let desc = self.studio_desc(&o)?;
+        let models = self.models();
+        Renderer::from_desc_with(desc, &MemoryResolver::new(), &self.file, &models, o.preview)
     }
 }
 
@@ -211,7 +216,7 @@ impl ModelFile {
 
     /// The studio scene (JSON text of the scene description) for `options`, JSON text with any
     /// of `width`, `height`, `samples`, `orbit`, `zoom`, `background`, `variant`,
-    /// `material_colors`. Throws the CLI's message (an unknown variant, say).
+    /// `material_colors` (and `preview`, which only `renderer` heeds). Throws the CLI's message (an unknown variant, say).
     pub fn studio(&self, options: &str) -> Result<String, JsError> {
         self.studio_json(options).map_err(|e| JsError::new(&e))
     }

@@ -84,7 +84,7 @@ impl Scene {
     }
 
     fn new_with(parts: SceneParts, quick: bool) -> Scene {
-        // planes are few: take them out, and reorder the rest in place (scenes may hold millions)
+        // planes are few: take them out of the list, and put the rest in the BVH's order
         let mut prims = parts.primitives;
         let unbounded: Vec<Primitive> =
             prims.iter().filter(|p| p.shape.bounds().is_none()).cloned().collect();

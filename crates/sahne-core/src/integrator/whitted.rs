@@ -189,8 +189,8 @@ impl Whitted {
         total: &mut Rgb,
     ) {
         let tint = m.reflection_tint(*color);
+        let one = c.opts.one_sample_per_light;
         for (li, light) in c.scene.lights().iter().enumerate() {
-            let one = c.opts.one_sample_per_light;
             for k in 0..if one { 1 } else { light.sample_count() } {
                 let ls = if one {
                     light.sample_whole(si.p, c.rng)

@@ -118,9 +118,7 @@ impl Light {
             }
         }
     }
-}
 
-impl Light {
     /// The light as one sample seen from `p`: an area light as a point at its centre carrying
     /// all of its intensity, any other light as [`Light::sample`] 0.
     #[inline]

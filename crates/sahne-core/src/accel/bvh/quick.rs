@@ -6,42 +6,14 @@
 
 use glam::Vec3;
 
-use super::super::wide::{self, Binary};
-use super::Bvh;
+use super::super::wide;
+use super::{BinaryTree, Bvh, Node};
 use crate::math::Bounds3;
 
 /// Leaves hold at most this many primitives (those with equal codes split at the middle).
 const LEAF: usize = 4;
 /// Bits of a centroid's code per axis.
 const BITS: u32 = 10;
-
-/// A binary node, as the binned build's: a box and two children (the first right after it, the
-/// second at `second`) or `count` primitives from `first` on.
-#[derive(Clone, Copy)]
-struct Node {
-    bounds: Bounds3,
-    /// The second child (inner node) or the first primitive (leaf).
-    index: u32,
-    /// Primitives of a leaf; 0 for an inner node.
-    count: u32,
-}
-
-struct Tree(Vec<Node>);
-
-impl Binary for Tree {
-    fn bounds(&self, i: usize) -> Bounds3 {
-        self.0[i].bounds
-    }
-
-    fn children(&self, i: usize) -> Option<(usize, usize)> {
-        let n = &self.0[i];
-        (n.count == 0).then(|| (i + 1, n.index as usize))
-    }
-
-    fn leaf(&self, i: usize) -> (u32, u32) {
-        (self.0[i].index, self.0[i].count)
-    }
-}
 
 /// `x` in 0..1024 with two zero bits after each of its ten bits.
 fn spread(x: u32) -> u32 {
@@ -87,8 +59,7 @@ impl Bvh {
         if count > 0 {
             build(&codes, &order, &boxes, 0, count, &mut nodes);
         }
-        let tree = Tree(nodes);
-        let nodes = wide::collapse(&tree, tree.0.len());
+        let nodes = wide::collapse(&BinaryTree(&nodes), nodes.len());
         (Bvh { nodes }, order)
     }
 }
@@ -103,12 +74,18 @@ fn build(
     out: &mut Vec<Node>,
 ) -> Bounds3 {
     let me = out.len();
-    out.push(Node { bounds: Bounds3::EMPTY, index: lo as u32, count: (hi - lo) as u32 });
+    let node = |b: Bounds3, offset: usize, count: usize| Node {
+        min: b.min,
+        offset: offset as u32,
+        max: b.max,
+        count: count as u32,
+    };
     if hi - lo <= LEAF {
         let b = order[lo..hi].iter().fold(Bounds3::EMPTY, |b, &i| b.union(boxes[i as usize]));
-        out[me].bounds = b;
+        out.push(node(b, lo, hi - lo));
         return b;
     }
+    out.push(node(Bounds3::EMPTY, 0, 0));
     let (first, last) = (codes[lo], codes[hi - 1]);
     let mid = if first == last {
         (lo + hi) / 2
@@ -119,10 +96,11 @@ fn build(
         lo + codes[lo..hi].partition_point(|&c| c >> bit < prefix)
     };
     let left = build(codes, order, boxes, lo, mid, out);
-    let second = out.len() as u32;
+    let second = out.len();
     let right = build(codes, order, boxes, mid, hi, out);
     let b = left.union(right);
-    out[me] = Node { bounds: b, index: second, count: 0 };
+    // an inner node, its second child `offset` nodes on (the binned build's layout)
+    out[me] = node(b, second - me, 0);
     b
 }
 

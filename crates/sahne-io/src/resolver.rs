@@ -119,7 +119,9 @@ fn read_in_parts(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
     let file = std::fs::File::open(path)?;
     let len = file.metadata()?.len();
     if len < 2 * PART as u64 || sahne_core::par::threads() < 2 {
-        return std::fs::read(path);
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut &file, &mut bytes)?;
+        return Ok(bytes);
     }
     let mut bytes = vec![0u8; usize::try_from(len).map_err(std::io::Error::other)?];
     let failed = std::sync::Mutex::new(None);

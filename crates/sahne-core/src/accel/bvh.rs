@@ -238,7 +238,21 @@ impl NodeBounds {
 fn build_node(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize, out: &mut Vec<Node>) {
     let me = out.len();
     out.push(leaf_node(&nb, base, items.len()));
-    let Some((mid, lb, rb)) = choose_split(items, &nb, depth) else { return };
+    if let Some(split) = choose_split(items, &nb, depth) {
+        build_children(items, split, me, base, depth, out);
+    }
+}
+
+/// Makes node `me` of `out` (over `items`, split as `choose_split` said) an inner node, with
+/// its two subtrees appended after it.
+fn build_children(
+    items: &mut [Item],
+    (mid, lb, rb): (usize, NodeBounds, NodeBounds),
+    me: usize,
+    base: usize,
+    depth: usize,
+    out: &mut Vec<Node>,
+) {
     let (left, right) = items.split_at_mut(mid);
     build_node(left, lb, base, depth + 1, out);
     out[me].count = 0;
@@ -286,11 +300,12 @@ impl Part {
 #[cfg(feature = "parallel")]
 fn build_top(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize) -> Part {
     let node = leaf_node(&nb, base, items.len());
-    let Some((mid, lb, rb)) = choose_split(items, &nb, depth) else {
+    let Some(split) = choose_split(items, &nb, depth) else {
         return Part::Nodes(vec![node]);
     };
-    let (left, right) = items.split_at_mut(mid);
-    if left.len().min(right.len()) > PARALLEL_THRESHOLD {
+    let (mid, lb, rb) = split;
+    if mid.min(items.len() - mid) > PARALLEL_THRESHOLD {
+        let (left, right) = items.split_at_mut(mid);
         let parts = rayon::join(
             || build_top(left, lb, base, depth + 1),
             || build_top(right, rb, base + mid, depth + 1),
@@ -298,10 +313,7 @@ fn build_top(items: &mut [Item], nb: NodeBounds, base: usize, depth: usize) -> P
         return Part::Split(node, Box::new(parts));
     }
     let mut nodes = vec![node];
-    build_node(left, lb, base, depth + 1, &mut nodes);
-    nodes[0].count = 0;
-    nodes[0].offset = nodes.len() as u32;
-    build_node(right, rb, base + mid, depth + 1, &mut nodes);
+    build_children(items, split, 0, base, depth, &mut nodes);
     Part::Nodes(nodes)
 }
 

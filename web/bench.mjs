@@ -7,7 +7,10 @@
 //   loadScene() called -> coarse preview on the canvas; edit_preview_ms: median of 5 edits
 //   (a sphere's radius) -> coarse preview of the edited scene; mrays_s: rays / render_s.
 // Usage: node web/bench.mjs --scene PATH [--width 960] [--height 540] [--samples 1]
-//                           [--workers 2] [--runs 1] [--warmup 0]
+//                           [--workers 2] [--runs 1] [--warmup 0] [--settle 1000]
+//   --settle MS: waits MS after the page is ready before the first render: the browser's own
+//   start-up work is then done (here another renderer process of the browser keeps a core busy
+//   for 0.3-0.6 s after the page is ready) and does not take a core from the workers.
 //   --runs N: medians of N renders; --warmup N: N renders first, not counted (the first render
 //   of a page includes compiling the wasm module's hot code).
 // Assets the scene refers to are read from the scene's folder. Needs web/build.sh done.
@@ -25,7 +28,7 @@ const opt = (name, d) => {
 };
 const scenePath = opt('scene');
 if (!scenePath || args.includes('--help')) {
-  console.error('usage: node web/bench.mjs --scene PATH [--width 960] [--height 540] [--samples 1] [--workers 2] [--runs 1] [--warmup 0]');
+  console.error('usage: node web/bench.mjs --scene PATH [--width 960] [--height 540] [--samples 1] [--workers 2] [--runs 1] [--warmup 0] [--settle 1000]');
   process.exit(2);
 }
 if (!existsSync(join(here, 'pkg', 'sahne_wasm_bg.wasm'))) {
@@ -35,6 +38,7 @@ if (!existsSync(join(here, 'pkg', 'sahne_wasm_bg.wasm'))) {
 const width = Number(opt('width', 960)), height = Number(opt('height', 540));
 const samples = Number(opt('samples', 1)), workers = Number(opt('workers', 2)), runs = Number(opt('runs', 1));
 const warmup = Number(opt('warmup', 0));
+const settle = Number(opt('settle', 1000));
 const text = readFileSync(scenePath, 'utf8');
 const name = basename(scenePath);
 
@@ -47,6 +51,7 @@ page.on('pageerror', (e) => problems.push(e.message));
 await page.goto(`${server.url}?empty=1&workers=${workers}`);
 await page.waitForFunction(() => window.sahne && window.sahne.ready);
 await page.evaluate(() => window.sahne.ready);
+await new Promise((resolve) => setTimeout(resolve, settle));
 const refs = await page.evaluate(async ([t, n]) => {
   const { sceneToJson } = await import('./pkg/sahne_wasm.js');
   const { assetPaths } = await import('./js/scene-doc.js');
@@ -102,5 +107,5 @@ console.log(JSON.stringify({
   mrays_s: +(median(results.map((r) => r.rays)) / render / 1e6).toFixed(2),
   rays: median(results.map((r) => r.rays)),
   main_thread_ms: +median(results.map((r) => r.main)).toFixed(1),
-  width, height, samples, workers, runs, warmup, scene: name,
+  width, height, samples, workers, runs, warmup, settle_ms: settle, scene: name,
 }));

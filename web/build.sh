@@ -42,7 +42,10 @@ rm -rf web/pkg.tmp
 wasm-bindgen --target web --no-typescript --out-dir web/pkg.tmp "$WASM"
 if [ "$OPT" = 1 ]; then
   step "wasm-opt -O3 (npm binaryen; never Debian's, which breaks wasm-bindgen output)"
-  npx --no-install wasm-opt -O3 --enable-bulk-memory --enable-nontrapping-float-to-int \
+  # -ocimfs: a function with one caller is inlined into it only up to 4000 bytes (binaryen's
+  # default has no limit): unlimited, the scene reader became one function of 200 KB, which
+  # the browser optimizes as a whole (0.6 s of a core) once a few scenes have been loaded
+  npx --no-install wasm-opt -O3 --one-caller-inline-max-function-size 4000 --enable-bulk-memory --enable-nontrapping-float-to-int \
     --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
     web/pkg.tmp/sahne_wasm_bg.wasm -o web/pkg.tmp/sahne_wasm_bg.opt.wasm
   mv web/pkg.tmp/sahne_wasm_bg.opt.wasm web/pkg.tmp/sahne_wasm_bg.wasm

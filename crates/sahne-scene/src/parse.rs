@@ -38,12 +38,9 @@ const TOP_KEYS: [&str; 6] = ["version", "render", "camera", "materials", "object
 
 /// Parses and validates a scene document. `file` names it in messages.
 pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneError> {
-    let fast: Option<SceneDesc> = match format {
-        Format::Json if text.len() > crate::split::PARALLEL_ABOVE => {
-            crate::split::parse_json(text).or_else(|| serde_json::from_str(text).ok())
-        }
-        Format::Json => serde_json::from_str(text).ok(),
-        Format::Toml => toml::from_str(text).ok(),
+    let fast = match format {
+        Format::Json => fast_json(text),
+        Format::Toml => fast_toml(text),
     };
     match fast {
         Some(desc) => {
@@ -59,7 +56,30 @@ pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneE
     }
 }
 
+// The typed passes and the slow path are functions of their own (`inline(never)`, and
+// web/build.sh keeps wasm-opt from inlining them back): inlined, they made `parse` one function
+// of 200 KB in the WebAssembly build, which a browser's engine optimizes as a whole once the
+// editor has loaded a few scenes, 0.6 s of a core taken from the render workers. Apart, only
+// the pass that runs often is optimized: the JSON one while editing.
+
+/// The typed pass over JSON text: `None` when it does not read as a scene.
+#[inline(never)]
+fn fast_json(text: &str) -> Option<SceneDesc> {
+    if text.len() > crate::split::PARALLEL_ABOVE {
+        crate::split::parse_json(text).or_else(|| serde_json::from_str(text).ok())
+    } else {
+        serde_json::from_str(text).ok()
+    }
+}
+
+/// The typed pass over TOML text.
+#[inline(never)]
+fn fast_toml(text: &str) -> Option<SceneDesc> {
+    toml::from_str(text).ok()
+}
+
 /// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns.
+#[inline(never)]
 fn located(text: &str, format: Format, file: &str, problems: Problems) -> SceneError {
     let mut list: Vec<(Option<usize>, Problem)> = problems
         .0
@@ -84,6 +104,7 @@ fn located(text: &str, format: Format, file: &str, problems: Problems) -> SceneE
 }
 
 /// The slow path: the document as a generic value, then each part deserialized on its own.
+#[inline(never)]
 fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
     let root: Value = match format {
         Format::Json => match serde_json::from_str(text) {

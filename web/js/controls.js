@@ -217,18 +217,22 @@ export class Controls {
   /** Lights as small suns, the selection as a ring or a box outline. */
   draw() {
     const o = this.overlay, c = this.canvas;
+    // the canvas's place and size, all read before anything is written: a read after a write
+    // lays the page out again
+    const left = c.offsetLeft, top = c.offsetTop, cw = c.offsetWidth, ch = c.offsetHeight;
+    const shown = c.getBoundingClientRect().width;
     if (o.width !== c.width || o.height !== c.height) { o.width = c.width; o.height = c.height; }
-    o.style.left = `${c.offsetLeft}px`;
-    o.style.top = `${c.offsetTop}px`;
-    o.style.width = `${c.offsetWidth}px`;
-    o.style.height = `${c.offsetHeight}px`;
+    o.style.left = `${left}px`;
+    o.style.top = `${top}px`;
+    o.style.width = `${cw}px`;
+    o.style.height = `${ch}px`;
     const ctx = o.getContext('2d');
     ctx.clearRect(0, 0, o.width, o.height);
     const { app } = this;
     const v = app.currentView;
     if (!v || !app.doc) return;
     const [w, h] = this.size();
-    const px = w / (c.getBoundingClientRect().width || w);
+    const px = w / (shown || w);
     const sel = app.selection;
     if (this.inspector) this.inspector.draw(ctx, px);
     ctx.lineWidth = 1.5 * px;

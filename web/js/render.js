@@ -218,9 +218,8 @@ export class Progressive {
     }
     this.previewOf = f;
     pc.getContext('2d').putImageData(img, t.x0, t.y0);
-    // the whole preview, scaled at once: bands scaled one by one show seams between them
-    this.ctx.imageSmoothingEnabled = true;
-    this.ctx.drawImage(pc, 0, 0, p.w, p.h, 0, 0, f.spec.width, f.spec.height);
+    // scaled onto the canvas by the next flush, once for all the bands that came in by then
+    p.dirty = true;
     if (p.remaining === 0) {
       f.previewMs = performance.now() - f.t0;
       this.previewCost = p.workMs / (p.w * p.h);
@@ -297,6 +296,13 @@ export class Progressive {
   /** Puts the current frame's tiles that came in since the last time on the canvas. */
   flush() {
     const f = this.frame;
+    if (f && f.preview && f.preview.dirty) {
+      // the whole preview, scaled at once: bands scaled one by one show seams between them
+      const p = f.preview;
+      p.dirty = false;
+      this.ctx.imageSmoothingEnabled = true;
+      this.ctx.drawImage(this.previewCanvas, 0, 0, p.w, p.h, 0, 0, f.spec.width, f.spec.height);
+    }
     if (!f || !f.dirty || !f.dirty.length) return;
     // a preview band still to come would cover them: they go on with the preview's last band
     if (f.preview && f.previewMs === null) return;

@@ -7,9 +7,10 @@
 // mostly V8 optimizing wasm functions), other. With several web/ folders (e.g. a checkout of an
 // older commit, with its pkg/ and scenes/), the runs alternate between them, so that a busy
 // machine weighs on each the same. Prints one line per folder: medians of wall ms and each
-// group's CPU ms, and the machine's load.
+// group's CPU ms, and the machine's load. --settle MS (default 1000): as web/bench.mjs, the wait
+// after the page is ready.
 // Usage: node web/tools/render-cpu.mjs --scene PATH [--runs 5] [--workers 2] [--width 960]
-//                                      [--height 540] [--samples 1] [WEB_DIR ...]
+//                                      [--height 540] [--samples 1] [--settle 1000] [WEB_DIR ...]
 import { readFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import { basename, dirname, resolve } from 'node:path';
@@ -24,11 +25,12 @@ for (let i = 0; i < args.length; i++) {
   else dirs.push(resolve(args[i]));
 }
 if (!opts.scene) {
-  console.error('usage: node web/tools/render-cpu.mjs --scene PATH [--runs 5] [--workers 2] [--width 960] [--height 540] [--samples 1] [WEB_DIR ...]');
+  console.error('usage: node web/tools/render-cpu.mjs --scene PATH [--runs 5] [--workers 2] [--width 960] [--height 540] [--samples 1] [--settle 1000] [WEB_DIR ...]');
   process.exit(2);
 }
 if (!dirs.length) dirs.push(here);
 const runs = Number(opts.runs || 5), workers = Number(opts.workers || 2);
+const settle = Number(opts.settle ?? 1000);
 const overrides = { width: Number(opts.width || 960), height: Number(opts.height || 540), samples: Number(opts.samples || 1) };
 const text = readFileSync(opts.scene, 'utf8');
 const name = basename(opts.scene);
@@ -50,6 +52,7 @@ async function once(dir) {
     await page.goto(`${server.url}?empty=1&workers=${workers}`);
     await page.waitForFunction(() => window.sahne && window.sahne.ready);
     await page.evaluate(() => window.sahne.ready);
+    await new Promise((r) => setTimeout(r, settle));
     await browser.startTracing(page, { categories: ['toplevel', 'blink.user_timing', '__metadata'] });
     const wall = await page.evaluate(async ([t, n, o]) => {
       performance.mark('render-cpu-start');

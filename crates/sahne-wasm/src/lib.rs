@@ -213,7 +213,12 @@ impl Renderer {
             render_tile(&self.scene, &integrator, &settings, tile, samples)
         };
         self.last_rays = out.stats.rays;
-        Ok(out.sums.iter().flat_map(|c| c.to_array()).collect())
+        // sized at once: a collect of a flat_map grows its vector step by step
+        let mut flat = Vec::with_capacity(3 * out.sums.len());
+        for c in &out.sums {
+            flat.extend_from_slice(&c.to_array());
+        }
+        Ok(flat)
     }
 
     /// The closest hit under the film point `(x, y)` of the full-size image: hit point, object

@@ -14,7 +14,7 @@ WASM_BINDGEN_VERSION=0.2.130
 OPT=1
 [ "${1:-}" = "--dev" ] && OPT=0
 
-step() { printf '\n== %s\n' "$*" >&2; }
+step() { printf '\n== %s  [%s]\n' "$*" "$(date -u +%H:%M:%S)" >&2; }
 
 if ! rustup target list --installed 2>/dev/null | grep -qx wasm32-unknown-unknown; then
   step "rustup target add wasm32-unknown-unknown"

@@ -38,15 +38,41 @@ pub fn powf(x: f32, y: f32) -> f32 {
     }
 }
 
-/// `powf` through f64: `exp2(y log2 x)`, rounded once to f32.
+/// `powf` through f64: `exp2(y log2 x)`, rounded once to f32. A power that rounds to 0 in f32
+/// is known from `x`'s exponent alone, without the logarithm: for `x < 2^-k`, `log2 x < -k`,
+/// and below `2^-150` every power rounds to 0 (most of a sharp highlight's lobe).
 #[inline]
 pub fn powf_f64(x: f32, y: f32) -> f32 {
+    // x in [2^-e, 2^(1-e)) for a normal x; subnormals are below 2^-126 too
+    let e = 127 - (x.to_bits() >> 23) as i32;
+    if e > 1 && ((e - 1) as f32) * y >= 150.0 {
+        return 0.0;
+    }
     ((y as f64) * (x as f64).log2()).exp2() as f32
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn powf_through_f64_rounds_to_zero_exactly_where_the_power_does() {
+        for y in [1.0f32, 3.0, 10.0, 37.5, 40.0, 75.0, 149.0, 150.0, 151.0, 200.0, 1000.0] {
+            // every normal power of two up to 1, and the floats on either side of each
+            for k in 0..=126u32 {
+                let p = f32::from_bits((127 - k) << 23);
+                for x in [p, f32::from_bits(p.to_bits() - 1), f32::from_bits(p.to_bits() + 1)] {
+                    if x <= 0.0 || x > 1.0 {
+                        continue;
+                    }
+                    let exact = (x as f64).powf(y as f64) as f32;
+                    assert_eq!(powf_f64(x, y).to_bits(), exact.to_bits(), "{x}^{y}");
+                }
+            }
+        }
+        assert_eq!(powf_f64(1e-45, 1.0), 1e-45, "a subnormal to the first power");
+        assert_eq!(powf_f64(1e-45, 2.0), 0.0);
+    }
 
     #[test]
     fn powf_through_f64_is_the_correctly_rounded_power() {

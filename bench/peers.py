@@ -316,7 +316,8 @@ def run_scene(sc, a, povray_ok, peer_pov, peer_sahne):
 
 # ---------------------------------------------------------------- browser ----
 def browser_rows(a, peer_sahne):
-    """Issue 3 hook: S1 at 960x540 in headless Chromium (2 workers) vs native Sahne at 960x540.
+    """Issue 3 hook: S1 at 960x540 in headless Chromium (2 workers) vs native Sahne at 960x540:
+    the page timed 1 s after it is ready, and timed at once.
 
     Returns [] unless web/bench.mjs exists.  That script (written elsewhere) is run as
     `node web/bench.mjs --scene PATH` and must print one JSON line {"wall_s": ..., "render_s": ...}
@@ -353,14 +354,19 @@ def browser_rows(a, peer_sahne):
                            a.timeout)
         rows.append(measure_row("S1/sahne/960x540", "S1", peer_sahne, "960x540, --threads %d" % a.threads,
                                 cmd, a.runs, parse_sahne, label, "Sahne native"))
-    cmd = ["node", os.path.join("web", "bench.mjs"), "--scene", scene]
-    row = measure_row("S1/browser/960x540", "S1", "Sahne wasm (headless Chromium)", "960x540, 2 workers",
-                      cmd, a.runs, parse_node, label, "Sahne browser (2 workers)", cwd=REPO)
-    rec = B.load_results().get("S1/browser/960x540")
-    if rec and not row["error"]:
-        # the page's own wall time, when reported, is the fairer figure (no browser start-up)
-        row["browser_wall"] = rec["median"].get("browser_wall_s")
-    rows.append(row)
+    # timed 1 s after the page is ready (web/bench.mjs's default --settle), and at once: the
+    # browser's own start-up work then still takes a core (see docs/benchmarks.md)
+    for key, settle, renderer in (("S1/browser/960x540", "1000", "Sahne browser (2 workers)"),
+                                  ("S1/browser/960x540/no-settle", "0",
+                                   "Sahne browser (2 workers, timed at once)")):
+        cmd = ["node", os.path.join("web", "bench.mjs"), "--scene", scene, "--settle", settle]
+        row = measure_row(key, "S1", "Sahne wasm (headless Chromium)", "960x540, 2 workers, settle %s ms" % settle,
+                          cmd, a.runs, parse_node, label, renderer, cwd=REPO)
+        rec = B.load_results().get(key)
+        if rec and not row["error"]:
+            # the page's own wall time, when reported, is the fairer figure (no browser start-up)
+            row["browser_wall"] = rec["median"].get("browser_wall_s")
+        rows.append(row)
     return rows
 
 
@@ -432,9 +438,11 @@ def browser_md(rows):
     nat = [r for r in rows if r["renderer"] == "Sahne native" and r["wall"]]
     web = [r for r in rows if r["renderer"].startswith("Sahne browser") and r["wall"]]
     if nat and web:
-        w = web[0].get("browser_wall") or web[0]["wall"]
-        out += ["", "Browser / native wall: %.2fx (page wall when reported, else node's process wall)."
-                % (w / nat[0]["wall"])]
+        out.append("")
+        for r in web:
+            w = r.get("browser_wall") or r["wall"]
+            out.append("%s / native wall: %.2fx (page wall when reported, else node's process wall)."
+                       % (r["renderer"], w / nat[0]["wall"]))
     return "\n".join(out) + "\n"
 
 

@@ -497,7 +497,9 @@ mod tests {
             .min_by(f32::total_cmp)
     }
 
-    fn shapes_strategy() -> impl Strategy<Value = Vec<Shape>> {
+    /// Up to `max - 1` small spheres and triangles in a box of side 20 (the quick build's tests
+    /// use it too).
+    pub(super) fn shapes_strategy(max: usize) -> impl Strategy<Value = Vec<Shape>> {
         prop::collection::vec(
             prop_oneof![
                 (vec3(10.0), 0.05f32..2.0)
@@ -506,7 +508,7 @@ mod tests {
                     Triangle { p: [a, a + b, a + c], mesh: u32::MAX, index: 0 }
                 )),
             ],
-            1..200,
+            1..max,
         )
     }
 
@@ -514,7 +516,7 @@ mod tests {
         #![proptest_config(ProptestConfig::with_cases(128))]
         #[test]
         fn bvh_closest_hit_equals_brute_force_and_occluded_agrees(
-            shapes in shapes_strategy(), o in vec3(15.0), d in dir(),
+            shapes in shapes_strategy(200), o in vec3(15.0), d in dir(),
         ) {
             let bounds: Vec<_> = shapes.iter().map(|s| s.bounds().unwrap()).collect();
             let (bvh, order) = Bvh::build(&bounds);

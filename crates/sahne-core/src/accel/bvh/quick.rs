@@ -109,7 +109,7 @@ mod tests {
     use super::*;
     use crate::geometry::Ray;
     use crate::shape::testutil::{dir, vec3};
-    use crate::shape::{RayQuery, Shape, Sphere, Triangle};
+    use crate::shape::{RayQuery, Shape};
     use proptest::prelude::*;
 
     #[test]
@@ -128,16 +128,7 @@ mod tests {
         #![proptest_config(ProptestConfig::with_cases(128))]
         #[test]
         fn quick_hierarchy_finds_the_binned_ones_closest_hits(
-            shapes in prop::collection::vec(
-                prop_oneof![
-                    (vec3(10.0), 0.05f32..2.0)
-                        .prop_map(|(c, r)| Shape::Sphere(Sphere { center: c, radius: r })),
-                    (vec3(10.0), vec3(1.5), vec3(1.5)).prop_map(|(a, b, c)| Shape::Triangle(
-                        Triangle { p: [a, a + b, a + c], mesh: u32::MAX, index: 0 }
-                    )),
-                ],
-                1..300,
-            ),
+            shapes in super::super::tests::shapes_strategy(300),
             o in vec3(15.0), d in dir(),
         ) {
             let bounds: Vec<_> = shapes.iter().map(|s| s.bounds().unwrap()).collect();

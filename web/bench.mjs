@@ -20,7 +20,7 @@ import { readFileSync, existsSync } from 'node:fs';
 import { dirname, join, resolve, basename } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve } from './tests/lib/server.mjs';
-import { launch } from './tests/lib/browser.mjs';
+import { launch, openPage } from './tests/lib/browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
@@ -48,12 +48,7 @@ const name = basename(scenePath);
 // the scene's files, by the paths it names (found with the page's own converter below)
 const server = await serve(here);
 const browser = await launch();
-const page = await (await browser.newContext({ viewport: { width: 1400, height: 900 } })).newPage();
-const problems = [];
-page.on('pageerror', (e) => problems.push(e.message));
-await page.goto(`${server.url}?empty=1&workers=${workers}`);
-await page.waitForFunction(() => window.sahne && window.sahne.ready);
-await page.evaluate(() => window.sahne.ready);
+const page = await openPage(browser, `${server.url}?empty=1&workers=${workers}`);
 await new Promise((resolve) => setTimeout(resolve, settle));
 const refs = await page.evaluate(async ([t, n]) => {
   const { sceneToJson } = await import('./pkg/sahne_wasm.js');
@@ -100,8 +95,10 @@ const edits = await page.evaluate(async () => {
 });
 await browser.close();
 await server.close();
-if (problems.length || results.some((r) => r.state !== 'done')) {
-  console.error(`render failed: ${problems.join('; ')} ${JSON.stringify(results)}`);
+// the page's exceptions (its console also reports the static server's 404 for /api/scenes)
+const errors = page.problems.filter((p) => p.startsWith('pageerror:'));
+if (errors.length || results.some((r) => r.state !== 'done')) {
+  console.error(`render failed: ${errors.join('; ')} ${JSON.stringify(results)}`);
   process.exit(1);
 }
 const render = median(results.map((r) => r.render)) / 1000;

@@ -44,14 +44,11 @@ const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.
 
 async function once(dir) {
   const { serve } = await import(pathToFileURL(resolve(dir, 'tests/lib/server.mjs')));
-  const { launch } = await import(pathToFileURL(resolve(here, 'tests/lib/browser.mjs')));
+  const { launch, openPage } = await import(pathToFileURL(resolve(here, 'tests/lib/browser.mjs')));
   const server = await serve(dir);
   const browser = await launch();
   try {
-    const page = await (await browser.newContext({ viewport: { width: 1400, height: 900 } })).newPage();
-    await page.goto(`${server.url}?empty=1&workers=${workers}`);
-    await page.waitForFunction(() => window.sahne && window.sahne.ready);
-    await page.evaluate(() => window.sahne.ready);
+    const page = await openPage(browser, `${server.url}?empty=1&workers=${workers}`);
     await new Promise((r) => setTimeout(r, settle));
     await browser.startTracing(page, { categories: ['toplevel', 'blink.user_timing', '__metadata'] });
     const wall = await page.evaluate(async ([t, n, o]) => {

@@ -216,7 +216,8 @@ impl ModelFile {
 
     /// The studio scene (JSON text of the scene description) for `options`, JSON text with any
     /// of `width`, `height`, `samples`, `orbit`, `zoom`, `background`, `variant`,
-    /// `material_colors` (and `preview`, which only `renderer` heeds). Throws the CLI's message (an unknown variant, say).
+    /// `material_colors` (and `preview`, which only `renderer` heeds). Throws the CLI's message
+    /// (an unknown variant, say).
     pub fn studio(&self, options: &str) -> Result<String, JsError> {
         self.studio_json(options).map_err(|e| JsError::new(&e))
     }

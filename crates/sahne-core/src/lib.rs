@@ -31,6 +31,7 @@
 #![deny(missing_docs)]
 
 pub mod accel;
+pub mod bsdf;
 pub mod camera;
 pub mod film;
 pub mod geometry;

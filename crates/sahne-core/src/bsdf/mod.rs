@@ -316,11 +316,16 @@ impl Bsdf {
         self.mixture_pdf(&l, &p, wo, wi)
     }
 
-    /// A direction drawn from the BSDF: `uc` in [0, 1) picks the lobe, `u` in [0, 1)^2 the
-    /// direction. `None` when nothing is reflected or transmitted along the drawn direction.
-    pub fn sample(&self, wo: Vec3, uc: f32, u: Vec2) -> Option<BsdfSample> {
-        let l = self.orient(wo)?;
-        let p = self.probabilities(&l, wo);
+    /// Picks a lobe by `uc` and draws from it: `Err(lobe)` for a delta lobe, `Ok(wi)` for a
+    /// direction of a non-delta lobe (not yet checked against the BSDF's value there).
+    fn draw(
+        &self,
+        l: &Local,
+        p: &[f32; LOBES],
+        wo: Vec3,
+        uc: f32,
+        u: Vec2,
+    ) -> Option<Result<Vec3, usize>> {
         let mut lobe = LOBES;
         let mut acc = 0.0;
         for (k, &pk) in p.iter().enumerate() {
@@ -336,30 +341,53 @@ impl Bsdf {
             return None;
         }
         if is_delta(lobe) {
-            let (wi, f) = match &self.model {
-                Model::Pbr(m) => m.delta(lobe, &l, wo)?,
-                Model::Whitted(m) => m.delta(lobe, &l, wo)?,
-            };
-            if f.is_black() {
-                return None;
-            }
-            let transmitted = wi.dot(l.ng) < 0.0;
-            let eta = if transmitted && !self.lobes().thin { l.etap } else { 1.0 };
-            return Some(BsdfSample { wi, f, pdf: p[lobe], delta: true, transmitted, eta });
+            return Some(Err(lobe));
         }
-        let wi = self.sample_lobe(lobe, &l, wo, u)?;
+        let wi = self.sample_lobe(lobe, l, wo, u)?;
         let s = wi.dot(l.ng);
-        if s == 0.0 || !s.is_finite() {
-            return None;
+        (s != 0.0 && s.is_finite()).then_some(Ok(wi))
+    }
+
+    /// A direction drawn from the BSDF: `uc` in [0, 1) picks the lobe, `u` in [0, 1)^2 the
+    /// direction. `None` when nothing is reflected or transmitted along the drawn direction.
+    pub fn sample(&self, wo: Vec3, uc: f32, u: Vec2) -> Option<BsdfSample> {
+        let l = self.orient(wo)?;
+        let p = self.probabilities(&l, wo);
+        let thin = self.lobes().thin;
+        match self.draw(&l, &p, wo, uc, u)? {
+            Err(lobe) => {
+                let (wi, f) = match &self.model {
+                    Model::Pbr(m) => m.delta(lobe, &l, wo)?,
+                    Model::Whitted(m) => m.delta(lobe, &l, wo)?,
+                };
+                if f.is_black() {
+                    return None;
+                }
+                let transmitted = wi.dot(l.ng) < 0.0;
+                let eta = if transmitted && !thin { l.etap } else { 1.0 };
+                Some(BsdfSample { wi, f, pdf: p[lobe], delta: true, transmitted, eta })
+            }
+            Ok(wi) => {
+                let f = self.eval_f(&l, wo, wi);
+                let pdf = self.mixture_pdf(&l, &p, wo, wi);
+                if f.is_black() || pdf.is_nan() || pdf <= 0.0 {
+                    return None;
+                }
+                let transmitted = wi.dot(l.ng) < 0.0;
+                let eta = if transmitted && !thin { l.etap } else { 1.0 };
+                Some(BsdfSample { wi, f, pdf, delta: false, transmitted, eta })
+            }
         }
-        let f = self.eval_f(&l, wo, wi);
-        let pdf = self.mixture_pdf(&l, &p, wo, wi);
-        if f.is_black() || pdf.is_nan() || pdf <= 0.0 {
-            return None;
-        }
-        let transmitted = s < 0.0;
-        let eta = if transmitted && !self.lobes().thin { l.etap } else { 1.0 };
-        Some(BsdfSample { wi, f, pdf, delta: false, transmitted, eta })
+    }
+
+    /// The raw draw of [`Bsdf::sample`] for the chi-square tests: the direction of a non-delta
+    /// lobe even where the BSDF is 0 (its density is what [`Bsdf::pdf`] describes), `None` for
+    /// delta lobes and failed draws.
+    #[cfg(test)]
+    fn draw_direction(&self, wo: Vec3, uc: f32, u: Vec2) -> Option<Vec3> {
+        let l = self.orient(wo)?;
+        let p = self.probabilities(&l, wo);
+        self.draw(&l, &p, wo, uc, u)?.ok()
     }
 
     /// False when every lobe is a delta (light sampling is useless there).

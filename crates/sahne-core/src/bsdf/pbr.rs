@@ -357,11 +357,8 @@ impl PbrModel {
         let (fd, fm) = self.fresnel(c, self.inside(l));
         let dielectric = 1.0 - self.metallic;
         let floor = |v: f32, most: f32| v.max(FLOOR * most);
-        let spec = rest
-            * floor(
-                dielectric * avg(fd) + self.metallic * avg(fm),
-                dielectric * self.specular + self.metallic,
-            );
+        let reflectance = dielectric * avg(fd) + self.metallic * avg(fm);
+        let spec = rest * floor(reflectance, dielectric * self.specular + self.metallic);
         let body = dielectric * avg(self.base_color);
         let pass = 1.0 - fd.max_channel();
         let diffuse =
@@ -371,16 +368,20 @@ impl PbrModel {
         let mut w = [0.0; LOBES];
         w[super::DIFFUSE] = diffuse;
         w[super::SHEEN] = sheen;
-        let s = if self.lobes.spec.is_some() { super::SPECULAR } else { super::DELTA_SPECULAR };
-        w[s] = spec;
-        let t = if self.lobes.trans.is_some() {
-            super::TRANSMISSION
+        // a delta lobe's weight at wo is exact: no floor, so that its f / pdf varies least
+        // and a lobe that cannot scatter (refraction past the critical angle) is never chosen
+        let (s, t, k) = (&self.lobes.spec, &self.lobes.trans, &self.lobes.coat);
+        if s.is_some() {
+            w[super::SPECULAR] = spec;
         } else {
-            super::DELTA_TRANSMISSION
-        };
-        w[t] = trans;
-        let k = if self.lobes.coat.is_some() { super::COAT } else { super::DELTA_COAT };
-        w[k] = fc;
+            w[super::DELTA_SPECULAR] = rest * reflectance;
+        }
+        if t.is_some() {
+            w[super::TRANSMISSION] = trans;
+        } else {
+            w[super::DELTA_TRANSMISSION] = rest * body * self.transmission * pass;
+        }
+        w[if k.is_some() { super::COAT } else { super::DELTA_COAT }] = fc;
         w
     }
 

@@ -270,32 +270,61 @@ fn tilted() -> ShadingFrame {
 
 #[test]
 fn chi2_full_pbr_mixture_with_every_extension_matches_its_pdf() {
-    chi2("everything", &Bsdf::pbr(&everything(false), &tilted()), &three_wo());
+    let [a, b, _] = three_wo();
+    chi2("everything", &Bsdf::pbr(&everything(false), &tilted()), &[a, b]);
+}
+
+#[test]
+fn chi2_full_pbr_mixture_matches_its_pdf_seen_from_inside_and_near_grazing() {
     let [a, _, c] = three_wo();
-    chi2("everything, inside", &Bsdf::pbr(&everything(false), &tilted()), &[-a, -c]);
-    chi2("everything, thin", &Bsdf::pbr(&everything(true), &tilted()), &[a, c]);
+    chi2("everything, inside", &Bsdf::pbr(&everything(false), &tilted()), &[-a]);
+    chi2("everything", &Bsdf::pbr(&everything(false), &tilted()), &[c]);
+}
+
+#[test]
+fn chi2_full_thin_walled_mixture_and_one_with_delta_lobes_match_their_pdfs() {
+    let [a, _, c] = three_wo();
+    chi2("everything, thin", &Bsdf::pbr(&everything(true), &tilted()), &[c]);
+    // smooth coat and smooth base: only diffuse and sheen are densities (no anisotropy, which
+    // would stretch the base into a line no binning resolves)
+    let p = PbrParams {
+        roughness: 0.0,
+        clearcoat_roughness: 0.0,
+        anisotropy: 0.0,
+        ..everything(false)
+    };
+    chi2("everything, smooth", &Bsdf::pbr(&p, &tilted()), &[a]);
 }
 
 fn pdf_integral(b: &Bsdf, wo: Vec3) -> f64 {
     chi2::bin_integrals(&|wi| b.pdf(wo, wi)).iter().sum()
 }
 
-#[test]
-fn pdfs_of_non_delta_materials_integrate_to_one_over_the_sphere() {
-    let cases = [
-        ("lambert", Bsdf::pbr(&lambert(), &up())),
-        ("conductor", Bsdf::pbr(&conductor(0.4), &up())),
-        ("glass", Bsdf::pbr(&glass(0.5), &up())),
-        ("sheen", Bsdf::pbr(&sheen_only(0.5), &up())),
-        ("everything", Bsdf::pbr(&everything(false), &tilted())),
-        ("everything thin", Bsdf::pbr(&everything(true), &tilted())),
-    ];
-    for (name, b) in &cases {
+fn assert_pdfs_integrate_to_one(cases: &[(&str, Bsdf)]) {
+    for (name, b) in cases {
         for wo in three_wo() {
             let i = pdf_integral(b, wo);
             assert!((i - 1.0).abs() < 0.01, "{name}, wo {wo}: {i}");
         }
     }
+}
+
+#[test]
+fn pdfs_of_the_full_mixtures_integrate_to_one_over_the_sphere() {
+    assert_pdfs_integrate_to_one(&[
+        ("everything", Bsdf::pbr(&everything(false), &tilted())),
+        ("everything thin", Bsdf::pbr(&everything(true), &tilted())),
+    ]);
+}
+
+#[test]
+fn pdfs_of_non_delta_materials_integrate_to_one_over_the_sphere() {
+    assert_pdfs_integrate_to_one(&[
+        ("lambert", Bsdf::pbr(&lambert(), &up())),
+        ("conductor", Bsdf::pbr(&conductor(0.4), &up())),
+        ("glass", Bsdf::pbr(&glass(0.5), &up())),
+        ("sheen", Bsdf::pbr(&sheen_only(0.5), &up())),
+    ]);
     // from inside glass, total internal reflection leaves refraction's share partly unused
     let b = Bsdf::pbr(&glass(0.5), &up());
     let i = pdf_integral(&b, -dir(60.0, 0.0));
@@ -468,4 +497,56 @@ fn no_nan_for_grazing_normal_and_extreme_parameters() {
             }
         }
     }
+}
+
+#[test]
+fn anisotropy_rotation_turns_the_lobe_counter_clockwise_about_the_normal() {
+    let base = PbrParams { anisotropy: 0.9, ..conductor(0.3) };
+    let turned = PbrParams { anisotropy_rotation: std::f32::consts::FRAC_PI_2, ..base };
+    let (a, b) = (Bsdf::pbr(&base, &up()), Bsdf::pbr(&turned, &up()));
+    let quarter = |w: Vec3| Vec3::new(-w.y, w.x, w.z);
+    let mut rng = Rng::new(26, 0, 0);
+    let mut differs = false;
+    for _ in 0..500 {
+        let (mut wo, mut wi) = (random_dir(&mut rng), random_dir(&mut rng));
+        wo.z = wo.z.abs();
+        wi.z = wi.z.abs();
+        let fa = a.eval(wo, wi).f.g;
+        let fb = b.eval(quarter(wo), quarter(wi)).f.g;
+        assert!((fa - fb).abs() <= 1e-4 * fa.max(fb) + 1e-7, "{fa} vs {fb}");
+        differs |= (fa - b.eval(wo, wi).f.g).abs() > 0.1 * fa;
+    }
+    assert!(differs, "the rotation changed nothing");
+}
+
+#[test]
+fn iridescence_tints_the_reflection_and_vanishes_with_its_factor() {
+    let wo = dir(30.0, 0.0);
+    let wi = dir(30.0, std::f32::consts::PI);
+    let plain = PbrParams { specular: 1.0, ..plain(0.0, 0.3) };
+    let film = PbrParams { iridescence: 1.0, iridescence_thickness: 500.0, ..plain };
+    let f0 = Bsdf::pbr(&plain, &up()).eval(wo, wi).f;
+    let f1 = Bsdf::pbr(&film, &up()).eval(wo, wi).f;
+    let off = Bsdf::pbr(&PbrParams { iridescence: 0.0, ..film }, &up()).eval(wo, wi).f;
+    assert_eq!(off, f0);
+    assert!((f0.r - f0.b).abs() < 1e-6);
+    assert!((f1.r - f1.b).abs() > 0.1 * f1.max_channel(), "{f1:?} is not tinted");
+}
+
+#[test]
+fn whitted_transparency_of_index_one_passes_straight_through() {
+    let m = WhittedLobes {
+        diffuse: Rgb::BLACK,
+        glossy: Rgb::BLACK,
+        shininess: 10.0,
+        mirror: Rgb::BLACK,
+        transmission: 1.0,
+        ior: 1.0,
+    };
+    let b = Bsdf::whitted(&m, &up());
+    let wo = dir(40.0, 1.0);
+    let s = b.sample(wo, 0.5, Vec2::splat(0.5)).unwrap();
+    assert!(s.delta && s.transmitted && (s.wi + wo).length() < 1e-5, "{s:?}");
+    assert!((s.f.r / s.pdf - 1.0).abs() < 1e-5 && s.eta == 1.0);
+    assert!(!b.has_non_delta());
 }

@@ -17,9 +17,11 @@
 //! from `wo` (shading normals that disagree with the geometry), the geometric normal shades
 //! instead. A reflection lobe also gives nothing where `wi` is below its shading normal.
 
+pub mod dielectric;
 pub mod fresnel;
 pub mod lambert;
 pub mod microfacet;
+pub mod params;
 pub mod pbr;
 pub mod sheen;
 pub mod whitted;
@@ -31,7 +33,7 @@ mod tests;
 
 use crate::math::{Frame, Rgb, Vec2, Vec3};
 use microfacet::{reflect, refract, Ggx};
-pub use pbr::PbrParams;
+pub use params::PbrParams;
 pub use whitted::WhittedLobes;
 
 /// Where a BSDF sits: unit shading normal `ns`, unit geometric normal `ng` (both on the same
@@ -249,9 +251,9 @@ impl Bsdf {
         if let (true, Some(g)) = (p[TRANSMISSION] > 0.0, lobes.trans) {
             pdf += p[TRANSMISSION]
                 * if lobes.thin {
-                    g.pdf_reflect(wo_b, Vec3::new(wi_b.x, wi_b.y, -wi_b.z))
+                    g.pdf_reflect(wo_b, dielectric::mirror(wi_b))
                 } else {
-                    pdf_refract(&g, l.etap, wo_b, wi_b)
+                    dielectric::pdf_refract(&g, l.etap, wo_b, wi_b)
                 };
         }
         if let (true, Some(g)) = (p[COAT] > 0.0, lobes.coat) {
@@ -275,8 +277,7 @@ impl Bsdf {
             TRANSMISSION => {
                 let m = lobes.trans?.sample_visible(wo_b, u)?;
                 if lobes.thin {
-                    let r = reflect(wo_b, m);
-                    Vec3::new(r.x, r.y, -r.z)
+                    dielectric::mirror(reflect(wo_b, m))
                 } else {
                     refract(wo_b, m, l.etap)?
                 }
@@ -397,23 +398,4 @@ impl Bsdf {
             Model::Whitted(m) => m.has_non_delta(),
         }
     }
-}
-
-/// The pdf of `wi = refract(wo, m, etap)` for `m` drawn from GGX's visible normals: D_wo(m)
-/// times the Jacobian |wi.m| / (wi.m + wo.m / etap)^2 of the generalised half vector (Walter et
-/// al. 2007, eq. 17), for `wo` above and `wi` below the local surface.
-fn pdf_refract(g: &Ggx, etap: f32, wo: Vec3, wi: Vec3) -> f32 {
-    if wo.z <= 0.0 || wi.z >= 0.0 {
-        return 0.0;
-    }
-    let Some(mut m) = (wo + wi * etap).try_normalize() else { return 0.0 };
-    if m.z < 0.0 {
-        m = -m;
-    }
-    let (co, ci) = (wo.dot(m), wi.dot(m));
-    if co <= 0.0 || ci >= 0.0 {
-        return 0.0;
-    }
-    let denom = ci + co / etap;
-    g.d_visible(wo, m) * ci.abs() / (denom * denom)
 }

@@ -38,85 +38,14 @@
 //! where refraction does not bend), clearcoat mirror. The Fresnel weights of those deltas are
 //! evaluated at the macro normal.
 
+use super::dielectric;
 use super::fresnel::{iridescence, schlick};
 use super::lambert::lambert_cos;
 use super::microfacet::{refract, Ggx};
 use super::sheen::{albedo, bounded_cos, MIN_SHEEN_ALPHA};
-use super::{Lobes, Local, LOBES};
+use super::{Lobes, Local, PbrParams, LOBES};
 use crate::math::Rgb;
 use glam::Vec3;
-
-/// glTF's material parameters at one surface point (textures already evaluated). Every field
-/// means what glTF 2.0 and the named extension define; [`Default`] gives their defaults.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PbrParams {
-    /// Base colour (linear RGB, each channel in [0, 1]): the diffuse albedo of dielectrics, the
-    /// normal-incidence reflectance of metals, the tint of transmission. Default white.
-    pub base_color: Rgb,
-    /// Metalness in [0, 1]: 1 a conductor, 0 a dielectric. Default 1 (glTF's `metallicFactor`).
-    pub metallic: f32,
-    /// Perceptual roughness in [0, 1]; the microfacet alpha is `roughness^2`. Default 1.
-    pub roughness: f32,
-    /// Index of refraction (>= 1) of the dielectric (KHR_materials_ior), default 1.5.
-    pub ior: f32,
-    /// KHR_materials_specular `specularFactor` in [0, 1]: the dielectric's Fresnel strength
-    /// (F90), default 1.
-    pub specular: f32,
-    /// KHR_materials_specular `specularColorFactor` (linear RGB, >= 0): tints F0, default white.
-    pub specular_color: Rgb,
-    /// KHR_materials_transmission `transmissionFactor` in [0, 1], default 0.
-    pub transmission: f32,
-    /// True when KHR_materials_volume's thickness is 0 (or absent): the surface is a thin sheet
-    /// that light crosses without refracting. Default true.
-    pub thin_walled: bool,
-    /// KHR_materials_sheen `sheenColorFactor` (linear RGB in [0, 1]); black = no sheen (default).
-    pub sheen_color: Rgb,
-    /// KHR_materials_sheen `sheenRoughnessFactor` in [0, 1] (the Charlie alpha itself), default 0.
-    pub sheen_roughness: f32,
-    /// KHR_materials_clearcoat `clearcoatFactor` in [0, 1], default 0 (no coat).
-    pub clearcoat: f32,
-    /// KHR_materials_clearcoat `clearcoatRoughnessFactor` (perceptual) in [0, 1], default 0.
-    pub clearcoat_roughness: f32,
-    /// KHR_materials_iridescence `iridescenceFactor` in [0, 1], default 0 (no film).
-    pub iridescence: f32,
-    /// KHR_materials_iridescence `iridescenceIor` (>= 1), the film's index, default 1.3.
-    pub iridescence_ior: f32,
-    /// The film's thickness in nanometres (>= 0), default 400 (the extension's
-    /// `iridescenceThicknessMaximum`, used when no thickness texture is given).
-    pub iridescence_thickness: f32,
-    /// KHR_materials_anisotropy `anisotropyStrength` in [0, 1], default 0.
-    pub anisotropy: f32,
-    /// KHR_materials_anisotropy `anisotropyRotation`: radians, counter-clockwise about the
-    /// shading normal from the frame's tangent, default 0.
-    pub anisotropy_rotation: f32,
-}
-
-impl Default for PbrParams {
-    /// glTF's defaults: white, fully metallic (`metallicFactor` 1) and fully rough (`roughnessFactor`
-    /// 1), ior 1.5, specular 1 in white, no transmission (thin-walled), no sheen, coat, film or
-    /// anisotropy; film ior 1.3 and thickness 400 nm.
-    fn default() -> Self {
-        PbrParams {
-            base_color: Rgb::WHITE,
-            metallic: 1.0,
-            roughness: 1.0,
-            ior: 1.5,
-            specular: 1.0,
-            specular_color: Rgb::WHITE,
-            transmission: 0.0,
-            thin_walled: true,
-            sheen_color: Rgb::BLACK,
-            sheen_roughness: 0.0,
-            clearcoat: 0.0,
-            clearcoat_roughness: 0.0,
-            iridescence: 0.0,
-            iridescence_ior: 1.3,
-            iridescence_thickness: 400.0,
-            anisotropy: 0.0,
-            anisotropy_rotation: 0.0,
-        }
-    }
-}
 
 /// The least share of the lobe choice a lobe keeps while it can reflect at all, relative to its
 /// largest possible weight: the estimates below come from `wo` alone and would otherwise starve
@@ -242,11 +171,10 @@ impl PbrModel {
         }
         // Schlick wants the cosine on the outside (the less dense side)
         let cos_out = if inside {
-            let sin2 = (1.0 - cos_m * cos_m) * self.ior * self.ior;
-            if sin2 >= 1.0 {
-                return (Rgb::WHITE, metal);
+            match dielectric::outside_cosine(cos_m, self.ior) {
+                Some(c) => c,
+                None => return (Rgb::WHITE, metal),
             }
-            (1.0 - sin2).sqrt()
         } else {
             cos_m
         };
@@ -305,7 +233,7 @@ impl PbrModel {
         } else if !reflect && wi_b.z < 0.0 && dielectric * self.transmission > 0.0 {
             let t = match self.lobes.trans {
                 Some(g) if self.thin => {
-                    let mirrored = Vec3::new(wi_b.x, wi_b.y, -wi_b.z);
+                    let mirrored = dielectric::mirror(wi_b);
                     match (wo_b + mirrored).try_normalize() {
                         Some(m) => {
                             let (fd, _) = self.fresnel(wo_b.dot(m), false);
@@ -333,18 +261,9 @@ impl PbrModel {
     /// (1 - max(F_d)) times Walter et al. 2007's BTDF times |cos(wi)|, divided by eta^2
     /// (radiance), for `wo` above and `wi` below the local surface.
     fn refract_cos(&self, g: &Ggx, etap: f32, inside: bool, wo: Vec3, wi: Vec3) -> f32 {
-        let Some(mut m) = (wo + wi * etap).try_normalize() else { return 0.0 };
-        if m.z < 0.0 {
-            m = -m;
-        }
-        let (co, ci) = (wo.dot(m), wi.dot(m));
-        if co <= 0.0 || ci >= 0.0 {
-            return 0.0;
-        }
-        let (fd, _) = self.fresnel(co, inside);
-        let denom = ci + co / etap;
-        let ft = g.d(m) * g.g2(wo, wi) * (ci * co).abs() / (wo.z * denom * denom * etap * etap);
-        (1.0 - fd.max_channel()) * ft
+        let Some(m) = dielectric::refraction_normal(etap, wo, wi) else { return 0.0 };
+        let (fd, _) = self.fresnel(wo.dot(m), inside);
+        (1.0 - fd.max_channel()) * dielectric::btdf_cos(g, etap, wo, wi, m)
     }
 
     /// The lobes' unnormalised selection weights for `wo`, in the order of [`LOBES`].

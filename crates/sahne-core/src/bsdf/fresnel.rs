@@ -75,24 +75,24 @@ pub fn iridescence(film_ior: f32, thickness_nm: f32, cos1: f32, base_f0: Rgb) ->
     let phi12 = if film < outside { PI } else { 0.0 };
     let phi21 = PI - phi12;
     let opd = 2.0 * film * thickness_nm.max(0.0) * cos2;
+    // the sensitivity of orders m = 1, 2 at phase shift m phi21; a base that shifts the phase by
+    // another pi flips the sign of every cosine in it, so it needs no evaluation of its own
+    let s1 = sensitivity(opd, phi21);
+    let s2 = sensitivity(2.0 * opd, 2.0 * phi21);
     let mut out = [0.0f32; 3];
     let f0 = base_f0.to_array();
-    // the sensitivity terms for m = 1, 2 share the phase shift per channel
     for c in 0..3 {
         let sq = f0[c].clamp(0.0, 0.9999).sqrt();
         let base_ior = (1.0 + sq) / (1.0 - sq);
         let f0_23 = f0_from_ior(base_ior, film);
         let r23 = f0_23 + (1.0 - f0_23) * schlick_weight(cos2);
-        let phi23 = if base_ior < film { PI } else { 0.0 };
+        // phi23 = pi: a shift of pi per order (m pi), so the sign flips for m = 1 only
+        let flip = if base_ior < film { -1.0 } else { 1.0 };
         let r123 = (r12 * r23).clamp(1e-5, 0.9999);
         let rs = t121 * t121 * r23 / (1.0 - r123);
-        let mut i = r12 + rs;
-        let mut cm = rs - t121;
-        for m in 1..=2 {
-            cm *= r123.sqrt();
-            let s = sensitivity(m as f32 * opd, m as f32 * (phi21 + phi23));
-            i += cm * 2.0 * s[c];
-        }
+        let cm1 = (rs - t121) * r123.sqrt();
+        let cm2 = cm1 * r123.sqrt();
+        let i = r12 + rs + cm1 * 2.0 * flip * s1[c] + cm2 * 2.0 * s2[c];
         out[c] = i.clamp(0.0, 1.0);
     }
     Rgb::new(out[0], out[1], out[2])
@@ -101,8 +101,7 @@ pub fn iridescence(film_ior: f32, thickness_nm: f32, cos1: f32, base_f0: Rgb) ->
 /// The Fourier transform of the CIE 1931 colour matching functions (sums of Gaussians, Belcour
 /// and Barla 2017, supplemental section 4) at optical path difference `opd` (nm) with phase
 /// `shift` (radians), normalised and converted from XYZ to linear Rec. 709 (IEC 61966-2-1's
-/// matrix). Evaluated for all three channels though only channel `c` differs in phase when the
-/// base's phase shift differs per channel, which the caller handles per channel.
+/// matrix).
 fn sensitivity(opd: f32, shift: f32) -> [f32; 3] {
     let phase = 2.0 * PI * opd * 1.0e-9;
     let val = [5.4856e-13f32, 4.4201e-13, 5.2481e-13];
@@ -161,6 +160,57 @@ mod tests {
             let c = k as f32 / 100.0;
             let f = iridescence(1.8, 250.0 + 5.0 * k as f32, c, Rgb::new(0.9, 0.5, 0.04));
             assert!(f.to_array().iter().all(|v| (0.0..=1.0).contains(v)), "{f:?}");
+        }
+    }
+
+    /// The film reflectance with every channel's phase shift evaluated on its own (the
+    /// straightforward reading of Belcour and Barla's eq. 10).
+    fn slow_iridescence(film_ior: f32, thickness_nm: f32, cos1: f32, base_f0: Rgb) -> Rgb {
+        let t = (thickness_nm / 30.0).clamp(0.0, 1.0);
+        let film = 1.0 + (film_ior - 1.0) * t * t * (3.0 - 2.0 * t);
+        let sin2_2 = (1.0 - cos1 * cos1) / (film * film);
+        if sin2_2 >= 1.0 {
+            return Rgb::WHITE;
+        }
+        let cos2 = (1.0 - sin2_2).sqrt();
+        let f0 = f0_from_ior(film, 1.0);
+        let r12 = f0 + (1.0 - f0) * schlick_weight(cos1);
+        let t121 = 1.0 - r12;
+        let phi21 = PI - if film < 1.0 { PI } else { 0.0 };
+        let opd = 2.0 * film * thickness_nm * cos2;
+        let b = base_f0.to_array();
+        let mut out = [0.0; 3];
+        for c in 0..3 {
+            let sq = b[c].clamp(0.0, 0.9999).sqrt();
+            let base_ior = (1.0 + sq) / (1.0 - sq);
+            let f0_23 = f0_from_ior(base_ior, film);
+            let r23 = f0_23 + (1.0 - f0_23) * schlick_weight(cos2);
+            let phi = phi21 + if base_ior < film { PI } else { 0.0 };
+            let r123 = (r12 * r23).clamp(1e-5, 0.9999);
+            let rs = t121 * t121 * r23 / (1.0 - r123);
+            let (mut i, mut cm) = (r12 + rs, rs - t121);
+            for m in 1..=2 {
+                cm *= r123.sqrt();
+                i += cm * 2.0 * sensitivity(m as f32 * opd, m as f32 * phi)[c];
+            }
+            out[c] = i.clamp(0.0, 1.0);
+        }
+        Rgb::new(out[0], out[1], out[2])
+    }
+
+    #[test]
+    fn iridescence_sharing_the_phase_terms_equals_the_per_channel_evaluation() {
+        for k in 0..200 {
+            let c = (k % 20) as f32 / 19.0;
+            let nm = 50.0 * (k / 20) as f32;
+            // a base below the film's index in blue only, above it in red
+            for (film, base) in [(1.3, Rgb::new(0.9, 0.04, 0.001)), (1.8, Rgb::splat(0.04))] {
+                let fast = iridescence(film, nm, c, base);
+                let slow = slow_iridescence(film, nm, c, base);
+                for (a, b) in fast.to_array().into_iter().zip(slow.to_array()) {
+                    assert!((a - b).abs() < 1e-5, "{film} {nm} {c}: {fast:?} vs {slow:?}");
+                }
+            }
         }
     }
 }

@@ -43,6 +43,7 @@ pub mod primitive;
 pub mod raytree;
 pub mod render;
 pub mod sampler;
+pub mod sampling;
 pub mod scene;
 pub mod shape;
 pub mod texture;

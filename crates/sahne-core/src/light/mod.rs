@@ -1,5 +1,6 @@
 //! Light sources: point, directional, spot and area (the paper's distributed light).
 
+pub mod environment;
 use glam::Vec3;
 
 use crate::math::Rgb;

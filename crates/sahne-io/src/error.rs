@@ -32,4 +32,13 @@ pub enum IoError {
         /// What is wrong, and where in the file.
         message: String,
     },
+    /// An environment image (Radiance `.hdr` or OpenEXR `.exr`) cannot be used: not such a
+    /// file, truncated, malformed, or larger than allowed.
+    #[error("environment image `{file}`: {message}")]
+    Environment {
+        /// The file, as the scene names it.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
 }

@@ -12,12 +12,14 @@
 //! ```
 #![deny(missing_docs)]
 
+mod environment;
 mod error;
 pub mod gltf;
 mod image_codec;
 mod obj;
 mod resolver;
 
+pub use environment::decode_environment;
 pub use error::IoError;
 pub use image_codec::{
     decode_texture, decode_texture_with_stats, encode_exr, encode_png, texture_from_rgba8,

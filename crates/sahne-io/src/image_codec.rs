@@ -90,34 +90,8 @@ pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
     Ok(srgb_image(&decode_any(bytes)?))
 }
 
-/// A texture decoded for a material: its colours (sRGB-decoded to linear) and, for textures that
-/// hold data rather than colour (glTF's metallic-roughness, transmission) or coverage (alpha),
-/// the plain means of the stored channels.
-#[derive(Clone, Debug)]
-pub struct DecodedTexture {
-    /// The texels as linear RGB, taken as sRGB-encoded.
-    pub image: std::sync::Arc<Image>,
-    /// The mean of each stored channel R, G, B, A in [0, 1], not decoded from sRGB; alpha is 1
-    /// for images without it.
-    pub raw_mean: [f32; 4],
-    /// True when the image has an alpha channel.
-    pub has_alpha: bool,
-    /// How many texels have each alpha value, in 256 bins of [0, 1].
-    pub alpha_histogram: Vec<u32>,
-}
-
-impl DecodedTexture {
-    /// The fraction of texels whose alpha is at least `cutoff`.
-    pub fn coverage(&self, cutoff: f32) -> f32 {
-        let total: u64 = self.alpha_histogram.iter().map(|&n| n as u64).sum();
-        if total == 0 {
-            return 1.0;
-        }
-        let first = ((cutoff.clamp(0.0, 1.0) * 255.0).ceil() as usize).min(255);
-        let over: u64 = self.alpha_histogram[first..].iter().map(|&n| n as u64).sum();
-        over as f32 / total as f32
-    }
-}
+/// A decoded texture image: linear colour, the texels as stored, and their statistics.
+pub use sahne_core::texture::TextureData as DecodedTexture;
 
 /// Decodes a PNG or JPEG texture as [`decode_texture`] does, with the raw channel statistics of
 /// [`DecodedTexture`].
@@ -132,6 +106,8 @@ pub fn decode_texture_with_stats(bytes: &[u8]) -> Result<DecodedTexture, IoError
     let rgba = decoded.to_rgba32f();
     let mut sum = [0f64; 4];
     let mut alpha_histogram = vec![0u32; 256];
+    let raw: Vec<[u8; 4]> =
+        rgba.pixels().map(|p| p.0.map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)).collect();
     for p in rgba.pixels() {
         for (s, v) in sum.iter_mut().zip(p.0) {
             *s += v as f64;
@@ -142,6 +118,7 @@ pub fn decode_texture_with_stats(bytes: &[u8]) -> Result<DecodedTexture, IoError
     let raw_mean = sum.map(|s| (s / n) as f32);
     Ok(DecodedTexture {
         image: std::sync::Arc::new(srgb_image(&decoded)),
+        raw: std::sync::Arc::new(raw),
         raw_mean,
         has_alpha,
         alpha_histogram,
@@ -160,8 +137,10 @@ pub fn texture_from_rgba8(width: u32, height: u32, rgba: &[u8], has_alpha: bool)
     let n = width as usize * height as usize;
     let mut counts = [[0u64; 256]; 4];
     let mut pixels = Vec::with_capacity(n);
+    let mut raw = Vec::with_capacity(n);
     for k in 0..n {
         let p = rgba.get(4 * k..4 * k + 4).unwrap_or(&[0, 0, 0, 255]);
+        raw.push([p[0], p[1], p[2], p[3]]);
         for c in 0..4 {
             counts[c][p[c] as usize] += 1;
         }
@@ -175,6 +154,7 @@ pub fn texture_from_rgba8(width: u32, height: u32, rgba: &[u8], has_alpha: bool)
     let alpha_histogram = counts[3].iter().map(|&k| k as u32).collect();
     DecodedTexture {
         image: std::sync::Arc::new(Image::from_pixels(width, height, pixels)),
+        raw: std::sync::Arc::new(raw),
         raw_mean,
         has_alpha,
         alpha_histogram,

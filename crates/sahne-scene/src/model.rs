@@ -1,6 +1,6 @@
 //! A glTF [`Model`] placed in a scene: its parts become triangles under the object's transform,
-//! with the file's materials mapped to Whitted ones (or the object's material instead), and the
-//! base colours of `material_colors` put in.
+//! with the file's materials as physically based ones (or the object's material instead), and
+//! the base colours of `material_colors` put in.
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -8,7 +8,7 @@ use sahne_core::material::Material;
 use sahne_core::math::{Rgb, Transform, Vec2};
 use sahne_core::primitive::Primitive;
 use sahne_core::shape::{Mesh, Shape, Triangle};
-use sahne_io::gltf::{whitted_material, Model, PbrMaterial};
+use sahne_io::gltf::{pbr_material, Model, PbrMaterial};
 
 /// Where placed triangles go.
 pub(crate) struct Sink<'a> {
@@ -106,7 +106,7 @@ pub(crate) fn place_model(
     out: Sink,
 ) -> usize {
     let Look { material, variant, colors } = look;
-    // one Whitted material per glTF material used, `None` standing for glTF's default one
+    // one scene material per glTF material used, `None` standing for glTF's default one
     let mut mapped: HashMap<Option<usize>, u32> = HashMap::new();
     let mut triangles = 0;
     for part in &model.parts {
@@ -124,10 +124,10 @@ pub(crate) fn place_model(
                         PbrMaterial { base_color: [c.r, c.g, c.b, a], ..p.clone() }
                     });
                 let m = match (&recoloured, pbr) {
-                    (Some(p), _) | (None, Some(p)) => whitted_material(model, p),
-                    (None, None) => whitted_material(model, &PbrMaterial::default()),
+                    (Some(p), _) | (None, Some(p)) => pbr_material(model, p),
+                    (None, None) => pbr_material(model, &PbrMaterial::default()),
                 };
-                out.materials.push(m);
+                out.materials.push(m.into());
                 out.materials.len() as u32 - 1
             }),
         };

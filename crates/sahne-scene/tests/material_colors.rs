@@ -57,7 +57,7 @@ fn colours(text: &str) -> Vec<Rgb> {
     let built = load(text, Format::Toml, "s.toml", &two_parts()).unwrap();
     let scene = &built.scene;
     let mut out: Vec<(u32, Rgb)> = (0..scene.primitive_count() as u32)
-        .map(|p| match &scene.material_of(p).color {
+        .map(|p| match &scene.whitted_material_of(p).color {
             Texture::Constant(c) => (p, *c),
             other => panic!("a constant colour, found {other:?}"),
         })

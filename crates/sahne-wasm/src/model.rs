@@ -326,7 +326,7 @@ mod tests {
                     .unwrap();
             let s = &built.scene;
             let triangle = (0..s.primitive_count() as u32).find(|&p| s.primitive(p).object == 0);
-            match &s.material_of(triangle.unwrap()).color {
+            match &s.whitted_material_of(triangle.unwrap()).color {
                 sahne_core::texture::Texture::Constant(c) => *c,
                 other => panic!("{other:?}"),
             }

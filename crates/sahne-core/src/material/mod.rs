@@ -1,61 +1,62 @@
-//! The format's one parametric surface. It holds parameters only: what they mean is up to each
-//! integrator (see `STYLE.md`), so the path tracer can read the same keys physically.
+//! Materials keep their source parameters: the format's parametric ("whitted") surface, or
+//! glTF 2.0's metallic-roughness model with its extensions ("pbr"). Each integrator decides what
+//! they mean (see `STYLE.md`): the path tracer reads both physically, the Whitted integrator
+//! reads the "whitted" parameters and an approximation of the "pbr" ones
+//! ([`WhittedMaterial::approximating`]).
 
-use crate::math::Rgb;
-use crate::texture::Texture;
+mod approx;
+mod eval;
+mod pbr;
+mod whitted;
 
-/// A material of the scene format, with the format's defaults.
+pub use eval::SurfacePoint;
+pub use pbr::{AlphaMode, PbrMaterial, TextureChannel};
+pub use whitted::WhittedMaterial;
+
+/// A surface's material, as the scene describes it.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Material {
-    /// Surface colour C: a colour or a texture.
-    pub color: Texture,
-    /// k_a, the ambient coefficient.
-    pub ambient: f32,
-    /// k_d, the diffuse coefficient.
-    pub diffuse: f32,
-    /// k_s, the Phong highlight amount.
-    pub specular: f32,
-    /// The Phong exponent n.
-    pub shininess: f32,
-    /// k_r, the mirror reflection coefficient.
-    pub reflection: f32,
-    /// k_t, the transparency coefficient (also the shadow term's factor per crossing).
-    pub transparency: f32,
-    /// Index of refraction of the inside.
-    pub ior: f32,
-    /// Light the surface gives off.
-    pub emission: Rgb,
-    /// How metallic the surface is, in [0, 1] (an addition to the format): a metal's highlight
-    /// and mirror reflection take the surface colour, `lerp(white, C, metallic)`, as light
-    /// reflected by gold or copper does.
-    pub metallic: f32,
+pub enum Material {
+    /// The format's parametric surface (`model = "whitted"`, the default).
+    Whitted(WhittedMaterial),
+    /// glTF 2.0's material model (`model = "pbr"`, and every glTF file's materials).
+    Pbr(Box<PbrMaterial>),
+}
+
+impl Default for Material {
+    /// The format's default material: a white "whitted" one.
+    fn default() -> Self {
+        Material::Whitted(WhittedMaterial::default())
+    }
 }
 
 impl Material {
-    /// The tint of highlights and reflections for surface colour `c`.
-    #[inline]
-    pub fn reflection_tint(&self, c: Rgb) -> Rgb {
-        if self.metallic == 0.0 {
-            Rgb::WHITE
-        } else {
-            Rgb::WHITE * (1.0 - self.metallic) + c * self.metallic
+    /// The material as the Whitted integrator reads it: itself, or the approximation of a
+    /// "pbr" material.
+    pub fn to_whitted(&self) -> WhittedMaterial {
+        match self {
+            Material::Whitted(m) => m.clone(),
+            Material::Pbr(p) => WhittedMaterial::approximating(p),
+        }
+    }
+
+    /// True when the surface gives off light (its emission is not black, or it has an emission
+    /// texture).
+    pub fn is_emissive(&self) -> bool {
+        match self {
+            Material::Whitted(m) => !m.emission.is_black(),
+            Material::Pbr(p) => !p.emission.is_black(),
         }
     }
 }
 
-impl Default for Material {
-    fn default() -> Self {
-        Material {
-            color: Texture::Constant(Rgb::WHITE),
-            ambient: 0.1,
-            diffuse: 0.6,
-            specular: 0.0,
-            shininess: 40.0,
-            reflection: 0.0,
-            transparency: 0.0,
-            ior: 1.0,
-            emission: Rgb::BLACK,
-            metallic: 0.0,
-        }
+impl From<WhittedMaterial> for Material {
+    fn from(m: WhittedMaterial) -> Self {
+        Material::Whitted(m)
+    }
+}
+
+impl From<PbrMaterial> for Material {
+    fn from(m: PbrMaterial) -> Self {
+        Material::Pbr(Box::new(m))
     }
 }

@@ -7,6 +7,9 @@ use glam::{Affine2, Vec2, Vec3};
 use crate::film::Image;
 use crate::math::Rgb;
 
+mod data;
+pub use data::{TextureData, TextureSlot};
+
 /// Keeps a floor lying exactly on a cube face of a checker on one colour (see the format).
 const CHECKER_EPSILON: f32 = 1e-6;
 
@@ -59,7 +62,7 @@ pub enum Wrap {
 impl Wrap {
     /// The coordinate taken into [0, 1].
     #[inline]
-    fn apply(self, x: f32) -> f32 {
+    pub(crate) fn apply(self, x: f32) -> f32 {
         match self {
             Wrap::Repeat => x.rem_euclid(1.0),
             Wrap::Clamp => x.clamp(0.0, 1.0),
@@ -76,7 +79,7 @@ impl Wrap {
 
     /// A texel index taken into `0..n`.
     #[inline]
-    fn texel(self, i: i64, n: i64) -> i64 {
+    pub(crate) fn texel(self, i: i64, n: i64) -> i64 {
         match self {
             Wrap::Repeat => i.rem_euclid(n),
             Wrap::Clamp => i.clamp(0, n - 1),
@@ -134,7 +137,7 @@ impl Texture {
     }
 }
 
-fn mapped(img: &Image, map: &UvMap, uv: Vec2) -> Rgb {
+pub(crate) fn mapped(img: &Image, map: &UvMap, uv: Vec2) -> Rgb {
     let (w, h) = (img.width as i64, img.height as i64);
     if w == 0 || h == 0 {
         return Rgb::BLACK;

@@ -10,13 +10,13 @@ mod data;
 mod materials;
 mod model;
 mod nodes;
-mod whitted;
+mod pbr;
 
 pub use materials::texture_transform_map;
 pub use model::{
     AlphaMode, LightKind, Model, ModelCamera, ModelLight, Part, PbrMaterial, Projection, TextureRef,
 };
-pub use whitted::{coverage, whitted_material};
+pub use pbr::pbr_material;
 
 use std::collections::HashMap;
 

@@ -1,0 +1,61 @@
+//! The format's parametric ("whitted") surface. It holds parameters only: what they mean is up
+//! to each integrator (see `STYLE.md`), so the path tracer reads the same keys physically.
+
+use crate::math::Rgb;
+use crate::texture::Texture;
+
+/// A `model = "whitted"` material of the scene format, with the format's defaults.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WhittedMaterial {
+    /// Surface colour C: a colour or a texture.
+    pub color: Texture,
+    /// k_a, the ambient coefficient.
+    pub ambient: f32,
+    /// k_d, the diffuse coefficient.
+    pub diffuse: f32,
+    /// k_s, the Phong highlight amount.
+    pub specular: f32,
+    /// The Phong exponent n.
+    pub shininess: f32,
+    /// k_r, the mirror reflection coefficient.
+    pub reflection: f32,
+    /// k_t, the transparency coefficient (also the shadow term's factor per crossing).
+    pub transparency: f32,
+    /// Index of refraction of the inside.
+    pub ior: f32,
+    /// Light the surface gives off.
+    pub emission: Rgb,
+    /// How metallic the surface is, in [0, 1] (an addition to the format): a metal's highlight
+    /// and mirror reflection take the surface colour, `lerp(white, C, metallic)`, as light
+    /// reflected by gold or copper does.
+    pub metallic: f32,
+}
+
+impl WhittedMaterial {
+    /// The tint of highlights and reflections for surface colour `c`.
+    #[inline]
+    pub fn reflection_tint(&self, c: Rgb) -> Rgb {
+        if self.metallic == 0.0 {
+            Rgb::WHITE
+        } else {
+            Rgb::WHITE * (1.0 - self.metallic) + c * self.metallic
+        }
+    }
+}
+
+impl Default for WhittedMaterial {
+    fn default() -> Self {
+        WhittedMaterial {
+            color: Texture::Constant(Rgb::WHITE),
+            ambient: 0.1,
+            diffuse: 0.6,
+            specular: 0.0,
+            shininess: 40.0,
+            reflection: 0.0,
+            transparency: 0.0,
+            ior: 1.0,
+            emission: Rgb::BLACK,
+            metallic: 0.0,
+        }
+    }
+}

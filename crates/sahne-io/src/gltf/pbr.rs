@@ -1,0 +1,58 @@
+//! A glTF material as the renderer takes it: the file's parameters ([`PbrMaterial`]) with their
+//! textures resolved into the core's physically based material. What each integrator makes of
+//! it is the integrator's business (`sahne_core::material`).
+
+use sahne_core::material::{self, TextureChannel};
+use sahne_core::math::Rgb;
+use sahne_core::texture::{Texture, TextureSlot};
+
+use super::model::{AlphaMode, Model, PbrMaterial, TextureRef};
+
+/// The decoded texture a material's reference names; `None` when the image is missing or was
+/// not decoded.
+fn slot(model: &Model, t: &Option<TextureRef>) -> Option<TextureSlot> {
+    let t = t.as_ref()?;
+    let data = model.images.get(t.image)?.as_ref()?.clone();
+    Some(TextureSlot { data, map: t.map })
+}
+
+fn channel(model: &Model, t: &Option<TextureRef>, channel: u8) -> Option<TextureChannel> {
+    slot(model, t).map(|slot| TextureChannel { slot, channel })
+}
+
+/// The core material for glTF material `m` of `model`.
+pub fn pbr_material(model: &Model, m: &PbrMaterial) -> material::PbrMaterial {
+    let [r, g, b, a] = m.base_color;
+    let factor = Rgb::new(r, g, b);
+    let base = slot(model, &m.base_color_texture);
+    let [er, eg, eb] = m.emissive;
+    material::PbrMaterial {
+        base_color: match &base {
+            None => Texture::Constant(factor),
+            Some(s) => Texture::MappedImage { image: s.data.image.clone(), map: s.map },
+        },
+        base_color_factor: if base.is_some() { factor } else { Rgb::WHITE },
+        alpha: a,
+        alpha_texture: base.map(|slot| TextureChannel { slot, channel: 3 }),
+        alpha_mode: match m.alpha_mode {
+            AlphaMode::Opaque => material::AlphaMode::Opaque,
+            AlphaMode::Mask => material::AlphaMode::Mask,
+            AlphaMode::Blend => material::AlphaMode::Blend,
+        },
+        alpha_cutoff: m.alpha_cutoff,
+        metallic: m.metallic,
+        metallic_texture: channel(model, &m.metallic_roughness_texture, 2),
+        roughness: m.roughness,
+        roughness_texture: channel(model, &m.metallic_roughness_texture, 1),
+        normal_texture: slot(model, &m.normal_texture).map(|s| (s, 1.0)),
+        emission: Rgb::new(er, eg, eb),
+        emission_texture: slot(model, &m.emissive_texture),
+        ior: m.ior,
+        transmission: m.transmission,
+        transmission_texture: channel(model, &m.transmission_texture, 0),
+        thickness: m.thickness,
+        double_sided: m.double_sided,
+        unlit: m.unlit,
+        ..material::PbrMaterial::gltf_default()
+    }
+}

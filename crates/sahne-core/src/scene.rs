@@ -4,8 +4,9 @@
 use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::geometry::{Hit, Ray, SurfaceInteraction};
-use crate::light::Light;
-use crate::material::Material;
+use crate::light::environment::Environment;
+use crate::light::{Emitters, EmittingSurface, Light, LightHit};
+use crate::material::{Material, WhittedMaterial};
 use crate::math::{Bounds3, Rgb};
 use crate::primitive::Primitive;
 use crate::shape::{Mesh, RayQuery, Shape};
@@ -61,11 +62,21 @@ pub struct Scene {
     bvh: Bvh,
     meshes: Vec<Mesh>,
     materials: Vec<Material>,
+    /// `materials` as the Whitted integrator reads them (see [`Material::to_whitted`]).
+    whitted: Vec<WhittedMaterial>,
     lights: Vec<Light>,
     camera: Camera,
     background: Rgb,
     ambient: Rgb,
     objects: Vec<ObjectInfo>,
+    /// Light from all around, for the path tracer.
+    environment: Option<Environment>,
+    /// Camera rays that escape see the environment (else the background).
+    environment_visible: bool,
+    /// What gives off light, chosen by power (the path tracer's light sampling).
+    emitters: Emitters,
+    /// Some material may let light through where its alpha is below 1.
+    any_partial: bool,
     any_transparent: bool,
     /// Whether any primitive is a triangle.
     triangles: bool,
@@ -99,19 +110,31 @@ impl Scene {
         prims = crate::par::map(&order, |&i| prims[i as usize].clone());
         let bounded = prims.len();
         prims.extend(unbounded);
-        let any_transparent = parts.materials.iter().any(|m| m.transparency > 0.0);
+        let whitted: Vec<WhittedMaterial> =
+            parts.materials.iter().map(Material::to_whitted).collect();
+        let any_transparent = whitted.iter().any(|m| m.transparency > 0.0);
         let triangles = prims.iter().any(|p| matches!(p.shape, Shape::Triangle(_)));
+        let any_partial = parts.materials.iter().any(
+            |m| matches!(m, Material::Pbr(p) if p.alpha_mode != crate::material::AlphaMode::Opaque),
+        );
+        let surfaces = emitting_surfaces(&prims, &parts.materials);
+        let emitters = Emitters::new(&parts.lights, &surfaces, prims.len(), None, bvh.bounds());
         Scene {
             prims,
             bounded,
             bvh,
             meshes: parts.meshes,
             materials: parts.materials,
+            whitted,
             lights: parts.lights,
             camera: parts.camera,
             background: parts.background,
             ambient: parts.ambient,
             objects: parts.objects,
+            environment: None,
+            environment_visible: true,
+            emitters,
+            any_partial,
             any_transparent,
             triangles,
         }
@@ -167,7 +190,7 @@ impl Scene {
         let mut cross = |p: &Primitive, t_max: f32| {
             let n = p.shape.crossings(&q, t_max);
             if n > 0 {
-                let kt = self.materials[p.material as usize].transparency;
+                let kt = self.whitted[p.material as usize].transparency;
                 s *= if n == 1 { kt } else { kt.powi(n as i32) };
             }
             s == 0.0
@@ -186,6 +209,74 @@ impl Scene {
         s
     }
 
+    /// The fraction of light that passes along the segment `(0, t_max)` of the ray: 0 when an
+    /// opaque surface lies on it, and where surfaces are only partly there (alpha), the product
+    /// of what each lets through. The path tracer's shadow rays.
+    pub fn visibility(&self, ray: &Ray, t_max: f32) -> f32 {
+        if !self.any_partial {
+            return if self.occluded(ray, t_max) { 0.0 } else { 1.0 };
+        }
+        let mut ray = *ray;
+        let mut t_max = t_max;
+        let mut v = 1.0f32;
+        for _ in 0..64 {
+            let Some(hit) = self.intersect(&ray, t_max) else { return v };
+            let m = self.material_of(hit.prim);
+            let si = self.interaction(&ray, &hit, m.needs_uv());
+            let c = m.at(&si).coverage;
+            v *= 1.0 - c;
+            if v <= 0.0 {
+                return 0.0;
+            }
+            let origin = crate::geometry::offset_point(si.p, si.ng, ray.dir);
+            t_max -= (origin - ray.origin).length() / ray.dir.length();
+            if t_max <= 0.0 {
+                return v;
+            }
+            ray = Ray::new(origin, ray.dir);
+        }
+        0.0
+    }
+
+    /// The nearest area light that `ray` meets in `(0, t_max)`, with its index: area lights
+    /// are seen by the path tracer's rays (not by Whitted's).
+    #[inline]
+    pub fn light_hit(&self, ray: &Ray, t_max: f32) -> Option<(u32, LightHit)> {
+        let mut best: Option<(u32, LightHit)> = None;
+        for (i, l) in self.lights.iter().enumerate() {
+            let t = best.map_or(t_max, |(_, h)| h.t);
+            if let Some(h) = l.hit(ray, t) {
+                best = Some((i as u32, h));
+            }
+        }
+        best
+    }
+
+    /// The environment, if the scene has one.
+    pub fn environment(&self) -> Option<&Environment> {
+        self.environment.as_ref()
+    }
+
+    /// True when camera rays that escape see the environment.
+    pub fn environment_visible(&self) -> bool {
+        self.environment_visible
+    }
+
+    /// Sets the light from all around (or none), and whether camera rays see it.
+    pub fn set_environment(&mut self, environment: Option<Environment>, visible: bool) {
+        let surfaces = emitting_surfaces(&self.prims, &self.materials);
+        let lum = environment.as_ref().map(Environment::mean_luminance);
+        self.emitters =
+            Emitters::new(&self.lights, &surfaces, self.prims.len(), lum, self.bounds());
+        self.environment = environment;
+        self.environment_visible = visible;
+    }
+
+    /// What gives off light, as the path tracer samples it.
+    pub fn emitters(&self) -> &Emitters {
+        &self.emitters
+    }
+
     /// The surface interaction at a hit of `ray`; texture coordinates only when `want_uv`.
     pub fn interaction(&self, ray: &Ray, hit: &Hit, want_uv: bool) -> SurfaceInteraction {
         self.prims[hit.prim as usize].shape.interaction(ray, hit.t, hit.uv, &self.meshes, want_uv)
@@ -199,6 +290,12 @@ impl Scene {
     /// The material of a primitive.
     pub fn material_of(&self, prim: u32) -> &Material {
         &self.materials[self.prims[prim as usize].material as usize]
+    }
+
+    /// The material of a primitive as the Whitted integrator reads it.
+    #[inline]
+    pub fn whitted_material_of(&self, prim: u32) -> &WhittedMaterial {
+        &self.whitted[self.prims[prim as usize].material as usize]
     }
 
     /// All materials.
@@ -285,4 +382,32 @@ impl Scene {
     pub fn is_unbounded(&self, prim: u32) -> bool {
         matches!(self.prims[prim as usize].shape, Shape::Plane(_))
     }
+}
+
+/// The primitives whose material emits and whose shape can be sampled by area.
+fn emitting_surfaces(prims: &[Primitive], materials: &[Material]) -> Vec<EmittingSurface> {
+    let emissive: Vec<bool> = materials.iter().map(Material::is_emissive).collect();
+    if !emissive.iter().any(|&e| e) {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    for (i, p) in prims.iter().enumerate() {
+        if !emissive.get(p.material as usize).copied().unwrap_or(false) {
+            continue;
+        }
+        let Some(area) = p.shape.area().filter(|a| *a > 0.0) else { continue };
+        let (radiance, two_sided) = match &materials[p.material as usize] {
+            Material::Whitted(m) => (m.emission, false),
+            Material::Pbr(m) => {
+                let mean = m.emission_texture.as_ref().map_or(Rgb::WHITE, |t| {
+                    let [r, g, b, _] = t.data.raw_mean;
+                    let lin = |c: f32| Rgb::srgb_to_linear(c);
+                    Rgb::new(lin(r), lin(g), lin(b))
+                });
+                (m.emission * mean, m.double_sided)
+            }
+        };
+        out.push(EmittingSurface { prim: i as u32, area, radiance, two_sided });
+    }
+    out
 }

@@ -2,6 +2,8 @@
 
 use crate::math::Rgb;
 
+pub mod tone;
+
 /// A linear RGB image, row-major from the top-left pixel.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Image {

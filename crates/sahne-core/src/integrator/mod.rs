@@ -1,9 +1,11 @@
 //! Integrators: how a ray's radiance is estimated.
 
 mod layers;
+mod path;
 mod whitted;
 
 pub use layers::SampleLayers;
+pub use path::{power_heuristic, PathTracer};
 pub use whitted::{Whitted, WhittedOptions, WhittedWith};
 
 use crate::geometry::Ray;
@@ -29,4 +31,59 @@ impl std::ops::AddAssign for RayStats {
 pub trait Integrator: Sync {
     /// The radiance along `ray` (a primary ray). All randomness comes from `rng`.
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb;
+}
+
+/// The integrator a scene asks for (`render.integrator`), chosen in one place (the scene
+/// builder) and handed to every front end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IntegratorKind {
+    /// The paper's recursive ray tracer, exactly as the format defines it.
+    Whitted(Whitted),
+    /// The path tracer.
+    Path(PathTracer),
+}
+
+impl IntegratorKind {
+    /// The depth limit; the camera ray has depth 1.
+    pub fn max_depth(&self) -> u32 {
+        match self {
+            IntegratorKind::Whitted(w) => w.max_depth,
+            IntegratorKind::Path(p) => p.max_depth,
+        }
+    }
+
+    /// The same integrator with another depth limit.
+    pub fn with_max_depth(self, max_depth: u32) -> Self {
+        match self {
+            IntegratorKind::Whitted(_) => IntegratorKind::Whitted(Whitted { max_depth }),
+            IntegratorKind::Path(_) => IntegratorKind::Path(PathTracer { max_depth }),
+        }
+    }
+
+    /// The name the format gives it: `whitted` or `path`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            IntegratorKind::Whitted(_) => "whitted",
+            IntegratorKind::Path(_) => "path",
+        }
+    }
+
+    /// The Whitted integrator, for what only it can show (its ray tree, its layers, the
+    /// lesson's terms); `None` for the path tracer.
+    pub fn whitted(&self) -> Option<&Whitted> {
+        match self {
+            IntegratorKind::Whitted(w) => Some(w),
+            IntegratorKind::Path(_) => None,
+        }
+    }
+}
+
+impl Integrator for IntegratorKind {
+    #[inline]
+    fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        match self {
+            IntegratorKind::Whitted(w) => w.radiance(scene, ray, rng, stats),
+            IntegratorKind::Path(p) => p.radiance(scene, ray, rng, stats),
+        }
+    }
 }

@@ -129,7 +129,7 @@ impl Whitted {
             }
             return bg;
         };
-        let m = c.scene.material_of(hit.prim);
+        let m = c.scene.whitted_material_of(hit.prim);
         let si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
         let color = m.color.eval(si.p, si.uv) * si.vertex_color;
@@ -185,7 +185,7 @@ impl Whitted {
         v: Vec3,
         depth: u32,
         color: &Rgb,
-        m: &crate::material::Material,
+        m: &crate::material::WhittedMaterial,
         total: &mut Rgb,
     ) {
         let tint = m.reflection_tint(*color);

@@ -6,6 +6,12 @@ use glam::Vec3;
 use crate::math::Rgb;
 use crate::sampler::Rng;
 
+mod emitters;
+mod physical;
+
+pub use emitters::{emits_towards, Emitter, Emitters, EmittingSurface};
+pub use physical::{LightHit, LightLi};
+
 /// How a point light's intensity falls off with distance.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Falloff {

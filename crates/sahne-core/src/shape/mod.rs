@@ -8,6 +8,7 @@
 mod aabox;
 mod disc;
 mod plane;
+mod sample;
 mod sphere;
 mod transformed;
 mod triangle;
@@ -15,6 +16,7 @@ mod triangle;
 pub use aabox::AaBox;
 pub use disc::Disc;
 pub use plane::Plane;
+pub use sample::SurfaceSample;
 pub use sphere::Sphere;
 pub use transformed::Transformed;
 pub use triangle::{Mesh, Triangle};

@@ -1,0 +1,274 @@
+//! The "path" integrator (`scene-format.md`, "Physically based rendering"): unidirectional path
+//! tracing of the rendering equation (Kajiya 1986) with next-event estimation at every vertex,
+//! combined with BSDF sampling by multiple importance sampling with the power heuristic (Veach
+//! and Guibas 1995), emitters chosen by power, and Russian roulette (the structure of pbrt-v4's
+//! `PathIntegrator`, "Physically Based Rendering", 4th ed., section 13.4).
+//!
+//! Depth: `max_depth` counts rays as for "whitted", the camera ray being depth 1, and the vertex
+//! the last ray lands on still gathers direct light: light sampling there, and the BSDF ray
+//! from it only to meet an emitter. So paths have up to `max_depth + 1` segments, as in Mitsuba 3
+//! with `max_depth + 1`.
+
+use glam::{Vec2, Vec3};
+
+use super::{Integrator, RayStats};
+use crate::bsdf::Bsdf;
+use crate::geometry::{spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
+use crate::light::{emits_towards, Emitter};
+use crate::math::Rgb;
+use crate::sampler::Rng;
+use crate::scene::Scene;
+use crate::shape::Shape;
+
+/// The path tracer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PathTracer {
+    /// The depth limit; the camera ray has depth 1.
+    pub max_depth: u32,
+}
+
+/// Russian roulette starts on rays of this depth (Mitsuba 3's default `rr_depth`).
+const RR_DEPTH: u32 = 5;
+/// Crossings of partly covered surfaces (alpha) that a ray may pass before it stops.
+const MAX_PASS_THROUGH: u32 = 64;
+
+/// The power heuristic with exponent 2: the weight of a strategy of pdf `a` against one of
+/// pdf `b` (Veach 1997, section 9.2.4).
+#[inline]
+pub fn power_heuristic(a: f32, b: f32) -> f32 {
+    let (a2, b2) = (a * a, b * b);
+    if a2 + b2 > 0.0 && a2.is_finite() {
+        a2 / (a2 + b2)
+    } else if a.is_infinite() {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// The front-face normal of a primitive at a point: the winding's for triangles (emission
+/// leaves the side its vertices run counter-clockwise from), the outward one elsewhere.
+fn front_normal(shape: &Shape, si: &SurfaceInteraction) -> Vec3 {
+    match shape {
+        Shape::Triangle(t) => (t.p[1] - t.p[0]).cross(t.p[2] - t.p[0]).normalize_or_zero(),
+        _ => si.ng,
+    }
+}
+
+impl Integrator for PathTracer {
+    fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        self.li(scene, ray, rng, stats)
+    }
+}
+
+/// What a path's last scattering event was, for weighing the light its next ray meets.
+#[derive(Clone, Copy)]
+struct Bounce {
+    /// The ray came from the camera or a delta lobe: nothing else could have found what it
+    /// meets, so it counts fully.
+    specular: bool,
+    /// The solid-angle pdf of the BSDF sample that made the ray.
+    pdf: f32,
+}
+
+impl PathTracer {
+    /// The radiance arriving along camera ray `ray`.
+    pub fn li(&self, scene: &Scene, mut ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        let emitters = scene.emitters();
+        let mut l = Rgb::BLACK;
+        let mut beta = Rgb::WHITE;
+        let mut eta_scale = 1.0f32;
+        let mut depth = 1u32;
+        let mut bounce = Bounce { specular: true, pdf: 0.0 };
+        let mut passes = 0u32;
+        loop {
+            stats.rays += 1;
+            let hit = scene.intersect(&ray, f32::INFINITY);
+            let t_hit = hit.map_or(f32::INFINITY, |h| h.t);
+            if let Some((i, lh)) = scene.light_hit(&ray, t_hit) {
+                let w = weight(bounce, emitters.pmf_light(i) * lh.pdf);
+                l += beta * lh.le * w;
+                break;
+            }
+            let Some(hit) = hit else {
+                l += beta * self.escaped(scene, &ray, depth, bounce);
+                break;
+            };
+            let material = scene.material_of(hit.prim);
+            let si = scene.interaction(&ray, &hit, material.needs_uv());
+            let sp = material.at(&si);
+            let wo = -ray.dir;
+            if sp.coverage < 1.0 && rng.next_f32() >= sp.coverage {
+                // the ray passes where the surface is not (alpha): same path, same depth
+                passes += 1;
+                if passes > MAX_PASS_THROUGH {
+                    break;
+                }
+                ray = spawn_ray(si.p, si.ng, ray.dir);
+                continue;
+            }
+            if !si.front_face && !sp.sigma_t.is_black() {
+                // the segment ran inside an attenuating volume (Beer-Lambert)
+                let d = hit.t * ray.dir.length();
+                let s = sp.sigma_t;
+                beta = beta * Rgb::new((-s.r * d).exp(), (-s.g * d).exp(), (-s.b * d).exp());
+            }
+            if !sp.emission.is_black() {
+                let shape = &scene.primitive(hit.prim).shape;
+                if emits_towards(front_normal(shape, &si), wo, sp.two_sided) {
+                    let pdf = if bounce.specular {
+                        0.0
+                    } else {
+                        let area = shape.area().unwrap_or(0.0);
+                        let cos = si.ng.dot(wo).abs();
+                        let d = hit.t * ray.dir.length();
+                        if area > 0.0 && cos > 0.0 {
+                            emitters.pmf_surface(hit.prim) * d * d / (area * cos)
+                        } else {
+                            0.0
+                        }
+                    };
+                    l += beta * sp.emission * weight(bounce, pdf);
+                }
+            }
+            if sp.unlit || depth > self.max_depth {
+                break;
+            }
+            if sp.bsdf.has_non_delta() {
+                if let Some((e, pmf)) = emitters.sample(rng.next_f32()) {
+                    let u = rng.next_vec2();
+                    l += beta * direct(scene, e, pmf, &si, &sp.bsdf, wo, u, stats);
+                }
+            }
+            let Some(bs) = sp.bsdf.sample(wo, rng.next_f32(), rng.next_vec2()) else { break };
+            if !(bs.pdf > 0.0) || bs.f.is_black() {
+                break;
+            }
+            beta = beta * (bs.f / bs.pdf);
+            if bs.transmitted {
+                eta_scale *= bs.eta * bs.eta;
+            }
+            bounce = Bounce { specular: bs.delta, pdf: bs.pdf };
+            depth += 1;
+            if depth >= RR_DEPTH {
+                let q = (beta.max_channel() * eta_scale).min(0.95);
+                if !(rng.next_f32() < q) {
+                    break;
+                }
+                beta = beta / q;
+            }
+            if !(beta.max_channel() > 0.0 && beta.max_channel().is_finite()) {
+                break;
+            }
+            ray = spawn_ray(si.p, si.ng, bs.wi);
+        }
+        l
+    }
+
+    /// What a ray that leaves the scene brings: the environment (MIS-weighted against its
+    /// sampling), or the background.
+    fn escaped(&self, scene: &Scene, ray: &Ray, depth: u32, bounce: Bounce) -> Rgb {
+        match scene.environment() {
+            Some(env) if depth > 1 || scene.environment_visible() => {
+                let dir = ray.dir.normalize();
+                let pdf = scene.emitters().pmf_environment() * env.pdf(dir);
+                env.radiance(dir) * weight(bounce, pdf)
+            }
+            _ => scene.background(),
+        }
+    }
+}
+
+/// The MIS weight of light met by a BSDF-sampled ray, against light sampling with solid-angle
+/// pdf `light_pdf` (0: light sampling could not have found it).
+#[inline]
+fn weight(bounce: Bounce, light_pdf: f32) -> f32 {
+    if bounce.specular {
+        1.0
+    } else {
+        power_heuristic(bounce.pdf, light_pdf)
+    }
+}
+
+/// The light that emitter `e` (chosen with probability `pmf`) sends to `si` and on towards
+/// `wo`, through the BSDF, by light sampling weighted against BSDF sampling.
+#[allow(clippy::too_many_arguments)]
+fn direct(
+    scene: &Scene,
+    e: Emitter,
+    pmf: f32,
+    si: &SurfaceInteraction,
+    bsdf: &Bsdf,
+    wo: Vec3,
+    u: Vec2,
+    stats: &mut RayStats,
+) -> Rgb {
+    // (direction, radiance or irradiance, solid-angle pdf, delta, shadow ray and its length)
+    let (wi, li, pdf, delta, target) = match e {
+        Emitter::Light(i) => {
+            let Some(s) = scene.lights()[i as usize].sample_li(si.p, u) else { return Rgb::BLACK };
+            (s.wi, s.li, s.pdf, s.delta, s.point)
+        }
+        Emitter::Surface(prim) => {
+            let shape = &scene.primitive(prim).shape;
+            let (Some(ss), Some(area)) = (shape.sample_area(u), shape.area()) else {
+                return Rgb::BLACK;
+            };
+            let d = ss.p - si.p;
+            let dist = d.length();
+            let Some(wi) = d.try_normalize() else { return Rgb::BLACK };
+            let cos = ss.n.dot(-wi);
+            let material = scene.material_of(prim);
+            let probe = Ray::new(si.p, wi);
+            let lsi = scene.interaction(&probe, &Hit { t: dist, prim, uv: ss.hit_uv }, true);
+            let (le, two_sided) = material.emission_at(&lsi);
+            if le.is_black() || !emits_towards(ss.n, -wi, two_sided) || cos == 0.0 {
+                return Rgb::BLACK;
+            }
+            let pdf = dist * dist / (area * cos.abs());
+            (wi, le, pdf, false, Some(ss.p))
+        }
+        Emitter::Environment => {
+            let Some(env) = scene.environment() else { return Rgb::BLACK };
+            let Some(s) = env.sample(u) else { return Rgb::BLACK };
+            (s.wi, s.radiance, s.pdf, false, None)
+        }
+    };
+    if !(pdf > 0.0) || li.is_black() {
+        return Rgb::BLACK;
+    }
+    let f = bsdf.eval(wo, wi);
+    if f.f.is_black() {
+        return Rgb::BLACK;
+    }
+    stats.rays += 1;
+    let (ray, t_max) = match target {
+        Some(q) => spawn_ray_to(si.p, si.ng, q),
+        None => (spawn_ray(si.p, si.ng, wi), f32::INFINITY),
+    };
+    let visible = scene.visibility(&ray, t_max);
+    if visible == 0.0 {
+        return Rgb::BLACK;
+    }
+    if delta {
+        f.f * li * (visible / pmf)
+    } else {
+        let light_pdf = pmf * pdf;
+        f.f * li * (visible * power_heuristic(light_pdf, f.pdf) / light_pdf)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_power_heuristic_weighs_two_strategies_to_one() {
+        for (a, b) in [(1.0f32, 1.0f32), (0.2, 3.0), (5.0, 0.01)] {
+            let s = power_heuristic(a, b) + power_heuristic(b, a);
+            assert!((s - 1.0).abs() < 1e-6);
+        }
+        assert_eq!(power_heuristic(0.0, 0.0), 0.0);
+        assert_eq!(power_heuristic(2.0, 0.0), 1.0);
+    }
+}

@@ -54,7 +54,11 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     }
     println!(
         "  render:     {}x{}, {} spp, max depth {}, seed {}",
-        s.width, s.height, s.samples, built.integrator.max_depth, s.seed
+        s.width,
+        s.height,
+        s.samples,
+        built.integrator.max_depth(),
+        s.seed
     );
     Ok(())
 }

@@ -26,15 +26,20 @@ pub fn write(
     quiet: bool,
 ) -> Result<(), Failure> {
     let Some(dir) = dir else { return Ok(()) };
+    let Some(whitted) = built.integrator.whitted() else {
+        return Err(crate::bad_input(anyhow!(
+            "--layers takes the picture apart into the whitted integrator's terms; this scene is path traced (use --integrator whitted)"
+        )));
+    };
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::Other(anyhow!("cannot create {}: {e}", dir.display())))?;
     let cancel = AtomicBool::new(false);
     let start = std::time::Instant::now();
     let result = with_threads(threads.map(|t| t as usize), || {
-        render_layers(&built.scene, &built.integrator, &built.settings, &cancel, &|_| {})
+        render_layers(&built.scene, whitted, &built.settings, &cancel, &|_| {})
     })?;
     let (layers, _) = result.ok_or_else(|| anyhow!("the render was cancelled"))?;
-    let max_depth = built.integrator.max_depth.max(1) as f32;
+    let max_depth = built.integrator.max_depth().max(1) as f32;
     let depth_view = Image::from_pixels(
         layers.depth.width,
         layers.depth.height,
@@ -55,7 +60,7 @@ pub fn write(
         "beauty": "beauty",
         "sum": layers.colour_layers().iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(),
         "lights": lights,
-        "depth": {"name": "depth", "max_depth": built.integrator.max_depth},
+        "depth": {"name": "depth", "max_depth": built.integrator.max_depth()},
     });
     write_atomically(
         &dir.join("layers.json"),

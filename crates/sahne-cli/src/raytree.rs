@@ -58,9 +58,13 @@ pub fn run(args: RaytreeArgs) -> Result<(), Failure> {
             s.samples
         )));
     }
+    let Some(whitted) = built.integrator.whitted() else {
+        return Err(bad_input(anyhow!(
+            "raytree shows the whitted integrator's ray tree; this scene is path traced (use --integrator whitted)"
+        )));
+    };
     let (ray, mut rng) = pixel_sample(&built.scene, &s, x, y, args.sample);
-    let (_, root) =
-        built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+    let (_, root) = whitted.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
     if args.json {
         println!("{}", serde_json::to_string_pretty(&node_json(&built.scene, &root))?);
     } else {

@@ -5,10 +5,12 @@ use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
 use sahne_core::camera::Camera;
+use sahne_core::film::tone::{Display, ToneMap};
 use sahne_core::film::Image;
-use sahne_core::integrator::Whitted;
+use sahne_core::integrator::{IntegratorKind, PathTracer, Whitted};
+use sahne_core::light::environment::Environment;
 use sahne_core::light::{Falloff, Light};
-use sahne_core::material::Material;
+use sahne_core::material::{Material, PbrMaterial, WhittedMaterial};
 use sahne_core::math::{Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
 use sahne_core::render::RenderSettings;
@@ -16,7 +18,7 @@ use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
 use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
 use sahne_core::texture::Texture;
 use sahne_io::gltf::{import_gltf, Model};
-use sahne_io::{decode_texture, parse_obj, AssetResolver, IoError};
+use sahne_io::{decode_environment, decode_texture, parse_obj, AssetResolver, IoError};
 
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
@@ -26,6 +28,10 @@ use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
 /// Default side of a render tile, in pixels.
 pub const TILE_SIZE: u32 = 16;
 
+/// The most pixels an environment image may have (decoded before rendering; a file claiming
+/// more is refused before its pixels are read).
+pub const MAX_ENVIRONMENT_PIXELS: u64 = 1 << 25;
+
 /// A scene ready to render, with the settings and integrator its file asks for.
 #[derive(Debug)]
 pub struct Built {
@@ -33,8 +39,12 @@ pub struct Built {
     pub scene: Scene,
     /// Resolution, samples, seed.
     pub settings: RenderSettings,
-    /// The integrator with its depth limit.
-    pub integrator: Whitted,
+    /// The integrator (`render.integrator`) with its depth limit.
+    pub integrator: IntegratorKind,
+    /// Exposure and tone mapping of 8-bit output.
+    pub display: Display,
+    /// `render.background = "transparent"`: camera rays that escape give alpha 0.
+    pub transparent: bool,
 }
 
 fn v3(a: &[f64; 3]) -> Vec3 {
@@ -292,17 +302,60 @@ impl Builder<'_> {
     }
 
     fn material(&mut self, m: &MaterialDesc, path: &KeyPath) -> Material {
-        Material {
+        if m.model == MaterialModel::Pbr {
+            return self.pbr_material(m, path).into();
+        }
+        Material::Whitted(WhittedMaterial {
             color: self.texture(&m.color, &path.key("color")),
             ambient: m.ambient as f32,
             diffuse: m.diffuse as f32,
-            specular: m.specular as f32,
+            specular: m.specular.unwrap_or(0.0) as f32,
             shininess: m.shininess as f32,
             reflection: m.reflection as f32,
             transparency: m.transparency as f32,
-            ior: m.ior as f32,
+            ior: m.ior.unwrap_or(1.0) as f32,
             emission: rgb(&m.emission),
             metallic: m.metallic as f32,
+        })
+    }
+
+    /// A `model = "pbr"` material: the format's keys are glTF's parameters.
+    fn pbr_material(&mut self, m: &MaterialDesc, path: &KeyPath) -> PbrMaterial {
+        let d = PbrMaterial::default();
+        let f = |v: Option<f64>, default: f32| v.map_or(default, |v| v as f32);
+        let c = |v: &Option<ColorDesc>, default: Rgb| v.as_ref().map_or(default, rgb);
+        let base_color = match &m.base_color {
+            Some(t) => self.texture(t, &path.key("base_color")),
+            None => d.base_color.clone(),
+        };
+        let alpha = f(m.alpha, 1.0);
+        PbrMaterial {
+            base_color,
+            alpha,
+            alpha_mode: if alpha < 1.0 {
+                sahne_core::material::AlphaMode::Blend
+            } else {
+                sahne_core::material::AlphaMode::Opaque
+            },
+            metallic: m.metallic as f32,
+            roughness: f(m.roughness, d.roughness),
+            ior: f(m.ior, d.ior),
+            specular: f(m.specular, d.specular),
+            specular_color: c(&m.specular_color, d.specular_color),
+            transmission: f(m.transmission, 0.0),
+            thickness: f(m.thickness, 0.0),
+            attenuation_color: c(&m.attenuation_color, Rgb::WHITE),
+            attenuation_distance: match m.attenuation_distance {
+                Some(v) if v > 0.0 => v as f32,
+                _ => f32::INFINITY,
+            },
+            sheen_color: c(&m.sheen_color, Rgb::BLACK),
+            sheen_roughness: f(m.sheen_roughness, 0.0),
+            clearcoat: f(m.clearcoat, 0.0),
+            clearcoat_roughness: f(m.clearcoat_roughness, 0.0),
+            emission: rgb(&m.emission),
+            double_sided: m.double_sided.unwrap_or(false),
+            ..d
         }
     }
 }
@@ -457,10 +510,37 @@ fn build_inner(
         seed: r.seed,
         tile_size: TILE_SIZE,
     };
-    let (background, ambient, max_depth) = (rgb(&r.background), rgb(&r.ambient), r.max_depth);
+    let (background, ambient, max_depth) =
+        (rgb(&r.background.color()), rgb(&r.ambient), r.max_depth);
+    let integrator = match r.integrator {
+        IntegratorDesc::Whitted => IntegratorKind::Whitted(Whitted { max_depth }),
+        IntegratorDesc::Path => IntegratorKind::Path(PathTracer { max_depth }),
+    };
+    let display = Display {
+        exposure: r.exposure as f32,
+        tone_map: match r.tone_map {
+            ToneMapDesc::None => ToneMap::None,
+            ToneMapDesc::Aces => ToneMap::Aces,
+            ToneMapDesc::Neutral => ToneMap::Neutral,
+        },
+    };
+    let transparent = r.background == BackgroundDesc::Transparent;
+    let environment = match &desc.environment {
+        None => None,
+        Some(e) => match environment(e, assets) {
+            Ok(env) => Some((env, e.visible)),
+            Err(msg) => {
+                let file = b.file.to_string();
+                let path = root.key("environment").key("file").to_string();
+                let problem =
+                    crate::error::Problem { path, message: msg, line: None, column: None };
+                return Err(SceneError { file, problems: vec![problem], more: 0 });
+            }
+        },
+    };
     // the description may be large (a million objects): free it before the BVH is built
     sahne_core::par::drop_vec(desc.objects);
-    let scene = new_scene(SceneParts {
+    let mut scene = new_scene(SceneParts {
         primitives: prims,
         meshes,
         materials,
@@ -470,7 +550,26 @@ fn build_inner(
         ambient,
         objects,
     });
-    Ok(Built { scene, settings, integrator: Whitted { max_depth } })
+    if let Some((env, visible)) = environment {
+        scene.set_environment(Some(env), visible);
+    }
+    Ok(Built { scene, settings, integrator, display, transparent })
+}
+
+/// The environment `e` describes, its image read through `assets`; or the message.
+fn environment(e: &EnvironmentDesc, assets: &dyn AssetResolver) -> Result<Environment, String> {
+    let (intensity, rotate) = (e.intensity as f32, (e.rotate as f32).to_radians());
+    if let Some(c) = &e.color {
+        return Ok(Environment::constant(rgb(c) * intensity));
+    }
+    if e.kind == Some(EnvironmentType::Studio) {
+        return Ok(Environment::studio(intensity, rotate));
+    }
+    let file = e.file.as_deref().unwrap_or_default();
+    let bytes = assets.load(file).map_err(|err| err.to_string())?;
+    let image =
+        decode_environment(&bytes, file, MAX_ENVIRONMENT_PIXELS).map_err(|e| e.to_string())?;
+    Ok(Environment::from_image(image, intensity, rotate))
 }
 
 fn light(l: &LightDesc) -> Light {

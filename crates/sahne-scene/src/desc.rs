@@ -41,6 +41,9 @@ pub struct SceneDesc {
     /// The light sources.
     #[serde(default)]
     pub lights: Vec<LightDesc>,
+    /// Light from infinitely far away, all around (an addition for physically based rendering).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub environment: Option<EnvironmentDesc>,
 }
 
 /// The integrators a scene may ask for.
@@ -50,7 +53,7 @@ pub enum IntegratorDesc {
     /// The recursive Whitted ray tracer (default).
     #[default]
     Whitted,
-    /// The path tracer ("once the project has it").
+    /// The path tracer.
     Path,
 }
 
@@ -66,14 +69,24 @@ pub struct RenderDesc {
     pub samples: u32,
     /// Depth limit of the ray tree, default 5; the primary ray has depth 1.
     pub max_depth: u32,
-    /// Colour of a ray that hits nothing, default black.
-    pub background: ColorDesc,
+    /// Colour of a ray that hits nothing, default black; or `"transparent"`.
+    pub background: BackgroundDesc,
     /// Global ambient light, default white.
     pub ambient: ColorDesc,
     /// "whitted" (default); "path" once the project has it.
     pub integrator: IntegratorDesc,
     /// Random seed, default 0: the same scene and seed give the same image at any thread count.
     pub seed: u64,
+    /// Stops: a factor of 2^exposure before tone mapping (8-bit output only), default 0.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub exposure: f64,
+    /// `"none"` (default: clamp), `"aces"` or `"neutral"`; 8-bit output only.
+    #[serde(skip_serializing_if = "is_none_tone_map")]
+    pub tone_map: ToneMapDesc,
+}
+
+fn is_none_tone_map(t: &ToneMapDesc) -> bool {
+    *t == ToneMapDesc::None
 }
 
 impl Default for RenderDesc {
@@ -83,10 +96,12 @@ impl Default for RenderDesc {
             height: 600,
             samples: 1,
             max_depth: 5,
-            background: d_black(),
+            background: BackgroundDesc::Color(d_black()),
             ambient: d_white(),
             integrator: IntegratorDesc::Whitted,
             seed: 0,
+            exposure: 0.0,
+            tone_map: ToneMapDesc::None,
         }
     }
 }
@@ -123,32 +138,73 @@ impl Default for CameraDesc {
     }
 }
 
-/// A material: `[materials.NAME]` or an object's inline table.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// A material's model: `model = "whitted"` (default) or `"pbr"`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MaterialModel {
+    /// The format's parametric surface (the keys `color` .. `emission`).
+    #[default]
+    Whitted,
+    /// glTF 2.0's material model (the keys `base_color` .. `double_sided`).
+    Pbr,
+}
+
+/// A material: `[materials.NAME]` or an object's inline table. One table holds the keys of both
+/// models; `model` says which are meant, and validation refuses the other model's keys.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MaterialDesc {
-    /// Surface colour C: a colour or a texture, default `[1, 1, 1]`.
+    /// `"whitted"` (default: the keys below up to `metallic`) or `"pbr"` (glTF's parameters).
+    pub model: MaterialModel,
+    /// Surface colour C: a colour or a texture, default `[1, 1, 1]` ("whitted").
     pub color: TextureDesc,
-    /// k_a, default 0.1.
+    /// k_a, default 0.1 ("whitted").
     pub ambient: f64,
-    /// k_d, default 0.6.
+    /// k_d, default 0.6 ("whitted").
     pub diffuse: f64,
-    /// k_s, Phong highlight amount, default 0.
-    pub specular: f64,
-    /// Phong exponent n, default 40.
+    /// "whitted": k_s, the Phong highlight amount, default 0. "pbr": `KHR_materials_specular`'s
+    /// strength, default 1.
+    pub specular: Option<f64>,
+    /// Phong exponent n, default 40 ("whitted").
     pub shininess: f64,
-    /// k_r, default 0.
+    /// k_r, default 0 ("whitted").
     pub reflection: f64,
-    /// k_t, default 0.
+    /// k_t, default 0 ("whitted").
     pub transparency: f64,
-    /// Index of refraction of the inside, default 1.
-    pub ior: f64,
-    /// Light the surface gives off, default black (seen directly; used by "path").
+    /// Index of refraction of the inside: default 1 ("whitted"), 1.5 ("pbr").
+    pub ior: Option<f64>,
+    /// Light the surface gives off, default black: radiance from its front face under "path".
     pub emission: ColorDesc,
-    /// An addition to the format: how metallic the surface is, in [0, 1], default 0. Highlights
-    /// and reflections of a metal take the surface colour (`lerp(white, C, metallic)`).
-    #[serde(skip_serializing_if = "is_zero")]
+    /// How metallic the surface is, in [0, 1], default 0. "whitted" (an addition to the format):
+    /// highlights and reflections take the surface colour (`lerp(white, C, metallic)`); "pbr":
+    /// glTF's `metallicFactor`.
     pub metallic: f64,
+    /// "pbr": base colour, a colour or a texture, default `[1, 1, 1]`.
+    pub base_color: Option<TextureDesc>,
+    /// "pbr": perceptual roughness in [0, 1] (alpha = roughness^2), default 0.5.
+    pub roughness: Option<f64>,
+    /// "pbr": `KHR_materials_specular`'s colour, default white.
+    pub specular_color: Option<ColorDesc>,
+    /// "pbr": `KHR_materials_transmission`, in [0, 1], default 0.
+    pub transmission: Option<f64>,
+    /// "pbr": `KHR_materials_volume`'s thickness, 0 = thin-walled (default).
+    pub thickness: Option<f64>,
+    /// "pbr": the colour white light reaches after `attenuation_distance` inside, default white.
+    pub attenuation_color: Option<ColorDesc>,
+    /// "pbr": the distance of `attenuation_color`, 0 = no attenuation (default).
+    pub attenuation_distance: Option<f64>,
+    /// "pbr": `KHR_materials_sheen`'s colour, default black (no sheen).
+    pub sheen_color: Option<ColorDesc>,
+    /// "pbr": `KHR_materials_sheen`'s roughness in [0, 1], default 0.
+    pub sheen_roughness: Option<f64>,
+    /// "pbr": `KHR_materials_clearcoat`'s strength in [0, 1], default 0.
+    pub clearcoat: Option<f64>,
+    /// "pbr": the clear coat's roughness in [0, 1], default 0.
+    pub clearcoat_roughness: Option<f64>,
+    /// "pbr": coverage in [0, 1], default 1; below 1 the surface is partly see-through.
+    pub alpha: Option<f64>,
+    /// "pbr": both faces are front faces, default false.
+    pub double_sided: Option<bool>,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -158,18 +214,278 @@ fn is_zero(v: &f64) -> bool {
 impl Default for MaterialDesc {
     fn default() -> Self {
         MaterialDesc {
+            model: MaterialModel::Whitted,
             color: TextureDesc::Color(d_white()),
             ambient: 0.1,
             diffuse: 0.6,
-            specular: 0.0,
+            specular: None,
             shininess: 40.0,
             reflection: 0.0,
             transparency: 0.0,
-            ior: 1.0,
+            ior: None,
             emission: d_black(),
             metallic: 0.0,
+            base_color: None,
+            roughness: None,
+            specular_color: None,
+            transmission: None,
+            thickness: None,
+            attenuation_color: None,
+            attenuation_distance: None,
+            sheen_color: None,
+            sheen_roughness: None,
+            clearcoat: None,
+            clearcoat_roughness: None,
+            alpha: None,
+            double_sided: None,
         }
     }
+}
+
+impl MaterialDesc {
+    /// The keys of "pbr" materials that a "whitted" one may not have, with whether each is set.
+    pub fn pbr_keys(&self) -> [(&'static str, bool); 13] {
+        [
+            ("base_color", self.base_color.is_some()),
+            ("roughness", self.roughness.is_some()),
+            ("specular_color", self.specular_color.is_some()),
+            ("transmission", self.transmission.is_some()),
+            ("thickness", self.thickness.is_some()),
+            ("attenuation_color", self.attenuation_color.is_some()),
+            ("attenuation_distance", self.attenuation_distance.is_some()),
+            ("sheen_color", self.sheen_color.is_some()),
+            ("sheen_roughness", self.sheen_roughness.is_some()),
+            ("clearcoat", self.clearcoat.is_some()),
+            ("clearcoat_roughness", self.clearcoat_roughness.is_some()),
+            ("alpha", self.alpha.is_some()),
+            ("double_sided", self.double_sided.is_some()),
+        ]
+    }
+
+    /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
+    /// from its default (a default value given explicitly cannot be told from an absent one).
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 6] {
+        let d = MaterialDesc::default();
+        [
+            ("color", self.color != d.color),
+            ("ambient", self.ambient != d.ambient),
+            ("diffuse", self.diffuse != d.diffuse),
+            ("shininess", self.shininess != d.shininess),
+            ("reflection", self.reflection != d.reflection),
+            ("transparency", self.transparency != d.transparency),
+        ]
+    }
+}
+
+/// The keys a "whitted" material writes (absent ones at their defaults).
+#[derive(Serialize)]
+struct WhittedView<'a> {
+    color: &'a TextureDesc,
+    ambient: f64,
+    diffuse: f64,
+    specular: f64,
+    shininess: f64,
+    reflection: f64,
+    transparency: f64,
+    ior: f64,
+    emission: &'a ColorDesc,
+    #[serde(skip_serializing_if = "is_zero")]
+    metallic: f64,
+}
+
+/// The keys a "pbr" material writes: `model` and the keys it has.
+#[derive(Serialize)]
+struct PbrView<'a> {
+    model: MaterialModel,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    base_color: Option<&'a TextureDesc>,
+    #[serde(skip_serializing_if = "is_zero")]
+    metallic: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    roughness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ior: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    specular: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    specular_color: Option<&'a ColorDesc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    transmission: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    thickness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    attenuation_color: Option<&'a ColorDesc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    attenuation_distance: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sheen_color: Option<&'a ColorDesc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sheen_roughness: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    clearcoat: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    clearcoat_roughness: Option<f64>,
+    #[serde(skip_serializing_if = "is_black")]
+    emission: &'a ColorDesc,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    alpha: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    double_sided: Option<bool>,
+}
+
+fn is_black(c: &&ColorDesc) -> bool {
+    c.0 == [0.0; 3]
+}
+
+impl Serialize for MaterialDesc {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self.model {
+            MaterialModel::Whitted => WhittedView {
+                color: &self.color,
+                ambient: self.ambient,
+                diffuse: self.diffuse,
+                specular: self.specular.unwrap_or(0.0),
+                shininess: self.shininess,
+                reflection: self.reflection,
+                transparency: self.transparency,
+                ior: self.ior.unwrap_or(1.0),
+                emission: &self.emission,
+                metallic: self.metallic,
+            }
+            .serialize(s),
+            MaterialModel::Pbr => PbrView {
+                model: self.model,
+                base_color: self.base_color.as_ref(),
+                metallic: self.metallic,
+                roughness: self.roughness,
+                ior: self.ior,
+                specular: self.specular,
+                specular_color: self.specular_color.as_ref(),
+                transmission: self.transmission,
+                thickness: self.thickness,
+                attenuation_color: self.attenuation_color.as_ref(),
+                attenuation_distance: self.attenuation_distance,
+                sheen_color: self.sheen_color.as_ref(),
+                sheen_roughness: self.sheen_roughness,
+                clearcoat: self.clearcoat,
+                clearcoat_roughness: self.clearcoat_roughness,
+                emission: &self.emission,
+                alpha: self.alpha,
+                double_sided: self.double_sided,
+            }
+            .serialize(s),
+        }
+    }
+}
+
+/// The built-in environments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EnvironmentType {
+    /// Soft boxes over a dim room, no file needed.
+    Studio,
+}
+
+/// `[environment]`: light from infinitely far away, all around.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EnvironmentDesc {
+    /// An equirectangular (latitude-longitude) image: Radiance `.hdr` or OpenEXR `.exr`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// Instead of `file`: a constant colour.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub color: Option<ColorDesc>,
+    /// Instead of `file`: a built-in environment (`"studio"`).
+    #[serde(rename = "type", skip_serializing_if = "Option::is_none")]
+    pub kind: Option<EnvironmentType>,
+    /// A multiplier, default 1.
+    pub intensity: f64,
+    /// Degrees about +y, right-hand rule, default 0.
+    pub rotate: f64,
+    /// Camera rays that escape see it (else they see `render.background`), default true.
+    pub visible: bool,
+}
+
+impl Default for EnvironmentDesc {
+    fn default() -> Self {
+        EnvironmentDesc {
+            file: None,
+            color: None,
+            kind: None,
+            intensity: 1.0,
+            rotate: 0.0,
+            visible: true,
+        }
+    }
+}
+
+/// `render.background`: a colour, or `"transparent"` (alpha 0 where camera rays escape).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BackgroundDesc {
+    /// The colour of rays that hit nothing.
+    Color(ColorDesc),
+    /// Camera rays that escape give alpha 0 (and black); other rays see black.
+    Transparent,
+}
+
+impl BackgroundDesc {
+    /// The colour of rays that hit nothing (black when transparent).
+    pub fn color(&self) -> ColorDesc {
+        match self {
+            BackgroundDesc::Color(c) => *c,
+            BackgroundDesc::Transparent => ColorDesc([0.0; 3]),
+        }
+    }
+}
+
+impl Serialize for BackgroundDesc {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            BackgroundDesc::Color(c) => c.serialize(s),
+            BackgroundDesc::Transparent => s.serialize_str("transparent"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for BackgroundDesc {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = BackgroundDesc;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a colour ([r, g, b] or \"#rrggbb\") or \"transparent\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<BackgroundDesc, E> {
+                if v == "transparent" {
+                    return Ok(BackgroundDesc::Transparent);
+                }
+                ColorDesc::deserialize(serde::de::value::StrDeserializer::<E>::new(v))
+                    .map(BackgroundDesc::Color)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                a: A,
+            ) -> Result<BackgroundDesc, A::Error> {
+                ColorDesc::deserialize(serde::de::value::SeqAccessDeserializer::new(a))
+                    .map(BackgroundDesc::Color)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// `render.tone_map`: how linear radiance becomes an 8-bit picture.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ToneMapDesc {
+    /// Clamp to [0, 1] (default, as before).
+    #[default]
+    None,
+    /// The ACES filmic fit of three.js, its factor 1/0.6 included.
+    Aces,
+    /// The Khronos PBR Neutral tone mapper.
+    Neutral,
 }
 
 /// `transform = { translate, rotate, scale }`: scale, then rotation about x, then y, then z

@@ -6,7 +6,9 @@ use std::collections::BTreeSet;
 use serde::de::DeserializeOwned;
 use serde_json::Value;
 
-use crate::desc::{CameraDesc, LightDesc, MaterialDesc, ObjectDesc, RenderDesc, SceneDesc};
+use crate::desc::{
+    CameraDesc, EnvironmentDesc, LightDesc, MaterialDesc, ObjectDesc, RenderDesc, SceneDesc,
+};
 use crate::error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
 use crate::locate::{line_col, locate};
 use crate::validate::{nearest, newer_version, validate, Problems, FORMAT_VERSION};
@@ -34,7 +36,8 @@ impl Format {
     }
 }
 
-const TOP_KEYS: [&str; 6] = ["version", "render", "camera", "materials", "objects", "lights"];
+const TOP_KEYS: [&str; 7] =
+    ["version", "render", "camera", "materials", "objects", "lights", "environment"];
 
 /// Parses and validates a scene document. `file` names it in messages.
 pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneError> {
@@ -169,6 +172,9 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
         materials: Default::default(),
         objects: Vec::new(),
         lights: Vec::new(),
+        environment: obj.get("environment").and_then(|v| {
+            part::<EnvironmentDesc>(Some(v), &root_path.key("environment"), &mut problems)
+        }),
     };
     let mut known = BTreeSet::new();
     if let Some(mats) = table(obj.get("materials"), &root_path.key("materials"), &mut problems) {

@@ -215,13 +215,14 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
             height,
             samples: o.samples.max(1),
             max_depth: o.max_depth.max(1),
-            background: ColorDesc(background),
+            background: BackgroundDesc::Color(ColorDesc(background)),
             ..RenderDesc::default()
         },
         camera,
         materials: Default::default(),
         objects,
         lights,
+        environment: None,
     };
     let file_camera = file_camera.map(|c| {
         let i = model.cameras.iter().position(|k| k == c).unwrap_or(0);

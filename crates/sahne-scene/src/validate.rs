@@ -4,7 +4,7 @@
 use std::collections::BTreeSet;
 
 use crate::desc::*;
-use crate::error::KeyPath;
+use crate::error::{KeyPath, Seg};
 use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
 
 /// The scene format version this Sahne reads.
@@ -77,6 +77,9 @@ pub fn validate(desc: &SceneDesc, known_materials: &BTreeSet<String>) -> Problem
     }
     render(&mut p, &desc.render);
     camera(&mut p, &desc.camera);
+    if let Some(e) = &desc.environment {
+        environment(&mut p, e);
+    }
     for (name, m) in &desc.materials {
         material(&mut p, &root.key("materials").key(name), m);
     }
@@ -134,14 +137,89 @@ fn render(p: &mut Problems, r: &RenderDesc) {
     if r.max_depth == 0 {
         p.add(path.key("max_depth"), "must be at least 1 (the primary ray has depth 1)");
     }
-    p.color(&path, "background", &r.background);
+    if let BackgroundDesc::Color(c) = &r.background {
+        p.color(&path, "background", c);
+    }
     p.color(&path, "ambient", &r.ambient);
-    if r.integrator == IntegratorDesc::Path {
+    if p.finite(&path, "exposure", r.exposure) && r.exposure.abs() > 64.0 {
         p.add(
-            path.key("integrator"),
-            "\"path\" is not available in this version of Sahne; use \"whitted\"",
+            path.key("exposure"),
+            format!("must be between -64 and 64 stops, found {}", r.exposure),
         );
     }
+}
+
+fn environment(p: &mut Problems, e: &EnvironmentDesc) {
+    let path = KeyPath::root().key("environment");
+    let given = [e.file.is_some(), e.color.is_some(), e.kind.is_some()];
+    match given.iter().filter(|&&g| g).count() {
+        0 => p.add(path.clone(), "needs one of `file`, `color` or `type = \"studio\"`"),
+        1 => {}
+        _ => p.add(path.clone(), "give only one of `file`, `color` and `type`"),
+    }
+    if let Some(f) = &e.file {
+        if f.is_empty() {
+            p.add(path.key("file"), "must name a .hdr or .exr file");
+        }
+    }
+    if let Some(c) = &e.color {
+        p.color(&path, "color", c);
+    }
+    p.non_negative(&path, "intensity", e.intensity);
+    p.finite(&path, "rotate", e.rotate);
+}
+
+/// A "pbr" parameter that must lie in [0, 1].
+fn unit(p: &mut Problems, path: &KeyPath, key: &str, v: Option<f64>) {
+    if let Some(v) = v {
+        if p.finite(path, key, v) && !(0.0..=1.0).contains(&v) {
+            p.add(path.key(key), format!("must be between 0 and 1, found {v}"));
+        }
+    }
+}
+
+fn pbr_material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
+    for (key, differs) in m.whitted_keys() {
+        if differs {
+            let hint = if key == "color" { "; use `base_color`" } else { "" };
+            p.add(path.key(key), format!("is a key of `model = \"whitted\"` materials{hint}"));
+        }
+    }
+    if let Some(t) = &m.base_color {
+        texture(p, &path.key("base_color"), t);
+    }
+    for (key, v) in [
+        ("metallic", Some(m.metallic)),
+        ("roughness", m.roughness),
+        ("specular", m.specular),
+        ("transmission", m.transmission),
+        ("sheen_roughness", m.sheen_roughness),
+        ("clearcoat", m.clearcoat),
+        ("clearcoat_roughness", m.clearcoat_roughness),
+        ("alpha", m.alpha),
+    ] {
+        unit(p, path, key, v);
+    }
+    if let Some(ior) = m.ior {
+        if p.finite(path, "ior", ior) && ior < 1.0 {
+            p.add(path.key("ior"), format!("must be at least 1, found {ior}"));
+        }
+    }
+    for (key, v) in [("thickness", m.thickness), ("attenuation_distance", m.attenuation_distance)] {
+        if let Some(v) = v {
+            p.non_negative(path, key, v);
+        }
+    }
+    for (key, c) in [
+        ("specular_color", &m.specular_color),
+        ("attenuation_color", &m.attenuation_color),
+        ("sheen_color", &m.sheen_color),
+    ] {
+        if let Some(c) = c {
+            p.color(path, key, c);
+        }
+    }
+    p.color(path, "emission", &m.emission);
 }
 
 fn camera(p: &mut Problems, c: &CameraDesc) {
@@ -177,16 +255,49 @@ fn camera(p: &mut Problems, c: &CameraDesc) {
 }
 
 fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
-    match &m.color {
-        TextureDesc::Color(c) => p.color(path, "color", c),
+    if m.model == MaterialModel::Pbr {
+        return pbr_material(p, path, m);
+    }
+    for (key, set) in m.pbr_keys() {
+        if set {
+            p.add(path.key(key), "is a key of `model = \"pbr\"` materials; add `model = \"pbr\"`");
+        }
+    }
+    texture(p, &path.key("color"), &m.color);
+    for (key, v) in [
+        ("ambient", m.ambient),
+        ("diffuse", m.diffuse),
+        ("specular", m.specular.unwrap_or(0.0)),
+        ("shininess", m.shininess),
+        ("reflection", m.reflection),
+        ("transparency", m.transparency),
+    ] {
+        p.non_negative(path, key, v);
+    }
+    p.positive(path, "ior", m.ior.unwrap_or(1.0));
+    if p.finite(path, "metallic", m.metallic) && !(0.0..=1.0).contains(&m.metallic) {
+        p.add(path.key("metallic"), format!("must be between 0 and 1, found {}", m.metallic));
+    }
+    p.color(path, "emission", &m.emission);
+}
+
+/// A colour or texture table at `t` (the key path of the colour itself).
+fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
+    let (path, key) = match t.0.split_last() {
+        Some((Seg::Key(k), rest)) => (KeyPath(rest.to_vec()), k.clone()),
+        _ => return,
+    };
+    let path = &path;
+    match tex {
+        TextureDesc::Color(c) => p.color(path, &key, c),
         TextureDesc::Table(TextureTableDesc::Checker { even, odd, scale }) => {
-            let t = path.key("color");
+            let t = path.key(&key);
             p.color(&t, "even", even);
             p.color(&t, "odd", odd);
             p.positive(&t, "scale", *scale);
         }
         TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
-            let t = path.key("color");
+            let t = path.key(&key);
             if file.is_empty() {
                 p.add(t.key("file"), "must name an image file");
             }
@@ -201,21 +312,6 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
             }
         }
     }
-    for (key, v) in [
-        ("ambient", m.ambient),
-        ("diffuse", m.diffuse),
-        ("specular", m.specular),
-        ("shininess", m.shininess),
-        ("reflection", m.reflection),
-        ("transparency", m.transparency),
-    ] {
-        p.non_negative(path, key, v);
-    }
-    p.positive(path, "ior", m.ior);
-    if p.finite(path, "metallic", m.metallic) && !(0.0..=1.0).contains(&m.metallic) {
-        p.add(path.key("metallic"), format!("must be between 0 and 1, found {}", m.metallic));
-    }
-    p.color(path, "emission", &m.emission);
 }
 
 fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<String>) {

@@ -128,7 +128,12 @@ fn glass_refracts_below_the_critical_angle_and_reflects_totally_above_it() {
         "reflected down onto the red floor"
     );
     let (ray, mut rng) = pixel_sample(&tir.scene, &tir.settings, 0, 0, 0);
-    let (_, tree) = tir.integrator.trace_tree(&tir.scene, ray, &mut rng, &mut RayStats::default());
+    let (_, tree) = tir.integrator.whitted().expect("a whitted scene").trace_tree(
+        &tir.scene,
+        ray,
+        &mut rng,
+        &mut RayStats::default(),
+    );
     assert_eq!(tree.children[0].kind, RayKind::TotalInternalReflection);
     assert!(tree.hit.unwrap().inside);
 }
@@ -159,8 +164,12 @@ fn depth_limit_cuts_the_ray_tree() {
         .unwrap();
         // the centre of the glass sphere
         let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, 30, 36, 0);
-        let (_, tree) =
-            built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+        let (_, tree) = built.integrator.whitted().expect("a whitted scene").trace_tree(
+            &built.scene,
+            ray,
+            &mut rng,
+            &mut RayStats::default(),
+        );
         assert_eq!(tree.max_depth(), max_depth, "max_depth {max_depth}");
     }
 }

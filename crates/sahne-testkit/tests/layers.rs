@@ -24,7 +24,7 @@ fn layers_add_up_to_the_render() {
         let img = render_built(&built, 2);
         let (layers, _) = render_layers(
             &built.scene,
-            &built.integrator,
+            built.integrator.whitted().expect("a whitted scene"),
             &built.settings,
             &AtomicBool::new(false),
             &|_| {},
@@ -40,7 +40,7 @@ fn layers_add_up_to_the_render() {
             }
             assert!(close(sum, *want), "{scene}: pixel {i}: layers {sum:?}, render {want:?}");
         }
-        let depth_max = built.integrator.max_depth as f32;
+        let depth_max = built.integrator.max_depth() as f32;
         assert!(layers.depth.pixels.iter().all(|d| d.r >= 1.0 && d.r <= depth_max));
         if scene.contains("paper") {
             for (name, l) in &parts {
@@ -60,7 +60,8 @@ fn all_terms_on_is_the_render_and_flat_is_the_surface_colour() {
     .unwrap();
     let img = render_built(&built, 1);
     let go = |options| {
-        let w = WhittedWith { whitted: built.integrator, options };
+        let w =
+            WhittedWith { whitted: *built.integrator.whitted().expect("a whitted scene"), options };
         render(&built.scene, &w, &built.settings, &AtomicBool::new(false), &|_| {}).unwrap().0
     };
     assert_eq!(go(WhittedOptions::default()), img);

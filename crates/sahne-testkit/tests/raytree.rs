@@ -33,8 +33,12 @@ fn ray_trees_add_up_to_the_pixels_of_a_one_sample_render() {
     for y in (0..120).step_by(3) {
         for x in (0..160).step_by(3) {
             let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, x, y, 0);
-            let (c, tree) =
-                built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+            let (c, tree) = built.integrator.whitted().expect("a whitted scene").trace_tree(
+                &built.scene,
+                ray,
+                &mut rng,
+                &mut RayStats::default(),
+            );
             assert_eq!(c, img.get(x, y), "pixel ({x}, {y})");
             assert_eq!(tree.color, img.get(x, y));
             check_sums(&tree);
@@ -63,8 +67,12 @@ fn shadow_rays_through_glass_carry_its_transparency() {
     for y in 60..120 {
         for x in 0..80 {
             let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, x, y, 0);
-            let (_, tree) =
-                built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+            let (_, tree) = built.integrator.whitted().expect("a whitted scene").trace_tree(
+                &built.scene,
+                ray,
+                &mut rng,
+                &mut RayStats::default(),
+            );
             for c in &tree.children {
                 if let Some(s) = c.shadow {
                     // through the glass sphere (k_t 0.9): two crossings
@@ -115,8 +123,12 @@ position = [0, 0.5, 0]
     for y in 0..24 {
         for x in 0..24 {
             let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, x, y, 0);
-            let (c, tree) =
-                built.integrator.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+            let (c, tree) = built.integrator.whitted().expect("a whitted scene").trace_tree(
+                &built.scene,
+                ray,
+                &mut rng,
+                &mut RayStats::default(),
+            );
             assert_eq!(c, img.get(x, y));
             check_sums(&tree);
             let mut k = Vec::new();

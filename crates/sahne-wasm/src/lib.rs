@@ -38,7 +38,7 @@ use std::ops::Range;
 
 use sahne_core::camera::Camera;
 use sahne_core::film::Tile;
-use sahne_core::integrator::{RayStats, Whitted, WhittedOptions, WhittedWith};
+use sahne_core::integrator::{IntegratorKind, RayStats, Whitted, WhittedOptions, WhittedWith};
 use sahne_core::math::{Rgb, Vec2, Vec3};
 use sahne_core::raytree::json::node_json;
 use sahne_core::render::{pixel_sample, render_tile, render_tile_layers, RenderSettings};
@@ -80,7 +80,7 @@ fn default_file(s: Syntax) -> String {
 #[wasm_bindgen]
 pub struct Renderer {
     scene: Scene,
-    integrator: Whitted,
+    integrator: IntegratorKind,
     settings: RenderSettings,
     /// The camera as the scene built it, and the size it was built for.
     built_camera: Camera,
@@ -204,11 +204,12 @@ impl Renderer {
         if self.layer > 0 {
             return Ok(self.layer_sums(&settings, tile, samples));
         }
-        let out = if self.terms == WhittedOptions::default() && self.lesson_depth.is_none() {
+        let plain = self.terms == WhittedOptions::default() && self.lesson_depth.is_none();
+        let out = if plain || self.integrator.whitted().is_none() {
             render_tile(&self.scene, &self.integrator, &settings, tile, samples)
         } else {
             let whitted =
-                Whitted { max_depth: self.lesson_depth.unwrap_or(self.integrator.max_depth) };
+                Whitted { max_depth: self.lesson_depth.unwrap_or(self.integrator.max_depth()) };
             let integrator = WhittedWith { whitted, options: self.terms };
             render_tile(&self.scene, &integrator, &settings, tile, samples)
         };
@@ -249,11 +250,11 @@ impl Renderer {
         tile: Tile,
         samples: Range<u32>,
     ) -> Vec<f32> {
-        let (sums, stats) =
-            render_tile_layers(&self.scene, &self.integrator, settings, tile, samples);
+        let whitted = Whitted { max_depth: self.integrator.max_depth() };
+        let (sums, stats) = render_tile_layers(&self.scene, &whitted, settings, tile, samples);
         self.last_rays = stats.rays;
         let lights = self.scene.lights().len() as u32;
-        let depth_scale = 1.0 / self.integrator.max_depth.max(1) as f32;
+        let depth_scale = 1.0 / self.integrator.max_depth().max(1) as f32;
         let k = self.layer;
         sums.iter()
             .flat_map(|l| {
@@ -289,8 +290,13 @@ impl Renderer {
         }
         self.use_camera(s.width, s.height)?;
         let (ray, mut rng) = pixel_sample(&self.scene, &s, x, y, sample);
-        let (_, root) =
-            self.integrator.trace_tree(&self.scene, ray, &mut rng, &mut RayStats::default());
+        let Some(whitted) = self.integrator.whitted() else {
+            return Err(
+                "the ray tree shows the whitted integrator's rays; this scene is path traced"
+                    .into(),
+            );
+        };
+        let (_, root) = whitted.trace_tree(&self.scene, ray, &mut rng, &mut RayStats::default());
         Ok(node_json(&self.scene, &root).to_string())
     }
 }
@@ -413,7 +419,7 @@ impl Renderer {
     /// The scene's depth limit of the ray tree (`render.max_depth`, or its override).
     #[wasm_bindgen(js_name = maxDepth)]
     pub fn max_depth(&self) -> u32 {
-        self.integrator.max_depth
+        self.integrator.max_depth()
     }
 
     /// Rays cast by the last `renderTile` call.

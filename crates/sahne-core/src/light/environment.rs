@@ -34,9 +34,12 @@ use crate::sampling::Distribution2D;
 pub struct EnvSample {
     /// Unit world direction towards the environment (the light travels along `-wi`).
     pub wi: Vec3,
-    /// The radiance arriving from `wi`, intensity included.
+    /// The radiance arriving from `wi`, intensity included: the value of the texel `wi` was
+    /// drawn in, which is what [`Environment::radiance`] gives for `wi` (but for a `wi` on a
+    /// texel's border, which rounding may put in the neighbour).
     pub radiance: Rgb,
-    /// The density `wi` was drawn with, per steradian; > 0.
+    /// The density `wi` was drawn with, per steradian; > 0, and [`Environment::pdf`] of `wi`
+    /// up to rounding.
     pub pdf: f32,
 }
 

@@ -275,7 +275,12 @@ fn a_constant_environment_is_sampled_uniformly() {
 #[test]
 fn the_studio_is_deterministic_and_bright_where_the_key_box_is() {
     let a = Environment::studio(1.0, 0.0);
-    assert!(a == Environment::studio(1.0, 0.0), "the same texels every time");
+    let b = Environment::studio(1.0, 0.0);
+    assert!(a == b, "the same texels and tables every time");
+    let (mut ra, mut rb) = (Rng::new(1, 1, 1), Rng::new(1, 1, 1));
+    for _ in 0..100 {
+        assert_eq!(a.sample(ra.next_vec2()), b.sample(rb.next_vec2()), "the same samples");
+    }
     let img = a.image().unwrap();
     assert_eq!((img.width, img.height), (512, 256));
     // the key box: 50 degrees up, 30 degrees from +z towards +x

@@ -342,3 +342,26 @@ fn empty_and_black_images_are_black_everywhere_without_panics() {
         let _ = env.pdf(Vec3::splat(f32::NAN));
     }
 }
+
+#[test]
+fn the_density_is_luminance_over_its_integral_so_radiance_over_pdf_is_flat() {
+    // at a texel's centre, pdf = L / (integral of L over the sphere): the weights carry the
+    // texels' solid angle (sin theta), so no row is favoured over another
+    for env in [Environment::from_image(peaked(), 1.0, 0.2), Environment::studio(1.0, 0.0)] {
+        let img = env.image().unwrap();
+        let (w, h) = (img.width, img.height);
+        let total = 4.0 * PI * env.mean_luminance();
+        let mut worst = 0.0f32;
+        for y in 0..h {
+            for x in 0..w {
+                let uv = Vec2::new((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
+                let l = luminance(img.get(x, y));
+                let d = env.to_world(uv_to_direction(uv));
+                if l > 0.0 {
+                    worst = worst.max((env.pdf(d) * total / l - 1.0).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-3, "{env:?}: pdf differs from L / integral by {worst}");
+    }
+}

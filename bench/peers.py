@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Sahne vs POV-Ray on the shared reference scenes, side by side in one run.
+"""Sahne against its peers on the reference scenes, side by side in one run.
 
 Usage (from anywhere; paths are resolved from this file):
 
@@ -7,18 +7,24 @@ Usage (from anywhere; paths are resolved from this file):
     python3 bench/peers.py --quick         # smoke test: S1, S2 1e4, S3 10k, 1 run
     python3 bench/peers.py --all           # also S2 1e3..1e5 and S3 1k..100k
     python3 bench/peers.py --only S2 --s2 1e5,1e6 --runs 5 --no-build
+    python3 bench/peers.py --only S4       # the Cornell box: Sahne's path tracer, Mitsuba 3, Cycles
 
 What it does (see bench/README.md):
-  1. writes the scenes with shared/peers/scenes.py into bench/work/scenes;
+  1. writes the scenes in Sahne's format with bench/scenes.py into bench/work/scenes (the
+     repository's own generator: nothing outside the checkout is needed for Sahne's rows); the
+     peers' own files (POV-Ray .pov, Blender .py) come from shared/peers/scenes.py when it is
+     beside the checkout, into bench/work/peer-scenes; Mitsuba's S4 comes from bench/scenes.py;
   2. builds target/release/sahne (cargo build --release -p sahne-cli) unless --no-build;
-  3. for every scene, times Sahne and then POV-Ray (the exact command lines of
-     shared/peers/povray/bench_povray.py) through shared/peers/benchlib.measure():
-     one fresh process per run under /usr/bin/time -v, medians of --runs runs;
+  3. for every scene, times Sahne and then the peers that are installed (S1-S3: POV-Ray, with
+     the command lines of shared/peers/povray/bench_povray.py; S4: Mitsuba 3 scalar_rgb and
+     llvm_ad_rgb, Blender Cycles) through bench/timing.measure(): one fresh process per run
+     under /usr/bin/time -v, medians of --runs runs; for S4 also relMSE against the converged
+     reference of bench/cornell_reference.py;
   4. prints a table and writes it as Markdown to bench/work/results.md
      (raw per-run records: bench/work/results/results.json, logs: bench/work/results/raw/).
 
-Only the standard library is used here; scenes.py (run as a subprocess, and imported
-through bench_povray) needs numpy.
+Only the standard library is used here; the peers' helpers need numpy (shared/peers/scenes.py,
+and Mitsuba for S4's images).
 """
 import argparse
 import json
@@ -37,21 +43,26 @@ WORK = os.path.join(HERE, "work")
 SCN = os.path.join(WORK, "scenes")
 OUT = os.path.join(WORK, "out")
 RESULTS_MD = os.path.join(WORK, "results.md")
-SAHNE_BIN = os.path.join(REPO, "target", "release", "sahne")
+PEER_SCN = os.path.join(WORK, "peer-scenes")  # the peers' own files, from shared/peers/scenes.py
+REFERENCE = os.path.join(WORK, "reference", "S4_reference_512.exr")  # bench/cornell_reference.py full
+SAHNE_BIN = os.path.join(os.environ.get("CARGO_TARGET_DIR") or os.path.join(REPO, "target"), "release", "sahne")
 
-# shared/ sits beside the checkout (CI copies it there); SAHNE_SHARED overrides.
+# shared/ sits beside the checkout (CI copies it there); SAHNE_SHARED overrides. Optional: it only
+# adds the peers' own scene files.
 SHARED = os.path.abspath(os.environ.get("SAHNE_SHARED") or os.path.join(REPO, "..", "shared"))
 PEERS = os.path.join(SHARED, "peers")
 
-# benchlib reads PEERS_WORK when it is imported: results must go to bench/work, shared/ is read-only.
+# shared/peers' scripts read PEERS_WORK when imported: their files must go to bench/work.
 os.environ["PEERS_WORK"] = WORK
+sys.path.insert(0, HERE)
+import scenes as SC  # noqa: E402  (bench/scenes.py)
+import timing as B  # noqa: E402  (bench/timing.py)
 
 S2_ALL = [1000, 10000, 100000, 1000000]
 S3_ALL = ["1k", "10k", "100k", "1m", "4m"]  # scenes.S3_SIZES: 1024, 10000, 99856, 1e6, 4e6 triangles
 S3_TRIS = {"1k": 1024, "10k": 10000, "100k": 99856, "1m": 1000000, "4m": 4000000}
 
-B = None  # benchlib, imported in load_peers()
-P = None  # povray/bench_povray.py
+P = None  # shared/peers/povray/bench_povray.py, imported by load_povray()
 
 
 def log(msg):
@@ -59,25 +70,25 @@ def log(msg):
 
 
 # ------------------------------------------------------------------ set-up ----
-def load_peers():
-    """Import benchlib and bench_povray from shared/peers (bench_povray imports scenes -> numpy)."""
-    global B, P
-    if not os.path.isfile(os.path.join(PEERS, "benchlib.py")):
-        sys.exit("peers.py: %s/benchlib.py not found; put shared/ beside the checkout or set SAHNE_SHARED"
-                 % PEERS)
+def load_povray():
+    """Imports shared/peers/povray/bench_povray.py (its command lines and its parser of POV-Ray's
+    statistics); returns a reason when it cannot (no shared/ beside the checkout, no numpy)."""
+    global P
+    if not os.path.isfile(os.path.join(PEERS, "povray", "bench_povray.py")):
+        return "%s/povray/bench_povray.py not found (put shared/ beside the checkout or set SAHNE_SHARED)" % PEERS
+    try:
+        import numpy  # noqa: F401  (needed by shared/peers/scenes.py)
+    except ImportError:
+        return "numpy is missing (python3 -m pip install numpy), needed by shared/peers/scenes.py"
     for d in (PEERS, os.path.join(PEERS, "povray")):
         if d not in sys.path:
-            sys.path.insert(0, d)
-    try:
-        import numpy  # noqa: F401  (needed by scenes.py)
-    except ImportError:
-        sys.exit("peers.py: numpy is missing: python3 -m pip install numpy")
-    import benchlib
+            sys.path.append(d)
     import bench_povray
-    B, P = benchlib, bench_povray
-    # bench_povray computes the output path relative to *its* scenes folder; ours is bench/work/scenes.
-    P.SCN = SCN
+    P = bench_povray
+    # bench_povray computes the output path relative to *its* scenes folder: ours
+    P.SCN = PEER_SCN
     P.OUT = OUT
+    return None
 
 
 def ensure_gnu_time():
@@ -95,8 +106,18 @@ def ensure_gnu_time():
 
 
 def gen_scenes(only, s2_sizes, s3_sizes):
-    """Run shared/peers/scenes.py once; it skips the big S2/S3 files that already exist."""
-    cmd = [sys.executable, os.path.join(PEERS, "scenes.py"), "--out", SCN, "--only", ",".join(sorted(only))]
+    """Sahne's scenes from bench/scenes.py; it skips the big S2/S3 files that already exist."""
+    t0 = time.perf_counter()
+    max_spheres = max(s2_sizes or [0]) if "S2" in only else 0
+    max_tris = max([S3_TRIS[s] for s in s3_sizes] or [0]) if "S3" in only else 0
+    log("$ python3 bench/scenes.py --out %s --only %s" % (os.path.relpath(SCN, REPO), ",".join(sorted(only))))
+    SC.generate(SCN, only, max_spheres, max_tris, log=lambda m: None)
+    log("  scenes ready in %.1f s" % (time.perf_counter() - t0))
+
+
+def gen_peer_scenes(only, s2_sizes, s3_sizes):
+    """The peers' own files (POV-Ray .pov, Blender .py) from shared/peers/scenes.py."""
+    cmd = [sys.executable, os.path.join(PEERS, "scenes.py"), "--out", PEER_SCN, "--only", ",".join(sorted(only))]
     if "S2" in only:
         cmd += ["--max-spheres", "%d" % max(s2_sizes or [0])]
     if "S3" in only:
@@ -104,7 +125,7 @@ def gen_scenes(only, s2_sizes, s3_sizes):
     log("$ " + " ".join(shlex.quote(c) for c in cmd))
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True)
-    log("  scenes ready in %.1f s" % (time.perf_counter() - t0))
+    log("  peer scenes ready in %.1f s" % (time.perf_counter() - t0))
 
 
 def build_sahne():
@@ -296,9 +317,9 @@ def run_scene(sc, a, povray_ok, peer_pov, peer_sahne):
     key, label, sfile, pov, w, h, meta = sc
     rows = []
     extra = {k: v for k, v in meta.items() if k in ("n", "triangles")}
-    for f in (sfile, pov):
-        if not os.path.exists(os.path.join(SCN, f)):
-            log("  missing scene file %s" % os.path.join(SCN, f))
+    for f in [os.path.join(SCN, sfile)] + ([os.path.join(PEER_SCN, pov)] if povray_ok else []):
+        if not os.path.exists(f):
+            log("  missing scene file %s" % f)
     if not a.no_sahne:
         stem = os.path.splitext(pov)[0]
         out_png = os.path.join(OUT, stem + "_sahne.png")
@@ -310,8 +331,136 @@ def run_scene(sc, a, povray_ok, peer_pov, peer_sahne):
         cmd = P.pov_cmd(pov, os.path.join(OUT, meta["pov_png"]), w, h, ["-A", "+Q9"], threads=a.threads)
         rows.append(measure_row(meta["pov_key"], key.split("/")[0], peer_pov,
                                 "%dx%d, 1 spp (-A), +Q9, %d threads" % (w, h, a.threads), cmd, a.runs,
-                                parse_pov, label, peer_pov, extra=extra))
+                                parse_pov, label, peer_pov, extra=extra, cwd=PEER_SCN))
     return rows
+
+
+
+# ------------------------------------------------------------------ S4 ----
+S4_LABEL = "S4 cornell 512x512 64 spp"
+
+
+def mitsuba_version():
+    """Mitsuba 3's version when it (and numpy) import, else None."""
+    p = subprocess.run([sys.executable, "-c", "import numpy, mitsuba; print(mitsuba.__version__)"],
+                       stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    return p.stdout.strip() if p.returncode == 0 else None
+
+
+def blender_version():
+    if not shutil.which("blender"):
+        return None
+    v = sh(["blender", "--version"])
+    return v.split()[1] if v.startswith("Blender") else "?"
+
+
+def relmse_of(image):
+    """relMSE of a rendered image against the converged reference (bench/mitsuba_s4.py reads
+    both with Mitsuba's image reader), or (None, why not)."""
+    if not os.path.exists(REFERENCE):
+        return None, "no reference: python3 bench/cornell_reference.py full"
+    if not os.path.exists(image):
+        return None, "no image %s" % os.path.relpath(image, REPO)
+    p = subprocess.run([sys.executable, os.path.join(HERE, "mitsuba_s4.py"), "--relmse", image, REFERENCE],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if p.returncode != 0:
+        return None, p.stdout.strip().splitlines()[-1] if p.stdout.strip() else "relMSE failed"
+    return float(p.stdout.split()[-1]), None
+
+
+def run_s4(a, peer_sahne, mitsuba, blender, cycles_ok):
+    """S4 with Sahne's path tracer, Mitsuba 3 (scalar_rgb, llvm_ad_rgb) and Blender Cycles, each
+    with --threads threads, at the scene's 512x512 and 64 samples per pixel; then relMSE."""
+    s = SC.scene_s4()
+    spp, depth = s["spp"], s["max_bounces"]
+    rows = []
+    if not a.no_sahne:
+        img = os.path.join(OUT, "S4_sahne.exr")
+        cmd = with_timeout(sahne_cmd("S4_cornell.toml", img, threads=a.threads), a.timeout)
+        row = measure_row("S4/sahne", "S4", peer_sahne, "512x512, %d spp, integrator path, max_depth %d, "
+                          "--threads %d" % (spp, depth + 1, a.threads), cmd, a.runs, parse_sahne, S4_LABEL, "Sahne")
+        row["image"] = img
+        rows.append(row)
+    if mitsuba:
+        for v in a.mitsuba_variants.split(","):
+            img = os.path.join(OUT, "S4_mitsuba_%s.exr" % v)
+            cmd = [sys.executable, os.path.join("bench", "mitsuba_s4.py"), "--variant", v, "--spp", str(spp),
+                   "--threads", str(a.threads), "--out", img]
+            name = "Mitsuba %s %s" % (mitsuba, v)
+            row = measure_row("S4/mitsuba/%s" % v, "S4", name, "512x512, %d spp, path max_depth %d, box filter, "
+                              "independent sampler, %d threads" % (spp, depth + 2, a.threads), cmd, a.runs, None,
+                              S4_LABEL, name, cwd=REPO)
+            row["image"] = img
+            rows.append(row)
+    if cycles_ok:
+        img = os.path.join(OUT, "S4_cycles.png")
+        name = "Blender %s Cycles CPU" % blender
+        cmd = ["blender", "-b", "--factory-startup", "-noaudio", "-P", "S4_cornell_cycles.py", "--",
+               os.path.relpath(img, PEER_SCN), str(a.threads)]
+        row = measure_row("S4/blender/cycles_cpu", "S4", name, "512x512, %d spp, max_bounces %d, box filter, "
+                          "no adaptive sampling, no denoiser, %d threads" % (spp, depth, a.threads), cmd, a.runs,
+                          None, S4_LABEL, name, cwd=PEER_SCN)
+        row["image"] = img
+        row["note"] = "relMSE of its 8-bit PNG (Standard view), decoded to linear: clamped at 1"
+        rows.append(row)
+    for row in rows:
+        row["relmse"] = None
+        if not row["error"]:
+            row["relmse"], why = relmse_of(row["image"])
+            if why:
+                row["relmse_why"] = why
+                log("  relMSE of %s: %s" % (row["renderer"], why))
+            else:
+                log("  relMSE of %s: %.5g" % (row["renderer"], row["relmse"]))
+    return rows
+
+
+S4_HEAD = ["renderer", "wall s", "CPU-s", "peak MB", "render s", "relMSE", "peer/Sahne wall",
+           "peer/Sahne render", "Sahne/peer relMSE"]
+
+
+def s4_table(rows):
+    sahne = next((r for r in rows if r["renderer"] == "Sahne" and not r["error"]), None)
+
+    def ratio(x, y, fmt="%.2fx"):
+        return fmt % (x / y) if x and y else "-"
+
+    out = []
+    for r in rows:
+        if r["error"]:
+            out.append([r["renderer"], "FAILED"] + ["-"] * (len(S4_HEAD) - 2))
+            continue
+        peer = sahne is not None and r is not sahne
+        rel = "%.4g" % r["relmse"] if r.get("relmse") is not None else "-"
+        out.append([r["renderer"], f(r["wall"]), f(r["cpu"]), f(r["rss"], 1), f(r["render_s"]), rel,
+                    ratio(r["wall"], sahne["wall"]) if peer else "-",
+                    ratio(r["render_s"], sahne["render_s"]) if peer else "-",
+                    ratio(sahne.get("relmse"), r.get("relmse")) if peer else "-"])
+    return out
+
+
+def s4_md(rows):
+    if not rows:
+        return ""
+    lines = ["", "### %s (path tracing, max_depth 7 = Mitsuba's 8 = Cycles' max_bounces 6)" % S4_LABEL, "",
+             "| " + " | ".join(S4_HEAD) + " |", "|---|" + "---:|" * (len(S4_HEAD) - 1)]
+    lines += ["| " + " | ".join(c) + " |" for c in s4_table(rows)]
+    ref = REFERENCE[:-4] + ".json"
+    if os.path.exists(ref):
+        with open(ref) as fh:
+            m = json.load(fh)
+        lines += ["", "relMSE = mean over pixels and channels of (x - r)^2 / (r^2 + 0.01) against %s, %d spp "
+                  "(`%s`, %s)." % (m.get("renderer", "?"), m.get("spp", 0), m.get("command", "?"), m.get("date", "?"))]
+    else:
+        lines += ["", "No relMSE: the converged reference is missing (`python3 bench/cornell_reference.py full`)."]
+    lines += ["*render s* is each renderer's own timer: Sahne's summary line (run with `--summary`), "
+              "Mitsuba's `mi.render` in the process (for llvm_ad_rgb the second render, its kernel compiled; "
+              "*wall* includes the first, with the JIT), Cycles' `bpy.ops.render.render`. *peer/Sahne* above 1: "
+              "Sahne is faster; *Sahne/peer relMSE* below 1: Sahne's image is closer to the reference."]
+    for r in rows:
+        if r.get("note") and not r["error"]:
+            lines.append("%s: %s." % (r["renderer"], r["note"]))
+    return "\n".join(lines) + "\n"
 
 
 # ---------------------------------------------------------------- browser ----
@@ -446,10 +595,11 @@ def browser_md(rows):
     return "\n".join(out) + "\n"
 
 
-def write_markdown(rows, brows, meta, args_text):
-    loads = [x for r in rows + brows for x in r["loads"] if x is not None]
+def write_markdown(rows, brows, meta, args_text, s4rows=()):
+    s4rows = list(s4rows)
+    loads = [x for r in rows + brows + s4rows for x in r["loads"] if x is not None]
     lines = [
-        "## Sahne vs POV-Ray (bench/peers.py)", "",
+        "## Sahne and its peers (bench/peers.py)", "",
         "* Date: %s" % meta["date"],
         "* Commit: `%s`" % meta["commit"],
         "* Machine: %s" % meta["machine"],
@@ -457,23 +607,24 @@ def write_markdown(rows, brows, meta, args_text):
             meta["load_start"],
             "; %.2f / %.2f / %.2f (min / median / max) just before each run" % (
                 min(loads), statistics.median(loads), max(loads)) if loads else ""),
-        "* Renderers: %s; %s. Both get %d threads (`--threads %d`, `+WT%d`)." % (
-            meta["sahne"], meta["povray"], meta["threads"], meta["threads"], meta["threads"]),
+        "* Renderers: %s; %s. Each gets %d threads (`--threads %d`, `+WT%d`, Dr.Jit's and Cycles' "
+        "thread count)." % (meta["sahne"], meta["peers"], meta["threads"], meta["threads"], meta["threads"]),
         "* Invocation: `python3 bench/peers.py %s`; medians of %s fresh processes per row, each timed with "
         "`/usr/bin/time -v` (wall, CPU-s = user+sys, peak RSS)." % (args_text, meta["runs"]),
-        "",
-        md_table(rows),
-        "",
-        "*Mrays/s* and *in-process s* are each renderer's own figures: Sahne's summary line (its render "
+    ]
+    if rows:
+        lines += ["", md_table(rows), "",
+                  "*Mrays/s* and *in-process s* are each renderer's own figures: Sahne's summary line (its render "
         "timer and ray count), POV-Ray's trace phase (`Trace Time`, camera + reflected + refracted rays "
         "plus shadow ray tests). *Wall* covers the whole process: start-up, scene parsing, BVH build, "
         "render and PNG encoding. *POV/Sahne* = POV-Ray median / Sahne median of the same scene "
-        "(above 1 = Sahne is faster). On this shared 2-core machine CPU-s is the steadier figure.",
-    ]
+        "(above 1 = Sahne is faster). On this shared 2-core machine CPU-s is the steadier figure."]
+    if s4rows:
+        lines += [s4_md(s4rows).rstrip()]
     if meta["timeout"] > 0:
         lines += ["", "Sahne runs are wrapped in `timeout --kill-after=10 %d` (a safety net, `--timeout`); "
                   "/usr/bin/time still reports the renderer's own CPU time and peak RSS." % meta["timeout"]]
-    errs = [r for r in rows + brows if r["error"]]
+    errs = [r for r in rows + brows + s4rows if r["error"]]
     if errs:
         lines += ["", "### Failures", ""]
         for r in errs:
@@ -483,7 +634,7 @@ def write_markdown(rows, brows, meta, args_text):
     if b:
         lines += [b.rstrip()]
     lines += ["", "Command lines:", ""]
-    lines += ["* %s / %s: `%s`" % (r["scene"], r["renderer"], r["cmd"]) for r in rows + brows]
+    lines += ["* %s / %s: `%s`" % (r["scene"], r["renderer"], r["cmd"]) for r in rows + brows + s4rows]
     os.makedirs(WORK, exist_ok=True)
     with open(RESULTS_MD, "w") as fh:
         fh.write("\n".join(lines) + "\n")
@@ -494,9 +645,10 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog="Scenes: S1 paper (1920x1080, 1 spp, Whitted), S2 N spheres "
-                                        "(1280x720), S3 displaced-torus mesh (1920x1080).")
+                                        "(1280x720), S3 displaced-torus mesh (1920x1080), S4 Cornell box "
+                                        "(512x512, 64 spp, path tracing; only with --only).")
     ap.add_argument("--runs", type=int, default=None, help="runs per renderer and scene (default 3; 1 with --quick)")
-    ap.add_argument("--only", default="S1,S2,S3", help="scenes to run, e.g. S1,S3 (default S1,S2,S3)")
+    ap.add_argument("--only", default="S1,S2,S3", help="scenes to run, e.g. S1,S3 or S4 (default S1,S2,S3)")
     ap.add_argument("--quick", action="store_true", help="smoke test: S2 1e4, S3 10k, 1 run")
     ap.add_argument("--all", action="store_true", help="S2 1e3..1e6 and S3 1k..1m")
     ap.add_argument("--s2", help="S2 sphere counts, comma separated (1e3,1e4,1e5,1e6)")
@@ -507,8 +659,12 @@ def main():
     ap.add_argument("--no-build", action="store_true", help="do not run cargo build first")
     ap.add_argument("--sahne", metavar="PATH", help="use this sahne binary instead of target/release/sahne "
                     "(implies --no-build)")
-    ap.add_argument("--no-povray", action="store_true", help="Sahne only")
-    ap.add_argument("--no-sahne", action="store_true", help="POV-Ray only (e.g. before the CLI exists)")
+    ap.add_argument("--no-povray", action="store_true", help="no POV-Ray rows")
+    ap.add_argument("--no-mitsuba", action="store_true", help="no Mitsuba rows (S4)")
+    ap.add_argument("--no-blender", action="store_true", help="no Cycles row (S4)")
+    ap.add_argument("--mitsuba-variants", default="scalar_rgb,llvm_ad_rgb",
+                    help="Mitsuba 3 variants for S4 (default scalar_rgb,llvm_ad_rgb)")
+    ap.add_argument("--no-sahne", action="store_true", help="the peers only (e.g. before the CLI exists)")
     ap.add_argument("--no-browser", action="store_true", help="skip browser_rows() even if web/bench.mjs exists")
     ap.add_argument("--summary", action="store_true",
                     help="run Sahne without --quiet, so that it prints its summary line (Mrays/s)")
@@ -518,9 +674,9 @@ def main():
     a = ap.parse_args()
 
     only = {s.strip().upper() for s in a.only.split(",") if s.strip()}
-    bad = only - {"S1", "S2", "S3"}
+    bad = only - {"S1", "S2", "S3", "S4"}
     if bad:
-        sys.exit("peers.py: unknown scene(s) %s (S1, S2, S3)" % ", ".join(sorted(bad)))
+        sys.exit("peers.py: unknown scene(s) %s (S1, S2, S3, S4)" % ", ".join(sorted(bad)))
     if a.runs is None:
         a.runs = 1 if a.quick else 3
     if a.runs < 1:
@@ -541,41 +697,64 @@ def main():
     if a.sahne:
         SAHNE_BIN = os.path.abspath(a.sahne)
         a.no_build = True
-    load_peers()
     ensure_gnu_time()
     os.makedirs(OUT, exist_ok=True)
     if not a.no_gen:
         gen_scenes(only, s2_sizes, s3_sizes)
+    # the peers are optional: each runs where it is installed (and, for POV-Ray and Cycles, where
+    # shared/peers provides its scene files)
+    classic = only & {"S1", "S2", "S3"}
+    povray_ok = bool(classic) and not a.no_povray and shutil.which("povray") is not None
+    if classic and not a.no_povray and not povray_ok:
+        log("povray is not installed: no POV-Ray rows (apt-get install povray)")
+    blender = None if a.no_blender or "S4" not in only else blender_version()
+    if povray_ok or blender:
+        why = load_povray()
+        if why:
+            log("no POV-Ray or Cycles rows: " + why)
+            povray_ok, blender = False, None
+        elif not a.no_gen:
+            gen_peer_scenes((classic if povray_ok else set()) | ({"S4"} if blender else set()), s2_sizes, s3_sizes)
+    mitsuba = None if a.no_mitsuba or "S4" not in only else mitsuba_version()
+    if "S4" in only and not a.no_mitsuba and not mitsuba:
+        log("Mitsuba 3 is not installed: no Mitsuba rows (python3 -m pip install mitsuba numpy; "
+            "apt-get install libllvm19 for llvm_ad_rgb)")
     if not a.no_sahne:
         if not a.no_build:
             build_sahne()
         if not os.access(SAHNE_BIN, os.X_OK):
             sys.exit("peers.py: %s not found (cargo build --release -p sahne-cli, or --no-sahne)" % SAHNE_BIN)
-    povray_ok = not a.no_povray and shutil.which("povray") is not None
-    if not a.no_povray and not povray_ok:
-        log("povray is not installed: Sahne rows only (apt-get install povray)")
 
     meta = {"date": time.strftime("%Y-%m-%d %H:%M %Z"), "commit": git_commit(), "machine": machine(),
             "load_start": loadavg(), "threads": a.threads, "runs": a.runs, "timeout": a.timeout,
             "sahne": "Sahne not run" if a.no_sahne else sahne_version(),
             "povray": P.pov_version() if povray_ok else "POV-Ray not run"}
+    peers = [meta["povray"]] if classic else []
+    if "S4" in only:
+        peers += ["Mitsuba %s" % mitsuba if mitsuba else "Mitsuba not run",
+                  "Blender %s Cycles" % blender if blender else "Cycles not run"]
+    meta["peers"] = ", ".join(peers)
     log("commit %s | %s | load %.2f" % (meta["commit"], meta["machine"], meta["load_start"]))
 
     rows = []
     for sc in scene_list(only, s2_sizes, s3_sizes, a.s1_format):
         rows += run_scene(sc, a, povray_ok, meta["povray"], meta["sahne"])
     brows = [] if a.no_browser or "S1" not in only else browser_rows(a, meta["sahne"])
+    s4rows = run_s4(a, meta["sahne"], mitsuba, blender, bool(blender)) if "S4" in only else []
 
-    if not rows and not brows:
+    if not rows and not brows and not s4rows:
         log("nothing measured (--no-sahne and --no-povray?): %s left as it was" % os.path.relpath(RESULTS_MD, REPO))
         return 0
-    print("\n" + text_table(rows))
+    if rows:
+        print("\n" + text_table(rows))
+    if s4rows:
+        print(s4_md(s4rows))
     if brows:
         print("\n" + browser_md(brows))
     argv = " ".join(shlex.quote(x) for x in sys.argv[1:])
-    write_markdown(rows, brows, meta, argv)
+    write_markdown(rows, brows, meta, argv, s4rows)
     log("\nwritten %s (raw runs: %s)" % (os.path.relpath(RESULTS_MD, REPO), os.path.relpath(B.RESULTS, REPO)))
-    return 1 if any(r["error"] for r in rows + brows) else 0
+    return 1 if any(r["error"] for r in rows + brows + s4rows) else 0
 
 
 if __name__ == "__main__":

@@ -453,13 +453,13 @@ def s4_md(rows):
                   "(`%s`, %s)." % (m.get("renderer", "?"), m.get("spp", 0), m.get("command", "?"), m.get("date", "?"))]
     else:
         lines += ["", "No relMSE: the converged reference is missing (`python3 bench/cornell_reference.py full`)."]
-    lines += ["*render s* is each renderer's own timer: Sahne's summary line (run with `--summary`), "
+    lines += ["", "*render s* is each renderer's own timer: Sahne's summary line (run with `--summary`), "
               "Mitsuba's `mi.render` in the process (for llvm_ad_rgb the second render, its kernel compiled; "
               "*wall* includes the first, with the JIT), Cycles' `bpy.ops.render.render`. *peer/Sahne* above 1: "
               "Sahne is faster; *Sahne/peer relMSE* below 1: Sahne's image is closer to the reference."]
     for r in rows:
         if r.get("note") and not r["error"]:
-            lines.append("%s: %s." % (r["renderer"], r["note"]))
+            lines += ["", "%s: %s." % (r["renderer"], r["note"])]
     return "\n".join(lines) + "\n"
 
 

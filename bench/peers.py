@@ -416,7 +416,7 @@ def run_s4(a, peer_sahne, mitsuba, blender, cycles_ok):
 
 
 S4_HEAD = ["renderer", "wall s", "CPU-s", "peak MB", "render s", "relMSE", "peer/Sahne wall",
-           "peer/Sahne render", "Sahne/peer relMSE"]
+           "peer/Sahne CPU", "peer/Sahne render", "Sahne/peer relMSE"]
 
 
 def s4_table(rows):
@@ -434,6 +434,7 @@ def s4_table(rows):
         rel = "%.4g" % r["relmse"] if r.get("relmse") is not None else "-"
         out.append([r["renderer"], f(r["wall"]), f(r["cpu"]), f(r["rss"], 1), f(r["render_s"]), rel,
                     ratio(r["wall"], sahne["wall"]) if peer else "-",
+                    ratio(r["cpu"], sahne["cpu"]) if peer else "-",
                     ratio(r["render_s"], sahne["render_s"]) if peer else "-",
                     ratio(sahne.get("relmse"), r.get("relmse")) if peer else "-"])
     return out

@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::anyhow;
 use clap::Args;
+use sahne_scene::desc::{EnvironmentDesc, EnvironmentType, IntegratorDesc, ToneMapDesc};
 use sahne_scene::{Built, Format, SceneDesc};
 
 use crate::{bad_input, Failure};
@@ -26,16 +27,106 @@ pub struct Overrides {
     /// Random seed.
     #[arg(long)]
     pub seed: Option<u64>,
+    /// The integrator: `whitted` (the paper's ray tracer) or `path` (the path tracer). Scene
+    /// files default to their own (`whitted` unless they say); glTF models to `path`.
+    #[arg(long, value_enum)]
+    pub integrator: Option<IntegratorArg>,
+    /// Light all around from an equirectangular image (.hdr or .exr), or `studio` (built in):
+    /// replaces the scene's `[environment]`.
+    #[arg(long, value_name = "FILE")]
+    pub environment: Option<PathBuf>,
+    /// Exposure in stops (a factor of 2^EV before tone mapping; 8-bit output only).
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_exposure)]
+    pub exposure: Option<f64>,
+    /// Tone mapping of 8-bit output.
+    #[arg(long, value_enum)]
+    pub tone_map: Option<ToneMapArg>,
+}
+
+/// `--integrator`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IntegratorArg {
+    /// The paper's recursive ray tracer.
+    Whitted,
+    /// The path tracer.
+    Path,
+}
+
+impl From<IntegratorArg> for IntegratorDesc {
+    fn from(a: IntegratorArg) -> Self {
+        match a {
+            IntegratorArg::Whitted => IntegratorDesc::Whitted,
+            IntegratorArg::Path => IntegratorDesc::Path,
+        }
+    }
+}
+
+/// `--tone-map`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ToneMapArg {
+    /// Clamp (default).
+    None,
+    /// The ACES filmic fit of three.js.
+    Aces,
+    /// The Khronos PBR Neutral tone mapper.
+    Neutral,
+}
+
+fn parse_exposure(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v.abs() <= 64.0 => Ok(v),
+        _ => Err(format!("expected a number of stops between -64 and 64, found `{s}`")),
+    }
 }
 
 impl Overrides {
-    fn apply(&self, d: &mut SceneDesc) {
+    /// Puts the overrides into a scene description.
+    pub fn apply(&self, d: &mut SceneDesc) {
         let r = &mut d.render;
         r.width = self.width.unwrap_or(r.width);
         r.height = self.height.unwrap_or(r.height);
         r.samples = self.samples.unwrap_or(r.samples);
         r.max_depth = self.max_depth.unwrap_or(r.max_depth);
         r.seed = self.seed.unwrap_or(r.seed);
+        if let Some(i) = self.integrator {
+            r.integrator = i.into();
+        }
+        if let Some(e) = self.exposure {
+            r.exposure = e;
+        }
+        if let Some(t) = self.tone_map {
+            r.tone_map = match t {
+                ToneMapArg::None => ToneMapDesc::None,
+                ToneMapArg::Aces => ToneMapDesc::Aces,
+                ToneMapArg::Neutral => ToneMapDesc::Neutral,
+            };
+        }
+        if self.environment.as_deref() == Some(Path::new("studio")) {
+            let visible = d.environment.as_ref().is_none_or(|e| e.visible);
+            d.environment = Some(EnvironmentDesc {
+                kind: Some(EnvironmentType::Studio),
+                visible,
+                ..EnvironmentDesc::default()
+            });
+        }
+    }
+
+    /// Puts `--environment FILE` into a built scene (read from where the command line names it,
+    /// not from the scene's folder).
+    pub fn environment_into(&self, built: &mut Built) -> Result<(), Failure> {
+        let Some(file) = self.environment.as_deref().filter(|f| *f != Path::new("studio")) else {
+            return Ok(());
+        };
+        let name = file.display().to_string();
+        let bytes = sahne_io::read_file(file)
+            .map_err(|e| bad_input(anyhow!("--environment {name}: cannot read it: {e}")))?;
+        let image =
+            sahne_io::decode_environment(&bytes, &name, sahne_scene::MAX_ENVIRONMENT_PIXELS)
+                .map_err(|e| bad_input(anyhow!("--environment: {e}")))?;
+        let visible = built.scene.environment().is_none() || built.scene.environment_visible();
+        let env = sahne_core::light::environment::Environment::from_image(image, 1.0, 0.0);
+        built.scene.set_environment(Some(env), visible);
+        Ok(())
     }
 }
 
@@ -70,7 +161,8 @@ pub fn load_timed(path: &Path, overrides: &Overrides) -> Result<(Built, LoadTime
     let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
     let assets = sahne_io::DirResolver::new(dir);
     let parse = start.elapsed().as_secs_f64();
-    let built = sahne_scene::build(desc, &assets, &name).map_err(bad_input)?;
+    let mut built = sahne_scene::build(desc, &assets, &name).map_err(bad_input)?;
+    overrides.environment_into(&mut built)?;
     Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 

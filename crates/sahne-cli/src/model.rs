@@ -67,6 +67,8 @@ impl ModelArgs {
             studio_only: self.studio,
             no_floor: self.no_floor,
             turntable: false,
+            integrator: o.integrator.map_or(sahne_scene::desc::IntegratorDesc::Path, Into::into),
+            environment: None,
         }
     }
 }

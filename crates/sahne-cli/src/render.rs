@@ -72,7 +72,12 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     progress.finish();
     let (image, stats) = result.ok_or_else(|| anyhow!("the render was cancelled"))?;
     let render_s = render_start.elapsed().as_secs_f64();
-    let bytes = format.encode(&image).context("encoding the image")?;
+    // exposure and tone mapping make the 8-bit picture; .exr stays linear
+    let shown = match format {
+        ImageFormat::Png => built.display.image(&image),
+        ImageFormat::Exr => image,
+    };
+    let bytes = format.encode(&shown).context("encoding the image")?;
     write_atomically(&out, &bytes)?;
     crate::layers::write(args.layers.as_deref(), &built, args.threads, args.quiet)?;
     if !args.quiet {
@@ -104,18 +109,22 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
     loaded.warn(args.quiet);
     let parse = start.elapsed().as_secs_f64();
     let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;
-    studio.desc.render.seed = args.overrides.seed.unwrap_or(0);
+    studio.desc.render.seed = 0;
+    args.overrides.apply(&mut studio.desc);
     if !args.quiet {
         match &studio.file_camera {
             Some(c) => eprintln!("camera: the file's camera `{c}`"),
             None => eprintln!("camera: fitted to the model"),
         }
+        let path = studio.desc.render.integrator == sahne_scene::desc::IntegratorDesc::Path;
         match studio.file_lights {
+            0 if path => eprintln!("lights: the studio environment"),
             0 => eprintln!("lights: the studio's key, fill and rim lights"),
             n => eprintln!("lights: the file's {n} light{}", if n > 1 { "s" } else { "" }),
         }
     }
-    let built = loaded.build(&studio)?;
+    let mut built = loaded.build(&studio)?;
+    args.overrides.environment_into(&mut built)?;
     Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 

@@ -39,7 +39,7 @@ fn render_a_glb_in_the_studio_and_a_gltf_with_options() {
     let img = image::open(&out).unwrap().to_rgb8();
     assert_eq!((img.width(), img.height()), (40, 30), "height from the default 4:3");
     let err = text(&o.stderr);
-    assert!(err.contains("camera: fitted") && err.contains("key, fill and rim"), "{err}");
+    assert!(err.contains("camera: fitted") && err.contains("studio environment"), "{err}");
     // the red box is in the middle, the light grey studio at the corner
     let c = img.get_pixel(20, 15);
     assert!(c[0] as u32 > 2 * c[1] as u32 && c[0] > 60, "{c:?}");

@@ -36,7 +36,9 @@ mod tagged;
 mod validate;
 pub mod values;
 
-pub use build::{build, build_quick_with, build_with, Built, Models, TILE_SIZE};
+pub use build::{
+    build, build_quick_with, build_with, Built, Models, MAX_ENVIRONMENT_PIXELS, TILE_SIZE,
+};
 pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
 pub use locate::line_col;

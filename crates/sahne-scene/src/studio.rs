@@ -51,6 +51,12 @@ pub struct StudioOptions {
     pub no_floor: bool,
     /// Frame the model for every turn about its vertical axis (a turntable), not only this one.
     pub turntable: bool,
+    /// The integrator: the path tracer (default), lit by `environment`; or the paper's Whitted
+    /// look, lit by three soft area lights.
+    pub integrator: IntegratorDesc,
+    /// The light all around for the path tracer; `None`: the built-in studio (not seen by camera
+    /// rays, which see the background).
+    pub environment: Option<EnvironmentDesc>,
 }
 
 impl Default for StudioOptions {
@@ -68,6 +74,8 @@ impl Default for StudioOptions {
             studio_only: false,
             no_floor: false,
             turntable: false,
+            integrator: IntegratorDesc::Path,
+            environment: None,
         }
     }
 }
@@ -192,11 +200,23 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
     };
     let background = o.background.unwrap_or(DEFAULT_BACKGROUND);
     let use_file_lights = !o.studio_only && !model.lights.is_empty();
+    let path = o.integrator == IntegratorDesc::Path;
     let lights = if use_file_lights {
         model.lights.iter().map(|l| file_light(l, centre)).collect()
+    } else if path {
+        // the studio environment lights the model
+        Vec::new()
     } else {
         studio_lights(&b, az)
     };
+    let environment = path.then(|| {
+        o.environment.clone().unwrap_or(EnvironmentDesc {
+            kind: Some(EnvironmentType::Studio),
+            visible: false,
+            rotate: az,
+            ..EnvironmentDesc::default()
+        })
+    });
     let mut objects = vec![ObjectDesc::Mesh(MeshDesc {
         name: Some(file.rsplit('/').next().unwrap_or(file).to_string()),
         material: None,
@@ -216,13 +236,14 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
             samples: o.samples.max(1),
             max_depth: o.max_depth.max(1),
             background: BackgroundDesc::Color(ColorDesc(background)),
+            integrator: o.integrator,
             ..RenderDesc::default()
         },
         camera,
         materials: Default::default(),
         objects,
         lights,
-        environment: None,
+        environment,
     };
     let file_camera = file_camera.map(|c| {
         let i = model.cameras.iter().position(|k| k == c).unwrap_or(0);

@@ -1,13 +1,18 @@
 //! Rendering: tiles of pixels, each pixel sample keyed by (seed, pixel, sample), so that the
 //! image is bit-identical at any thread count, tile size or tile order.
 
+mod passes;
+mod progressive;
+
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Mutex;
 
 use glam::Vec2;
 
-use crate::film::{Film, Image, Tile};
+pub use passes::{Passes, MAX_PASS_SAMPLES};
+pub use progressive::{render_onto, render_pass, PassOutcome, Strata};
+
+use crate::film::{Film, Image, Tile, TileSums};
 use crate::geometry::Ray;
 use crate::integrator::{Integrator, RayStats, SampleLayers, Whitted};
 use crate::math::Rgb;
@@ -51,9 +56,23 @@ pub fn pixel_sample(
     y: u32,
     k: u32,
 ) -> (Ray, Rng) {
+    pixel_sample_in(scene, settings, x, y, k, (k, settings.samples))
+}
+
+/// [`pixel_sample`] with the sample in cell `stratum.0` of a jittered grid of `stratum.1` cells
+/// (see [`pixel_offset`]) instead of cell `k` of `settings.samples`; its random numbers are still
+/// those of sample `k`.
+pub fn pixel_sample_in(
+    scene: &Scene,
+    settings: &RenderSettings,
+    x: u32,
+    y: u32,
+    k: u32,
+    stratum: (u32, u32),
+) -> (Ray, Rng) {
     let pixel = y as u64 * settings.width as u64 + x as u64;
     let mut rng = Rng::new(settings.seed, pixel, k as u64);
-    let offset = pixel_offset(k, settings.samples, &mut rng);
+    let offset = pixel_offset(stratum.0, stratum.1, &mut rng);
     let lens = rng.next_vec2();
     let film = Vec2::new(x as f32, y as f32) + offset;
     (scene.camera().generate_ray(film, lens), rng)
@@ -95,25 +114,18 @@ fn render_rows(
     samples: Range<u32>,
     cancel: &AtomicBool,
 ) -> TileOutput {
-    let mut stats = RayStats::default();
-    let mut sums = Vec::with_capacity(tile.area());
-    for y in tile.y0..tile.y1 {
-        if cancel.load(Ordering::Relaxed) {
-            break;
-        }
-        for x in tile.x0..tile.x1 {
-            let mut sum = Rgb::BLACK;
-            for k in samples.clone() {
-                let (ray, mut rng) = pixel_sample(scene, settings, x, y, k);
-                let l = integrator.radiance(scene, ray, &mut rng, &mut stats);
-                // a NaN or infinity from a degenerate surface must not spread over the image
-                if l.r.is_finite() && l.g.is_finite() && l.b.is_finite() {
-                    sum += l;
-                }
-            }
-            sums.push(sum);
-        }
-    }
+    let mut fresh = TileSums::new(tile);
+    let (stats, rows) = progressive::continue_rows(
+        scene,
+        integrator,
+        settings,
+        &mut fresh,
+        samples.clone(),
+        Strata::Whole,
+        cancel,
+    );
+    let mut sums = fresh.sums;
+    sums.truncate(rows as usize * tile.width() as usize);
     TileOutput { tile, sums, samples: samples.len() as u32, stats }
 }
 
@@ -127,9 +139,9 @@ pub struct RenderStats {
 }
 
 /// Renders the whole image, tile by tile, on all threads of the current rayon pool when the
-/// `parallel` feature is on. `on_tile` is called once per finished tile, from any thread. When
-/// `cancel` becomes true, every tile stops within a row (see [`render_tile_cancellable`]) and
-/// `None` is returned.
+/// `parallel` feature is on: one [`render_pass`] of all samples onto a fresh [`Film`]. `on_tile`
+/// is called once per finished tile, from any thread. When `cancel` becomes true, every tile
+/// stops within a row (see [`render_tile_cancellable`]) and `None` is returned.
 pub fn render(
     scene: &Scene,
     integrator: &impl Integrator,
@@ -137,38 +149,17 @@ pub fn render(
     cancel: &AtomicBool,
     on_tile: &(dyn Fn(&TileOutput) + Sync),
 ) -> Option<(Image, RenderStats)> {
-    let tiles = Tile::grid(settings.width, settings.height, settings.tile_size);
-    // every tile writes its means straight into the one image (no film of sums and counts, no
-    // list of all tiles' outputs: at 1920x1080 those were 60 MB of fresh pages to fault in)
-    let width = settings.width as usize;
-    let pixels = Mutex::new(vec![Rgb::BLACK; width * settings.height as usize]);
-    let work = |tile: &Tile| {
-        let all = 0..settings.samples;
-        let out = render_tile_cancellable(scene, integrator, settings, *tile, all, cancel)?;
-        on_tile(&out);
-        let mut px = pixels.lock().unwrap_or_else(|e| e.into_inner());
-        for (row, sums) in out.sums.chunks_exact(tile.width() as usize).enumerate() {
-            let start = (tile.y0 as usize + row) * width + tile.x0 as usize;
-            for (p, s) in px[start..start + sums.len()].iter_mut().zip(sums) {
-                *p = Film::mean(*s, out.samples);
-            }
-        }
-        Some(out.stats.rays)
+    let mut film = Film::new(settings.width, settings.height);
+    let report = |t: TileSums, stats| {
+        on_tile(&TileOutput { tile: t.tile, sums: t.sums, samples: t.samples, stats });
     };
-    #[cfg(feature = "parallel")]
-    let rays: Option<Vec<u64>> = {
-        use rayon::prelude::*;
-        tiles.par_iter().map(work).collect()
-    };
-    #[cfg(not(feature = "parallel"))]
-    let rays: Option<Vec<u64>> = tiles.iter().map(work).collect();
-    let rays = rays?;
-    if cancel.load(Ordering::Relaxed) {
+    let all = 0..settings.samples;
+    let outcome =
+        render_pass(scene, integrator, settings, &mut film, all, Strata::Whole, cancel, &report);
+    if !outcome.complete || cancel.load(Ordering::Relaxed) {
         return None;
     }
-    let stats = RenderStats { rays: rays.iter().sum(), tiles: rays.len() };
-    let pixels = pixels.into_inner().unwrap_or_else(|e| e.into_inner());
-    Some((Image::from_pixels(settings.width, settings.height, pixels), stats))
+    Some((film.into_image(), outcome.stats))
 }
 
 /// A render taken apart at the primary hit ([`SampleLayers`]), one image per part: each the mean
@@ -425,5 +416,140 @@ mod tests {
         let three = pool(3).install(go).unwrap();
         assert_eq!(one.0, three.0);
         assert_eq!(one.1, three.1);
+    }
+
+    #[test]
+    fn a_render_in_passes_is_the_one_pass_render_to_the_bit() {
+        let scene = sphere_scene();
+        let whitted = Whitted { max_depth: 5 };
+        let s = settings(7);
+        let (one, stats) =
+            render(&scene, &whitted, &s, &AtomicBool::new(false), &|_| {}).expect("not cancelled");
+        let mut film = Film::new(W, H);
+        let mut rays = 0;
+        for pass in Passes::new(7).ranges() {
+            let out = render_pass(
+                &scene,
+                &whitted,
+                &s,
+                &mut film,
+                pass,
+                Strata::Whole,
+                &AtomicBool::new(false),
+                &|_, _| {},
+            );
+            assert!(out.complete);
+            rays += out.stats.rays;
+        }
+        assert_eq!(film.sample_range(), (7, 7));
+        let bits = |i: &Image| {
+            i.pixels.iter().flat_map(|p| p.to_array().map(f32::to_bits)).collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&film.image()), bits(&one));
+        assert_eq!(rays, stats.rays);
+        assert!(film.relative_error().is_some_and(|e| e > 0.0), "jittered samples differ");
+    }
+
+    #[test]
+    fn a_cancelled_pass_keeps_whole_tiles_and_resumes_where_it_stopped() {
+        let scene = sphere_scene();
+        let whitted = Whitted { max_depth: 5 };
+        let s = settings(2);
+        let mut film = Film::new(W, H);
+        let first = render_pass(
+            &scene,
+            &whitted,
+            &s,
+            &mut film,
+            0..1,
+            Strata::Whole,
+            &AtomicBool::new(false),
+            &|_, _| {},
+        );
+        assert!(first.complete);
+        let cancel = AtomicBool::new(false);
+        let seen = AtomicUsize::new(0);
+        // raised after the first tile is in: the others stop before their first row
+        let stop = |_: TileSums, _| {
+            seen.fetch_add(1, Ordering::Relaxed);
+            cancel.store(true, Ordering::Relaxed);
+        };
+        let rayon_one =
+            || render_pass(&scene, &whitted, &s, &mut film, 1..2, Strata::Whole, &cancel, &stop);
+        #[cfg(feature = "parallel")]
+        let part =
+            rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(rayon_one);
+        #[cfg(not(feature = "parallel"))]
+        let part = rayon_one();
+        assert!(!part.complete);
+        assert_eq!(seen.load(Ordering::Relaxed), part.stats.tiles);
+        assert!(part.stats.tiles < 6);
+        assert_eq!(film.sample_range(), (1, 2));
+        let rest = render_pass(
+            &scene,
+            &whitted,
+            &s,
+            &mut film,
+            1..2,
+            Strata::Whole,
+            &AtomicBool::new(false),
+            &|_, _| {},
+        );
+        assert!(rest.complete);
+        assert_eq!(rest.stats.tiles + part.stats.tiles, 6);
+        let (one, _) = render(&scene, &whitted, &s, &AtomicBool::new(false), &|_| {}).unwrap();
+        assert_eq!(film.image(), one);
+    }
+
+    #[test]
+    fn a_tile_rendered_onto_its_sums_matches_the_film_rgba() {
+        let scene = sphere_scene();
+        let whitted = Whitted { max_depth: 5 };
+        let s = settings(3);
+        let tile = Tile { x0: 8, y0: 0, x1: 16, y1: 8 };
+        let mut sums = TileSums::new(tile);
+        let no = AtomicBool::new(false);
+        render_onto(&scene, &whitted, &s, &mut sums, 0..1, Strata::Whole, &no).unwrap();
+        render_onto(&scene, &whitted, &s, &mut sums, 1..3, Strata::Whole, &no).unwrap();
+        assert_eq!(sums.samples, 3);
+        assert_eq!(sums.sums, render_tile(&scene, &whitted, &s, tile, 0..3).sums);
+        let mut film = Film::new(W, H);
+        assert!(film.store(&sums));
+        assert_eq!(film.rgba8_rect(&tile).unwrap(), sums.rgba8());
+    }
+
+    #[test]
+    fn per_pass_strata_spread_every_pass_over_the_whole_pixel() {
+        // one pixel, 8 samples in passes 0..1, 1..2, 2..4, 4..8: every pass of n samples has one
+        // in each of its n cells; the whole grid of 8 would put the first 4 in the top half
+        let scene = sphere_scene();
+        let s = settings(8);
+        let mut tops = [0, 0];
+        for (i, strata) in [Strata::Whole, Strata::PerPass].into_iter().enumerate() {
+            for pass in Passes::new(8).ranges() {
+                for k in pass.clone() {
+                    let cell = strata.cell(k, &pass, &s);
+                    let mut rng = Rng::new(s.seed, 0, k as u64);
+                    let off = pixel_offset(cell.0, cell.1, &mut rng);
+                    if k < 4 && off.y < 0.5 {
+                        tops[i] += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(tops[0], 4, "the whole grid's first 4 samples are its top half");
+        assert!(tops[1] < 4, "per pass, the first 4 samples reach the bottom half");
+        let whitted = Whitted { max_depth: 5 };
+        let tile = Tile { x0: 0, y0: 0, x1: W, y1: H };
+        let mut per_pass = TileSums::new(tile);
+        let no = AtomicBool::new(false);
+        for pass in Passes::new(8).ranges() {
+            render_onto(&scene, &whitted, &s, &mut per_pass, pass, Strata::PerPass, &no).unwrap();
+        }
+        let whole = render_tile(&scene, &whitted, &s, tile, 0..8);
+        assert_ne!(per_pass.sums, whole.sums, "other sample positions");
+        let mean = |v: &[Rgb]| v.iter().map(|p| p.g as f64).sum::<f64>() / v.len() as f64;
+        let (a, b) = (mean(&per_pass.sums), mean(&whole.sums));
+        assert!((a / b - 1.0).abs() < 0.05, "the same picture on average: {a} {b}");
     }
 }

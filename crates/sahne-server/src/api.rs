@@ -10,11 +10,15 @@ use axum::response::{IntoResponse, Response};
 use axum::Json;
 use serde_json::{json, Value};
 
-use sahne_core::render::{render, RenderStats};
+use sahne_core::film::{Film, TileSums};
+use sahne_core::render::{Passes, RenderStats};
 use sahne_core::scene::Scene;
+use tokio::sync::oneshot;
 
+use crate::engine::CancelGuard;
 use crate::error::{problem_json, ApiError};
 use crate::input::read_scene;
+use crate::job::{Prepare, Sink};
 use crate::prepare::{limit_problems, prepare, RenderQuery};
 use crate::AppState;
 
@@ -80,34 +84,72 @@ pub(crate) async fn render_handler(State(state): State<Arc<AppState>>, req: Requ
 async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, ApiError> {
     let q = query(&req)?;
     let kind = ImageKind::choose(q.format.as_deref(), req.headers())?;
-    let input = read_scene(req, state.limits.max_request_bytes).await?;
+    // the slot first: a body is only read into memory for a request that will be served
     let ticket = state.engine.admit()?;
+    let input = read_scene(req, &state.limits).await?;
     let limits = state.limits.clone();
-    let started = Instant::now();
-    let (bytes, stats) =
-        state
-            .engine
-            .run(ticket, move |cancel| {
-                let desc = match prepare(&input, &q, &limits) {
-                    Ok(d) => d,
-                    Err(e) => return Some(Err(e)),
-                };
-                let built = match sahne_scene::build(desc, &input.assets, &input.file) {
-                    Ok(b) => b,
-                    Err(e) => return Some(Err(ApiError::scene(&e))),
-                };
-                let (image, stats) =
-                    render(&built.scene, &built.integrator, &built.settings, cancel, &|_| {})?;
-                let encoded = match kind {
-                    ImageKind::Png => sahne_io::encode_png(&image),
-                    ImageKind::Exr => sahne_io::encode_exr(&image),
-                };
-                Some(encoded.map(|b| (b, stats)).map_err(|e| {
-                    ApiError::internal(&format!("encoding a rendered image failed: {e}"))
-                }))
-            })
-            .await??;
+    let (tx, rx) = oneshot::channel();
+    let guard = CancelGuard::new(state.engine.stats().clone());
+    let prepare: Prepare = Box::new(move || {
+        let desc = prepare(&input, &q, &limits)?;
+        sahne_scene::build(desc, &input.assets, &input.file).map_err(|e| ApiError::scene(&e))
+    });
+    let sink = ImageSink { kind, answer: Some(tx) };
+    state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
+    let (bytes, stats, started) = state.engine.answer(guard, rx).await?;
     Ok(image_response(kind, bytes, stats, started))
+}
+
+/// The answer of a render: the encoded image, its stats and when it began.
+type ImageAnswer = Result<(Vec<u8>, RenderStats, Instant), ApiError>;
+
+/// Where `/api/render`'s job puts its image: encoded when the last pass is in.
+struct ImageSink {
+    kind: ImageKind,
+    answer: Option<oneshot::Sender<ImageAnswer>>,
+}
+
+impl ImageSink {
+    fn listened(&self) -> bool {
+        self.answer.as_ref().is_some_and(|a| !a.is_closed())
+    }
+
+    fn send(&mut self, answer: ImageAnswer) {
+        if let Some(tx) = self.answer.take() {
+            // the request may be gone; then nobody wants the image
+            let _ = tx.send(answer);
+        }
+    }
+}
+
+impl Sink for ImageSink {
+    fn start(&mut self, _: &sahne_scene::Built, _: &Passes, _: usize) -> bool {
+        self.listened()
+    }
+
+    fn tile(&mut self, _: usize, _: &TileSums) -> bool {
+        self.listened()
+    }
+
+    fn ready(&mut self) -> bool {
+        true
+    }
+
+    fn done(&mut self, film: Film, stats: RenderStats, started: Instant) {
+        let image = film.into_image();
+        let encoded = match self.kind {
+            ImageKind::Png => sahne_io::encode_png(&image),
+            ImageKind::Exr => sahne_io::encode_exr(&image),
+        };
+        let answer = encoded
+            .map(|bytes| (bytes, stats, started))
+            .map_err(|e| ApiError::internal(&format!("encoding a rendered image failed: {e}")));
+        self.send(answer);
+    }
+
+    fn failed(&mut self, error: ApiError) {
+        self.send(Err(error));
+    }
 }
 
 fn image_response(
@@ -141,8 +183,8 @@ pub(crate) async fn check_handler(State(state): State<Arc<AppState>>, req: Reque
 
 async fn check(state: Arc<AppState>, req: Request) -> Result<Value, ApiError> {
     let q = query(&req)?;
-    let input = read_scene(req, state.limits.max_request_bytes).await?;
     let ticket = state.engine.admit()?;
+    let input = read_scene(req, &state.limits).await?;
     let limits = state.limits.clone();
     state
         .engine

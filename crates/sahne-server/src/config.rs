@@ -37,8 +37,16 @@ pub struct Limits {
     /// render is cancelled and the request answered 503.
     pub max_render_time: Duration,
     /// Renders and checks that may run at the same time; one more is refused at once with
-    /// 429, so nothing waits in a hidden queue.
+    /// 429, so nothing waits in a hidden queue. A request takes its slot before its body is
+    /// read, so at most this many bodies (each at most `max_request_bytes`) are in memory.
     pub max_concurrent_renders: usize,
+    /// Scenes that may be parsed and built at the same time (0: half the render threads, at
+    /// least 1). Parsing and building is where a hostile file spends its memory; renders and
+    /// checks past this number wait their turn (they keep their slot).
+    pub max_concurrent_builds: usize,
+    /// Longest a client may take to send its request body, once its headers are in (408 past
+    /// it): a client that sends slowly cannot hold a slot for long.
+    pub max_upload_time: Duration,
 }
 
 impl Default for Limits {
@@ -51,6 +59,8 @@ impl Default for Limits {
             max_depth: 16,
             max_render_time: Duration::from_secs(120),
             max_concurrent_renders: 4,
+            max_concurrent_builds: 0,
+            max_upload_time: Duration::from_secs(30),
         }
     }
 }
@@ -72,6 +82,15 @@ impl ServerConfig {
             self.threads
         } else {
             std::thread::available_parallelism().map_or(1, |n| n.get())
+        }
+    }
+
+    /// The number of concurrent builds: `limits.max_concurrent_builds`, or half the render
+    /// threads (at least 1) when it is 0.
+    pub fn concurrent_builds(&self) -> usize {
+        match self.limits.max_concurrent_builds {
+            0 => (self.render_threads() / 2).max(1),
+            n => n,
         }
     }
 }

@@ -1,6 +1,8 @@
-//! Where CPU work runs: a dedicated rayon pool, never the async runtime's threads. A request
+//! Where CPU work runs: dedicated render threads, never the async runtime's threads. A request
 //! first takes a slot ([`Engine::admit`]; none free answers 429 at once), then hands its work to
-//! the pool ([`Engine::run`]) and waits for it within the time limit. The work gets a cancel
+//! the threads ([`Engine::run`] for a check, [`Engine::render`] for a render) and waits for it
+//! within the time limit. The threads serve the jobs in turn, a unit at a time (see
+//! [`crate::schedule`]), so a big render shares them with small ones. The work gets a cancel
 //! flag, which is raised when the time runs out or when the request's future is dropped (the
 //! client went away): [`CancelGuard`] raises it in its `Drop`.
 
@@ -14,6 +16,8 @@ use serde::Serialize;
 use tokio::sync::{oneshot, OwnedSemaphorePermit, Semaphore};
 
 use crate::error::{panic_message, ApiError};
+use crate::job::{Prepare, RenderJob, Sink};
+use crate::schedule::{BuildPermits, OneShot, Scheduler};
 
 /// Counters of what the engine did since the server started, as `GET /api/stats` shows them.
 #[derive(Debug, Default)]
@@ -34,6 +38,8 @@ pub(crate) struct Stats {
     pub panicked: AtomicU64,
     /// Jobs running or waiting in the pool now.
     pub active: AtomicU64,
+    /// Streams cancelled because their client stopped reading.
+    pub stalled: AtomicU64,
 }
 
 /// A copy of [`Stats`] for JSON.
@@ -47,13 +53,16 @@ pub(crate) struct StatsSnapshot {
     abandoned: u64,
     panicked: u64,
     active: u64,
+    stalled: u64,
     slots: usize,
     threads: usize,
 }
 
-/// The render pool with its slots and counters.
+/// The render threads with their scheduler, slots and counters.
 pub(crate) struct Engine {
     pool: rayon::ThreadPool,
+    scheduler: Arc<Scheduler>,
+    builds: Arc<BuildPermits>,
     slots: Arc<Semaphore>,
     slot_count: usize,
     max_time: Duration,
@@ -67,15 +76,31 @@ pub(crate) struct Ticket {
 }
 
 impl Engine {
-    /// A pool of `threads` render threads and `slots` concurrent jobs, each allowed `max_time`.
-    pub(crate) fn new(threads: usize, slots: usize, max_time: Duration) -> anyhow::Result<Self> {
+    /// `threads` render threads, `slots` concurrent jobs, each allowed `max_time`, and at most
+    /// `builds` scenes parsed and built at once.
+    pub(crate) fn new(
+        threads: usize,
+        slots: usize,
+        builds: usize,
+        max_time: Duration,
+    ) -> anyhow::Result<Self> {
+        let threads = threads.max(1);
+        // a rayon pool, so that a build's own parallel steps stay on these threads (they run
+        // on the thread of the build, as the others are busy with their own units)
         let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.max(1))
+            .num_threads(threads)
             .thread_name(|i| format!("sahne-render-{i}"))
             .build()?;
+        let scheduler = Arc::new(Scheduler::default());
+        for _ in 0..threads {
+            let s = scheduler.clone();
+            pool.spawn(move || s.work());
+        }
         let slot_count = slots.max(1);
         Ok(Engine {
             pool,
+            scheduler,
+            builds: BuildPermits::new(builds),
             slots: Arc::new(Semaphore::new(slot_count)),
             slot_count,
             max_time,
@@ -126,6 +151,7 @@ impl Engine {
             abandoned: get(&s.abandoned),
             panicked: get(&s.panicked),
             active: get(&s.active),
+            stalled: get(&s.stalled),
             slots: self.slot_count,
             threads: self.pool.current_num_threads(),
         }
@@ -144,20 +170,49 @@ impl Engine {
         let stats = self.stats.clone();
         stats.started.fetch_add(1, Ordering::Relaxed);
         stats.active.fetch_add(1, Ordering::Relaxed);
-        self.pool.spawn(move || {
-            let _slot = ticket;
-            let result = std::panic::catch_unwind(AssertUnwindSafe(|| work(&cancel)));
-            let counter = match &result {
-                Ok(Some(_)) => &stats.finished,
-                Ok(None) => &stats.cancelled,
-                Err(_) => &stats.panicked,
-            };
-            counter.fetch_add(1, Ordering::Relaxed);
-            stats.active.fetch_sub(1, Ordering::Relaxed);
-            // the request may be gone; then nobody wants the result
-            let _ = tx.send(result.map_err(|p| panic_message(&*p)));
-        });
+        self.scheduler.submit(OneShot::new(
+            Box::new(move || {
+                let _slot = ticket;
+                let result = std::panic::catch_unwind(AssertUnwindSafe(|| work(&cancel)));
+                let counter = match &result {
+                    Ok(Some(_)) => &stats.finished,
+                    Ok(None) => &stats.cancelled,
+                    Err(_) => &stats.panicked,
+                };
+                counter.fetch_add(1, Ordering::Relaxed);
+                stats.active.fetch_sub(1, Ordering::Relaxed);
+                // the request may be gone; then nobody wants the result
+                let _ = tx.send(result.map_err(|p| panic_message(&*p)));
+            }),
+            Some(self.builds.clone()),
+        ));
         rx
+    }
+
+    /// Starts a render on the threads without waiting for it: `prepare` builds the scene (at
+    /// most the engine's number of builds at once), then the passes go into `sink`.
+    pub(crate) fn render(
+        &self,
+        ticket: Ticket,
+        cancel: Arc<AtomicBool>,
+        prepare: Prepare,
+        sink: Box<dyn Sink>,
+    ) {
+        let job = RenderJob::new(
+            ticket,
+            cancel,
+            prepare,
+            sink,
+            self.stats.clone(),
+            self.builds.clone(),
+            Arc::downgrade(&self.scheduler),
+        );
+        self.scheduler.submit(job);
+    }
+
+    /// Wakes the render threads: a job may have work ready (a stream's client read its queue).
+    pub(crate) fn notify(&self) {
+        self.scheduler.notify();
     }
 
     /// Runs `work` on the pool and waits for it within the time limit. Dropping the returned
@@ -182,6 +237,30 @@ impl Engine {
             Ok(Ok(Err(panic))) => {
                 guard.disarm();
                 Err(ApiError::internal(&format!("a render job panicked: {panic}")))
+            }
+            Ok(Err(_)) => {
+                guard.disarm();
+                Err(ApiError::internal("a render job ended without an answer"))
+            }
+            Err(_) => {
+                guard.timed_out();
+                Err(self.timeout_error())
+            }
+        }
+    }
+
+    /// Waits, within the time limit, for the answer a job sends through `rx`; past the limit
+    /// the job is cancelled and the answer is 503. Dropping the returned future (the client
+    /// went away) cancels the job through `guard`.
+    pub(crate) async fn answer<T>(
+        &self,
+        mut guard: CancelGuard,
+        rx: oneshot::Receiver<Result<T, ApiError>>,
+    ) -> Result<T, ApiError> {
+        match tokio::time::timeout(self.max_time, rx).await {
+            Ok(Ok(answer)) => {
+                guard.disarm();
+                answer
             }
             Ok(Err(_)) => {
                 guard.disarm();
@@ -238,6 +317,13 @@ impl CancelGuard {
     pub(crate) fn timed_out(&mut self) {
         self.flag.store(true, Ordering::Relaxed);
         self.armed = false;
+    }
+}
+
+impl Drop for Engine {
+    fn drop(&mut self) {
+        // the threads leave their loops once their unit ends; the pool then winds down
+        self.scheduler.stop();
     }
 }
 

@@ -8,6 +8,7 @@ use axum::http::{header, HeaderMap, StatusCode};
 use sahne_io::{AssetResolver, IoError, MemoryResolver};
 use sahne_scene::Format;
 
+use crate::config::Limits;
 use crate::error::ApiError;
 
 /// A scene as sent, not yet parsed.
@@ -95,8 +96,25 @@ fn media_type(value: &str) -> String {
 const ACCEPTED: &str = "application/toml (or text/x-toml), application/json, or \
                         multipart/form-data with a part `scene`";
 
+/// Reads the scene and its files from `req`, within the size and time limits.
+pub(crate) async fn read_scene(req: Request, limits: &Limits) -> Result<SceneInput, ApiError> {
+    let time = limits.max_upload_time;
+    match tokio::time::timeout(time, read_body(req, limits.max_request_bytes)).await {
+        Ok(read) => read,
+        Err(_) => Err(ApiError::new(
+            StatusCode::REQUEST_TIMEOUT,
+            "slow_upload",
+            format!(
+                "the request body took longer than this server's limit of {:.1} s to arrive",
+                time.as_secs_f64()
+            ),
+        )
+        .with("limit_seconds", time.as_secs_f64())),
+    }
+}
+
 /// Reads the scene and its files from `req`, within `max_bytes`.
-pub(crate) async fn read_scene(req: Request, max_bytes: usize) -> Result<SceneInput, ApiError> {
+async fn read_body(req: Request, max_bytes: usize) -> Result<SceneInput, ApiError> {
     check_length(req.headers(), max_bytes)?;
     let Some(ct) = req.headers().get(header::CONTENT_TYPE) else {
         return Err(unsupported(format!("the request has no Content-Type; send {ACCEPTED}")));

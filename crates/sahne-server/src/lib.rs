@@ -27,7 +27,10 @@ mod config;
 mod engine;
 mod error;
 mod input;
+mod job;
 mod prepare;
+mod schedule;
+mod stall;
 mod stream;
 mod web;
 
@@ -64,9 +67,13 @@ const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 /// cannot be started.
 pub fn router(config: &ServerConfig) -> anyhow::Result<Router> {
     let limits = config.limits.clone();
-    let engine =
-        Engine::new(config.render_threads(), limits.max_concurrent_renders, limits.max_render_time)
-            .context("cannot start the render threads")?;
+    let engine = Engine::new(
+        config.render_threads(),
+        limits.max_concurrent_renders,
+        config.concurrent_builds(),
+        limits.max_render_time,
+    )
+    .context("cannot start the render threads")?;
     let state = Arc::new(AppState { engine, limits });
     let body_limit = state.limits.max_request_bytes;
     Ok(Router::new()
@@ -102,7 +109,7 @@ fn cors() -> CorsLayer {
 
 /// A server bound to its address, not yet answering.
 pub struct Server {
-    listener: tokio::net::TcpListener,
+    listener: stall::StallListener,
     router: Router,
     addr: SocketAddr,
 }
@@ -114,7 +121,7 @@ pub async fn bind(config: &ServerConfig) -> anyhow::Result<Server> {
         .await
         .with_context(|| format!("cannot listen on {}", config.addr))?;
     let addr = listener.local_addr().context("cannot read the address listened on")?;
-    Ok(Server { listener, router, addr })
+    Ok(Server { listener: stall::StallListener::new(listener), router, addr })
 }
 
 impl Server {
@@ -211,6 +218,8 @@ async fn stats_handler(State(state): State<Arc<AppState>>) -> Json<serde_json::V
             "max_depth": l.max_depth,
             "max_render_seconds": l.max_render_time.as_secs_f64(),
             "max_concurrent_renders": l.max_concurrent_renders,
+            "max_concurrent_builds": l.max_concurrent_builds,
+            "max_upload_seconds": l.max_upload_time.as_secs_f64(),
         },
         "web_files": web::web_file_count(),
     }))

@@ -1,6 +1,7 @@
 //! End-to-end tests of the render server: a real server on 127.0.0.1 (port 0), real HTTP.
 
 mod errors;
+mod fair;
 mod load;
 mod render;
 mod stream;

@@ -2,15 +2,9 @@
 
 use crate::util::*;
 
-#[tokio::test]
-async fn the_stream_sends_start_tiles_of_each_pass_and_done() {
-    let s = start().await;
-    let res = s.post_toml("/api/render/stream", &sphere_scene(40, 20, 4)).await;
-    assert_eq!(res.status(), StatusCode::OK);
-    assert!(res.headers()["content-type"].to_str().unwrap().starts_with("text/event-stream"));
-    let text = res.text().await.unwrap();
-    let events: Vec<(String, Value)> = text
-        .split("\n\n")
+/// The events of a stream's text: (name, data).
+fn events_of(text: &str) -> Vec<(String, Value)> {
+    text.split("\n\n")
         .filter_map(|block| {
             let mut name = None;
             let mut data = None;
@@ -23,15 +17,24 @@ async fn the_stream_sends_start_tiles_of_each_pass_and_done() {
             }
             Some((name?, data?))
         })
-        .collect();
+        .collect()
+}
+
+#[tokio::test]
+async fn the_stream_sends_start_tiles_of_each_pass_and_done() {
+    let s = start().await;
+    let res = s.post_toml("/api/render/stream", &sphere_scene(40, 20, 4)).await;
+    assert_eq!(res.status(), StatusCode::OK);
+    assert!(res.headers()["content-type"].to_str().unwrap().starts_with("text/event-stream"));
+    let events = events_of(&res.text().await.unwrap());
     let (first, start) = &events[0];
     assert_eq!(first, "start");
     assert_eq!(start["width"], 40);
-    assert_eq!(start["passes"], serde_json::json!([1, 4]));
+    assert_eq!(start["passes"], serde_json::json!([1, 2, 4]));
     let tiles = start["tiles"].as_u64().unwrap() as usize;
     let tile_events: Vec<&Value> =
         events.iter().filter(|(n, _)| n == "tile").map(|(_, v)| v).collect();
-    assert_eq!(tile_events.len(), tiles * 2);
+    assert_eq!(tile_events.len(), tiles * 3);
     let mut covered = 0;
     for t in &tile_events {
         let area = (t["x1"].as_u64().unwrap() - t["x0"].as_u64().unwrap())
@@ -85,4 +88,36 @@ async fn a_stream_past_the_time_limit_ends_with_an_error_event() {
     assert_eq!(data["error"]["code"], "timeout");
     let st = s.wait_for(Duration::from_secs(20), |st| st["active"] == 0).await;
     assert_eq!((st["timed_out"].as_u64(), st["cancelled"].as_u64()), (Some(1), Some(1)), "{st}");
+}
+
+#[tokio::test]
+async fn the_last_streamed_frame_is_the_render_image_byte_for_byte() {
+    use base64::Engine as _;
+    let s = start().await;
+    // jittered samples over 5 passes (1, 2, 4, 5... see the core's schedule), an odd size
+    let scene = slow_scene(45, 29, 9);
+    let res = s.post_toml("/api/render/stream", &scene).await;
+    assert_eq!(res.status(), StatusCode::OK);
+    let events = events_of(&res.text().await.unwrap());
+    assert_eq!(events[0].1["passes"], serde_json::json!([1, 2, 4, 8, 9]));
+    let mut frame = vec![0u8; 45 * 29 * 3];
+    let mut last_pass = vec![0u8; 45 * 29];
+    for (_, t) in events.iter().filter(|(n, _)| n == "tile") {
+        let (x0, y0) = (t["x0"].as_u64().unwrap() as usize, t["y0"].as_u64().unwrap() as usize);
+        let x1 = t["x1"].as_u64().unwrap() as usize;
+        let rgba =
+            base64::engine::general_purpose::STANDARD.decode(t["rgba"].as_str().unwrap()).unwrap();
+        for (i, px) in rgba.chunks_exact(4).enumerate() {
+            let (x, y) = (x0 + i % (x1 - x0), y0 + i / (x1 - x0));
+            frame[(y * 45 + x) * 3..][..3].copy_from_slice(&px[..3]);
+            last_pass[y * 45 + x] = t["pass"].as_u64().unwrap() as u8;
+        }
+    }
+    assert!(last_pass.iter().all(|&p| p == 4), "every pixel's last tile is of the last pass");
+    let res = s.post_toml("/api/render", &scene).await;
+    assert_eq!(res.status(), StatusCode::OK);
+    let png = image::load_from_memory(&res.bytes().await.unwrap()).unwrap().to_rgb8();
+    assert_eq!(png.dimensions(), (45, 29));
+    assert_eq!(png.as_raw(), &frame, "the stream's last frame is the /api/render image");
+    assert!(frame.iter().any(|&b| b > 0), "not a black picture");
 }

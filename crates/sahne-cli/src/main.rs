@@ -2,6 +2,7 @@
 //! arguments), 1 anything else.
 
 mod check;
+mod converge;
 mod input;
 mod layers;
 mod model;

@@ -1,4 +1,5 @@
-//! Progress while rendering: a bar with ETA on a terminal, plain lines otherwise.
+//! Progress while rendering: a bar with ETA on a terminal, plain lines otherwise. It counts
+//! units of work: tiles, or tile-samples for a render in passes.
 
 use std::io::IsTerminal;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -7,7 +8,7 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-/// Reports finished tiles.
+/// Reports finished units of work.
 pub struct Progress {
     bar: Option<ProgressBar>,
     plain: bool,
@@ -18,7 +19,7 @@ pub struct Progress {
 }
 
 impl Progress {
-    /// Progress over `total` tiles; `quiet` shows nothing.
+    /// Progress over `total` units; `quiet` shows nothing.
     pub fn new(total: usize, quiet: bool) -> Self {
         let tty = std::io::stderr().is_terminal();
         let bar = (!quiet && tty).then(|| {
@@ -41,21 +42,22 @@ impl Progress {
         }
     }
 
-    /// One more tile is done.
+    /// One more unit (a tile) is done.
     pub fn tick(&self) {
-        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        self.tick_by(1);
+    }
+
+    /// `n` more units are done (a tile's pass of `n` samples).
+    pub fn tick_by(&self, n: usize) {
+        let done = self.done.fetch_add(n, Ordering::Relaxed) + n;
         if let Some(b) = &self.bar {
-            b.inc(1);
+            b.inc(n as u64);
         } else if self.plain {
             let percent = done * 100 / self.total.max(1);
             let mut last = self.last_percent.lock().unwrap_or_else(|e| e.into_inner());
             if percent / 10 > *last / 10 || done == self.total {
                 *last = percent;
-                eprintln!(
-                    "rendering: {percent:>3}% ({done}/{} tiles, {:.1} s)",
-                    self.total,
-                    self.start.elapsed().as_secs_f64()
-                );
+                eprintln!("rendering: {percent:>3}% ({:.1} s)", self.start.elapsed().as_secs_f64());
             }
         }
     }

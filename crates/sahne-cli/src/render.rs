@@ -1,18 +1,15 @@
 //! `sahne render`.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use anyhow::{anyhow, Context};
 use clap::Args;
-use sahne_core::film::Tile;
-use sahne_core::render::render;
 use sahne_io::ImageFormat;
 
+use crate::converge::{render_converging, Stop};
 use crate::input::{load_timed, with_threads, LoadTimes, Overrides};
 use crate::model::{load_model, ModelArgs};
-use crate::progress::Progress;
 use crate::{bad_input, Failure};
 
 /// Arguments of `sahne render`.
@@ -38,6 +35,33 @@ pub struct RenderArgs {
     /// background, ray-tree depth) into DIR, as .exr and .png.
     #[arg(long, value_name = "DIR")]
     pub layers: Option<PathBuf>,
+    /// Stop after the pass where the estimated relative error of the image falls under TARGET
+    /// (0.02 is 2 %); the samples (--samples or the scene's) are then the most a pixel gets.
+    /// Decided between whole passes from the image itself, so the same flags give the same
+    /// image. Each pass is then a stratified set of its own, so the image is not the one of
+    /// the same samples without --noise or --time.
+    #[arg(long, value_name = "TARGET", value_parser = parse_noise)]
+    pub noise: Option<f64>,
+    /// Stop rendering after SECONDS (the scene's loading not counted): the image is then that
+    /// of the samples completed, which differs from run to run (whole tiles of the last pass
+    /// keep their samples; the summary says how many a pixel got). The samples (--samples or
+    /// the scene's) are the most a pixel gets.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
+    pub time: Option<f64>,
+}
+
+fn parse_noise(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v > 0.0 && v.is_finite() => Ok(v),
+        _ => Err(format!("`{s}` is not a relative error above 0, such as 0.02")),
+    }
+}
+
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v > 0.0 && v <= 1e9 => Ok(v),
+        _ => Err(format!("`{s}` is not a number of seconds above 0")),
+    }
 }
 
 /// Renders and writes the image.
@@ -62,32 +86,35 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (built, times) =
         if is_model { model_built(&args)? } else { load_timed(&args.scene, &args.overrides)? };
     let s = built.settings;
-    let tiles = Tile::grid(s.width, s.height, s.tile_size).len();
-    let progress = Progress::new(tiles, args.quiet);
-    let cancel = AtomicBool::new(false);
+    let stop = Stop { noise: args.noise, time: args.time.map(Duration::from_secs_f64) };
     let render_start = Instant::now();
-    let result = with_threads(args.threads.map(|t| t as usize), || {
-        render(&built.scene, &built.integrator, &s, &cancel, &|_| progress.tick())
+    let (film, stats, stopped) = with_threads(args.threads.map(|t| t as usize), || {
+        render_converging(&built, &stop, args.quiet)
     })?;
-    progress.finish();
-    let (image, stats) = result.ok_or_else(|| anyhow!("the render was cancelled"))?;
     let render_s = render_start.elapsed().as_secs_f64();
+    let (fewest, most) = film.sample_range();
+    let error = film.relative_error();
+    let image = film.into_image();
     let bytes = format.encode(&image).context("encoding the image")?;
     write_atomically(&out, &bytes)?;
     crate::layers::write(args.layers.as_deref(), &built, args.threads, args.quiet)?;
     if !args.quiet {
         let mrays = stats.rays as f64 / 1e6;
+        let spp = if fewest == most { format!("{most}") } else { format!("{fewest}-{most}") };
+        let error = match error {
+            Some(e) => format!("estimated error {:.2}%", e * 100.0),
+            None => "estimated error unknown (1 sample)".to_string(),
+        };
         eprintln!(
-            "rendered {}x{}, {} spp in {:.2} s (parse {:.2} s, build {:.2} s, total {:.2} s), {:.2} Mrays traced, {:.2} Mrays/s -> {}",
+            "rendered {}x{}, {spp} spp in {render_s:.2} s (parse {:.2} s, build {:.2} s, total {:.2} s), {:.2} Mrays traced, {:.2} Mrays/s, {error}{} -> {}",
             s.width,
             s.height,
-            s.samples,
-            render_s,
             times.parse,
             times.build,
             start.elapsed().as_secs_f64(),
             mrays,
             mrays / render_s.max(1e-9),
+            stopped.describe(s.samples),
             out.display()
         );
     }

@@ -20,8 +20,10 @@ pub enum Strata {
     #[default]
     Whole,
     /// Each pass a jittered grid of its own samples (sample `k` of pass `s0..s1` in cell
-    /// `k - s0` of `s1 - s0`): the image is evenly sampled after every pass, for renders that may
-    /// stop at any pass (a noise target, a time limit). Not the `Whole` image.
+    /// `k - s0` of `s1 - s0`; a pass of one sample in cell `k % 2` of 2, so that the passes 0..1
+    /// and 1..2 make one grid of 2): the image is evenly sampled after every pass from the
+    /// second on, for renders that may stop at any pass (a noise target, a time limit). Not the
+    /// `Whole` image.
     PerPass,
 }
 
@@ -36,6 +38,9 @@ impl Strata {
     ) -> (u32, u32) {
         match self {
             Strata::Whole => (k, settings.samples),
+            // a grid of one cell is the pixel's centre: a pass of one sample takes a cell of
+            // two instead, so that the first two passes together make one jittered grid
+            Strata::PerPass if samples.len() == 1 => (k % 2, 2),
             Strata::PerPass => (k - samples.start, samples.end - samples.start),
         }
     }

@@ -12,7 +12,7 @@ mod estimate;
 mod image;
 mod tile;
 
-pub use estimate::{luminance, RELATIVE_ERROR_EPSILON};
+pub use estimate::{luminance, relative_variance, RELATIVE_ERROR_EPSILON};
 pub use image::Image;
 pub use tile::Tile;
 

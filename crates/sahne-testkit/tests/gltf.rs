@@ -2,6 +2,7 @@
 //! material variants, and as `mesh` objects of scene files. The models come from
 //! `shared/gltf/` beside the repository; without it these tests print a notice and pass.
 
+use sahne_scene::desc::IntegratorDesc;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -21,7 +22,14 @@ fn studio_render(dir: &Path, model: &str, adjust: impl FnOnce(&mut StudioOptions
     let name = path.file_name().unwrap().to_string_lossy().into_owned();
     let assets = DirResolver::new(folder);
     let m = import_gltf(&std::fs::read(&path).unwrap(), &name, &assets).unwrap();
-    let mut o = StudioOptions { width: 96, height: Some(96), samples: 1, ..Default::default() };
+    let mut o = StudioOptions {
+        width: 96,
+        height: Some(96),
+        samples: 1,
+        // the golden images are of the paper's look (the path tracer's studio has its own tests)
+        integrator: IntegratorDesc::Whitted,
+        ..Default::default()
+    };
     adjust(&mut o);
     let s = studio(&m, &name, &o).unwrap();
     let mut models = Models::new();
@@ -182,7 +190,13 @@ fn the_quick_bvh_of_a_first_preview_gives_the_same_picture() {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let assets = DirResolver::new(path.parent().unwrap());
         let m = import_gltf(&std::fs::read(&path).unwrap(), &name, &assets).unwrap();
-        let o = StudioOptions { width: 64, height: Some(48), samples: 1, ..Default::default() };
+        let o = StudioOptions {
+            width: 64,
+            height: Some(48),
+            samples: 1,
+            integrator: IntegratorDesc::Whitted,
+            ..Default::default()
+        };
         let desc = studio(&m, &name, &o).unwrap().desc;
         let models = Models::from([(name.clone(), Arc::new(m))]);
         let binned = build_with(desc.clone(), &assets, &name, &models).unwrap();

@@ -113,9 +113,9 @@ mod tests {
     fn aces_is_three_js_curve_at_known_points() {
         let d = Display { exposure: 0.0, tone_map: ToneMap::Aces };
         assert_eq!(d.apply(Rgb::BLACK).r, 0.0f32.max(d.apply(Rgb::BLACK).r));
-        // grey 0.18 maps to about 0.27 under three.js's ACES fit (1/0.6 included)
+        // grey 0.18 becomes 0.3 after the 1/0.6, which the fit takes to 0.0973 / 0.4565
         let g = d.apply(Rgb::splat(0.18));
-        assert!((g.r - 0.267).abs() < 0.01 && (g.r - g.b).abs() < 0.01, "{g:?}");
+        assert!((g.r - 0.2131).abs() < 2e-3 && (g.r - g.b).abs() < 1e-3, "{g:?}");
         // bright values approach 1 but stay within [0, 1]
         let w = d.apply(Rgb::splat(100.0));
         assert!(w.r > 0.97 && w.r <= 1.0, "{w:?}");

@@ -3,7 +3,8 @@ use std::io::Cursor;
 use sahne_core::film::Image;
 use sahne_core::math::Rgb;
 
-use crate::IoError;
+use crate::limits::over;
+use crate::{IoError, Limits};
 
 /// Output image formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -78,16 +79,26 @@ pub fn encode_exr(img: &Image) -> Result<Vec<u8>, IoError> {
         let p = img.pixels[y * w + x];
         (p.r, p.g, p.b)
     });
-    let image = exr::prelude::Image::from_channels((w, h), channels);
+    // the default encoding (RLE in 64 x 64 tiles) with an increasing line order: the blocks are
+    // still compressed in parallel, but then written in their order, not in the order they finish
+    // (an unspecified order made the same image different files from one run to the next)
+    let encoding = Encoding { line_order: LineOrder::Increasing, ..Encoding::FAST_LOSSLESS };
+    let image = exr::prelude::Image::from_encoded_channels((w, h), encoding, channels);
     let mut cursor = Cursor::new(Vec::new());
     image.write().to_buffered(&mut cursor).map_err(|e| IoError::Image(e.to_string()))?;
     Ok(cursor.into_inner())
 }
 
 /// Decodes a PNG or JPEG texture to linear RGB: 8-bit texels are taken as sRGB-encoded, 16-bit
-/// PNG texels too.
+/// PNG texels too. Within [`Limits::DEFAULT`].
 pub fn decode_texture(bytes: &[u8]) -> Result<Image, IoError> {
-    Ok(srgb_image(&decode_any(bytes)?))
+    decode_texture_with_limits(bytes, &Limits::DEFAULT)
+}
+
+/// As [`decode_texture`], refusing an image of more than `limits.max_image_pixels` pixels
+/// before it is decoded (from the size its header gives).
+pub fn decode_texture_with_limits(bytes: &[u8], limits: &Limits) -> Result<Image, IoError> {
+    Ok(srgb_image(&decode_any(bytes, limits)?))
 }
 
 /// A texture decoded for a material: its colours (sRGB-decoded to linear) and, for textures that
@@ -120,9 +131,18 @@ impl DecodedTexture {
 }
 
 /// Decodes a PNG or JPEG texture as [`decode_texture`] does, with the raw channel statistics of
-/// [`DecodedTexture`].
+/// [`DecodedTexture`]. Within [`Limits::DEFAULT`].
 pub fn decode_texture_with_stats(bytes: &[u8]) -> Result<DecodedTexture, IoError> {
-    let decoded = decode_any(bytes)?;
+    decode_texture_with_stats_and_limits(bytes, &Limits::DEFAULT)
+}
+
+/// As [`decode_texture_with_stats`], refusing an image of more than `limits.max_image_pixels`
+/// pixels before it is decoded.
+pub fn decode_texture_with_stats_and_limits(
+    bytes: &[u8],
+    limits: &Limits,
+) -> Result<DecodedTexture, IoError> {
+    let decoded = decode_any(bytes, limits)?;
     if let image::DynamicImage::ImageRgb8(_) | image::DynamicImage::ImageRgba8(_) = decoded {
         let has_alpha = decoded.color().has_alpha();
         let (w, h) = (decoded.width(), decoded.height());
@@ -181,14 +201,42 @@ pub fn texture_from_rgba8(width: u32, height: u32, rgba: &[u8], has_alpha: bool)
     }
 }
 
-fn decode_any(bytes: &[u8]) -> Result<image::DynamicImage, IoError> {
-    let reader = image::ImageReader::new(Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| IoError::Image(e.to_string()))?;
-    match reader.format() {
-        Some(image::ImageFormat::Png) | Some(image::ImageFormat::Jpeg) => {}
-        _ => return Err(IoError::Image("not a PNG or JPEG file".into())),
+/// The width and height a PNG or JPEG file's header gives, read without decoding its pixels.
+pub fn image_dimensions(bytes: &[u8]) -> Result<(u32, u32), IoError> {
+    let format = texture_format(bytes)?;
+    image::ImageReader::with_format(Cursor::new(bytes), format)
+        .into_dimensions()
+        .map_err(|e| IoError::Image(e.to_string()))
+}
+
+fn texture_format(bytes: &[u8]) -> Result<image::ImageFormat, IoError> {
+    match image::guess_format(bytes) {
+        Ok(f @ (image::ImageFormat::Png | image::ImageFormat::Jpeg)) => Ok(f),
+        _ => Err(IoError::Image("not a PNG or JPEG file".into())),
     }
+}
+
+fn decode_any(bytes: &[u8], limits: &Limits) -> Result<image::DynamicImage, IoError> {
+    let format = texture_format(bytes)?;
+    // the size from the header first: a small file may claim a huge image (a decompression
+    // bomb), which must be refused before a buffer for it is allocated
+    let (w, h) = image_dimensions(bytes)?;
+    let pixels = w as u64 * h as u64;
+    if pixels > limits.max_image_pixels {
+        return Err(IoError::Image(over(
+            &format!("the image's size ({w} x {h}) in pixels"),
+            pixels,
+            limits.max_image_pixels,
+            "max_image_pixels",
+        )));
+    }
+    let mut reader = image::ImageReader::with_format(Cursor::new(bytes), format);
+    // and the decoder held to that size, with room for 16-bit RGBA and its own buffers
+    let mut bounds = image::Limits::default();
+    bounds.max_image_width = Some(w);
+    bounds.max_image_height = Some(h);
+    bounds.max_alloc = Some(pixels.saturating_mul(8).saturating_add(64 << 20));
+    reader.limits(bounds);
     reader.decode().map_err(|e| IoError::Image(e.to_string()))
 }
 
@@ -253,7 +301,7 @@ mod tests {
             .write_to(&mut Cursor::new(&mut png), image::ImageFormat::Png)
             .unwrap();
         let t = texture_from_rgba8(16, 16, &rgba, true);
-        let dynamic = decode_any(&png).unwrap();
+        let dynamic = decode_any(&png, &Limits::DEFAULT).unwrap();
         assert_eq!(t.image.pixels, srgb_image(&dynamic).pixels);
         let f = dynamic.to_rgba32f();
         for c in 0..4 {

@@ -15,15 +15,18 @@
 mod error;
 pub mod gltf;
 mod image_codec;
+mod limits;
 mod obj;
 mod resolver;
 
 pub use error::IoError;
 pub use image_codec::{
-    decode_texture, decode_texture_with_stats, encode_exr, encode_png, texture_from_rgba8,
-    DecodedTexture, ImageFormat,
+    decode_texture, decode_texture_with_limits, decode_texture_with_stats,
+    decode_texture_with_stats_and_limits, encode_exr, encode_png, image_dimensions,
+    texture_from_rgba8, DecodedTexture, ImageFormat,
 };
-pub use obj::{parse_obj, MeshData};
+pub use limits::Limits;
+pub use obj::{parse_obj, parse_obj_with_limits, MeshData};
 #[cfg(feature = "fs")]
-pub use resolver::{read_file, DirResolver};
+pub use resolver::{read_file, read_file_with_limits, DirResolver};
 pub use resolver::{AssetResolver, MemoryResolver};

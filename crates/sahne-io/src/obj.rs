@@ -5,7 +5,8 @@
 
 use sahne_core::math::{Vec2, Vec3};
 
-use crate::IoError;
+use crate::limits::over;
+use crate::{IoError, Limits};
 
 /// A triangle mesh read from a file, in object space. `normals`, `uvs` and `colors` are either
 /// empty or as long as `positions`; all share `indices`.
@@ -32,9 +33,21 @@ const NONE: u32 = u32::MAX;
 /// triangulated as fans), with its normals (`vn`) and texture coordinates (`vt`) where every face
 /// corner has them. Statements that make no surface (`o`, `g`, `s`, `usemtl`, `mtllib`, `l`,
 /// `p`, ...) are skipped: the scene gives the material. Errors name the line.
+/// Within [`Limits::DEFAULT`].
 pub fn parse_obj(bytes: &[u8]) -> Result<MeshData, IoError> {
+    parse_obj_with_limits(bytes, &Limits::DEFAULT)
+}
+
+/// As [`parse_obj`], refusing a file of more than `limits.max_triangles` triangles (counted
+/// after the faces are read, before the mesh is joined).
+pub fn parse_obj_with_limits(bytes: &[u8], limits: &Limits) -> Result<MeshData, IoError> {
     let chunks = split_lines(bytes, sahne_core::par::threads() * 4);
     let parts = sahne_core::par::map(&chunks, |&(a, b)| read_chunk(&bytes[a..b], a == 0));
+    let triangles: u64 = parts.iter().flatten().map(|c| c.p.len() as u64 / 3).sum();
+    if triangles > limits.max_triangles {
+        let m = over("the number of triangles", triangles, limits.max_triangles, "max_triangles");
+        return Err(IoError::Mesh(m));
+    }
     join(parts).map_err(|(line, message)| {
         IoError::Mesh(match line {
             Some(l) => format!("line {l}: {message}"),

@@ -1,6 +1,8 @@
 use std::collections::HashMap;
 
 use crate::IoError;
+#[cfg(feature = "fs")]
+use crate::Limits;
 
 /// Hands over the files a scene refers to (meshes, textures) as bytes, by the path written in
 /// the scene (relative to the scene's folder, `/`-separated).
@@ -55,13 +57,19 @@ impl AssetResolver for MemoryResolver {
 #[derive(Clone, Debug)]
 pub struct DirResolver {
     root: std::path::PathBuf,
+    limits: Limits,
 }
 
 #[cfg(feature = "fs")]
 impl DirResolver {
-    /// Assets from the folder `root`.
+    /// Assets from the folder `root`, each at most [`Limits::DEFAULT`]'s `max_file_bytes`.
     pub fn new(root: impl Into<std::path::PathBuf>) -> Self {
-        DirResolver { root: root.into() }
+        Self::with_limits(root, Limits::DEFAULT)
+    }
+
+    /// Assets from the folder `root`, each at most `limits.max_file_bytes`.
+    pub fn with_limits(root: impl Into<std::path::PathBuf>, limits: Limits) -> Self {
+        DirResolver { root: root.into(), limits }
     }
 }
 
@@ -97,31 +105,71 @@ impl AssetResolver for DirResolver {
         if !real.starts_with(&root) {
             return Err(IoError::OutsideRoot { path: path.to_string() });
         }
-        read_file(&real).map_err(not_found)
+        read_file_with_limits(&real, &self.limits).map_err(not_found)
     }
 }
 
 /// The whole file at `path`, as [`std::fs::read`] gives it; a large file is read in parts on
 /// all threads, so that the fresh pages of the buffer are faulted in (zeroed, mapped) by
 /// several cores at once rather than by one.
+/// At most [`Limits::DEFAULT`]'s `max_file_bytes`.
 #[cfg(feature = "fs")]
 pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
-    #[cfg(not(unix))]
-    return std::fs::read(path);
+    read_file_with_limits(path, &Limits::DEFAULT)
+}
+
+/// As [`read_file`], refusing a file of more than `limits.max_file_bytes` bytes before reading
+/// it (an error of kind [`std::io::ErrorKind::FileTooLarge`]).
+#[cfg(feature = "fs")]
+pub fn read_file_with_limits(path: &std::path::Path, limits: &Limits) -> std::io::Result<Vec<u8>> {
+    let file = std::fs::File::open(path)?;
+    let len = file.metadata()?.len();
+    if len > limits.max_file_bytes {
+        let m = crate::limits::over(
+            "the file's size in bytes",
+            len,
+            limits.max_file_bytes,
+            "max_file_bytes",
+        );
+        return Err(std::io::Error::new(std::io::ErrorKind::FileTooLarge, m));
+    }
     #[cfg(unix)]
-    read_in_parts(path)
+    return read_in_parts(file, len, limits.max_file_bytes);
+    #[cfg(not(unix))]
+    {
+        let mut bytes = Vec::new();
+        // a file that grows while it is read stops at the limit, one byte over it to tell
+        let mut capped = std::io::Read::take(file, limits.max_file_bytes.saturating_add(1));
+        std::io::Read::read_to_end(&mut capped, &mut bytes)?;
+        too_large(bytes, limits.max_file_bytes)
+    }
+}
+
+/// `bytes`, unless they are more than `max`, which a file that grew while it was read can be.
+#[cfg(feature = "fs")]
+fn too_large(bytes: Vec<u8>, max: u64) -> std::io::Result<Vec<u8>> {
+    if bytes.len() as u64 > max {
+        let m = crate::limits::over(
+            "the file's size in bytes",
+            bytes.len() as u64,
+            max,
+            "max_file_bytes",
+        );
+        return Err(std::io::Error::new(std::io::ErrorKind::FileTooLarge, m));
+    }
+    Ok(bytes)
 }
 
 #[cfg(all(feature = "fs", unix))]
-fn read_in_parts(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
+fn read_in_parts(file: std::fs::File, len: u64, max: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
     use std::os::unix::fs::FileExt;
     const PART: usize = 8 << 20;
-    let file = std::fs::File::open(path)?;
-    let len = file.metadata()?.len();
     if len < 2 * PART as u64 || sahne_core::par::threads() < 2 {
         let mut bytes = Vec::new();
-        std::io::Read::read_to_end(&mut &file, &mut bytes)?;
-        return Ok(bytes);
+        // a file that grows while it is read stops at the limit, one byte over it to tell
+        file.take(max.saturating_add(1)).read_to_end(&mut bytes)?;
+        return too_large(bytes, max);
     }
     let mut bytes = vec![0u8; usize::try_from(len).map_err(std::io::Error::other)?];
     let failed = std::sync::Mutex::new(None);

@@ -5,14 +5,16 @@
 use gltf::accessor::{DataType, Dimensions};
 use gltf::Accessor;
 
-use crate::{AssetResolver, IoError};
+use crate::{AssetResolver, IoError, Limits};
 
-/// Where a glTF file is and how to reach its neighbours.
+/// Where a glTF file is, how to reach its neighbours, and the limits its import keeps to.
 pub(crate) struct Source<'a> {
     /// The file's path as the resolver knows it (for messages and relative URIs).
     pub file: &'a str,
     /// Hands over files beside it.
     pub assets: &'a dyn AssetResolver,
+    /// The bounds on what the file may make the importer allocate.
+    pub limits: &'a Limits,
 }
 
 impl Source<'_> {

@@ -9,7 +9,7 @@ use sahne_core::texture::{UvMap, Wrap};
 
 use super::data::{view_bytes, Source};
 use super::model::{AlphaMode, PbrMaterial, TextureRef};
-use crate::{decode_texture_with_stats, DecodedTexture, IoError};
+use crate::{decode_texture_with_stats_and_limits, DecodedTexture, IoError};
 
 fn wrap(w: WrappingMode) -> Wrap {
     match w {
@@ -138,7 +138,7 @@ pub(crate) fn decode_images(
             gltf::image::Source::Uri { uri, .. } => src.load_uri(uri, &what)?,
         };
         let name = img.name().map_or(String::new(), |n| format!(" `{n}`"));
-        let decoded = decode_texture_with_stats(&bytes)
+        let decoded = decode_texture_with_stats_and_limits(&bytes, src.limits)
             .map_err(|e| src.error(format!("{what}{name}: {e}")))?;
         out.push(Some(Arc::new(decoded)));
     }

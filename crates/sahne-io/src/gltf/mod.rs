@@ -7,6 +7,7 @@
 //! count. Errors name the file and the part of it (`meshes[0].primitives[1].indices: ...`).
 
 mod data;
+mod expand;
 mod materials;
 mod model;
 mod nodes;
@@ -20,7 +21,7 @@ pub use whitted::{coverage, whitted_material};
 
 use std::collections::HashMap;
 
-use crate::{AssetResolver, DecodedTexture, IoError};
+use crate::{AssetResolver, DecodedTexture, IoError, Limits};
 
 /// The glTF extensions Sahne reads. A file that requires any other is refused; one that only
 /// uses another gets a warning.
@@ -42,9 +43,21 @@ pub fn is_gltf_path(path: &str) -> bool {
 }
 
 /// Reads the glTF file `bytes`, which the resolver knows as `file` (its `.bin` and image files
-/// are looked up beside it through `assets`).
+/// are looked up beside it through `assets`), within [`Limits::DEFAULT`].
 pub fn import_gltf(bytes: &[u8], file: &str, assets: &dyn AssetResolver) -> Result<Model, IoError> {
     import_gltf_with(bytes, file, assets, HashMap::new(), OtherImages::Decode)
+}
+
+/// As [`import_gltf`], within `limits`: the node instances, triangles and accessor elements the
+/// scene expands to are counted before anything is read, and each image's size is checked
+/// before it is decoded.
+pub fn import_gltf_limited(
+    bytes: &[u8],
+    file: &str,
+    assets: &dyn AssetResolver,
+    limits: &Limits,
+) -> Result<Model, IoError> {
+    import_gltf_with_limits(bytes, file, assets, HashMap::new(), OtherImages::Decode, limits)
 }
 
 /// What an import does with the images its materials use that it is not given decoded.
@@ -65,23 +78,56 @@ pub fn import_gltf_with(
     decoded: HashMap<usize, DecodedTexture>,
     other: OtherImages,
 ) -> Result<Model, IoError> {
-    let src = data::Source { file, assets };
+    import_gltf_with_limits(bytes, file, assets, decoded, other, &Limits::DEFAULT)
+}
+
+/// As [`import_gltf_with`], within `limits` (see [`import_gltf_limited`]).
+pub fn import_gltf_with_limits(
+    bytes: &[u8],
+    file: &str,
+    assets: &dyn AssetResolver,
+    decoded: HashMap<usize, DecodedTexture>,
+    other: OtherImages,
+    limits: &Limits,
+) -> Result<Model, IoError> {
+    let src = data::Source { file, assets, limits };
+    check_glb_header(bytes, &src)?;
     let gltf = gltf::Gltf::from_slice_without_validation(bytes)
         .map_err(|e| src.error(format!("not a valid glTF file: {e}")))?;
     let doc = &gltf.document;
     let mut model = Model::default();
     check_extensions(doc, &src, &mut model.warnings)?;
     validate(doc, &src)?;
+    let roots = nodes::roots(doc);
+    expand::check(doc, &roots, &src)?;
     let buffers = data::load_buffers(doc, gltf.blob.as_deref(), &src)?;
     model.materials = doc.materials().map(|m| materials::read_material(&m)).collect();
     model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded, other)?;
     model.variants =
         doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());
-    nodes::walk(doc, &buffers, &src, &mut model)?;
+    nodes::walk(roots, &buffers, &src, &mut model)?;
     if model.parts.iter().all(|p| p.mesh.indices.is_empty()) {
         model.warnings.push("the scene holds no triangles".into());
     }
     Ok(model)
+}
+
+/// The GLB header's length checked before the crate reads it: the crate subtracts the header's
+/// 12 bytes from it unchecked (an overflow for a shorter length).
+fn check_glb_header(bytes: &[u8], src: &data::Source) -> Result<(), IoError> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok(());
+    }
+    let Some(length) = bytes.get(8..12) else {
+        return Err(src.error("a GLB file shorter than its 12-byte header (a truncated .glb?)"));
+    };
+    let length = u32::from_le_bytes([length[0], length[1], length[2], length[3]]);
+    if length < 12 {
+        return Err(src.error(format!(
+            "the GLB header gives a length of {length} bytes, less than the header itself (a damaged .glb?)"
+        )));
+    }
+    Ok(())
 }
 
 fn check_extensions(
@@ -127,6 +173,19 @@ fn validate(doc: &gltf::Document, src: &data::Source) -> Result<(), IoError> {
                     ));
                 }
             }
+        }
+    }
+    // the crate's `Image::source` unwraps the `mimeType` of an image in a buffer view, and the
+    // `uri` of any other; its validation requires neither
+    for (i, image) in root.images.iter().enumerate() {
+        match (&image.buffer_view, &image.uri, &image.mime_type) {
+            (Some(_), _, None) => problems.push(format!(
+                "images[{i}]: an image in a bufferView must give its mimeType (image/png or image/jpeg)"
+            )),
+            (None, None, _) => {
+                problems.push(format!("images[{i}]: has neither a uri nor a bufferView"))
+            }
+            _ => {}
         }
     }
     if !problems.is_empty() {

@@ -10,18 +10,14 @@ use super::model::{LightKind, Model, ModelCamera, ModelLight, Part, Projection};
 use crate::{IoError, MeshData};
 
 /// How deep a node hierarchy may go: deeper is taken as a cycle.
-const MAX_DEPTH: usize = 256;
+pub(crate) const MAX_DEPTH: usize = 256;
 
 type Mat4 = glam::Mat4;
 
-/// Walks the default scene (or scene 0; or, in a file without scenes, every root node).
-pub(crate) fn walk(
-    doc: &gltf::Document,
-    buffers: &[Vec<u8>],
-    src: &Source,
-    model: &mut Model,
-) -> Result<(), IoError> {
-    let roots: Vec<gltf::Node> = match doc.default_scene().or_else(|| doc.scenes().next()) {
+/// The root nodes of the default scene (or scene 0; or, in a file without scenes, every node
+/// that is no other's child).
+pub(crate) fn roots(doc: &gltf::Document) -> Vec<gltf::Node<'_>> {
+    match doc.default_scene().or_else(|| doc.scenes().next()) {
         Some(scene) => scene.nodes().collect(),
         None => {
             let mut child = vec![false; doc.nodes().len()];
@@ -32,7 +28,16 @@ pub(crate) fn walk(
             }
             doc.nodes().filter(|n| !child[n.index()]).collect()
         }
-    };
+    }
+}
+
+/// Walks the `roots` (see [`roots`]), whose expansion [`super::expand::check`] has bounded.
+pub(crate) fn walk(
+    roots: Vec<gltf::Node>,
+    buffers: &[Vec<u8>],
+    src: &Source,
+    model: &mut Model,
+) -> Result<(), IoError> {
     let mut w = Walker { buffers, src, model, path: Vec::new() };
     for n in roots {
         w.node(&n, Mat4::IDENTITY)?;

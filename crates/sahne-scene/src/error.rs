@@ -3,7 +3,9 @@
 
 use std::fmt;
 
-/// Validation reports at most this many problems (sorted by position).
+/// Validation reports at most this many problems (sorted by position); the rest are counted in
+/// [`SceneError::more`]. At most `sahne_io::Limits::max_problems` are collected to choose them
+/// from, in the order they are found.
 pub const MAX_PROBLEMS: usize = 20;
 
 /// One segment of a key path.

@@ -40,7 +40,7 @@ pub use build::{build, build_quick_with, build_with, Built, Models, TILE_SIZE};
 pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
 pub use locate::line_col;
-pub use parse::{parse, Format};
+pub use parse::{parse, parse_with_limits, Format};
 pub use validate::{FORMAT_VERSION, MAX_IMAGE_SIDE};
 
 /// Parses, validates and builds a scene document in one step.

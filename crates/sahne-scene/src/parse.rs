@@ -3,12 +3,13 @@
 
 use std::collections::BTreeSet;
 
+use sahne_io::Limits;
 use serde::de::DeserializeOwned;
 use serde_json::Value;
 
 use crate::desc::{CameraDesc, LightDesc, MaterialDesc, ObjectDesc, RenderDesc, SceneDesc};
 use crate::error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
-use crate::locate::{line_col, locate};
+use crate::locate::{line_col, LineIndex, Locator};
 use crate::validate::{nearest, newer_version, validate, Problems, FORMAT_VERSION};
 
 /// The two syntaxes of the format.
@@ -36,8 +37,21 @@ impl Format {
 
 const TOP_KEYS: [&str; 6] = ["version", "render", "camera", "materials", "objects", "lights"];
 
-/// Parses and validates a scene document. `file` names it in messages.
+/// Parses and validates a scene document. `file` names it in messages. Within
+/// [`Limits::DEFAULT`] (at most its `max_problems` problems are collected).
 pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneError> {
+    parse_with_limits(text, format, file, &Limits::DEFAULT)
+}
+
+/// As [`parse`], collecting at most `limits.max_problems` problems in full (the rest are only
+/// counted, in [`SceneError::more`]).
+pub fn parse_with_limits(
+    text: &str,
+    format: Format,
+    file: &str,
+    limits: &Limits,
+) -> Result<SceneDesc, SceneError> {
+    let cap = limits.max_problems.max(MAX_PROBLEMS);
     let fast = match format {
         Format::Json => fast_json(text),
         Format::Toml => fast_toml(text),
@@ -49,10 +63,10 @@ pub fn parse(text: &str, format: Format, file: &str) -> Result<SceneDesc, SceneE
             if problems.0.is_empty() {
                 Ok(desc)
             } else {
-                Err(located(text, format, file, problems))
+                Err(located(text, format, file, problems, 0))
             }
         }
-        None => Err(diagnose(text, format, file)),
+        None => Err(diagnose(text, format, file, cap)),
     }
 }
 
@@ -78,34 +92,79 @@ fn fast_toml(text: &str) -> Option<SceneDesc> {
     toml::from_str(text).ok()
 }
 
-/// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns.
+/// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns;
+/// `dropped` problems were found beyond those given, and count among the `more`.
+///
+/// Each step is linear or n log n in the problems and the text: the document is indexed once
+/// ([`Locator`]), the problems are sorted by their offsets, and only those shown get a line and
+/// a column ([`LineIndex`]).
 #[inline(never)]
-fn located(text: &str, format: Format, file: &str, problems: Problems) -> SceneError {
-    let mut list: Vec<(Option<usize>, Problem)> = problems
-        .0
+fn located(
+    text: &str,
+    format: Format,
+    file: &str,
+    problems: Problems,
+    dropped: usize,
+) -> SceneError {
+    let mut locator = Locator::new(text, format);
+    let mut list = by_position(&mut locator, problems.0);
+    list.dedup_by(|a, b| a.1 == b.1 && a.2 == b.2);
+    let more = list.len().saturating_sub(MAX_PROBLEMS) + dropped;
+    let lines = LineIndex::new(text);
+    let shown = list.into_iter().take(MAX_PROBLEMS).map(|(offset, path, message)| {
+        let (line, column) = offset.map(|o| lines.line_col(o)).unzip();
+        Problem { path: path.to_string(), message, line, column }
+    });
+    SceneError { file: file.to_string(), problems: shown.collect(), more }
+}
+
+/// The problems with their offsets in the text, sorted by them (stably: problems at one place
+/// keep the order they were found in); those that cannot be located go last.
+fn by_position(
+    locator: &mut Locator,
+    problems: Vec<(KeyPath, String)>,
+) -> Vec<(Option<usize>, KeyPath, String)> {
+    let mut list: Vec<_> = problems
         .into_iter()
-        .map(|(path, message)| {
-            let offset = locate(text, format, &path.0);
-            let (line, column) = match offset.map(|o| line_col(text, o)) {
-                Some((l, c)) => (Some(l), Some(c)),
-                None => (None, None),
-            };
-            (offset, Problem { path: path.to_string(), message, line, column })
-        })
+        .map(|(path, message)| (locator.locate(&path.0), path, message))
         .collect();
-    list.sort_by_key(|(o, _)| o.unwrap_or(usize::MAX));
-    list.dedup_by(|a, b| a.1 == b.1);
-    let more = list.len().saturating_sub(MAX_PROBLEMS);
-    SceneError {
-        file: file.to_string(),
-        problems: list.into_iter().take(MAX_PROBLEMS).map(|(_, p)| p).collect(),
-        more,
+    list.sort_by_key(|(o, _, _)| o.unwrap_or(usize::MAX));
+    list
+}
+
+/// The problems the slow path collects, kept to at most twice `cap`: whenever that many are
+/// held, the `cap` that come first in the text are kept and the rest only counted (so a file
+/// with a problem in each of a million entries is reported in bounded memory, each problem
+/// costing a logarithmic share of a sort).
+struct Kept<'t> {
+    text: &'t str,
+    format: Format,
+    cap: usize,
+    dropped: usize,
+    locator: Option<Locator<'t>>,
+}
+
+impl<'t> Kept<'t> {
+    fn new(text: &'t str, format: Format, cap: usize) -> Self {
+        Kept { text, format, cap, dropped: 0, locator: None }
+    }
+
+    fn trim(&mut self, problems: &mut Problems) {
+        if problems.0.len() < 2 * self.cap {
+            return;
+        }
+        let (text, format) = (self.text, self.format);
+        let locator = self.locator.get_or_insert_with(|| Locator::new(text, format));
+        let mut list = by_position(locator, std::mem::take(&mut problems.0));
+        self.dropped += list.len() - self.cap;
+        list.truncate(self.cap);
+        problems.0 = list.into_iter().map(|(_, path, message)| (path, message)).collect();
     }
 }
 
 /// The slow path: the document as a generic value, then each part deserialized on its own.
 #[inline(never)]
-fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
+fn diagnose(text: &str, format: Format, file: &str, cap: usize) -> SceneError {
     let root: Value = match format {
         Format::Json => match serde_json::from_str(text) {
             Ok(v) => v,
@@ -120,16 +179,18 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
         },
     };
     let mut problems = Problems::default();
+    let mut kept = Kept::new(text, format, cap);
     let root_path = KeyPath::root();
     let Some(obj) = root.as_object() else {
         problems.0.push((
             root_path,
             "a scene must be a table of keys (version, render, objects, ...)".into(),
         ));
-        return located(text, format, file, problems);
+        return located(text, format, file, problems, 0);
     };
     for key in obj.keys().filter(|k| !TOP_KEYS.contains(&k.as_str())) {
         problems.0.push((root_path.key(key), unknown_key_message(key, &TOP_KEYS)));
+        kept.trim(&mut problems);
     }
     let version = match obj.get("version") {
         None => {
@@ -148,7 +209,7 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
                     root_path.key("version"),
                     newer_version(n.min(u32::MAX as u64) as u32),
                 )]);
-                return located(text, format, file, p);
+                return located(text, format, file, p, 0);
             }
             Some(n) => n as u32,
             None => {
@@ -179,6 +240,7 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
             {
                 desc.materials.insert(name.clone(), m);
             }
+            kept.trim(&mut problems);
         }
     }
     for (key, is_objects) in [("objects", true), ("lights", false)] {
@@ -194,10 +256,11 @@ fn diagnose(text: &str, format: Format, file: &str) -> SceneError {
                     desc.lights.push(d)
                 });
             }
+            kept.trim(&mut problems);
         }
     }
     problems.0.extend(validate(&desc, &known).0);
-    located(text, format, file, problems)
+    located(text, format, file, problems, kept.dropped)
 }
 
 /// Deserializes an entry tagged by `type`. serde reads such entries through a buffer that loses

@@ -137,8 +137,13 @@ fn render(p: &mut Problems, r: &RenderDesc) {
     if r.max_depth == 0 {
         p.add(path.key("max_depth"), "must be at least 1 (the primary ray has depth 1)");
     }
-    if let BackgroundDesc::Color(c) = &r.background {
-        p.color(&path, "background", c);
+    match &r.background {
+        BackgroundDesc::Color(c) => p.color(&path, "background", c),
+        // refused rather than rendered without the alpha channel it asks for
+        BackgroundDesc::Transparent => p.add(
+            path.key("background"),
+            "\"transparent\" needs an alpha channel in the output, which this version of Sahne does not write yet; give a colour",
+        ),
     }
     p.color(&path, "ambient", &r.ambient);
     if p.finite(&path, "exposure", r.exposure) && r.exposure.abs() > 64.0 {

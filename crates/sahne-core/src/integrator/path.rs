@@ -141,7 +141,7 @@ impl PathTracer {
                 }
             }
             let Some(bs) = sp.bsdf.sample(wo, rng.next_f32(), rng.next_vec2()) else { break };
-            if !(bs.pdf > 0.0) || bs.f.is_black() {
+            if bs.pdf.is_nan() || bs.pdf <= 0.0 || bs.f.is_black() {
                 break;
             }
             beta = beta * (bs.f / bs.pdf);
@@ -152,7 +152,7 @@ impl PathTracer {
             depth += 1;
             if depth >= RR_DEPTH {
                 let q = (beta.max_channel() * eta_scale).min(0.95);
-                if !(rng.next_f32() < q) {
+                if q.is_nan() || rng.next_f32() >= q {
                     break;
                 }
                 beta = beta / q;
@@ -234,7 +234,7 @@ fn direct(
             (s.wi, s.radiance, s.pdf, false, None)
         }
     };
-    if !(pdf > 0.0) || li.is_black() {
+    if pdf.is_nan() || pdf <= 0.0 || li.is_black() {
         return Rgb::BLACK;
     }
     let f = bsdf.eval(wo, wi);

@@ -514,7 +514,7 @@ fn build_inner(
         (rgb(&r.background.color()), rgb(&r.ambient), r.max_depth);
     let integrator = match r.integrator {
         IntegratorDesc::Whitted => IntegratorKind::Whitted(Whitted { max_depth }),
-        IntegratorDesc::Path => IntegratorKind::Path(PathTracer { max_depth }),
+        IntegratorDesc::Path => IntegratorKind::Path(PathTracer::new(max_depth)),
     };
     let display = Display {
         exposure: r.exposure as f32,

@@ -5,7 +5,7 @@ mod path;
 mod whitted;
 
 pub use layers::SampleLayers;
-pub use path::{power_heuristic, PathTracer};
+pub use path::{power_heuristic, EnvSampling, PathTracer, Strategy};
 pub use whitted::{Whitted, WhittedOptions, WhittedWith};
 
 use crate::geometry::Ray;
@@ -56,7 +56,7 @@ impl IntegratorKind {
     pub fn with_max_depth(self, max_depth: u32) -> Self {
         match self {
             IntegratorKind::Whitted(_) => IntegratorKind::Whitted(Whitted { max_depth }),
-            IntegratorKind::Path(_) => IntegratorKind::Path(PathTracer { max_depth }),
+            IntegratorKind::Path(p) => IntegratorKind::Path(PathTracer { max_depth, ..p }),
         }
     }
 

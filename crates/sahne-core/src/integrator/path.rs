@@ -14,6 +14,7 @@ use glam::{Vec2, Vec3};
 use super::{Integrator, RayStats};
 use crate::bsdf::Bsdf;
 use crate::geometry::{spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
+use crate::light::environment::Environment;
 use crate::light::{emits_towards, Emitter};
 use crate::math::Rgb;
 use crate::sampler::Rng;
@@ -25,6 +26,45 @@ use crate::shape::Shape;
 pub struct PathTracer {
     /// The depth limit; the camera ray has depth 1.
     pub max_depth: u32,
+    /// How direct light is found: both strategies weighed by MIS (the default), or one alone
+    /// (for tests that the strategies agree).
+    pub strategy: Strategy,
+    /// How light sampling draws directions towards an image environment.
+    pub env_sampling: EnvSampling,
+}
+
+/// The estimators of direct light the path tracer combines. Each alone is unbiased for every
+/// emitter it can find (a delta light is always found by light sampling, an emitter that light
+/// sampling cannot draw always by the BSDF), so all three converge to the same image.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Strategy {
+    /// Light sampling and BSDF sampling weighed by the power heuristic (Veach 1997, 9.2.4).
+    #[default]
+    Mis,
+    /// Light sampling only: light met by a BSDF-sampled ray counts only where light sampling
+    /// could not have drawn it (after a delta lobe, or an emitter of light pdf 0).
+    LightOnly,
+    /// BSDF sampling only: light sampling is kept for delta lights alone (no BSDF ray meets
+    /// them), and everything else is found by the BSDF's rays.
+    BsdfOnly,
+}
+
+/// How light sampling draws a direction towards the environment.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum EnvSampling {
+    /// In proportion to luminance times solid angle ([`crate::light::environment::Environment::sample`]).
+    #[default]
+    Importance,
+    /// Uniformly over the sphere (pdf `1 / (4 pi)`), for tests of the importance sampling.
+    Uniform,
+}
+
+impl PathTracer {
+    /// The path tracer with depth limit `max_depth` and the default strategies (MIS,
+    /// environment importance sampling).
+    pub fn new(max_depth: u32) -> PathTracer {
+        PathTracer { max_depth, strategy: Strategy::Mis, env_sampling: EnvSampling::Importance }
+    }
 }
 
 /// Russian roulette starts on rays of this depth (Mitsuba 3's default `rr_depth`).
@@ -86,7 +126,7 @@ impl PathTracer {
             let hit = scene.intersect(&ray, f32::INFINITY);
             let t_hit = hit.map_or(f32::INFINITY, |h| h.t);
             if let Some((i, lh)) = scene.light_hit(&ray, t_hit) {
-                let w = weight(bounce, emitters.pmf_light(i) * lh.pdf);
+                let w = self.weight(bounce, emitters.pmf_light(i) * lh.pdf);
                 l += beta * lh.le * w;
                 break;
             }
@@ -128,7 +168,7 @@ impl PathTracer {
                             0.0
                         }
                     };
-                    l += beta * sp.emission * weight(bounce, pdf);
+                    l += beta * sp.emission * self.weight(bounce, pdf);
                 }
             }
             if sp.unlit || depth > self.max_depth {
@@ -137,7 +177,7 @@ impl PathTracer {
             if sp.bsdf.has_non_delta() {
                 if let Some((e, pmf)) = emitters.sample(rng.next_f32()) {
                     let u = rng.next_vec2();
-                    l += beta * direct(scene, e, pmf, &si, &sp.bsdf, wo, u, stats);
+                    l += beta * self.direct(scene, e, pmf, &si, &sp.bsdf, wo, u, stats);
                 }
             }
             let Some(bs) = sp.bsdf.sample(wo, rng.next_f32(), rng.next_vec2()) else { break };
@@ -171,91 +211,144 @@ impl PathTracer {
         match scene.environment() {
             Some(env) if depth > 1 || scene.environment_visible() => {
                 let dir = ray.dir.normalize();
-                let pdf = scene.emitters().pmf_environment() * env.pdf(dir);
-                env.radiance(dir) * weight(bounce, pdf)
+                let pdf = scene.emitters().pmf_environment() * self.env_pdf(env, dir);
+                env.radiance(dir) * self.weight(bounce, pdf)
             }
             _ => scene.background(),
         }
     }
-}
 
-/// The MIS weight of light met by a BSDF-sampled ray, against light sampling with solid-angle
-/// pdf `light_pdf` (0: light sampling could not have found it).
-#[inline]
-fn weight(bounce: Bounce, light_pdf: f32) -> f32 {
-    if bounce.specular {
-        1.0
-    } else {
-        power_heuristic(bounce.pdf, light_pdf)
-    }
-}
-
-/// The light that emitter `e` (chosen with probability `pmf`) sends to `si` and on towards
-/// `wo`, through the BSDF, by light sampling weighted against BSDF sampling.
-#[allow(clippy::too_many_arguments)]
-fn direct(
-    scene: &Scene,
-    e: Emitter,
-    pmf: f32,
-    si: &SurfaceInteraction,
-    bsdf: &Bsdf,
-    wo: Vec3,
-    u: Vec2,
-    stats: &mut RayStats,
-) -> Rgb {
-    // (direction, radiance or irradiance, solid-angle pdf, delta, shadow ray and its length)
-    let (wi, li, pdf, delta, target) = match e {
-        Emitter::Light(i) => {
-            let Some(s) = scene.lights()[i as usize].sample_li(si.p, u) else { return Rgb::BLACK };
-            (s.wi, s.li, s.pdf, s.delta, s.point)
+    /// The solid-angle density with which light sampling draws `dir` towards `env`.
+    #[inline]
+    fn env_pdf(&self, env: &Environment, dir: Vec3) -> f32 {
+        match self.env_sampling {
+            EnvSampling::Importance => env.pdf(dir),
+            EnvSampling::Uniform => UNIFORM_SPHERE_PDF,
         }
-        Emitter::Surface(prim) => {
-            let shape = &scene.primitive(prim).shape;
-            let (Some(ss), Some(area)) = (shape.sample_area(u), shape.area()) else {
-                return Rgb::BLACK;
-            };
-            let d = ss.p - si.p;
-            let dist = d.length();
-            let Some(wi) = d.try_normalize() else { return Rgb::BLACK };
-            let cos = ss.n.dot(-wi);
-            let material = scene.material_of(prim);
-            let probe = Ray::new(si.p, wi);
-            let lsi = scene.interaction(&probe, &Hit { t: dist, prim, uv: ss.hit_uv }, true);
-            let (le, two_sided) = material.emission_at(&lsi);
-            if le.is_black() || !emits_towards(ss.n, -wi, two_sided) || cos == 0.0 {
-                return Rgb::BLACK;
+    }
+
+    /// The weight of light met by a BSDF-sampled ray, against light sampling with solid-angle
+    /// pdf `light_pdf` (0: light sampling could not have found it).
+    #[inline]
+    fn weight(&self, bounce: Bounce, light_pdf: f32) -> f32 {
+        if bounce.specular {
+            return 1.0;
+        }
+        match self.strategy {
+            Strategy::Mis => power_heuristic(bounce.pdf, light_pdf),
+            // light sampling found it, unless it could not have
+            Strategy::LightOnly => {
+                if light_pdf > 0.0 {
+                    0.0
+                } else {
+                    1.0
+                }
             }
-            let pdf = dist * dist / (area * cos.abs());
-            (wi, le, pdf, false, Some(ss.p))
+            Strategy::BsdfOnly => 1.0,
         }
-        Emitter::Environment => {
-            let Some(env) = scene.environment() else { return Rgb::BLACK };
-            let Some(s) = env.sample(u) else { return Rgb::BLACK };
-            (s.wi, s.radiance, s.pdf, false, None)
+    }
+
+    /// The light that emitter `e` (chosen with probability `pmf`) sends to `si` and on towards
+    /// `wo`, through the BSDF, by light sampling weighted against BSDF sampling.
+    #[allow(clippy::too_many_arguments)]
+    fn direct(
+        &self,
+        scene: &Scene,
+        e: Emitter,
+        pmf: f32,
+        si: &SurfaceInteraction,
+        bsdf: &Bsdf,
+        wo: Vec3,
+        u: Vec2,
+        stats: &mut RayStats,
+    ) -> Rgb {
+        // BSDF sampling alone keeps light sampling only for what no BSDF ray can meet
+        let bsdf_only = self.strategy == Strategy::BsdfOnly;
+        if bsdf_only && !matches!(e, Emitter::Light(i) if scene.lights()[i as usize].is_delta()) {
+            return Rgb::BLACK;
         }
-    };
-    if pdf.is_nan() || pdf <= 0.0 || li.is_black() {
-        return Rgb::BLACK;
+        // (direction, radiance or irradiance, solid-angle pdf, delta, shadow ray and its length)
+        let (wi, li, pdf, delta, target) = match e {
+            Emitter::Light(i) => {
+                let Some(s) = scene.lights()[i as usize].sample_li(si.p, u) else {
+                    return Rgb::BLACK;
+                };
+                (s.wi, s.li, s.pdf, s.delta, s.point)
+            }
+            Emitter::Surface(prim) => {
+                let shape = &scene.primitive(prim).shape;
+                let (Some(ss), Some(area)) = (shape.sample_area(u), shape.area()) else {
+                    return Rgb::BLACK;
+                };
+                let d = ss.p - si.p;
+                let dist = d.length();
+                let Some(wi) = d.try_normalize() else { return Rgb::BLACK };
+                let cos = ss.n.dot(-wi);
+                let material = scene.material_of(prim);
+                let probe = Ray::new(si.p, wi);
+                let lsi = scene.interaction(&probe, &Hit { t: dist, prim, uv: ss.hit_uv }, true);
+                let (le, two_sided) = material.emission_at(&lsi);
+                if le.is_black() || !emits_towards(ss.n, -wi, two_sided) || cos == 0.0 {
+                    return Rgb::BLACK;
+                }
+                let pdf = dist * dist / (area * cos.abs());
+                (wi, le, pdf, false, Some(ss.p))
+            }
+            Emitter::Environment => {
+                let Some(env) = scene.environment() else { return Rgb::BLACK };
+                match self.env_sampling {
+                    EnvSampling::Importance => {
+                        let Some(s) = env.sample(u) else { return Rgb::BLACK };
+                        (s.wi, s.radiance, s.pdf, false, None)
+                    }
+                    EnvSampling::Uniform => {
+                        let wi = uniform_sphere(u);
+                        (wi, env.radiance(wi), UNIFORM_SPHERE_PDF, false, None)
+                    }
+                }
+            }
+        };
+        if pdf.is_nan() || pdf <= 0.0 || li.is_black() {
+            return Rgb::BLACK;
+        }
+        let f = bsdf.eval(wo, wi);
+        if f.f.is_black() {
+            return Rgb::BLACK;
+        }
+        stats.rays += 1;
+        let (ray, t_max) = match target {
+            Some(q) => spawn_ray_to(si.p, si.ng, q),
+            None => (spawn_ray(si.p, si.ng, wi), f32::INFINITY),
+        };
+        let visible = scene.visibility(&ray, t_max);
+        if visible == 0.0 {
+            return Rgb::BLACK;
+        }
+        if delta {
+            f.f * li * (visible / pmf)
+        } else {
+            let light_pdf = pmf * pdf;
+            let w = match self.strategy {
+                Strategy::Mis => power_heuristic(light_pdf, f.pdf),
+                Strategy::LightOnly | Strategy::BsdfOnly => 1.0,
+            };
+            f.f * li * (visible * w / light_pdf)
+        }
     }
-    let f = bsdf.eval(wo, wi);
-    if f.f.is_black() {
-        return Rgb::BLACK;
-    }
-    stats.rays += 1;
-    let (ray, t_max) = match target {
-        Some(q) => spawn_ray_to(si.p, si.ng, q),
-        None => (spawn_ray(si.p, si.ng, wi), f32::INFINITY),
-    };
-    let visible = scene.visibility(&ray, t_max);
-    if visible == 0.0 {
-        return Rgb::BLACK;
-    }
-    if delta {
-        f.f * li * (visible / pmf)
-    } else {
-        let light_pdf = pmf * pdf;
-        f.f * li * (visible * power_heuristic(light_pdf, f.pdf) / light_pdf)
-    }
+}
+
+/// The density of a direction drawn uniformly over the unit sphere, per steradian.
+const UNIFORM_SPHERE_PDF: f32 = 1.0 / (4.0 * std::f32::consts::PI);
+
+/// A direction drawn uniformly over the unit sphere from `u` in [0, 1)^2: `y` uniform in
+/// [-1, 1] (Archimedes' hat-box theorem), the azimuth uniform (Pharr, Jakob and Humphreys,
+/// "Physically Based Rendering", 4th ed., section A.5.2).
+#[inline]
+fn uniform_sphere(u: Vec2) -> Vec3 {
+    let y = 1.0 - 2.0 * u.x;
+    let r = (1.0 - y * y).max(0.0).sqrt();
+    let (s, c) = (2.0 * std::f32::consts::PI * u.y).sin_cos();
+    Vec3::new(r * c, y, r * s)
 }
 
 #[cfg(test)]

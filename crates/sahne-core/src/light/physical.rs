@@ -37,6 +37,13 @@ pub struct LightHit {
 }
 
 impl Light {
+    /// True for the lights no ray can meet (point, spot, directional): only light sampling
+    /// finds them.
+    #[inline]
+    pub fn is_delta(&self) -> bool {
+        !matches!(self, Light::Area { .. })
+    }
+
     /// The light as seen from `p` for the path tracer; `u` picks the point on an area light.
     #[inline]
     pub fn sample_li(&self, p: Vec3, u: Vec2) -> Option<LightLi> {

@@ -13,7 +13,7 @@ use glam::{Vec2, Vec3};
 
 use super::{Integrator, RayStats};
 use crate::bsdf::Bsdf;
-use crate::geometry::{spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
+use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
 use crate::light::environment::Environment;
 use crate::light::{emits_towards, Emitter};
 use crate::math::Rgb;
@@ -292,7 +292,9 @@ impl PathTracer {
                     return Rgb::BLACK;
                 }
                 let pdf = dist * dist / (area * cos.abs());
-                (wi, le, pdf, false, Some(ss.p))
+                // the shadow ray ends off the emitter, on the side it lights: ending on it, the
+                // emitter's own surface occludes a share of its samples (1.6% of a sphere's)
+                (wi, le, pdf, false, Some(offset_point(ss.p, ss.n, -wi)))
             }
             Emitter::Environment => {
                 let Some(env) = scene.environment() else { return Rgb::BLACK };

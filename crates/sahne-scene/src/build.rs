@@ -164,6 +164,7 @@ impl Builder<'_> {
                     }),
                     indices: vec![[0, 1, 2]],
                     colors: Vec::new(),
+                    tangents: Vec::new(),
                 };
                 let p = tr.vertices.map(|v| t.point(v3(&v)));
                 out.prims.push(Primitive {
@@ -238,6 +239,7 @@ impl Builder<'_> {
                             uvs: data.uvs,
                             colors: data.colors,
                             indices: if shading { data.indices } else { Vec::new() },
+                            tangents: Vec::new(),
                         });
                     }
                     Err(e) => self.asset_problem(path().key("file"), e),

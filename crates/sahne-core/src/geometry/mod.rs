@@ -89,4 +89,44 @@ pub struct SurfaceInteraction {
     /// A colour the surface's own vertices give, multiplying the material's colour (meshes with
     /// vertex colours; white elsewhere).
     pub vertex_color: crate::math::Rgb,
+    /// The unit tangent: the direction of dp/du (increasing `uv.x`) made orthogonal to `ns`;
+    /// for meshes with glTF's `TANGENT` attribute, that attribute interpolated and made
+    /// orthogonal to `ns`. Where dp/du is undefined (a sphere's poles, a triangle whose texture
+    /// coordinates are degenerate) any unit vector orthogonal to `ns`.
+    pub dpdu: Vec3,
+    /// +1 or -1: the bitangent (the direction of increasing `uv.y`, Sahne's v up, which is the
+    /// normal map's +y) is `bitangent_sign * ns x dpdu` (glTF's `TANGENT.w`; -1 where the
+    /// texture is mirrored).
+    pub bitangent_sign: f32,
+}
+
+impl SurfaceInteraction {
+    /// The unit bitangent `bitangent_sign * ns x dpdu`: with `dpdu` and `ns`, the tangent
+    /// space of normal maps (glTF 2.0, `material.normalTexture`).
+    #[inline]
+    pub fn bitangent(&self) -> Vec3 {
+        self.ns.cross(self.dpdu) * self.bitangent_sign
+    }
+}
+
+/// A unit tangent for unit normal `n`: `t` made orthogonal to `n` (Gram-Schmidt) and
+/// normalised; where that is not possible (`t` zero, parallel to `n` or not finite), the `x`
+/// axis of [`crate::math::Frame::from_z`] of `n`.
+#[inline]
+pub fn orthogonal_tangent(n: Vec3, t: Vec3) -> Vec3 {
+    match (t - n * n.dot(t)).try_normalize() {
+        Some(x) => x,
+        None => crate::math::Frame::from_z(n).x,
+    }
+}
+
+/// The sign of a tangent frame: +1 when `dpdv` lies on the side of `n x dpdu` (or is
+/// degenerate), -1 otherwise.
+#[inline]
+pub fn bitangent_sign(n: Vec3, dpdu: Vec3, dpdv: Vec3) -> f32 {
+    if n.cross(dpdu).dot(dpdv) < 0.0 {
+        -1.0
+    } else {
+        1.0
+    }
 }

@@ -65,7 +65,10 @@ impl AaBox {
         n[axis] = sign;
         let (a, b) = ((axis + 1) % 3, (axis + 2) % 3);
         let uv = Vec2::new(rel[a].clamp(0.0, 1.0), rel[b].clamp(0.0, 1.0));
-        oriented(ray, p, n, n, uv)
+        // u runs along axis a, v along axis b, and n x e_a = sign e_b (e_axis x e_a = e_b)
+        let mut dpdu = Vec3::ZERO;
+        dpdu[a] = 1.0;
+        oriented(ray, p, (n, n), uv, (dpdu, sign))
     }
 }
 

@@ -1,7 +1,7 @@
 use glam::Vec3;
 
 use super::oriented;
-use super::plane::{planar_uv, plane_t};
+use super::plane::{planar_tangent, planar_uv, plane_t};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -40,7 +40,8 @@ impl Disc {
     /// The surface interaction at parameter `t`.
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);
-        oriented(ray, p, self.normal, self.normal, planar_uv(self.normal, p - self.center))
+        let n = self.normal;
+        oriented(ray, p, (n, n), planar_uv(n, p - self.center), planar_tangent(n))
     }
 }
 

@@ -10,6 +10,8 @@ mod disc;
 mod plane;
 mod sample;
 mod sphere;
+#[cfg(test)]
+mod tangent_tests;
 mod transformed;
 mod triangle;
 
@@ -166,14 +168,15 @@ impl Shape {
     }
 }
 
-/// Fills in `front_face` and returns the interaction, given the outward geometric normal.
+/// Fills in `front_face` and returns the interaction, given the outward geometric normal and
+/// the tangent frame (`dpdu` unit and orthogonal to `ns`, and the bitangent's sign).
 #[inline]
 pub(crate) fn oriented(
     ray: &Ray,
     p: glam::Vec3,
-    ng: glam::Vec3,
-    ns: glam::Vec3,
+    (ng, ns): (glam::Vec3, glam::Vec3),
     uv: Vec2,
+    (dpdu, bitangent_sign): (glam::Vec3, f32),
 ) -> SurfaceInteraction {
     SurfaceInteraction {
         p,
@@ -182,6 +185,8 @@ pub(crate) fn oriented(
         uv,
         front_face: ray.dir.dot(ng) < 0.0,
         vertex_color: crate::math::Rgb::WHITE,
+        dpdu,
+        bitangent_sign,
     }
 }
 

@@ -24,7 +24,8 @@ impl Plane {
     /// The surface interaction at parameter `t`.
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);
-        oriented(ray, p, self.normal, self.normal, planar_uv(self.normal, p - self.point))
+        let n = self.normal;
+        oriented(ray, p, (n, n), planar_uv(n, p - self.point), planar_tangent(n))
     }
 }
 
@@ -37,6 +38,13 @@ pub(crate) fn plane_t(point: Vec3, n: Vec3, ray: &Ray, t_max: f32) -> Option<f32
     }
     let t = (point - ray.origin).dot(n) / denom;
     (t > 0.0 && t < t_max).then_some(t)
+}
+
+/// The tangent frame of [`planar_uv`]'s coordinates: u runs along the frame's `x`, v along its
+/// `y`; the sign says whether `y` is `n x x`.
+pub(crate) fn planar_tangent(n: Vec3) -> (Vec3, f32) {
+    let f = Frame::from_z(n);
+    (f.x, crate::geometry::bitangent_sign(n, f.x, f.y))
 }
 
 /// Coordinates of the offset `d` in the frame of the plane with normal `n`.

@@ -117,8 +117,17 @@ impl Sphere {
         let n = (p - self.center).normalize();
         // project onto the sphere: the hit point is then exact to the last bits
         let p = self.center + n * self.radius;
-        oriented(ray, p, n, n, if want_uv { sphere_uv(n) } else { Vec2::ZERO })
+        let uv = if want_uv { sphere_uv(n) } else { Vec2::ZERO };
+        oriented(ray, p, (n, n), uv, (sphere_dpdu(n), 1.0))
     }
+}
+
+/// The unit tangent along increasing u (longitude, towards -z from +x) at unit normal `n`:
+/// d/du of `(cos 2 pi u, _, -sin 2 pi u)` is along `(n.z, 0, -n.x)`; at the poles, where the
+/// longitude is undefined, any tangent. The bitangent `n x dpdu` points north (increasing v),
+/// so its sign is +1.
+fn sphere_dpdu(n: Vec3) -> Vec3 {
+    crate::geometry::orthogonal_tangent(n, Vec3::new(n.z, 0.0, -n.x))
 }
 
 /// The (u, v) of a point on the unit sphere, as documented on [`Sphere`].

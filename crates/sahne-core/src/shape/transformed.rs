@@ -1,7 +1,7 @@
 use glam::Vec2;
 
 use super::{Mesh, RayQuery, Shape};
-use crate::geometry::{Ray, SurfaceInteraction};
+use crate::geometry::{orthogonal_tangent, Ray, SurfaceInteraction};
 use crate::math::{Bounds3, Transform};
 
 /// A shape seen through an affine transform that could not be folded into the shape's own
@@ -56,6 +56,9 @@ impl Transformed {
         let w = &self.world_from_object;
         let ng = w.normal(local.ng).normalize();
         let ns = w.normal(local.ns).normalize();
+        // tangents are surface directions: they map by the linear part itself; a mirroring map
+        // turns the bitangent's side of ns x dpdu over ((Ma) x (Mb) = det(M) M^-T (a x b))
+        let mirror = if w.linear.determinant() < 0.0 { -1.0 } else { 1.0 };
         SurfaceInteraction {
             p: w.point(local.p),
             ng,
@@ -63,6 +66,8 @@ impl Transformed {
             uv: local.uv,
             front_face: ray.dir.dot(ng) < 0.0,
             vertex_color: local.vertex_color,
+            dpdu: orthogonal_tangent(ns, w.vector(local.dpdu)),
+            bitangent_sign: local.bitangent_sign * mirror,
         }
     }
 }

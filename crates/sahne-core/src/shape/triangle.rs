@@ -1,12 +1,13 @@
-use glam::{Vec2, Vec3};
+use glam::{Vec2, Vec3, Vec4};
 
 use super::{oriented, RayQuery};
-use crate::geometry::{Ray, SurfaceInteraction};
+use crate::geometry::{bitangent_sign, orthogonal_tangent, Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
 /// Shading data of a triangle mesh: per-corner normals, texture coordinates and colours, indexed
 /// per triangle. Positions live in the [`Triangle`]s themselves. Empty `normals` means flat
-/// shading, empty `uvs` barycentric texture coordinates, empty `colors` white.
+/// shading, empty `uvs` barycentric texture coordinates, empty `colors` white, empty `tangents`
+/// tangents from the texture coordinates.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {
     /// World-space vertex normals (unit).
@@ -17,6 +18,9 @@ pub struct Mesh {
     pub colors: Vec<crate::math::Rgb>,
     /// For each triangle, the indices of its three corners into `normals` and `uvs`.
     pub indices: Vec<[u32; 3]>,
+    /// World-space vertex tangents (glTF's `TANGENT`): xyz along increasing u, w = +1 or -1 the
+    /// sign of the bitangent (see [`SurfaceInteraction::bitangent_sign`]); or empty.
+    pub tangents: Vec<[f32; 4]>,
 }
 
 /// A triangle in world space, with the mesh and index that hold its shading data.
@@ -103,6 +107,9 @@ impl Triangle {
         let mut ns = ng;
         let mut uv = bary;
         let mut vertex_color = crate::math::Rgb::WHITE;
+        // the corners' texture coordinates: barycentric ones unless the mesh has its own
+        let mut corner_uv = [Vec2::ZERO, Vec2::X, Vec2::Y];
+        let mut vertex_tangent = None;
         if let Some(mesh) = meshes.get(self.mesh as usize) {
             if let Some(&[i0, i1, i2]) = mesh.indices.get(self.index as usize) {
                 let (i0, i1, i2) = (i0 as usize, i1 as usize, i2 as usize);
@@ -120,6 +127,14 @@ impl Triangle {
                 }
                 if !mesh.uvs.is_empty() {
                     uv = b0 * mesh.uvs[i0] + bary.x * mesh.uvs[i1] + bary.y * mesh.uvs[i2];
+                    corner_uv = [mesh.uvs[i0], mesh.uvs[i1], mesh.uvs[i2]];
+                }
+                if let (Some(t0), Some(t1), Some(t2)) =
+                    (mesh.tangents.get(i0), mesh.tangents.get(i1), mesh.tangents.get(i2))
+                {
+                    let t =
+                        Vec4::from(*t0) * b0 + Vec4::from(*t1) * bary.x + Vec4::from(*t2) * bary.y;
+                    vertex_tangent = Some(t);
                 }
                 if !mesh.colors.is_empty() {
                     vertex_color =
@@ -127,8 +142,39 @@ impl Triangle {
                 }
             }
         }
-        SurfaceInteraction { vertex_color, ..oriented(ray, p, ng, ns, uv) }
+        let (dpdu, dpdv) = uv_derivatives(self.p, corner_uv);
+        let tangent = match vertex_tangent {
+            // glTF's tangents, where they are a direction off the normal
+            Some(t) if (t.truncate() - ns * ns.dot(t.truncate())).length_squared() > 0.0 => {
+                let sign = if t.w < 0.0 { -1.0 } else { 1.0 };
+                (orthogonal_tangent(ns, t.truncate()), sign)
+            }
+            _ => (orthogonal_tangent(ns, dpdu), bitangent_sign(ns, dpdu, dpdv)),
+        };
+        SurfaceInteraction { vertex_color, ..oriented(ray, p, (ng, ns), uv, tangent) }
     }
+}
+
+/// dp/du and dp/dv of the triangle with corners `p` and texture coordinates `uv`, from
+/// `p_i - p_2 = (u_i - u_2) dp/du + (v_i - v_2) dp/dv` for i = 0, 1 solved by Cramer's rule
+/// (pbrt-v4, `Triangle::InteractionFromIntersection`, section 6.5.3). Where the texture
+/// coordinates are degenerate (or the result is not finite), the edges of a frame about the
+/// geometric normal instead.
+fn uv_derivatives(p: [Vec3; 3], uv: [Vec2; 3]) -> (Vec3, Vec3) {
+    let (duv02, duv12) = (uv[0] - uv[2], uv[1] - uv[2]);
+    let (dp02, dp12) = (p[0] - p[2], p[1] - p[2]);
+    let det = duv02.x * duv12.y - duv02.y * duv12.x;
+    if det != 0.0 {
+        let inv = 1.0 / det;
+        let dpdu = (dp02 * duv12.y - dp12 * duv02.y) * inv;
+        let dpdv = (dp12 * duv02.x - dp02 * duv12.x) * inv;
+        if dpdu.is_finite() && dpdv.is_finite() && dpdu.cross(dpdv).length_squared() > 0.0 {
+            return (dpdu, dpdv);
+        }
+    }
+    let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+    let f = crate::math::Frame::from_z(if n == Vec3::ZERO { Vec3::Z } else { n });
+    (f.x, f.y)
 }
 
 #[cfg(test)]

@@ -113,6 +113,10 @@ pub struct PbrMaterial {
     pub anisotropy: f32,
     /// `KHR_materials_anisotropy`: rotation of the direction from the tangent, radians.
     pub anisotropy_rotation: f32,
+    /// `KHR_materials_anisotropy`'s texture (as stored): RG the direction in tangent space
+    /// (each channel mapped from [0, 1] to [-1, 1]; (1, 0) is the tangent), B multiplying
+    /// the strength. `anisotropy_rotation` turns the texture's direction.
+    pub anisotropy_texture: Option<TextureSlot>,
     /// Both faces are front faces (glTF's `doubleSided`): normals turn towards the viewer, and an
     /// emitting surface emits from both.
     pub double_sided: bool,
@@ -163,6 +167,7 @@ impl Default for PbrMaterial {
             iridescence_thickness_texture: None,
             anisotropy: 0.0,
             anisotropy_rotation: 0.0,
+            anisotropy_texture: None,
             double_sided: false,
             unlit: false,
         }
@@ -194,5 +199,6 @@ impl PbrMaterial {
             || self.clearcoat_normal_texture.is_some()
             || self.iridescence_texture.is_some()
             || self.iridescence_thickness_texture.is_some()
+            || self.anisotropy_texture.is_some()
     }
 }

@@ -5,7 +5,7 @@
 use std::collections::{BTreeMap, HashMap};
 
 use sahne_core::material::Material;
-use sahne_core::math::{Rgb, Transform, Vec2};
+use sahne_core::math::{Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
 use sahne_core::shape::{Mesh, Shape, Triangle};
 use sahne_io::gltf::{pbr_material, Model, PbrMaterial};
@@ -155,7 +155,10 @@ pub(crate) fn place_model(
             });
         }
         triangles += data.indices.len();
-        let shading = !data.normals.is_empty() || !uvs.is_empty() || !data.colors.is_empty();
+        let shading = !data.normals.is_empty()
+            || !uvs.is_empty()
+            || !data.colors.is_empty()
+            || !part.tangents.is_empty();
         let mut indices = if shading { data.indices.clone() } else { Vec::new() };
         if t.linear.determinant() < 0.0 {
             for i in &mut indices {
@@ -167,7 +170,25 @@ pub(crate) fn place_model(
             uvs,
             colors: data.colors.clone(),
             indices,
+            tangents: scene_tangents(&part.tangents, t),
         });
     }
     triangles
+}
+
+/// The model's tangents (xyz along increasing u, w the bitangent's sign) under the object's
+/// transform: directions along the surface map by the linear part itself, and a mirroring
+/// transform turns the bitangent's side over (`(Ma) x (Mb) = det(M) M^-T (a x b)`).
+fn scene_tangents(tangents: &[[f32; 4]], t: &Transform) -> Vec<[f32; 4]> {
+    if *t == Transform::IDENTITY {
+        return tangents.to_vec();
+    }
+    let mirror = if t.linear.determinant() < 0.0 { -1.0 } else { 1.0 };
+    tangents
+        .iter()
+        .map(|&[x, y, z, w]| {
+            let v = t.vector(Vec3::new(x, y, z)).normalize_or_zero();
+            [v.x, v.y, v.z, w * mirror]
+        })
+        .collect()
 }

@@ -11,6 +11,7 @@ mod materials;
 mod model;
 mod nodes;
 mod pbr;
+mod tangents;
 
 pub use materials::texture_transform_map;
 pub use model::{

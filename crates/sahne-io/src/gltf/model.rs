@@ -64,6 +64,10 @@ pub struct Part {
     pub mesh: MeshData,
     /// TEXCOORD_1, with v turned up as `mesh.uvs`; or empty.
     pub uvs1: Vec<Vec2>,
+    /// TANGENT in scene space: xyz a unit vector along increasing u, w = +1 or -1 the side of
+    /// the bitangent (`normal x tangent * w`, along increasing Sahne v); empty when the file
+    /// gives none (or gives no NORMAL, when glTF says to ignore them).
+    pub tangents: Vec<[f32; 4]>,
     /// The glTF material index; `None`: glTF's default material.
     pub material: Option<usize>,
     /// `KHR_materials_variants` mappings: `(variant index, material index)`.

@@ -127,6 +127,9 @@ impl Walker<'_, '_> {
         if let Some(a) = p.get(&gltf::Semantic::Colors(0)) {
             check("COLOR_0", &a, &color_types)?;
         }
+        if let Some(a) = p.get(&gltf::Semantic::Tangents) {
+            check("TANGENT", &a, &[(D::F32, N::Vec4)])?;
+        }
         if let Some(a) = p.indices() {
             let types = [(D::U8, N::Scalar), (D::U16, N::Scalar), (D::U32, N::Scalar)];
             check_accessor(&format!("{what}.indices"), &a, &types, buffers, src)?;
@@ -155,6 +158,14 @@ impl Walker<'_, '_> {
                 .collect();
             same_count(src, what, "NORMAL", normals.len(), n)?;
             mesh.normals = normals;
+        }
+        // glTF: without NORMAL the tangents are ignored
+        let tangents = match reader.read_tangents().filter(|_| normals_acc.is_some()) {
+            None => Vec::new(),
+            Some(r) => super::tangents::to_scene(r, &Mat3::from_mat4(*world)),
+        };
+        if !tangents.is_empty() {
+            same_count(src, what, "TANGENT", tangents.len(), n)?;
         }
         let uv_set = |set: u32| -> Result<Vec<Vec2>, IoError> {
             match reader.read_tex_coords(set) {
@@ -196,7 +207,8 @@ impl Walker<'_, '_> {
                 }
             }
         }
-        Ok(Some(Part { name, mesh, uvs1, material: p.material().index(), variant_materials }))
+        let material = p.material().index();
+        Ok(Some(Part { name, mesh, uvs1, tangents, material, variant_materials }))
     }
 }
 

@@ -8,10 +8,11 @@ use sahne_core::math::{Affine2, Mat3, Vec2};
 use sahne_core::texture::{UvMap, Wrap};
 
 use super::data::{view_bytes, Source};
+use super::extensions::{color3, num, transform_of, ExtensionReader};
 use super::model::{AlphaMode, PbrMaterial, TextureRef};
 use crate::{decode_texture_with_stats, DecodedTexture, IoError};
 
-fn wrap(w: WrappingMode) -> Wrap {
+pub(crate) fn wrap(w: WrappingMode) -> Wrap {
     match w {
         WrappingMode::ClampToEdge => Wrap::Clamp,
         WrappingMode::MirroredRepeat => Wrap::Mirror,
@@ -50,26 +51,47 @@ fn texture_ref(info: &gltf::texture::Info) -> TextureRef {
     }
 }
 
-/// The material's parameters as the file gives them.
-pub(crate) fn read_material(m: &gltf::Material) -> PbrMaterial {
+/// The normal texture with its scale and `KHR_texture_transform` (which the `gltf` crate
+/// keeps as raw JSON on normal textures).
+fn normal_ref(n: &gltf::material::NormalTexture) -> (TextureRef, f32) {
+    let t = n.texture();
+    let (matrix, set) = match n.extension_value("KHR_texture_transform") {
+        Some(tt) => transform_of(tt),
+        None => (Affine2::IDENTITY, None),
+    };
+    let r = TextureRef {
+        image: t.source().index(),
+        tex_coord: set.unwrap_or(n.tex_coord()),
+        map: UvMap { matrix, wrap: [wrap(t.sampler().wrap_s()), wrap(t.sampler().wrap_t())] },
+    };
+    let scale = n.scale();
+    (r, if scale.is_finite() { scale } else { 1.0 })
+}
+
+/// The material's parameters as the file gives them (`index` its place in `materials`);
+/// what it leaves out of the extensions' JSON goes to `warnings`.
+pub(crate) fn read_material(
+    doc: &gltf::Document,
+    m: &gltf::Material,
+    index: usize,
+    warnings: &mut Vec<String>,
+) -> PbrMaterial {
     let pbr = m.pbr_metallic_roughness();
     let base = pbr.base_color_factor();
     let strength = m.emissive_strength().unwrap_or(1.0);
     let (transmission, transmission_texture) = m.transmission().map_or((0.0, None), |t| {
         (t.transmission_factor(), t.transmission_texture().as_ref().map(texture_ref))
     });
-    let normal_texture = m.normal_texture().map(|n| {
-        let t = n.texture();
-        TextureRef {
-            image: t.source().index(),
-            tex_coord: n.tex_coord(),
-            map: UvMap {
-                matrix: Affine2::IDENTITY,
-                wrap: [wrap(t.sampler().wrap_s()), wrap(t.sampler().wrap_t())],
-            },
+    let (normal_texture, normal_scale) = match m.normal_texture() {
+        Some(n) => {
+            let (t, s) = normal_ref(&n);
+            (Some(t), s)
         }
-    });
-    PbrMaterial {
+        None => (None, 1.0),
+    };
+    let volume = m.volume();
+    let mut ext = ExtensionReader { doc, place: format!("materials[{index}]"), warnings };
+    let mut out = PbrMaterial {
         name: m.name().map(str::to_string),
         base_color: base,
         base_color_texture: pbr.base_color_texture().as_ref().map(texture_ref),
@@ -88,14 +110,65 @@ pub(crate) fn read_material(m: &gltf::Material) -> PbrMaterial {
         transmission,
         transmission_texture,
         ior: m.ior().unwrap_or(1.5),
-        thickness: m.volume().map_or(0.0, |v| v.thickness_factor()),
+        thickness: volume.as_ref().map_or(0.0, |v| v.thickness_factor()),
+        thickness_texture: volume
+            .as_ref()
+            .and_then(|v| v.thickness_texture())
+            .as_ref()
+            .map(texture_ref),
+        attenuation_color: volume.as_ref().map_or([1.0; 3], |v| v.attenuation_color()),
+        attenuation_distance: volume.as_ref().map_or(f32::INFINITY, |v| v.attenuation_distance()),
         unlit: m.unlit(),
         normal_texture,
+        normal_scale,
+        ..PbrMaterial::default()
+    };
+    if let Some(e) = m.extension_value("KHR_materials_specular") {
+        let name = "KHR_materials_specular";
+        out.specular = num(e, "specularFactor", 1.0);
+        out.specular_texture = ext.tex(e, name, "specularTexture");
+        out.specular_color = color3(e, "specularColorFactor", [1.0; 3]);
+        out.specular_color_texture = ext.tex(e, name, "specularColorTexture");
     }
+    if let Some(e) = m.extension_value("KHR_materials_sheen") {
+        let name = "KHR_materials_sheen";
+        out.sheen_color = color3(e, "sheenColorFactor", [0.0; 3]);
+        out.sheen_color_texture = ext.tex(e, name, "sheenColorTexture");
+        out.sheen_roughness = num(e, "sheenRoughnessFactor", 0.0);
+        out.sheen_roughness_texture = ext.tex(e, name, "sheenRoughnessTexture");
+    }
+    if let Some(e) = m.extension_value("KHR_materials_clearcoat") {
+        let name = "KHR_materials_clearcoat";
+        out.clearcoat = num(e, "clearcoatFactor", 0.0);
+        out.clearcoat_texture = ext.tex(e, name, "clearcoatTexture");
+        out.clearcoat_roughness = num(e, "clearcoatRoughnessFactor", 0.0);
+        out.clearcoat_roughness_texture = ext.tex(e, name, "clearcoatRoughnessTexture");
+        if let Some((t, s)) = ext.texture(e, name, "clearcoatNormalTexture") {
+            out.clearcoat_normal_texture = Some(t);
+            out.clearcoat_normal_scale = s;
+        }
+    }
+    if let Some(e) = m.extension_value("KHR_materials_iridescence") {
+        let name = "KHR_materials_iridescence";
+        out.iridescence = num(e, "iridescenceFactor", 0.0);
+        out.iridescence_texture = ext.tex(e, name, "iridescenceTexture");
+        out.iridescence_ior = num(e, "iridescenceIor", 1.3);
+        out.iridescence_thickness = [
+            num(e, "iridescenceThicknessMinimum", 100.0),
+            num(e, "iridescenceThicknessMaximum", 400.0),
+        ];
+        out.iridescence_thickness_texture = ext.tex(e, name, "iridescenceThicknessTexture");
+    }
+    if let Some(e) = m.extension_value("KHR_materials_anisotropy") {
+        let name = "KHR_materials_anisotropy";
+        out.anisotropy = num(e, "anisotropyStrength", 0.0);
+        out.anisotropy_rotation = num(e, "anisotropyRotation", 0.0);
+        out.anisotropy_texture = ext.tex(e, name, "anisotropyTexture");
+    }
+    out
 }
 
-/// Decodes the images that materials use for colour, metal, roughness, emission or
-/// transmission (normal maps are not decoded: Sahne does not use them).
+/// Decodes every image a material uses (every slot of [`PbrMaterial::textures`]).
 pub(crate) fn decode_images(
     doc: &gltf::Document,
     materials: &[PbrMaterial],
@@ -106,13 +179,7 @@ pub(crate) fn decode_images(
 ) -> Result<Vec<Option<Arc<DecodedTexture>>>, IoError> {
     let mut used = vec![false; doc.images().len()];
     for m in materials {
-        let refs = [
-            &m.base_color_texture,
-            &m.metallic_roughness_texture,
-            &m.emissive_texture,
-            &m.transmission_texture,
-        ];
-        for t in refs.into_iter().flatten() {
+        for t in m.textures() {
             if let Some(u) = used.get_mut(t.image) {
                 *u = true;
             }

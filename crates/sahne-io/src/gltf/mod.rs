@@ -7,6 +7,7 @@
 //! count. Errors name the file and the part of it (`meshes[0].primitives[1].indices: ...`).
 
 mod data;
+mod extensions;
 mod materials;
 mod model;
 mod nodes;
@@ -27,8 +28,13 @@ use crate::{AssetResolver, DecodedTexture, IoError};
 /// uses another gets a warning.
 pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "KHR_lights_punctual",
+    "KHR_materials_anisotropy",
+    "KHR_materials_clearcoat",
     "KHR_materials_emissive_strength",
     "KHR_materials_ior",
+    "KHR_materials_iridescence",
+    "KHR_materials_sheen",
+    "KHR_materials_specular",
     "KHR_materials_transmission",
     "KHR_materials_unlit",
     "KHR_materials_variants",
@@ -74,7 +80,11 @@ pub fn import_gltf_with(
     check_extensions(doc, &src, &mut model.warnings)?;
     validate(doc, &src)?;
     let buffers = data::load_buffers(doc, gltf.blob.as_deref(), &src)?;
-    model.materials = doc.materials().map(|m| materials::read_material(&m)).collect();
+    model.materials = doc
+        .materials()
+        .enumerate()
+        .map(|(i, m)| materials::read_material(doc, &m, i, &mut model.warnings))
+        .collect();
     model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded, other)?;
     model.variants =
         doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());

@@ -162,10 +162,90 @@ pub struct PbrMaterial {
     pub ior: f32,
     /// `KHR_materials_volume` thickness; 0 (thin-walled) without it.
     pub thickness: f32,
+    /// `KHR_materials_volume` thickness texture (G). Read, but not given to the renderer:
+    /// the path tracer measures the thickness by tracing the mesh itself.
+    pub thickness_texture: Option<TextureRef>,
+    /// `KHR_materials_volume` `attenuationColor`, linear RGB, default white.
+    pub attenuation_color: [f32; 3],
+    /// `KHR_materials_volume` `attenuationDistance`, default infinite (no attenuation).
+    pub attenuation_distance: f32,
     /// `KHR_materials_unlit`.
     pub unlit: bool,
     /// `normalTexture` (not used by the Whitted mapping).
     pub normal_texture: Option<TextureRef>,
+    /// `normalTexture.scale`, default 1.
+    pub normal_scale: f32,
+    /// `KHR_materials_specular` `specularFactor`, default 1.
+    pub specular: f32,
+    /// `specularTexture` (A).
+    pub specular_texture: Option<TextureRef>,
+    /// `specularColorFactor`, linear RGB, default white.
+    pub specular_color: [f32; 3],
+    /// `specularColorTexture` (sRGB colour).
+    pub specular_color_texture: Option<TextureRef>,
+    /// `KHR_materials_sheen` `sheenColorFactor`, linear RGB, default black (no sheen).
+    pub sheen_color: [f32; 3],
+    /// `sheenColorTexture` (sRGB colour).
+    pub sheen_color_texture: Option<TextureRef>,
+    /// `sheenRoughnessFactor`, default 0.
+    pub sheen_roughness: f32,
+    /// `sheenRoughnessTexture` (A).
+    pub sheen_roughness_texture: Option<TextureRef>,
+    /// `KHR_materials_clearcoat` `clearcoatFactor`, default 0 (no coat).
+    pub clearcoat: f32,
+    /// `clearcoatTexture` (R).
+    pub clearcoat_texture: Option<TextureRef>,
+    /// `clearcoatRoughnessFactor`, default 0.
+    pub clearcoat_roughness: f32,
+    /// `clearcoatRoughnessTexture` (G).
+    pub clearcoat_roughness_texture: Option<TextureRef>,
+    /// `clearcoatNormalTexture`.
+    pub clearcoat_normal_texture: Option<TextureRef>,
+    /// `clearcoatNormalTexture.scale`, default 1.
+    pub clearcoat_normal_scale: f32,
+    /// `KHR_materials_iridescence` `iridescenceFactor`, default 0 (no film).
+    pub iridescence: f32,
+    /// `iridescenceTexture` (R).
+    pub iridescence_texture: Option<TextureRef>,
+    /// `iridescenceIor`, default 1.3.
+    pub iridescence_ior: f32,
+    /// `iridescenceThicknessMinimum` and `iridescenceThicknessMaximum`, nanometres, default
+    /// 100 and 400.
+    pub iridescence_thickness: [f32; 2],
+    /// `iridescenceThicknessTexture` (G): 0 the minimum, 1 the maximum.
+    pub iridescence_thickness_texture: Option<TextureRef>,
+    /// `KHR_materials_anisotropy` `anisotropyStrength`, default 0.
+    pub anisotropy: f32,
+    /// `anisotropyRotation`, radians counter-clockwise from the tangent, default 0.
+    pub anisotropy_rotation: f32,
+    /// `anisotropyTexture`: RG the direction in tangent space, B the strength.
+    pub anisotropy_texture: Option<TextureRef>,
+}
+
+impl PbrMaterial {
+    /// Every texture the material uses.
+    pub fn textures(&self) -> impl Iterator<Item = &TextureRef> {
+        [
+            &self.base_color_texture,
+            &self.metallic_roughness_texture,
+            &self.emissive_texture,
+            &self.transmission_texture,
+            &self.thickness_texture,
+            &self.normal_texture,
+            &self.specular_texture,
+            &self.specular_color_texture,
+            &self.sheen_color_texture,
+            &self.sheen_roughness_texture,
+            &self.clearcoat_texture,
+            &self.clearcoat_roughness_texture,
+            &self.clearcoat_normal_texture,
+            &self.iridescence_texture,
+            &self.iridescence_thickness_texture,
+            &self.anisotropy_texture,
+        ]
+        .into_iter()
+        .flatten()
+    }
 }
 
 impl Default for PbrMaterial {
@@ -187,8 +267,34 @@ impl Default for PbrMaterial {
             transmission_texture: None,
             ior: 1.5,
             thickness: 0.0,
+            thickness_texture: None,
+            attenuation_color: [1.0; 3],
+            attenuation_distance: f32::INFINITY,
             unlit: false,
             normal_texture: None,
+            normal_scale: 1.0,
+            specular: 1.0,
+            specular_texture: None,
+            specular_color: [1.0; 3],
+            specular_color_texture: None,
+            sheen_color: [0.0; 3],
+            sheen_color_texture: None,
+            sheen_roughness: 0.0,
+            sheen_roughness_texture: None,
+            clearcoat: 0.0,
+            clearcoat_texture: None,
+            clearcoat_roughness: 0.0,
+            clearcoat_roughness_texture: None,
+            clearcoat_normal_texture: None,
+            clearcoat_normal_scale: 1.0,
+            iridescence: 0.0,
+            iridescence_texture: None,
+            iridescence_ior: 1.3,
+            iridescence_thickness: [100.0, 400.0],
+            iridescence_thickness_texture: None,
+            anisotropy: 0.0,
+            anisotropy_rotation: 0.0,
+            anisotropy_texture: None,
         }
     }
 }

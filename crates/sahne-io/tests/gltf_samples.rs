@@ -209,9 +209,10 @@ fn the_shoe_swaps_materials_by_variant_index_not_by_name() {
 #[test]
 fn optional_extensions_sahne_ignores_are_warnings() {
     let Some(dir) = samples() else { return };
+    // sheen is read now: no warning for it
     let chair = import(&dir.join("SheenChair/glTF/SheenChair.gltf"));
     assert!(
-        chair.warnings.iter().any(|w| w.contains("KHR_materials_sheen")),
+        !chair.warnings.iter().any(|w| w.contains("KHR_materials_sheen")),
         "{:?}",
         chair.warnings
     );

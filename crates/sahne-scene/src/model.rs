@@ -131,8 +131,16 @@ pub(crate) fn place_model(
                 out.materials.len() as u32 - 1
             }),
         };
-        // the texture coordinates the base colour texture reads
-        let set = pbr.and_then(|p| p.base_color_texture.as_ref()).map_or(0, |t| t.tex_coord);
+        // the texture coordinates the base colour texture reads (else the normal map's, else
+        // those of the first texture): a mesh keeps one set, which every texture reads
+        let set = pbr
+            .and_then(|p| {
+                p.base_color_texture
+                    .as_ref()
+                    .or(p.normal_texture.as_ref())
+                    .or_else(|| p.textures().next())
+            })
+            .map_or(0, |t| t.tex_coord);
         let uvs: Vec<Vec2> = part.uv_set(set).to_vec();
         let data = &part.mesh;
         let mesh_id = out.meshes.len() as u32;

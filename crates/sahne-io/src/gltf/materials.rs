@@ -10,7 +10,7 @@ use sahne_core::texture::{UvMap, Wrap};
 use super::data::{view_bytes, Source};
 use super::extensions::{color3, num, transform_of, ExtensionReader};
 use super::model::{AlphaMode, PbrMaterial, TextureRef};
-use crate::{decode_texture_with_stats, DecodedTexture, IoError};
+use crate::{decode_texture_with_stats_and_limits, DecodedTexture, IoError};
 
 pub(crate) fn wrap(w: WrappingMode) -> Wrap {
     match w {
@@ -205,7 +205,7 @@ pub(crate) fn decode_images(
             gltf::image::Source::Uri { uri, .. } => src.load_uri(uri, &what)?,
         };
         let name = img.name().map_or(String::new(), |n| format!(" `{n}`"));
-        let decoded = decode_texture_with_stats(&bytes)
+        let decoded = decode_texture_with_stats_and_limits(&bytes, src.limits)
             .map_err(|e| src.error(format!("{what}{name}: {e}")))?;
         out.push(Some(Arc::new(decoded)));
     }

@@ -83,6 +83,5 @@ pub fn pbr_material(model: &Model, m: &PbrMaterial) -> material::PbrMaterial {
         anisotropy_texture: slot(model, &m.anisotropy_texture),
         double_sided: m.double_sided,
         unlit: m.unlit,
-        ..material::PbrMaterial::gltf_default()
     }
 }

@@ -8,10 +8,12 @@
 
 mod data;
 mod expand;
+mod extensions;
 mod materials;
 mod model;
 mod nodes;
 mod pbr;
+mod tangents;
 
 pub use materials::texture_transform_map;
 pub use model::{
@@ -27,8 +29,13 @@ use crate::{AssetResolver, DecodedTexture, IoError, Limits};
 /// uses another gets a warning.
 pub const SUPPORTED_EXTENSIONS: &[&str] = &[
     "KHR_lights_punctual",
+    "KHR_materials_anisotropy",
+    "KHR_materials_clearcoat",
     "KHR_materials_emissive_strength",
     "KHR_materials_ior",
+    "KHR_materials_iridescence",
+    "KHR_materials_sheen",
+    "KHR_materials_specular",
     "KHR_materials_transmission",
     "KHR_materials_unlit",
     "KHR_materials_variants",
@@ -101,7 +108,11 @@ pub fn import_gltf_with_limits(
     let roots = nodes::roots(doc);
     expand::check(doc, &roots, &src)?;
     let buffers = data::load_buffers(doc, gltf.blob.as_deref(), &src)?;
-    model.materials = doc.materials().map(|m| materials::read_material(&m)).collect();
+    model.materials = doc
+        .materials()
+        .enumerate()
+        .map(|(i, m)| materials::read_material(doc, &m, i, &mut model.warnings))
+        .collect();
     model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded, other)?;
     model.variants =
         doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());

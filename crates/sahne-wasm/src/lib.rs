@@ -29,19 +29,24 @@
 
 mod assets;
 mod convert;
+mod display;
 mod model;
 mod overrides;
 mod srgb;
 mod view;
 
 use std::ops::Range;
+use std::sync::atomic::AtomicBool;
 
 use sahne_core::camera::Camera;
-use sahne_core::film::Tile;
+use sahne_core::film::tone::Display;
+use sahne_core::film::{relative_variance, Tile, TileSums};
 use sahne_core::integrator::{IntegratorKind, RayStats, Whitted, WhittedOptions, WhittedWith};
 use sahne_core::math::{Rgb, Vec2, Vec3};
 use sahne_core::raytree::json::node_json;
-use sahne_core::render::{pixel_sample, render_tile, render_tile_layers, RenderSettings};
+use sahne_core::render::{
+    pixel_sample, render_onto, render_tile_layers, Passes, RenderSettings, Strata,
+};
 use sahne_core::scene::Scene;
 use sahne_io::{AssetResolver, MemoryResolver};
 use wasm_bindgen::prelude::*;
@@ -96,6 +101,11 @@ pub struct Renderer {
     lesson_depth: Option<u32>,
     /// Which layer tiles render: 0 the picture, else an index into [`Renderer::layer_names`].
     layer: u32,
+    /// Exposure and tone map of the 8-bit picture (`render.exposure`, `render.tone_map`).
+    display: Display,
+    /// The squared sample luminances summed per pixel by the last tile (the film's squares, for
+    /// the error estimate), in tile row order; zeros for a layer.
+    squares: Vec<f32>,
 }
 
 impl Renderer {
@@ -140,6 +150,7 @@ impl Renderer {
         let build = if quick { sahne_scene::build_quick_with } else { sahne_scene::build_with };
         let built = build(desc, assets, file, models).map_err(|e| e.to_string())?;
         let settings = built.settings;
+        let display = built.display;
         let built_camera = built.scene.camera().clone();
         let size = (settings.width, settings.height);
         Ok(Renderer {
@@ -155,6 +166,8 @@ impl Renderer {
             terms: WhittedOptions::default(),
             lesson_depth: None,
             layer: 0,
+            display,
+            squares: Vec::new(),
         })
     }
 
@@ -202,18 +215,44 @@ impl Renderer {
         let tile = Tile { x0, y0, x1, y1 };
         let samples = sample_start..sample_end;
         if self.layer > 0 {
-            return Ok(self.layer_sums(&settings, tile, samples));
+            let sums = self.layer_sums(&settings, tile, samples);
+            self.squares = vec![0.0; tile.area()];
+            return Ok(sums);
         }
+        // the core film's tile sums, begun at `sample_start`: the same additions as
+        // `render_tile`, and the squares of the error estimate come with them
+        let mut out = TileSums { samples: sample_start, ..TileSums::new(tile) };
+        let never = AtomicBool::new(false);
         let plain = self.terms == WhittedOptions::default() && self.lesson_depth.is_none();
-        let out = if plain || self.integrator.whitted().is_none() {
-            render_tile(&self.scene, &self.integrator, &settings, tile, samples)
+        // the lesson's terms are Whitted's: a path traced scene shows them with the Whitted
+        // integrator (the page says so), never the path tracer's picture under a lesson title
+        let stats = if plain {
+            render_onto(
+                &self.scene,
+                &self.integrator,
+                &settings,
+                &mut out,
+                samples,
+                Strata::Whole,
+                &never,
+            )
         } else {
             let whitted =
                 Whitted { max_depth: self.lesson_depth.unwrap_or(self.integrator.max_depth()) };
             let integrator = WhittedWith { whitted, options: self.terms };
-            render_tile(&self.scene, &integrator, &settings, tile, samples)
+            render_onto(
+                &self.scene,
+                &integrator,
+                &settings,
+                &mut out,
+                samples,
+                Strata::Whole,
+                &never,
+            )
         };
-        self.last_rays = out.stats.rays;
+        // never cancelled, so every row is done
+        self.last_rays = stats.map_or(0, |s| s.rays);
+        self.squares = out.squares;
         // sized at once: a collect of a flat_map grows its vector step by step
         let mut flat = Vec::with_capacity(3 * out.sums.len());
         for c in &out.sums {
@@ -422,6 +461,40 @@ impl Renderer {
         self.integrator.max_depth()
     }
 
+    /// The sums of the squared luminance of each pixel's samples in the last `renderTile` call
+    /// (one float a pixel, tile rows from the top; the core film's squares, `TileSums::squares`):
+    /// with the sums they give the film's error estimate (`relativeError`). Zeros for a layer.
+    #[wasm_bindgen(js_name = lastSquares)]
+    pub fn last_squares(&self) -> Vec<f32> {
+        self.squares.clone()
+    }
+
+    /// The 8-bit sRGB RGBA pixels of `sums` (3 linear floats a pixel, `samples` samples each)
+    /// as the CLI's PNG shows them: the mean through the scene's exposure and tone map, then
+    /// `Rgb::to_srgb8`. The same bytes as `srgb8Rgba` when the display is the identity.
+    #[wasm_bindgen(js_name = displayRgba)]
+    pub fn display_rgba(&self, sums: &[f32], samples: u32) -> Vec<u8> {
+        display::rgba(sums, samples, &self.display)
+    }
+
+    /// The scene's `render.exposure`, stops.
+    pub fn exposure(&self) -> f32 {
+        self.display.exposure
+    }
+
+    /// The scene's `render.tone_map`: `none`, `aces` or `neutral`.
+    #[wasm_bindgen(js_name = toneMap)]
+    pub fn tone_map(&self) -> String {
+        display::tone_map_name(self.display.tone_map).into()
+    }
+
+    /// The integrator the scene renders with: `whitted` or `path`. Lesson mode, layers and the
+    /// ray tree show the Whitted integrator only.
+    #[wasm_bindgen(js_name = integratorName)]
+    pub fn integrator_name(&self) -> String {
+        if self.integrator.whitted().is_some() { "whitted" } else { "path" }.into()
+    }
+
     /// Rays cast by the last `renderTile` call.
     #[wasm_bindgen(js_name = lastRays)]
     pub fn last_rays(&self) -> f64 {
@@ -514,6 +587,49 @@ pub fn scene_to_json(text: &str, format: &str) -> Result<String, JsError> {
 #[wasm_bindgen(js_name = srgb8Rgba)]
 pub fn srgb8_rgba(sums: &[f32], samples: u32) -> Vec<u8> {
     srgb::rgba(sums, samples)
+}
+
+/// [`Renderer::display_rgba`] with a sample count per pixel (`counts`, a `Uint32Array`; a
+/// pixel without samples is black) and the display given: `exposure` in stops, `tone_map`
+/// `none`, `aces` or `neutral`. The page encodes its accumulated pixels with it when the scene's
+/// display is not the identity. Throws for an unknown tone map.
+#[wasm_bindgen(js_name = displayRgbaCounts)]
+pub fn display_rgba_counts(
+    sums: &[f32],
+    counts: &[u32],
+    exposure: f32,
+    tone_map: &str,
+) -> Result<Vec<u8>, JsError> {
+    let tone_map = display::tone_map_of(tone_map)
+        .ok_or_else(|| JsError::new(&format!("unknown tone map `{tone_map}`")))?;
+    Ok(display::rgba_counts(sums, counts, &Display { exposure, tone_map }))
+}
+
+/// The samples per pixel after each pass of a render of `total` samples: the core's one pass
+/// schedule (`render::Passes`), `1, 2, 4, 8, 16, 32, 48, ...`, ending at `total`.
+#[wasm_bindgen(js_name = passEnds)]
+pub fn pass_ends(total: u32) -> Vec<u32> {
+    Passes::new(total).ends()
+}
+
+/// The film's estimated relative error (`Film::relative_error`: about 0.02 reads as 2 %) of
+/// the pixels' `sums` (3 floats a pixel), `squares` (1) and sample `counts` (1), summed in
+/// pixel order. `undefined` while a pixel has fewer than 2 samples, or when the lengths
+/// disagree.
+#[wasm_bindgen(js_name = relativeError)]
+pub fn relative_error(sums: &[f32], squares: &[f32], counts: &[u32]) -> Option<f64> {
+    relative_error_of(sums, squares, counts)
+}
+
+fn relative_error_of(sums: &[f32], squares: &[f32], counts: &[u32]) -> Option<f64> {
+    if counts.is_empty() || squares.len() != counts.len() || sums.len() != 3 * counts.len() {
+        return None;
+    }
+    let mut total = 0.0;
+    for ((s, &q), &n) in sums.chunks_exact(3).zip(squares).zip(counts) {
+        total += relative_variance(Rgb::new(s[0], s[1], s[2]), q, n)?;
+    }
+    Some((total / counts.len() as f64).sqrt())
 }
 
 /// `t[v]` (v = 0..=255): the smallest linear value that 8-bit sRGB encodes to at least `v`, as
@@ -643,6 +759,77 @@ mod tests {
         for (s, f) in sum.iter().zip(&full) {
             assert!((s - f).abs() <= 1e-5 * f.max(1.0), "{s} {f}");
         }
+    }
+
+    const PATH: &str = "version = 1\n[render]\nwidth = 16\nheight = 12\nsamples = 4\n\
+        integrator = \"path\"\nexposure = 1\ntone_map = \"aces\"\n\
+        [camera]\nposition = [0, 0, 4]\nlook_at = [0, 0, 0]\n\
+        [environment]\ncolor = [0.5, 0.6, 0.7]\n\
+        [[objects]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\n\
+        material = { model = \"pbr\", base_color = [0.8, 0.2, 0.2], roughness = 0.4 }\n";
+
+    #[test]
+    fn a_path_traced_tile_is_the_core_films_tile_with_its_squares() {
+        let mut r =
+            Renderer::load(PATH, "toml", MemoryResolver::new(), "p.toml", &Overrides::default())
+                .unwrap();
+        assert_eq!((r.integrator_name().as_str(), r.tone_map().as_str()), ("path", "aces"));
+        assert_eq!(r.exposure(), 1.0);
+        // the core film rendered by the CLI's pass schedule: the page's tiles must equal it
+        let built = sahne_scene::build(
+            sahne_scene::parse(PATH, sahne_scene::Format::Toml, "p.toml").unwrap(),
+            &MemoryResolver::new(),
+            "p.toml",
+        )
+        .unwrap();
+        let tile = Tile { x0: 0, y0: 0, x1: 16, y1: 12 };
+        let mut film = TileSums::new(tile);
+        for range in Passes::new(4).ranges() {
+            let never = AtomicBool::new(false);
+            render_onto(
+                &built.scene,
+                &built.integrator,
+                &built.settings,
+                &mut film,
+                range,
+                Strata::Whole,
+                &never,
+            )
+            .unwrap();
+        }
+        let sums = r.render_tile_sums(16, 12, 4, 0, 0, 16, 12, 0, 4).unwrap();
+        let core: Vec<f32> = film.sums.iter().flat_map(|c| c.to_array()).collect();
+        // one pass of 4 samples against 1 + 1 + 2: the same additions, in the same order
+        assert_eq!(sums, core);
+        assert_eq!(r.last_squares(), film.squares);
+        assert!(film.squares.iter().any(|&q| q > 0.0));
+        // the picture is the film through the scene's display, not the plain encoding
+        let rgba = r.display_rgba(&sums, 4);
+        let mut expected = Vec::new();
+        for s in &film.sums {
+            let [a, b, c] = built.display.apply(sahne_core::film::Film::mean(*s, 4)).to_srgb8();
+            expected.extend_from_slice(&[a, b, c, 255]);
+        }
+        assert_eq!(rgba, expected);
+        assert_ne!(rgba, srgb::rgba(&sums, 4));
+        // the ray tree is Whitted's: a path traced scene says so
+        assert!(r.ray_tree_json(8, 6, 0).unwrap_err().contains("path traced"));
+    }
+
+    #[test]
+    fn the_error_estimate_is_the_films_and_falls_with_more_samples() {
+        let mut r =
+            Renderer::load(PATH, "toml", MemoryResolver::new(), "p.toml", &Overrides::default())
+                .unwrap();
+        let error = |r: &mut Renderer, n: u32| {
+            let sums = r.render_tile_sums(16, 12, n, 0, 0, 16, 12, 0, n).unwrap();
+            relative_error_of(&sums, &r.last_squares(), &[n; 16 * 12]).unwrap()
+        };
+        assert_eq!(relative_error_of(&[0.0; 6], &[0.0; 2], &[1, 1]), None);
+        assert_eq!(relative_error_of(&[0.0; 6], &[0.0; 1], &[2, 2]), None);
+        let (e4, e64) = (error(&mut r, 4), error(&mut r, 64));
+        assert!(e4 > 0.0 && e64 < e4 * 0.5, "{e4} {e64}");
+        assert_eq!(pass_ends(70), vec![1, 2, 4, 8, 16, 32, 48, 64, 70]);
     }
 
     #[test]

@@ -9,6 +9,7 @@ use std::sync::Arc;
 use js_sys::{Array, Map, Reflect, Uint8ClampedArray};
 use sahne_io::gltf::{import_gltf_with, Model, OtherImages};
 use sahne_io::{texture_from_rgba8, DecodedTexture, MemoryResolver};
+use sahne_scene::desc::{EnvironmentDesc, EnvironmentType, IntegratorDesc, ToneMapDesc};
 use sahne_scene::studio::{studio, StudioOptions};
 use sahne_scene::values::ColorDesc;
 use sahne_scene::Models;
@@ -41,6 +42,18 @@ pub struct ModelOptions {
     /// A scene for a first preview: its BVH is built the quick way (the same picture, traced
     /// somewhat slower); the studio scene itself is the same.
     pub preview: bool,
+    /// The integrator (`--integrator`): `path` (default, the studio's) or `whitted`.
+    pub integrator: Option<IntegratorDesc>,
+    /// `render.exposure` in stops (`--exposure`); default 0.
+    pub exposure: Option<f64>,
+    /// `render.tone_map` (`--tone-map`): `none` (default), `aces` or `neutral`.
+    pub tone_map: Option<ToneMapDesc>,
+    /// The path tracer's environment: `studio` (the built-in one, the default) or the name of an
+    /// `.hdr`/`.exr` file given to [`ModelFile::add_environment`] (`--environment FILE`).
+    pub environment: Option<String>,
+    /// Camera rays that escape see the environment (model-viewer's `skybox-image`); default
+    /// false: they see the background.
+    pub environment_visible: bool,
 }
 
 /// A glTF model read into memory, with the name its studio scene's `mesh` object uses.
@@ -48,6 +61,8 @@ pub struct ModelOptions {
 pub struct ModelFile {
     model: Arc<Model>,
     file: String,
+    /// Environment images by name ([`ModelFile::add_environment`]): the studio's files.
+    environments: MemoryResolver,
 }
 
 impl ModelFile {
@@ -68,7 +83,11 @@ impl ModelFile {
     ) -> Result<ModelFile, String> {
         let model =
             import_gltf_with(bytes, file, assets, decoded, other).map_err(|e| e.to_string())?;
-        Ok(ModelFile { model: Arc::new(model), file: file.to_string() })
+        Ok(ModelFile {
+            model: Arc::new(model),
+            file: file.to_string(),
+            environments: MemoryResolver::new(),
+        })
     }
 
     /// The file name the scene's `mesh` object names.
@@ -114,6 +133,18 @@ impl ModelFile {
     /// `sahne render FILE` with the same options. Errors are the CLI's text.
     pub fn studio_desc(&self, o: &ModelOptions) -> Result<sahne_scene::SceneDesc, String> {
         let defaults = StudioOptions::default();
+        let environment = match (o.environment.as_deref(), o.environment_visible) {
+            (None | Some("studio"), false) => None,
+            (None | Some("studio"), true) => Some(EnvironmentDesc {
+                kind: Some(EnvironmentType::Studio),
+                ..EnvironmentDesc::default()
+            }),
+            (Some(file), visible) => Some(EnvironmentDesc {
+                file: Some(file.to_string()),
+                visible,
+                ..EnvironmentDesc::default()
+            }),
+        };
         let options = StudioOptions {
             width: o.width.unwrap_or(defaults.width),
             height: o.height,
@@ -122,9 +153,18 @@ impl ModelFile {
             zoom: o.zoom.unwrap_or(1.0),
             background: o.background.map(|c| c.0),
             variant: o.variant.clone(),
+            integrator: o.integrator.unwrap_or(defaults.integrator),
+            environment,
             ..defaults
         };
         let mut desc = studio(&self.model, &self.file, &options)?.desc;
+        // as the CLI's --exposure and --tone-map replace the studio's [render] keys
+        if let Some(e) = o.exposure {
+            desc.render.exposure = e;
+        }
+        if let Some(t) = o.tone_map {
+            desc.render.tone_map = t;
+        }
         if let Some(sahne_scene::desc::ObjectDesc::Mesh(mesh)) = desc.objects.first_mut() {
             mesh.material_colors = o.material_colors.clone();
         }
@@ -144,7 +184,7 @@ impl ModelFile {
         let o = parse_options(options)?;
         let desc = self.studio_desc(&o)?;
         let models = self.models();
-        Renderer::from_desc_with(desc, &MemoryResolver::new(), &self.file, &models, o.preview)
+        Renderer::from_desc_with(desc, &self.environments, &self.file, &models, o.preview)
     }
 }
 
@@ -207,6 +247,20 @@ impl ModelFile {
             (decoded_from_js(&images).map_err(|e| JsError::new(&e))?, OtherImages::Decode)
         };
         ModelFile::import_with(bytes, file, &files, decoded, other).map_err(|e| JsError::new(&e))
+    }
+
+    /// Adds an environment image (`bytes` of a Radiance `.hdr` or OpenEXR `.exr` file) under
+    /// `name`, for the `environment` option to name. It is decoded when a renderer is built:
+    /// a malformed file is that call's error.
+    #[wasm_bindgen(js_name = addEnvironment)]
+    pub fn add_environment(&mut self, name: &str, bytes: &[u8]) {
+        self.environments.insert(name, bytes.to_vec());
+    }
+
+    /// Whether an environment image called `name` was added.
+    #[wasm_bindgen(js_name = hasEnvironment)]
+    pub fn has_environment(&self, name: &str) -> bool {
+        sahne_io::AssetResolver::load(&self.environments, name).is_ok()
     }
 
     /// See [`ModelFile::info_value`]: JSON text.
@@ -352,6 +406,37 @@ mod tests {
         let redder = (0..red.len() / 3).filter(|&i| red[3 * i] > blue[3 * i] + 0.05).count();
         let bluer = (0..red.len() / 3).filter(|&i| blue[3 * i + 2] > red[3 * i + 2] + 0.05).count();
         assert!(redder > 10 && bluer > 10, "{redder} {bluer}");
+    }
+
+    #[test]
+    fn products_path_trace_and_take_the_clis_exposure_tone_map_and_environment() {
+        let model = import();
+        let r = model.studio_renderer(r#"{ "width": 16, "height": 12 }"#).unwrap();
+        assert_eq!(r.integrator_name(), "path", "the studio path traces by default");
+        assert_eq!((r.exposure(), r.tone_map().as_str()), (0.0, "none"));
+        let o = r#"{ "width": 16, "height": 12, "exposure": 1.5, "tone_map": "neutral", "integrator": "whitted" }"#;
+        let r = model.studio_renderer(o).unwrap();
+        assert_eq!((r.integrator_name().as_str(), r.exposure()), ("whitted", 1.5));
+        assert_eq!(r.tone_map(), "neutral");
+        // the desc is the CLI's with --exposure and --tone-map
+        let desc = model.studio_desc(&parse_options(o).unwrap()).unwrap();
+        assert_eq!((desc.render.exposure, desc.render.tone_map), (1.5, ToneMapDesc::Neutral));
+        // a visible studio is seen by camera rays: the corners change from the background
+        let plain = r#"{ "width": 16, "height": 12, "background": [0, 0, 0] }"#;
+        let sky = r#"{ "width": 16, "height": 12, "background": [0, 0, 0], "environment_visible": true }"#;
+        let corner = |o: &str| {
+            let mut r = model.studio_renderer(o).unwrap();
+            r.render_tile_sums(16, 12, 1, 0, 0, 1, 1, 0, 1).unwrap()
+        };
+        assert_eq!(corner(plain), vec![0.0; 3]);
+        assert!(corner(sky).iter().any(|&c| c > 0.0), "{:?}", corner(sky));
+        // a named environment file must have been added: else the CLI's missing-file error
+        let missing = r#"{ "width": 16, "height": 12, "environment": "sky.hdr" }"#;
+        assert!(model.studio_renderer(missing).err().unwrap().contains("sky.hdr"));
+        let mut with = import();
+        with.add_environment("sky.hdr", b"not an hdr".to_vec().as_slice());
+        assert!(with.has_environment("sky.hdr") && !with.has_environment("other.hdr"));
+        assert!(with.studio_renderer(missing).err().unwrap().contains("sky.hdr"));
     }
 
     #[test]

@@ -6,7 +6,7 @@ import {
   viewFromDoc, viewFromArray, viewToArray, cloneView, add, sub, scale, length, frame,
 } from './camera.js';
 import {
-  renderSettings, toJsonText, newObject, newLight, translateObject, translateLight,
+  renderSettings, displayOf, toJsonText, newObject, newLight, translateObject, translateLight,
 } from './scene-doc.js';
 import { sceneToJson } from '../pkg/sahne_wasm.js';
 import { streamOnServer } from './server.js';
@@ -99,6 +99,25 @@ export class App {
     });
   }
 
+  /** Lights the scene by the environment image `bytes` (`.hdr` or `.exr`) called `name`: the
+   * file joins the scene's files and `[environment]` names it, keeping its intensity, rotation
+   * and visibility. Resolves as `loadScene`. */
+  setEnvironmentFile(name, bytes) {
+    if (!this.doc) return Promise.reject(new Error('no scene to light'));
+    const assets = new Map(this.assets || []);
+    assets.set(name, bytes);
+    const keep = {};
+    for (const k of ['intensity', 'rotate', 'visible']) {
+      if (this.doc.environment && this.doc.environment[k] !== undefined) keep[k] = this.doc.environment[k];
+    }
+    this.doc.environment = { file: name, ...keep };
+    this.emit('change', { edited: true });
+    return this.request({
+      text: toJsonText(this.doc), format: 'json', file: asJsonName(this.name), doc: this.doc,
+      assets, overrides: null, edit: true,
+    });
+  }
+
   /** Sends the edited document to the workers now. */
   reload() {
     return this.request({
@@ -155,7 +174,8 @@ export class App {
     }
     this.committed = { id, width: reply.width, height: reply.height, samples: reply.samples,
       objects: reply.objects, primitives: reply.primitives, maxDepth: reply.maxDepth,
-      layers: reply.layers || ['beauty'] };
+      layers: reply.layers || ['beauty'], integrator: reply.integrator || 'whitted',
+      display: { exposure: reply.exposure || 0, toneMap: reply.toneMap || 'none' } };
     if (!r.edit) this.layer = 0;
     this.assets = r.assets;
     this.doc = r.doc || this.doc;
@@ -168,7 +188,9 @@ export class App {
     const d = this.dims;
     this.dims = { width: reply.width, height: reply.height, samples: reply.samples };
     // the picture started above is right unless the workers found another size
+    const shown = displayOf(r.doc);
     if (!r.doc || !d || d.width !== reply.width || d.height !== reply.height || d.samples !== reply.samples
+      || shown.exposure !== this.committed.display.exposure || shown.toneMap !== this.committed.display.toneMap
       || this.serverMode) {
       this.startFrame(this.doc);
     }
@@ -206,6 +228,8 @@ export class App {
     const spec = {
       id: this.renderId, view: this.view ? viewToArray(this.view) : null, ...this.dims,
       terms: this.terms || null, layer: this.layer || 0,
+      // the layers are linear parts of the sum, shown as `sahne render --layers` writes them
+      display: this.layer ? null : doc ? displayOf(doc) : this.committed && this.committed.display,
     };
     this.frame = this.progressive.start(spec);
     this.emit('frame', this.frame);

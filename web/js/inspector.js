@@ -3,7 +3,8 @@
 // refresh in place when the document changes elsewhere (dragging in the image).
 
 import {
-  OBJECT_KEYS, LIGHT_KEYS, LIGHT_COMMON, MATERIAL_KEYS, RENDER_KEYS, CAMERA_KEYS, label, resizeObject,
+  OBJECT_KEYS, LIGHT_KEYS, LIGHT_COMMON, MATERIAL_KEYS, PBR_KEYS, ENVIRONMENT_KEYS, RENDER_KEYS,
+  CAMERA_KEYS, label, resizeObject,
 } from './scene-doc.js';
 
 const UNIT = new Set(['ambient', 'diffuse', 'specular', 'reflection', 'transparency']);
@@ -39,8 +40,9 @@ export const hexToLinear = (h) => [1, 3, 5].map((i) => Math.round(srgbToLinear(p
 // -------------------------------------------------------------------------- fields ----
 
 /**
- * One labelled input bound to `obj()[key]`. `kind`: 'num' | 'pos' | 'int' | 'vec3' | 'dir' |
- * 'int2' | 'color' | 'text' | an array of choices. `fallback` shows when the key is absent.
+ * One labelled input bound to `obj()[key]`. `kind`: 'num' | 'pos' | 'int' | 'unit' (a number in
+ * [0, 1] with a slider) | 'bool' | 'vec3' | 'dir' | 'int2' | 'color' | 'text' | an array of
+ * choices. `fallback` shows when the key is absent.
  */
 function field(ctx, name, kind, obj, key, fallback) {
   const get = () => { const o = obj(); return o ? o[key] : undefined; };
@@ -99,18 +101,25 @@ function field(ctx, name, kind, obj, key, fallback) {
       c.value = colorToHex(v);
       if (document.activeElement !== txt) txt.value = Array.isArray(v) ? `[${v.join(', ')}]` : String(v);
     };
+  } else if (kind === 'bool') {
+    const b = el('input', { type: 'checkbox', 'aria-label': key });
+    b.addEventListener('change', () => set(b.checked));
+    inputs.append(b);
+    update = () => { b.checked = Boolean(get() ?? fallback); };
   } else if (kind === 'text') {
     const t = el('input', { type: 'text', spellcheck: 'false' });
     t.addEventListener('change', () => set(t.value === '' ? undefined : t.value));
     inputs.append(t);
     update = () => { if (document.activeElement !== t) t.value = get() ?? ''; };
   } else {
-    const step = kind === 'int' ? 1 : UNIT.has(key) ? 0.05 : 0.1;
-    const extra = kind === 'int' || kind === 'pos' || UNIT.has(key) ? { min: kind === 'int' ? 0 : 0 } : {};
+    const unit = kind === 'unit' || (kind === 'num' && UNIT.has(key));
+    const step = kind === 'int' ? 1 : unit ? 0.05 : 0.1;
+    const extra = kind === 'int' || kind === 'pos' || unit ? { min: 0 } : {};
+    if (kind === 'unit') extra.max = 1;
     const b = numInput(step, null, (v) => set(v), { 'aria-label': key, ...extra });
     inputs.append(b);
     let range = null;
-    if (UNIT.has(key)) {
+    if (unit) {
       range = el('input', { type: 'range', min: 0, max: 1, step: 0.01, 'aria-label': `${key} slider` });
       range.addEventListener('input', () => set(Number(range.value)));
       inputs.append(range);
@@ -131,23 +140,25 @@ function group(title, ...rows) {
   return el('div', { class: 'group' }, el('h3', {}, title), ...rows);
 }
 
-/** The colour key of a material: a colour, or a checker or image texture. */
-function textureFields(ctx, mat, rebuild) {
-  const cur = () => (mat() || {}).color;
+/** The colour key of a material (`color`, or `base_color` of a pbr one): a colour, or a
+ * checker or image texture. */
+function textureFields(ctx, mat, rebuild, key = 'color') {
+  const cur = () => (mat() || {})[key];
   const kindOf = (c) => (c && typeof c === 'object' && !Array.isArray(c) ? c.type : 'colour');
-  const s = el('select', { 'aria-label': 'colour kind' },
+  const s = el('select', { 'aria-label': key === 'color' ? 'colour kind' : `${key} kind` },
     ...['colour', 'checker', 'image'].map((k) => el('option', { value: k }, k)));
   s.value = kindOf(cur());
   s.addEventListener('change', () => {
     ctx.edit(() => {
       const m = mat();
-      if (s.value === 'colour') m.color = [0.8, 0.8, 0.8];
-      else if (s.value === 'checker') m.color = { type: 'checker', even: [0.9, 0.9, 0.9], odd: [0.1, 0.1, 0.1], scale: 1 };
-      else m.color = { type: 'image', file: '', scale: [1, 1] };
+      if (s.value === 'colour') m[key] = [0.8, 0.8, 0.8];
+      else if (s.value === 'checker') m[key] = { type: 'checker', even: [0.9, 0.9, 0.9], odd: [0.1, 0.1, 0.1], scale: 1 };
+      else m[key] = { type: 'image', file: '', scale: [1, 1] };
     });
     rebuild();
   });
-  const rows = [el('div', { class: 'field' }, el('label', {}, 'colour'), el('span', { class: 'inputs' }, s))];
+  const title = key === 'color' ? 'colour' : key.replace('_', ' ');
+  const rows = [el('div', { class: 'field' }, el('label', {}, title), el('span', { class: 'inputs' }, s))];
   const tex = () => cur();
   switch (kindOf(cur())) {
     case 'checker':
@@ -158,14 +169,78 @@ function textureFields(ctx, mat, rebuild) {
       rows.push(field(ctx, 'file', 'text', tex, 'file', ''), field(ctx, 'scale', 'int2', tex, 'scale', [1, 1]));
       break;
     default:
-      rows.push(field(ctx, '', 'color', mat, 'color', [1, 1, 1]));
+      rows.push(field(ctx, '', 'color', mat, key, [1, 1, 1]));
   }
   return rows;
 }
 
+/** A Whitted material's colour, as the base colour of the pbr material it becomes. */
+const pbrFrom = (m) => {
+  const out = { model: 'pbr' };
+  if (m.color !== undefined) out.base_color = m.color;
+  if (m.emission !== undefined) out.emission = m.emission;
+  out.roughness = 0.5;
+  return out;
+};
+
+/** The material's model (whitted | pbr) and the keys of that model. Switching the model keeps
+ * the colour (and emission) and drops the keys the other model does not have. */
 function materialFields(ctx, mat, rebuild) {
-  const rows = textureFields(ctx, mat, rebuild);
+  const m = mat() || {};
+  const pbr = m.model === 'pbr';
+  const s = el('select', { 'aria-label': 'material model' },
+    ...['whitted', 'pbr'].map((k) => el('option', { value: k }, k)));
+  s.value = pbr ? 'pbr' : 'whitted';
+  s.addEventListener('change', () => {
+    ctx.edit(() => {
+      const cur = mat();
+      if (!cur) return;
+      const next = s.value === 'pbr' ? pbrFrom(cur)
+        : { color: cur.base_color ?? [0.8, 0.8, 0.8], ...(cur.emission ? { emission: cur.emission } : {}) };
+      for (const k of Object.keys(cur)) delete cur[k];
+      Object.assign(cur, next);
+    });
+    rebuild();
+  });
+  const rows = [el('div', { class: 'field', 'data-key': 'model' }, el('label', { title: 'model' }, 'model'),
+    el('span', { class: 'inputs' }, s))];
+  if (pbr) {
+    rows.push(...textureFields(ctx, mat, rebuild, 'base_color'));
+    for (const [k, kind, d] of PBR_KEYS) if (k !== 'base_color') rows.push(field(ctx, k.replace(/_/g, ' '), kind, mat, k, d));
+    return rows;
+  }
+  rows.push(...textureFields(ctx, mat, rebuild));
   for (const [k, kind, d] of MATERIAL_KEYS) if (k !== 'color') rows.push(field(ctx, k, kind, mat, k, d));
+  return rows;
+}
+
+/** The `[environment]`: none, the built-in studio, a colour or a file (.hdr/.exr), with its
+ * intensity, rotation and visibility. `pickFile` (optional) opens a file picker for it. */
+function environmentFields(ctx, doc, rebuild, pickFile) {
+  const env = () => doc.environment;
+  const e = env();
+  const kindOf = (x) => (!x ? 'none' : x.file !== undefined ? 'file' : x.color !== undefined ? 'colour' : 'studio');
+  const s = el('select', { 'aria-label': 'environment' },
+    ...['none', 'studio', 'colour', 'file'].map((k) => el('option', { value: k }, k)));
+  s.value = kindOf(e);
+  s.addEventListener('change', () => {
+    ctx.edit(() => {
+      const keep = {};
+      for (const k of ['intensity', 'rotate', 'visible']) if (doc.environment && doc.environment[k] !== undefined) keep[k] = doc.environment[k];
+      if (s.value === 'none') delete doc.environment;
+      else if (s.value === 'studio') doc.environment = { type: 'studio', ...keep };
+      else if (s.value === 'colour') doc.environment = { color: [0.5, 0.5, 0.5], ...keep };
+      else doc.environment = { file: (doc.environment && doc.environment.file) || '', ...keep };
+    });
+    rebuild();
+  });
+  const rows = [el('div', { class: 'field', 'data-key': 'environment' }, el('label', {}, 'light'), el('span', { class: 'inputs' }, s))];
+  if (!e) return rows;
+  if (e.file !== undefined) {
+    rows.push(field(ctx, 'file', 'text', env, 'file', ''));
+    if (pickFile) rows.push(el('div', { class: 'actions' }, el('button', { onclick: () => pickFile() }, 'Pick an .hdr/.exr…')));
+  } else if (e.color !== undefined) rows.push(field(ctx, 'colour', 'color', env, 'color', [1, 1, 1]));
+  for (const [k, kind, d] of ENVIRONMENT_KEYS.slice(3)) rows.push(field(ctx, k, kind, env, k, d));
   return rows;
 }
 
@@ -233,6 +308,7 @@ export class Inspector {
       this.title.textContent = 'Render settings';
       const r = () => { doc.render = doc.render || {}; return doc.render; };
       for (const [k, kind, d] of RENDER_KEYS) this.root.append(field(ctx, k.replace('_', ' '), kind, r, k, d));
+      this.root.append(group('Environment', ...environmentFields(ctx, doc, rebuild, this.pickEnvironment)));
     } else if (sel.kind === 'camera') {
       this.title.textContent = 'Camera';
       const c = () => { doc.camera = doc.camera || {}; return doc.camera; };

@@ -5,8 +5,10 @@
 import { el } from './inspector.js';
 
 /** The steps for a scene whose depth limit is `n`: `{ title, text, terms }`, `terms` being
- * `[flat, local, shadows, reflection, refraction, max_depth]` (max_depth 0: the scene's). */
-export function lessonSteps(n) {
+ * `[flat, local, shadows, reflection, refraction, max_depth]` (max_depth 0: the scene's). With
+ * `path` (the scene is path traced) the steps show the Whitted integrator on the scene, and a
+ * last step (terms null) the path tracer's own picture. */
+export function lessonSteps(n, path = false) {
   const steps = [
     { title: 'Primary rays', terms: [1, 0, 0, 0, 0, 1],
       text: 'One ray from the eye through each pixel finds the nearest surface, and the pixel takes that surface\'s colour: visibility only, no light yet.' },
@@ -25,8 +27,15 @@ export function lessonSteps(n) {
         : d === n ? `Depth ${d}, the scene's own limit: this is the full picture; rays deeper than ${n} add nothing.`
           : `Depth ${d}: light may bounce ${d - 1} time${d > 2 ? 's' : ''} after the first hit, so reflections show reflections and glass shows what lies behind it.` });
   }
+  if (path) {
+    steps[steps.length - 1].text = `Depth ${n}, the scene's own limit: Whitted's full picture of this scene. It is path traced, so the next step shows what it really renders.`;
+    steps.push({ title: 'Path tracing', terms: null, path: true,
+      text: 'The path tracer: light arriving from every light and the environment, directly and after any number of diffuse or glossy bounces (no ambient term), averaged over many random paths per pixel. This is the scene\'s picture.' });
+  }
   return steps;
 }
+
+const isPath = (app) => Boolean(app.committed && app.committed.integrator === 'path');
 
 export class Lesson {
   constructor(app, panel) {
@@ -41,7 +50,7 @@ export class Lesson {
     this.enabled = on;
     this.panel.hidden = !on;
     if (on) {
-      this.steps = lessonSteps((this.app.committed && this.app.committed.maxDepth) || 5);
+      this.steps = lessonSteps((this.app.committed && this.app.committed.maxDepth) || 5, isPath(this.app));
       return this.go(0);
     }
     this.panel.replaceChildren();
@@ -51,7 +60,7 @@ export class Lesson {
   /** After a new scene: the steps of its depth limit, from the first. */
   reset() {
     if (!this.enabled) return;
-    this.steps = lessonSteps((this.app.committed && this.app.committed.maxDepth) || 5);
+    this.steps = lessonSteps((this.app.committed && this.app.committed.maxDepth) || 5, isPath(this.app));
     this.go(0);
   }
 
@@ -69,10 +78,15 @@ export class Lesson {
       onclick: () => this.go(i),
     })));
     this.panel.dataset.step = String(this.index);
+    // a path traced scene: say which integrator each step shows
+    const path = isPath(this.app);
+    this.panel.dataset.integrator = path && !s.path ? 'whitted' : path ? 'path' : 'whitted';
+    const note = path ? el('span', { id: 'lesson-integrator', class: 'muted' },
+      s.path ? ' (path tracer)' : ' (the Whitted integrator: this scene is path traced)') : '';
     this.panel.replaceChildren(
       el('button', { id: 'lesson-prev', onclick: () => this.go(this.index - 1), disabled: this.index === 0 ? '' : null }, '◀ Back'),
       el('div', { class: 'lesson-text' },
-        el('b', { id: 'lesson-title' }, `${this.index + 1}. ${s.title}`), ' ',
+        el('b', { id: 'lesson-title' }, `${this.index + 1}. ${s.title}`), note, ' ',
         el('span', { id: 'lesson-sentence' }, s.text), el('br'), dots),
       el('button', { id: 'lesson-next', onclick: () => this.go(this.index + 1), disabled: this.index === this.steps.length - 1 ? '' : null }, 'Next ▶'));
   }

@@ -140,7 +140,11 @@ async function openFiles(list) {
     // only meshes or images: they may be what the last scene was missing
     if (!lastAttempt) return app.showError('Drop a scene file (.toml or .json) together with the files it uses.');
     const doc = docOf(lastAttempt.text, lastAttempt.opts.format || detectFormat(lastAttempt.opts.name, lastAttempt.text));
-    const assets = await match(doc ? assetPaths(doc) : [], new Map(lastAttempt.opts.assets || []));
+    const refs = doc ? assetPaths(doc) : [];
+    // an environment image the scene does not name yet: it lights the current scene
+    const env = others.find((f) => /\.(hdr|exr)$/i.test(f.name) && !refs.some((r) => r.split('/').pop() === f.name));
+    if (env && app.doc) return setEnvironmentFile(env);
+    const assets = await match(refs, new Map(lastAttempt.opts.assets || []));
     return load(lastAttempt.text, { ...lastAttempt.opts, assets }).catch(() => {});
   }
   const text = await sceneFile.text();
@@ -154,6 +158,16 @@ async function openFiles(list) {
   url.searchParams.delete('scene');
   url.hash = '';
   history.replaceState(null, '', url);
+}
+
+/** Lights the current scene by a dropped or picked `.hdr`/`.exr` file. */
+async function setEnvironmentFile(file) {
+  try {
+    await app.setEnvironmentFile(file.name, new Uint8Array(await file.arrayBuffer()));
+    lastAttempt = { text: toJsonText(app.doc), opts: { name: app.name, format: 'json', assets: app.assets } };
+  } catch {
+    // shown by the app, which keeps the last good picture
+  }
 }
 
 // -------------------------------------------------------------------- share, save ----
@@ -229,6 +243,9 @@ function showStatus(f) {
   } else {
     parts.push(`<b>${f.state}</b>`);
   }
+  // the film's estimated relative error after the last complete pass (Film::relative_error)
+  if (f.relError != null) parts.push(`error ≈ ${fmt(100 * f.relError, f.relError < 0.1 ? 2 : 1)} %`);
+  if (app.committed && app.committed.integrator === 'path') parts.push('path traced');
   parts.push(`${fmt(ms / 1000)} s`);
   if (f.rays) parts.push(`${fmt(mrays)} Mrays/s`, `${fmt(f.rays / 1e6)} M rays`);
   if (f.previewMs != null) parts.push(`preview ${fmt(f.previewMs, 0)} ms`);
@@ -254,6 +271,13 @@ const canvas = $('render');
 const progressive = new Progressive(canvas, pool);
 const app = new App(pool, progressive);
 const inspector = new Inspector(app, $('inspector'), $('inspector-title'));
+// the environment's *Pick an .hdr/.exr…*: a file input of its own (`#environment-input`)
+inspector.pickEnvironment = () => $('environment-input').click();
+$('environment-input').onchange = (e) => {
+  const f = e.target.files && e.target.files[0];
+  if (f) setEnvironmentFile(f);
+  e.target.value = '';
+};
 const controls = new Controls(app, canvas, $('overlay'));
 pool.onFatal = (msg) => app.showError(msg);
 const rays = new RayInspector(app, pool, $('raytree'));
@@ -378,7 +402,8 @@ Object.assign(window.sahne, {
   frame: () => {
     const f = app.frame;
     return f && { state: f.state, previewMs: f.previewMs, firstDrawMs: f.firstDrawMs, firstFullMs: f.firstFullMs, renderMs: f.renderMs,
-      samples: f.samplesDone, rays: f.rays, width: f.spec.width, height: f.spec.height, error: f.error };
+      samples: f.samplesDone, rays: f.rays, width: f.spec.width, height: f.spec.height, error: f.error,
+      relError: f.relError ?? null };
   },
   workers: pool.size,
   /** Inspect mode on or off. */

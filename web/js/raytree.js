@@ -61,7 +61,11 @@ export class RayInspector {
   }
 
   showHint() {
-    this.panel.replaceChildren(el('p', { class: 'muted' }, 'Click a pixel of the picture to see the rays traced for it.'));
+    const path = this.app.committed && this.app.committed.integrator === 'path';
+    this.panel.dataset.integrator = path ? 'path' : 'whitted';
+    this.panel.replaceChildren(el('p', { class: 'muted' }, path
+      ? 'This scene is path traced: the ray inspector shows the Whitted integrator\'s ray trees only. Set render → integrator to whitted to inspect its rays.'
+      : 'Click a pixel of the picture to see the rays traced for it.'));
   }
 
   /** Traces and shows the tree of the pixel under canvas position `p` (sample `sample`). */

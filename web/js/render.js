@@ -1,9 +1,12 @@
 // Progressive rendering into the canvas: a coarse preview (1 sample at 1/4 or 1/8 of the
-// resolution), then the full image at 1 sample, then more samples (1, 2, 4, ... at a time)
-// until the scene's `render.samples`. Each pixel's linear sums and sample count are kept, and
-// shown as 8-bit sRGB exactly as the CLI's PNG.
+// resolution), then the full image at 1 sample, then more samples by the core's pass schedule
+// (`render::Passes`: 1, 1, 2, 4, 8, 16, 16, ... at a time) until the scene's `render.samples`.
+// Each pixel's linear sums, sum of squared luminances and sample count are kept (the core
+// film's sums, squares and counts), shown as 8-bit sRGB exactly as the CLI's PNG (through the
+// scene's exposure and tone map), and the film's error estimate after each pass.
 
 import { encodeRect } from './srgb.js';
+import { passEnds, displayRgbaCounts, relativeError } from '../pkg/sahne_wasm.js';
 
 // Tiles are 64 pixels square; the first full pass of a scene whose last preview says a tile
 // that size takes longer than SMALL_TILE_MS comes in tiles of 32, so that it still fills in
@@ -38,18 +41,20 @@ function adaptiveLevel(width, height, msPerPixel, workers) {
   return level;
 }
 
-/** Sample ranges of the full-resolution passes: [0,1), [1,2), [2,4), [4,8), ... up to n. */
+/** Sample ranges of the full-resolution passes, the core's schedule (`passEnds`, as the CLI
+ * and the server's stream): [0,1), [1,2), [2,4), [4,8), [8,16), [16,32), [32,48), ... up to n. */
 export function passRanges(n) {
-  const out = [];
-  let s = 0, step = 1;
-  while (s < n) {
-    const e = Math.min(n, s + step);
-    out.push([s, e]);
-    if (out.length > 1) step *= 2;
+  let s = 0;
+  return Array.from(passEnds(Math.max(1, n)), (e) => {
+    const r = [s, e];
     s = e;
-  }
-  return out;
+    return r;
+  });
 }
+
+/** Whether a display (`{ exposure, toneMap }`, or null) changes nothing: the page then encodes
+ * with the exact sRGB thresholds, else through the wasm module (`displayRgbaCounts`). */
+export const plainDisplay = (d) => !d || ((d.exposure || 0) === 0 && (d.toneMap || 'none') === 'none');
 
 function tilesByDistance(w, h, size) {
   const tiles = [];
@@ -81,7 +86,9 @@ export class Progressive {
   }
 
   /** Starts rendering `spec` = { id, view, width, height, samples; optional: terms, layer,
-   * preview (false: none), previewTerms (the preview's own terms) }; returns the frame, whose
+   * preview (false: none), previewTerms (the preview's own terms), display ({ exposure (stops),
+   * toneMap }: how the main thread encodes accumulated pixels, as the scene's own display) };
+   * returns the frame, whose
    * `done` promise settles with true when complete, false when cancelled or failed. */
   start(spec) {
     this.cancel();
@@ -90,9 +97,11 @@ export class Progressive {
     const f = {
       gen, spec, t0: performance.now(), rays: 0, mainMs: 0, previewMs: null, firstDrawMs: null, firstFullMs: null, renderMs: null,
       samplesDone: 0, drawn: false, state: 'rendering', error: null,
-      // the pixels' sums and sample counts (made when a tile needs them), the later passes'
-      // RGBA8, and the tiles not on the canvas yet
-      acc: null, counts: null, image: null, dirty: [],
+      // the film's estimated relative error after the last complete pass (null: unknown yet)
+      relError: null,
+      // the pixels' sums, squares and sample counts (made when a tile needs them), the later
+      // passes' RGBA8, and the tiles not on the canvas yet
+      acc: null, sq: null, counts: null, image: null, dirty: [],
     };
     f.done = new Promise((resolve) => { f.resolve = resolve; });
     const tasks = [];
@@ -115,13 +124,16 @@ export class Progressive {
       const small = p === 0 && this.previewCost * TILE * TILE > SMALL_TILE_MS;
       const tiles = tilesByDistance(w, h, small ? TILE_SMALL : TILE);
       for (const [x0, y0, x1, y1] of tiles) {
-        tasks.push({ ...base, kind: 'full', pass: p, w, h, total: n, x0, y0, x1, y1, s0, s1 });
+        // `squares`: the film's squares come back too (the error estimate), when there is more
+        // than one sample
+        tasks.push({ ...base, kind: 'full', pass: p, w, h, total: n, x0, y0, x1, y1, s0, s1, squares: n > 1 });
       }
       return { s0, s1, remaining: tiles.length, waiting: [] };
     });
     this.frame = f;
     this.canvas.dataset.state = 'rendering';
     this.canvas.dataset.samples = '0';
+    delete this.canvas.dataset.error;
     this.pool.run(tasks, (t, reply) => this.onTile(f, t, reply));
     this.status();
     return f;
@@ -182,7 +194,7 @@ export class Progressive {
     if (!f.drawn) f.firstDrawMs = performance.now() - f.t0;
     f.drawn = true;
     if (t.kind === 'preview') this.onPreview(f, t, reply.data, reply);
-    else this.onFull(f, t, reply.data, reply.rgba);
+    else this.onFull(f, t, reply.data, reply.rgba, reply.squares);
     f.mainMs += performance.now() - m0;
     if (f.passes.every((p) => p.remaining === 0)) {
       f.state = 'done';
@@ -206,8 +218,11 @@ export class Progressive {
     if (reply.rgba) {
       img = new ImageData(new Uint8ClampedArray(reply.rgba.buffer), tw, th);
     } else {
-      img = new ImageData(tw, th);
-      encodeRect(data, new Uint32Array(tw * th).fill(1), tw, 0, 0, tw, th, img.data);
+      const d = f.spec.display;
+      const px = plainDisplay(d) ? null
+        : displayRgbaCounts(data, new Uint32Array(tw * th).fill(1), d.exposure || 0, d.toneMap || 'none');
+      img = px ? new ImageData(new Uint8ClampedArray(px.buffer), tw, th) : new ImageData(tw, th);
+      if (!px) encodeRect(data, new Uint32Array(tw * th).fill(1), tw, 0, 0, tw, th, img.data);
     }
     const pc = this.previewCanvas;
     if (pc.width !== p.w || pc.height !== p.h) {
@@ -228,18 +243,18 @@ export class Progressive {
     }
   }
 
-  onFull(f, t, data, rgba) {
+  onFull(f, t, data, rgba, squares) {
     // each pixel adds up its passes in order, so that the picture is the same every time: a
     // tile of a pass that comes in before the pass before it is complete waits for it
     const before = f.passes[t.pass - 1];
     if (before && before.remaining > 0) {
-      f.passes[t.pass].waiting.push([t, data, rgba]);
+      f.passes[t.pass].waiting.push([t, data, rgba, squares]);
       return;
     }
-    this.addTile(f, t, data, rgba);
+    this.addTile(f, t, data, rgba, squares);
     for (let p = t.pass; p + 1 < f.passes.length && f.passes[p].remaining === 0; p++) {
       const next = f.passes[p + 1];
-      for (const [u, d, c] of next.waiting.splice(0)) this.addTile(f, u, d, c);
+      for (const [u, d, c, q] of next.waiting.splice(0)) this.addTile(f, u, d, c, q);
     }
     let done = 0;
     for (const p of f.passes) {
@@ -252,24 +267,33 @@ export class Progressive {
       f.samplesDone = done;
       if (f.firstFullMs === null) f.firstFullMs = performance.now() - f.t0;
       this.canvas.dataset.samples = String(done);
+      if (f.sq && done >= 2) {
+        // the core film's estimate (`Film::relative_error`), once a pass: 20 bytes a pixel
+        // copied into the module
+        f.relError = relativeError(f.acc, f.sq, f.counts) ?? null;
+        if (f.relError !== null) this.canvas.dataset.error = f.relError.toFixed(5);
+      }
     }
   }
 
-  /** Adds a tile of full-resolution samples to the picture. */
-  addTile(f, t, data, rgba) {
+  /** Adds a tile of full-resolution samples (and the squares of their luminances, when the
+   * worker sent them) to the picture. */
+  addTile(f, t, data, rgba, squares) {
     const w = f.spec.width, h = f.spec.height;
     const n = t.s1 - t.s0;
     const tw = t.x1 - t.x0;
     f.passes[t.pass].remaining--;
+    if (squares) f.sq ||= new Float32Array(w * h);
     if (rgba && t.s0 === 0) {
-      // the pixels' first samples: the worker's pixels go to the canvas as they are, and the
-      // sums are kept only if more passes follow
+      // the pixels' first samples: the worker's pixels (through the scene's display) go to the
+      // canvas as they are, and the sums are kept only if more passes follow
       if (f.passes.length > 1) {
         f.acc ||= new Float32Array(w * h * 3);
         f.counts ||= new Uint32Array(w * h);
         for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
           const i = y * w + t.x0;
           f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
+          if (squares) f.sq.set(squares.subarray(k, k + tw), i);
           f.counts.fill(n, i, i + tw);
         }
       }
@@ -289,7 +313,28 @@ export class Progressive {
         f.counts[i] += n;
       }
     }
-    encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
+    if (squares) {
+      for (let y = t.y0, q = 0; y < t.y1; y++) {
+        for (let i = y * w + t.x0, e = i + tw; i < e; i++) f.sq[i] += squares[q++];
+      }
+    }
+    const d = f.spec.display;
+    if (plainDisplay(d)) {
+      encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
+    } else {
+      // exposure and tone map as the core applies them: the tile's sums through the module
+      const th = t.y1 - t.y0;
+      const sums = new Float32Array(tw * th * 3), counts = new Uint32Array(tw * th);
+      for (let y = t.y0, r = 0; y < t.y1; y++, r += tw) {
+        const i = y * w + t.x0;
+        sums.set(f.acc.subarray(3 * i, 3 * (i + tw)), 3 * r);
+        counts.set(f.counts.subarray(i, i + tw), r);
+      }
+      const px = displayRgbaCounts(sums, counts, d.exposure || 0, d.toneMap || 'none');
+      for (let y = t.y0, r = 0; y < t.y1; y++, r += tw) {
+        f.image.data.set(px.subarray(4 * r, 4 * (r + tw)), 4 * (y * w + t.x0));
+      }
+    }
     f.dirty.push({ t, img: null });
   }
 

@@ -35,7 +35,32 @@ export const RENDER_KEYS = [
   ['width', 'int', 800], ['height', 'int', 600], ['samples', 'int', 1], ['max_depth', 'int', 5],
   ['background', 'color', [0, 0, 0]], ['ambient', 'color', [1, 1, 1]],
   ['integrator', ['whitted', 'path'], 'whitted'], ['seed', 'int', 0],
+  ['exposure', 'num', 0], ['tone_map', ['none', 'aces', 'neutral'], 'none'],
 ];
+
+/** The keys of a `model = "pbr"` material (glTF 2.0's model), in the format's order. Kinds as
+ * for objects; 'unit' is a number in [0, 1] with a slider. */
+export const PBR_KEYS = [
+  ['base_color', 'texture', [1, 1, 1]], ['metallic', 'unit', 0], ['roughness', 'unit', 0.5],
+  ['ior', 'num', 1.5], ['specular', 'unit', 1], ['specular_color', 'color', [1, 1, 1]],
+  ['transmission', 'unit', 0], ['thickness', 'num', 0], ['attenuation_color', 'color', [1, 1, 1]],
+  ['attenuation_distance', 'num', 0], ['sheen_color', 'color', [0, 0, 0]],
+  ['sheen_roughness', 'unit', 0], ['clearcoat', 'unit', 0], ['clearcoat_roughness', 'unit', 0],
+  ['emission', 'color', [0, 0, 0]], ['alpha', 'unit', 1], ['double_sided', 'bool', false],
+];
+
+/** The keys of `[environment]`: `file`, `color` and `type` are the three kinds of source. */
+export const ENVIRONMENT_KEYS = [
+  ['file', 'text', ''], ['color', 'color', [1, 1, 1]], ['type', ['studio'], 'studio'],
+  ['intensity', 'num', 1], ['rotate', 'num', 0], ['visible', 'bool', true],
+];
+
+/** The display of a scene's 8-bit picture: `{ exposure (stops, as the f32 the core keeps),
+ * toneMap }` from `render.exposure` and `render.tone_map`. */
+export function displayOf(doc) {
+  const r = (doc && doc.render) || {};
+  return { exposure: Math.fround(Number(r.exposure) || 0), toneMap: r.tone_map || 'none' };
+}
 
 export const CAMERA_KEYS = [
   ['position', 'vec3', [0, 0, 0]], ['look_at', 'vec3', [0, 0, -1]], ['up', 'dir', [0, 1, 0]],
@@ -52,7 +77,7 @@ export function renderSettings(doc) {
 
 // ---------------------------------------------------------------- key order and writers ----
 
-const TOP_ORDER = ['version', 'render', 'camera', 'materials', 'objects', 'lights'];
+const TOP_ORDER = ['version', 'render', 'camera', 'environment', 'materials', 'objects', 'lights'];
 
 function ordered(obj, first) {
   const keys = Object.keys(obj);
@@ -76,13 +101,18 @@ export function canonical(doc) {
     else if (k === 'lights' && Array.isArray(v)) out[k] = v.map((l) => reorder(l, itemOrder(l, LIGHT_KEYS)));
     else if (k === 'render') out[k] = reorder(v, RENDER_KEYS.map((x) => x[0]));
     else if (k === 'camera') out[k] = reorder(v, CAMERA_KEYS.map((x) => x[0]));
+    else if (k === 'environment') out[k] = reorder(v, ENVIRONMENT_KEYS.map((x) => x[0]));
     else if (k === 'materials' && v && typeof v === 'object') {
       out[k] = {};
-      for (const name of Object.keys(v)) out[k][name] = reorder(v[name], MATERIAL_KEYS.map((x) => x[0]));
+      for (const name of Object.keys(v)) out[k][name] = reorder(v[name], materialOrder(v[name]));
     } else out[k] = v;
   }
   return out;
 }
+
+/** A material's keys in the format's order: `model` first, then the keys of its model. */
+export const materialOrder = (m) => (m && m.model === 'pbr'
+  ? ['model', ...PBR_KEYS.map((x) => x[0])] : ['model', ...MATERIAL_KEYS.map((x) => x[0])]);
 
 function reorder(obj, first) {
   if (!obj || typeof obj !== 'object' || Array.isArray(obj)) return obj;

@@ -148,6 +148,10 @@ async function loadModel(m) {
       m.imported = clock();
     }
     if (!model || model.key !== m.key) throw new Error(`model ${m.key} is not imported in this worker`);
+    // the studio's environment image (<sahne-viewer environment-image>), kept with the model
+    if (m.environment && m.environment.bytes && !model.m.hasEnvironment(m.environment.name)) {
+      model.m.addEnvironment(m.environment.name, m.environment.bytes);
+    }
     const options = JSON.stringify(m.options || {});
     const r = model.m.renderer(options);
     const scene = model.m.studio(options);
@@ -157,6 +161,7 @@ async function loadModel(m) {
     const trace = { ...startup, taken: m.taken, imported: m.imported, built: clock() };
     postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
       samples: r.samples(), fileView: Array.from(r.fileView()), scene,
+      integrator: r.integratorName(), exposure: r.exposure(), toneMap: r.toneMap(),
       info: JSON.parse(model.m.info()), importMs: model.importMs, trace });
   } catch (err) {
     postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
@@ -173,9 +178,15 @@ function renderTile(m) {
     const t0 = performance.now();
     const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
     // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
-    // the page's main thread only copies it to the canvas
-    const rgba = m.s0 === 0 ? srgb8Rgba(data, m.s1 - m.s0) : null;
-    return [{ data, rgba, rays: e.r.lastRays(), ms: performance.now() - t0 }, rgba ? [data.buffer, rgba.buffer] : [data.buffer]];
+    // the page's main thread only copies it to the canvas (through the scene's exposure and
+    // tone map: the same bytes as srgb8Rgba when they change nothing)
+    const rgba = m.s0 === 0 ? (m.layer ? srgb8Rgba(data, m.s1 - m.s0) : e.r.displayRgba(data, m.s1 - m.s0)) : null;
+    // the core film's squares, for the error estimate
+    const squares = m.squares ? e.r.lastSquares() : null;
+    const transfer = [data.buffer];
+    if (rgba) transfer.push(rgba.buffer);
+    if (squares) transfer.push(squares.buffer);
+    return [{ data, rgba, squares, rays: e.r.lastRays(), ms: performance.now() - t0 }, transfer];
   } catch (err) {
     return [{ error: String(err && err.message || err) }, []];
   }
@@ -230,7 +241,8 @@ const handlers = {
       renderers.set(m.id, e);
       if (m.view) useView(e, m.view);
       postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
-        samples: r.samples(), maxDepth: r.maxDepth(), layers: JSON.parse(r.layerNames()), fileView: Array.from(r.fileView()), objects: r.objectCount(),
+        samples: r.samples(), maxDepth: r.maxDepth(), layers: JSON.parse(r.layerNames()),
+        integrator: r.integratorName(), exposure: r.exposure(), toneMap: r.toneMap(), fileView: Array.from(r.fileView()), objects: r.objectCount(),
         primitives: r.primitiveCount() });
     } catch (err) {
       postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });

@@ -5,7 +5,8 @@
 // The model is fetched here and imported in the workers of the editor's pool (each in parallel);
 // its studio is the CLI's (`sahne render product.glb`: the same scene, so the same pixels), and
 // it renders with the editor's progressive renderer. Attributes: src, variant, color-material +
-// color, poster, auto-rotate, server[=URL], samples, orbit="AZ,EL", zoom, background. See
+// color, poster, auto-rotate, server[=URL], samples, orbit="AZ,EL", zoom, background, and
+// model-viewer's environment-image, skybox-image, exposure, tone-mapping (+ integrator). See
 // web/README.md for the JS API and the events (ready, preview, rendered, error).
 
 import init, { srgb8Thresholds } from '../pkg/sahne_wasm.js';
@@ -59,9 +60,47 @@ function orbitDirection(az, el) {
   return [Math.sin(a) * Math.cos(e), Math.sin(e), Math.cos(a) * Math.cos(e)];
 }
 
+/** model-viewer's `tone-mapping` values as the format's `render.tone_map`: `neutral` (its
+ * default) and `commerce` are the Khronos PBR Neutral mapper, `aces` ACES, `none`/`linear`
+ * none; any other value (`agx`, `reinhard`, ...) falls back to neutral. */
+export function toneMapOf(value) {
+  const v = (value || '').trim().toLowerCase();
+  if (v === 'aces') return 'aces';
+  if (v === 'none' || v === 'linear') return 'none';
+  return 'neutral';
+}
+
+/** model-viewer's `exposure` (a linear factor, default 1) as stops (`render.exposure`):
+ * log2(exposure); `null` for no change (absent, 1, not a positive number). */
+export function exposureStops(value) {
+  if (value === null || value === undefined || String(value).trim() === '') return null;
+  const x = Number(value);
+  if (!(x > 0) || !Number.isFinite(x)) return null;
+  return Math.log2(x);
+}
+
+/** The studio options of the display attributes: `exposure`, `tone_map`. */
+function displayOptions(el) {
+  const o = { tone_map: toneMapOf(el.getAttribute('tone-mapping')) };
+  const stops = exposureStops(el.getAttribute('exposure'));
+  if (stops !== null && stops !== 0) o.exposure = stops;
+  return o;
+}
+
+/** The environment image's URL: `skybox-image`, else `environment-image`; null for the
+ * built-in studio (`neutral`, `legacy`, or neither). */
+function environmentUrl(el) {
+  for (const a of ['skybox-image', 'environment-image']) {
+    const v = (el.getAttribute(a) || '').trim();
+    if (v && v !== 'neutral' && v !== 'legacy') return v;
+  }
+  return null;
+}
+
 export class SahneViewer extends HTMLElement {
   static observedAttributes = ['src', 'variant', 'color-material', 'color', 'poster', 'auto-rotate',
-    'server', 'samples', 'orbit', 'zoom', 'background'];
+    'server', 'samples', 'orbit', 'zoom', 'background', 'environment-image', 'skybox-image', 'exposure',
+    'tone-mapping', 'integrator'];
 
   constructor() {
     super();
@@ -144,6 +183,7 @@ export class SahneViewer extends HTMLElement {
     if (name === 'color' && value) this.colorEl.value = /^#[0-9a-f]{6}$/i.test(value) ? value : this.colorEl.value;
     if (!this.isConnected || !this.pool) return;
     if (name === 'src') this.load();
+    else if (name === 'environment-image' || name === 'skybox-image') this.loadEnvironment().then(() => this.rebuild());
     else if (name === 'auto-rotate') this.spin(this.progressive.frame);
     else if (name === 'server') this.render();
     else if (name === 'orbit' || name === 'zoom') this.rebuild({ reframe: true });
@@ -233,10 +273,12 @@ export class SahneViewer extends HTMLElement {
       options: { width: w, height: h, samples: 1, preview: true } };
     this.pool.loadModel(id, fields).then((reply) => {
       if (!reply.ok || this.files || this.progressive.frame) return;
+      // the warm-up exercises the integrator the model will use
+      const terms = reply.integrator === 'whitted' ? PREVIEW_TERMS : null;
       const tasks = [];
       for (let y = 0; y < h; y += h / 2) {
         for (let x = 0; x < w; x += w / 2) {
-          tasks.push({ id, view: null, terms: PREVIEW_TERMS, layer: 0, w, h, total: 1, x0: x, y0: y, x1: x + w / 2, y1: y + h / 2, s0: 0, s1: 1 });
+          tasks.push({ id, view: null, terms, layer: 0, w, h, total: 1, x0: x, y0: y, x1: x + w / 2, y1: y + h / 2, s0: 0, s1: 1 });
         }
       }
       this.pool.run(tasks, () => {});
@@ -263,7 +305,36 @@ export class SahneViewer extends HTMLElement {
     if (this.variant) o.variant = this.variant;
     const cm = this.getAttribute('color-material'), c = this.getAttribute('color');
     if (cm && c) o.material_colors[cm] = c;
+    Object.assign(o, displayOptions(this));
+    const integrator = this.getAttribute('integrator');
+    if (integrator === 'whitted' || integrator === 'path') o.integrator = integrator;
+    const env = this.env && this.env.name ? this.env : null;
+    if (env) o.environment = env.name;
+    if (this.hasAttribute('skybox-image')) o.environment_visible = true;
     return o;
+  }
+
+  /** Fetches the image of `skybox-image` (seen and lighting) or else `environment-image` (lighting
+   * only); `neutral`, `legacy` or none: the built-in studio. A failed fetch is the element's
+   * error, and the studio stands in. */
+  async loadEnvironment() {
+    const url = environmentUrl(this);
+    if ((this.env && this.env.url) === url) return this.env.ready;
+    const env = { url, name: null, bytes: null };
+    this.env = env;
+    env.ready = (async () => {
+      if (!url) return;
+      try {
+        const r = await fetch(new URL(url, document.baseURI));
+        if (!r.ok) throw new Error(`HTTP ${r.status}`);
+        env.bytes = new Uint8Array(await r.arrayBuffer());
+        // the scene names it by its file name (scene() beside it renders in the CLI)
+        env.name = decodeURIComponent(new URL(url, document.baseURI).pathname.split('/').pop() || 'environment.hdr');
+      } catch (err) {
+        if (this.env === env) this.fail(`${url}: cannot fetch the environment image: ${err.message}`);
+      }
+    })();
+    return env.ready;
   }
 
   async load() {
@@ -310,8 +381,10 @@ export class SahneViewer extends HTMLElement {
     // an import without textures reads no image file: only the buffers are sent (and copied
     // into each worker's memory), not the 7 MB of a shoe's pictures
     // (and its BVH is built the quick way: it is rendered once, small)
+    await this.loadEnvironment();
     const fields = { key: `${this.modelKey}-preview`, options: { ...this.options(), preview: true }, untextured: true,
       bytes: files.bytes, file: files.file, assets: files.buffers };
+    if (this.env && this.env.name) fields.environment = { name: this.env.name, bytes: this.env.bytes };
     // the first worker to have it renders the preview (the others join when they are done)
     this.trace = { posted: performance.now() };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields, { first: true }), thresholds]);
@@ -331,8 +404,12 @@ export class SahneViewer extends HTMLElement {
     if (!this.files || (!files && !this.doc)) return;
     const gen = ++this.buildGen;
     const id = `viewer-${++nextId}`;
+    await this.loadEnvironment();
+    if (gen !== this.buildGen) return;
     const fields = { key: this.modelKey, options: this.options() };
     if (files) Object.assign(fields, { bytes: files.bytes, file: files.file, assets: files.assets, images: files.images });
+    // the environment image goes to each worker once per import (worker.js keeps it with the model)
+    if (this.env && this.env.name) fields.environment = { name: this.env.name, bytes: this.env.bytes };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
     if (gen !== this.buildGen) return;
     if (!reply.ok) {
@@ -353,6 +430,9 @@ export class SahneViewer extends HTMLElement {
   adopt(id, reply, { imported, reframe }) {
     this.sceneId = id;
     this.samples = reply.samples;
+    // how the picture is shown and traced: the studio's display and integrator
+    this.display = { exposure: reply.exposure || 0, toneMap: reply.toneMap || 'none' };
+    this.integrator = reply.integrator || 'path';
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
     if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
@@ -390,9 +470,10 @@ export class SahneViewer extends HTMLElement {
     // A model's first preview traces no shadow rays (the studio's three area lights take 34 of
     // them at every hit, most of a preview's work) and takes each area light as one point at
     // its centre. It only has to show the model soon; the picture that follows has them.
-    const previewTerms = this.bytesAt ? PREVIEW_TERMS : undefined;
+    // (Whitted's terms: a path traced product's preview is a path traced one, 1 sample a pixel)
+    const previewTerms = this.bytesAt && this.integrator === 'whitted' ? PREVIEW_TERMS : undefined;
     const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height,
-      samples: this.samples, previewTerms });
+      samples: this.samples, previewTerms, display: this.display });
     f.fromBytes = this.bytesAt;
     this.dataset.state = 'rendering';
     f.done.then((ok) => {

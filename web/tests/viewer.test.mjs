@@ -3,7 +3,7 @@
 import { copyFileSync, mkdtempSync, writeFileSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
-import { assert, assertMatches, changedIn, cli, cliRender, FIXTURES, requireCli, WEB } from './lib/helpers.mjs';
+import { assert, assertRegionsMatch, changedIn, cli, cliRender, FIXTURES, requireCli, WEB } from './lib/helpers.mjs';
 import { SHOE, dragViewer, meanWhereModel, nextPicture, notBackground, viewerError, viewerPicture, withViewer } from './lib/viewer.mjs';
 
 const SHOE_DIR = join(WEB, dirname(SHOE));
@@ -28,8 +28,9 @@ export const tests = [
         assert(img.width === 160 && img.height === 120, `size ${img.width}x${img.height}`);
         const cover = notBackground(img);
         assert(cover > 0.1 && cover < 0.9, `the model covers part of the picture: ${cover}`);
-        const ref = await cliRender(join('web', SHOE), ['--width', '160']);
-        assertMatches(img, ref, 'viewer vs sahne render --width 160');
+        // products path trace; the viewer's tone mapping is model-viewer's default, neutral
+        const ref = await cliRender(join('web', SHOE), ['--width', '160', '--tone-map', 'neutral']);
+        assertRegionsMatch(img, ref, 'viewer vs sahne render --width 160 --tone-map neutral');
         const v = await page.evaluate(() => {
           const el = document.getElementById('v');
           return { variants: el.variants, materials: el.materials, timings: el.timings, samples: el.dataset.samples,
@@ -130,7 +131,7 @@ export const tests = [
         const doc = await page.evaluate(() => document.getElementById('v').scene());
         const c = doc.objects[0].material_colors.phong1SG; // linear RGB of sRGB #ff2000
         assert(c[0] === 1 && Math.abs(c[1] - 0.01444) < 1e-4 && c[2] === 0, `the scene carries the colour: ${JSON.stringify(doc.objects[0])}`);
-        assertMatches(red, await cliRenderScene(doc), 'viewer vs sahne render of its scene');
+        assertRegionsMatch(red, await cliRenderScene(doc), 'viewer vs sahne render of its scene');
         // the attributes do the same for one material, by index
         const green = await nextPicture(page, () => page.evaluate(() => {
           const v = document.getElementById('v');
@@ -242,7 +243,7 @@ export const tests = [
         assert(q.get('width') === '160' && q.get('height') === '120' && q.get('samples') === '4', `query ${q}`);
         assert(/^multipart\/form-data/.test(req.headers()['content-type']), req.headers()['content-type']);
         const remote = await viewerPicture(page);
-        assertMatches(remote, local, 'server picture');
+        assertRegionsMatch(remote, local, 'server picture');
         const last = await page.evaluate(() => window.viewerEvents.at(-1));
         assert(last.type === 'rendered' && last.detail.server, JSON.stringify(last));
       });

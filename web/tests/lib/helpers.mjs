@@ -99,3 +99,42 @@ export function assertMatches(img, ref, what) {
   assert(c.within >= 0.99, `${what}: only ${(c.within * 100).toFixed(2)}% of channels within 2/255 (max difference ${c.max})`);
   return c;
 }
+
+/** The mean of each channel (8-bit values) over each cell of a `cols x rows` grid of `img`. */
+export function regionMeans(img, cols = 4, rows = 3) {
+  const out = [];
+  for (let r = 0; r < rows; r++) {
+    for (let c = 0; c < cols; c++) {
+      const x0 = Math.floor((c * img.width) / cols), x1 = Math.floor(((c + 1) * img.width) / cols);
+      const y0 = Math.floor((r * img.height) / rows), y1 = Math.floor(((r + 1) * img.height) / rows);
+      const sum = [0, 0, 0];
+      for (let y = y0; y < y1; y++) {
+        for (let x = x0; x < x1; x++) {
+          const o = (y * img.width + x) * 4;
+          for (let k = 0; k < 3; k++) sum[k] += img.data[o + k];
+        }
+      }
+      const n = Math.max(1, (x1 - x0) * (y1 - y0));
+      out.push(sum.map((s) => s / n));
+    }
+  }
+  return out;
+}
+
+/** The largest difference of a region's channel mean between two pictures (8-bit units). */
+export function regionDifference(a, b, cols = 4, rows = 3) {
+  const ma = regionMeans(a, cols, rows), mb = regionMeans(b, cols, rows);
+  let max = 0;
+  ma.forEach((m, i) => m.forEach((v, k) => { max = Math.max(max, Math.abs(v - mb[i][k])); }));
+  return max;
+}
+
+/** Asserts a path traced picture matches the CLI's at the same samples: every region's mean
+ * within `tol` of 255 (native and wasm libm differ in the last bits, which can send a path
+ * elsewhere, so pixels may differ; a region's mean may not). */
+export function assertRegionsMatch(img, ref, what, tol = 3) {
+  assert(img.width === ref.width && img.height === ref.height, `${what}: size ${img.width}x${img.height} vs ${ref.width}x${ref.height}`);
+  const d = regionDifference(img, ref);
+  assert(d <= tol, `${what}: a region's mean differs by ${d.toFixed(2)}/255 (tolerance ${tol})`);
+  return d;
+}

@@ -51,11 +51,12 @@ export const tests = [
       const sse = await res.text();
       const [start] = eventsIn(sse, 'start');
       const tiles = eventsIn(sse, 'tile');
-      assert(start && start.tiles > 1 && String(start.passes) === '1,4', `start event ${JSON.stringify(start)}`);
-      assert(tiles.length === start.tiles * 2, `${tiles.length} tile events for ${start.tiles} tiles in 2 passes`);
+      // the core's pass schedule: 1, 1, 2 samples (pass ends 1, 2, 4)
+      assert(start && start.tiles > 1 && String(start.passes) === '1,2,4', `start event ${JSON.stringify(start)}`);
+      assert(tiles.length === start.tiles * 3, `${tiles.length} tile events for ${start.tiles} tiles in 3 passes`);
       assert(eventsIn(sse, 'done').length === 1, 'the stream ended with done');
       const seen = await page.evaluate(() => window.seenSamples);
-      assert(String(seen) === '4,0,1,4', `data-samples went ${seen} (the browser's 4, then 0, 1, 4 from the server)`);
+      assert(String(seen) === '4,0,1,2,4', `data-samples went ${seen} (the browser's 4, then 0, 1, 2, 4 from the server)`);
       assert(await page.getAttribute('#render', 'data-state') === 'done', 'the canvas says done');
       const status = await page.textContent('#status');
       assert(/Done on the server 160×120, 4 spp/.test(status) && /Mrays\/s/.test(status), `status: ${status}`);

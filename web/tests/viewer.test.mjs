@@ -127,7 +127,8 @@ export const tests = [
         const red = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setColor('phong1SG', '#ff2000')));
         const [r0, g0, b0] = meanWhereModel(plain, plain);
         const [r1, g1, b1] = meanWhereModel(red, plain);
-        assert(g1 < g0 * 0.8 && b1 < b0 * 0.8 && r1 > g1 * 1.2, `redder: ${[r0, g0, b0]} -> ${[r1, g1, b1]}`);
+        // path traced: the studio's white reflections stay white, so the shift is smaller than Whitted's
+        assert(g1 < g0 * 0.92 && b1 < b0 * 0.92 && r1 > g1 * 1.05, `redder: ${[r0, g0, b0]} -> ${[r1, g1, b1]}`);
         const doc = await page.evaluate(() => document.getElementById('v').scene());
         const c = doc.objects[0].material_colors.phong1SG; // linear RGB of sRGB #ff2000
         assert(c[0] === 1 && Math.abs(c[1] - 0.01444) < 1e-4 && c[2] === 0, `the scene carries the colour: ${JSON.stringify(doc.objects[0])}`);

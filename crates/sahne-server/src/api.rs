@@ -94,7 +94,7 @@ async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, Ap
         let desc = prepare(&input, &q, &limits)?;
         sahne_scene::build(desc, &input.assets, &input.file).map_err(|e| ApiError::scene(&e))
     });
-    let sink = ImageSink { kind, answer: Some(tx) };
+    let sink = ImageSink { kind, answer: Some(tx), display: Default::default() };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     let (bytes, stats, started) = state.engine.answer(guard, rx).await?;
     Ok(image_response(kind, bytes, stats, started))
@@ -107,6 +107,8 @@ type ImageAnswer = Result<(Vec<u8>, RenderStats, Instant), ApiError>;
 struct ImageSink {
     kind: ImageKind,
     answer: Option<oneshot::Sender<ImageAnswer>>,
+    /// Exposure and tone map of the scene, for 8-bit output.
+    display: sahne_core::film::tone::Display,
 }
 
 impl ImageSink {
@@ -123,7 +125,8 @@ impl ImageSink {
 }
 
 impl Sink for ImageSink {
-    fn start(&mut self, _: &sahne_scene::Built, _: &Passes, _: usize) -> bool {
+    fn start(&mut self, built: &sahne_scene::Built, _: &Passes, _: usize) -> bool {
+        self.display = built.display;
         self.listened()
     }
 
@@ -138,7 +141,7 @@ impl Sink for ImageSink {
     fn done(&mut self, film: Film, stats: RenderStats, started: Instant) {
         let image = film.into_image();
         let encoded = match self.kind {
-            ImageKind::Png => sahne_io::encode_png(&image),
+            ImageKind::Png => sahne_io::encode_png(&self.display.image(&image)),
             ImageKind::Exr => sahne_io::encode_exr(&image),
         };
         let answer = encoded

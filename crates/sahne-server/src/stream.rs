@@ -57,6 +57,8 @@ const QUEUE: usize = 64;
 struct StreamSink {
     tx: mpsc::UnboundedSender<Msg>,
     queued: Arc<AtomicUsize>,
+    /// Exposure and tone map of the scene: the tiles are what the PNG shows.
+    display: sahne_core::film::tone::Display,
 }
 
 impl StreamSink {
@@ -68,6 +70,7 @@ impl StreamSink {
 
 impl Sink for StreamSink {
     fn start(&mut self, built: &Built, passes: &Passes, tiles: usize) -> bool {
+        self.display = built.display;
         let s = &built.settings;
         self.send(Msg::Start(json!({
             "width": s.width, "height": s.height, "samples": s.samples,
@@ -80,7 +83,7 @@ impl Sink for StreamSink {
         let data = json!({
             "x0": tile.x0, "y0": tile.y0, "x1": tile.x1, "y1": tile.y1,
             "samples": t.samples, "pass": pass,
-            "rgba": base64::engine::general_purpose::STANDARD.encode(t.rgba8()),
+            "rgba": base64::engine::general_purpose::STANDARD.encode(t.rgba8_shown(&self.display)),
         });
         self.send(Msg::Tile(data.to_string()))
     }
@@ -126,7 +129,7 @@ async fn start(state: Arc<AppState>, req: Request) -> Result<Response, ApiError>
         let desc = prepare(&input, &q, &limits)?;
         sahne_scene::build(desc, &input.assets, &input.file).map_err(|e| ApiError::scene(&e))
     });
-    let sink = StreamSink { tx, queued: queued.clone() };
+    let sink = StreamSink { tx, queued: queued.clone(), display: Default::default() };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     // wait for the first message, so that a refused scene gets its own status, not a stream
     let first = match tokio::time::timeout_at(deadline, rx.recv()).await {

@@ -46,9 +46,17 @@ impl TileSums {
     /// The tile's pixels as 8-bit sRGB RGBA (alpha 255), row by row: each the mean
     /// [`Film::mean`] encoded by [`Rgb::to_srgb8`], the same bytes as the PNG of the image.
     pub fn rgba8(&self) -> Vec<u8> {
+        self.rgba8_shown(&tone::Display::default())
+    }
+
+    /// As [`TileSums::rgba8`], each mean shown through `display` (exposure and tone map) first:
+    /// the same bytes as the PNG a front end writes for the image.
+    pub fn rgba8_shown(&self, display: &tone::Display) -> Vec<u8> {
+        let identity = display.is_identity();
         let mut out = Vec::with_capacity(self.sums.len() * 4);
         for s in &self.sums {
-            let [r, g, b] = Film::mean(*s, self.samples).to_srgb8();
+            let m = Film::mean(*s, self.samples);
+            let [r, g, b] = if identity { m } else { display.apply(m) }.to_srgb8();
             out.extend_from_slice(&[r, g, b, 255]);
         }
         out

@@ -19,23 +19,6 @@ fn sample_dirs() -> Vec<PathBuf> {
     dirs
 }
 
-fn model_files(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if sahne_io::gltf::is_gltf_path(&p.to_string_lossy()) {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
-
 fn import(path: &Path) -> Result<Model, String> {
     let bytes = std::fs::read(path).unwrap();
     let name = path.file_name().unwrap().to_string_lossy().into_owned();
@@ -68,7 +51,7 @@ fn color(v: &Value, key: &str, default: [f32; 3]) -> [f32; 3] {
 fn every_sample_imports_with_its_extensions_read_and_warns_only_of_unsupported_ones() {
     let mut report = Vec::new();
     for dir in sample_dirs() {
-        for f in model_files(&dir) {
+        for f in sahne_testkit::gltf_model_files(&dir) {
             let j = json_of(&f);
             let name = f.strip_prefix(&dir).unwrap().display().to_string();
             let required: Vec<&str> = j["extensionsRequired"]

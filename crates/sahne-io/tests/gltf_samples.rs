@@ -2,7 +2,7 @@
 //! folder is absent): every model loads, and what it holds matches what its own JSON says, read
 //! here independently of the importer.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use glam::{Mat4, Quat, Vec3};
 use sahne_io::gltf::{import_gltf, AlphaMode, Model};
@@ -10,24 +10,6 @@ use sahne_io::DirResolver;
 use serde_json::Value;
 
 use sahne_testkit::gltf_samples as samples;
-
-/// Every `.gltf` and `.glb` file under the samples folder.
-fn model_files(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if sahne_io::gltf::is_gltf_path(&p.to_string_lossy()) {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
 
 fn import(path: &Path) -> Model {
     let bytes = std::fs::read(path).unwrap();
@@ -127,7 +109,7 @@ fn expected(j: &Value) -> Expected {
 #[test]
 fn every_sample_model_loads_with_the_triangles_lights_and_cameras_its_json_lists() {
     let Some(dir) = samples() else { return };
-    let files = model_files(&dir);
+    let files = sahne_testkit::gltf_model_files(&dir);
     assert!(files.len() >= 18, "found only {} models", files.len());
     for f in &files {
         let m = import(f);
@@ -156,7 +138,7 @@ fn every_sample_model_loads_with_the_triangles_lights_and_cameras_its_json_lists
 #[test]
 fn materials_and_variants_are_those_of_the_json() {
     let Some(dir) = samples() else { return };
-    for f in model_files(&dir) {
+    for f in sahne_testkit::gltf_model_files(&dir) {
         let m = import(&f);
         let j = json_of(&f);
         let mats = j["materials"].as_array().cloned().unwrap_or_default();

@@ -34,6 +34,25 @@ pub fn gltf_samples() -> Option<PathBuf> {
     }
 }
 
+/// Every `.gltf` and `.glb` file under `dir`, in path order.
+pub fn gltf_model_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else { continue };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if sahne_io::gltf::is_gltf_path(&p.to_string_lossy()) {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
 /// Loads a scene file from disk with its assets, with the render settings adjusted by `adjust`.
 pub fn load_scene(
     path: &Path,

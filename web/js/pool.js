@@ -19,6 +19,14 @@ const AHEAD_MS = 20;
 /** Shared tile claiming works in a cross-origin isolated page. */
 export const canShare = () => typeof SharedArrayBuffer === 'function' && globalThis.crossOriginIsolated === true;
 
+/** The running sums that the workers of a shared pool pass each other between a tile's passes:
+ * `acc` (3 floats a pixel) and `sq` (1) of a `width x height` image, and `done[tile]`, the
+ * passes of each tile in them (the workers wait on it with `Atomics.wait`). */
+export function sharedFilm(width, height, tiles) {
+  const f32 = (n) => new Float32Array(new SharedArrayBuffer(4 * n));
+  return { width, acc: f32(3 * width * height), sq: f32(width * height), done: new Int32Array(new SharedArrayBuffer(4 * Math.max(1, tiles))) };
+}
+
 /** A tile's work in pixel samples. */
 const workOf = (t) => (t.x1 - t.x0) * (t.y1 - t.y0) * (t.s1 - t.s0);
 
@@ -128,11 +136,18 @@ export class Pool {
   }
 
   /** Replaces the tiles to render with `tasks`; `onDone(task, reply)` gets each result. A task
-   * with `now` is posted back as soon as it is rendered; others may wait for a batch. */
-  run(tasks, onDone) {
+   * with `now` is posted back as soon as it is rendered; others may wait for a batch.
+   *
+   * A task with `after` continues the running sums of an earlier task's tile (`after` =
+   * `[tile, passes]`: it needs `passes` passes of tile `tile` done first). With `film` (made by
+   * `sharedFilm` when the pool is `shared`) the workers hand each other the sums through it;
+   * else `film.ready(task)` says whether a task may go yet and `film.inputs(task)` gives its
+   * `{ sums, squares }`, both asked when the task is handed out. */
+  run(tasks, onDone, film = null) {
     this.clear();
     if (!this.shared) {
       this.queue = tasks.map((t) => ({ t, onDone }));
+      this.film = film;
       this.pump();
       return;
     }
@@ -141,13 +156,14 @@ export class Pool {
     const job = { id: ++this.seq, tasks, onDone, claim, open: this.workers.length };
     this.jobs.set(job.id, job);
     this.job = job;
-    this.broadcast({ type: 'job', job: job.id, tasks, claim });
+    this.broadcast({ type: 'job', job: job.id, tasks, claim, film: film && film.shared });
   }
 
   /** Drops the tiles not taken yet; the ones being rendered still report, to their own
    * `onDone`. */
   clear() {
     this.queue = [];
+    this.film = null;
     if (this.job) {
       // past the end: the workers' next claim finds nothing (Atomics.add returns the old
       // value); `claimed` is how many tiles they had taken, all still to be reported
@@ -172,13 +188,17 @@ export class Pool {
         if (!x.loading && this.wants(x) && (!s || x.ahead < s.ahead)) s = x;
       }
       if (!s) break;
-      const { t, onDone } = this.queue.shift();
+      // the first task that may go: one that continues a tile waits for the tile's last pass
+      const k = this.film ? this.queue.findIndex(({ t }) => !t.after || this.film.ready(t)) : 0;
+      if (k < 0) break;
+      const [{ t, onDone }] = this.queue.splice(k, 1);
       const task = ++this.seq;
       const work = workOf(t);
       this.pending.set(task, { t, s, onDone, work });
       s.inflight++;
       s.ahead += work;
-      s.w.postMessage({ type: 'tile', task, ...t });
+      const inputs = t.after && this.film ? this.film.inputs(t) : null;
+      s.w.postMessage({ type: 'tile', task, ...t, ...inputs });
     }
   }
 
@@ -231,6 +251,8 @@ export class Pool {
         }
         this.pump();
         if (p) p.onDone(p.t, m);
+        // the tile's next pass may go now
+        if (this.film) this.pump();
         break;
       }
       default: break;

@@ -6,6 +6,7 @@
 // scene's exposure and tone map), and the film's error estimate after each pass.
 
 import { encodeRect } from './srgb.js';
+import { sharedFilm } from './pool.js';
 import { passEnds, displayRgbaCounts, relativeError } from '../pkg/sahne_wasm.js';
 
 // Tiles are 64 pixels square; the first full pass of a scene whose last preview says a tile
@@ -120,21 +121,33 @@ export class Progressive {
         }
       }
     }
+    // Each tile's passes continue its running sums (`after`: the tile's passes before), as the
+    // core's film does, so that the picture is the CLI's to the bit. One tile size for the
+    // whole frame: smaller in a scene whose tiles take long, so that it fills in steadily.
+    const small = this.previewCost * TILE * TILE > SMALL_TILE_MS;
+    const tiles = tilesByDistance(w, h, small ? TILE_SMALL : TILE);
+    f.tilePasses = new Int32Array(tiles.length); // passes of each tile in `acc`
     f.passes = passRanges(n).map(([s0, s1], p) => {
-      const small = p === 0 && this.previewCost * TILE * TILE > SMALL_TILE_MS;
-      const tiles = tilesByDistance(w, h, small ? TILE_SMALL : TILE);
-      for (const [x0, y0, x1, y1] of tiles) {
+      tiles.forEach(([x0, y0, x1, y1], tile) => {
         // `squares`: the film's squares come back too (the error estimate), when there is more
         // than one sample
-        tasks.push({ ...base, kind: 'full', pass: p, w, h, total: n, x0, y0, x1, y1, s0, s1, squares: n > 1 });
-      }
-      return { s0, s1, remaining: tiles.length, waiting: [] };
+        tasks.push({ ...base, kind: 'full', pass: p, tile, after: p > 0 ? [tile, p] : null,
+          w, h, total: n, x0, y0, x1, y1, s0, s1, squares: n > 1 });
+      });
+      return { s0, s1, remaining: tiles.length };
     });
     this.frame = f;
     this.canvas.dataset.state = 'rendering';
     this.canvas.dataset.samples = '0';
     delete this.canvas.dataset.error;
-    this.pool.run(tasks, (t, reply) => this.onTile(f, t, reply));
+    let film = null;
+    if (f.passes.length > 1) {
+      film = this.pool.shared ? { shared: sharedFilm(w, h, tiles.length) } : {
+        ready: (t) => f.tilePasses[t.after[0]] >= t.after[1],
+        inputs: (t) => this.tileInputs(f, t),
+      };
+    }
+    this.pool.run(tasks, (t, reply) => this.onTile(f, t, reply), film);
     this.status();
     return f;
   }
@@ -243,18 +256,26 @@ export class Progressive {
     }
   }
 
-  onFull(f, t, data, rgba, squares) {
-    // each pixel adds up its passes in order, so that the picture is the same every time: a
-    // tile of a pass that comes in before the pass before it is complete waits for it
-    const before = f.passes[t.pass - 1];
-    if (before && before.remaining > 0) {
-      f.passes[t.pass].waiting.push([t, data, rgba, squares]);
-      return;
+  /** The running sums and squares of task `t`'s tile, for its next pass (a pool that is not
+   * shared hands them to the worker). */
+  tileInputs(f, t) {
+    const w = f.spec.width, tw = t.x1 - t.x0, th = t.y1 - t.y0;
+    const sums = new Float32Array(3 * tw * th), squares = new Float32Array(tw * th);
+    for (let y = 0; y < th; y++) {
+      const i = (t.y0 + y) * w + t.x0;
+      sums.set(f.acc.subarray(3 * i, 3 * (i + tw)), 3 * y * tw);
+      squares.set(f.sq.subarray(i, i + tw), y * tw);
     }
-    this.addTile(f, t, data, rgba, squares);
-    for (let p = t.pass; p + 1 < f.passes.length && f.passes[p].remaining === 0; p++) {
-      const next = f.passes[p + 1];
-      for (const [u, d, c, q] of next.waiting.splice(0)) this.addTile(f, u, d, c, q);
+    return { sums, squares };
+  }
+
+  onFull(f, t, data, rgba, squares) {
+    f.passes[t.pass].remaining--;
+    // a reply holds the tile's running sums: a later pass's may come in first (shared pool:
+    // the next worker need not wait for this one's batch), and then this one is out of date
+    if (f.tilePasses[t.tile] <= t.pass) {
+      f.tilePasses[t.tile] = t.pass + 1;
+      this.addTile(f, t, data, rgba, squares);
     }
     let done = 0;
     for (const p of f.passes) {
@@ -276,13 +297,12 @@ export class Progressive {
     }
   }
 
-  /** Adds a tile of full-resolution samples (and the squares of their luminances, when the
-   * worker sent them) to the picture. */
+  /** Puts a tile's running sums of full-resolution samples (and of the squares of their
+   * luminances, when the worker sent them) into the picture. */
   addTile(f, t, data, rgba, squares) {
     const w = f.spec.width, h = f.spec.height;
-    const n = t.s1 - t.s0;
+    const n = t.s1;
     const tw = t.x1 - t.x0;
-    f.passes[t.pass].remaining--;
     if (squares) f.sq ||= new Float32Array(w * h);
     if (rgba && t.s0 === 0) {
       // the pixels' first samples: the worker's pixels (through the scene's display) go to the
@@ -303,20 +323,11 @@ export class Progressive {
     f.acc ||= new Float32Array(w * h * 3);
     f.counts ||= new Uint32Array(w * h);
     f.image ||= new ImageData(w, h);
-    let k = 0;
-    for (let y = t.y0; y < t.y1; y++) {
-      for (let x = t.x0; x < t.x1; x++) {
-        const i = y * w + x;
-        f.acc[3 * i] += data[k++];
-        f.acc[3 * i + 1] += data[k++];
-        f.acc[3 * i + 2] += data[k++];
-        f.counts[i] += n;
-      }
-    }
-    if (squares) {
-      for (let y = t.y0, q = 0; y < t.y1; y++) {
-        for (let i = y * w + t.x0, e = i + tw; i < e; i++) f.sq[i] += squares[q++];
-      }
+    for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
+      const i = y * w + t.x0;
+      f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
+      if (squares) f.sq.set(squares.subarray(k, k + tw), i);
+      f.counts.fill(n, i, i + tw);
     }
     const d = f.spec.display;
     if (plainDisplay(d)) {

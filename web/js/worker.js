@@ -168,26 +168,66 @@ async function loadModel(m) {
   }
 }
 
-/** Renders tile `m` of its scene: [the reply's fields, the buffers to transfer]. */
-function renderTile(m) {
+/** The running sums and squares of tile `m` in the shared `film`, once the pass before `m`
+ * is in it (another worker may be rendering it: tiles are taken in order, so it is under way). */
+function sharedInputs(m, film) {
+  const [tile, passes] = m.after;
+  for (;;) {
+    const done = Atomics.load(film.done, tile);
+    if (done >= passes) break;
+    Atomics.wait(film.done, tile, done, 1000);
+  }
+  const tw = m.x1 - m.x0, th = m.y1 - m.y0, w = film.width;
+  const sums = new Float32Array(3 * tw * th), squares = new Float32Array(tw * th);
+  for (let y = 0; y < th; y++) {
+    const i = (m.y0 + y) * w + m.x0;
+    sums.set(film.acc.subarray(3 * i, 3 * (i + tw)), 3 * y * tw);
+    squares.set(film.sq.subarray(i, i + tw), y * tw);
+  }
+  return { sums, squares };
+}
+
+/** Puts tile `m`'s new running sums into the shared `film` and says its pass is done. */
+function shareOutputs(m, film, data, squares) {
+  const tw = m.x1 - m.x0, th = m.y1 - m.y0, w = film.width;
+  for (let y = 0; data && y < th; y++) {
+    const i = (m.y0 + y) * w + m.x0;
+    film.acc.set(data.subarray(3 * y * tw, 3 * (y + 1) * tw), 3 * i);
+    if (squares) film.sq.set(squares.subarray(y * tw, (y + 1) * tw), i);
+  }
+  Atomics.store(film.done, m.tile, m.pass + 1);
+  Atomics.notify(film.done, m.tile);
+}
+
+/** Renders tile `m` of its scene: [the reply's fields, the buffers to transfer]. A task that
+ * continues a tile (`m.after`) takes the tile's running sums from `m.sums` and `m.squares`, or
+ * from the job's shared `film`, and its reply holds the tile's new running sums. */
+function renderTile(m, film = null) {
+  let data = null, squares = null;
   try {
     const e = scene(m.id);
     useView(e, m.view);
     useTerms(e, m.terms);
     useLayer(e, m.layer);
+    const inputs = m.after && film ? sharedInputs(m, film) : m;
     const t0 = performance.now();
-    const data = e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
+    data = m.after
+      ? e.r.continueTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1, inputs.sums, inputs.squares)
+      : e.r.renderTile(m.w, m.h, m.total, m.x0, m.y0, m.x1, m.y1, m.s0, m.s1);
     // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
     // the page's main thread only copies it to the canvas (through the scene's exposure and
     // tone map: the same bytes as srgb8Rgba when they change nothing)
     const rgba = m.s0 === 0 ? (m.layer ? srgb8Rgba(data, m.s1 - m.s0) : e.r.displayRgba(data, m.s1 - m.s0)) : null;
-    // the core film's squares, for the error estimate
-    const squares = m.squares ? e.r.lastSquares() : null;
+    // the core film's squares, for the error estimate and the tile's next pass
+    squares = m.squares ? e.r.lastSquares() : null;
+    if (film && m.pass !== undefined) shareOutputs(m, film, data, squares);
     const transfer = [data.buffer];
     if (rgba) transfer.push(rgba.buffer);
     if (squares) transfer.push(squares.buffer);
     return [{ data, rgba, squares, rays: e.r.lastRays(), ms: performance.now() - t0 }, transfer];
   } catch (err) {
+    // the tile's next pass must not wait for ever (the frame fails with this error)
+    if (film && m.pass !== undefined && !data) shareOutputs(m, film, null, null);
     return [{ error: String(err && err.message || err) }, []];
   }
 }
@@ -208,7 +248,7 @@ const nextTurn = () => new Promise((resolve) => {
 });
 
 async function runJob(m) {
-  const { job, tasks, claim } = m;
+  const { job, tasks, claim, film } = m;
   let items = [], transfer = [], since = performance.now();
   const send = (last) => {
     postMessage({ type: 'tiles', job, items, last }, transfer);
@@ -222,7 +262,7 @@ async function runJob(m) {
     const i = Atomics.add(claim, 0, 1);
     if (i >= tasks.length) break;
     const t = tasks[i];
-    const [reply, buffers] = renderTile(t);
+    const [reply, buffers] = renderTile(t, film);
     items.push({ i, ...reply });
     transfer.push(...buffers);
     if (t.now || reply.error || performance.now() - since >= BATCH_MS) send(false);

@@ -4,7 +4,7 @@
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { assert, assertRegionsMatch, changedIn, cliRender, picture, regionDifference, show } from './lib/helpers.mjs';
+import { assert, assertSamePixels, assertRegionsMatch, changedIn, cliRender, picture, regionDifference, show } from './lib/helpers.mjs';
 
 /** A small path traced scene: a pbr sphere and floor under a constant environment and a point
  * light, with exposure and the ACES tone map. */
@@ -84,6 +84,7 @@ export const tests = [
       const f = sceneFile(PATH_SCENE);
       const ref = await cliRender(f.name, [], f.dir);
       const d = assertRegionsMatch(img, ref, 'page vs sahne render (path, 16 spp)', 3);
+      assertSamePixels(img, ref, 'page vs sahne render (path, 16 spp), pixel for pixel');
       // the tolerance tells real mismatches apart: a missing tone map, or twice the light
       const plain = await cliRender(f.name, ['--tone-map', 'none', '--exposure', '0.5'], f.dir);
       const brighter = await cliRender(f.name, ['--exposure', '1.5'], f.dir);

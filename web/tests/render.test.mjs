@@ -1,7 +1,7 @@
 // The picture: example scenes as the CLI renders them, and the progressive passes.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { assert, assertMatches, assertRegionsMatch, cliRender, fixture, picture, show, WEB } from './lib/helpers.mjs';
+import { assert, assertMatches, assertSamePixels, cliRender, fixture, picture, show, WEB } from './lib/helpers.mjs';
 
 const examples = () => JSON.parse(readFileSync(join(WEB, 'scenes', 'index.json'), 'utf8')).scenes;
 
@@ -15,13 +15,12 @@ export const tests = [
       for (const s of list) {
         const text = readFileSync(join(WEB, '..', 'scenes', s.file), 'utf8');
         if (/^integrator\s*=\s*"path"/m.test(text)) {
-          // path traced: native and wasm libm differ in the last bits, which can send a path
-          // elsewhere, so the regions' means are compared (as in pathtrace.test.mjs)
+          // path traced, in passes of 1, 1, 2, 4, 8, 16 samples: each tile's sums continued
+          // from pass to pass as the CLI's film does, so the same pixels
           const o = ['--width', '80', '--height', '80', '--samples', '32'];
           const ref = await cliRender(`scenes/${s.file}`, o);
           await page.evaluate((n) => window.sahne.openExample(n, { overrides: { width: 80, height: 80, samples: 32 } }), s.name);
-          const d = assertRegionsMatch(await picture(page), ref, s.name, 4);
-          console.log(`       ${s.name} (path traced): regions' means within ${d.toFixed(2)}/255`);
+          assertSamePixels(await picture(page), ref, `${s.name} (path traced, 32 spp)`);
           continue;
         }
         const ref = await cliRender(`scenes/${s.file}`, ['--width', '160', '--height', '120']);

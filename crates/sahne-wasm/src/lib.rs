@@ -202,6 +202,39 @@ impl Renderer {
         sample_start: u32,
         sample_end: u32,
     ) -> Result<Vec<f32>, String> {
+        let tile = Tile { x0, y0, x1, y1 };
+        self.tile_sums(width, height, total, tile, sample_start..sample_end, None)
+    }
+
+    /// As [`Renderer::render_tile_sums`], continuing the tile's running `sums` (3 floats a
+    /// pixel) and `squares` (1) of samples `0..sample_start`: the result holds samples
+    /// `0..sample_end`, the same f32 additions as one pass from sample 0, so that a page that
+    /// hands each tile's sums back for its next pass ends in the CLI's image to the bit. For a
+    /// layer the pass's sums are added to `sums`.
+    pub fn continue_tile_sums(
+        &mut self,
+        width: u32,
+        height: u32,
+        total: u32,
+        tile: Tile,
+        samples: Range<u32>,
+        sums: &[f32],
+        squares: &[f32],
+    ) -> Result<Vec<f32>, String> {
+        self.tile_sums(width, height, total, tile, samples, Some((sums, squares)))
+    }
+
+    fn tile_sums(
+        &mut self,
+        width: u32,
+        height: u32,
+        total: u32,
+        tile: Tile,
+        samples: Range<u32>,
+        before: Option<(&[f32], &[f32])>,
+    ) -> Result<Vec<f32>, String> {
+        let Tile { x0, y0, x1, y1 } = tile;
+        let (sample_start, sample_end) = (samples.start, samples.end);
         if width == 0 || height == 0 || x0 >= x1 || y0 >= y1 || x1 > width || y1 > height {
             return Err(format!(
                 "tile [{x0}, {x1}) x [{y0}, {y1}) does not fit an image of {width}x{height}"
@@ -210,18 +243,36 @@ impl Renderer {
         if sample_start >= sample_end || total == 0 {
             return Err(format!("empty sample range {sample_start}..{sample_end} of {total}"));
         }
+        if let Some((sums, squares)) = before {
+            if sums.len() != 3 * tile.area() || squares.len() != tile.area() {
+                return Err(format!(
+                    "{} sums and {} squares do not fit a tile of {} pixels",
+                    sums.len(),
+                    squares.len(),
+                    tile.area()
+                ));
+            }
+        }
         self.use_camera(width, height)?;
         let settings = RenderSettings { width, height, samples: total, ..self.settings };
-        let tile = Tile { x0, y0, x1, y1 };
-        let samples = sample_start..sample_end;
         if self.layer > 0 {
-            let sums = self.layer_sums(&settings, tile, samples);
+            let mut sums = self.layer_sums(&settings, tile, samples);
+            if let Some((before, _)) = before {
+                sums.iter_mut().zip(before).for_each(|(s, b)| *s += b);
+            }
             self.squares = vec![0.0; tile.area()];
             return Ok(sums);
         }
-        // the core film's tile sums, begun at `sample_start`: the same additions as
-        // `render_tile`, and the squares of the error estimate come with them
+        // the core film's tile sums, continued from `before` (or begun at `sample_start`: the
+        // pass's own sums): the same additions as `render_tile`, and the squares of the error
+        // estimate come with them
         let mut out = TileSums { samples: sample_start, ..TileSums::new(tile) };
+        if let Some((sums, squares)) = before {
+            for (o, s) in out.sums.iter_mut().zip(sums.chunks_exact(3)) {
+                *o = Rgb::new(s[0], s[1], s[2]);
+            }
+            out.squares.copy_from_slice(squares);
+        }
         let never = AtomicBool::new(false);
         let plain = self.terms == WhittedOptions::default() && self.lesson_depth.is_none();
         // the lesson's terms are Whitted's: a path traced scene shows them with the Whitted
@@ -416,6 +467,28 @@ impl Renderer {
         sample_end: u32,
     ) -> Result<Vec<f32>, JsError> {
         self.render_tile_sums(width, height, total, x0, y0, x1, y1, sample_start, sample_end)
+            .map_err(|e| JsError::new(&e))
+    }
+
+    /// See [`Renderer::continue_tile_sums`]: the tile's running sums (`Float32Array`, 3 a pixel)
+    /// and squares (1 a pixel) of samples `0..sample_start` continued to `sample_end`.
+    #[wasm_bindgen(js_name = continueTile)]
+    pub fn continue_tile(
+        &mut self,
+        width: u32,
+        height: u32,
+        total: u32,
+        x0: u32,
+        y0: u32,
+        x1: u32,
+        y1: u32,
+        sample_start: u32,
+        sample_end: u32,
+        sums: &[f32],
+        squares: &[f32],
+    ) -> Result<Vec<f32>, JsError> {
+        let tile = Tile { x0, y0, x1, y1 };
+        self.continue_tile_sums(width, height, total, tile, sample_start..sample_end, sums, squares)
             .map_err(|e| JsError::new(&e))
     }
 
@@ -814,6 +887,29 @@ mod tests {
         assert_ne!(rgba, srgb::rgba(&sums, 4));
         // the ray tree is Whitted's: a path traced scene says so
         assert!(r.ray_tree_json(8, 6, 0).unwrap_err().contains("path traced"));
+    }
+
+    #[test]
+    fn tiles_continued_pass_by_pass_end_in_the_one_pass_tile_to_the_bit() {
+        let mut r =
+            Renderer::load(PATH, "toml", MemoryResolver::new(), "p.toml", &Overrides::default())
+                .unwrap();
+        let tile = Tile { x0: 3, y0: 2, x1: 13, y1: 9 };
+        let one = r.continue_tile_sums(16, 12, 8, tile, 0..8, &[0.0; 210], &[0.0; 70]).unwrap();
+        let one_squares = r.last_squares();
+        let (mut sums, mut squares) = (vec![0.0; 210], vec![0.0; 70]);
+        let mut added = vec![0.0f32; 210];
+        for range in Passes::new(8).ranges() {
+            // the page's old way, each pass's own sums added: not the one-pass tile
+            let pass = r.tile_sums(16, 12, 8, tile, range.clone(), None).unwrap();
+            added.iter_mut().zip(&pass).for_each(|(a, p)| *a += p);
+            sums = r.continue_tile_sums(16, 12, 8, tile, range, &sums, &squares).unwrap();
+            squares = r.last_squares();
+        }
+        assert_eq!(sums, one);
+        assert_eq!(squares, one_squares);
+        assert_ne!(added, one, "adding passes' own sums rounds differently (the test can fail)");
+        assert!(r.continue_tile_sums(16, 12, 8, tile, 0..1, &[0.0; 3], &[0.0]).is_err());
     }
 
     #[test]

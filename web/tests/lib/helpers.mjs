@@ -100,6 +100,15 @@ export function assertMatches(img, ref, what) {
   return c;
 }
 
+/** Asserts two pictures are the same, pixel for pixel (the page's film continues each tile's
+ * sums as the core's does, so its picture is the CLI's to the bit); the channels that differ. */
+export function assertSamePixels(img, ref, what) {
+  const c = compare(img, ref, 0);
+  assert(c.sameSize, `${what}: size ${img.width}x${img.height} vs ${ref.width}x${ref.height}`);
+  assert(c.differ === 0, `${what}: ${c.differ} of ${c.total} channels differ (max difference ${c.max})`);
+  return c;
+}
+
 /** The mean of each channel (8-bit values) over each cell of a `cols x rows` grid of `img`. */
 export function regionMeans(img, cols = 4, rows = 3) {
   const out = [];

@@ -286,3 +286,23 @@ fn tangents_are_read_in_scene_space_and_ignored_without_normals() {
     let flat = import(&file(json!({}), &[], &[], false)).unwrap();
     assert!(flat.parts[0].tangents.is_empty());
 }
+
+#[test]
+fn a_normal_map_without_tangents_gets_mikktspace_tangents_placed_like_the_files() {
+    let without = |material: Value| {
+        let mut j = file(material, &[], &[], true);
+        j["meshes"][0]["primitives"][0]["attributes"].as_object_mut().unwrap().remove("TANGENT");
+        import(&j).unwrap()
+    };
+    // the file's own tangents are (1, 0, 0, 1), MikkTSpace's of its u along +x and v up: the
+    // same, through the node's mirror
+    let mapped = without(json!({ "normalTexture": { "index": 2 } }));
+    let t = &mapped.parts[0].tangents;
+    assert_eq!(t.len(), 3);
+    for t in t {
+        assert!((t[0] + 1.0).abs() < 1e-6 && t[1].abs() < 1e-6 && t[2].abs() < 1e-6, "{t:?}");
+        assert_eq!(t[3], -1.0);
+    }
+    // no normal map, no tangent frame needed: none made
+    assert!(without(json!({})).parts[0].tangents.is_empty());
+}

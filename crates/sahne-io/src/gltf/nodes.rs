@@ -155,17 +155,19 @@ impl Walker<'_, '_> {
             ..MeshData::default()
         };
         let normal_matrix = Mat3::from_mat4(*world).inverse().transpose();
+        let mut local_normals = Vec::new();
         if normals_acc.is_some() {
-            let normals: Vec<Vec3> = reader
+            local_normals = reader
                 .read_normals()
                 .ok_or_else(|| unreadable("NORMAL"))?
-                .map(|v| (normal_matrix * Vec3::from(v)).normalize_or_zero())
+                .map(Vec3::from)
                 .collect();
-            same_count(src, what, "NORMAL", normals.len(), n)?;
-            mesh.normals = normals;
+            same_count(src, what, "NORMAL", local_normals.len(), n)?;
+            mesh.normals =
+                local_normals.iter().map(|&v| (normal_matrix * v).normalize_or_zero()).collect();
         }
         // glTF: without NORMAL the tangents are ignored
-        let tangents = match reader.read_tangents().filter(|_| normals_acc.is_some()) {
+        let mut tangents = match reader.read_tangents().filter(|_| normals_acc.is_some()) {
             None => Vec::new(),
             Some(r) => super::tangents::to_scene(r, &Mat3::from_mat4(*world)),
         };
@@ -198,9 +200,17 @@ impl Walker<'_, '_> {
                 "{what}.indices: index {bad} is out of range (the primitive has {n} vertices)"
             )));
         }
+        let local_triangles = triangles(mode, &indices);
+        // glTF: a primitive with a normal map and no TANGENT gets MikkTSpace tangents, made from
+        // its own positions, normals and texture coordinates, before it is placed
+        if tangents.is_empty() && !mesh.uvs.is_empty() && needs_tangents(&p.material()) {
+            let t =
+                super::tangents::mikktspace(&local, &local_normals, &mesh.uvs, &local_triangles);
+            tangents = super::tangents::to_scene(t.into_iter(), &Mat3::from_mat4(*world));
+        }
         // a mirroring transform turns the triangles over: keep them counter-clockwise
         let flip = world.determinant() < 0.0;
-        mesh.indices = triangles(mode, &indices)
+        mesh.indices = local_triangles
             .into_iter()
             .map(|[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
             .collect();
@@ -282,6 +292,17 @@ fn camera(c: &gltf::Camera, n: &gltf::Node, world: &Mat4) -> ModelCamera {
         up: world.transform_vector3(Vec3::Y).try_normalize().unwrap_or(Vec3::Y),
         projection,
     }
+}
+
+/// Whether material `m` reads a tangent frame: a normal map, a clear coat's normal map, or
+/// anisotropy.
+fn needs_tangents(m: &gltf::Material) -> bool {
+    let clearcoat_normal = m
+        .extension_value("KHR_materials_clearcoat")
+        .is_some_and(|e| e.get("clearcoatNormalTexture").is_some());
+    m.normal_texture().is_some()
+        || clearcoat_normal
+        || m.extension_value("KHR_materials_anisotropy").is_some()
 }
 
 #[cfg(test)]

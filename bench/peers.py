@@ -415,6 +415,105 @@ def run_s4(a, peer_sahne, mitsuba, blender, cycles_ok):
     return rows
 
 
+# ------------------------------------------------- S4 in the page; a product ----
+RE_SPP = re.compile(r"rendered \d+x\d+, ([\d-]+) spp")
+RE_ERROR = re.compile(r"estimated error ([\d.]+)%")
+PRODUCT = ("gltf", "MaterialsVariantsShoe", "glTF-Binary", "MaterialsVariantsShoe.glb")
+
+
+def parse_sahne_converged(text):
+    """parse_sahne, and the samples per pixel reached and the estimated error (for --noise)."""
+    r = parse_sahne(text)
+    lines = [ln for ln in text.splitlines() if ln.startswith("rendered")]
+    if lines:
+        m = RE_SPP.search(lines[-1])
+        if m:
+            r["spp"] = float(m.group(1).split("-")[-1])
+        m = RE_ERROR.search(lines[-1])
+        if m:
+            r["error_pct"] = float(m.group(1))
+    return r
+
+
+def parse_page(text):
+    """web/bench.mjs's JSON line: the page's wall and render seconds."""
+    for line in reversed(text.splitlines()):
+        line = line.strip()
+        if line.startswith("{") and line.endswith("}"):
+            try:
+                d = json.loads(line)
+            except ValueError:
+                continue
+            r = {"browser_" + k: float(d[k]) for k in ("wall_s", "render_s") if isinstance(d.get(k), (int, float))}
+            if "browser_render_s" in r:
+                r["render_s"] = r["browser_render_s"]
+            return r
+    return {}
+
+
+def extra_rows(a, peer_sahne):
+    """Issue 12's other two figures: S4 at 256x256 and 64 spp in the page (headless Chromium, 2
+    workers, web/bench.mjs) against native Sahne, and a glTF product in the studio at 800x600
+    rendered to an estimated error of 2% (`--noise 0.02`; MaterialsVariantsShoe from
+    shared/gltf when it is beside the checkout)."""
+    rows = []
+    scene = os.path.join(SCN, "S4_cornell.toml")
+    size = ["--width", "256", "--height", "256", "--samples", "64"]
+    if not a.no_sahne:
+        cmd = with_timeout(sahne_cmd("S4_cornell.toml", os.path.join(OUT, "S4_256_sahne.png"),
+                                     threads=a.threads, extra=size), a.timeout)
+        rows.append(measure_row("S4/sahne/256", "S4", peer_sahne, "256x256, 64 spp, --threads %d" % a.threads,
+                                cmd, a.runs, parse_sahne, "S4 256x256 64 spp", "Sahne native"))
+    if not a.no_browser and os.path.isfile(os.path.join(REPO, "web", "bench.mjs")):
+        cmd = ["node", os.path.join("web", "bench.mjs"), "--scene", scene] + size
+        row = measure_row("S4/browser/256", "S4", "Sahne wasm (headless Chromium)", "256x256, 64 spp, 2 workers",
+                          cmd, a.runs, parse_page, "S4 256x256 64 spp", "Sahne browser (2 workers)", cwd=REPO)
+        rec = B.load_results().get("S4/browser/256")
+        if rec and not row["error"]:
+            row["browser_wall"] = rec["median"].get("browser_wall_s")
+        rows.append(row)
+    model = os.path.join(SHARED, *PRODUCT)
+    if a.no_sahne:
+        pass
+    elif not os.path.isfile(model):
+        log("no product row: %s not found (shared/ beside the checkout)" % model)
+    else:
+        # --summary's line carries the samples reached and the estimated error
+        cmd = [SAHNE_BIN, "render", model, "-o", os.path.join(OUT, "product_800x600.png"), "--threads",
+               str(a.threads), "--width", "800", "--height", "600", "--noise", "0.02", "--samples", "4096"]
+        row = measure_row("P/sahne/shoe-2pct", "P", peer_sahne, "800x600, --noise 0.02, studio, path",
+                          with_timeout(cmd, a.timeout), a.runs, parse_sahne_converged,
+                          "MaterialsVariantsShoe 800x600 to 2%", "Sahne native", cwd=REPO)
+        rec = B.load_results().get("P/sahne/shoe-2pct")
+        if rec and not row["error"]:
+            row["spp"] = rec["median"].get("spp")
+            row["error_pct"] = rec["median"].get("error_pct")
+        rows.append(row)
+    return rows
+
+
+def extra_md(rows):
+    if not rows:
+        return ""
+    out = ["", "### S4 at 256x256 in the page, and a product to 2%", "",
+           "| scene | renderer | wall s (process) | wall s (page, reported) | render s | CPU-s | spp | est. error |",
+           "|---|---|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        if r["error"]:
+            out.append("| %s | %s | FAILED | - | - | - | - | - |" % (r["scene"], r["renderer"]))
+            continue
+        out.append("| %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["scene"], r["renderer"], f(r["wall"]), f(r.get("browser_wall")), f(r["render_s"]), f(r["cpu"]),
+            f(r.get("spp"), 0), "%.2f%%" % r["error_pct"] if r.get("error_pct") else "-"))
+    nat = [r for r in rows if r["scene"].startswith("S4") and r["renderer"] == "Sahne native" and r["wall"]]
+    web = [r for r in rows if r["renderer"].startswith("Sahne browser") and r["wall"]]
+    if nat and web:
+        w = web[0].get("browser_wall") or web[0]["wall"]
+        out += ["", "Page / native wall at 256x256: %.2fx (the page's own wall when reported: loadScene() "
+                "to the complete picture; native: the whole process)." % (w / nat[0]["wall"])]
+    return "\n".join(out) + "\n"
+
+
 S4_HEAD = ["renderer", "wall s", "CPU-s", "peak MB", "render s", "relMSE", "peer/Sahne wall",
            "peer/Sahne CPU", "peer/Sahne render", "Sahne/peer relMSE"]
 
@@ -631,9 +730,12 @@ def write_markdown(rows, brows, meta, args_text, s4rows=()):
         for r in errs:
             lines += ["* %s / %s: `%s`" % (r["scene"], r["renderer"], r["cmd"]), "", "  ```",
                       *("  " + ln for ln in r["error"].strip().splitlines()[-25:]), "  ```"]
-    b = browser_md(brows)
+    b = browser_md([r for r in brows if r["scene"].startswith("S1")])
     if b:
         lines += [b.rstrip()]
+    x = extra_md([r for r in brows if not r["scene"].startswith("S1")])
+    if x:
+        lines += [x.rstrip()]
     lines += ["", "Command lines:", ""]
     lines += ["* %s / %s: `%s`" % (r["scene"], r["renderer"], r["cmd"]) for r in rows + brows + s4rows]
     os.makedirs(WORK, exist_ok=True)
@@ -742,6 +844,7 @@ def main():
         rows += run_scene(sc, a, povray_ok, meta["povray"], meta["sahne"])
     brows = [] if a.no_browser or "S1" not in only else browser_rows(a, meta["sahne"])
     s4rows = run_s4(a, meta["sahne"], mitsuba, blender, bool(blender)) if "S4" in only else []
+    xrows = extra_rows(a, meta["sahne"]) if "S4" in only else []
 
     if not rows and not brows and not s4rows:
         log("nothing measured (--no-sahne and --no-povray?): %s left as it was" % os.path.relpath(RESULTS_MD, REPO))
@@ -752,10 +855,12 @@ def main():
         print(s4_md(s4rows))
     if brows:
         print("\n" + browser_md(brows))
+    if xrows:
+        print(extra_md(xrows))
     argv = " ".join(shlex.quote(x) for x in sys.argv[1:])
-    write_markdown(rows, brows, meta, argv, s4rows)
+    write_markdown(rows, brows + xrows, meta, argv, s4rows)
     log("\nwritten %s (raw runs: %s)" % (os.path.relpath(RESULTS_MD, REPO), os.path.relpath(B.RESULTS, REPO)))
-    return 1 if any(r["error"] for r in rows + brows + s4rows) else 0
+    return 1 if any(r["error"] for r in rows + brows + s4rows + xrows) else 0
 
 
 if __name__ == "__main__":

@@ -34,6 +34,19 @@ pub fn gltf_samples() -> Option<PathBuf> {
     }
 }
 
+/// The folder `shared/NAME` beside the repository (`gltf-more`, `environments`, ...), or `None`
+/// with a notice on stdout where it is absent (a clone without `../shared`: the tests that use
+/// it only add cases).
+pub fn shared_dir(name: &str) -> Option<PathBuf> {
+    let dir = repo_root().join("../shared").join(name);
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        println!("skipped: no {}", dir.display());
+        None
+    }
+}
+
 /// Every `.gltf` and `.glb` file under `dir`, in path order.
 pub fn gltf_model_files(dir: &Path) -> Vec<PathBuf> {
     let mut out = Vec::new();

@@ -173,3 +173,42 @@ fn depth_limit_cuts_the_ray_tree() {
         assert_eq!(tree.max_depth(), max_depth, "max_depth {max_depth}");
     }
 }
+
+/// A mirror sphere in front of a constant environment, under the Whitted integrator.
+fn mirror_in_environment(visible: bool) -> sahne_scene::Built {
+    scene(&format!(
+        r#"
+version = 1
+[render]
+width = 9
+height = 9
+background = [0, 0, 0]
+[camera]
+position = [0, 0, 5]
+look_at = [0, 0, 0]
+fov = 40
+[environment]
+color = [0.2, 0.4, 0.8]
+visible = {visible}
+[[objects]]
+type = "sphere"
+center = [0, 0, 0]
+radius = 1
+material = {{ color = [1, 1, 1], ambient = 0, diffuse = 0, reflection = 1 }}
+"#
+    ))
+}
+
+#[test]
+fn whitted_rays_that_escape_see_the_environment_where_the_scene_has_one() {
+    let sky = Rgb::new(0.2, 0.4, 0.8);
+    for visible in [true, false] {
+        let built = mirror_in_environment(visible);
+        let img = render_built(&built, 1);
+        // the mirror's centre reflects the environment behind the camera, always
+        assert!(close(img.get(4, 4), sky, 1e-5), "mirror: {:?}", img.get(4, 4));
+        // a corner sees past the sphere: the environment where it is visible, else the background
+        let corner = if visible { sky } else { Rgb::BLACK };
+        assert!(close(img.get(0, 0), corner, 1e-5), "visible {visible}: {:?}", img.get(0, 0));
+    }
+}

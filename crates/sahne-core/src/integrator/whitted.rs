@@ -17,7 +17,9 @@ use crate::scene::Scene;
 ///   + k_r trace(reflected) + k_t trace(refracted)
 /// ```
 ///
-/// A ray deeper than `max_depth` adds nothing; a ray that hits nothing brings the background.
+/// A ray deeper than `max_depth` adds nothing; a ray that hits nothing brings the background, or
+/// the scene's environment in its direction (camera rays see it when it is visible, reflected
+/// and refracted rays always).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Whitted {
     /// The depth limit of the ray tree; the primary ray has depth 1.
@@ -120,7 +122,15 @@ impl Whitted {
         }
         c.stats.rays += 1;
         let Some(hit) = c.scene.intersect(&ray, f32::INFINITY) else {
-            let bg = c.scene.background();
+            // the environment, where the scene has one: seen by camera rays when it is visible,
+            // always in reflections and through glass (it lights nothing here: the ambient term
+            // stands for light from all around)
+            let bg = match c.scene.environment() {
+                Some(env) if depth > 1 || c.scene.environment_visible() => {
+                    env.radiance(ray.dir.normalize())
+                }
+                _ => c.scene.background(),
+            };
             if let Some(t) = recorder::<R>(c) {
                 let mut node = empty_node(kind, depth, ray, weight);
                 node.local = bg;

@@ -6,6 +6,7 @@
 //! (an affine map keeps the ray parameter `t`).
 
 mod aabox;
+mod cone;
 mod disc;
 mod plane;
 mod sample;

@@ -158,6 +158,9 @@ impl PathTracer {
                 if emits_towards(front_normal(shape, &si), wo, sp.two_sided) {
                     let pdf = if bounce.specular {
                         0.0
+                    } else if let Some(pdf) = shape.solid_angle_pdf(ray.origin) {
+                        // a sphere seen from outside: light sampling draws its cone
+                        emitters.pmf_surface(hit.prim) * pdf
                     } else {
                         let area = shape.area().unwrap_or(0.0);
                         let cos = si.ng.dot(wo).abs();
@@ -277,8 +280,13 @@ impl PathTracer {
             }
             Emitter::Surface(prim) => {
                 let shape = &scene.primitive(prim).shape;
-                let (Some(ss), Some(area)) = (shape.sample_area(u), shape.area()) else {
-                    return Rgb::BLACK;
+                // a sphere by the cone it fills as seen from here, other shapes by area
+                let (ss, cone_pdf) = match shape.sample_solid_angle(si.p, u) {
+                    Some((ss, pdf)) => (ss, Some(pdf)),
+                    None => match shape.sample_area(u) {
+                        Some(ss) => (ss, None),
+                        None => return Rgb::BLACK,
+                    },
                 };
                 let d = ss.p - si.p;
                 let dist = d.length();
@@ -291,7 +299,10 @@ impl PathTracer {
                 if le.is_black() || !emits_towards(ss.n, -wi, two_sided) || cos == 0.0 {
                     return Rgb::BLACK;
                 }
-                let pdf = dist * dist / (area * cos.abs());
+                let pdf = match cone_pdf {
+                    Some(pdf) => pdf,
+                    None => dist * dist / (shape.area().unwrap_or(0.0) * cos.abs()),
+                };
                 // the shadow ray ends off the emitter, on the side it lights: ending on it, the
                 // emitter's own surface occludes a share of its samples (1.6% of a sphere's)
                 (wi, le, pdf, false, Some(offset_point(ss.p, ss.n, -wi)))

@@ -93,8 +93,8 @@ fn a_sphere_light_and_an_area_light_of_the_same_irradiance_light_a_point_alike()
         "[[lights]]\ntype = \"area\"\nposition = [0, {H}, 0]\nu = [{A}, 0, 0]\nv = [0, 0, {A}]\nintensity = {}\n",
         l_area * A * A
     ));
-    // uniform area sampling of a sphere wastes its far half: more samples for the same error
-    let s = at_points(&sphere, 400_000, 7);
+    // the sphere is sampled by the cone it fills, the square by area
+    let s = at_points(&sphere, 20_000, 7);
     let a = at_points(&area, 20_000, 2);
     let expected = e / PI;
     println!(

@@ -10,20 +10,23 @@ use sahne_core::film::Image;
 use sahne_core::integrator::{IntegratorKind, PathTracer, Whitted};
 use sahne_core::light::environment::Environment;
 use sahne_core::light::{Falloff, Light};
-use sahne_core::material::{Material, PbrMaterial, WhittedMaterial};
-use sahne_core::math::{Rgb, Transform, Vec2, Vec3};
+use sahne_core::material::{Material, PbrMaterial, TextureChannel, WhittedMaterial};
+use sahne_core::math::{Affine2, Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
 use sahne_core::render::RenderSettings;
 use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
 use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
-use sahne_core::texture::Texture;
+use sahne_core::texture::{Texture, TextureData, TextureSlot, UvMap};
 use sahne_io::gltf::{import_gltf, Model};
-use sahne_io::{decode_environment, decode_texture, parse_obj, AssetResolver, IoError};
+use sahne_io::{
+    decode_environment, decode_texture, decode_texture_with_stats, parse_obj, AssetResolver,
+    IoError,
+};
 
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
 use crate::model::{material_colors, place_model, Look, Sink};
-use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
+use crate::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
 
 /// Default side of a render tile, in pixels.
 pub const TILE_SIZE: u32 = 16;
@@ -115,6 +118,8 @@ struct Builder<'a> {
     assets: &'a dyn AssetResolver,
     file: &'a str,
     images: HashMap<String, Arc<Image>>,
+    /// Images read as data (their channels as stored), for numbers given as textures.
+    data_images: HashMap<String, Arc<TextureData>>,
     models: Models,
     problems: Vec<(KeyPath, String)>,
 }
@@ -303,6 +308,35 @@ impl Builder<'_> {
         }
     }
 
+    /// A number given as a texture: the image's channel, as stored, times its factor. `None` for
+    /// a plain number (and for an image that cannot be read: its problem is kept).
+    fn number_texture(&mut self, n: Option<&NumberDesc>, path: &KeyPath) -> Option<TextureChannel> {
+        let Some(NumberDesc::Texture(t)) = n else { return None };
+        let data = match self.data_images.get(&t.file) {
+            Some(d) => d.clone(),
+            None => {
+                let decoded = self.assets.load(&t.file).and_then(|bytes| {
+                    decode_texture_with_stats(&bytes)
+                        .map_err(|e| IoError::Image(format!("`{}`: {e}", t.file)))
+                });
+                match decoded {
+                    Ok(d) => {
+                        let d = Arc::new(d);
+                        self.data_images.insert(t.file.clone(), d.clone());
+                        d
+                    }
+                    Err(e) => {
+                        self.asset_problem(path.key("file"), e);
+                        return None;
+                    }
+                }
+            }
+        };
+        let scale = Vec2::new(t.scale[0] as f32, t.scale[1] as f32);
+        let map = UvMap { matrix: Affine2::from_scale(scale), ..UvMap::default() };
+        Some(TextureChannel { slot: TextureSlot { data, map }, channel: t.channel.index() })
+    }
+
     fn material(&mut self, m: &MaterialDesc, path: &KeyPath) -> Material {
         if m.model == MaterialModel::Pbr {
             return self.pbr_material(m, path).into();
@@ -311,50 +345,63 @@ impl Builder<'_> {
             color: self.texture(&m.color, &path.key("color")),
             ambient: m.ambient as f32,
             diffuse: m.diffuse as f32,
-            specular: m.specular.unwrap_or(0.0) as f32,
+            specular: m.specular.as_ref().map_or(0.0, NumberDesc::value) as f32,
             shininess: m.shininess as f32,
             reflection: m.reflection as f32,
             transparency: m.transparency as f32,
             ior: m.ior.unwrap_or(1.0) as f32,
             emission: rgb(&m.emission),
-            metallic: m.metallic as f32,
+            metallic: m.metallic.value() as f32,
         })
     }
 
     /// A `model = "pbr"` material: the format's keys are glTF's parameters.
     fn pbr_material(&mut self, m: &MaterialDesc, path: &KeyPath) -> PbrMaterial {
         let d = PbrMaterial::default();
-        let f = |v: Option<f64>, default: f32| v.map_or(default, |v| v as f32);
+        let f =
+            |v: &Option<NumberDesc>, default: f32| v.as_ref().map_or(default, |v| v.value() as f32);
         let c = |v: &Option<ColorDesc>, default: Rgb| v.as_ref().map_or(default, rgb);
         let base_color = match &m.base_color {
             Some(t) => self.texture(t, &path.key("base_color")),
             None => d.base_color.clone(),
         };
-        let alpha = f(m.alpha, 1.0);
+        let alpha = f(&m.alpha, 1.0);
+        let t = |b: &mut Self, v: &Option<NumberDesc>, key: &str| {
+            b.number_texture(v.as_ref(), &path.key(key))
+        };
+        let alpha_texture = t(self, &m.alpha, "alpha");
         PbrMaterial {
             base_color,
             alpha,
-            alpha_mode: if alpha < 1.0 {
+            alpha_mode: if alpha < 1.0 || alpha_texture.is_some() {
                 sahne_core::material::AlphaMode::Blend
             } else {
                 sahne_core::material::AlphaMode::Opaque
             },
-            metallic: m.metallic as f32,
-            roughness: f(m.roughness, d.roughness),
-            ior: f(m.ior, d.ior),
-            specular: f(m.specular, d.specular),
+            alpha_texture,
+            metallic: m.metallic.value() as f32,
+            metallic_texture: self.number_texture(Some(&m.metallic), &path.key("metallic")),
+            roughness: f(&m.roughness, d.roughness),
+            roughness_texture: t(self, &m.roughness, "roughness"),
+            ior: m.ior.map_or(d.ior, |v| v as f32),
+            specular: f(&m.specular, d.specular),
+            specular_texture: t(self, &m.specular, "specular"),
             specular_color: c(&m.specular_color, d.specular_color),
-            transmission: f(m.transmission, 0.0),
-            thickness: f(m.thickness, 0.0),
+            transmission: f(&m.transmission, 0.0),
+            transmission_texture: t(self, &m.transmission, "transmission"),
+            thickness: m.thickness.map_or(0.0, |v| v as f32),
             attenuation_color: c(&m.attenuation_color, Rgb::WHITE),
             attenuation_distance: match m.attenuation_distance {
                 Some(v) if v > 0.0 => v as f32,
                 _ => f32::INFINITY,
             },
             sheen_color: c(&m.sheen_color, Rgb::BLACK),
-            sheen_roughness: f(m.sheen_roughness, 0.0),
-            clearcoat: f(m.clearcoat, 0.0),
-            clearcoat_roughness: f(m.clearcoat_roughness, 0.0),
+            sheen_roughness: f(&m.sheen_roughness, 0.0),
+            sheen_roughness_texture: t(self, &m.sheen_roughness, "sheen_roughness"),
+            clearcoat: f(&m.clearcoat, 0.0),
+            clearcoat_texture: t(self, &m.clearcoat, "clearcoat"),
+            clearcoat_roughness: f(&m.clearcoat_roughness, 0.0),
+            clearcoat_roughness_texture: t(self, &m.clearcoat_roughness, "clearcoat_roughness"),
             emission: rgb(&m.emission),
             double_sided: m.double_sided.unwrap_or(false),
             ..d
@@ -440,6 +487,7 @@ fn build_inner(
         assets,
         file,
         images: HashMap::new(),
+        data_images: HashMap::new(),
         models: models.clone(),
         problems: Vec::new(),
     };
@@ -655,6 +703,7 @@ transform = { rotate = [0, 0, 90] }
             assets: &assets,
             file: "t.toml",
             images: HashMap::new(),
+            data_images: HashMap::new(),
             models: Models::new(),
             problems: Vec::new(),
         };

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::values::{ColorDesc, MaterialRef, ScaleDesc, TextureDesc};
+use crate::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
 
 /// A vector `[x, y, z]`.
 pub type Vec3Desc = [f64; 3];
@@ -164,7 +164,7 @@ pub struct MaterialDesc {
     pub diffuse: f64,
     /// "whitted": k_s, the Phong highlight amount, default 0. "pbr": `KHR_materials_specular`'s
     /// strength, default 1.
-    pub specular: Option<f64>,
+    pub specular: Option<NumberDesc>,
     /// Phong exponent n, default 40 ("whitted").
     pub shininess: f64,
     /// k_r, default 0 ("whitted").
@@ -178,15 +178,15 @@ pub struct MaterialDesc {
     /// How metallic the surface is, in [0, 1], default 0. "whitted" (an addition to the format):
     /// highlights and reflections take the surface colour (`lerp(white, C, metallic)`); "pbr":
     /// glTF's `metallicFactor`.
-    pub metallic: f64,
+    pub metallic: NumberDesc,
     /// "pbr": base colour, a colour or a texture, default `[1, 1, 1]`.
     pub base_color: Option<TextureDesc>,
     /// "pbr": perceptual roughness in [0, 1] (alpha = roughness^2), default 0.5.
-    pub roughness: Option<f64>,
+    pub roughness: Option<NumberDesc>,
     /// "pbr": `KHR_materials_specular`'s colour, default white.
     pub specular_color: Option<ColorDesc>,
     /// "pbr": `KHR_materials_transmission`, in [0, 1], default 0.
-    pub transmission: Option<f64>,
+    pub transmission: Option<NumberDesc>,
     /// "pbr": `KHR_materials_volume`'s thickness, 0 = thin-walled (default).
     pub thickness: Option<f64>,
     /// "pbr": the colour white light reaches after `attenuation_distance` inside, default white.
@@ -196,19 +196,23 @@ pub struct MaterialDesc {
     /// "pbr": `KHR_materials_sheen`'s colour, default black (no sheen).
     pub sheen_color: Option<ColorDesc>,
     /// "pbr": `KHR_materials_sheen`'s roughness in [0, 1], default 0.
-    pub sheen_roughness: Option<f64>,
+    pub sheen_roughness: Option<NumberDesc>,
     /// "pbr": `KHR_materials_clearcoat`'s strength in [0, 1], default 0.
-    pub clearcoat: Option<f64>,
+    pub clearcoat: Option<NumberDesc>,
     /// "pbr": the clear coat's roughness in [0, 1], default 0.
-    pub clearcoat_roughness: Option<f64>,
+    pub clearcoat_roughness: Option<NumberDesc>,
     /// "pbr": coverage in [0, 1], default 1; below 1 the surface is partly see-through.
-    pub alpha: Option<f64>,
+    pub alpha: Option<NumberDesc>,
     /// "pbr": both faces are front faces, default false.
     pub double_sided: Option<bool>,
 }
 
 fn is_zero(v: &f64) -> bool {
     *v == 0.0
+}
+
+fn is_no_number(v: &&NumberDesc) -> bool {
+    **v == NumberDesc::Value(0.0)
 }
 
 impl Default for MaterialDesc {
@@ -224,7 +228,7 @@ impl Default for MaterialDesc {
             transparency: 0.0,
             ior: None,
             emission: d_black(),
-            metallic: 0.0,
+            metallic: NumberDesc::Value(0.0),
             base_color: None,
             roughness: None,
             specular_color: None,
@@ -289,8 +293,8 @@ struct WhittedView<'a> {
     transparency: f64,
     ior: f64,
     emission: &'a ColorDesc,
-    #[serde(skip_serializing_if = "is_zero")]
-    metallic: f64,
+    #[serde(skip_serializing_if = "is_no_number")]
+    metallic: &'a NumberDesc,
 }
 
 /// The keys a "pbr" material writes: `model` and the keys it has.
@@ -299,18 +303,18 @@ struct PbrView<'a> {
     model: MaterialModel,
     #[serde(skip_serializing_if = "Option::is_none")]
     base_color: Option<&'a TextureDesc>,
-    #[serde(skip_serializing_if = "is_zero")]
-    metallic: f64,
+    #[serde(skip_serializing_if = "is_no_number")]
+    metallic: &'a NumberDesc,
     #[serde(skip_serializing_if = "Option::is_none")]
-    roughness: Option<f64>,
+    roughness: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
     ior: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    specular: Option<f64>,
+    specular: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
     specular_color: Option<&'a ColorDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    transmission: Option<f64>,
+    transmission: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
     thickness: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -320,15 +324,15 @@ struct PbrView<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]
     sheen_color: Option<&'a ColorDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    sheen_roughness: Option<f64>,
+    sheen_roughness: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    clearcoat: Option<f64>,
+    clearcoat: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    clearcoat_roughness: Option<f64>,
+    clearcoat_roughness: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "is_black")]
     emission: &'a ColorDesc,
     #[serde(skip_serializing_if = "Option::is_none")]
-    alpha: Option<f64>,
+    alpha: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
     double_sided: Option<bool>,
 }
@@ -344,33 +348,33 @@ impl Serialize for MaterialDesc {
                 color: &self.color,
                 ambient: self.ambient,
                 diffuse: self.diffuse,
-                specular: self.specular.unwrap_or(0.0),
+                specular: self.specular.as_ref().map_or(0.0, NumberDesc::value),
                 shininess: self.shininess,
                 reflection: self.reflection,
                 transparency: self.transparency,
                 ior: self.ior.unwrap_or(1.0),
                 emission: &self.emission,
-                metallic: self.metallic,
+                metallic: &self.metallic,
             }
             .serialize(s),
             MaterialModel::Pbr => PbrView {
                 model: self.model,
                 base_color: self.base_color.as_ref(),
-                metallic: self.metallic,
-                roughness: self.roughness,
+                metallic: &self.metallic,
+                roughness: self.roughness.as_ref(),
                 ior: self.ior,
-                specular: self.specular,
+                specular: self.specular.as_ref(),
                 specular_color: self.specular_color.as_ref(),
-                transmission: self.transmission,
+                transmission: self.transmission.as_ref(),
                 thickness: self.thickness,
                 attenuation_color: self.attenuation_color.as_ref(),
                 attenuation_distance: self.attenuation_distance,
                 sheen_color: self.sheen_color.as_ref(),
-                sheen_roughness: self.sheen_roughness,
-                clearcoat: self.clearcoat,
-                clearcoat_roughness: self.clearcoat_roughness,
+                sheen_roughness: self.sheen_roughness.as_ref(),
+                clearcoat: self.clearcoat.as_ref(),
+                clearcoat_roughness: self.clearcoat_roughness.as_ref(),
                 emission: &self.emission,
-                alpha: self.alpha,
+                alpha: self.alpha.as_ref(),
                 double_sided: self.double_sided,
             }
             .serialize(s),

@@ -379,15 +379,26 @@ fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems
         Ok(t) => Some(t),
         Err(e) => {
             let mut full = path.clone();
+            // the value the error is about, to tell a bad `type` of a table from a bad word
+            let mut at = Some(v);
             for seg in e.path().iter() {
                 match seg {
-                    serde_path_to_error::Segment::Seq { index } => full.0.push(Seg::Index(*index)),
-                    serde_path_to_error::Segment::Map { key } => full.0.push(Seg::Key(key.clone())),
+                    serde_path_to_error::Segment::Seq { index } => {
+                        full.0.push(Seg::Index(*index));
+                        at = at.and_then(|v| v.get(*index));
+                    }
+                    serde_path_to_error::Segment::Map { key } => {
+                        full.0.push(Seg::Key(key.clone()));
+                        at = at.and_then(|v| v.get(key));
+                    }
                     serde_path_to_error::Segment::Enum { .. }
                     | serde_path_to_error::Segment::Unknown => {}
                 }
             }
-            let (extra, message) = friendly(&e.into_inner().to_string());
+            // (a table's own `type` key keeps the words "unknown type")
+            let word =
+                at.is_some_and(Value::is_string) && full.0.last() != Some(&Seg::Key("type".into()));
+            let (extra, message) = friendly(&e.into_inner().to_string(), word);
             if let Some(k) = extra {
                 if full.0.last() != Some(&Seg::Key(k.clone())) {
                     full.0.push(Seg::Key(k));
@@ -400,8 +411,9 @@ fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems
 }
 
 /// Rewrites serde's messages in the words of the format; returns a key to add to the path
-/// where the message is about a key of the table at the path.
-fn friendly(msg: &str) -> (Option<String>, String) {
+/// where the message is about a key of the table at the path. `word`: the value at the path is
+/// a string (an unknown variant is then a bad value of the key, not a bad `type` of a table).
+fn friendly(msg: &str, word: bool) -> (Option<String>, String) {
     let ticked =
         |s: &str| -> Vec<String> { s.split('`').skip(1).step_by(2).map(str::to_string).collect() };
     if let Some(rest) = msg.strip_prefix("unknown field ") {
@@ -414,11 +426,12 @@ fn friendly(msg: &str) -> (Option<String>, String) {
     if let Some(rest) = msg.strip_prefix("unknown variant ") {
         let names = ticked(rest);
         if let Some((kind, valid)) = names.split_first() {
-            let mut m = format!("unknown type `{kind}`; valid types: {}", valid.join(", "));
+            let what = if word { "value" } else { "type" };
+            let mut m = format!("unknown {what} `{kind}`; valid {what}s: {}", valid.join(", "));
             if let Some(n) = nearest(kind, valid.iter().map(String::as_str)) {
                 m.push_str(&format!(" (did you mean `{n}`?)"));
             }
-            return (Some("type".into()), m);
+            return ((!word).then(|| "type".into()), m);
         }
     }
     if let Some(rest) = msg.strip_prefix("missing field ") {

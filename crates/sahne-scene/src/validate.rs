@@ -5,7 +5,7 @@ use std::collections::BTreeSet;
 
 use crate::desc::*;
 use crate::error::{KeyPath, Seg};
-use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
+use crate::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
 
 /// The scene format version this Sahne reads.
 pub const FORMAT_VERSION: u32 = 1;
@@ -174,11 +174,40 @@ fn environment(p: &mut Problems, e: &EnvironmentDesc) {
     p.finite(&path, "rotate", e.rotate);
 }
 
-/// A "pbr" parameter that must lie in [0, 1].
-fn unit(p: &mut Problems, path: &KeyPath, key: &str, v: Option<f64>) {
-    if let Some(v) = v {
-        if p.finite(path, key, v) && !(0.0..=1.0).contains(&v) {
-            p.add(path.key(key), format!("must be between 0 and 1, found {v}"));
+/// A "pbr" parameter that must lie in [0, 1]: the number, or a texture's factor (the texture's
+/// channel lies in [0, 1] by itself).
+fn unit(p: &mut Problems, path: &KeyPath, key: &str, v: Option<&NumberDesc>) {
+    let Some(v) = v else { return };
+    let (path, key) = match v {
+        NumberDesc::Value(_) => (path.clone(), key.to_string()),
+        NumberDesc::Texture(t) => {
+            let at = path.key(key);
+            if t.file.is_empty() {
+                p.add(at.key("file"), "must name an image file");
+            }
+            let [su, sv] = t.scale;
+            if !(su.is_finite() && sv.is_finite() && su > 0.0 && sv > 0.0) {
+                p.add(at.key("scale"), format!("must be two positive numbers, found [{su}, {sv}]"));
+            }
+            (at, "factor".to_string())
+        }
+    };
+    let v = v.value();
+    if p.finite(&path, &key, v) && !(0.0..=1.0).contains(&v) {
+        p.add(path.key(&key), format!("must be between 0 and 1, found {v}"));
+    }
+}
+
+/// A "whitted" parameter that must be a number (textures stand for numbers in "pbr" only).
+fn plain_number(p: &mut Problems, path: &KeyPath, key: &str, v: &NumberDesc) -> Option<f64> {
+    match v {
+        NumberDesc::Value(v) => Some(*v),
+        NumberDesc::Texture(_) => {
+            p.add(
+                path.key(key),
+                "a texture stands for a number only in `model = \"pbr\"` materials; give a number",
+            );
+            None
         }
     }
 }
@@ -194,14 +223,14 @@ fn pbr_material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         texture(p, &path.key("base_color"), t);
     }
     for (key, v) in [
-        ("metallic", Some(m.metallic)),
-        ("roughness", m.roughness),
-        ("specular", m.specular),
-        ("transmission", m.transmission),
-        ("sheen_roughness", m.sheen_roughness),
-        ("clearcoat", m.clearcoat),
-        ("clearcoat_roughness", m.clearcoat_roughness),
-        ("alpha", m.alpha),
+        ("metallic", Some(&m.metallic)),
+        ("roughness", m.roughness.as_ref()),
+        ("specular", m.specular.as_ref()),
+        ("transmission", m.transmission.as_ref()),
+        ("sheen_roughness", m.sheen_roughness.as_ref()),
+        ("clearcoat", m.clearcoat.as_ref()),
+        ("clearcoat_roughness", m.clearcoat_roughness.as_ref()),
+        ("alpha", m.alpha.as_ref()),
     ] {
         unit(p, path, key, v);
     }
@@ -269,10 +298,14 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         }
     }
     texture(p, &path.key("color"), &m.color);
+    let specular = match &m.specular {
+        Some(s) => plain_number(p, path, "specular", s).unwrap_or(0.0),
+        None => 0.0,
+    };
     for (key, v) in [
         ("ambient", m.ambient),
         ("diffuse", m.diffuse),
-        ("specular", m.specular.unwrap_or(0.0)),
+        ("specular", specular),
         ("shininess", m.shininess),
         ("reflection", m.reflection),
         ("transparency", m.transparency),
@@ -280,8 +313,10 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         p.non_negative(path, key, v);
     }
     p.positive(path, "ior", m.ior.unwrap_or(1.0));
-    if p.finite(path, "metallic", m.metallic) && !(0.0..=1.0).contains(&m.metallic) {
-        p.add(path.key("metallic"), format!("must be between 0 and 1, found {}", m.metallic));
+    if let Some(metallic) = plain_number(p, path, "metallic", &m.metallic) {
+        if p.finite(path, "metallic", metallic) && !(0.0..=1.0).contains(&metallic) {
+            p.add(path.key("metallic"), format!("must be between 0 and 1, found {metallic}"));
+        }
     }
     p.color(path, "emission", &m.emission);
 }

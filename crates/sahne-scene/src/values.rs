@@ -228,3 +228,122 @@ impl<'de> Deserialize<'de> for ScaleDesc {
         d.deserialize_any(ScaleVisitor)
     }
 }
+
+/// Where a "pbr" material expects a number (`metallic`, `roughness`, ...): the number, or a
+/// texture table whose one channel, as stored (not sRGB-decoded), multiplies a `factor`, as
+/// glTF's textures multiply their factors.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NumberDesc {
+    /// One value.
+    Value(f64),
+    /// A channel of an image.
+    Texture(NumberTextureDesc),
+}
+
+impl NumberDesc {
+    /// The number, or the texture's factor.
+    pub fn value(&self) -> f64 {
+        match self {
+            NumberDesc::Value(v) => *v,
+            NumberDesc::Texture(t) => t.factor,
+        }
+    }
+}
+
+impl From<f64> for NumberDesc {
+    fn from(v: f64) -> Self {
+        NumberDesc::Value(v)
+    }
+}
+
+/// `{ type = "image", file = "rough.png", channel = "g", scale = [1, 1], factor = 1 }`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NumberTextureDesc {
+    /// Always `"image"`.
+    #[serde(rename = "type")]
+    pub kind: ImageKind,
+    /// A PNG or JPEG file, relative to the scene's folder.
+    pub file: String,
+    /// Which channel: `"r"` (default), `"g"`, `"b"` or `"a"`.
+    #[serde(default)]
+    pub channel: Channel,
+    /// Repeats per unit of (u, v), default `[1, 1]`.
+    #[serde(default = "ones")]
+    pub scale: [f64; 2],
+    /// Multiplies the channel's value (0..1), default 1.
+    #[serde(default = "one")]
+    pub factor: f64,
+}
+
+/// The one kind of texture that stands for a number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ImageKind {
+    /// An image file.
+    Image,
+}
+
+/// A channel of an image: R, G, B or A.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Channel {
+    /// Red (grey images: their value).
+    #[default]
+    R,
+    /// Green (glTF keeps roughness here).
+    G,
+    /// Blue (glTF keeps metalness here).
+    B,
+    /// Alpha.
+    A,
+}
+
+impl Channel {
+    /// 0 for R .. 3 for A.
+    pub fn index(self) -> u8 {
+        self as u8
+    }
+}
+
+impl Serialize for NumberDesc {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            NumberDesc::Value(v) => v.serialize(s),
+            NumberDesc::Texture(t) => t.serialize(s),
+        }
+    }
+}
+
+struct NumberVisitor;
+
+impl<'de> Visitor<'de> for NumberVisitor {
+    type Value = NumberDesc;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number or an image texture table ({ type = \"image\", file = \"...\", channel = \"r\" })")
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<NumberDesc, E> {
+        Ok(NumberDesc::Value(v))
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<NumberDesc, E> {
+        Ok(NumberDesc::Value(v as f64))
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<NumberDesc, E> {
+        Ok(NumberDesc::Value(v as f64))
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<NumberDesc, A::Error> {
+        NumberTextureDesc::deserialize(de::value::MapAccessDeserializer::new(map))
+            .map(NumberDesc::Texture)
+    }
+}
+
+impl<'de> Deserialize<'de> for NumberDesc {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(NumberVisitor)
+    }
+}

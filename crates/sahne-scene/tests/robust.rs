@@ -105,3 +105,15 @@ proptest! {
         check(&s, Format::Json);
     }
 }
+
+#[test]
+fn an_unknown_word_is_a_bad_value_of_its_key_and_an_unknown_type_a_bad_type_of_its_table() {
+    let text = "version = 1\n[render]\nintegrator = \"pth\"\n[[objects]]\ntype = \"sphre\"\n";
+    let err =
+        sahne_scene::parse(text, sahne_scene::Format::Toml, "t.toml").unwrap_err().to_string();
+    assert!(
+        err.contains("render.integrator: unknown value `pth`; valid values: whitted, path (did you mean `path`?)"),
+        "{err}"
+    );
+    assert!(err.contains("objects[0].type: unknown type `sphre`"), "{err}");
+}

@@ -194,18 +194,25 @@ impl Bsdf {
         if wo.dot(n) <= 0.0 || !n.is_finite() {
             n = ng;
         }
-        let mut nc = f.clearcoat_normal.unwrap_or(f.ns) * sign;
-        if wo.dot(nc) <= 0.0 || !nc.is_finite() {
-            nc = ng;
-        }
-        let eta = match &self.model {
-            Model::Pbr(m) => m.eta(),
-            Model::Whitted(m) => m.eta(),
+        let (eta, coated) = match &self.model {
+            Model::Pbr(m) => (m.eta(), m.has_coat()),
+            Model::Whitted(m) => (m.eta(), false),
+        };
+        let base = tangent_frame(n, f.tangent);
+        // the coat's frame only where there is a coat (its lobes are the only ones to read it)
+        let coat = if coated {
+            let mut nc = f.clearcoat_normal.unwrap_or(f.ns) * sign;
+            if wo.dot(nc) <= 0.0 || !nc.is_finite() {
+                nc = ng;
+            }
+            Frame::from_z(nc)
+        } else {
+            base
         };
         Some(Local {
             ng,
-            base: tangent_frame(n, f.tangent),
-            coat: Frame::from_z(nc),
+            base,
+            coat,
             entering: s > 0.0,
             etap: if s > 0.0 { eta } else { 1.0 / eta },
         })

@@ -150,6 +150,11 @@ impl PbrModel {
         self.ior
     }
 
+    /// True when a clear coat covers the base (its lobes read the coat's frame).
+    pub(super) fn has_coat(&self) -> bool {
+        self.clearcoat > 0.0
+    }
+
     /// True when the BSDF has a lobe that is not a delta.
     pub(super) fn has_non_delta(&self) -> bool {
         let dielectric = 1.0 - self.metallic;

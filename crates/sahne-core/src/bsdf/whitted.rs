@@ -69,10 +69,14 @@ impl WhittedModel {
             (clean(m.diffuse), clean(m.glossy), clean(m.mirror));
         let kt = if m.transmission.is_nan() { 0.0 } else { m.transmission.clamp(0.0, 1.0) };
         let n = if m.shininess.is_nan() { 0.0 } else { m.shininess.max(0.0) };
-        let spec = Ggx::new((2.0 / (n + 2.0)).sqrt(), (2.0 / (n + 2.0)).sqrt());
+        let mut spec = Ggx::new((2.0 / (n + 2.0)).sqrt(), (2.0 / (n + 2.0)).sqrt());
         if spec.is_none() {
             mirror += glossy;
             glossy = Rgb::BLACK;
+        }
+        // no highlight (k_s = 0): no glossy lobe to evaluate at every light sample
+        if glossy.is_black() {
+            spec = None;
         }
         let sum = diffuse + glossy + mirror + Rgb::splat(kt);
         let s = 1.0 / sum.max_channel().max(1.0);

@@ -418,7 +418,7 @@ def run_s4(a, peer_sahne, mitsuba, blender, cycles_ok):
 # ------------------------------------------------- S4 in the page; a product ----
 RE_SPP = re.compile(r"rendered \d+x\d+, ([\d-]+) spp")
 RE_ERROR = re.compile(r"estimated error ([\d.]+)%")
-PRODUCT = ("gltf", "MaterialsVariantsShoe", "glTF-Binary", "MaterialsVariantsShoe.glb")
+PRODUCT = ("gltf", "MaterialsVariantsShoe", "glTF", "MaterialsVariantsShoe.gltf")
 
 
 def parse_sahne_converged(text):

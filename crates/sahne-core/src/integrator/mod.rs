@@ -2,10 +2,19 @@
 
 mod layers;
 mod path;
+#[cfg(feature = "json")]
+mod path_json;
+mod path_record;
 mod whitted;
 
 pub use layers::SampleLayers;
 pub use path::{power_heuristic, EnvSampling, PathTracer, Strategy};
+#[cfg(feature = "json")]
+pub use path_json::sampled_path_json;
+pub use path_record::{
+    BsdfRecord, EmissionRecord, LightOutcome, LightRecord, PathEnd, PathVertex, RouletteRecord,
+    SampledPath,
+};
 pub use whitted::{Whitted, WhittedOptions, WhittedWith};
 
 use crate::geometry::Ray;

@@ -11,6 +11,9 @@
 
 use glam::{Vec2, Vec3};
 
+use super::path_record::{
+    BsdfRecord, EmissionRecord, LightOutcome, NoRecord, PathEnd, PathVertex, Record, RouletteRecord,
+};
 use super::{Integrator, RayStats};
 use crate::bsdf::Bsdf;
 use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
@@ -113,7 +116,20 @@ struct Bounce {
 
 impl PathTracer {
     /// The radiance arriving along camera ray `ray`.
-    pub fn li(&self, scene: &Scene, mut ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+    pub fn li(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        self.li_with(scene, ray, rng, stats, &mut NoRecord)
+    }
+
+    /// [`PathTracer::li`], telling `rec` what it does: the one path loop of rendering and of
+    /// [`PathTracer::trace_path`].
+    pub(crate) fn li_with(
+        &self,
+        scene: &Scene,
+        mut ray: Ray,
+        rng: &mut Rng,
+        stats: &mut RayStats,
+        rec: &mut impl Record,
+    ) -> Rgb {
         let emitters = scene.emitters();
         let mut l = Rgb::BLACK;
         let mut beta = Rgb::WHITE;
@@ -127,11 +143,24 @@ impl PathTracer {
             let t_hit = hit.map_or(f32::INFINITY, |h| h.t);
             if let Some((i, lh)) = scene.light_hit(&ray, t_hit) {
                 let w = self.weight(bounce, emitters.pmf_light(i) * lh.pdf);
-                l += beta * lh.le * w;
+                let c = beta * lh.le * w;
+                l += c;
+                rec.end(|| PathEnd::HitLight {
+                    light: i,
+                    point: ray.at(lh.t),
+                    emission: EmissionRecord { le: lh.le, weight: w, contribution: c },
+                });
                 break;
             }
             let Some(hit) = hit else {
-                l += beta * self.escaped(scene, &ray, depth, bounce);
+                let (le, w, environment) = self.escaped(scene, &ray, depth, bounce);
+                let c = beta * if environment { le * w } else { le };
+                l += c;
+                rec.end(|| PathEnd::Escaped {
+                    direction: ray.dir.normalize_or_zero(),
+                    environment,
+                    emission: EmissionRecord { le, weight: w, contribution: c },
+                });
                 break;
             };
             let material = scene.material_of(hit.prim);
@@ -142,6 +171,7 @@ impl PathTracer {
                 // the ray passes where the surface is not (alpha): same path, same depth
                 passes += 1;
                 if passes > MAX_PASS_THROUGH {
+                    rec.end(|| PathEnd::PassThroughLimit);
                     break;
                 }
                 ray = spawn_ray(si.p, si.ng, ray.dir);
@@ -153,6 +183,7 @@ impl PathTracer {
                 let s = sp.sigma_t;
                 beta = beta * Rgb::new((-s.r * d).exp(), (-s.g * d).exp(), (-s.b * d).exp());
             }
+            rec.vertex(|| PathVertex::at(scene, &si, hit.prim, depth, beta));
             if !sp.emission.is_black() {
                 let shape = &scene.primitive(hit.prim).shape;
                 if emits_towards(front_normal(shape, &si), wo, sp.two_sided) {
@@ -168,23 +199,39 @@ impl PathTracer {
                             0.0
                         }
                     };
-                    l += beta * sp.emission * self.weight(bounce, pdf);
+                    let w = self.weight(bounce, pdf);
+                    let c = beta * sp.emission * w;
+                    l += c;
+                    rec.edit(|v| {
+                        v.emission =
+                            Some(EmissionRecord { le: sp.emission, weight: w, contribution: c })
+                    });
                 }
             }
             if sp.unlit || depth > self.max_depth {
+                rec.end(|| if sp.unlit { PathEnd::Unlit } else { PathEnd::MaxDepth });
                 break;
             }
             if sp.bsdf.has_non_delta() {
                 if let Some((e, pmf)) = emitters.sample(rng.next_f32()) {
                     let u = rng.next_vec2();
-                    l += beta * self.direct(scene, e, pmf, &si, &sp.bsdf, wo, u, stats);
+                    rec.light_begin(e, pmf);
+                    let c = beta * self.direct(scene, e, pmf, &si, &sp.bsdf, wo, u, stats, rec);
+                    l += c;
+                    rec.light(|s| s.contribution = c);
                 }
             }
-            let Some(bs) = sp.bsdf.sample(wo, rng.next_f32(), rng.next_vec2()) else { break };
+            let Some(bs) = sp.bsdf.sample(wo, rng.next_f32(), rng.next_vec2()) else {
+                rec.end(|| PathEnd::Absorbed);
+                break;
+            };
             if bs.pdf.is_nan() || bs.pdf <= 0.0 || bs.f.is_black() {
+                rec.end(|| PathEnd::Absorbed);
                 break;
             }
-            beta = beta * (bs.f / bs.pdf);
+            let weight = bs.f / bs.pdf;
+            rec.edit(|v| v.bsdf = Some(BsdfRecord::of(&bs, weight)));
+            beta = beta * weight;
             if bs.transmitted {
                 eta_scale *= bs.eta * bs.eta;
             }
@@ -192,12 +239,16 @@ impl PathTracer {
             depth += 1;
             if depth >= RR_DEPTH {
                 let q = (beta.max_channel() * eta_scale).min(0.95);
-                if q.is_nan() || rng.next_f32() >= q {
+                let survived = !(q.is_nan() || rng.next_f32() >= q);
+                rec.edit(|v| v.roulette = Some(RouletteRecord { q, survived }));
+                if !survived {
+                    rec.end(|| PathEnd::Roulette);
                     break;
                 }
                 beta = beta / q;
             }
             if !(beta.max_channel() > 0.0 && beta.max_channel().is_finite()) {
+                rec.end(|| PathEnd::Absorbed);
                 break;
             }
             ray = spawn_ray(si.p, si.ng, bs.wi);
@@ -205,16 +256,16 @@ impl PathTracer {
         l
     }
 
-    /// What a ray that leaves the scene brings: the environment (MIS-weighted against its
-    /// sampling), or the background.
-    fn escaped(&self, scene: &Scene, ray: &Ray, depth: u32, bounce: Bounce) -> Rgb {
+    /// What a ray that leaves the scene brings: the environment's radiance and its MIS weight
+    /// against its sampling (and true), or the background (weight 1, false).
+    fn escaped(&self, scene: &Scene, ray: &Ray, depth: u32, bounce: Bounce) -> (Rgb, f32, bool) {
         match scene.environment() {
             Some(env) if depth > 1 || scene.environment_visible() => {
                 let dir = ray.dir.normalize();
                 let pdf = scene.emitters().pmf_environment() * self.env_pdf(env, dir);
-                env.radiance(dir) * self.weight(bounce, pdf)
+                (env.radiance(dir), self.weight(bounce, pdf), true)
             }
-            _ => scene.background(),
+            _ => (scene.background(), 1.0, false),
         }
     }
 
@@ -261,10 +312,12 @@ impl PathTracer {
         wo: Vec3,
         u: Vec2,
         stats: &mut RayStats,
+        rec: &mut impl Record,
     ) -> Rgb {
         // BSDF sampling alone keeps light sampling only for what no BSDF ray can meet
         let bsdf_only = self.strategy == Strategy::BsdfOnly;
         if bsdf_only && !matches!(e, Emitter::Light(i) if scene.lights()[i as usize].is_delta()) {
+            rec.light(|s| s.outcome = LightOutcome::Skipped);
             return Rgb::BLACK;
         }
         // (direction, radiance or irradiance, solid-angle pdf, delta, shadow ray and its length)
@@ -310,11 +363,14 @@ impl PathTracer {
                 }
             }
         };
+        rec.light(|s| (s.wi, s.point, s.li, s.pdf, s.delta) = (wi, target, li, pdf, delta));
         if pdf.is_nan() || pdf <= 0.0 || li.is_black() {
             return Rgb::BLACK;
         }
         let f = bsdf.eval(wo, wi);
+        rec.light(|s| s.bsdf_pdf = f.pdf);
         if f.f.is_black() {
+            rec.light(|s| s.outcome = LightOutcome::BsdfZero);
             return Rgb::BLACK;
         }
         stats.rays += 1;
@@ -324,9 +380,11 @@ impl PathTracer {
         };
         let visible = scene.visibility(&ray, t_max);
         if visible == 0.0 {
+            rec.light(|s| s.outcome = LightOutcome::Shadowed);
             return Rgb::BLACK;
         }
         if delta {
+            rec.light(|s| (s.weight, s.visibility, s.outcome) = (1.0, visible, LightOutcome::Lit));
             f.f * li * (visible / pmf)
         } else {
             let light_pdf = pmf * pdf;
@@ -334,6 +392,7 @@ impl PathTracer {
                 Strategy::Mis => power_heuristic(light_pdf, f.pdf),
                 Strategy::LightOnly | Strategy::BsdfOnly => 1.0,
             };
+            rec.light(|s| (s.weight, s.visibility, s.outcome) = (w, visible, LightOutcome::Lit));
             f.f * li * (visible * w / light_pdf)
         }
     }

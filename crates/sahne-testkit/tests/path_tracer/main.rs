@@ -11,6 +11,7 @@ mod determinism;
 mod emitters;
 mod furnace;
 mod mis;
+mod record;
 
 use sahne_core::geometry::Ray;
 use sahne_core::integrator::{PathTracer, RayStats};

@@ -1,13 +1,17 @@
 // Lesson mode: the current scene rendered again step by step, one term of Whitted's sum at a
 // time (primary rays, local lighting, shadows, reflection, refraction, then depth 1..N), each
-// step with a sentence of what it adds. The workers render with `Renderer.setTerms`.
+// step with a sentence of what it adds. The workers render with `Renderer.setTerms`. A path
+// traced scene goes on with the path tracer: direct light, one bounce, all N bounces
+// (`Renderer.setPathDepth`).
 
 import { el } from './inspector.js';
 
 /** The steps for a scene whose depth limit is `n`: `{ title, text, terms }`, `terms` being
  * `[flat, local, shadows, reflection, refraction, max_depth]` (max_depth 0: the scene's). With
- * `path` (the scene is path traced) the steps show the Whitted integrator on the scene, and a
- * last step (terms null) the path tracer's own picture. */
+ * `path` (the scene is path traced) these steps show the Whitted integrator on the scene, and
+ * the path tracer's steps follow (`path: true`): terms `['path', max_depth]` with the format's
+ * max_depth (1: the camera ray and the light gathered where it lands, direct light only; 2: one
+ * bounce more), the last (terms null) the scene's own picture at its depth `n`. */
 export function lessonSteps(n, path = false) {
   const steps = [
     { title: 'Primary rays', terms: [1, 0, 0, 0, 0, 1],
@@ -28,9 +32,26 @@ export function lessonSteps(n, path = false) {
           : `Depth ${d}: light may bounce ${d - 1} time${d > 2 ? 's' : ''} after the first hit, so reflections show reflections and glass shows what lies behind it.` });
   }
   if (path) {
-    steps[steps.length - 1].text = `Depth ${n}, the scene's own limit: Whitted's full picture of this scene. It is path traced, so the next step shows what it really renders.`;
-    steps.push({ title: 'Path tracing', terms: null, path: true,
-      text: 'The path tracer: light arriving from every light and the environment, directly and after any number of diffuse or glossy bounces (no ambient term), averaged over many random paths per pixel. This is the scene\'s picture.' });
+    steps[steps.length - 1].text = `Depth ${n}, the scene's own limit: Whitted's full picture of this scene. It is path traced, so the next steps show what the path tracer renders, bounce by bounce.`;
+    steps.push(...pathSteps(n));
+  }
+  return steps;
+}
+
+/** The path tracer's steps for a scene of depth limit `n`: direct light (max_depth 1), one
+ * bounce (2), then all of the scene's bounces (its own picture, terms null). */
+export function pathSteps(n) {
+  const last = (d) => (d >= n ? null : ['path', d]);
+  const own = ' This is the scene\'s picture.';
+  const steps = [{ title: 'Direct light', terms: last(1), path: true,
+    text: 'The path tracer, light arriving directly only: at the first surface each pixel\'s paths sample a point on a light (or a direction of the environment) and a direction of the surface\'s BSDF, and weigh the two by multiple importance sampling. No ambient term: what no light reaches directly is black.' + (n <= 1 ? own : '') }];
+  if (n >= 2) {
+    steps.push({ title: 'One bounce', terms: last(2), path: true,
+      text: 'Each path goes on once, in the direction its BSDF sample drew, and gathers direct light there too: light bounced off the walls and the floor fills the shadows and colours its neighbours (colour bleeding).' + (n === 2 ? own : '') });
+  }
+  if (n > 2) {
+    steps.push({ title: `${n - 1} bounces`, terms: null, path: true,
+      text: `The scene's own max_depth ${n}: paths bounce up to ${n - 1} times (Russian roulette ends the dim ones early, without bias), so light reaches corners by many bounces and glass shows what lies behind it.${own}` });
   }
   return steps;
 }

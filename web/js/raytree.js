@@ -1,6 +1,9 @@
 // Inspect mode: click a pixel to see the ray tree the Whitted integrator traced for it, drawn
 // over the picture (each ray projected with the camera, coloured by kind) and as a tree of
 // nodes with each one's contribution (weight x colour). Hovering a node highlights its ray.
+// In a path traced scene it shows the path the path tracer sampled for the pixel instead (the
+// film's own sample): each vertex with its light sample and BSDF sample, their MIS weights
+// and what each brought back, and the path's segments over the picture.
 
 import { el } from './inspector.js';
 import { encode } from './srgb.js';
@@ -18,6 +21,36 @@ export const KIND_COLORS = {
 const KIND_NAMES = {
   primary: 'primary', shadow: 'shadow', reflected: 'reflected', refracted: 'refracted',
   total_internal_reflection: 'total internal reflection',
+};
+
+/** Line colours of a sampled path's segments (the overlay and the legend). */
+export const PATH_COLORS = {
+  camera: '#ffffff',
+  light: '#ffd84a',
+  reflection: '#4aa3ff',
+  transmission: '#4ade80',
+  escape: '#e879f9',
+};
+
+const PATH_NAMES = {
+  camera: 'camera ray', light: 'light sample', reflection: 'BSDF ray (reflection)',
+  transmission: 'BSDF ray (transmission)', escape: 'last ray',
+};
+
+const END_TEXT = {
+  environment: 'escaped to the environment',
+  background: 'escaped to the background',
+  light: 'met a light',
+  unlit: 'an unlit surface',
+  max_depth: 'max_depth reached: the last vertex gathered direct light',
+  roulette: 'stopped by Russian roulette',
+  absorbed: 'absorbed: no direction to go on in',
+  pass_through_limit: 'too many partly covered surfaces crossed',
+};
+
+const LIGHT_TEXT = {
+  no_sample: 'no sample', skipped: 'left to BSDF sampling', bsdf_zero: 'the BSDF is zero there',
+  shadowed: 'shadowed', lit: 'lit',
 };
 
 const srgb8 = (c) => c.map(encode);
@@ -64,7 +97,7 @@ export class RayInspector {
     const path = this.app.committed && this.app.committed.integrator === 'path';
     this.panel.dataset.integrator = path ? 'path' : 'whitted';
     this.panel.replaceChildren(el('p', { class: 'muted' }, path
-      ? 'This scene is path traced: the ray inspector shows the Whitted integrator\'s ray trees only. Set render → integrator to whitted to inspect its rays.'
+      ? 'This scene is path traced: click a pixel of the picture to see a path the path tracer sampled for it, with its light and BSDF samples.'
       : 'Click a pixel of the picture to see the rays traced for it.'));
   }
 
@@ -86,7 +119,7 @@ export class RayInspector {
     }
     this.tree = { pixel: [x, y], sample, samples: app.dims.samples, root: r.tree };
     this.highlight = null;
-    this.showTree();
+    if (r.tree.integrator === 'path') this.showPath(); else this.showTree();
     this.onDraw();
     return this.tree;
   }
@@ -108,6 +141,128 @@ export class RayInspector {
     this.panel.dataset.state = 'ready';
     this.panel.dataset.pixel = t.pixel.join(',');
     this.panel.dataset.rootSrgb = srgb8(root.color).join(',');
+  }
+
+  /** The sampled path: a head with the pixel's sample, a legend, and one item per vertex with
+   * its emission, light sample and BSDF sample, then the end; every `+` is a part of the
+   * sample's radiance. */
+  showPath() {
+    const t = this.tree;
+    const p = t.root;
+    const vs = p.vertices;
+    const x = t.pixel[0], y = t.pixel[1];
+    const other = (d) => () => this.inspect([x + 0.5, y + 0.5], (t.sample + d + t.samples) % t.samples);
+    const head = el('div', { class: 'ray-head' },
+      el('b', {}, `Pixel (${x}, ${y})`),
+      ` · sample ${t.sample + 1} of ${t.samples} · a path of ${vs.length} vertex${vs.length === 1 ? '' : 'es'} · radiance `,
+      el('span', { class: 'swatch', style: `background:${css(p.radiance)}` }),
+      ` ${triple(p.radiance)} (linear, before exposure) · right: what each part adds (throughput × …)`,
+      el('span', { class: 'path-samples' },
+        el('button', { id: 'path-prev', title: 'the previous sample of this pixel', onclick: other(-1) }, '◀ sample'),
+        el('button', { id: 'path-next', title: 'another sampled path of this pixel', onclick: other(1) }, 'next sample ▶')));
+    const legend = el('div', { class: 'ray-legend' }, ...Object.entries(PATH_COLORS).map(([k, c]) =>
+      el('span', {}, el('i', { style: `background:${c}` }), PATH_NAMES[k])));
+    const part = (cls, id, kind, text, add) => {
+      const row = el('div', {
+        class: `path-part ${cls}`, 'data-id': id,
+        onmouseenter: () => { this.highlight = id; row.classList.add('hover'); this.onDraw(); },
+        onmouseleave: () => { if (this.highlight === id) this.highlight = null; row.classList.remove('hover'); this.onDraw(); },
+      },
+      el('i', { class: 'kind', style: `background:${PATH_COLORS[kind] || '#999'}` }),
+      el('span', { class: 'muted' }, text));
+      if (add) {
+        row.dataset.srgb = srgb8(add).join(',');
+        row.append(el('span', { class: 'swatch', style: `background:${css(add)}` }), el('span', { class: 'ray-contrib' }, `+ ${triple(add)}`));
+      }
+      return row;
+    };
+    const items = vs.map((v, i) => {
+      const id = `v${i}`;
+      const rows = [part('path-vertex', id, i === 0 ? 'camera' : vs[i - 1].bsdf && vs[i - 1].bsdf.transmitted ? 'transmission' : 'reflection',
+        `${i + 1}. hit ${v.name} (depth ${v.depth})${v.front_face ? '' : ' from inside'} at ${triple(v.point, 2)} · throughput ${triple(v.throughput)}`)];
+      rows[0].dataset.depth = v.depth;
+      if (v.emission) {
+        rows.push(part('path-emission', id, 'camera', `emission ${triple(v.emission.le)} × MIS ${num(v.emission.weight)}`, v.emission.contribution));
+      }
+      if (v.light) {
+        const l = v.light;
+        const pdfs = l.delta ? 'a delta light (no MIS)' : `pdf ${num(l.pdf)}, BSDF pdf ${num(l.bsdf_pdf)}, MIS ${num(l.weight)}`;
+        const state = l.outcome === 'lit' && l.visibility < 1 ? `lit, visibility ${num(l.visibility)}` : LIGHT_TEXT[l.outcome] || l.outcome;
+        const row = part('path-light', `${id}.light`, 'light',
+          `light sample: ${l.name} (chosen with p ${num(l.pmf)}) · ${pdfs} · ${state} · Li ${triple(l.li)}`, l.contribution);
+        row.dataset.mis = String(l.weight);
+        row.dataset.outcome = l.outcome;
+        rows.push(row);
+      }
+      if (v.bsdf) {
+        const b = v.bsdf;
+        rows.push(part('path-bsdf', `${id}.bsdf`, b.transmitted ? 'transmission' : 'reflection',
+          `BSDF sample: ${b.lobe}, pdf ${b.delta ? `${num(b.pdf)} (delta lobe)` : num(b.pdf)} · f·cos/pdf ${triple(b.weight)}`));
+      }
+      if (v.roulette) {
+        rows.push(part('path-roulette', id, 'escape', `Russian roulette: q = ${num(v.roulette.q)}, ${v.roulette.survived ? 'survived (throughput ÷ q)' : 'stopped'}`));
+      }
+      return el('li', { class: 'path-item' }, ...rows);
+    });
+    const e = p.end;
+    const endRow = part('path-end', 'end', e.emission ? 'escape' : 'camera',
+      `end: ${END_TEXT[e.reason] || e.reason}${e.emission ? ` · ${triple(e.emission.le)} × MIS ${num(e.emission.weight)}` : ''}`,
+      e.emission ? e.emission.contribution : null);
+    const sum = el('div', { class: 'path-sum' }, `= radiance ${triple(p.radiance)}`);
+    this.panel.replaceChildren(head, legend, el('ol', { class: 'path-vertices' }, ...items), endRow, sum);
+    this.panel.dataset.state = 'ready';
+    this.panel.dataset.integrator = 'path';
+    this.panel.dataset.pixel = t.pixel.join(',');
+    this.panel.dataset.sample = String(t.sample);
+    this.panel.dataset.end = e.reason;
+  }
+
+  /** The segments of the sampled path: `[seg, kind, ids, dashed]`, `ids` the rows of the list
+   * that highlight it (a vertex: the ray that arrived there and its light sample). */
+  pathSegments() {
+    const p = this.tree.root;
+    const out = [];
+    const vs = p.vertices;
+    if (p.seg) out.push([p.seg, 'camera', [vs.length ? 'v0' : 'end'], false]);
+    vs.forEach((v, i) => {
+      if (v.light && v.light.seg) out.push([v.light.seg, 'light', [`v${i}.light`, `v${i}`], v.light.outcome !== 'lit']);
+      if (v.bsdf && v.bsdf.seg) out.push([v.bsdf.seg, v.bsdf.transmitted ? 'transmission' : 'reflection', [`v${i}.bsdf`, `v${i + 1}`], false]);
+    });
+    if (p.end.seg) out.push([p.end.seg, 'escape', ['end'], false]);
+    return out;
+  }
+
+  /** The path's segments on the overlay (as `draw`): highlight by vertex or by part. */
+  drawPath(ctx, px) {
+    const segs = this.pathSegments();
+    const h = this.highlight;
+    ctx.save();
+    ctx.lineCap = 'round';
+    for (const pass of ['halo', 'line']) {
+      for (const [[x0, y0, x1, y1], kind, ids, dashed] of segs) {
+        const on = Boolean(h) && ids.includes(h);
+        ctx.beginPath();
+        ctx.moveTo(x0, y0);
+        ctx.lineTo(x1, y1);
+        if (pass === 'halo') {
+          ctx.strokeStyle = '#000a';
+          ctx.lineWidth = (on ? 6 : 3.5) * px;
+          ctx.setLineDash([]);
+        } else {
+          ctx.strokeStyle = PATH_COLORS[kind] || '#999';
+          ctx.globalAlpha = h && !on ? 0.35 : 1;
+          ctx.lineWidth = (on ? 3.5 : 1.6) * px;
+          ctx.setLineDash(dashed ? [4 * px, 3 * px] : []);
+        }
+        ctx.stroke();
+        ctx.globalAlpha = 1;
+        if (pass === 'line' && kind !== 'light' && kind !== 'escape') {
+          ctx.fillStyle = PATH_COLORS[kind] || '#999';
+          ctx.beginPath(); ctx.arc(x1, y1, (on ? 4 : 2.5) * px, 0, 2 * Math.PI); ctx.fill();
+        }
+      }
+    }
+    ctx.restore();
   }
 
   nodeItem(n, id, parent) {
@@ -148,6 +303,11 @@ export class RayInspector {
   draw(ctx, px) {
     const t = this.tree;
     if (!this.enabled || !t) return;
+    if (t.root.integrator === 'path') {
+      this.drawPath(ctx, px);
+      this.drawPixel(ctx, px);
+      return;
+    }
     const segs = [];
     walk(t.root, (n, id) => { if (n.seg) segs.push([n, id]); });
     ctx.save();
@@ -179,8 +339,14 @@ export class RayInspector {
         }
       }
     }
-    // the pixel itself
-    const [x, y] = t.pixel;
+    ctx.restore();
+    this.drawPixel(ctx, px);
+  }
+
+  /** A square around the inspected pixel. */
+  drawPixel(ctx, px) {
+    const [x, y] = this.tree.pixel;
+    ctx.save();
     ctx.strokeStyle = '#fff';
     ctx.lineWidth = 1.5 * px;
     ctx.strokeRect(x - 3 * px, y - 3 * px, 1 + 6 * px, 1 + 6 * px);

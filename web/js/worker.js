@@ -99,8 +99,14 @@ function useView(entry, view) {
 function useTerms(entry, terms) {
   const key = terms ? terms.join(',') : null;
   if (key === (entry.terms ?? null)) return;
-  const t = terms || [0, 1, 1, 1, 1, 0];
-  entry.r.setTerms(!!t[0], !!t[1], !!t[2], !!t[3], !!t[4], t[5], !!t[6]);
+  if (terms && terms[0] === 'path') {
+    // a path traced lesson step: the path tracer at that depth limit
+    entry.r.setPathDepth(terms[1]);
+  } else {
+    entry.r.setPathDepth(0);
+    const t = terms || [0, 1, 1, 1, 1, 0];
+    entry.r.setTerms(!!t[0], !!t[1], !!t[2], !!t[3], !!t[4], t[5], !!t[6]);
+  }
   entry.terms = key;
 }
 
@@ -275,8 +281,30 @@ const handlers = {
       const e = scene(m.id);
       useView(e, m.view);
       const tree = JSON.parse(e.r.rayTree(m.x, m.y, m.sample));
-      // each ray as a segment of the image: to its light (shadow rays), its hit, or far away
       const far = 1e4;
+      const seg = (a, b) => {
+        const s = e.r.projectSegment(Float32Array.from([...a, ...b]));
+        return s ? Array.from(s) : null;
+      };
+      const along = (a, d) => a.map((o, i) => o + d[i] * far);
+      if (tree.integrator === 'path') {
+        // a sampled path: the camera ray, each vertex's light sample and BSDF ray, the end
+        const vs = tree.vertices;
+        tree.seg = seg(tree.origin, vs.length ? vs[0].point : tree.end.point || along(tree.origin, tree.direction));
+        vs.forEach((v, i) => {
+          if (v.light && v.light.outcome !== 'no_sample' && v.light.outcome !== 'skipped') {
+            v.light.seg = seg(v.point, v.light.point || along(v.point, v.light.direction));
+          }
+          if (v.bsdf && i + 1 < vs.length) v.bsdf.seg = seg(v.point, vs[i + 1].point);
+        });
+        const last = vs.length ? vs[vs.length - 1].point : null;
+        const end = tree.end;
+        if (last && end.point) end.seg = seg(last, end.point);
+        else if (last && end.direction) end.seg = seg(last, along(last, end.direction));
+        postMessage({ type: 'pick', req: m.req, hit: { tree } });
+        return;
+      }
+      // each ray as a segment of the image: to its light (shadow rays), its hit, or far away
       const project = (n) => {
         const end = n.kind === 'shadow'
           ? (n.shadow && n.shadow.light_point) || n.origin.map((o, i) => o + n.direction[i] * far)

@@ -181,13 +181,13 @@ export const tests = [
     },
   },
   {
-    name: 'lesson mode and the ray inspector say that they show the Whitted integrator of a path traced scene',
+    name: 'lesson mode says which integrator each step shows, and the inspector offers sampled paths of a path traced scene',
     async run({ open }) {
       const page = await open();
       const path = await show(page, PATH_SCENE, { name: 'path.toml' });
       const steps = await page.evaluate(() => { window.sahne.lesson.set(true); return window.sahne.lesson.steps(); });
       const n = steps.length;
-      assert(steps[n - 1].title === 'Path tracing' && steps[n - 1].terms === null, `the last step is the path tracer: ${JSON.stringify(steps[n - 1])}`);
+      assert(steps[n - 1].title === '4 bounces' && steps[n - 1].terms === null, `the last step is the path tracer: ${JSON.stringify(steps[n - 1])}`);
       await page.evaluate(() => window.sahne.lesson.step(1));
       await page.evaluate(() => window.sahne.whenDone());
       const note = await page.textContent('#lesson');
@@ -200,7 +200,7 @@ export const tests = [
       await page.evaluate(() => window.sahne.lesson.set(false));
       await page.evaluate(() => window.sahne.setInspect(true));
       const hint = await page.textContent('#raytree');
-      assert(/path traced/.test(hint) && /Whitted/.test(hint), `the inspector says so: ${hint}`);
+      assert(/path traced/.test(hint) && /sampled/.test(hint), `the inspector says so: ${hint}`);
     },
   },
 ];

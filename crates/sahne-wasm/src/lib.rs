@@ -41,7 +41,9 @@ use std::sync::atomic::AtomicBool;
 use sahne_core::camera::Camera;
 use sahne_core::film::tone::Display;
 use sahne_core::film::{relative_variance, Tile, TileSums};
-use sahne_core::integrator::{IntegratorKind, RayStats, Whitted, WhittedOptions, WhittedWith};
+use sahne_core::integrator::{
+    sampled_path_json, IntegratorKind, PathTracer, RayStats, Whitted, WhittedOptions, WhittedWith,
+};
 use sahne_core::math::{Rgb, Vec2, Vec3};
 use sahne_core::raytree::json::node_json;
 use sahne_core::render::{
@@ -99,6 +101,9 @@ pub struct Renderer {
     /// The terms traced and the depth limit of the lesson mode (`None`: the scene's own).
     terms: WhittedOptions,
     lesson_depth: Option<u32>,
+    /// The lesson mode's path traced steps: the path tracer at this depth limit instead of the
+    /// terms (`None`: the terms, or the scene's own integrator).
+    lesson_path_depth: Option<u32>,
     /// Which layer tiles render: 0 the picture, else an index into [`Renderer::layer_names`].
     layer: u32,
     /// Exposure and tone map of the 8-bit picture (`render.exposure`, `render.tone_map`).
@@ -165,6 +170,7 @@ impl Renderer {
             last_rays: 0,
             terms: WhittedOptions::default(),
             lesson_depth: None,
+            lesson_path_depth: None,
             layer: 0,
             display,
             squares: Vec::new(),
@@ -226,7 +232,13 @@ impl Renderer {
         let plain = self.terms == WhittedOptions::default() && self.lesson_depth.is_none();
         // the lesson's terms are Whitted's: a path traced scene shows them with the Whitted
         // integrator (the page says so), never the path tracer's picture under a lesson title
-        let stats = if plain {
+        let stats = if let Some(max_depth) = self.lesson_path_depth {
+            let pt = match self.integrator {
+                IntegratorKind::Path(p) => PathTracer { max_depth, ..p },
+                IntegratorKind::Whitted(_) => PathTracer::new(max_depth),
+            };
+            render_onto(&self.scene, &pt, &settings, &mut out, samples, Strata::Whole, &never)
+        } else if plain {
             render_onto(
                 &self.scene,
                 &self.integrator,
@@ -318,7 +330,9 @@ impl Renderer {
     }
 
     /// The ray tree of sample `sample` of pixel `(x, y)` of the full-size image in the current
-    /// view, as `sahne raytree --json` prints it (the same object, compact).
+    /// view, as `sahne raytree --json` prints it (the same object, compact); for a path traced
+    /// scene the sampled path (`integrator: "path"`, see
+    /// `sahne_core::integrator::sampled_path_json`).
     pub fn ray_tree_json(&mut self, x: u32, y: u32, sample: u32) -> Result<String, String> {
         let s = self.settings;
         if x >= s.width || y >= s.height {
@@ -329,11 +343,13 @@ impl Renderer {
         }
         self.use_camera(s.width, s.height)?;
         let (ray, mut rng) = pixel_sample(&self.scene, &s, x, y, sample);
-        let Some(whitted) = self.integrator.whitted() else {
-            return Err(
-                "the ray tree shows the whitted integrator's rays; this scene is path traced"
-                    .into(),
-            );
+        let whitted = match &self.integrator {
+            IntegratorKind::Whitted(w) => w,
+            IntegratorKind::Path(pt) => {
+                // the film's own sample, as `sahne raytree --json` prints it
+                let path = pt.trace_path(&self.scene, ray, &mut rng, &mut RayStats::default());
+                return Ok(sampled_path_json(&self.scene, &path).to_string());
+            }
         };
         let (_, root) = whitted.trace_tree(&self.scene, ray, &mut rng, &mut RayStats::default());
         Ok(node_json(&self.scene, &root).to_string())
@@ -345,7 +361,10 @@ impl Renderer {
     /// The ray tree of sample `sample` of pixel `(x, y)` (integer pixel of the full-size image,
     /// in the current view) as JSON text in the shape of `sahne raytree --json`: every node has
     /// `kind`, `depth`, `origin`, `direction`, `hit`, `weight`, `color`, `local`, `shadow` and
-    /// `children`. Throws for a pixel or sample outside the image.
+    /// `children`. For a path traced scene, the sampled path instead: `integrator` ("path"),
+    /// `origin`, `direction`, `radiance`, `vertices` (each with `point`, `throughput`,
+    /// `emission`, `light`, `bsdf`, `roulette`) and `end`. Throws for a pixel or sample outside
+    /// the image.
     #[wasm_bindgen(js_name = rayTree)]
     pub fn ray_tree(&mut self, x: u32, y: u32, sample: u32) -> Result<String, JsError> {
         self.ray_tree_json(x, y, sample).map_err(|e| JsError::new(&e))
@@ -440,6 +459,14 @@ impl Renderer {
         self.terms =
             WhittedOptions { flat, local, shadows, reflection, refraction, one_sample_per_light };
         self.lesson_depth = (max_depth > 0).then_some(max_depth);
+    }
+
+    /// The lesson mode's path traced steps: the next tiles are path traced with depth limit
+    /// `max_depth` (the format's counting: 1 is direct light only, 2 one bounce more), whatever
+    /// `setTerms` said; 0 goes back to the terms (and the scene's own integrator).
+    #[wasm_bindgen(js_name = setPathDepth)]
+    pub fn set_path_depth(&mut self, max_depth: u32) {
+        self.lesson_path_depth = (max_depth > 0).then_some(max_depth);
     }
 
     /// Which layer the next tiles render: an index into `layerNames()` (0: the picture).
@@ -812,8 +839,46 @@ mod tests {
         }
         assert_eq!(rgba, expected);
         assert_ne!(rgba, srgb::rgba(&sums, 4));
-        // the ray tree is Whitted's: a path traced scene says so
-        assert!(r.ray_tree_json(8, 6, 0).unwrap_err().contains("path traced"));
+        // the inspector's sampled paths of a pixel are the film's samples of it
+        let (x, y) = (8, 6);
+        let mut sum = [0f32; 3];
+        for k in 0..4 {
+            let v: serde_json::Value =
+                serde_json::from_str(&r.ray_tree_json(x, y, k).unwrap()).unwrap();
+            assert_eq!(v["integrator"], "path");
+            assert!(!v["vertices"].as_array().unwrap().is_empty(), "the sphere is hit");
+            for (c, s) in sum.iter_mut().enumerate() {
+                *s += v["radiance"][c].as_f64().unwrap() as f32;
+            }
+        }
+        let at = 3 * (y * 16 + x) as usize;
+        assert_eq!(sum.as_slice(), &sums[at..at + 3]);
+    }
+
+    #[test]
+    fn the_lessons_path_depth_renders_the_path_tracer_at_that_depth() {
+        // the sphere on a floor: light bounces between them
+        let text = format!(
+            "{PATH}[[objects]]\ntype = \"plane\"\nnormal = [0, 1, 0]\npoint = [0, -1, 0]\n\
+             material = {{ model = \"pbr\", base_color = [0.8, 0.8, 0.8], roughness = 0.9 }}\n"
+        );
+        let mut r =
+            Renderer::load(&text, "toml", MemoryResolver::new(), "p.toml", &Overrides::default())
+                .unwrap();
+        let full = r.render_tile_sums(16, 12, 4, 0, 0, 16, 12, 0, 4).unwrap();
+        // the lesson's Whitted terms are ignored while a path depth is set
+        r.set_terms(true, false, false, false, false, 1, None);
+        r.set_path_depth(r.max_depth());
+        assert_eq!(r.render_tile_sums(16, 12, 4, 0, 0, 16, 12, 0, 4).unwrap(), full);
+        r.set_path_depth(1);
+        let direct = r.render_tile_sums(16, 12, 4, 0, 0, 16, 12, 0, 4).unwrap();
+        // direct light only: no light from the floor on the sphere nor from the sphere on the
+        // floor, so less light in all
+        let total = |v: &[f32]| v.iter().map(|&x| x as f64).sum::<f64>();
+        assert!(total(&direct) < 0.97 * total(&full), "{} {}", total(&direct), total(&full));
+        r.set_path_depth(0);
+        r.set_terms(false, true, true, true, true, 0, None);
+        assert_eq!(r.render_tile_sums(16, 12, 4, 0, 0, 16, 12, 0, 4).unwrap(), full);
     }
 
     #[test]

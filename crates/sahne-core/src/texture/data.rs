@@ -6,6 +6,8 @@ use std::sync::Arc;
 
 use glam::Vec2;
 
+use super::filter::{filtered, FilterMode, Filtering, PyramidRequests, UvFootprint};
+use super::mip::RawGrid;
 use super::UvMap;
 use crate::film::Image;
 use crate::math::Rgb;
@@ -85,6 +87,56 @@ pub struct TextureSlot {
     pub data: Arc<TextureData>,
     /// Surface (u, v) to image (u, v), and wrap modes.
     pub map: UvMap,
+}
+
+impl TextureSlot {
+    /// The linear colour at surface `uv`, filtered over footprint `fp` (mapped as `uv` is);
+    /// exactly [`TextureData::color_at`] where there is nothing to filter with.
+    pub fn color_filtered(&self, uv: Vec2, fp: UvFootprint, f: &Filtering) -> Rgb {
+        let d = &self.data;
+        if fp.is_none() || f.mode == FilterMode::Bilinear {
+            return d.color_at(&self.map, uv);
+        }
+        match f.pyramids.colour(&d.image) {
+            Some(pyr) => {
+                let st = self.map.matrix.transform_point2(uv);
+                let dst = fp.mapped(self.map.matrix.matrix2);
+                filtered(&*d.image, pyr, f.mode, self.map.wrap, st, dst).unwrap_or(Rgb::BLACK)
+            }
+            None => d.color_at(&self.map, uv),
+        }
+    }
+
+    /// The stored RGBA at surface `uv` in [0, 1], filtered over footprint `fp`; exactly
+    /// [`TextureData::raw_at`] where there is nothing to filter with.
+    pub fn raw_filtered(&self, uv: Vec2, fp: UvFootprint, f: &Filtering) -> [f32; 4] {
+        let d = &self.data;
+        if fp.is_none() || f.mode == FilterMode::Bilinear {
+            return d.raw_at(&self.map, uv);
+        }
+        let Some(pyr) = f.pyramids.raw(&d.raw) else { return d.raw_at(&self.map, uv) };
+        let (width, height) = (d.image.width, d.image.height);
+        if d.raw.len() != width as usize * height as usize || pyr.base != (width, height) {
+            return d.raw_at(&self.map, uv);
+        }
+        let grid = RawGrid { width, height, texels: &d.raw };
+        let st = self.map.matrix.transform_point2(uv);
+        let dst = fp.mapped(self.map.matrix.matrix2);
+        match filtered(&grid, pyr, f.mode, self.map.wrap, st, dst) {
+            Some(v) => (v * (1.0 / 255.0)).to_array(),
+            None => [1.0; 4],
+        }
+    }
+
+    /// Asks for the pyramid of the linear colour (colour slots).
+    pub fn request_colour(&self, req: &mut PyramidRequests) {
+        req.colour(&self.data.image);
+    }
+
+    /// Asks for the pyramid of the stored bytes (data slots).
+    pub fn request_raw(&self, req: &mut PyramidRequests) {
+        req.raw(&self.data.raw, self.data.image.width, self.data.image.height);
+    }
 }
 
 #[cfg(test)]

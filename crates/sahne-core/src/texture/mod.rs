@@ -2,13 +2,19 @@
 
 use std::sync::Arc;
 
-use glam::{Affine2, Vec2, Vec3};
+use glam::{Affine2, Mat2, Vec2, Vec3};
 
 use crate::film::Image;
 use crate::math::Rgb;
 
 mod data;
+mod ewa;
+mod filter;
+mod mip;
 pub use data::{TextureData, TextureSlot};
+pub use ewa::MAX_ANISOTROPY;
+pub use filter::{FilterMode, Filtering, PyramidRequests, Pyramids, UvFootprint};
+pub use mip::{bilerp, downsample, Grid, Level, Pyramid, RawGrid, Texel};
 
 /// Keeps a floor lying exactly on a cube face of a checker on one colour (see the format).
 const CHECKER_EPSILON: f32 = 1e-6;
@@ -133,6 +139,39 @@ impl Texture {
             }
             Texture::Image { image, scale } => bilinear(image, uv * *scale),
             Texture::MappedImage { image, map } => mapped(image, map, uv),
+        }
+    }
+
+    /// The colour at `p`, `uv`, an image filtered over footprint `fp` with `f`'s pyramid of it
+    /// (the texture's scale or map applied to the footprint too). Exactly [`Texture::eval`]
+    /// without a footprint, without filtering, or for an image without a pyramid.
+    #[inline]
+    pub fn eval_filtered(&self, p: Vec3, uv: Vec2, fp: UvFootprint, f: &Filtering) -> Rgb {
+        if fp.is_none() || f.mode == FilterMode::Bilinear {
+            return self.eval(p, uv);
+        }
+        let (image, wrap, st, dst) = match self {
+            Texture::Image { image, scale } => {
+                (image, [Wrap::Repeat; 2], uv * *scale, fp.mapped(Mat2::from_diagonal(*scale)))
+            }
+            Texture::MappedImage { image, map } => {
+                (image, map.wrap, map.matrix.transform_point2(uv), fp.mapped(map.matrix.matrix2))
+            }
+            _ => return self.eval(p, uv),
+        };
+        match f.pyramids.colour(image) {
+            Some(pyr) => {
+                filter::filtered(&**image, pyr, f.mode, wrap, st, dst).unwrap_or(Rgb::BLACK)
+            }
+            None => self.eval(p, uv),
+        }
+    }
+
+    /// Asks for the pyramids of the images this texture reads.
+    pub fn request_pyramids(&self, req: &mut PyramidRequests) {
+        match self {
+            Texture::Image { image, .. } | Texture::MappedImage { image, .. } => req.colour(image),
+            Texture::Constant(_) | Texture::Checker { .. } => {}
         }
     }
 }

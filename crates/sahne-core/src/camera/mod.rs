@@ -2,7 +2,7 @@
 
 use glam::{Vec2, Vec3};
 
-use crate::geometry::Ray;
+use crate::geometry::{Ray, RayDifferential};
 use crate::sampler::concentric_disc;
 
 /// A perspective camera looking from `position` towards `look_at`, with a vertical field of
@@ -90,6 +90,72 @@ impl Camera {
         Ray::new(origin, (focus - origin).normalize())
     }
 
+    /// The ray through film point `film` and its neighbours through `film + (1, 0)` and
+    /// `film + (0, 1)`, with the same lens point.
+    pub fn generate_ray_differential(&self, film: Vec2, lens: Vec2) -> (Ray, RayDifferential) {
+        let ray = self.generate_ray(film, lens);
+        let rx = self.generate_ray(film + Vec2::X, lens);
+        let ry = self.generate_ray(film + Vec2::Y, lens);
+        let d = RayDifferential {
+            rx_origin: rx.origin,
+            rx_dir: rx.dir,
+            ry_origin: ry.origin,
+            ry_dir: ry.dir,
+        };
+        (ray, d)
+    }
+
+    /// The neighbours of camera ray `ray` (one this camera made, through any film point and lens
+    /// point): the rays one pixel to the right and one pixel down, through the same lens point,
+    /// at this camera's pixel spacing (a larger image has closer neighbours). A pinhole's rays
+    /// start at the eye and leave along `D + dx right` and `D - dy up`, `D` the ray's direction
+    /// scaled to unit depth and `dx`, `dy` one pixel of the film at unit distance; a thin lens's
+    /// rays all pass through the point where the ray meets the plane of focus, moved by one
+    /// pixel there (pbrt-v4, `ThinLensCamera`, section 5.2.3). `None` for a ray that does not
+    /// look forwards.
+    pub fn differential(&self, ray: &Ray) -> Option<RayDifferential> {
+        let depth = ray.dir.dot(self.forward);
+        if !(depth > 0.0) {
+            return None;
+        }
+        let (dx, dy) = self.pixel_steps();
+        let (rx_dir, ry_dir) = if self.aperture <= 0.0 {
+            let d = ray.dir / depth;
+            (d + dx, d + dy)
+        } else {
+            // the ray meets the plane of focus at `f`; the lens point is its origin
+            let off = (ray.origin - self.origin).dot(self.forward);
+            let f = ray.at((self.focus_distance - off) / depth) - ray.origin;
+            (f + dx * self.focus_distance, f + dy * self.focus_distance)
+        };
+        let (rx_dir, ry_dir) = (rx_dir.try_normalize()?, ry_dir.try_normalize()?);
+        Some(RayDifferential { rx_origin: ray.origin, rx_dir, ry_origin: ray.origin, ry_dir })
+    }
+
+    /// The neighbours of the pinhole ray from the eye to `p`: the footprint a pixel of this
+    /// camera would have on a surface at `p` seen directly (pbrt-v4's
+    /// `Camera::Approximate_dp_dxy`), for points that secondary rays reach. `None` for a point
+    /// behind the camera.
+    pub fn differential_towards(&self, p: Vec3) -> Option<RayDifferential> {
+        let dir = (p - self.origin).try_normalize()?;
+        let depth = dir.dot(self.forward);
+        if !(depth > 0.0) {
+            return None;
+        }
+        let (dx, dy) = self.pixel_steps();
+        let d = dir / depth;
+        let (rx_dir, ry_dir) = ((d + dx).try_normalize()?, (d + dy).try_normalize()?);
+        Some(RayDifferential { rx_origin: self.origin, rx_dir, ry_origin: self.origin, ry_dir })
+    }
+
+    /// One pixel to the right and one pixel down, on the film plane at unit distance.
+    #[inline]
+    fn pixel_steps(&self) -> (Vec3, Vec3) {
+        let dx = self.right * (2.0 * self.half_width / self.width);
+        let dy = self.up * (-2.0 * self.half_height / self.height);
+        (dx, dy)
+    }
+
     /// Where a world point lands on the film (continuous pixel coordinates), if it lies in front
     /// of the camera. The inverse of [`Camera::generate_ray`] for a pinhole.
     pub fn project(&self, p: Vec3) -> Option<Vec2> {
@@ -166,6 +232,35 @@ mod tests {
         let pa = a.at(2.0 / a.dir.dot(-Vec3::Z));
         let pb = b.at(2.0 / b.dir.dot(-Vec3::Z));
         assert!((pa - pb).length() < 1e-4);
+    }
+
+    #[test]
+    fn a_camera_rays_neighbours_are_the_rays_through_the_next_pixels() {
+        for aperture in [0.0, 0.5] {
+            let c = cam(aperture);
+            for (film, lens) in
+                [(Vec2::new(30.5, 70.5), Vec2::new(0.2, 0.7)), (Vec2::ZERO, Vec2::ONE)]
+            {
+                let (ray, want) = c.generate_ray_differential(film, lens);
+                let got = c.differential(&ray).unwrap();
+                assert!((got.rx_dir - want.rx_dir).length() < 1e-5, "{aperture}: {got:?} {want:?}");
+                assert!((got.ry_dir - want.ry_dir).length() < 1e-5, "{aperture}: {got:?} {want:?}");
+                assert!((got.rx_origin - want.rx_origin).length() < 1e-5);
+                assert!((got.ry_origin - want.ry_origin).length() < 1e-5);
+            }
+        }
+        // twice the pixels: half the step
+        let big = Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 1.5, 0.0, 2.0, 400, 200).unwrap();
+        let small = Camera::new(Vec3::ZERO, -Vec3::Z, Vec3::Y, 1.5, 0.0, 2.0, 200, 100).unwrap();
+        let r = Ray::new(Vec3::ZERO, -Vec3::Z);
+        let step = |c: &Camera| (c.differential(&r).unwrap().rx_dir - r.dir).length();
+        assert!((step(&small) / step(&big) - 2.0).abs() < 1e-3);
+        // towards a point: the pinhole ray's neighbours
+        let c = cam(0.0);
+        let p = Vec3::new(1.0, -0.5, -4.0);
+        let ray = Ray::new(Vec3::ZERO, p.normalize());
+        assert_eq!(c.differential_towards(p), c.differential(&ray));
+        assert!(c.differential_towards(Vec3::Z).is_none());
     }
 
     #[test]

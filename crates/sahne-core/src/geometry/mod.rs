@@ -2,6 +2,9 @@
 
 use glam::{Vec2, Vec3};
 
+mod differential;
+pub use differential::{PointDifferentials, RayDifferential};
+
 /// A ray `origin + t * dir` for `t` in `[0, t_max]`. Rays made by the renderer have unit `dir`;
 /// shapes accept any non-zero `dir`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -98,6 +101,16 @@ pub struct SurfaceInteraction {
     /// normal map's +y) is `bitangent_sign * ns x dpdu` (glTF's `TANGENT.w`; -1 where the
     /// texture is mirrored).
     pub bitangent_sign: f32,
+    /// dp/du and dp/dv: how the point moves per unit of `uv.x` and of `uv.y`, world space, not
+    /// normalised (pbrt-v4's `dpdu`, `dpdv`). Zero where unknown (then texture lookups here
+    /// have no footprint).
+    pub dpduv: [Vec3; 2],
+    /// dn/du and dn/dv of the shading normal (its unnormalised interpolation for meshes): how
+    /// curved surfaces spread reflected and refracted ray differentials. Zero for flat shapes.
+    pub dnduv: [Vec3; 2],
+    /// The texture footprint of the pixel at this point, once ray differentials gave it; none
+    /// (point lookups) otherwise.
+    pub footprint: crate::texture::UvFootprint,
 }
 
 impl SurfaceInteraction {

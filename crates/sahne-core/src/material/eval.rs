@@ -261,6 +261,9 @@ mod tests {
             vertex_color: Rgb::WHITE,
             dpdu: Vec3::X,
             bitangent_sign: sign,
+            dpduv: [Vec3::X, Vec3::Y],
+            dnduv: [Vec3::ZERO; 2],
+            footprint: crate::texture::UvFootprint::NONE,
         }
     }
 

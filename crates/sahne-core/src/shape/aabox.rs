@@ -68,7 +68,10 @@ impl AaBox {
         // u runs along axis a, v along axis b, and n x e_a = sign e_b (e_axis x e_a = e_b)
         let mut dpdu = Vec3::ZERO;
         dpdu[a] = 1.0;
-        oriented(ray, p, (n, n), uv, (dpdu, sign))
+        let mut dpduv = [Vec3::ZERO; 2];
+        dpduv[0][a] = size[a];
+        dpduv[1][b] = size[b];
+        SurfaceInteraction { dpduv, ..oriented(ray, p, (n, n), uv, (dpdu, sign)) }
     }
 }
 

@@ -41,7 +41,8 @@ impl Disc {
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);
         let n = self.normal;
-        oriented(ray, p, (n, n), planar_uv(n, p - self.center), planar_tangent(n))
+        let si = oriented(ray, p, (n, n), planar_uv(n, p - self.center), planar_tangent(n));
+        SurfaceInteraction { dpduv: super::plane::planar_partials(n), ..si }
     }
 }
 

@@ -187,6 +187,9 @@ pub(crate) fn oriented(
         vertex_color: crate::math::Rgb::WHITE,
         dpdu,
         bitangent_sign,
+        dpduv: [glam::Vec3::ZERO; 2],
+        dnduv: [glam::Vec3::ZERO; 2],
+        footprint: crate::texture::UvFootprint::NONE,
     }
 }
 

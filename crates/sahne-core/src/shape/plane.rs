@@ -25,7 +25,8 @@ impl Plane {
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);
         let n = self.normal;
-        oriented(ray, p, (n, n), planar_uv(n, p - self.point), planar_tangent(n))
+        let si = oriented(ray, p, (n, n), planar_uv(n, p - self.point), planar_tangent(n));
+        SurfaceInteraction { dpduv: planar_partials(n), ..si }
     }
 }
 
@@ -45,6 +46,12 @@ pub(crate) fn plane_t(point: Vec3, n: Vec3, ray: &Ray, t_max: f32) -> Option<f32
 pub(crate) fn planar_tangent(n: Vec3) -> (Vec3, f32) {
     let f = Frame::from_z(n);
     (f.x, crate::geometry::bitangent_sign(n, f.x, f.y))
+}
+
+/// dp/du and dp/dv of [`planar_uv`]'s coordinates: the frame's unit `x` and `y`.
+pub(crate) fn planar_partials(n: Vec3) -> [Vec3; 2] {
+    let f = Frame::from_z(n);
+    [f.x, f.y]
 }
 
 /// Coordinates of the offset `d` in the frame of the plane with normal `n`.

@@ -117,9 +117,33 @@ impl Sphere {
         let n = (p - self.center).normalize();
         // project onto the sphere: the hit point is then exact to the last bits
         let p = self.center + n * self.radius;
-        let uv = if want_uv { sphere_uv(n) } else { Vec2::ZERO };
-        oriented(ray, p, (n, n), uv, (sphere_dpdu(n), 1.0))
+        let si = oriented(ray, p, (n, n), Vec2::ZERO, (sphere_dpdu(n), 1.0));
+        if !want_uv {
+            return si;
+        }
+        let dpduv = sphere_partials(n, self.radius);
+        // n = (p - c) / r: the normal turns as the point moves, over r
+        let dnduv = dpduv.map(|d| d / self.radius);
+        SurfaceInteraction { uv: sphere_uv(n), dpduv, dnduv, ..si }
     }
+}
+
+/// dp/du and dp/dv of [`sphere_uv`]'s coordinates on a sphere of radius `r` at unit normal `n`:
+/// with longitude `phi = 2 pi u` and latitude `theta = pi (v - 1/2)`, `p = c + r (cos theta cos
+/// phi, sin theta, -cos theta sin phi)`, so `dp/du = 2 pi r (n.z, 0, -n.x)` and `dp/dv = pi r
+/// (-n.x n.y / cos theta, cos theta, -n.z n.y / cos theta)`. Zero at the poles, where the
+/// longitude is undefined.
+fn sphere_partials(n: Vec3, r: f32) -> [Vec3; 2] {
+    let cos_theta = (n.x * n.x + n.z * n.z).sqrt();
+    if !(cos_theta > 1e-6) {
+        return [Vec3::ZERO; 2];
+    }
+    let tau = std::f32::consts::TAU;
+    let dpdu = tau * r * Vec3::new(n.z, 0.0, -n.x);
+    let dpdv = std::f32::consts::PI
+        * r
+        * Vec3::new(-n.x * n.y / cos_theta, cos_theta, -n.z * n.y / cos_theta);
+    [dpdu, dpdv]
 }
 
 /// The unit tangent along increasing u (longitude, towards -z from +x) at unit normal `n`:

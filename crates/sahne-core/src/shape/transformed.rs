@@ -1,4 +1,4 @@
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 use super::{Mesh, RayQuery, Shape};
 use crate::geometry::{orthogonal_tangent, Ray, SurfaceInteraction};
@@ -59,6 +59,17 @@ impl Transformed {
         // tangents are surface directions: they map by the linear part itself; a mirroring map
         // turns the bitangent's side of ns x dpdu over ((Ma) x (Mb) = det(M) M^-T (a x b))
         let mirror = if w.linear.determinant() < 0.0 { -1.0 } else { 1.0 };
+        // the normal's partials through n = N n' / |N n'| (N the normals' map): the part of
+        // N dn' across n, over |N n'|
+        let dnduv = if local.dnduv == [Vec3::ZERO; 2] {
+            local.dnduv
+        } else {
+            let len = w.normal(local.ns).length();
+            local.dnduv.map(|d| {
+                let m = w.normal(d);
+                (m - ns * ns.dot(m)) / len
+            })
+        };
         SurfaceInteraction {
             p: w.point(local.p),
             ng,
@@ -68,6 +79,9 @@ impl Transformed {
             vertex_color: local.vertex_color,
             dpdu: orthogonal_tangent(ns, w.vector(local.dpdu)),
             bitangent_sign: local.bitangent_sign * mirror,
+            dpduv: local.dpduv.map(|d| w.vector(d)),
+            dnduv,
+            footprint: local.footprint,
         }
     }
 }

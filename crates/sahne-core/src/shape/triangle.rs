@@ -110,6 +110,7 @@ impl Triangle {
         // the corners' texture coordinates: barycentric ones unless the mesh has its own
         let mut corner_uv = [Vec2::ZERO, Vec2::X, Vec2::Y];
         let mut vertex_tangent = None;
+        let mut corner_n = None;
         if let Some(mesh) = meshes.get(self.mesh as usize) {
             if let Some(&[i0, i1, i2]) = mesh.indices.get(self.index as usize) {
                 let (i0, i1, i2) = (i0 as usize, i1 as usize, i2 as usize);
@@ -117,6 +118,7 @@ impl Triangle {
                     let n = b0 * mesh.normals[i0]
                         + bary.x * mesh.normals[i1]
                         + bary.y * mesh.normals[i2];
+                    corner_n = Some([mesh.normals[i0], mesh.normals[i1], mesh.normals[i2]]);
                     if let Some(n) = n.try_normalize() {
                         ns = n;
                         // the vertex normals say where the outside is
@@ -142,7 +144,18 @@ impl Triangle {
                 }
             }
         }
-        let (dpdu, dpdv) = uv_derivatives(self.p, corner_uv);
+        let partials =
+            solve_uv(self.p, corner_uv).filter(|d| d[0].cross(d[1]).length_squared() > 0.0);
+        let (dpdu, dpdv) = match partials {
+            Some(d) => (d[0], d[1]),
+            None => frame_partials(self.p),
+        };
+        // the normal's partials: the same solve over the corners' normals (pbrt-v4, section
+        // 6.5.3), where there are some and the texture coordinates allow it
+        let dnduv = match (partials, corner_n) {
+            (Some(_), Some(n)) => solve_uv(n, corner_uv).unwrap_or([Vec3::ZERO; 2]),
+            _ => [Vec3::ZERO; 2],
+        };
         let tangent = match vertex_tangent {
             // glTF's tangents, where they are a direction off the normal
             Some(t) if (t.truncate() - ns * ns.dot(t.truncate())).length_squared() > 0.0 => {
@@ -151,27 +164,30 @@ impl Triangle {
             }
             _ => (orthogonal_tangent(ns, dpdu), bitangent_sign(ns, dpdu, dpdv)),
         };
-        SurfaceInteraction { vertex_color, ..oriented(ray, p, (ng, ns), uv, tangent) }
+        let dpduv = partials.unwrap_or([Vec3::ZERO; 2]);
+        SurfaceInteraction { vertex_color, dpduv, dnduv, ..oriented(ray, p, (ng, ns), uv, tangent) }
     }
 }
 
 /// dp/du and dp/dv of the triangle with corners `p` and texture coordinates `uv`, from
 /// `p_i - p_2 = (u_i - u_2) dp/du + (v_i - v_2) dp/dv` for i = 0, 1 solved by Cramer's rule
-/// (pbrt-v4, `Triangle::InteractionFromIntersection`, section 6.5.3). Where the texture
-/// coordinates are degenerate (or the result is not finite), the edges of a frame about the
-/// geometric normal instead.
-fn uv_derivatives(p: [Vec3; 3], uv: [Vec2; 3]) -> (Vec3, Vec3) {
+/// (pbrt-v4, `Triangle::InteractionFromIntersection`, section 6.5.3). Solved for any per-corner quantity `q` (positions, or the normals for their partials):
+/// `None` where the texture coordinates are degenerate or the result is not finite.
+fn solve_uv(q: [Vec3; 3], uv: [Vec2; 3]) -> Option<[Vec3; 2]> {
     let (duv02, duv12) = (uv[0] - uv[2], uv[1] - uv[2]);
-    let (dp02, dp12) = (p[0] - p[2], p[1] - p[2]);
+    let (dq02, dq12) = (q[0] - q[2], q[1] - q[2]);
     let det = duv02.x * duv12.y - duv02.y * duv12.x;
-    if det != 0.0 {
-        let inv = 1.0 / det;
-        let dpdu = (dp02 * duv12.y - dp12 * duv02.y) * inv;
-        let dpdv = (dp12 * duv02.x - dp02 * duv12.x) * inv;
-        if dpdu.is_finite() && dpdv.is_finite() && dpdu.cross(dpdv).length_squared() > 0.0 {
-            return (dpdu, dpdv);
-        }
+    if det == 0.0 {
+        return None;
     }
+    let inv = 1.0 / det;
+    let dqdu = (dq02 * duv12.y - dq12 * duv02.y) * inv;
+    let dqdv = (dq12 * duv02.x - dq02 * duv12.x) * inv;
+    (dqdu.is_finite() && dqdv.is_finite()).then_some([dqdu, dqdv])
+}
+
+/// A tangent frame of the triangle's plane: the fallback where the solve fails.
+fn frame_partials(p: [Vec3; 3]) -> (Vec3, Vec3) {
     let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
     let f = crate::math::Frame::from_z(if n == Vec3::ZERO { Vec3::Z } else { n });
     (f.x, f.y)

@@ -10,6 +10,7 @@ use crate::material::{Material, WhittedMaterial};
 use crate::math::{Bounds3, Rgb};
 use crate::primitive::Primitive;
 use crate::shape::{Mesh, RayQuery, Shape};
+use crate::texture::{FilterMode, Filtering, PyramidRequests, Pyramids};
 
 /// What a scene file's object was, for summaries, messages and picking.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -80,6 +81,10 @@ pub struct Scene {
     any_transparent: bool,
     /// Whether any primitive is a triangle.
     triangles: bool,
+    /// The MIP pyramids of the materials' images (both readings of them).
+    pyramids: Pyramids,
+    /// How image textures are filtered.
+    texture_filter: FilterMode,
 }
 
 impl Scene {
@@ -117,6 +122,10 @@ impl Scene {
         let any_partial = parts.materials.iter().any(
             |m| matches!(m, Material::Pbr(p) if p.alpha_mode != crate::material::AlphaMode::Opaque),
         );
+        let mut requests = PyramidRequests::default();
+        parts.materials.iter().for_each(|m| m.request_pyramids(&mut requests));
+        whitted.iter().for_each(|m| m.color.request_pyramids(&mut requests));
+        let pyramids = Pyramids::build(requests);
         let surfaces = emitting_surfaces(&prims, &parts.materials);
         let emitters = Emitters::new(&parts.lights, &surfaces, prims.len(), None, bvh.bounds());
         Scene {
@@ -137,7 +146,34 @@ impl Scene {
             any_partial,
             any_transparent,
             triangles,
+            pyramids,
+            texture_filter: FilterMode::default(),
         }
+    }
+
+    /// How image textures are filtered ([`FilterMode::Ewa`] unless set).
+    pub fn texture_filter(&self) -> FilterMode {
+        self.texture_filter
+    }
+
+    /// Sets how image textures are filtered: [`FilterMode::Bilinear`] looks every image up at
+    /// its finest level, as before filtering.
+    pub fn set_texture_filter(&mut self, mode: FilterMode) {
+        self.texture_filter = mode;
+    }
+
+    /// True when image lookups are filtered: some material has an image and filtering is on.
+    /// Integrators follow ray differentials only then, so that scenes without images render
+    /// exactly as they did without filtering, and as fast.
+    #[inline]
+    pub fn filters_textures(&self) -> bool {
+        self.texture_filter != FilterMode::Bilinear && !self.pyramids.is_empty()
+    }
+
+    /// What material lookups filter with (the emission texture included).
+    #[inline]
+    pub fn filtering(&self) -> Filtering<'_> {
+        Filtering { pyramids: &self.pyramids, mode: self.texture_filter, emission: true }
     }
 
     /// `ray` prepared for the shapes of this scene (the triangle test's set-up only when there

@@ -1,5 +1,6 @@
 //! Integrators: how a ray's radiance is estimated.
 
+mod footprint;
 mod layers;
 mod path;
 mod whitted;

@@ -11,7 +11,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{Integrator, RayStats};
+use super::{footprint, Integrator, RayStats};
 use crate::bsdf::Bsdf;
 use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
 use crate::light::environment::Environment;
@@ -20,6 +20,7 @@ use crate::math::Rgb;
 use crate::sampler::Rng;
 use crate::scene::Scene;
 use crate::shape::Shape;
+use crate::texture::Filtering;
 
 /// The path tracer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -121,6 +122,9 @@ impl PathTracer {
         let mut depth = 1u32;
         let mut bounce = Bounce { specular: true, pdf: 0.0 };
         let mut passes = 0u32;
+        // ray differentials: the camera's, kept through delta lobes only (pbrt-v4's approach)
+        let filtering = scene.filters_textures();
+        let mut diff = if filtering { scene.camera().differential(&ray) } else { None };
         loop {
             stats.rays += 1;
             let hit = scene.intersect(&ray, f32::INFINITY);
@@ -135,8 +139,11 @@ impl PathTracer {
                 break;
             };
             let material = scene.material_of(hit.prim);
-            let si = scene.interaction(&ray, &hit, material.needs_uv());
-            let sp = material.at(&si);
+            let mut si = scene.interaction(&ray, &hit, material.needs_uv());
+            let dp = if filtering { footprint::at(scene, &mut si, diff, material) } else { None };
+            // emission is filtered only where no light sample is weighed against it
+            let f = Filtering { emission: bounce.specular, ..scene.filtering() };
+            let sp = material.at_filtered(&si, &f);
             let wo = -ray.dir;
             if sp.coverage < 1.0 && rng.next_f32() >= sp.coverage {
                 // the ray passes where the surface is not (alpha): same path, same depth
@@ -189,6 +196,7 @@ impl PathTracer {
                 eta_scale *= bs.eta * bs.eta;
             }
             bounce = Bounce { specular: bs.delta, pdf: bs.pdf };
+            diff = footprint::follow(diff, dp, &si, &bs, wo);
             depth += 1;
             if depth >= RR_DEPTH {
                 let q = (beta.max_channel() * eta_scale).min(0.95);

@@ -1,7 +1,7 @@
 use glam::Vec3;
 
 use super::{Integrator, RayStats};
-use crate::geometry::{spawn_ray, spawn_ray_to, Ray, SurfaceInteraction};
+use crate::geometry::{spawn_ray, spawn_ray_to, Ray, RayDifferential, SurfaceInteraction};
 use crate::light::LightSample;
 use crate::math::Rgb;
 use crate::raytree::{RayHit, RayKind, RayNode, Recorder, ShadowTest};
@@ -68,7 +68,8 @@ pub struct WhittedWith {
 impl Integrator for WhittedWith {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: self.options };
-        self.whitted.trace::<false>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
+        let diff = primary_differential(scene, &ray);
+        self.whitted.trace::<false>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE)
     }
 }
 
@@ -83,7 +84,8 @@ struct Ctx<'a> {
 impl Integrator for Whitted {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: WhittedOptions::default() };
-        self.trace::<false>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
+        let diff = primary_differential(scene, &ray);
+        self.trace::<false>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE)
     }
 }
 
@@ -100,17 +102,20 @@ impl Whitted {
         let mut rec = Recorder::default();
         let mut ctx =
             Ctx { scene, rng, stats, tree: Some(&mut rec), opts: WhittedOptions::default() };
-        let color = self.trace::<true>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE);
+        let diff = primary_differential(scene, &ray);
+        let color = self.trace::<true>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE);
         let root =
             rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
         (color, root)
     }
 
-    /// Traces one ray; `R` says whether its tree is recorded (compiled away when not).
+    /// Traces one ray, with its differentials when textures are filtered; `R` says whether its
+    /// tree is recorded (compiled away when not).
     fn trace<const R: bool>(
         &self,
         c: &mut Ctx,
         ray: Ray,
+        diff: Option<RayDifferential>,
         depth: u32,
         kind: RayKind,
         weight: Rgb,
@@ -130,9 +135,15 @@ impl Whitted {
             return bg;
         };
         let m = c.scene.whitted_material_of(hit.prim);
-        let si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
+        let mut si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
-        let color = m.color.eval(si.p, si.uv) * si.vertex_color;
+        // the pixel's footprint here: for this surface's texture, and for the rays it sends on
+        let dp = diff.and_then(|d| d.at(&si));
+        if let Some(dp) = dp {
+            si.footprint = dp.footprint;
+        }
+        let color = m.color.eval_filtered(si.p, si.uv, si.footprint, &c.scene.filtering())
+            * si.vertex_color;
         let tint = m.reflection_tint(color);
         let mut total = if c.opts.flat {
             color
@@ -156,8 +167,9 @@ impl Whitted {
         if m.reflection > 0.0 && depth < self.max_depth && c.opts.reflection {
             let r = reflect(ray.dir, n);
             let w = tint * m.reflection;
-            total +=
-                self.trace::<R>(c, spawn_ray(si.p, si.ng, r), depth + 1, RayKind::Reflected, w) * w;
+            let rd = follow(diff, dp, |d, dp| d.reflected(&si, dp, -ray.dir, n, r));
+            let reflected = spawn_ray(si.p, si.ng, r);
+            total += self.trace::<R>(c, reflected, rd, depth + 1, RayKind::Reflected, w) * w;
         }
         if m.transparency > 0.0 && depth < self.max_depth && c.opts.refraction {
             // Snell's law with the ratio decided by the geometric side the ray arrives from
@@ -167,7 +179,11 @@ impl Whitted {
                 Some(t) => (t, RayKind::Refracted),
                 None => (reflect(ray.dir, n), RayKind::TotalInternalReflection),
             };
-            total += self.trace::<R>(c, spawn_ray(si.p, si.ng, dir), depth + 1, kind, w) * w;
+            let td = follow(diff, dp, |d, dp| match kind {
+                RayKind::Refracted => d.refracted(&si, dp, -ray.dir, n, eta, dir),
+                _ => d.reflected(&si, dp, -ray.dir, n, dir),
+            });
+            total += self.trace::<R>(c, spawn_ray(si.p, si.ng, dir), td, depth + 1, kind, w) * w;
         }
         if let Some(t) = recorder::<R>(c) {
             t.close(total);
@@ -268,6 +284,29 @@ impl Whitted {
         };
         (s, ray, first)
     }
+}
+
+/// The differentials of a primary ray: the camera's, when the scene filters textures (and
+/// none otherwise, which leaves scenes without images exactly as they were).
+#[inline]
+fn primary_differential(scene: &Scene, ray: &Ray) -> Option<RayDifferential> {
+    if scene.filters_textures() {
+        scene.camera().differential(ray)
+    } else {
+        None
+    }
+}
+
+/// The differentials of a secondary ray, from its parent's and the point's: `None` when either
+/// is unknown or the result is not finite (then lookups further on take the finest level).
+#[inline]
+fn follow(
+    diff: Option<RayDifferential>,
+    dp: Option<crate::geometry::PointDifferentials>,
+    f: impl FnOnce(&RayDifferential, &crate::geometry::PointDifferentials) -> RayDifferential,
+) -> Option<RayDifferential> {
+    let (d, dp) = (diff?, dp?);
+    Some(f(&d, &dp)).filter(RayDifferential::is_finite)
 }
 
 /// The recorder, when this trace records one.

@@ -6,7 +6,7 @@ use super::{Material, WhittedMaterial};
 use crate::bsdf::{Bsdf, PbrParams, ShadingFrame, WhittedLobes};
 use crate::geometry::SurfaceInteraction;
 use crate::math::{Frame, Rgb, Vec3};
-use crate::texture::TextureSlot;
+use crate::texture::{Filtering, TextureSlot};
 
 /// What a surface point's material is there.
 #[derive(Clone, Copy, Debug)]
@@ -27,10 +27,10 @@ pub struct SurfacePoint {
     pub unlit: bool,
 }
 
-fn scalar(factor: f32, t: &Option<TextureChannel>, si: &SurfaceInteraction) -> f32 {
+fn scalar(factor: f32, t: &Option<TextureChannel>, si: &SurfaceInteraction, f: &Filtering) -> f32 {
     match t {
         None => factor,
-        Some(t) => factor * t.slot.data.raw_at(&t.slot.map, si.uv)[t.channel.min(3) as usize],
+        Some(t) => factor * t.slot.raw_filtered(si.uv, si.footprint, f)[t.channel.min(3) as usize],
     }
 }
 
@@ -68,9 +68,10 @@ fn above_surface(n: Vec3, ng: Vec3, fallback: Vec3) -> Vec3 {
 /// the texel's RGB as stored, each mapped from [0, 1] to [-1, 1], its x and y times `scale`,
 /// in the frame (dpdu, bitangent, ns): +x along increasing u, +y along increasing v (the
 /// bitangent; up in the image), +z the interpolated normal. Kept above the surface.
-fn mapped_normal(map: &(TextureSlot, f32), si: &SurfaceInteraction) -> Vec3 {
+fn mapped_normal(map: &(TextureSlot, f32), si: &SurfaceInteraction, f: &Filtering) -> Vec3 {
     let (slot, scale) = map;
-    let [r, g, b, _] = slot.data.raw_at(&slot.map, si.uv);
+    // filtered, the texels' mean vector: shorter where they disagree, normalised below
+    let [r, g, b, _] = slot.raw_filtered(si.uv, si.footprint, f);
     let (x, y, z) = ((2.0 * r - 1.0) * scale, (2.0 * g - 1.0) * scale, 2.0 * b - 1.0);
     let n = si.dpdu * x + si.bitangent() * y + si.ns * z;
     above_surface(n, si.ng, si.ns)
@@ -84,10 +85,10 @@ fn mapped_normal(map: &(TextureSlot, f32), si: &SurfaceInteraction) -> Vec3 {
 /// the tangent towards the bitangent). Also the factor the anisotropy texture's B puts on the
 /// strength (1 without it). The tangent is already turned: [`PbrParams::anisotropy_rotation`]
 /// must be 0 with this frame.
-fn pbr_frame(m: &PbrMaterial, si: &SurfaceInteraction) -> (ShadingFrame, f32) {
-    let ns = m.normal_texture.as_ref().map_or(si.ns, |t| mapped_normal(t, si));
+fn pbr_frame(m: &PbrMaterial, si: &SurfaceInteraction, f: &Filtering) -> (ShadingFrame, f32) {
+    let ns = m.normal_texture.as_ref().map_or(si.ns, |t| mapped_normal(t, si, f));
     let clearcoat_normal = match &m.clearcoat_normal_texture {
-        Some(t) => Some(mapped_normal(t, si)),
+        Some(t) => Some(mapped_normal(t, si, f)),
         None if m.normal_texture.is_some() => Some(si.ns),
         None => None,
     };
@@ -96,7 +97,7 @@ fn pbr_frame(m: &PbrMaterial, si: &SurfaceInteraction) -> (ShadingFrame, f32) {
     if m.anisotropy > 0.0 {
         let (mut dx, mut dy) = (1.0, 0.0);
         if let Some(t) = &m.anisotropy_texture {
-            let [r, g, b, _] = t.data.raw_at(&t.map, si.uv);
+            let [r, g, b, _] = t.raw_filtered(si.uv, si.footprint, f);
             (dx, dy, strength) = (2.0 * r - 1.0, 2.0 * g - 1.0, b);
         }
         let rotation = if m.anisotropy_rotation.is_finite() { m.anisotropy_rotation } else { 0.0 };
@@ -112,11 +113,18 @@ fn pbr_frame(m: &PbrMaterial, si: &SurfaceInteraction) -> (ShadingFrame, f32) {
 }
 
 impl Material {
-    /// The material at surface point `si` (its texture coordinates read where needed).
+    /// The material at surface point `si` (its texture coordinates read where needed), every
+    /// image looked up at its finest level.
     pub fn at(&self, si: &SurfaceInteraction) -> SurfacePoint {
+        self.at_filtered(si, &Filtering::none())
+    }
+
+    /// The material at surface point `si`, images filtered over `si.footprint` with `f`
+    /// (alpha excepted: coverage is tested at the finest level, as pbrt-v4 tests it).
+    pub fn at_filtered(&self, si: &SurfaceInteraction, f: &Filtering) -> SurfacePoint {
         match self {
-            Material::Whitted(m) => whitted_at(m, si),
-            Material::Pbr(m) => pbr_at(m, si),
+            Material::Whitted(m) => whitted_at(m, si, f),
+            Material::Pbr(m) => pbr_at(m, si, f),
         }
     }
 
@@ -148,8 +156,8 @@ impl Material {
 /// The format's reading of a Whitted material under "path" (`scene-format.md`): `diffuse * color`
 /// Lambertian, `reflection` a mirror, `transparency` a smooth dielectric, `specular` and
 /// `shininess` a glossy lobe; highlights and mirror tinted as the Whitted integrator tints them.
-fn whitted_at(m: &WhittedMaterial, si: &SurfaceInteraction) -> SurfacePoint {
-    let color = m.color.eval(si.p, si.uv) * si.vertex_color;
+fn whitted_at(m: &WhittedMaterial, si: &SurfaceInteraction, f: &Filtering) -> SurfacePoint {
+    let color = m.color.eval_filtered(si.p, si.uv, si.footprint, f) * si.vertex_color;
     let tint = m.reflection_tint(color);
     let lobes = WhittedLobes {
         diffuse: color * m.diffuse,
@@ -169,9 +177,11 @@ fn whitted_at(m: &WhittedMaterial, si: &SurfaceInteraction) -> SurfacePoint {
     }
 }
 
-fn pbr_at(m: &PbrMaterial, si: &SurfaceInteraction) -> SurfacePoint {
-    let base = m.base_color.eval(si.p, si.uv) * m.base_color_factor * si.vertex_color;
-    let alpha = scalar(m.alpha, &m.alpha_texture, si).clamp(0.0, 1.0);
+fn pbr_at(m: &PbrMaterial, si: &SurfaceInteraction, f: &Filtering) -> SurfacePoint {
+    let base = m.base_color.eval_filtered(si.p, si.uv, si.footprint, f)
+        * m.base_color_factor
+        * si.vertex_color;
+    let alpha = scalar(m.alpha, &m.alpha_texture, si, &Filtering::none()).clamp(0.0, 1.0);
     let coverage = match m.alpha_mode {
         AlphaMode::Opaque => 1.0,
         AlphaMode::Mask => (alpha >= m.alpha_cutoff) as u8 as f32,
@@ -179,9 +189,12 @@ fn pbr_at(m: &PbrMaterial, si: &SurfaceInteraction) -> SurfacePoint {
     };
     let color_tex = |c: Rgb, t: &Option<TextureSlot>| match t {
         None => c,
-        Some(t) => c * t.data.color_at(&t.map, si.uv),
+        Some(t) => c * t.color_filtered(si.uv, si.footprint, f),
     };
-    let emission = color_tex(m.emission, &m.emission_texture);
+    let emission = match &m.emission_texture {
+        Some(t) if !f.emission => m.emission * t.data.color_at(&t.map, si.uv),
+        t => color_tex(m.emission, t),
+    };
     let thin_walled = m.thickness <= 0.0;
     let sigma_t = if thin_walled || !m.attenuation_distance.is_finite() {
         Rgb::BLACK
@@ -190,24 +203,25 @@ fn pbr_at(m: &PbrMaterial, si: &SurfaceInteraction) -> SurfacePoint {
         let s = |x: f32| -(x.max(1e-6).ln()) / m.attenuation_distance.max(1e-6);
         Rgb::new(s(c.r), s(c.g), s(c.b))
     };
-    let thickness_t = scalar(1.0, &m.iridescence_thickness_texture, si);
+    let thickness_t = scalar(1.0, &m.iridescence_thickness_texture, si, f);
     let [t0, t1] = m.iridescence_thickness;
-    let (frame, anisotropy_strength) = pbr_frame(m, si);
+    let (frame, anisotropy_strength) = pbr_frame(m, si, f);
     let params = PbrParams {
         base_color: base,
-        metallic: scalar(m.metallic, &m.metallic_texture, si).clamp(0.0, 1.0),
-        roughness: scalar(m.roughness, &m.roughness_texture, si).clamp(0.0, 1.0),
+        metallic: scalar(m.metallic, &m.metallic_texture, si, f).clamp(0.0, 1.0),
+        roughness: scalar(m.roughness, &m.roughness_texture, si, f).clamp(0.0, 1.0),
         ior: m.ior.max(1.0),
-        specular: scalar(m.specular, &m.specular_texture, si).clamp(0.0, 1.0),
+        specular: scalar(m.specular, &m.specular_texture, si, f).clamp(0.0, 1.0),
         specular_color: color_tex(m.specular_color, &m.specular_color_texture),
-        transmission: scalar(m.transmission, &m.transmission_texture, si).clamp(0.0, 1.0),
+        transmission: scalar(m.transmission, &m.transmission_texture, si, f).clamp(0.0, 1.0),
         thin_walled,
         sheen_color: color_tex(m.sheen_color, &m.sheen_color_texture),
-        sheen_roughness: scalar(m.sheen_roughness, &m.sheen_roughness_texture, si).clamp(0.0, 1.0),
-        clearcoat: scalar(m.clearcoat, &m.clearcoat_texture, si).clamp(0.0, 1.0),
-        clearcoat_roughness: scalar(m.clearcoat_roughness, &m.clearcoat_roughness_texture, si)
+        sheen_roughness: scalar(m.sheen_roughness, &m.sheen_roughness_texture, si, f)
             .clamp(0.0, 1.0),
-        iridescence: scalar(m.iridescence, &m.iridescence_texture, si).clamp(0.0, 1.0),
+        clearcoat: scalar(m.clearcoat, &m.clearcoat_texture, si, f).clamp(0.0, 1.0),
+        clearcoat_roughness: scalar(m.clearcoat_roughness, &m.clearcoat_roughness_texture, si, f)
+            .clamp(0.0, 1.0),
+        iridescence: scalar(m.iridescence, &m.iridescence_texture, si, f).clamp(0.0, 1.0),
         iridescence_ior: m.iridescence_ior.max(1.0),
         iridescence_thickness: t0 + (t1 - t0) * thickness_t,
         anisotropy: (m.anisotropy * anisotropy_strength).clamp(0.0, 1.0),
@@ -276,7 +290,7 @@ mod tests {
         let (s, c) = 30f32.to_radians().sin_cos();
         let towards_u = texel([byte(s), byte(0.0), byte(c), 255]);
         let m = PbrMaterial { normal_texture: Some((towards_u, 1.0)), ..PbrMaterial::default() };
-        let (f, _) = pbr_frame(&m, &point(1.0));
+        let (f, _) = pbr_frame(&m, &point(1.0), &Filtering::none());
         assert!((degrees(f.ns, Vec3::Z) - 30.0).abs() < 0.5, "{}", f.ns);
         assert!(f.ns.x > 0.49 && f.ns.y.abs() < 0.01, "{}", f.ns);
         // +y of the texture is the bitangent: ns x dpdu = +y, or -y where the sign is -1
@@ -286,19 +300,19 @@ mod tests {
                 normal_texture: Some((towards_v.clone(), 1.0)),
                 ..PbrMaterial::default()
             };
-            let (f, _) = pbr_frame(&m, &point(sign));
+            let (f, _) = pbr_frame(&m, &point(sign), &Filtering::none());
             assert!((degrees(f.ns, Vec3::Z) - 30.0).abs() < 0.5, "{}", f.ns);
             assert!((f.ns.y * sign - s).abs() < 0.01 && f.ns.x.abs() < 0.01, "{}", f.ns);
         }
         // the scale multiplies x and y: tan(angle) doubles
         let m = PbrMaterial { normal_texture: Some((towards_v, 2.0)), ..PbrMaterial::default() };
-        let (f, _) = pbr_frame(&m, &point(1.0));
+        let (f, _) = pbr_frame(&m, &point(1.0), &Filtering::none());
         let want = (2.0 * 30f32.to_radians().tan()).atan().to_degrees();
         assert!((degrees(f.ns, Vec3::Z) - want).abs() < 0.5, "{} vs {want}", f.ns);
         // and the BSDF is built on it: a flat map (0, 0, 1) leaves the normal as it was
         let flat = texel([128, 128, 255, 255]);
         let m = PbrMaterial { normal_texture: Some((flat, 1.0)), ..PbrMaterial::default() };
-        assert!(degrees(pbr_frame(&m, &point(1.0)).0.ns, Vec3::Z) < 0.5);
+        assert!(degrees(pbr_frame(&m, &point(1.0), &Filtering::none()).0.ns, Vec3::Z) < 0.5);
     }
 
     #[test]
@@ -314,7 +328,7 @@ mod tests {
                             clearcoat_normal_texture: Some((t, scale)),
                             ..PbrMaterial::default()
                         };
-                        let (f, _) = pbr_frame(&m, &si);
+                        let (f, _) = pbr_frame(&m, &si, &Filtering::none());
                         for n in [f.ns, f.clearcoat_normal.unwrap()] {
                             assert!(n.is_finite(), "{r} {g} {b} {scale}: {n}");
                             assert!((n.length() - 1.0).abs() < 1e-4, "{r} {g} {b}: {n}");
@@ -327,7 +341,7 @@ mod tests {
         // a texel pointing straight below ends up just above the surface, towards ng
         let down = texel([byte(0.6), 128, 0, 255]);
         let m = PbrMaterial { normal_texture: Some((down, 1.0)), ..PbrMaterial::default() };
-        let (f, _) = pbr_frame(&m, &point(1.0));
+        let (f, _) = pbr_frame(&m, &point(1.0), &Filtering::none());
         assert!((f.ns.dot(Vec3::Z) - MIN_NORMAL_COS).abs() < 1e-4 && f.ns.x > 0.9, "{}", f.ns);
     }
 
@@ -337,15 +351,15 @@ mod tests {
         let tilted = texel([byte(s), 128, byte(c), 255]);
         let base_only =
             PbrMaterial { normal_texture: Some((tilted.clone(), 1.0)), ..PbrMaterial::default() };
-        let (f, _) = pbr_frame(&base_only, &point(1.0));
+        let (f, _) = pbr_frame(&base_only, &point(1.0), &Filtering::none());
         assert!(degrees(f.ns, Vec3::Z) > 19.0);
         assert_eq!(f.clearcoat_normal, Some(Vec3::Z));
         let coat_only =
             PbrMaterial { clearcoat_normal_texture: Some((tilted, 1.0)), ..PbrMaterial::default() };
-        let (f, _) = pbr_frame(&coat_only, &point(1.0));
+        let (f, _) = pbr_frame(&coat_only, &point(1.0), &Filtering::none());
         assert_eq!(f.ns, Vec3::Z);
         assert!((degrees(f.clearcoat_normal.unwrap(), Vec3::Z) - 20.0).abs() < 0.5);
-        let (f, _) = pbr_frame(&PbrMaterial::default(), &point(1.0));
+        let (f, _) = pbr_frame(&PbrMaterial::default(), &point(1.0), &Filtering::none());
         assert_eq!((f.ns, f.clearcoat_normal, f.tangent), (Vec3::Z, None, Vec3::X));
     }
 
@@ -356,7 +370,7 @@ mod tests {
             PbrMaterial { anisotropy: 0.5, anisotropy_rotation: quarter, ..PbrMaterial::default() };
         // counter-clockwise from the tangent towards the bitangent
         for sign in [1.0, -1.0] {
-            let (f, k) = pbr_frame(&turned, &point(sign));
+            let (f, k) = pbr_frame(&turned, &point(sign), &Filtering::none());
             assert!((f.tangent - Vec3::Y * sign).length() < 1e-5, "{}", f.tangent);
             assert_eq!(k, 1.0);
         }
@@ -367,12 +381,12 @@ mod tests {
             anisotropy_texture: Some(tex),
             ..PbrMaterial::default()
         };
-        let (f, k) = pbr_frame(&textured, &point(1.0));
+        let (f, k) = pbr_frame(&textured, &point(1.0), &Filtering::none());
         assert!((f.tangent - Vec3::Y).length() < 0.01, "{}", f.tangent);
         assert!((k - 128.0 / 255.0).abs() < 1e-6);
         // both: the texture's direction turned a quarter more is -u
         let both = PbrMaterial { anisotropy_rotation: quarter, ..textured };
-        let (f, _) = pbr_frame(&both, &point(1.0));
+        let (f, _) = pbr_frame(&both, &point(1.0), &Filtering::none());
         assert!((f.tangent + Vec3::X).length() < 0.01, "{}", f.tangent);
         // the texture's B reaches the BSDF through Material::at: B = 0 is isotropic
         let metal = |anisotropy: f32, b: u8| {

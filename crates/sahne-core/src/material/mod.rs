@@ -39,6 +39,15 @@ impl Material {
         }
     }
 
+    /// Asks for the pyramids of the images this material filters (see
+    /// [`PbrMaterial::request_pyramids`]).
+    pub fn request_pyramids(&self, req: &mut crate::texture::PyramidRequests) {
+        match self {
+            Material::Whitted(m) => m.color.request_pyramids(req),
+            Material::Pbr(p) => p.request_pyramids(req),
+        }
+    }
+
     /// True when the surface gives off light (its emission is not black, or it has an emission
     /// texture).
     pub fn is_emissive(&self) -> bool {

@@ -3,7 +3,7 @@
 //! give it: factors, and the textures that multiply them.
 
 use crate::math::Rgb;
-use crate::texture::{Texture, TextureSlot};
+use crate::texture::{PyramidRequests, Texture, TextureSlot};
 
 /// glTF's alpha modes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -179,6 +179,39 @@ impl PbrMaterial {
     /// fully rough.
     pub fn gltf_default() -> Self {
         PbrMaterial { metallic: 1.0, roughness: 1.0, ..PbrMaterial::default() }
+    }
+
+    /// Asks for the pyramids of the images this material filters: the linear colour of colour
+    /// slots (base colour, emission, specular colour, sheen colour) and the stored bytes of data
+    /// slots (every other, alpha excepted: coverage is tested at the finest level).
+    pub fn request_pyramids(&self, req: &mut PyramidRequests) {
+        self.base_color.request_pyramids(req);
+        let colour =
+            [&self.emission_texture, &self.specular_color_texture, &self.sheen_color_texture];
+        for t in colour.into_iter().flatten() {
+            t.request_colour(req);
+        }
+        let channels = [
+            &self.metallic_texture,
+            &self.roughness_texture,
+            &self.specular_texture,
+            &self.transmission_texture,
+            &self.sheen_roughness_texture,
+            &self.clearcoat_texture,
+            &self.clearcoat_roughness_texture,
+            &self.iridescence_texture,
+            &self.iridescence_thickness_texture,
+        ];
+        for t in channels.into_iter().flatten() {
+            t.slot.request_raw(req);
+        }
+        let normals = [&self.normal_texture, &self.clearcoat_normal_texture];
+        for (t, _) in normals.into_iter().flatten() {
+            t.request_raw(req);
+        }
+        if let Some(t) = &self.anisotropy_texture {
+            t.request_raw(req);
+        }
     }
 
     /// True when [`PbrMaterial`]'s lookups read the texture coordinates.

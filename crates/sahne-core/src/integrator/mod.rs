@@ -1,5 +1,7 @@
 //! Integrators: how a ray's radiance is estimated.
 
+#[cfg(test)]
+mod filter_tests;
 mod footprint;
 mod layers;
 mod path;

@@ -115,7 +115,7 @@ impl Camera {
     /// look forwards.
     pub fn differential(&self, ray: &Ray) -> Option<RayDifferential> {
         let depth = ray.dir.dot(self.forward);
-        if !(depth > 0.0) {
+        if depth.is_nan() || depth <= 0.0 {
             return None;
         }
         let (dx, dy) = self.pixel_steps();
@@ -139,7 +139,7 @@ impl Camera {
     pub fn differential_towards(&self, p: Vec3) -> Option<RayDifferential> {
         let dir = (p - self.origin).try_normalize()?;
         let depth = dir.dot(self.forward);
-        if !(depth > 0.0) {
+        if depth.is_nan() || depth <= 0.0 {
             return None;
         }
         let (dx, dy) = self.pixel_steps();

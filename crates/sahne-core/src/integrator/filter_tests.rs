@@ -18,6 +18,9 @@ use crate::scene::{Scene, SceneParts};
 use crate::shape::{Plane, Shape};
 use crate::texture::{FilterMode, Texture};
 
+/// Which pixels an error is measured over.
+type Keep = Box<dyn Fn(u32, u32) -> bool>;
+
 const W: u32 = 96;
 const H: u32 = 64;
 
@@ -111,11 +114,7 @@ fn far_rows(scene: &Scene) -> impl Fn(u32, u32) -> bool {
     move |_, y| (y as f32 + 0.5) > y0 && (y as f32 + 0.5) < y1
 }
 
-fn shimmer(
-    integrator: &impl Integrator,
-    mirror: bool,
-    keep: &dyn Fn(&Scene) -> Box<dyn Fn(u32, u32) -> bool>,
-) -> [f32; 3] {
+fn shimmer(integrator: &impl Integrator, mirror: bool, keep: &dyn Fn(&Scene) -> Keep) -> [f32; 3] {
     let mut point = floor_scene(mirror);
     point.set_texture_filter(FilterMode::Bilinear);
     let reference = image(&point, integrator, 64);
@@ -133,7 +132,7 @@ fn shimmer(
 #[test]
 fn a_filtered_floor_at_one_sample_is_much_closer_to_the_pixels_mean_than_a_point_sampled_one() {
     let whitted = Whitted { max_depth: 3 };
-    let keep = |s: &Scene| Box::new(far_rows(s)) as Box<dyn Fn(u32, u32) -> bool>;
+    let keep = |s: &Scene| Box::new(far_rows(s)) as Keep;
     let [point, trilinear, ewa] = shimmer(&whitted, false, &keep);
     println!("whitted floor: {point} {trilinear} {ewa}");
     assert!(point > 0.15, "the point-sampled floor shimmers: {point}");
@@ -149,7 +148,7 @@ fn a_filtered_floor_at_one_sample_is_much_closer_to_the_pixels_mean_than_a_point
 fn the_floor_in_a_mirror_is_filtered_through_the_reflection() {
     // a mirror 3 m ahead: the far rows see the floor behind the camera in it, as far away as
     // the floor ahead would be without it; only reflected footprints filter it
-    let keep = |s: &Scene| Box::new(far_rows(s)) as Box<dyn Fn(u32, u32) -> bool>;
+    let keep = |s: &Scene| Box::new(far_rows(s)) as Keep;
     let [point, trilinear, ewa] = shimmer(&Whitted { max_depth: 3 }, true, &keep);
     println!("whitted mirror: {point} {trilinear} {ewa}");
     assert!(point > 0.15, "the point-sampled floor shimmers in the mirror: {point}");

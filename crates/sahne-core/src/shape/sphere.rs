@@ -135,7 +135,7 @@ impl Sphere {
 /// longitude is undefined.
 fn sphere_partials(n: Vec3, r: f32) -> [Vec3; 2] {
     let cos_theta = (n.x * n.x + n.z * n.z).sqrt();
-    if !(cos_theta > 1e-6) {
+    if cos_theta.is_nan() || cos_theta <= 1e-6 {
         return [Vec3::ZERO; 2];
     }
     let tau = std::f32::consts::TAU;

@@ -66,14 +66,19 @@ pub struct Pyramids {
     /// levels above it.
     colour: Vec<(usize, Arc<Image>, Pyramid<Rgb>)>,
     /// The same for stored bytes.
-    raw: Vec<(usize, Arc<Vec<[u8; 4]>>, Pyramid<Vec4>)>,
+    raw: Vec<RawEntry>,
 }
+
+/// A data texture's stored bytes, shared.
+type RawTexels = Arc<Vec<[u8; 4]>>;
+/// A pyramid of stored bytes: address, texels, levels.
+type RawEntry = (usize, RawTexels, Pyramid<Vec4>);
 
 /// Images that want a pyramid: colour images and stored-byte images with their size.
 #[derive(Default)]
 pub struct PyramidRequests {
     colour: Vec<Arc<Image>>,
-    raw: Vec<(Arc<Vec<[u8; 4]>>, u32, u32)>,
+    raw: Vec<(RawTexels, u32, u32)>,
 }
 
 impl PyramidRequests {

@@ -552,4 +552,52 @@ mod tests {
         let (a, b) = (mean(&per_pass.sums), mean(&whole.sums));
         assert!((a / b - 1.0).abs() < 0.05, "the same picture on average: {a} {b}");
     }
+
+    #[test]
+    fn a_sphere_on_a_transparent_background_is_covered_in_the_middle_only() {
+        let mut scene = sphere_scene();
+        scene.set_transparent_background(true);
+        let s = settings(64);
+        let path = crate::integrator::IntegratorKind::Path(crate::integrator::PathTracer::new(3));
+        let whitted = crate::integrator::IntegratorKind::Whitted(Whitted { max_depth: 3 });
+        for integrator in [path, whitted] {
+            let go = || {
+                let mut film = Film::new(W, H);
+                let all = 0..s.samples;
+                let no = AtomicBool::new(false);
+                let out = render_pass(
+                    &scene,
+                    &integrator,
+                    &s,
+                    &mut film,
+                    all,
+                    Strata::Whole,
+                    &no,
+                    &|_, _| {},
+                );
+                assert!(out.complete);
+                film
+            };
+            let film = go();
+            let alpha = film.alpha();
+            let at = |x: u32, y: u32| alpha[(y * W + x) as usize];
+            let name = integrator.name();
+            assert_eq!(at(W / 2, H / 2), 1.0, "{name}: the middle is covered");
+            for (x, y) in [(0, 0), (W - 1, 0), (0, H - 1), (W - 1, H - 1)] {
+                assert_eq!(at(x, y), 0.0, "{name}: corner {x},{y}");
+                assert_eq!(film.image().get(x, y), Rgb::BLACK, "{name}: no colour where uncovered");
+            }
+            let edge = alpha.iter().filter(|&&a| a > 0.05 && a < 0.95).count();
+            assert!(edge >= 8, "{name}: {edge} pixels of the silhouette partly covered");
+            assert!(!film.is_opaque());
+            assert_eq!(go(), film, "{name}: the same film again");
+        }
+        // and on an opaque background every pixel is covered, the colour as before
+        scene.set_transparent_background(false);
+        let whitted = Whitted { max_depth: 3 };
+        let mut film = Film::new(W, H);
+        let no = AtomicBool::new(false);
+        render_pass(&scene, &whitted, &s, &mut film, 0..64, Strata::Whole, &no, &|_, _| {});
+        assert!(film.is_opaque());
+    }
 }

@@ -80,6 +80,10 @@ pub struct Scene {
     any_transparent: bool,
     /// Whether any primitive is a triangle.
     triangles: bool,
+    /// Camera rays that escape give alpha 0 (`render.background = "transparent"`).
+    transparent_background: bool,
+    /// Per material: a shadow catcher (`shadow_catcher = true`); empty when none is.
+    catchers: Vec<bool>,
 }
 
 impl Scene {
@@ -137,6 +141,8 @@ impl Scene {
             any_partial,
             any_transparent,
             triangles,
+            transparent_background: false,
+            catchers: Vec::new(),
         }
     }
 
@@ -270,6 +276,44 @@ impl Scene {
             Emitters::new(&self.lights, &surfaces, self.prims.len(), lum, self.bounds());
         self.environment = environment;
         self.environment_visible = visible;
+    }
+
+    /// True when camera rays that escape give alpha 0 (`render.background = "transparent"`).
+    #[inline]
+    pub fn transparent_background(&self) -> bool {
+        self.transparent_background
+    }
+
+    /// Sets whether camera rays that escape give alpha 0 and no colour.
+    pub fn set_transparent_background(&mut self, transparent: bool) {
+        self.transparent_background = transparent;
+    }
+
+    /// Marks the materials of the given indices (into [`Scene::materials`]) as shadow
+    /// catchers: seen by the path tracer's camera rays as what lies behind them darkened by the
+    /// shadows the other objects cast (see `integrator::CatcherSample`), and as their material
+    /// by every other ray. Indices past the materials are ignored.
+    pub fn set_shadow_catchers(&mut self, materials: &[u32]) {
+        let mut c = vec![false; self.materials.len()];
+        for &m in materials {
+            if let Some(slot) = c.get_mut(m as usize) {
+                *slot = true;
+            }
+        }
+        self.catchers = if c.iter().any(|&b| b) { c } else { Vec::new() };
+    }
+
+    /// True when some material is a shadow catcher.
+    #[inline]
+    pub fn has_shadow_catcher(&self) -> bool {
+        !self.catchers.is_empty()
+    }
+
+    /// True when the primitive's material is a shadow catcher.
+    #[inline]
+    pub fn is_shadow_catcher(&self, prim: u32) -> bool {
+        !self.catchers.is_empty()
+            && self.catchers.get(self.prims[prim as usize].material as usize).copied() == Some(true)
     }
 
     /// What gives off light, as the path tracer samples it.

@@ -1,5 +1,6 @@
-//! Images, tiles and the film: per pixel, the running sum of its samples, their count and the
-//! running sum of their squared luminance (for the error estimate), with a box filter.
+//! Images, tiles and the film: per pixel, the running sum of its samples, their count, the
+//! running sum of their squared luminance (for the error estimate) and of their coverage
+//! (alpha), and where a shadow catcher was seen its terms ([`CatcherSample`]), with a box filter.
 //!
 //! The one rule that makes progressive rendering exact: a pixel's sum is only ever continued,
 //! never added to another partial sum. A pass over a tile takes the film's sums for the tile
@@ -8,14 +9,17 @@
 //! the sum is the same sequence of f32 additions as one pass over all samples, and the image is,
 //! to the bit, the one-pass image.
 
+mod alpha;
 mod estimate;
 mod image;
 mod tile;
 
+pub use alpha::{straight_rgba8, unpremultiplied};
 pub use estimate::{luminance, relative_variance, RELATIVE_ERROR_EPSILON};
 pub use image::Image;
 pub use tile::Tile;
 
+use crate::integrator::CatcherSample;
 use crate::math::Rgb;
 
 pub mod tone;
@@ -32,6 +36,12 @@ pub struct TileSums {
     pub sums: Vec<Rgb>,
     /// Sum of each pixel's squared sample luminance ([`luminance`]), in tile row order.
     pub squares: Vec<f32>,
+    /// Sum of each pixel's sample coverage (alpha, in [0, 1] each), without the catcher's
+    /// part, in tile row order.
+    pub alpha: Vec<f32>,
+    /// Sums of each pixel's shadow-catcher terms, in tile row order; empty while no sample of
+    /// the tile met a catcher (then all are zero).
+    pub catcher: Vec<CatcherSample>,
     /// How many samples each pixel's sums hold; the next pass begins at sample index `samples`.
     pub samples: u32,
 }
@@ -40,11 +50,35 @@ impl TileSums {
     /// Sums of no samples.
     pub fn new(tile: Tile) -> Self {
         let n = tile.area();
-        TileSums { tile, sums: vec![Rgb::BLACK; n], squares: vec![0.0; n], samples: 0 }
+        TileSums {
+            tile,
+            sums: vec![Rgb::BLACK; n],
+            squares: vec![0.0; n],
+            alpha: vec![0.0; n],
+            catcher: Vec::new(),
+            samples: 0,
+        }
     }
 
-    /// The tile's pixels as 8-bit sRGB RGBA (alpha 255), row by row: each the mean
-    /// [`Film::mean`] encoded by [`Rgb::to_srgb8`], the same bytes as the PNG of the image.
+    /// The mean colour (premultiplied by coverage, linear) and mean coverage of pixel `i` of
+    /// the tile (row order), as [`Film::pixel`].
+    #[inline]
+    pub fn pixel(&self, i: usize) -> (Rgb, f32) {
+        Film::resolve(self.sums[i], self.alpha[i], self.catcher.get(i), self.samples)
+    }
+
+    /// True when the vectors are the tile's size (the catcher's may be empty).
+    pub fn is_well_formed(&self) -> bool {
+        let n = self.tile.area();
+        self.sums.len() == n
+            && self.squares.len() == n
+            && self.alpha.len() == n
+            && (self.catcher.is_empty() || self.catcher.len() == n)
+    }
+
+    /// The tile's pixels as 8-bit sRGB RGBA, row by row: each the mean [`Film::pixel`] encoded
+    /// by [`straight_rgba8`] (alpha 255 where the pixel is fully covered, as every pixel is
+    /// on an opaque background), the same bytes as the PNG of the image.
     pub fn rgba8(&self) -> Vec<u8> {
         self.rgba8_shown(&tone::Display::default())
     }
@@ -52,28 +86,30 @@ impl TileSums {
     /// As [`TileSums::rgba8`], each mean shown through `display` (exposure and tone map) first:
     /// the same bytes as the PNG a front end writes for the image.
     pub fn rgba8_shown(&self, display: &tone::Display) -> Vec<u8> {
-        let identity = display.is_identity();
         let mut out = Vec::with_capacity(self.sums.len() * 4);
-        for s in &self.sums {
-            let m = Film::mean(*s, self.samples);
-            let [r, g, b] = if identity { m } else { display.apply(m) }.to_srgb8();
-            out.extend_from_slice(&[r, g, b, 255]);
+        for i in 0..self.sums.len() {
+            let (m, a) = self.pixel(i);
+            out.extend_from_slice(&straight_rgba8(m, a, display));
         }
         out
     }
 }
 
-/// Per pixel: the sum of its samples, their count, and the sum of their squared luminance.
+/// Per pixel: the sum of its samples, their count, the sum of their squared luminance, the sum
+/// of their coverage, and the sums of the shadow catcher's terms where a sample met one.
 /// [`Film::image`] divides each sum by its count (a box filter).
 ///
-/// Memory: 20 bytes a pixel (41 MB at 1920x1080), of which the sums' 12 become the image's
-/// pixels in [`Film::into_image`] without a copy.
+/// Memory: 24 bytes a pixel (50 MB at 1920x1080), of which the sums' 12 become the image's
+/// pixels in [`Film::into_image`] without a copy; 40 more in a scene with a shadow catcher.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Film {
     width: u32,
     height: u32,
     sums: Vec<Rgb>,
     squares: Vec<f32>,
+    alpha: Vec<f32>,
+    /// Empty while no sample met a shadow catcher.
+    catcher: Vec<CatcherSample>,
     counts: Vec<u32>,
     /// False once [`Film::add_tile`] added sums without squares: the error is then unknown.
     squares_known: bool,
@@ -88,6 +124,8 @@ impl Film {
             height,
             sums: vec![Rgb::BLACK; n],
             squares: vec![0.0; n],
+            alpha: vec![0.0; n],
+            catcher: Vec::new(),
             counts: vec![0; n],
             squares_known: true,
         }
@@ -123,10 +161,13 @@ impl Film {
         }
         let first = self.counts.get(tile.y0 as usize * self.width as usize + tile.x0 as usize);
         let samples = if tile.area() == 0 { 0 } else { *first? };
+        let catcher = !self.catcher.is_empty();
         let mut out = TileSums {
             tile: *tile,
             sums: Vec::with_capacity(tile.area()),
             squares: Vec::with_capacity(tile.area()),
+            alpha: Vec::with_capacity(tile.area()),
+            catcher: Vec::with_capacity(if catcher { tile.area() } else { 0 }),
             samples,
         };
         for (start, len) in self.rows(tile) {
@@ -135,6 +176,10 @@ impl Film {
             }
             out.sums.extend_from_slice(&self.sums[start..start + len]);
             out.squares.extend_from_slice(&self.squares[start..start + len]);
+            out.alpha.extend_from_slice(&self.alpha[start..start + len]);
+            if catcher {
+                out.catcher.extend_from_slice(&self.catcher[start..start + len]);
+            }
         }
         Some(out)
     }
@@ -143,15 +188,23 @@ impl Film {
     /// held. Returns false, changing nothing, when the tile is not inside the film or its
     /// vectors are not the tile's size.
     pub fn store(&mut self, t: &TileSums) -> bool {
-        if !self.holds(&t.tile) || t.sums.len() != t.tile.area() || t.squares.len() != t.sums.len()
-        {
+        if !self.holds(&t.tile) || !t.is_well_formed() {
             return false;
+        }
+        if !t.catcher.is_empty() && self.catcher.is_empty() {
+            self.catcher = vec![CatcherSample::default(); self.sums.len()];
         }
         let mut src = 0;
         let rows: Vec<(usize, usize)> = self.rows(&t.tile).collect();
         for (start, len) in rows {
             self.sums[start..start + len].copy_from_slice(&t.sums[src..src + len]);
             self.squares[start..start + len].copy_from_slice(&t.squares[src..src + len]);
+            self.alpha[start..start + len].copy_from_slice(&t.alpha[src..src + len]);
+            if !t.catcher.is_empty() {
+                self.catcher[start..start + len].copy_from_slice(&t.catcher[src..src + len]);
+            } else if !self.catcher.is_empty() {
+                self.catcher[start..start + len].fill(CatcherSample::default());
+            }
             self.counts[start..start + len].fill(t.samples);
             src += len;
         }
@@ -161,7 +214,7 @@ impl Film {
     /// Adds sums made elsewhere (`sums` in tile row order), each pixel having had `samples` more
     /// samples. Adding partial sums rounds differently from continuing them (see the module
     /// docs), and without the squares the error estimate is no longer known
-    /// ([`Film::relative_error`] is `None` from then on).
+    /// ([`Film::relative_error`] is `None` from then on). The samples count as fully covered.
     pub fn add_tile(&mut self, tile: &Tile, sums: &[Rgb], samples: u32) {
         debug_assert_eq!(sums.len(), tile.area());
         self.squares_known = false;
@@ -170,29 +223,65 @@ impl Film {
             let src = &sums[row * len..(row + 1) * len];
             for (i, s) in src.iter().enumerate() {
                 self.sums[start + i] += *s;
+                self.alpha[start + i] += samples as f32;
                 self.counts[start + i] += samples;
             }
         }
     }
 
-    /// The image so far: the mean of each pixel's samples, black where there are none.
+    /// The image so far: the mean of each pixel's samples (premultiplied by its coverage, see
+    /// [`Film::alpha`]; a shadow catcher's part included), black where there are none.
     pub fn image(&self) -> Image {
-        let pixels = self.sums.iter().zip(&self.counts).map(|(s, &n)| Film::mean(*s, n)).collect();
+        let pixels = (0..self.sums.len()).map(|i| self.pixel(i).0).collect();
         Image { width: self.width, height: self.height, pixels }
     }
 
     /// [`Film::image`], made in place of the sums (no second buffer).
     pub fn into_image(self) -> Image {
         let mut pixels = self.sums;
-        for (p, &n) in pixels.iter_mut().zip(&self.counts) {
-            *p = Film::mean(*p, n);
+        for (i, (p, &n)) in pixels.iter_mut().zip(&self.counts).enumerate() {
+            *p = Film::resolve(*p, 0.0, self.catcher.get(i), n).0;
         }
         Image { width: self.width, height: self.height, pixels }
     }
 
-    /// The 8-bit sRGB RGBA (alpha 255) of the pixels of `tile`, row by row, as
-    /// [`TileSums::rgba8`] and the PNG of [`Film::image`] encode them; `None` when the tile is
-    /// not inside the film.
+    /// The mean coverage (alpha in [0, 1]) of each pixel, row by row: 1 where every sample met
+    /// something (every pixel, on an opaque background), 0 where all escaped to a transparent
+    /// one, and 1 where there are no samples (as the opaque black of [`Film::image`]).
+    pub fn alpha(&self) -> Vec<f32> {
+        (0..self.sums.len()).map(|i| self.pixel(i).1).collect()
+    }
+
+    /// True when every pixel is fully covered ([`Film::alpha`] all 1): the picture needs no
+    /// alpha channel.
+    pub fn is_opaque(&self) -> bool {
+        (0..self.sums.len()).all(|i| self.pixel(i).1 >= 1.0)
+    }
+
+    /// The mean colour (premultiplied, linear) and mean coverage of pixel `i` (row order).
+    #[inline]
+    pub fn pixel(&self, i: usize) -> (Rgb, f32) {
+        Film::resolve(self.sums[i], self.alpha[i], self.catcher.get(i), self.counts[i])
+    }
+
+    /// A pixel's mean colour and coverage from its sums of `n` samples: `sum` and `alpha`
+    /// without the catcher, and the catcher's terms ([`CatcherSample::colour`] and
+    /// [`CatcherSample::alpha`] of their sums). Exactly [`Film::mean`] of `sum` without a
+    /// catcher; coverage 1 when `n` is 0.
+    #[inline]
+    pub fn resolve(sum: Rgb, alpha: f32, catcher: Option<&CatcherSample>, n: u32) -> (Rgb, f32) {
+        if n == 0 {
+            return (Rgb::BLACK, 1.0);
+        }
+        match catcher {
+            None => (Film::mean(sum, n), alpha / n as f32),
+            Some(c) => (Film::mean(sum + c.colour(), n), (alpha + c.alpha()) / n as f32),
+        }
+    }
+
+    /// The 8-bit sRGB RGBA of the pixels of `tile`, row by row, as [`TileSums::rgba8`] and the
+    /// PNG of [`Film::image`] encode them (straight alpha); `None` when the tile is not inside
+    /// the film.
     pub fn rgba8_rect(&self, tile: &Tile) -> Option<Vec<u8>> {
         if !self.holds(tile) {
             return None;
@@ -200,8 +289,8 @@ impl Film {
         let mut out = Vec::with_capacity(tile.area() * 4);
         for (start, len) in self.rows(tile) {
             for i in start..start + len {
-                let [r, g, b] = Film::mean(self.sums[i], self.counts[i]).to_srgb8();
-                out.extend_from_slice(&[r, g, b, 255]);
+                let (m, a) = self.pixel(i);
+                out.extend_from_slice(&straight_rgba8(m, a, &tone::Display::default()));
             }
         }
         Some(out)
@@ -281,12 +370,62 @@ mod tests {
         let mut f = Film::new(3, 2);
         let mut s = TileSums::new(whole(3, 2));
         s.sums = (0..6).map(|i| Rgb::new(i as f32 * 0.3, 0.5, 2.0 - i as f32 * 0.4)).collect();
+        s.alpha = vec![2.0; 6];
         s.samples = 2;
         assert!(f.store(&s));
+        assert!(f.is_opaque());
         let encoded: Vec<u8> = f.image().to_srgb8_rgba();
         assert_eq!(f.rgba8_rect(&whole(3, 2)).unwrap(), encoded);
         assert_eq!(s.rgba8(), encoded);
         let right = Tile { x0: 1, y0: 1, x1: 3, y1: 2 };
         assert_eq!(f.rgba8_rect(&right).unwrap(), encoded[16..24].to_vec());
+    }
+
+    #[test]
+    fn coverage_is_the_mean_alpha_and_the_bytes_carry_it_straight() {
+        let mut f = Film::new(3, 1);
+        let mut s = TileSums::new(whole(3, 1));
+        // 4 samples: all covered, half covered (two samples of 0.4 each), none covered
+        s.sums = vec![Rgb::splat(2.0), Rgb::splat(0.8), Rgb::BLACK];
+        s.alpha = vec![4.0, 2.0, 0.0];
+        s.samples = 4;
+        assert!(f.store(&s));
+        assert_eq!(f.alpha(), vec![1.0, 0.5, 0.0]);
+        assert!(!f.is_opaque());
+        assert_eq!(f.image().pixels[1], Rgb::splat(0.2), "premultiplied");
+        let bytes = f.rgba8_rect(&whole(3, 1)).unwrap();
+        let [r, g, b] = Rgb::splat(0.4).to_srgb8();
+        assert_eq!(&bytes[4..8], &[r, g, b, 128], "straight colour, alpha 0.5");
+        assert_eq!(&bytes[8..12], &[0, 0, 0, 0]);
+        assert_eq!(s.rgba8(), bytes);
+        assert_eq!(f.tile_sums(&whole(3, 1)), Some(s));
+    }
+
+    #[test]
+    fn catcher_sums_make_the_shadow_ratio_of_the_whole_pixel() {
+        let mut f = Film::new(2, 1);
+        let mut s = TileSums::new(whole(2, 1));
+        // pixel 0: 2 samples on the catcher, behind it grey 0.5; light 3 of 4 gets through
+        // pixel 1: 1 sample on the model (colour 1, covered), 1 on the catcher, unshadowed
+        s.sums = vec![Rgb::BLACK, Rgb::splat(1.0)];
+        s.alpha = vec![2.0, 2.0];
+        let c = |behind: f32, with: f32, without: f32| CatcherSample {
+            behind: Rgb::splat(behind),
+            with: Rgb::splat(with),
+            without: Rgb::splat(without),
+            matte: 0.0,
+        };
+        s.catcher = vec![c(1.0, 3.0, 4.0), c(0.5, 2.0, 2.0)];
+        s.samples = 2;
+        assert!(f.store(&s));
+        assert_eq!(f.image().pixels, vec![Rgb::splat(0.375), Rgb::splat(0.75)]);
+        assert_eq!(f.clone().into_image(), f.image());
+        assert_eq!(f.alpha(), vec![1.0, 1.0]);
+        // a tile stored back without catcher sums clears them
+        let mut plain = TileSums::new(whole(2, 1));
+        plain.alpha = vec![1.0; 2];
+        plain.samples = 1;
+        assert!(f.store(&plain));
+        assert_eq!(f.image().pixels, vec![Rgb::BLACK; 2]);
     }
 }

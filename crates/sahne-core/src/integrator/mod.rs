@@ -1,11 +1,14 @@
 //! Integrators: how a ray's radiance is estimated.
 
+mod catcher;
 mod layers;
 mod path;
+mod sample;
 mod whitted;
 
 pub use layers::SampleLayers;
 pub use path::{power_heuristic, EnvSampling, PathTracer, Strategy};
+pub use sample::{CatcherSample, Sample};
 pub use whitted::{Whitted, WhittedOptions, WhittedWith};
 
 use crate::geometry::Ray;
@@ -31,6 +34,15 @@ impl std::ops::AddAssign for RayStats {
 pub trait Integrator: Sync {
     /// The radiance along `ray` (a primary ray). All randomness comes from `rng`.
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb;
+
+    /// The colour and coverage (alpha) of camera ray `ray`, with the shadow catcher's part kept
+    /// apart ([`Sample`]): what the renderer adds to the film. The same random numbers as
+    /// [`Integrator::radiance`], and `Sample::flattened` is its colour, to the bit, where no
+    /// shadow catcher is hit. By default the radiance at full coverage: right for integrators
+    /// of scenes without a transparent background or a catcher.
+    fn sample(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Sample {
+        Sample::opaque(self.radiance(scene, ray, rng, stats))
+    }
 }
 
 /// The integrator a scene asks for (`render.integrator`), chosen in one place (the scene
@@ -84,6 +96,14 @@ impl Integrator for IntegratorKind {
         match self {
             IntegratorKind::Whitted(w) => w.radiance(scene, ray, rng, stats),
             IntegratorKind::Path(p) => p.radiance(scene, ray, rng, stats),
+        }
+    }
+
+    #[inline]
+    fn sample(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Sample {
+        match self {
+            IntegratorKind::Whitted(w) => w.sample(scene, ray, rng, stats),
+            IntegratorKind::Path(p) => p.sample(scene, ray, rng, stats),
         }
     }
 }

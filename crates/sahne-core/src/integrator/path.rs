@@ -11,7 +11,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{Integrator, RayStats};
+use super::{Integrator, RayStats, Sample};
 use crate::bsdf::Bsdf;
 use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
 use crate::light::environment::Environment;
@@ -99,6 +99,10 @@ impl Integrator for PathTracer {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         self.li(scene, ray, rng, stats)
     }
+
+    fn sample(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Sample {
+        self.li_sample(scene, ray, rng, stats)
+    }
 }
 
 /// What a path's last scattering event was, for weighing the light its next ray meets.
@@ -112,8 +116,20 @@ struct Bounce {
 }
 
 impl PathTracer {
-    /// The radiance arriving along camera ray `ray`.
-    pub fn li(&self, scene: &Scene, mut ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+    /// The radiance arriving along camera ray `ray` (a shadow catcher's ratio taken from this
+    /// one sample: [`Sample::flattened`]).
+    pub fn li(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        self.li_sample(scene, ray, rng, stats).flattened()
+    }
+
+    /// The radiance and coverage of camera ray `ray`, a shadow catcher's terms apart.
+    pub fn li_sample(
+        &self,
+        scene: &Scene,
+        mut ray: Ray,
+        rng: &mut Rng,
+        stats: &mut RayStats,
+    ) -> Sample {
         let emitters = scene.emitters();
         let mut l = Rgb::BLACK;
         let mut beta = Rgb::WHITE;
@@ -131,6 +147,10 @@ impl PathTracer {
                 break;
             }
             let Some(hit) = hit else {
+                if depth == 1 && scene.transparent_background() {
+                    // the camera sees through to the page: no colour, no coverage
+                    return Sample { rgb: l, alpha: 0.0, catcher: None };
+                }
                 l += beta * self.escaped(scene, &ray, depth, bounce);
                 break;
             };
@@ -146,6 +166,12 @@ impl PathTracer {
                 }
                 ray = spawn_ray(si.p, si.ng, ray.dir);
                 continue;
+            }
+            if depth == 1 && scene.is_shadow_catcher(hit.prim) {
+                let behind = self.escaped(scene, &ray, depth, bounce);
+                let c = self.catch(scene, &si, wo, behind, rng, stats);
+                let alpha = if scene.transparent_background() { 0.0 } else { 1.0 };
+                return Sample { rgb: l, alpha, catcher: Some(c) };
             }
             if !si.front_face && !sp.sigma_t.is_black() {
                 // the segment ran inside an attenuating volume (Beer-Lambert)
@@ -202,7 +228,7 @@ impl PathTracer {
             }
             ray = spawn_ray(si.p, si.ng, bs.wi);
         }
-        l
+        Sample::opaque(l)
     }
 
     /// What a ray that leaves the scene brings: the environment (MIS-weighted against its

@@ -1,6 +1,6 @@
 use glam::Vec3;
 
-use super::{Integrator, RayStats};
+use super::{Integrator, RayStats, Sample};
 use crate::geometry::{spawn_ray, spawn_ray_to, Ray, SurfaceInteraction};
 use crate::light::LightSample;
 use crate::math::Rgb;
@@ -84,6 +84,20 @@ impl Integrator for Whitted {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: WhittedOptions::default() };
         self.trace::<false>(&mut ctx, ray, 1, RayKind::Primary, Rgb::WHITE)
+    }
+
+    /// On a transparent background the coverage is whether the camera ray meets anything (one
+    /// more ray: the format's Whitted tracer has no alpha of its own; what it sees through a
+    /// refracting surface counts as covered). Otherwise [`Integrator::radiance`] at alpha 1.
+    /// Shadow catchers are the path tracer's: Whitted shades them as their material.
+    fn sample(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Sample {
+        let rgb = self.radiance(scene, ray, rng, stats);
+        if !scene.transparent_background() {
+            return Sample::opaque(rgb);
+        }
+        stats.rays += 1;
+        let covered = scene.intersect(&ray, f32::INFINITY).is_some();
+        Sample { rgb, alpha: if covered { 1.0 } else { 0.0 }, catcher: None }
     }
 }
 

@@ -6,7 +6,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 use crate::film::{luminance, Film, Tile, TileSums};
-use crate::integrator::{Integrator, RayStats};
+use crate::integrator::{CatcherSample, Integrator, RayStats};
 use crate::scene::Scene;
 
 use super::{pixel_sample_in, RenderSettings, RenderStats};
@@ -47,9 +47,11 @@ impl Strata {
 }
 
 /// Adds samples `samples` of every pixel of `tile.tile` onto its sums (placed by `strata`), one
-/// after the other in sample order, so that the sums are the same f32 additions as one pass from sample 0. The
-/// squared luminance of each sample goes to `squares`; a sample that is NaN or infinite is left
-/// out of both (it counts as black), as [`super::render`] leaves it out.
+/// after the other in sample order, so that the sums are the same f32 additions as one pass
+/// from sample 0. The squared luminance of each sample (its catcher's ratio taken from it
+/// alone, [`crate::integrator::Sample::flattened`]) goes to `squares`, its coverage to `alpha`,
+/// its shadow catcher's terms to `catcher` (made on the first); a sample that is NaN or
+/// infinite is left out of all (it counts as black and uncovered).
 ///
 /// `cancel` is read before each row: `None` when it was raised before the last row began, and
 /// the sums are then continued only in part (throw them away). Panics (a caller's bug) when
@@ -64,7 +66,7 @@ pub fn render_onto(
     cancel: &AtomicBool,
 ) -> Option<RayStats> {
     assert_eq!(samples.start, tile.samples, "a pass continues where the sums end");
-    assert!(tile.sums.len() == tile.tile.area() && tile.squares.len() == tile.sums.len());
+    assert!(tile.is_well_formed(), "the sums are the tile's size");
     let rows = continue_rows(scene, integrator, settings, tile, samples.clone(), strata, cancel);
     let (stats, done) = rows;
     (done == tile.tile.height()).then(|| {
@@ -93,18 +95,23 @@ pub(super) fn continue_rows(
             break;
         }
         let at = row * width;
-        let sums = &mut t.sums[at..at + width];
-        let squares = &mut t.squares[at..at + width];
-        for ((sum, square), x) in sums.iter_mut().zip(squares).zip(tile.x0..tile.x1) {
+        for (i, x) in (at..at + width).zip(tile.x0..tile.x1) {
             for k in samples.clone() {
                 let cell = strata.cell(k, &samples, settings);
                 let (ray, mut rng) = pixel_sample_in(scene, settings, x, y, k, cell);
-                let l = integrator.radiance(scene, ray, &mut rng, &mut stats);
+                let s = integrator.sample(scene, ray, &mut rng, &mut stats);
                 // a NaN or infinity from a degenerate surface must not spread over the image
-                if l.r.is_finite() && l.g.is_finite() && l.b.is_finite() {
-                    *sum += l;
-                    let y = luminance(l);
-                    *square += y * y;
+                if s.is_finite() {
+                    t.sums[i] += s.rgb;
+                    t.alpha[i] += s.alpha;
+                    let y = luminance(s.flattened());
+                    t.squares[i] += y * y;
+                    if let Some(c) = &s.catcher {
+                        if t.catcher.is_empty() {
+                            t.catcher = vec![CatcherSample::default(); t.sums.len()];
+                        }
+                        t.catcher[i].add(c);
+                    }
                 }
             }
         }

@@ -61,6 +61,8 @@ struct Out {
     prims: Vec<Primitive>,
     meshes: Vec<Mesh>,
     objects: Vec<ObjectInfo>,
+    /// The indices of the materials that are shadow catchers.
+    catchers: Vec<u32>,
 }
 
 /// The shape of a sphere, disc, plane or box, before its transform; `None` for other objects.
@@ -139,7 +141,11 @@ impl Builder<'_> {
             Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
             Some(MaterialRef::Inline(m)) => {
                 out.materials.push(self.material(m, &path().key("material")));
-                out.materials.len() as u32 - 1
+                let index = out.materials.len() as u32 - 1;
+                if m.shadow_catcher {
+                    out.catchers.push(index);
+                }
+                index
             }
         };
         let t = transform_of(common.transform());
@@ -446,11 +452,16 @@ fn build_inner(
     let root = KeyPath::root();
     let mut materials = vec![Material::default()];
     let mut named = BTreeMap::new();
+    let mut catchers = Vec::new();
     for (name, m) in &desc.materials {
         named.insert(name.as_str(), materials.len() as u32);
+        if m.shadow_catcher {
+            catchers.push(materials.len() as u32);
+        }
         materials.push(b.material(m, &root.key("materials").key(name)));
     }
-    let mut out = Out { materials, prims: Vec::new(), meshes: Vec::new(), objects: Vec::new() };
+    let mut out =
+        Out { materials, prims: Vec::new(), meshes: Vec::new(), objects: Vec::new(), catchers };
     let count = desc.objects.len();
     let runs: Vec<&[ObjectDesc]> = desc.objects.chunks(4096).collect();
     if sahne_core::par::map(&runs, |run| run.iter().all(is_simple)).iter().all(|&s| s) {
@@ -469,7 +480,7 @@ fn build_inner(
             b.object(i, o, &named, &mut out);
         }
     }
-    let Out { materials, prims, meshes, objects } = out;
+    let Out { materials, prims, meshes, objects, catchers } = out;
     let lights = desc.lights.iter().map(light).collect();
     let r = &desc.render;
     let c = &desc.camera;
@@ -554,6 +565,10 @@ fn build_inner(
     });
     if let Some((env, visible)) = environment {
         scene.set_environment(Some(env), visible);
+    }
+    scene.set_transparent_background(transparent);
+    if !catchers.is_empty() {
+        scene.set_shadow_catchers(&catchers);
     }
     Ok(Built { scene, settings, integrator, display, transparent })
 }
@@ -664,6 +679,7 @@ transform = { rotate = [0, 0, 90] }
             prims: vec![],
             meshes: vec![],
             objects: vec![],
+            catchers: vec![],
         };
         for (i, o) in desc.objects.iter().enumerate().skip(1) {
             b.object(i, o, &named, &mut out);

@@ -205,6 +205,12 @@ pub struct MaterialDesc {
     pub alpha: Option<f64>,
     /// "pbr": both faces are front faces, default false.
     pub double_sided: Option<bool>,
+    /// An addition to the format, for either model: under "path", camera rays see the surface
+    /// as what lies behind it (the background, or the visible environment) darkened by the
+    /// shadows the other objects cast on it, and, on a transparent background, as those
+    /// shadows alone in the alpha channel; every other ray sees the material. Under "whitted"
+    /// it is the material. Default false.
+    pub shadow_catcher: bool,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -238,6 +244,7 @@ impl Default for MaterialDesc {
             clearcoat_roughness: None,
             alpha: None,
             double_sided: None,
+            shadow_catcher: false,
         }
     }
 }
@@ -291,6 +298,8 @@ struct WhittedView<'a> {
     emission: &'a ColorDesc,
     #[serde(skip_serializing_if = "is_zero")]
     metallic: f64,
+    #[serde(skip_serializing_if = "is_false")]
+    shadow_catcher: bool,
 }
 
 /// The keys a "pbr" material writes: `model` and the keys it has.
@@ -331,6 +340,12 @@ struct PbrView<'a> {
     alpha: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     double_sided: Option<bool>,
+    #[serde(skip_serializing_if = "is_false")]
+    shadow_catcher: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 fn is_black(c: &&ColorDesc) -> bool {
@@ -351,6 +366,7 @@ impl Serialize for MaterialDesc {
                 ior: self.ior.unwrap_or(1.0),
                 emission: &self.emission,
                 metallic: self.metallic,
+                shadow_catcher: self.shadow_catcher,
             }
             .serialize(s),
             MaterialModel::Pbr => PbrView {
@@ -372,6 +388,7 @@ impl Serialize for MaterialDesc {
                 emission: &self.emission,
                 alpha: self.alpha,
                 double_sided: self.double_sided,
+                shadow_catcher: self.shadow_catcher,
             }
             .serialize(s),
         }

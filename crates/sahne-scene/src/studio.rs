@@ -226,7 +226,7 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
         material_colors: Default::default(),
     })];
     if !o.no_floor {
-        objects.push(floor(&b, &lights, background, use_file_lights));
+        objects.push(floor(&b, &lights, background, use_file_lights, path));
     }
     let desc = SceneDesc {
         version: crate::FORMAT_VERSION,
@@ -374,8 +374,18 @@ fn studio_lights(b: &Bounds3, azimuth: f64) -> Vec<LightDesc> {
 }
 
 /// A matte floor under the model. Under the studio lights its colour makes a lit patch right
-/// under the model match the background, so the floor shows little but the shadow.
-fn floor(b: &Bounds3, lights: &[LightDesc], background: [f64; 3], file_lights: bool) -> ObjectDesc {
+/// under the model match the background, so the floor shows little but the shadow. For the
+/// path tracer (`catcher`) it is a shadow catcher: the camera sees the background darkened by
+/// the model's shadow alone, exactly the background elsewhere (and on a transparent
+/// background, the shadow alone in the alpha channel), while the model's paths still meet the
+/// same matte floor, its light from below as before.
+fn floor(
+    b: &Bounds3,
+    lights: &[LightDesc],
+    background: [f64; 3],
+    file_lights: bool,
+    catcher: bool,
+) -> ObjectDesc {
     let centre = Vec3::new(b.centroid().x, b.min.y, b.centroid().z);
     let color = if file_lights {
         [0.5; 3]
@@ -404,6 +414,7 @@ fn floor(b: &Bounds3, lights: &[LightDesc], background: [f64; 3], file_lights: b
             color: TextureDesc::Color(ColorDesc(color)),
             ambient: FLOOR_AMBIENT,
             diffuse: FLOOR_DIFFUSE,
+            shadow_catcher: catcher,
             ..MaterialDesc::default()
         }))),
         transform: None,
@@ -429,5 +440,72 @@ mod tests {
         assert!(t * (d - 1.0) >= 1.0 - 1e-3, "{d}");
         assert!(t * (d - 1.0) <= 1.01, "{d}: tight");
         assert!(orbit_direction(90.0, 0.0).x > 0.99, "positive azimuth turns +z towards +x");
+    }
+
+    fn floor_material(o: &ObjectDesc) -> &MaterialDesc {
+        match o {
+            ObjectDesc::Disc(DiscDesc { material: Some(MaterialRef::Inline(m)), .. }) => m,
+            _ => panic!("the floor is a disc with its own material"),
+        }
+    }
+
+    #[test]
+    fn the_path_tracers_floor_catches_shadows_and_whitteds_is_as_it_was() {
+        let b = Bounds3::new(Vec3::splat(-1.0), Vec3::splat(1.0));
+        let path = floor(&b, &[], DEFAULT_BACKGROUND, false, true);
+        let whitted = floor(&b, &[], DEFAULT_BACKGROUND, false, false);
+        assert!(floor_material(&path).shadow_catcher);
+        assert!(!floor_material(&whitted).shadow_catcher);
+        // the same matte floor otherwise: the light it sends back to the model is unchanged
+        let mut same = floor_material(&path).clone();
+        same.shadow_catcher = false;
+        assert_eq!(&same, floor_material(&whitted));
+        let text = |o: &ObjectDesc| toml::to_string(floor_material(o)).unwrap();
+        assert!(text(&path).contains("shadow_catcher = true"), "{}", text(&path));
+        assert!(!text(&whitted).contains("shadow_catcher"), "{}", text(&whitted));
+    }
+
+    #[test]
+    fn a_transparent_catching_scene_builds_with_its_catcher_and_its_alpha() {
+        let text = r#"
+            version = 1
+            [render]
+            width = 8
+            height = 6
+            integrator = "path"
+            background = "transparent"
+            [camera]
+            position = [0, 1, 5]
+            look_at = [0, 0, 0]
+            [materials.floor]
+            shadow_catcher = true
+            [[objects]]
+            type = "sphere"
+            center = [0, 1, 0]
+            radius = 1
+            [[objects]]
+            type = "plane"
+            normal = [0, 1, 0]
+            material = "floor"
+            [[objects]]
+            type = "disc"
+            center = [3, 0, 0]
+            normal = [0, 1, 0]
+            radius = 1
+            material = { model = "pbr", shadow_catcher = true }
+        "#;
+        let assets = sahne_io::MemoryResolver::default();
+        let built = crate::load(text, crate::Format::Toml, "t.toml", &assets).expect("valid");
+        assert!(built.transparent);
+        assert!(built.scene.transparent_background());
+        let catching: Vec<bool> = (0..built.scene.primitive_count() as u32)
+            .map(|p| built.scene.is_shadow_catcher(p))
+            .collect();
+        assert_eq!(catching.iter().filter(|&&c| c).count(), 2, "{catching:?}");
+        assert!(catching.iter().any(|&c| !c), "the sphere is not one");
+        // written out and read again, the key stays
+        let desc = crate::parse(text, crate::Format::Toml, "t.toml").unwrap();
+        let again = toml::to_string(&desc).unwrap();
+        assert_eq!(again.matches("shadow_catcher = true").count(), 2, "{again}");
     }
 }

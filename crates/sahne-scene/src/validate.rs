@@ -139,11 +139,8 @@ fn render(p: &mut Problems, r: &RenderDesc) {
     }
     match &r.background {
         BackgroundDesc::Color(c) => p.color(&path, "background", c),
-        // refused rather than rendered without the alpha channel it asks for
-        BackgroundDesc::Transparent => p.add(
-            path.key("background"),
-            "\"transparent\" needs an alpha channel in the output, which this version of Sahne does not write yet; give a colour",
-        ),
+        // rendered with an alpha channel: nothing to check
+        BackgroundDesc::Transparent => {}
     }
     p.color(&path, "ambient", &r.ambient);
     if p.finite(&path, "exposure", r.exposure) && r.exposure.abs() > 64.0 {

@@ -146,6 +146,15 @@ pub struct LoadTimes {
 
 /// As [`load`], with the time each step took.
 pub fn load_timed(path: &Path, overrides: &Overrides) -> Result<(Built, LoadTimes), Failure> {
+    load_timed_with(path, overrides, |_| {})
+}
+
+/// As [`load_timed`], with `edit` applied to the description after the overrides.
+pub fn load_timed_with(
+    path: &Path,
+    overrides: &Overrides,
+    edit: impl FnOnce(&mut SceneDesc),
+) -> Result<(Built, LoadTimes), Failure> {
     let start = std::time::Instant::now();
     let name = path.display().to_string();
     let format = Format::from_path(&name).ok_or_else(|| {
@@ -157,6 +166,7 @@ pub fn load_timed(path: &Path, overrides: &Overrides) -> Result<(Built, LoadTime
     let mut desc = sahne_scene::parse(&text, format, &name).map_err(bad_input)?;
     drop(text);
     overrides.apply(&mut desc);
+    edit(&mut desc);
     let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
     let assets = sahne_io::DirResolver::new(dir);

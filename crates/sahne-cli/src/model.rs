@@ -22,9 +22,11 @@ pub struct ModelArgs {
     /// Move the fitted camera closer (> 1) or further away (< 1).
     #[arg(long, value_name = "F", value_parser = parse_zoom)]
     pub zoom: Option<f64>,
-    /// Background colour: "#rrggbb" (sRGB) or "r,g,b" (linear).
-    #[arg(long, value_name = "COLOUR", value_parser = parse_colour)]
-    pub background: Option<[f64; 3]>,
+    /// Background: a colour, "#rrggbb" (sRGB) or "r,g,b" (linear), or "transparent" (alpha 0
+    /// where camera rays escape, and the floor's shadow alone in the alpha channel: the .png
+    /// and .exr then carry an alpha channel). Scene files too: replaces render.background.
+    #[arg(long, value_name = "COLOUR|transparent", value_parser = parse_background)]
+    pub background: Option<BackgroundArg>,
     /// The material variant to show (KHR_materials_variants), by name.
     #[arg(long, value_name = "NAME")]
     pub variant: Option<String>,
@@ -39,12 +41,21 @@ pub struct ModelArgs {
     pub no_floor: bool,
 }
 
+/// `--background`: a colour or `transparent`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BackgroundArg {
+    /// A linear RGB colour.
+    Color([f64; 3]),
+    /// Alpha 0 where camera rays escape.
+    Transparent,
+}
+
 impl ModelArgs {
-    /// True when any model option is given.
+    /// True when any option for models only is given (`--background` applies to scene files
+    /// too).
     pub fn any(&self) -> bool {
         self.orbit.is_some()
             || self.zoom.is_some()
-            || self.background.is_some()
             || self.variant.is_some()
             || self.camera.is_some()
             || self.studio
@@ -61,7 +72,10 @@ impl ModelArgs {
             max_depth: o.max_depth.unwrap_or(5),
             orbit: self.orbit,
             zoom: self.zoom.unwrap_or(1.0),
-            background: self.background,
+            background: match self.background {
+                Some(BackgroundArg::Color(c)) => Some(c),
+                _ => None,
+            },
             variant: self.variant.clone(),
             camera: self.camera.clone(),
             studio_only: self.studio,
@@ -71,6 +85,26 @@ impl ModelArgs {
             environment: None,
         }
     }
+
+    /// Puts `--background` into a scene's `render.background` (a studio's colour is already
+    /// there; `transparent` is put now).
+    pub fn background_into(&self, d: &mut sahne_scene::SceneDesc) {
+        use sahne_scene::desc::BackgroundDesc;
+        match self.background {
+            Some(BackgroundArg::Color(c)) => {
+                d.render.background = BackgroundDesc::Color(sahne_scene::values::ColorDesc(c));
+            }
+            Some(BackgroundArg::Transparent) => d.render.background = BackgroundDesc::Transparent,
+            None => {}
+        }
+    }
+}
+
+fn parse_background(s: &str) -> Result<BackgroundArg, String> {
+    if s.trim().eq_ignore_ascii_case("transparent") {
+        return Ok(BackgroundArg::Transparent);
+    }
+    parse_colour(s).map(BackgroundArg::Color).map_err(|e| format!("{e}, or \"transparent\""))
 }
 
 fn parse_orbit(s: &str) -> Result<[f64; 2], String> {

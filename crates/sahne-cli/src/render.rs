@@ -8,7 +8,7 @@ use clap::Args;
 use sahne_io::ImageFormat;
 
 use crate::converge::{render_converging, Stop};
-use crate::input::{load_timed, with_threads, LoadTimes, Overrides};
+use crate::input::{load_timed_with, with_threads, LoadTimes, Overrides};
 use crate::model::{load_model, ModelArgs};
 use crate::{bad_input, Failure};
 
@@ -78,13 +78,16 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let is_model = sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy());
     if !is_model && args.model.any() {
         return Err(bad_input(anyhow!(
-            "{}: --orbit, --zoom, --background, --variant, --camera, --studio and --no-floor \
-             apply to glTF models (.gltf, .glb) only",
+            "{}: --orbit, --zoom, --variant, --camera, --studio and --no-floor apply to glTF \
+             models (.gltf, .glb) only",
             args.scene.display()
         )));
     }
-    let (built, times) =
-        if is_model { model_built(&args)? } else { load_timed(&args.scene, &args.overrides)? };
+    let (built, times) = if is_model {
+        model_built(&args)?
+    } else {
+        load_timed_with(&args.scene, &args.overrides, |d| args.model.background_into(d))?
+    };
     let s = built.settings;
     let stop = Stop { noise: args.noise, time: args.time.map(Duration::from_secs_f64) };
     let render_start = Instant::now();
@@ -94,13 +97,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let render_s = render_start.elapsed().as_secs_f64();
     let (fewest, most) = film.sample_range();
     let error = film.relative_error();
-    let image = film.into_image();
-    // exposure and tone mapping make the 8-bit picture; .exr stays linear
-    let shown = match format {
-        ImageFormat::Png => built.display.image(&image),
-        ImageFormat::Exr => image,
-    };
-    let bytes = format.encode(&shown).context("encoding the image")?;
+    let bytes = encode(film, &built, format).context("encoding the image")?;
     write_atomically(&out, &bytes)?;
     crate::layers::write(args.layers.as_deref(), &built, args.threads, args.quiet)?;
     if !args.quiet {
@@ -129,6 +126,38 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The film's picture as `format`'s bytes: exposure and tone mapping make the 8-bit picture
+/// (.exr stays linear). With a transparent background (or any pixel not fully covered) the
+/// file has an alpha channel: straight in the .png, premultiplied in the .exr.
+pub fn encode(
+    film: sahne_core::film::Film,
+    built: &sahne_scene::Built,
+    format: ImageFormat,
+) -> Result<Vec<u8>, sahne_io::IoError> {
+    let alpha = (built.transparent || !film.is_opaque()).then(|| film.alpha());
+    encode_image(&film.into_image(), alpha.as_deref(), &built.display, format)
+}
+
+/// An image (linear, premultiplied by `alpha` where given) as `format`'s bytes: through
+/// `display` and sRGB-encoded for .png, straight alpha; linear and premultiplied for .exr.
+/// Without `alpha`, the files without an alpha channel that Sahne always wrote.
+pub fn encode_image(
+    image: &sahne_core::film::Image,
+    alpha: Option<&[f32]>,
+    display: &sahne_core::film::tone::Display,
+    format: ImageFormat,
+) -> Result<Vec<u8>, sahne_io::IoError> {
+    match (format, alpha) {
+        (ImageFormat::Png, None) => format.encode(&display.image(image)),
+        (ImageFormat::Exr, None) => format.encode(image),
+        (ImageFormat::Png, Some(a)) => {
+            let straight = sahne_core::film::unpremultiplied(image, a);
+            sahne_io::encode_png_rgba(&display.image(&straight), a)
+        }
+        (ImageFormat::Exr, Some(a)) => sahne_io::encode_exr_rgba(image, a),
+    }
+}
+
 /// Reads a glTF model and builds its studio scene.
 fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Failure> {
     let start = Instant::now();
@@ -138,6 +167,7 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
     let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;
     studio.desc.render.seed = 0;
     args.overrides.apply(&mut studio.desc);
+    args.model.background_into(&mut studio.desc);
     if !args.quiet {
         match &studio.file_camera {
             Some(c) => eprintln!("camera: the file's camera `{c}`"),

@@ -6,14 +6,16 @@ use std::time::Instant;
 
 use anyhow::{anyhow, Context};
 use clap::Args;
-use sahne_core::film::{Image, Tile};
-use sahne_core::render::render;
+use sahne_core::film::tone::Display;
+use sahne_core::film::{Film, Image, Tile};
+use sahne_core::math::Rgb;
+use sahne_core::render::{render_pass, Strata};
 use sahne_scene::studio::DEFAULT_ORBIT;
 
 use crate::input::{with_threads, Overrides};
 use crate::model::{load_model, ModelArgs};
 use crate::progress::Progress;
-use crate::render::write_atomically;
+use crate::render::{encode_image, write_atomically};
 use crate::{bad_input, Failure};
 
 /// Arguments of `sahne turntable`.
@@ -62,21 +64,36 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
     opts.turntable = true;
     let n = args.frames;
     let mut frames: Vec<Image> = Vec::with_capacity(n as usize);
+    // one coverage a pixel for each frame, on a transparent background
+    let mut alphas: Vec<Vec<f32>> = Vec::new();
     let mut names = Vec::with_capacity(n as usize);
     for i in 0..n {
         opts.orbit = Some([az0 + 360.0 * i as f64 / n as f64, el]);
         let mut studio = loaded.studio(&opts)?;
         studio.desc.render.seed = args.overrides.seed.unwrap_or(0);
+        args.model_args.background_into(&mut studio.desc);
         let built = loaded.build(&studio)?;
         let s = built.settings;
         let progress = Progress::new(Tile::grid(s.width, s.height, s.tile_size).len(), true);
         let cancel = AtomicBool::new(false);
-        let result = with_threads(args.threads.map(|t| t as usize), || {
-            render(&built.scene, &built.integrator, &s, &cancel, &|_| progress.tick())
+        // one pass of all samples onto a fresh film: `render`'s image, to the bit, and its alpha
+        let mut film = Film::new(s.width, s.height);
+        let outcome = with_threads(args.threads.map(|t| t as usize), || {
+            let tick = |_, _| progress.tick();
+            let all = 0..s.samples;
+            let (scene, integrator) = (&built.scene, &built.integrator);
+            render_pass(scene, integrator, &s, &mut film, all, Strata::Whole, &cancel, &tick)
         })?;
-        let (image, _) = result.ok_or_else(|| anyhow!("the render was cancelled"))?;
+        if !outcome.complete {
+            return Err(anyhow!("the render was cancelled").into());
+        }
+        let alpha = (built.transparent || !film.is_opaque()).then(|| film.alpha());
+        let image = film.into_image();
         let name = format!("frame_{i:03}.png");
-        let bytes = sahne_io::encode_png(&image).context("encoding a frame")?;
+        let plain = Display::default();
+        let png = sahne_io::ImageFormat::Png;
+        let bytes =
+            encode_image(&image, alpha.as_deref(), &plain, png).context("encoding a frame")?;
         write_atomically(&args.output.join(&name), &bytes)?;
         if !args.quiet {
             eprintln!(
@@ -87,13 +104,27 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
             );
         }
         frames.push(image);
+        alphas.extend(alpha);
         names.push(name);
     }
     let (w, h) = (frames[0].width, frames[0].height);
     let columns = (n as f64).sqrt().ceil() as u32;
     let rows = n.div_ceil(columns);
-    let sheet = sheet(&frames, columns, rows);
-    let bytes = sahne_io::encode_png(&sheet).context("encoding the sprite sheet")?;
+    let picture = sheet(&frames, columns, rows);
+    // the frames' coverage laid out as their pixels (unused cells uncovered)
+    let sheet_alpha = (alphas.len() == frames.len()).then(|| {
+        let cover =
+            |a: &Vec<f32>| Image::from_pixels(w, h, a.iter().map(|&v| Rgb::splat(v)).collect());
+        let grey: Vec<Image> = alphas.iter().map(cover).collect();
+        sheet(&grey, columns, rows).pixels.iter().map(|p| p.r).collect::<Vec<f32>>()
+    });
+    let bytes = encode_image(
+        &picture,
+        sheet_alpha.as_deref(),
+        &Display::default(),
+        sahne_io::ImageFormat::Png,
+    )
+    .context("encoding the sprite sheet")?;
     write_atomically(&args.output.join("sheet.png"), &bytes)?;
     let layout = serde_json::json!({
         "image": "sheet.png",
@@ -120,7 +151,8 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The frames in a grid of `columns`, row by row; unused cells are black.
+/// The frames (or any images of one size) in a grid of `columns`, row by row; unused cells
+/// are black.
 fn sheet(frames: &[Image], columns: u32, rows: u32) -> Image {
     let (w, h) = (frames[0].width, frames[0].height);
     let mut out = Image::new(w * columns, h * rows);

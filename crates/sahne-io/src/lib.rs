@@ -20,6 +20,9 @@ mod limits;
 mod obj;
 mod resolver;
 
+mod alpha_codec;
+pub use alpha_codec::{encode_exr_rgba, encode_png_rgba};
+
 pub use environment::decode_environment;
 pub use error::IoError;
 pub use image_codec::{

@@ -135,27 +135,7 @@ pub fn encode(
     format: ImageFormat,
 ) -> Result<Vec<u8>, sahne_io::IoError> {
     let alpha = (built.transparent || !film.is_opaque()).then(|| film.alpha());
-    encode_image(&film.into_image(), alpha.as_deref(), &built.display, format)
-}
-
-/// An image (linear, premultiplied by `alpha` where given) as `format`'s bytes: through
-/// `display` and sRGB-encoded for .png, straight alpha; linear and premultiplied for .exr.
-/// Without `alpha`, the files without an alpha channel that Sahne always wrote.
-pub fn encode_image(
-    image: &sahne_core::film::Image,
-    alpha: Option<&[f32]>,
-    display: &sahne_core::film::tone::Display,
-    format: ImageFormat,
-) -> Result<Vec<u8>, sahne_io::IoError> {
-    match (format, alpha) {
-        (ImageFormat::Png, None) => format.encode(&display.image(image)),
-        (ImageFormat::Exr, None) => format.encode(image),
-        (ImageFormat::Png, Some(a)) => {
-            let straight = sahne_core::film::unpremultiplied(image, a);
-            sahne_io::encode_png_rgba(&display.image(&straight), a)
-        }
-        (ImageFormat::Exr, Some(a)) => sahne_io::encode_exr_rgba(image, a),
-    }
+    format.encode_shown(&film.into_image(), alpha.as_deref(), &built.display)
 }
 
 /// Reads a glTF model and builds its studio scene.

@@ -15,7 +15,7 @@ use sahne_scene::studio::DEFAULT_ORBIT;
 use crate::input::{with_threads, Overrides};
 use crate::model::{load_model, ModelArgs};
 use crate::progress::Progress;
-use crate::render::{encode_image, write_atomically};
+use crate::render::write_atomically;
 use crate::{bad_input, Failure};
 
 /// Arguments of `sahne turntable`.
@@ -90,10 +90,10 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         let alpha = (built.transparent || !film.is_opaque()).then(|| film.alpha());
         let image = film.into_image();
         let name = format!("frame_{i:03}.png");
-        let plain = Display::default();
         let png = sahne_io::ImageFormat::Png;
-        let bytes =
-            encode_image(&image, alpha.as_deref(), &plain, png).context("encoding a frame")?;
+        let bytes = png
+            .encode_shown(&image, alpha.as_deref(), &Display::default())
+            .context("encoding a frame")?;
         write_atomically(&args.output.join(&name), &bytes)?;
         if !args.quiet {
             eprintln!(
@@ -118,13 +118,9 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         let grey: Vec<Image> = alphas.iter().map(cover).collect();
         sheet(&grey, columns, rows).pixels.iter().map(|p| p.r).collect::<Vec<f32>>()
     });
-    let bytes = encode_image(
-        &picture,
-        sheet_alpha.as_deref(),
-        &Display::default(),
-        sahne_io::ImageFormat::Png,
-    )
-    .context("encoding the sprite sheet")?;
+    let bytes = sahne_io::ImageFormat::Png
+        .encode_shown(&picture, sheet_alpha.as_deref(), &Display::default())
+        .context("encoding the sprite sheet")?;
     write_atomically(&args.output.join("sheet.png"), &bytes)?;
     let layout = serde_json::json!({
         "image": "sheet.png",

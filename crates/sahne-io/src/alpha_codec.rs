@@ -72,6 +72,30 @@ pub fn encode_exr_rgba(img: &Image, alpha: &[f32]) -> Result<Vec<u8>, IoError> {
     Ok(cursor.into_inner())
 }
 
+impl crate::ImageFormat {
+    /// A rendered image (linear, premultiplied by `alpha` where given) as this format's bytes:
+    /// through `display` (exposure, tone map) and sRGB-encoded for .png, with straight alpha;
+    /// linear and premultiplied for .exr, before `display` as the format says. Without
+    /// `alpha`, the files without an alpha channel that [`crate::ImageFormat::encode`] writes.
+    pub fn encode_shown(
+        self,
+        image: &Image,
+        alpha: Option<&[f32]>,
+        display: &sahne_core::film::tone::Display,
+    ) -> Result<Vec<u8>, IoError> {
+        use crate::ImageFormat;
+        match (self, alpha) {
+            (ImageFormat::Png, None) => self.encode(&display.image(image)),
+            (ImageFormat::Exr, None) => self.encode(image),
+            (ImageFormat::Png, Some(a)) => {
+                let straight = sahne_core::film::unpremultiplied(image, a);
+                encode_png_rgba(&display.image(&straight), a)
+            }
+            (ImageFormat::Exr, Some(a)) => encode_exr_rgba(image, a),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -94,7 +94,8 @@ async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, Ap
         let desc = prepare(&input, &q, &limits)?;
         sahne_scene::build(desc, &input.assets, &input.file).map_err(|e| ApiError::scene(&e))
     });
-    let sink = ImageSink { kind, answer: Some(tx), display: Default::default() };
+    let sink =
+        ImageSink { kind, answer: Some(tx), display: Default::default(), transparent: false };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     let (bytes, stats, started) = state.engine.answer(guard, rx).await?;
     Ok(image_response(kind, bytes, stats, started))
@@ -109,6 +110,8 @@ struct ImageSink {
     answer: Option<oneshot::Sender<ImageAnswer>>,
     /// Exposure and tone map of the scene, for 8-bit output.
     display: sahne_core::film::tone::Display,
+    /// The scene's background is transparent: the image carries an alpha channel.
+    transparent: bool,
 }
 
 impl ImageSink {
@@ -127,6 +130,7 @@ impl ImageSink {
 impl Sink for ImageSink {
     fn start(&mut self, built: &sahne_scene::Built, _: &Passes, _: usize) -> bool {
         self.display = built.display;
+        self.transparent = built.transparent;
         self.listened()
     }
 
@@ -139,11 +143,14 @@ impl Sink for ImageSink {
     }
 
     fn done(&mut self, film: Film, stats: RenderStats, started: Instant) {
-        let image = film.into_image();
-        let encoded = match self.kind {
-            ImageKind::Png => sahne_io::encode_png(&self.display.image(&image)),
-            ImageKind::Exr => sahne_io::encode_exr(&image),
+        // an alpha channel (straight in the PNG, premultiplied in the EXR) where the scene
+        // asks for a transparent background, as the CLI writes it
+        let alpha = (self.transparent || !film.is_opaque()).then(|| film.alpha());
+        let format = match self.kind {
+            ImageKind::Png => sahne_io::ImageFormat::Png,
+            ImageKind::Exr => sahne_io::ImageFormat::Exr,
         };
+        let encoded = format.encode_shown(&film.into_image(), alpha.as_deref(), &self.display);
         let answer = encoded
             .map(|bytes| (bytes, stats, started))
             .map_err(|e| ApiError::internal(&format!("encoding a rendered image failed: {e}")));

@@ -255,7 +255,10 @@ impl Renderer {
         self.squares = out.squares;
         // sized at once: a collect of a flat_map grows its vector step by step
         let mut flat = Vec::with_capacity(3 * out.sums.len());
-        for c in &out.sums {
+        for (i, c) in out.sums.iter().enumerate() {
+            // the page's film keeps colour sums alone: a shadow catcher's part goes in with
+            // the shadow ratio of this pass's samples (the core film takes it over all)
+            let c = out.catcher.get(i).map_or(*c, |k| *c + k.colour());
             flat.extend_from_slice(&c.to_array());
         }
         Ok(flat)

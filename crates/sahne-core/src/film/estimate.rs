@@ -53,8 +53,10 @@ impl Film {
             return None;
         }
         let mut total = 0.0;
-        for ((s, q), &n) in self.sums.iter().zip(&self.squares).zip(&self.counts) {
-            total += relative_variance(*s, *q, n)?;
+        for (i, ((s, q), &n)) in self.sums.iter().zip(&self.squares).zip(&self.counts).enumerate() {
+            // a shadow catcher's colour belongs to the pixel's mean, as its squares hold it
+            let s = self.catcher.get(i).map_or(*s, |c| *s + c.colour());
+            total += relative_variance(s, *q, n)?;
         }
         Some((total / self.sums.len() as f64).sqrt())
     }

@@ -96,8 +96,12 @@ impl Integrator for Whitted {
             return Sample::opaque(rgb);
         }
         stats.rays += 1;
-        let covered = scene.intersect(&ray, f32::INFINITY).is_some();
-        Sample { rgb, alpha: if covered { 1.0 } else { 0.0 }, catcher: None }
+        if scene.intersect(&ray, f32::INFINITY).is_some() {
+            Sample { rgb, alpha: 1.0, catcher: None }
+        } else {
+            // premultiplied: nothing covered, no colour (whatever the background's colour)
+            Sample { rgb: Rgb::BLACK, alpha: 0.0, catcher: None }
+        }
     }
 }
 

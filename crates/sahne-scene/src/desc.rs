@@ -205,6 +205,12 @@ pub struct MaterialDesc {
     pub alpha: Option<NumberDesc>,
     /// "pbr": both faces are front faces, default false.
     pub double_sided: Option<bool>,
+    /// An addition to the format, for either model: under "path", camera rays see the surface
+    /// as what lies behind it (the background, or the visible environment) darkened by the
+    /// shadows the other objects cast on it, and, on a transparent background, as those
+    /// shadows alone in the alpha channel; every other ray sees the material. Under "whitted"
+    /// it is the material. Default false.
+    pub shadow_catcher: bool,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -242,6 +248,7 @@ impl Default for MaterialDesc {
             clearcoat_roughness: None,
             alpha: None,
             double_sided: None,
+            shadow_catcher: false,
         }
     }
 }
@@ -295,6 +302,8 @@ struct WhittedView<'a> {
     emission: &'a ColorDesc,
     #[serde(skip_serializing_if = "is_no_number")]
     metallic: &'a NumberDesc,
+    #[serde(skip_serializing_if = "is_false")]
+    shadow_catcher: bool,
 }
 
 /// The keys a "pbr" material writes: `model` and the keys it has.
@@ -335,6 +344,12 @@ struct PbrView<'a> {
     alpha: Option<&'a NumberDesc>,
     #[serde(skip_serializing_if = "Option::is_none")]
     double_sided: Option<bool>,
+    #[serde(skip_serializing_if = "is_false")]
+    shadow_catcher: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 fn is_black(c: &&ColorDesc) -> bool {
@@ -355,6 +370,7 @@ impl Serialize for MaterialDesc {
                 ior: self.ior.unwrap_or(1.0),
                 emission: &self.emission,
                 metallic: &self.metallic,
+                shadow_catcher: self.shadow_catcher,
             }
             .serialize(s),
             MaterialModel::Pbr => PbrView {
@@ -376,6 +392,7 @@ impl Serialize for MaterialDesc {
                 emission: &self.emission,
                 alpha: self.alpha.as_ref(),
                 double_sided: self.double_sided,
+                shadow_catcher: self.shadow_catcher,
             }
             .serialize(s),
         }

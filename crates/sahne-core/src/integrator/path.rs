@@ -14,7 +14,7 @@ use glam::{Vec2, Vec3};
 use super::path_record::{
     BsdfRecord, EmissionRecord, LightOutcome, NoRecord, PathEnd, PathVertex, Record, RouletteRecord,
 };
-use super::{footprint, Integrator, RayStats};
+use super::{footprint, Integrator, RayStats, Sample};
 use crate::bsdf::Bsdf;
 use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
 use crate::light::environment::Environment;
@@ -103,6 +103,10 @@ impl Integrator for PathTracer {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         self.li(scene, ray, rng, stats)
     }
+
+    fn sample(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Sample {
+        self.li_sample(scene, ray, rng, stats)
+    }
 }
 
 /// What a path's last scattering event was, for weighing the light its next ray meets.
@@ -116,13 +120,25 @@ struct Bounce {
 }
 
 impl PathTracer {
-    /// The radiance arriving along camera ray `ray`.
+    /// The radiance arriving along camera ray `ray` (a shadow catcher's ratio taken from this
+    /// one sample: [`Sample::flattened`]).
     pub fn li(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
+        self.li_sample(scene, ray, rng, stats).flattened()
+    }
+
+    /// The radiance and coverage of camera ray `ray`, a shadow catcher's terms apart.
+    pub fn li_sample(
+        &self,
+        scene: &Scene,
+        ray: Ray,
+        rng: &mut Rng,
+        stats: &mut RayStats,
+    ) -> Sample {
         self.li_with(scene, ray, rng, stats, &mut NoRecord)
     }
 
-    /// [`PathTracer::li`], telling `rec` what it does: the one path loop of rendering and of
-    /// [`PathTracer::trace_path`].
+    /// [`PathTracer::li_sample`], telling `rec` what it does: the one path loop of rendering
+    /// and of [`PathTracer::trace_path`].
     pub(crate) fn li_with(
         &self,
         scene: &Scene,
@@ -130,7 +146,7 @@ impl PathTracer {
         rng: &mut Rng,
         stats: &mut RayStats,
         rec: &mut impl Record,
-    ) -> Rgb {
+    ) -> Sample {
         let emitters = scene.emitters();
         let mut l = Rgb::BLACK;
         let mut beta = Rgb::WHITE;
@@ -157,6 +173,19 @@ impl PathTracer {
                 break;
             }
             let Some(hit) = hit else {
+                if depth == 1 && scene.transparent_background() {
+                    // the camera sees through to the page: no colour, no coverage
+                    rec.end(|| PathEnd::Escaped {
+                        direction: ray.dir.normalize_or_zero(),
+                        environment: false,
+                        emission: EmissionRecord {
+                            le: Rgb::BLACK,
+                            weight: 1.0,
+                            contribution: Rgb::BLACK,
+                        },
+                    });
+                    return Sample { rgb: l, alpha: 0.0, catcher: None };
+                }
                 let (le, w, environment) = self.escaped(scene, &ray, depth, bounce);
                 let c = beta * if environment { le * w } else { le };
                 l += c;
@@ -183,6 +212,13 @@ impl PathTracer {
                 }
                 ray = spawn_ray(si.p, si.ng, ray.dir);
                 continue;
+            }
+            if depth == 1 && scene.is_shadow_catcher(hit.prim) {
+                let (le, w, environment) = self.escaped(scene, &ray, depth, bounce);
+                let behind = if environment { le * w } else { le };
+                let c = self.catch(scene, &si, wo, behind, rng, stats);
+                let alpha = if scene.transparent_background() { 0.0 } else { 1.0 };
+                return Sample { rgb: l, alpha, catcher: Some(c) };
             }
             if !si.front_face && !sp.sigma_t.is_black() {
                 // the segment ran inside an attenuating volume (Beer-Lambert)
@@ -264,7 +300,7 @@ impl PathTracer {
             }
             ray = spawn_ray(si.p, si.ng, bs.wi);
         }
-        l
+        Sample::opaque(l)
     }
 
     /// What a ray that leaves the scene brings: the environment's radiance and its MIS weight

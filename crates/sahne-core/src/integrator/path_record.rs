@@ -387,7 +387,7 @@ impl PathTracer {
         stats: &mut RayStats,
     ) -> SampledPath {
         let mut rec = Recording::default();
-        let radiance = self.li_with(scene, ray, rng, stats, &mut rec);
+        let radiance = self.li_with(scene, ray, rng, stats, &mut rec).flattened();
         debug_assert!(rec.end.is_some(), "every way out of the path loop records its end");
         SampledPath {
             origin: ray.origin,

@@ -62,3 +62,10 @@ pub fn scene_with(file: &str, texture: bool) -> String {
     };
     format!("version = 1\n\n{object}\n[[lights]]\ntype = \"point\"\nposition = [2, 4, 3]\n")
 }
+
+/// A path-traced scene lit only by the environment image `file` (a sphere in front of it).
+pub fn scene_with_environment(file: &str) -> String {
+    format!(
+        "version = 1\n\n[render]\nintegrator = \"path\"\n\n[environment]\nfile = \"{file}\"\n\n[[objects]]\ntype = \"sphere\"\ncenter = [0, 0, -3]\nradius = 1\n"
+    )
+}

@@ -1,13 +1,12 @@
 //! `sahne check`.
 
-use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use clap::Args;
 
 use sahne_io::gltf::{AlphaMode, PbrMaterial, Projection};
 
-use crate::input::{load, Overrides};
+use crate::input::{load_summary, Overrides};
 use crate::model::load_model;
 use crate::Failure;
 
@@ -16,6 +15,8 @@ use crate::Failure;
 pub struct CheckArgs {
     /// The scene file (.toml or .json), or a glTF model (.gltf or .glb).
     pub scene: PathBuf,
+    #[command(flatten)]
+    pub limits: crate::limits::LimitArgs,
 }
 
 /// Validates, builds and prints a summary.
@@ -23,42 +24,36 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     if sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy()) {
         return check_model(&args);
     }
-    let built = load(&args.scene, &Overrides::default())?;
-    let scene = &built.scene;
-    let mut kinds: BTreeMap<&str, usize> = BTreeMap::new();
-    for o in scene.objects() {
-        *kinds.entry(o.kind).or_default() += 1;
-    }
-    let triangles: usize = scene.objects().iter().map(|o| o.triangles).sum();
-    let kinds: Vec<String> = kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
-    let b = scene.bounds();
-    let s = built.settings;
+    let s = load_summary(&args.scene, &Overrides::default(), &args.limits.limits())?;
+    let kinds: Vec<String> = s.kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
     println!("{}: ok", args.scene.display());
-    println!("  objects:    {} ({})", scene.objects().len(), kinds.join(", "));
-    println!("  triangles:  {triangles}");
+    println!("  objects:    {} ({})", s.objects, kinds.join(", "));
+    println!("  triangles:  {}", s.triangles);
     println!(
         "  primitives: {} ({} in the BVH, {} planes)",
-        scene.primitive_count(),
-        scene.primitive_count() - scene.unbounded_count(),
-        scene.unbounded_count()
+        s.primitives,
+        s.primitives - s.planes,
+        s.planes
     );
-    println!("  materials:  {}", scene.materials().len() - 1);
-    println!("  lights:     {}", scene.lights().len());
-    if b.is_empty() {
-        println!("  bounds:     none (only unbounded objects)");
-    } else {
-        println!(
+    println!("  materials:  {}", s.materials);
+    println!("  textures:   {}", s.textures);
+    println!("  lights:     {}", s.lights);
+    match s.bounds {
+        None => println!("  bounds:     none (only unbounded objects)"),
+        Some(b) => println!(
             "  bounds:     [{:.4}, {:.4}, {:.4}] .. [{:.4}, {:.4}, {:.4}]",
-            b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z
-        );
+            b.min[0], b.min[1], b.min[2], b.max[0], b.max[1], b.max[2]
+        ),
     }
     println!(
-        "  render:     {}x{}, {} spp, max depth {}, seed {}",
+        "  render:     {}x{}, {} spp, {}, max depth {}, seed {}{}",
         s.width,
         s.height,
         s.samples,
-        built.integrator.max_depth(),
-        s.seed
+        s.integrator,
+        s.max_depth,
+        s.seed,
+        if s.environment { ", environment" } else { "" }
     );
     Ok(())
 }

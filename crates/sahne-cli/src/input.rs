@@ -1,28 +1,32 @@
-//! Loading a scene file with the command line's overrides.
+//! Loading a scene file with the command line's overrides (put into the description before it
+//! is validated, by `sahne_scene::parse_with_overrides`, so that `--samples 0` is refused by the
+//! format's own check, under its flag's name).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::anyhow;
 use clap::Args;
-use sahne_scene::desc::{EnvironmentDesc, EnvironmentType, IntegratorDesc, ToneMapDesc};
-use sahne_scene::{Built, Format, SceneDesc};
+use sahne_io::Limits;
+use sahne_scene::desc::{EnvironmentType, IntegratorDesc, ToneMapDesc};
+use sahne_scene::{Built, Format, OverrideSource, SceneDesc};
 
 use crate::{bad_input, Failure};
 
 /// Options that override the scene file's `[render]` table.
 #[derive(Args, Debug, Clone, Default)]
 pub struct Overrides {
+    // the ranges are the format's, checked with the file's own keys (not by clap)
     /// Image width in pixels.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=sahne_scene::MAX_IMAGE_SIDE as i64))]
+    #[arg(long)]
     pub width: Option<u32>,
     /// Image height in pixels.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=sahne_scene::MAX_IMAGE_SIDE as i64))]
+    #[arg(long)]
     pub height: Option<u32>,
     /// Samples per pixel.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long)]
     pub samples: Option<u32>,
     /// Depth limit of the ray tree (the primary ray has depth 1).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long)]
     pub max_depth: Option<u32>,
     /// Random seed.
     #[arg(long)]
@@ -36,7 +40,7 @@ pub struct Overrides {
     #[arg(long, value_name = "FILE")]
     pub environment: Option<PathBuf>,
     /// Exposure in stops (a factor of 2^EV before tone mapping; 8-bit output only).
-    #[arg(long, allow_negative_numbers = true, value_parser = parse_exposure)]
+    #[arg(long, allow_negative_numbers = true)]
     pub exposure: Option<f64>,
     /// Tone mapping of 8-bit output.
     #[arg(long, value_enum)]
@@ -72,57 +76,51 @@ pub enum ToneMapArg {
     Neutral,
 }
 
-fn parse_exposure(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(v) if v.is_finite() && v.abs() <= 64.0 => Ok(v),
-        _ => Err(format!("expected a number of stops between -64 and 64, found `{s}`")),
+impl From<ToneMapArg> for ToneMapDesc {
+    fn from(t: ToneMapArg) -> Self {
+        match t {
+            ToneMapArg::None => ToneMapDesc::None,
+            ToneMapArg::Aces => ToneMapDesc::Aces,
+            ToneMapArg::Neutral => ToneMapDesc::Neutral,
+        }
     }
 }
 
 impl Overrides {
-    /// Puts the overrides into a scene description.
-    pub fn apply(&self, d: &mut SceneDesc) {
-        let r = &mut d.render;
-        r.width = self.width.unwrap_or(r.width);
-        r.height = self.height.unwrap_or(r.height);
-        r.samples = self.samples.unwrap_or(r.samples);
-        r.max_depth = self.max_depth.unwrap_or(r.max_depth);
-        r.seed = self.seed.unwrap_or(r.seed);
-        if let Some(i) = self.integrator {
-            r.integrator = i.into();
+    /// These options as the scene crate's overrides (`--environment FILE` is read apart, by
+    /// [`Overrides::environment_into`]).
+    pub fn scene(&self) -> sahne_scene::Overrides {
+        let studio = self.environment.as_deref() == Some(Path::new("studio"));
+        sahne_scene::Overrides {
+            width: self.width,
+            height: self.height,
+            samples: self.samples,
+            max_depth: self.max_depth,
+            seed: self.seed,
+            integrator: self.integrator.map(Into::into),
+            exposure: self.exposure,
+            tone_map: self.tone_map.map(Into::into),
+            environment: studio.then_some(EnvironmentType::Studio),
         }
-        if let Some(e) = self.exposure {
-            r.exposure = e;
-        }
-        if let Some(t) = self.tone_map {
-            r.tone_map = match t {
-                ToneMapArg::None => ToneMapDesc::None,
-                ToneMapArg::Aces => ToneMapDesc::Aces,
-                ToneMapArg::Neutral => ToneMapDesc::Neutral,
-            };
-        }
-        if self.environment.as_deref() == Some(Path::new("studio")) {
-            let visible = d.environment.as_ref().is_none_or(|e| e.visible);
-            d.environment = Some(EnvironmentDesc {
-                kind: Some(EnvironmentType::Studio),
-                visible,
-                ..EnvironmentDesc::default()
-            });
-        }
+    }
+
+    /// Puts the overrides into a description made without a file (a glTF model's studio) and
+    /// validates it, as a scene file's is: a bad value is named by its option.
+    pub fn apply(&self, d: &mut SceneDesc, file: &str) -> Result<(), Failure> {
+        sahne_scene::apply_overrides(d, &self.scene(), OverrideSource::Cli, file).map_err(bad_input)
     }
 
     /// Puts `--environment FILE` into a built scene (read from where the command line names it,
     /// not from the scene's folder).
-    pub fn environment_into(&self, built: &mut Built) -> Result<(), Failure> {
+    pub fn environment_into(&self, built: &mut Built, limits: &Limits) -> Result<(), Failure> {
         let Some(file) = self.environment.as_deref().filter(|f| *f != Path::new("studio")) else {
             return Ok(());
         };
         let name = file.display().to_string();
-        let bytes = sahne_io::read_file(file)
+        let bytes = sahne_io::read_file_with_limits(file, limits)
             .map_err(|e| bad_input(anyhow!("--environment {name}: cannot read it: {e}")))?;
-        let image =
-            sahne_io::decode_environment(&bytes, &name, sahne_scene::MAX_ENVIRONMENT_PIXELS)
-                .map_err(|e| bad_input(anyhow!("--environment: {e}")))?;
+        let image = sahne_io::decode_environment(&bytes, &name, max_environment_pixels(limits))
+            .map_err(|e| bad_input(anyhow!("--environment: {e}")))?;
         let visible = built.scene.environment().is_none() || built.scene.environment_visible();
         let env = sahne_core::light::environment::Environment::from_image(image, 1.0, 0.0);
         built.scene.set_environment(Some(env), visible);
@@ -132,7 +130,12 @@ impl Overrides {
 
 /// Reads, validates and builds the scene at `path` with `overrides`; every problem is bad input.
 pub fn load(path: &Path, overrides: &Overrides) -> Result<Built, Failure> {
-    load_timed(path, overrides).map(|(b, _)| b)
+    load_timed(path, overrides, &Limits::DEFAULT).map(|(b, _)| b)
+}
+
+/// The pixels an environment image may have: the build's own bound, lowered by `limits`.
+fn max_environment_pixels(limits: &Limits) -> u64 {
+    sahne_scene::MAX_ENVIRONMENT_PIXELS.min(limits.max_image_pixels)
 }
 
 /// Seconds spent reading and parsing, and building (assets and BVH).
@@ -144,26 +147,66 @@ pub struct LoadTimes {
     pub build: f64,
 }
 
-/// As [`load`], with the time each step took.
-pub fn load_timed(path: &Path, overrides: &Overrides) -> Result<(Built, LoadTimes), Failure> {
+/// As [`load`], within `limits` (the file, its assets, the problems collected), with the time
+/// each step took.
+pub fn load_timed(
+    path: &Path,
+    overrides: &Overrides,
+    limits: &Limits,
+) -> Result<(Built, LoadTimes), Failure> {
     let start = std::time::Instant::now();
+    let (desc, dir, name) = read_desc(path, overrides, limits)?;
+    let assets = sahne_io::DirResolver::with_limits(dir, *limits);
+    let parse = start.elapsed().as_secs_f64();
+    let models = sahne_scene::Models::new();
+    let mut built = sahne_scene::build_with_limits(desc, &assets, &name, &models, false, limits)
+        .map_err(bad_input)?;
+    overrides.environment_into(&mut built, limits)?;
+    Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
+}
+
+/// Reads, validates and builds the scene at `path` within `limits`, and summarises it as the
+/// server and the page do (`sahne check`).
+pub fn load_summary(
+    path: &Path,
+    overrides: &Overrides,
+    limits: &Limits,
+) -> Result<sahne_scene::SceneSummary, Failure> {
+    let (desc, dir, name) = read_desc(path, overrides, limits)?;
+    let assets = sahne_io::DirResolver::with_limits(dir, *limits);
+    let models = sahne_scene::Models::new();
+    let (_, summary) = sahne_scene::build_summarized(desc, &assets, &name, &models, false, limits)
+        .map_err(bad_input)?;
+    Ok(summary)
+}
+
+/// Reads and validates the scene at `path` with `overrides`: the description, the folder its
+/// files are relative to, and its name in messages.
+fn read_desc(
+    path: &Path,
+    overrides: &Overrides,
+    limits: &Limits,
+) -> Result<(SceneDesc, PathBuf, String), Failure> {
     let name = path.display().to_string();
     let format = Format::from_path(&name).ok_or_else(|| {
         bad_input(anyhow!("{name}: unknown scene format: expected a .toml or .json file"))
     })?;
     let cannot = |e: &dyn std::fmt::Display| anyhow!("{name}: cannot read the scene file: {e}");
-    let bytes = sahne_io::read_file(path).map_err(|e| bad_input(cannot(&e)))?;
+    let bytes = sahne_io::read_file_with_limits(path, limits).map_err(|e| bad_input(cannot(&e)))?;
     let text = String::from_utf8(bytes).map_err(|e| bad_input(cannot(&e)))?;
-    let mut desc = sahne_scene::parse(&text, format, &name).map_err(bad_input)?;
+    let desc = sahne_scene::parse_with_overrides(
+        &text,
+        format,
+        &name,
+        &overrides.scene(),
+        OverrideSource::Cli,
+        limits,
+    )
+    .map_err(bad_input)?;
     drop(text);
-    overrides.apply(&mut desc);
     let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
-    let assets = sahne_io::DirResolver::new(dir);
-    let parse = start.elapsed().as_secs_f64();
-    let mut built = sahne_scene::build(desc, &assets, &name).map_err(bad_input)?;
-    overrides.environment_into(&mut built)?;
-    Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
+    Ok((desc, dir, name))
 }
 
 /// Runs `f` on a rayon pool of `threads` threads (all cores when `None`).

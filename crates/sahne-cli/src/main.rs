@@ -5,6 +5,7 @@ mod check;
 mod converge;
 mod input;
 mod layers;
+mod limits;
 mod model;
 mod progress;
 mod raytree;

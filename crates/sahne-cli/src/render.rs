@@ -25,6 +25,8 @@ pub struct RenderArgs {
     pub overrides: Overrides,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub limits: crate::limits::LimitArgs,
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
     pub threads: Option<u64>,
@@ -83,8 +85,11 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
             args.scene.display()
         )));
     }
-    let (built, times) =
-        if is_model { model_built(&args)? } else { load_timed(&args.scene, &args.overrides)? };
+    let (built, times) = if is_model {
+        model_built(&args)?
+    } else {
+        load_timed(&args.scene, &args.overrides, &args.limits.limits())?
+    };
     let s = built.settings;
     let stop = Stop { noise: args.noise, time: args.time.map(Duration::from_secs_f64) };
     let render_start = Instant::now();
@@ -137,7 +142,7 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
     let parse = start.elapsed().as_secs_f64();
     let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;
     studio.desc.render.seed = 0;
-    args.overrides.apply(&mut studio.desc);
+    args.overrides.apply(&mut studio.desc, &args.scene.display().to_string())?;
     if !args.quiet {
         match &studio.file_camera {
             Some(c) => eprintln!("camera: the file's camera `{c}`"),
@@ -151,7 +156,7 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
         }
     }
     let mut built = loaded.build(&studio)?;
-    args.overrides.environment_into(&mut built)?;
+    args.overrides.environment_into(&mut built, &args.limits.limits())?;
     Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 

@@ -32,6 +32,11 @@ pub struct ServeArgs {
     /// Most renders at once; more are refused at once with 429.
     #[arg(long)]
     pub max_concurrent: Option<usize>,
+    /// Deepest ray tree a scene may ask for (`render.max_depth`).
+    #[arg(long)]
+    pub max_depth: Option<u32>,
+    #[command(flatten)]
+    pub limits: crate::limits::LimitArgs,
 }
 
 /// Serves until interrupted.
@@ -43,6 +48,8 @@ pub fn run(a: ServeArgs) -> Result<(), Failure> {
         max_samples: a.max_samples.unwrap_or(d.max_samples),
         max_render_time: a.max_render_seconds.map_or(d.max_render_time, Duration::from_secs),
         max_concurrent_renders: a.max_concurrent.unwrap_or(d.max_concurrent_renders),
+        max_depth: a.max_depth.unwrap_or(d.max_depth),
+        scene: a.limits.limits(),
         ..d
     };
     sahne_server::serve_blocking(ServerConfig { addr: a.addr, threads: a.threads, limits })?;

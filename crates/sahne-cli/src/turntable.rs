@@ -66,7 +66,8 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
     for i in 0..n {
         opts.orbit = Some([az0 + 360.0 * i as f64 / n as f64, el]);
         let mut studio = loaded.studio(&opts)?;
-        studio.desc.render.seed = args.overrides.seed.unwrap_or(0);
+        studio.desc.render.seed = 0;
+        args.overrides.apply(&mut studio.desc, &args.model.display().to_string())?;
         let built = loaded.build(&studio)?;
         let s = built.settings;
         let progress = Progress::new(Tile::grid(s.width, s.height, s.tile_size).len(), true);

@@ -4,7 +4,6 @@
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Arc;
 
-use sahne_core::camera::Camera;
 use sahne_core::film::tone::{Display, ToneMap};
 use sahne_core::film::Image;
 use sahne_core::integrator::{IntegratorKind, PathTracer, Whitted};
@@ -17,8 +16,12 @@ use sahne_core::render::RenderSettings;
 use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
 use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
 use sahne_core::texture::Texture;
-use sahne_io::gltf::{import_gltf, Model};
-use sahne_io::{decode_environment, decode_texture, parse_obj, AssetResolver, IoError};
+use sahne_io::gltf::import_gltf_limited;
+use sahne_io::gltf::Model;
+use sahne_io::{
+    decode_environment, decode_texture_with_limits, parse_obj_with_limits, AssetResolver, IoError,
+    Limits,
+};
 
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
@@ -114,6 +117,7 @@ fn object_info(o: &ObjectDesc, triangles: usize) -> ObjectInfo {
 struct Builder<'a> {
     assets: &'a dyn AssetResolver,
     file: &'a str,
+    limits: Limits,
     images: HashMap<String, Arc<Image>>,
     models: Models,
     problems: Vec<(KeyPath, String)>,
@@ -206,7 +210,8 @@ impl Builder<'_> {
             }
             ObjectDesc::Mesh(m) => {
                 let loaded = self.assets.load(&m.file).and_then(|bytes| {
-                    parse_obj(&bytes).map_err(|e| IoError::Mesh(format!("`{}`: {e}", m.file)))
+                    parse_obj_with_limits(&bytes, &self.limits)
+                        .map_err(|e| IoError::Mesh(format!("`{}`: {e}", m.file)))
                 });
                 match loaded {
                     Ok(data) => {
@@ -255,8 +260,10 @@ impl Builder<'_> {
         if let Some(m) = self.models.get(file) {
             return Some(m.clone());
         }
-        let loaded =
-            self.assets.load(file).and_then(|bytes| import_gltf(&bytes, file, self.assets));
+        let loaded = self
+            .assets
+            .load(file)
+            .and_then(|bytes| import_gltf_limited(&bytes, file, self.assets, &self.limits));
         match loaded {
             Ok(m) => {
                 let m = Arc::new(m);
@@ -286,7 +293,8 @@ impl Builder<'_> {
                     return Texture::Image { image: img.clone(), scale };
                 }
                 let decoded = self.assets.load(file).and_then(|bytes| {
-                    decode_texture(&bytes).map_err(|e| IoError::Image(format!("`{file}`: {e}")))
+                    decode_texture_with_limits(&bytes, &self.limits)
+                        .map_err(|e| IoError::Image(format!("`{file}`: {e}")))
                 });
                 match decoded {
                     Ok(img) => {
@@ -415,7 +423,22 @@ pub fn build_with(
     file: &str,
     models: &Models,
 ) -> Result<Built, SceneError> {
-    build_inner(desc, assets, file, models, Scene::new)
+    build_inner(desc, assets, file, models, Scene::new, &Limits::DEFAULT)
+}
+
+/// As [`build_with`] (or, with `quick`, as [`build_quick_with`]), its meshes, textures, glTF
+/// models and environment image read within `limits` instead of [`Limits::DEFAULT`] (an
+/// environment image also within [`MAX_ENVIRONMENT_PIXELS`]).
+pub fn build_with_limits(
+    desc: SceneDesc,
+    assets: &dyn AssetResolver,
+    file: &str,
+    models: &Models,
+    quick: bool,
+    limits: &Limits,
+) -> Result<Built, SceneError> {
+    let new_scene = if quick { Scene::new_quick } else { Scene::new };
+    build_inner(desc, assets, file, models, new_scene, limits)
 }
 
 /// As [`build_with`], with the BVH built the quick way (`Scene::new_quick`): the same picture,
@@ -426,7 +449,7 @@ pub fn build_quick_with(
     file: &str,
     models: &Models,
 ) -> Result<Built, SceneError> {
-    build_inner(desc, assets, file, models, Scene::new_quick)
+    build_inner(desc, assets, file, models, Scene::new_quick, &Limits::DEFAULT)
 }
 
 fn build_inner(
@@ -435,10 +458,12 @@ fn build_inner(
     file: &str,
     models: &Models,
     new_scene: fn(SceneParts) -> Scene,
+    limits: &Limits,
 ) -> Result<Built, SceneError> {
     let mut b = Builder {
         assets,
         file,
+        limits: *limits,
         images: HashMap::new(),
         models: models.clone(),
         problems: Vec::new(),
@@ -472,23 +497,11 @@ fn build_inner(
     let Out { materials, prims, meshes, objects } = out;
     let lights = desc.lights.iter().map(light).collect();
     let r = &desc.render;
-    let c = &desc.camera;
-    let (pos, look) = (v3(&c.position), v3(&c.look_at));
-    let focus = c.focus_distance.map_or((look - pos).length(), |f| f as f32);
-    let camera = Camera::new(
-        pos,
-        look,
-        v3(&c.up),
-        (c.fov as f32).to_radians(),
-        c.aperture as f32,
-        focus,
-        r.width,
-        r.height,
-    );
+    let camera = crate::view::View::from_desc(&desc.camera).camera(r.width, r.height);
     let camera = match camera {
         Ok(cam) => Some(cam),
         Err(e) => {
-            b.problems.push((root.key("camera"), format!("cannot make a camera: {e:?}")));
+            b.problems.push((root.key("camera"), format!("cannot make a camera: {e}")));
             None
         }
     };
@@ -529,7 +542,7 @@ fn build_inner(
     let transparent = r.background == BackgroundDesc::Transparent;
     let environment = match &desc.environment {
         None => None,
-        Some(e) => match environment(e, assets) {
+        Some(e) => match environment(e, assets, b.limits.max_image_pixels) {
             Ok(env) => Some((env, e.visible)),
             Err(msg) => {
                 let file = b.file.to_string();
@@ -559,7 +572,12 @@ fn build_inner(
 }
 
 /// The environment `e` describes, its image read through `assets`; or the message.
-fn environment(e: &EnvironmentDesc, assets: &dyn AssetResolver) -> Result<Environment, String> {
+/// `max_pixels` is the caller's image limit, which the environment's own limit caps.
+fn environment(
+    e: &EnvironmentDesc,
+    assets: &dyn AssetResolver,
+    max_pixels: u64,
+) -> Result<Environment, String> {
     let (intensity, rotate) = (e.intensity as f32, (e.rotate as f32).to_radians());
     if let Some(c) = &e.color {
         return Ok(Environment::constant(rgb(c) * intensity));
@@ -569,8 +587,8 @@ fn environment(e: &EnvironmentDesc, assets: &dyn AssetResolver) -> Result<Enviro
     }
     let file = e.file.as_deref().unwrap_or_default();
     let bytes = assets.load(file).map_err(|err| err.to_string())?;
-    let image =
-        decode_environment(&bytes, file, MAX_ENVIRONMENT_PIXELS).map_err(|e| e.to_string())?;
+    let image = decode_environment(&bytes, file, MAX_ENVIRONMENT_PIXELS.min(max_pixels))
+        .map_err(|e| e.to_string())?;
     Ok(Environment::from_image(image, intensity, rotate))
 }
 
@@ -654,6 +672,7 @@ transform = { rotate = [0, 0, 90] }
         let mut b = Builder {
             assets: &assets,
             file: "t.toml",
+            limits: Limits::DEFAULT,
             images: HashMap::new(),
             models: Models::new(),
             problems: Vec::new(),

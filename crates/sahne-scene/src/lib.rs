@@ -27,23 +27,32 @@
 mod build;
 pub mod desc;
 mod error;
+mod format;
 mod locate;
 mod model;
+mod overrides;
 mod parse;
 mod split;
 pub mod studio;
+mod summary;
 mod tagged;
 mod validate;
 pub mod values;
+mod view;
 
 pub use build::{
-    build, build_quick_with, build_with, Built, Models, MAX_ENVIRONMENT_PIXELS, TILE_SIZE,
+    build, build_quick_with, build_with, build_with_limits, Built, Models, MAX_ENVIRONMENT_PIXELS,
+    TILE_SIZE,
 };
 pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
+pub use format::Format;
 pub use locate::line_col;
-pub use parse::{parse, parse_with_limits, Format};
+pub use overrides::{OverrideSource, Overrides};
+pub use parse::{apply_overrides, parse, parse_with_limits, parse_with_overrides};
+pub use summary::{build_summarized, BoundsSummary, SceneSummary};
 pub use validate::{FORMAT_VERSION, MAX_IMAGE_SIDE};
+pub use view::View;
 
 /// Parses, validates and builds a scene document in one step.
 pub fn load(

@@ -11,31 +11,10 @@ use crate::desc::{
     CameraDesc, EnvironmentDesc, LightDesc, MaterialDesc, ObjectDesc, RenderDesc, SceneDesc,
 };
 use crate::error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
+use crate::format::Format;
 use crate::locate::{line_col, LineIndex, Locator};
+use crate::overrides::{OverrideSource, Overrides};
 use crate::validate::{nearest, newer_version, validate, Problems, FORMAT_VERSION};
-
-/// The two syntaxes of the format.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Format {
-    /// TOML (`.toml`).
-    Toml,
-    /// JSON (`.json`).
-    Json,
-}
-
-impl Format {
-    /// The format a file name's extension names.
-    pub fn from_path(path: &str) -> Option<Format> {
-        let lower = path.to_ascii_lowercase();
-        if lower.ends_with(".toml") {
-            Some(Format::Toml)
-        } else if lower.ends_with(".json") {
-            Some(Format::Json)
-        } else {
-            None
-        }
-    }
-}
 
 const TOP_KEYS: [&str; 7] =
     ["version", "render", "camera", "materials", "objects", "lights", "environment"];
@@ -54,22 +33,88 @@ pub fn parse_with_limits(
     file: &str,
     limits: &Limits,
 ) -> Result<SceneDesc, SceneError> {
+    parse_with_overrides(text, format, file, &Overrides::default(), OverrideSource::Cli, limits)
+}
+
+/// Parses a scene document, puts `overrides` in place of its keys, and only then validates it:
+/// the one path of every front end. A problem with an overridden value is reported first, under
+/// the name `source` gives the override (`--samples`, `?samples=`, `overrides.samples`) and
+/// without a line (the value is not in the file); the file's own problems follow, located.
+pub fn parse_with_overrides(
+    text: &str,
+    format: Format,
+    file: &str,
+    overrides: &Overrides,
+    source: OverrideSource,
+    limits: &Limits,
+) -> Result<SceneDesc, SceneError> {
     let cap = limits.max_problems.max(MAX_PROBLEMS);
     let fast = match format {
         Format::Json => fast_json(text),
         Format::Toml => fast_toml(text),
     };
+    let from = Overridden { overrides, source };
     match fast {
-        Some(desc) => {
+        Some(mut desc) => {
+            overrides.apply(&mut desc);
             let known: BTreeSet<String> = desc.materials.keys().cloned().collect();
-            let problems = validate(&desc, &known);
-            if problems.0.is_empty() {
+            let (problems, first) = from.split(validate(&desc, &known));
+            if problems.0.is_empty() && first.is_empty() {
                 Ok(desc)
             } else {
-                Err(located(text, format, file, problems, 0))
+                Err(located(text, format, file, problems, first, 0))
             }
         }
-        None => Err(diagnose(text, format, file, cap)),
+        None => Err(diagnose(text, format, file, cap, &from)),
+    }
+}
+
+/// Puts `overrides` into a description made without a document (a glTF model's studio scene,
+/// a program's), and validates it as [`parse_with_overrides`] would: the overrides' problems
+/// first, under their names, then the description's own (with key paths, without lines).
+pub fn apply_overrides(
+    desc: &mut SceneDesc,
+    overrides: &Overrides,
+    source: OverrideSource,
+    file: &str,
+) -> Result<(), SceneError> {
+    overrides.apply(desc);
+    let known: BTreeSet<String> = desc.materials.keys().cloned().collect();
+    let from = Overridden { overrides, source };
+    let (own, mut problems) = from.split(validate(desc, &known));
+    problems.extend(own.0.into_iter().map(|(path, message)| Problem {
+        path: path.to_string(),
+        message,
+        line: None,
+        column: None,
+    }));
+    if problems.is_empty() {
+        return Ok(());
+    }
+    let more = problems.len().saturating_sub(MAX_PROBLEMS);
+    problems.truncate(MAX_PROBLEMS);
+    Err(SceneError { file: file.to_string(), problems, more })
+}
+
+/// The overrides of one parse, and how to name them.
+struct Overridden<'a> {
+    overrides: &'a Overrides,
+    source: OverrideSource,
+}
+
+impl Overridden<'_> {
+    /// Validation's problems split into the file's own and those with an overridden value
+    /// (named as the user typed it, unlocated).
+    fn split(&self, found: Problems) -> (Problems, Vec<Problem>) {
+        let mut own = Problems::default();
+        let mut first = Vec::new();
+        for (path, message) in found.0 {
+            match self.overrides.spelling(&path, self.source) {
+                Some(name) => first.push(Problem { path: name, message, line: None, column: None }),
+                None => own.0.push((path, message)),
+            }
+        }
+        (own, first)
     }
 }
 
@@ -95,8 +140,9 @@ fn fast_toml(text: &str) -> Option<SceneDesc> {
     toml::from_str(text).ok()
 }
 
-/// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns;
-/// `dropped` problems were found beyond those given, and count among the `more`.
+/// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns,
+/// after the problems `first` (the overrides', which have no place in the text); `dropped`
+/// problems were found beyond those given, and count among the `more`.
 ///
 /// Each step is linear or n log n in the problems and the text: the document is indexed once
 /// ([`Locator`]), the problems are sorted by their offsets, and only those shown get a line and
@@ -107,18 +153,22 @@ fn located(
     format: Format,
     file: &str,
     problems: Problems,
+    mut first: Vec<Problem>,
     dropped: usize,
 ) -> SceneError {
     let mut locator = Locator::new(text, format);
     let mut list = by_position(&mut locator, problems.0);
     list.dedup_by(|a, b| a.1 == b.1 && a.2 == b.2);
-    let more = list.len().saturating_sub(MAX_PROBLEMS) + dropped;
+    let room = MAX_PROBLEMS.saturating_sub(first.len());
+    let more = (first.len() + list.len()).saturating_sub(MAX_PROBLEMS) + dropped;
+    first.truncate(MAX_PROBLEMS);
     let lines = LineIndex::new(text);
-    let shown = list.into_iter().take(MAX_PROBLEMS).map(|(offset, path, message)| {
+    let shown = list.into_iter().take(room).map(|(offset, path, message)| {
         let (line, column) = offset.map(|o| lines.line_col(o)).unzip();
         Problem { path: path.to_string(), message, line, column }
     });
-    SceneError { file: file.to_string(), problems: shown.collect(), more }
+    first.extend(shown);
+    SceneError { file: file.to_string(), problems: first, more }
 }
 
 /// The problems with their offsets in the text, sorted by them (stably: problems at one place
@@ -167,7 +217,7 @@ impl<'t> Kept<'t> {
 
 /// The slow path: the document as a generic value, then each part deserialized on its own.
 #[inline(never)]
-fn diagnose(text: &str, format: Format, file: &str, cap: usize) -> SceneError {
+fn diagnose(text: &str, format: Format, file: &str, cap: usize, from: &Overridden) -> SceneError {
     let root: Value = match format {
         Format::Json => match serde_json::from_str(text) {
             Ok(v) => v,
@@ -189,7 +239,7 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize) -> SceneError {
             root_path,
             "a scene must be a table of keys (version, render, objects, ...)".into(),
         ));
-        return located(text, format, file, problems, 0);
+        return located(text, format, file, problems, Vec::new(), 0);
     };
     for key in obj.keys().filter(|k| !TOP_KEYS.contains(&k.as_str())) {
         problems.0.push((root_path.key(key), unknown_key_message(key, &TOP_KEYS)));
@@ -212,7 +262,7 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize) -> SceneError {
                     root_path.key("version"),
                     newer_version(n.min(u32::MAX as u64) as u32),
                 )]);
-                return located(text, format, file, p, 0);
+                return located(text, format, file, p, Vec::new(), 0);
             }
             Some(n) => n as u32,
             None => {
@@ -265,8 +315,10 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize) -> SceneError {
             kept.trim(&mut problems);
         }
     }
-    problems.0.extend(validate(&desc, &known).0);
-    located(text, format, file, problems, kept.dropped)
+    from.overrides.apply(&mut desc);
+    let (found, first) = from.split(validate(&desc, &known));
+    problems.0.extend(found.0);
+    located(text, format, file, problems, first, kept.dropped)
 }
 
 /// Deserializes an entry tagged by `type`. serde reads such entries through a buffer that loses

@@ -12,7 +12,6 @@ use serde_json::{json, Value};
 
 use sahne_core::film::{Film, TileSums};
 use sahne_core::render::{Passes, RenderStats};
-use sahne_core::scene::Scene;
 use tokio::sync::oneshot;
 
 use crate::engine::CancelGuard;
@@ -92,7 +91,16 @@ async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, Ap
     let guard = CancelGuard::new(state.engine.stats().clone());
     let prepare: Prepare = Box::new(move || {
         let desc = prepare(&input, &q, &limits)?;
-        sahne_scene::build(desc, &input.assets, &input.file).map_err(|e| ApiError::scene(&e))
+        let models = sahne_scene::Models::new();
+        sahne_scene::build_with_limits(
+            desc,
+            &input.assets,
+            &input.file,
+            &models,
+            false,
+            &limits.scene,
+        )
+        .map_err(|e| ApiError::scene(&e))
     });
     let sink = ImageSink { kind, answer: Some(tx), display: Default::default() };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
@@ -207,14 +215,13 @@ async fn check(state: Arc<AppState>, req: Request) -> Result<Value, ApiError> {
             };
             let warnings: Vec<Value> =
                 limit_problems(&desc, &limits).iter().map(|e| e.body()["error"].clone()).collect();
-            let r = desc.render.clone();
-            Some(Ok(match sahne_scene::build(desc, &input.assets, &input.file) {
-                Ok(built) => {
-                    let mut summary = summary(&built.scene);
-                    summary["width"] = r.width.into();
-                    summary["height"] = r.height.into();
-                    summary["samples"] = r.samples.into();
-                    summary["max_depth"] = r.max_depth.into();
+            let models = sahne_scene::Models::new();
+            let (assets, file) = (&input.assets, &input.file);
+            let built =
+                sahne_scene::build_summarized(desc, assets, file, &models, false, &limits.scene);
+            Some(Ok(match built {
+                Ok((_, summary)) => {
+                    let mut summary = serde_json::to_value(summary).unwrap_or_default();
                     summary["assets"] = input.assets.names().into();
                     json!({ "ok": true, "summary": summary, "warnings": warnings })
                 }
@@ -244,25 +251,4 @@ fn not_ok(e: &ApiError) -> Value {
     };
     let text = body["error"].get("text").cloned().unwrap_or(body["error"]["message"].clone());
     json!({ "ok": false, "errors": errors, "text": text })
-}
-
-/// What a built scene holds: counts and world bounds (`null` when nothing is bounded).
-fn summary(scene: &Scene) -> Value {
-    let objects = scene.objects();
-    let triangles: usize = objects.iter().map(|o| o.triangles).sum();
-    let b = scene.bounds();
-    let bounds = if b.is_empty() {
-        Value::Null
-    } else {
-        json!({ "min": [b.min.x, b.min.y, b.min.z], "max": [b.max.x, b.max.y, b.max.z] })
-    };
-    json!({
-        "objects": objects.len(),
-        "triangles": triangles,
-        "primitives": scene.primitive_count(),
-        "planes": scene.unbounded_count(),
-        "lights": scene.lights().len(),
-        "materials": scene.materials().len(),
-        "bounds": bounds,
-    })
 }

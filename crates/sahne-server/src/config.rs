@@ -47,6 +47,10 @@ pub struct Limits {
     /// Longest a client may take to send its request body, once its headers are in (408 past
     /// it): a client that sends slowly cannot hold a slot for long.
     pub max_upload_time: Duration,
+    /// What the scene's readers may allocate (`sahne_io::Limits`: image pixels, glTF
+    /// instances, triangles, accessor elements, problems collected), the same defaults as the
+    /// CLI and the wasm module.
+    pub scene: sahne_io::Limits,
 }
 
 impl Default for Limits {
@@ -61,6 +65,7 @@ impl Default for Limits {
             max_concurrent_renders: 4,
             max_concurrent_builds: 0,
             max_upload_time: Duration::from_secs(30),
+            scene: sahne_io::Limits::DEFAULT,
         }
     }
 }

@@ -79,15 +79,6 @@ pub(crate) fn relative_path(path: &str) -> Result<String, &'static str> {
     Ok(parts.join("/"))
 }
 
-/// The scene format that a media type names, if any.
-fn format_of(media: &str) -> Option<Format> {
-    match media {
-        "application/toml" | "text/x-toml" | "text/toml" => Some(Format::Toml),
-        "application/json" | "text/json" => Some(Format::Json),
-        _ => None,
-    }
-}
-
 /// The media type of a `Content-Type` value, without parameters, in lower case.
 fn media_type(value: &str) -> String {
     value.split(';').next().unwrap_or("").trim().to_ascii_lowercase()
@@ -123,15 +114,15 @@ async fn read_body(req: Request, max_bytes: usize) -> Result<SceneInput, ApiErro
     if media == "multipart/form-data" {
         return read_multipart(req, max_bytes).await;
     }
-    let Some(format) = format_of(&media) else {
+    let Some(format) = Format::from_media_type(&media) else {
         return Err(unsupported(format!("Content-Type `{media}` is not a scene; send {ACCEPTED}")));
     };
     let bytes = Bytes::from_request(req, &())
         .await
         .map_err(|e| body_error(e.status(), &e.body_text(), max_bytes))?;
     let text = utf8(bytes.to_vec(), "the request body")?;
-    let file = if matches!(format, Format::Json) { "scene.json" } else { "scene.toml" };
-    Ok(SceneInput { text, format, file: file.into(), assets: SentFiles::default() })
+    let file = format.default_file().to_string();
+    Ok(SceneInput { text, format, file, assets: SentFiles::default() })
 }
 
 /// 413 before reading a body whose announced length is over the limit.
@@ -166,9 +157,10 @@ async fn read_multipart(req: Request, max_bytes: usize) -> Result<SceneInput, Ap
                     "the form has two parts `scene`",
                 ));
             }
-            let format = scene_format(media.as_deref(), file_name.as_deref());
+            let text = utf8(bytes.to_vec(), "the part `scene`")?;
+            let format = Format::detect(media.as_deref(), file_name.as_deref(), &text);
             let file = display_name(file_name.as_deref(), format);
-            scene = Some((utf8(bytes.to_vec(), "the part `scene`")?, format, file));
+            scene = Some((text, format, file));
         } else {
             let path = relative_path(&name).map_err(|why| {
                 ApiError::bad_request(
@@ -214,25 +206,10 @@ fn field_name(field: &axum::extract::multipart::Field<'_>) -> String {
     extended.unwrap_or_default()
 }
 
-/// The format of the `scene` part: from its media type, else its file name, else TOML.
-fn scene_format(media: Option<&str>, file_name: Option<&str>) -> Format {
-    if let Some(f) = media.and_then(format_of) {
-        return f;
-    }
-    match file_name {
-        Some(n) if n.to_ascii_lowercase().ends_with(".json") => Format::Json,
-        _ => Format::Toml,
-    }
-}
-
 /// The uploaded file's own name (its last segment only) for messages, or `scene.toml`.
 fn display_name(file_name: Option<&str>, format: Format) -> String {
     let base = file_name.and_then(|n| n.rsplit(['/', '\\']).next()).filter(|n| !n.is_empty());
-    match base {
-        Some(n) => n.to_string(),
-        None if matches!(format, Format::Json) => "scene.json".into(),
-        None => "scene.toml".into(),
-    }
+    base.map_or_else(|| format.default_file().to_string(), str::to_string)
 }
 
 fn utf8(bytes: Vec<u8>, what: &str) -> Result<String, ApiError> {
@@ -287,13 +264,12 @@ mod tests {
     }
 
     #[test]
-    fn media_types_pick_the_format() {
-        let json = format_of(&media_type("application/json; charset=utf-8"));
-        assert!(matches!(json, Some(Format::Json)));
-        assert!(matches!(format_of(&media_type("Text/X-TOML")), Some(Format::Toml)));
-        assert!(format_of("text/plain").is_none());
-        assert!(matches!(scene_format(None, Some("a.JSON")), Format::Json));
-        assert!(matches!(scene_format(Some("application/octet-stream"), None), Format::Toml));
+    fn a_parts_format_comes_from_its_media_type_then_its_name_then_its_text() {
+        let media = media_type("Application/JSON; charset=utf-8");
+        assert_eq!(Format::detect(Some(&media), Some("a.toml"), ""), Format::Json);
+        assert_eq!(Format::detect(None, Some("a.JSON"), ""), Format::Json);
+        assert_eq!(Format::detect(Some("application/octet-stream"), None, "{}"), Format::Json);
+        assert_eq!(Format::detect(Some("application/octet-stream"), None, "a = 1"), Format::Toml);
     }
 
     #[test]

@@ -1,11 +1,12 @@
-//! From a sent scene to a description ready to build: parse it, apply the query's overrides,
+//! From a sent scene to a description ready to build: parse it with the query's overrides put in
+//! before it is validated (`sahne_scene::parse_with_overrides`, as the CLI and the page do),
 //! check the server's limits, and refuse file paths that leave the scene's folder. Runs on the
 //! render pool (parsing a large document is CPU work).
 
 use serde::Deserialize;
 use serde_json::Value;
 
-use sahne_scene::{Format, SceneDesc};
+use sahne_scene::{Format, OverrideSource, Overrides, SceneDesc};
 
 use crate::config::Limits;
 use crate::error::ApiError;
@@ -36,25 +37,30 @@ pub(crate) fn prepare(
 ) -> Result<SceneDesc, ApiError> {
     // paths first: a traversal is named as such, whatever else is wrong with the scene
     check_paths(&input.text, input.format, &input.file)?;
-    let mut desc = sahne_scene::parse(&input.text, input.format, &input.file)
-        .map_err(|e| ApiError::scene(&e))?;
-    apply_overrides(&mut desc, query)?;
+    let desc = sahne_scene::parse_with_overrides(
+        &input.text,
+        input.format,
+        &input.file,
+        &query.overrides(),
+        OverrideSource::Query,
+        &limits.scene,
+    )
+    .map_err(|e| ApiError::scene(&e))?;
     check_limits(&desc, limits)?;
     Ok(desc)
 }
 
-fn apply_overrides(desc: &mut SceneDesc, q: &RenderQuery) -> Result<(), ApiError> {
-    for (name, value) in [("width", q.width), ("height", q.height), ("samples", q.samples)] {
-        if value == Some(0) {
-            return Err(ApiError::bad_request("bad_query", format!("`{name}` must be at least 1")));
+impl RenderQuery {
+    /// The query's overrides of `[render]` keys.
+    fn overrides(&self) -> Overrides {
+        Overrides {
+            width: self.width,
+            height: self.height,
+            samples: self.samples,
+            seed: self.seed,
+            ..Overrides::default()
         }
     }
-    let r = &mut desc.render;
-    r.width = q.width.unwrap_or(r.width);
-    r.height = q.height.unwrap_or(r.height);
-    r.samples = q.samples.unwrap_or(r.samples);
-    r.seed = q.seed.unwrap_or(r.seed);
-    Ok(())
 }
 
 /// The limits that apply before rendering: 422 for the first one passed.
@@ -67,8 +73,7 @@ pub(crate) fn limit_problems(desc: &SceneDesc, limits: &Limits) -> Vec<ApiError>
     let r = &desc.render;
     let mut out = Vec::new();
     let pixels = r.width as u64 * r.height as u64;
-    // the query's overrides come after the parser's own check of the size, so repeat it here
-    let max_side = limits.max_side.min(sahne_scene::MAX_IMAGE_SIDE);
+    let max_side = limits.max_side;
     if r.width > max_side || r.height > max_side || pixels > limits.max_pixels {
         out.push(
             ApiError::limit(

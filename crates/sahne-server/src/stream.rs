@@ -127,7 +127,16 @@ async fn start(state: Arc<AppState>, req: Request) -> Result<Response, ApiError>
     let queued = Arc::new(AtomicUsize::new(0));
     let prepare: Prepare = Box::new(move || {
         let desc = prepare(&input, &q, &limits)?;
-        sahne_scene::build(desc, &input.assets, &input.file).map_err(|e| ApiError::scene(&e))
+        let models = sahne_scene::Models::new();
+        sahne_scene::build_with_limits(
+            desc,
+            &input.assets,
+            &input.file,
+            &models,
+            false,
+            &limits.scene,
+        )
+        .map_err(|e| ApiError::scene(&e))
     });
     let sink = StreamSink { tx, queued: queued.clone(), display: Default::default() };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));

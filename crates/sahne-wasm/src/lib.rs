@@ -33,7 +33,6 @@ mod display;
 mod model;
 mod overrides;
 mod srgb;
-mod view;
 
 use std::ops::Range;
 use std::sync::atomic::AtomicBool;
@@ -51,10 +50,9 @@ use sahne_core::scene::Scene;
 use sahne_io::{AssetResolver, MemoryResolver};
 use wasm_bindgen::prelude::*;
 
-pub use convert::Syntax;
 pub use model::{ModelFile, ModelOptions};
-pub use overrides::Overrides;
-pub use view::View;
+pub use sahne_scene::View;
+pub use sahne_scene::{Format, Overrides, SceneSummary};
 
 /// Installs the panic hook, so that a bug shows its message in the console instead of
 /// `RuntimeError: unreachable`.
@@ -64,20 +62,10 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-fn syntax(format: &str) -> Result<Syntax, String> {
-    Syntax::parse(format)
+/// The format `format` names (`"toml"`, `"json"` or a file name).
+fn format_of(format: &str) -> Result<Format, String> {
+    Format::from_name(format)
         .ok_or_else(|| format!("unknown scene format `{format}`: expected `toml` or `json`"))
-}
-
-fn scene_format(s: Syntax) -> sahne_scene::Format {
-    match s {
-        Syntax::Toml => sahne_scene::Format::Toml,
-        Syntax::Json => sahne_scene::Format::Json,
-    }
-}
-
-fn default_file(s: Syntax) -> String {
-    format!("scene.{}", s.name())
 }
 
 /// A loaded scene, ready to render tiles. The camera can be moved (orbit, zoom, pan) and the
@@ -106,6 +94,8 @@ pub struct Renderer {
     /// The squared sample luminances summed per pixel by the last tile (the film's squares, for
     /// the error estimate), in tile row order; zeros for a layer.
     squares: Vec<f32>,
+    /// What the scene holds, counted as `sahne check` counts it.
+    summary: SceneSummary,
 }
 
 impl Renderer {
@@ -119,10 +109,15 @@ impl Renderer {
         file: &str,
         overrides: &Overrides,
     ) -> Result<Renderer, String> {
-        let syn = syntax(format)?;
-        let mut desc =
-            sahne_scene::parse(text, scene_format(syn), file).map_err(|e| e.to_string())?;
-        overrides.apply(&mut desc);
+        let desc = sahne_scene::parse_with_overrides(
+            text,
+            format_of(format)?,
+            file,
+            overrides,
+            sahne_scene::OverrideSource::Js,
+            &sahne_io::Limits::DEFAULT,
+        )
+        .map_err(|e| e.to_string())?;
         Renderer::from_desc(desc, &assets, file, &sahne_scene::Models::new())
     }
 
@@ -147,8 +142,15 @@ impl Renderer {
         quick: bool,
     ) -> Result<Renderer, String> {
         let file_view = View::from_desc(&desc.camera);
-        let build = if quick { sahne_scene::build_quick_with } else { sahne_scene::build_with };
-        let built = build(desc, assets, file, models).map_err(|e| e.to_string())?;
+        let (built, summary) = sahne_scene::build_summarized(
+            desc,
+            assets,
+            file,
+            models,
+            quick,
+            &sahne_io::Limits::DEFAULT,
+        )
+        .map_err(|e| e.to_string())?;
         let settings = built.settings;
         let display = built.display;
         let built_camera = built.scene.camera().clone();
@@ -168,6 +170,7 @@ impl Renderer {
             layer: 0,
             display,
             squares: Vec::new(),
+            summary,
         })
     }
 
@@ -380,9 +383,9 @@ impl Renderer {
         overrides: JsValue,
     ) -> Result<Renderer, JsError> {
         let files = assets::from_js(&assets).map_err(|e| JsError::new(&e))?;
-        let overrides = Overrides::from_js(&overrides).map_err(|e| JsError::new(&e))?;
-        let syn = syntax(format).map_err(|e| JsError::new(&e))?;
-        let file = file.unwrap_or_else(|| default_file(syn));
+        let overrides = overrides::from_js(&overrides).map_err(|e| JsError::new(&e))?;
+        let fmt = format_of(format).map_err(|e| JsError::new(&e))?;
+        let file = file.unwrap_or_else(|| fmt.default_file().to_string());
         Renderer::load(text, format, files, &file, &overrides).map_err(|e| JsError::new(&e))
     }
 
@@ -559,25 +562,40 @@ impl Renderer {
     pub fn primitive_count(&self) -> u32 {
         self.scene.primitive_count() as u32
     }
+
+    /// What the scene holds, as JSON text: `sahne_scene::SceneSummary` (objects, kinds,
+    /// triangles, primitives, planes, materials, lights, textures, environment, integrator,
+    /// width, height, samples, max_depth, seed, bounds), counted as `sahne check` and
+    /// `/api/check` count it.
+    #[wasm_bindgen(js_name = summary)]
+    pub fn summary_json(&self) -> String {
+        serde_json::to_string(&self.summary).unwrap_or_default()
+    }
 }
 
 /// Checks a scene's syntax and keys without building it (no assets needed). Throws the CLI's
 /// message.
 #[wasm_bindgen(js_name = checkScene)]
 pub fn check_scene(text: &str, format: &str, file: Option<String>) -> Result<(), JsError> {
-    let syn = syntax(format).map_err(|e| JsError::new(&e))?;
-    let file = file.unwrap_or_else(|| default_file(syn));
-    sahne_scene::parse(text, scene_format(syn), &file)
-        .map(|_| ())
-        .map_err(|e| JsError::new(&e.to_string()))
+    let fmt = format_of(format).map_err(|e| JsError::new(&e))?;
+    let file = file.unwrap_or_else(|| fmt.default_file().to_string());
+    sahne_scene::parse(text, fmt, &file).map(|_| ()).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// The format of a scene: `"toml"` or `"json"`, from `name` (a file name, or `"toml"` or
+/// `"json"`) when it says, else from the text (`{` first: JSON). The page asks this instead of
+/// guessing, so that it decides as the CLI and the server do.
+#[wasm_bindgen(js_name = sceneFormat)]
+pub fn scene_format(name: Option<String>, text: &str) -> String {
+    Format::detect(None, name.as_deref(), text).name().to_string()
 }
 
 /// The scene document as JSON text with the same keys (TOML is converted, JSON normalised):
 /// what the editor keeps and edits.
 #[wasm_bindgen(js_name = sceneToJson)]
 pub fn scene_to_json(text: &str, format: &str) -> Result<String, JsError> {
-    let syn = syntax(format).map_err(|e| JsError::new(&e))?;
-    convert::to_json_value(text, syn).map(|v| v.to_string()).map_err(|e| JsError::new(&e))
+    let fmt = format_of(format).map_err(|e| JsError::new(&e))?;
+    convert::to_json_value(text, fmt).map(|v| v.to_string()).map_err(|e| JsError::new(&e))
 }
 
 /// The 8-bit sRGB RGBA pixels (alpha 255) of linear `sums` (3 floats a pixel, as `renderTile`
@@ -699,6 +717,24 @@ mod tests {
         let mut r = Renderer::load(SCENE, "toml", MemoryResolver::new(), "t.toml", &o).unwrap();
         assert_eq!((r.width(), r.height(), r.samples()), (8, 6, 4));
         assert_eq!(r.pick(4.0, 3.0), 0);
+    }
+
+    #[test]
+    fn an_out_of_range_override_is_named_by_its_key_in_the_pages_object() {
+        let o = Overrides { samples: Some(0), ..Overrides::default() };
+        let e = Renderer::load(SCENE, "toml", MemoryResolver::new(), "t.toml", &o).err();
+        assert_eq!(e.as_deref(), Some("t.toml:overrides.samples: must be at least 1"));
+    }
+
+    #[test]
+    fn the_summary_is_the_scene_crates_and_the_format_is_detected_as_elsewhere() {
+        let r = load();
+        let v: serde_json::Value = serde_json::from_str(&r.summary_json()).unwrap();
+        assert_eq!(v["objects"], r.object_count());
+        assert_eq!(v["integrator"], "whitted");
+        assert_eq!(scene_format(Some("a.JSON".into()), ""), "json");
+        assert_eq!(scene_format(None, " {\"version\": 1}"), "json");
+        assert_eq!(scene_format(Some("untitled".into()), "version = 1"), "toml");
     }
 
     #[test]

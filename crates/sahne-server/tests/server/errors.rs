@@ -19,8 +19,11 @@ async fn wrong_or_missing_content_types_and_bad_queries_are_refused() {
 
     let res = s.post_toml("/api/render?sample=4", &sphere_scene(8, 6, 1)).await;
     json_error(res, StatusCode::BAD_REQUEST, "bad_query").await;
+    // a bad value is the format's to refuse, as for the CLI, named by its query key
     let res = s.post_toml("/api/render?width=0", &sphere_scene(8, 6, 1)).await;
-    json_error(res, StatusCode::BAD_REQUEST, "bad_query").await;
+    let v = json_error(res, StatusCode::BAD_REQUEST, "scene").await;
+    assert_eq!(v["error"]["path"], "?width=", "{v}");
+    assert!(v["error"]["message"].as_str().unwrap().starts_with("must be between 1 and"), "{v}");
 
     let res = s
         .client

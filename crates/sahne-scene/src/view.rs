@@ -1,9 +1,11 @@
-//! The camera keys of a scene, kept apart from the built camera so that the page can orbit,
-//! zoom and pan, and render previews at a lower resolution, without rebuilding the scene.
+//! The camera of a scene's `[camera]` keys: the one conversion from the description to a
+//! [`Camera`], used by [`crate::build`] and by the front ends that move the camera without
+//! rebuilding the scene (the page's orbit, zoom and pan, and its previews at a lower
+//! resolution).
 
+use crate::desc::CameraDesc;
 use sahne_core::camera::{Camera, CameraError};
 use sahne_core::math::Vec3;
-use sahne_scene::desc::CameraDesc;
 
 /// Where the camera is and how it sees: the format's `[camera]` keys, angles in degrees.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,8 +25,8 @@ pub struct View {
 }
 
 impl View {
-    /// The view of a scene's `[camera]`, made exactly as `sahne_scene::build` makes the camera
-    /// (same conversions, same default focus distance), so that equal views give equal pixels.
+    /// The view of a scene's `[camera]`: degrees and `f64` as the file has them, made `f32`; the
+    /// focus distance defaults to the distance from `position` to `look_at`.
     pub fn from_desc(c: &CameraDesc) -> View {
         let v3 = |a: &[f64; 3]| Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32);
         let (position, look_at) = (v3(&c.position), v3(&c.look_at));
@@ -63,7 +65,8 @@ impl View {
         v
     }
 
-    /// The camera of this view for an image of `width x height` pixels.
+    /// The camera of this view for an image of `width x height` pixels (a side of 0 counts as
+    /// 1); the error names the `[camera]` key at fault.
     pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
         Camera::new(
             self.position,

@@ -299,26 +299,48 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize, from: &Overridde
             kept.trim(&mut problems);
         }
     }
+    // the file's index of each entry read: entries that cannot be read are left out of `desc`,
+    // so validation's indices are mapped back to the file's
+    let (mut object_at, mut light_at) = (Vec::new(), Vec::new());
     for (key, is_objects) in [("objects", true), ("lights", false)] {
         let Some(items) = list(obj.get(key), &root_path.key(key), &mut problems) else { continue };
         for (i, item) in items.iter().enumerate() {
             let path = root_path.key(key).index(i);
             if is_objects {
                 tagged::<ObjectDesc>(item, &path, &mut problems, object_variant, |d| {
-                    desc.objects.push(d)
+                    desc.objects.push(d);
+                    object_at.push(i);
                 });
             } else {
                 tagged::<LightDesc>(item, &path, &mut problems, light_variant, |d| {
-                    desc.lights.push(d)
+                    desc.lights.push(d);
+                    light_at.push(i);
                 });
             }
             kept.trim(&mut problems);
         }
     }
     from.overrides.apply(&mut desc);
-    let (found, first) = from.split(validate(&desc, &known));
+    let mut validated = validate(&desc, &known);
+    for (path, _) in &mut validated.0 {
+        to_file_index(path, "objects", &object_at);
+        to_file_index(path, "lights", &light_at);
+    }
+    let (found, first) = from.split(validated);
     problems.0.extend(found.0);
     located(text, format, file, problems, first, kept.dropped)
+}
+
+/// Rewrites `key[i]...` in `path` to `key[at[i]]...`: from an index into the entries read to
+/// the entry's index in the file.
+fn to_file_index(path: &mut KeyPath, key: &str, at: &[usize]) {
+    if let [Seg::Key(k), Seg::Index(i), ..] = path.0.as_mut_slice() {
+        if k == key {
+            if let Some(&file_index) = at.get(*i) {
+                *i = file_index;
+            }
+        }
+    }
 }
 
 /// Deserializes an entry tagged by `type`. serde reads such entries through a buffer that loses

@@ -34,6 +34,7 @@ mod overrides;
 mod parse;
 mod split;
 pub mod studio;
+mod suggest;
 mod summary;
 mod tagged;
 mod validate;

@@ -5,6 +5,7 @@ use std::collections::BTreeSet;
 
 use crate::desc::*;
 use crate::error::{KeyPath, Seg};
+use crate::suggest::NameIndex;
 use crate::values::{ColorDesc, MaterialRef, TextureDesc, TextureTableDesc};
 
 /// The scene format version this Sahne reads.
@@ -88,12 +89,14 @@ pub fn validate(desc: &SceneDesc, known_materials: &BTreeSet<String>) -> Problem
     // in parallel, and their problems kept in the objects' order
     const RUN: usize = 8192;
     let runs: Vec<&[ObjectDesc]> = desc.objects.chunks(RUN).collect();
+    // the names are indexed once, for the suggestions of every unknown material
+    let names = NameIndex::new(known_materials.iter().map(String::as_str));
     let found = sahne_core::par::map(&runs, |run| {
         // each object with problems: its index in the run, and the problems
         let mut bad = Vec::new();
         for (k, o) in run.iter().enumerate() {
             let mut found = Problems::default();
-            object(&mut found, &KeyPath::root(), o, known_materials);
+            object(&mut found, &KeyPath::root(), o, known_materials, &names);
             if !found.0.is_empty() {
                 bad.push((k, found.0));
             }
@@ -319,12 +322,18 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
     }
 }
 
-fn object(p: &mut Problems, path: &KeyPath, o: &ObjectDesc, known: &BTreeSet<String>) {
+fn object(
+    p: &mut Problems,
+    path: &KeyPath,
+    o: &ObjectDesc,
+    known: &BTreeSet<String>,
+    names: &NameIndex,
+) {
     let common = o.common();
     match common.material() {
         Some(MaterialRef::Named(n)) if !known.contains(n) => {
             let mut msg = format!("material `{n}` is not defined in [materials]");
-            if let Some(near) = nearest(n, known.iter().map(String::as_str)) {
+            if let (Some(near), _) = names.nearest(n) {
                 msg.push_str(&format!("; did you mean `{near}`?"));
             }
             p.add(path.key("material"), msg);

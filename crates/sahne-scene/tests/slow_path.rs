@@ -15,7 +15,8 @@ fn problems_after_an_unreadable_object_keep_their_own_index() {
     // objects[3] reads, and fails validation
     text += &SPHERE.replace("radius = 1", "radius = -2");
     text += "[[lights]]\ntype = \"point\"\nposition = \"up\"\n";
-    text += "[[lights]]\ntype = \"point\"\nposition = [0, 1, 0]\nintensity = 1\ncolor = [1, -1, 1]\n";
+    text +=
+        "[[lights]]\ntype = \"point\"\nposition = [0, 1, 0]\nintensity = 1\ncolor = [1, -1, 1]\n";
     let e = parse(&text, Format::Toml, "s.toml").unwrap_err();
     let paths: Vec<&str> = e.problems.iter().map(|p| p.path.as_str()).collect();
     assert_eq!(

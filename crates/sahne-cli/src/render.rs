@@ -25,6 +25,8 @@ pub struct RenderArgs {
     pub overrides: Overrides,
     #[command(flatten)]
     pub model: ModelArgs,
+    #[command(flatten)]
+    pub limits: crate::limits::LimitArgs,
     /// Worker threads (default: all cores).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=1024))]
     pub threads: Option<u64>,
@@ -86,7 +88,9 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let (built, times) = if is_model {
         model_built(&args)?
     } else {
-        load_timed_with(&args.scene, &args.overrides, |d| args.model.background_into(d))?
+        load_timed_with(&args.scene, &args.overrides, &args.limits.limits(), |d| {
+            args.model.background_into(d)
+        })?
     };
     let s = built.settings;
     let stop = Stop { noise: args.noise, time: args.time.map(Duration::from_secs_f64) };
@@ -146,7 +150,7 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
     let parse = start.elapsed().as_secs_f64();
     let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;
     studio.desc.render.seed = 0;
-    args.overrides.apply(&mut studio.desc);
+    args.overrides.apply(&mut studio.desc, &args.scene.display().to_string())?;
     args.model.background_into(&mut studio.desc);
     if !args.quiet {
         match &studio.file_camera {
@@ -161,7 +165,7 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
         }
     }
     let mut built = loaded.build(&studio)?;
-    args.overrides.environment_into(&mut built)?;
+    args.overrides.environment_into(&mut built, &args.limits.limits())?;
     Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 

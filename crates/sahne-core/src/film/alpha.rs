@@ -32,7 +32,7 @@ pub fn straight_rgba8(c: Rgb, alpha: f32, display: &Display) -> [u8; 4] {
 }
 
 /// The image with each pixel's colour divided by its coverage (`alpha`, one value a pixel in
-/// the image's order; see [`straight`]): for straight-alpha output such as PNG.
+/// the image's order; black where nothing covers it): for straight-alpha output such as PNG.
 pub fn unpremultiplied(img: &Image, alpha: &[f32]) -> Image {
     let pixels = img.pixels.iter().zip(alpha).map(|(&c, &a)| straight(c, a)).collect();
     Image { width: img.width, height: img.height, pixels }

@@ -580,23 +580,6 @@ def browser_rows(a, peer_sahne):
     label = "S1 paper 960x540 (browser vs native)"
     rows = []
 
-    def parse_node(text):
-        for line in reversed(text.splitlines()):
-            line = line.strip()
-            if line.startswith("{") and line.endswith("}"):
-                try:
-                    d = json.loads(line)
-                except ValueError:
-                    continue
-                r = {}
-                for k in ("wall_s", "render_s"):
-                    if isinstance(d.get(k), (int, float)):
-                        r["browser_" + k] = float(d[k])
-                if "browser_render_s" in r:
-                    r["render_s"] = r["browser_render_s"]
-                return r
-        return {}
-
     if not a.no_sahne:
         cmd = with_timeout(sahne_cmd("S1_paper.toml", os.path.join(OUT, "S1_960x540_sahne.png"),
                                      threads=a.threads, extra=["--width", "960", "--height", "540"]),
@@ -610,7 +593,7 @@ def browser_rows(a, peer_sahne):
                                    "Sahne browser (2 workers, timed at once)")):
         cmd = ["node", os.path.join("web", "bench.mjs"), "--scene", scene, "--settle", settle]
         row = measure_row(key, "S1", "Sahne wasm (headless Chromium)", "960x540, 2 workers, settle %s ms" % settle,
-                          cmd, a.runs, parse_node, label, renderer, cwd=REPO)
+                          cmd, a.runs, parse_page, label, renderer, cwd=REPO)
         rec = B.load_results().get(key)
         if rec and not row["error"]:
             # the page's own wall time, when reported, is the fairer figure (no browser start-up)

@@ -7,6 +7,7 @@
 
 import { encodeRect } from './srgb.js';
 import { sharedFilm } from './pool.js';
+import { tileIn, tileOut } from './film.js';
 import { passEnds, displayRgbaCounts, relativeError } from '../pkg/sahne_wasm.js';
 
 // Tiles are 64 pixels square; the first full pass of a scene whose last preview says a tile
@@ -259,14 +260,7 @@ export class Progressive {
   /** The running sums and squares of task `t`'s tile, for its next pass (a pool that is not
    * shared hands them to the worker). */
   tileInputs(f, t) {
-    const w = f.spec.width, tw = t.x1 - t.x0, th = t.y1 - t.y0;
-    const sums = new Float32Array(3 * tw * th), squares = new Float32Array(tw * th);
-    for (let y = 0; y < th; y++) {
-      const i = (t.y0 + y) * w + t.x0;
-      sums.set(f.acc.subarray(3 * i, 3 * (i + tw)), 3 * y * tw);
-      squares.set(f.sq.subarray(i, i + tw), y * tw);
-    }
-    return { sums, squares };
+    return tileOut(f.acc, f.sq, f.spec.width, t);
   }
 
   onFull(f, t, data, rgba, squares) {
@@ -297,11 +291,17 @@ export class Progressive {
     }
   }
 
+  /** The tile's running sums (and squares) into the film, its pixels now of `t.s1` samples. */
+  keepTile(f, t, data, squares) {
+    const w = f.spec.width;
+    tileIn(f.acc, f.sq, w, t, data, squares);
+    for (let y = t.y0; y < t.y1; y++) f.counts.fill(t.s1, y * w + t.x0, y * w + t.x1);
+  }
+
   /** Puts a tile's running sums of full-resolution samples (and of the squares of their
    * luminances, when the worker sent them) into the picture. */
   addTile(f, t, data, rgba, squares) {
     const w = f.spec.width, h = f.spec.height;
-    const n = t.s1;
     const tw = t.x1 - t.x0;
     if (squares) f.sq ||= new Float32Array(w * h);
     if (rgba && t.s0 === 0) {
@@ -310,12 +310,7 @@ export class Progressive {
       if (f.passes.length > 1) {
         f.acc ||= new Float32Array(w * h * 3);
         f.counts ||= new Uint32Array(w * h);
-        for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
-          const i = y * w + t.x0;
-          f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
-          if (squares) f.sq.set(squares.subarray(k, k + tw), i);
-          f.counts.fill(n, i, i + tw);
-        }
+        this.keepTile(f, t, data, squares);
       }
       f.dirty.push({ t, img: new ImageData(new Uint8ClampedArray(rgba.buffer), tw, t.y1 - t.y0) });
       return;
@@ -323,12 +318,7 @@ export class Progressive {
     f.acc ||= new Float32Array(w * h * 3);
     f.counts ||= new Uint32Array(w * h);
     f.image ||= new ImageData(w, h);
-    for (let y = t.y0, k = 0; y < t.y1; y++, k += tw) {
-      const i = y * w + t.x0;
-      f.acc.set(data.subarray(3 * k, 3 * (k + tw)), 3 * i);
-      if (squares) f.sq.set(squares.subarray(k, k + tw), i);
-      f.counts.fill(n, i, i + tw);
-    }
+    this.keepTile(f, t, data, squares);
     const d = f.spec.display;
     if (plainDisplay(d)) {
       encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);

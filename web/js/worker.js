@@ -3,6 +3,7 @@
 // worker would otherwise vanish).
 
 import init, { Renderer, ModelFile, srgb8Rgba } from '../pkg/sahne_wasm.js';
+import { tileIn, tileOut } from './film.js';
 
 // A tiny scene loaded and rendered at start-up: the engine compiles and optimizes the
 // renderer's hot code then, not during the first real render.
@@ -183,24 +184,12 @@ function sharedInputs(m, film) {
     if (done >= passes) break;
     Atomics.wait(film.done, tile, done, 1000);
   }
-  const tw = m.x1 - m.x0, th = m.y1 - m.y0, w = film.width;
-  const sums = new Float32Array(3 * tw * th), squares = new Float32Array(tw * th);
-  for (let y = 0; y < th; y++) {
-    const i = (m.y0 + y) * w + m.x0;
-    sums.set(film.acc.subarray(3 * i, 3 * (i + tw)), 3 * y * tw);
-    squares.set(film.sq.subarray(i, i + tw), y * tw);
-  }
-  return { sums, squares };
+  return tileOut(film.acc, film.sq, film.width, m);
 }
 
 /** Puts tile `m`'s new running sums into the shared `film` and says its pass is done. */
 function shareOutputs(m, film, data, squares) {
-  const tw = m.x1 - m.x0, th = m.y1 - m.y0, w = film.width;
-  for (let y = 0; data && y < th; y++) {
-    const i = (m.y0 + y) * w + m.x0;
-    film.acc.set(data.subarray(3 * y * tw, 3 * (y + 1) * tw), 3 * i);
-    if (squares) film.sq.set(squares.subarray(y * tw, (y + 1) * tw), i);
-  }
+  if (data) tileIn(film.acc, film.sq, film.width, m, data, squares);
   Atomics.store(film.done, m.tile, m.pass + 1);
   Atomics.notify(film.done, m.tile);
 }

@@ -127,6 +127,23 @@ struct Builder<'a> {
     problems: Vec<(KeyPath, String)>,
 }
 
+/// Image `file` decoded by `decode`, once per file: from `cache`, or read from `assets` and kept
+/// there. A decoding error names the file.
+fn cached<T>(
+    assets: &dyn AssetResolver,
+    cache: &mut HashMap<String, Arc<T>>,
+    file: &str,
+    decode: impl Fn(&[u8]) -> Result<T, IoError>,
+) -> Result<Arc<T>, IoError> {
+    if let Some(d) = cache.get(file) {
+        return Ok(d.clone());
+    }
+    let bytes = assets.load(file)?;
+    let d = Arc::new(decode(&bytes).map_err(|e| IoError::Image(format!("`{file}`: {e}")))?);
+    cache.insert(file.to_string(), d.clone());
+    Ok(d)
+}
+
 /// The message for a variant the model does not have.
 fn unknown_variant(v: &str, model: &Model) -> String {
     if model.variants.is_empty() {
@@ -297,19 +314,10 @@ impl Builder<'_> {
             }
             TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
                 let scale = Vec2::new(scale[0] as f32, scale[1] as f32);
-                if let Some(img) = self.images.get(file) {
-                    return Texture::Image { image: img.clone(), scale };
-                }
-                let decoded = self.assets.load(file).and_then(|bytes| {
-                    decode_texture_with_limits(&bytes, &self.limits)
-                        .map_err(|e| IoError::Image(format!("`{file}`: {e}")))
-                });
-                match decoded {
-                    Ok(img) => {
-                        let img = Arc::new(img);
-                        self.images.insert(file.clone(), img.clone());
-                        Texture::Image { image: img, scale }
-                    }
+                let limits = self.limits;
+                let decode = |b: &[u8]| decode_texture_with_limits(b, &limits);
+                match cached(self.assets, &mut self.images, file, decode) {
+                    Ok(image) => Texture::Image { image, scale },
                     Err(e) => {
                         self.asset_problem(path.key("file"), e);
                         Texture::Constant(Rgb::WHITE)
@@ -323,24 +331,13 @@ impl Builder<'_> {
     /// a plain number (and for an image that cannot be read: its problem is kept).
     fn number_texture(&mut self, n: Option<&NumberDesc>, path: &KeyPath) -> Option<TextureChannel> {
         let Some(NumberDesc::Texture(t)) = n else { return None };
-        let data = match self.data_images.get(&t.file) {
-            Some(d) => d.clone(),
-            None => {
-                let decoded = self.assets.load(&t.file).and_then(|bytes| {
-                    decode_texture_with_stats_and_limits(&bytes, &self.limits)
-                        .map_err(|e| IoError::Image(format!("`{}`: {e}", t.file)))
-                });
-                match decoded {
-                    Ok(d) => {
-                        let d = Arc::new(d);
-                        self.data_images.insert(t.file.clone(), d.clone());
-                        d
-                    }
-                    Err(e) => {
-                        self.asset_problem(path.key("file"), e);
-                        return None;
-                    }
-                }
+        let limits = self.limits;
+        let decode = |b: &[u8]| decode_texture_with_stats_and_limits(b, &limits);
+        let data = match cached(self.assets, &mut self.data_images, &t.file, decode) {
+            Ok(d) => d,
+            Err(e) => {
+                self.asset_problem(path.key("file"), e);
+                return None;
             }
         };
         let scale = Vec2::new(t.scale[0] as f32, t.scale[1] as f32);

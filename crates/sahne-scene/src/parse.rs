@@ -65,7 +65,32 @@ pub fn parse_with_overrides(
                 Err(located(text, format, file, problems, first, 0))
             }
         }
-        None => Err(diagnose(text, format, file, cap, &from)),
+        None => {
+            let e = diagnose(text, format, file, cap, &from);
+            if e.problems.is_empty() && e.more == 0 {
+                // the document reads as a table but not as a scene (a key given twice, which
+                // the table keeps once): the typed reader's own error says where
+                return Err(typed_error(text, format, file));
+            }
+            Err(e)
+        }
+    }
+}
+
+/// The typed reader's error for `text`, located: for documents that only it refuses.
+fn typed_error(text: &str, format: Format, file: &str) -> SceneError {
+    match format {
+        Format::Json => match serde_json::from_str::<SceneDesc>(text) {
+            Err(e) => syntax_error(file, e.line(), e.column(), &json_message(&e)),
+            Ok(_) => SceneError::single(file, "", "the scene could not be read".to_string()),
+        },
+        Format::Toml => match toml::from_str::<SceneDesc>(text) {
+            Err(e) => {
+                let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+                syntax_error(file, line as usize, col as usize, e.message())
+            }
+            Ok(_) => SceneError::single(file, "", "the scene could not be read".to_string()),
+        },
     }
 }
 

@@ -117,3 +117,19 @@ fn an_unknown_word_is_a_bad_value_of_its_key_and_an_unknown_type_a_bad_type_of_i
     );
     assert!(err.contains("objects[0].type: unknown type `sphre`"), "{err}");
 }
+
+#[test]
+fn a_document_only_the_typed_reader_refuses_is_still_a_located_error() {
+    // two lights run together (the end of one and the start of the next cut out): the document
+    // is a table, but one light holds keys no light has; once this gave an error without a
+    // problem
+    let desc = sahne_scene::parse(SCENES[0], Format::Toml, "x").unwrap();
+    let json = serde_json::to_string_pretty(&desc).unwrap();
+    let cut = "\n      \"falloff\": \"none\"\n    },\n    {";
+    assert!(json.contains(cut));
+    let text = json.replacen(cut, "", 1);
+    let e = load(&text, Format::Json, "fuzz", &MemoryResolver::new()).unwrap_err();
+    assert!(!e.problems.is_empty(), "{e:?}");
+    assert!(e.problems[0].line.is_some(), "{e:?}");
+    check(&text, Format::Json);
+}

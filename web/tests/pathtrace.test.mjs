@@ -101,7 +101,9 @@ export const tests = [
   {
     name: 'the error estimate falls as samples accumulate',
     async run({ open }) {
-      const page = await open();
+      // one worker finishes the passes in order, each in its own message; with two, a slow tile
+      // can hold back a pass until later passes are done too, and the count jumps past them
+      const page = await open('?empty=1&workers=1');
       await page.evaluate(() => {
         window.errors = [];
         const c = document.getElementById('render');

@@ -73,8 +73,7 @@ const ready = posted.then((module) => init(module ? { module_or_path: module } :
     // picture of 128x128 pixels makes the engine optimize the shading now, not during the
     // first render. An empty scene of WARM_UP_PAD comment lines is read first: reading TOML
     // text is then hot enough to be optimized now too (else a real scene's load sets that
-    // off, 40-100 ms of a core during its first render). Seen with chromium
-    // --js-flags=--trace-wasm-compilation-times.
+    // off during its first render; docs/benchmarks.md, "Figures behind the code's shape").
     new Renderer('version = 1\n' + '# warm-up: reading comments\n'.repeat(WARM_UP_PAD), 'toml', undefined, 'warm-up.toml', undefined).free();
     const r = new Renderer(WARM_UP, 'toml', undefined, 'warm-up.toml', undefined);
     for (let y = 0; y < WARM_UP_SIZE; y += 16) {

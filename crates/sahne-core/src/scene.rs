@@ -339,12 +339,6 @@ impl Scene {
         self.catchers = if c.iter().any(|&b| b) { c } else { Vec::new() };
     }
 
-    /// True when some material is a shadow catcher.
-    #[inline]
-    pub fn has_shadow_catcher(&self) -> bool {
-        !self.catchers.is_empty()
-    }
-
     /// True when the primitive's material is a shadow catcher.
     #[inline]
     pub fn is_shadow_catcher(&self, prim: u32) -> bool {
@@ -428,39 +422,9 @@ impl Scene {
         self.prims.len() - self.bounded
     }
 
-    /// Number of BVH nodes.
-    pub fn bvh_node_count(&self) -> usize {
-        self.bvh.node_count()
-    }
-
     /// Bounds of all bounded geometry (planes excluded).
     pub fn bounds(&self) -> Bounds3 {
         self.bvh.bounds()
-    }
-
-    /// Checks the BVH against the primitives it holds.
-    pub fn validate_bvh(&self) -> Result<(), String> {
-        let b: Vec<Bounds3> =
-            self.prims[..self.bounded].iter().filter_map(|p| p.shape.bounds()).collect();
-        self.bvh.validate(&b)
-    }
-
-    /// Brute-force closest hit over every primitive, for tests of the BVH.
-    pub fn intersect_brute_force(&self, ray: &Ray, mut t_max: f32) -> Option<Hit> {
-        let q = self.query(ray);
-        let mut best = None;
-        for (i, p) in self.prims.iter().enumerate() {
-            if let Some((t, uv)) = p.shape.intersect(&q, t_max) {
-                t_max = t;
-                best = Some(Hit { t, prim: i as u32, uv });
-            }
-        }
-        best
-    }
-
-    /// True when the primitive is a plane.
-    pub fn is_unbounded(&self, prim: u32) -> bool {
-        matches!(self.prims[prim as usize].shape, Shape::Plane(_))
     }
 }
 

@@ -144,10 +144,11 @@ impl Overridden<'_> {
 }
 
 // The typed passes and the slow path are functions of their own (`inline(never)`, and
-// web/build.sh keeps wasm-opt from inlining them back): inlined, they made `parse` one function
-// of 200 KB in the WebAssembly build, which a browser's engine optimizes as a whole once the
-// editor has loaded a few scenes, 0.6 s of a core taken from the render workers. Apart, only
-// the pass that runs often is optimized: the JSON one while editing.
+// web/build.sh keeps wasm-opt from inlining them back): a browser's engine optimizes a
+// WebAssembly function as a whole, so one large `parse` would be optimized in full, on a core
+// the render workers need, as soon as the editor had loaded a few scenes. Apart, only the pass
+// that runs often is optimized: the JSON one while editing. (Figures: docs/benchmarks.md,
+// "Figures behind the code's shape".)
 
 /// The typed pass over JSON text: `None` when it does not read as a scene.
 #[inline(never)]

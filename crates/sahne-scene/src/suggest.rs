@@ -1,6 +1,7 @@
 //! "Did you mean" for names a file defines (materials): an index of the names built once per
 //! check, so that each unknown name is compared with a bounded number of candidates, not with
-//! every name (3,000 unknown names against 3,000 materials took 5.4 s that way).
+//! every name, which is quadratic in the size of the file (docs/benchmarks.md, "Figures behind
+//! the code's shape").
 
 use std::collections::BTreeMap;
 

@@ -21,11 +21,11 @@ pub use rgb::Rgb;
 pub use transform::Transform;
 
 /// `x` to the power `y`, for `x > 0` (the Phong highlight). Natively this is `f32::powf`. On
-/// wasm32 `f32::powf` is a software routine (musl's) that is slow there and, in a few percent of
-/// cases, one unit in the last place away from the correctly rounded power; there it is
-/// `exp2(y log2 x)` in f64 instead, about twice as fast and correctly rounded in all of a
-/// million tested values, as glibc's `powf` is in all but about 0.1% of them. So the browser's
-/// pixels come closer to the native ones, not further.
+/// wasm32 `f32::powf` is a software routine (musl's) that is slow there and, in some cases, one
+/// unit in the last place away from the correctly rounded power; there it is `exp2(y log2 x)`
+/// in f64 instead, whose extra bits make its rounding to f32 the correctly rounded power but for
+/// rare cases, as glibc's `powf` is. So the browser's pixels come closer to the native ones, not
+/// further (figures: docs/benchmarks.md, "Figures behind the code's shape").
 #[inline]
 pub fn powf(x: f32, y: f32) -> f32 {
     #[cfg(target_arch = "wasm32")]

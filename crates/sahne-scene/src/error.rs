@@ -5,7 +5,8 @@ use std::fmt;
 
 /// Validation reports at most this many problems (sorted by position); the rest are counted in
 /// [`SceneError::more`]. At most `sahne_io::Limits::max_problems` are collected to choose them
-/// from, in the order they are found.
+/// from, in the order they are found; a limit below this one also shows no more than it (and
+/// at least one).
 pub const MAX_PROBLEMS: usize = 20;
 
 /// One segment of a key path.

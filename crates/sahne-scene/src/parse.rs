@@ -48,7 +48,8 @@ pub fn parse_with_overrides(
     source: OverrideSource,
     limits: &Limits,
 ) -> Result<SceneDesc, SceneError> {
-    let cap = limits.max_problems.max(MAX_PROBLEMS);
+    // at least one problem is told, and at most MAX_PROBLEMS are shown
+    let cap = limits.max_problems.max(1);
     let fast = match format {
         Format::Json => fast_json(text),
         Format::Toml => fast_toml(text),
@@ -62,7 +63,7 @@ pub fn parse_with_overrides(
             if problems.0.is_empty() && first.is_empty() {
                 Ok(desc)
             } else {
-                Err(located(text, format, file, problems, first, 0))
+                Err(located(text, format, file, problems, first, 0, cap.min(MAX_PROBLEMS)))
             }
         }
         None => {
@@ -166,7 +167,8 @@ fn fast_toml(text: &str) -> Option<SceneDesc> {
     toml::from_str(text).ok()
 }
 
-/// Turns problems with key paths into a sorted, capped [`SceneError`] with lines and columns,
+/// Turns problems with key paths into a sorted [`SceneError`] of at most `show` problems with
+/// lines and columns,
 /// after the problems `first` (the overrides', which have no place in the text); `dropped`
 /// problems were found beyond those given, and count among the `more`.
 ///
@@ -181,13 +183,14 @@ fn located(
     problems: Problems,
     mut first: Vec<Problem>,
     dropped: usize,
+    show: usize,
 ) -> SceneError {
     let mut locator = Locator::new(text, format);
     let mut list = by_position(&mut locator, problems.0);
     list.dedup_by(|a, b| a.1 == b.1 && a.2 == b.2);
-    let room = MAX_PROBLEMS.saturating_sub(first.len());
-    let more = (first.len() + list.len()).saturating_sub(MAX_PROBLEMS) + dropped;
-    first.truncate(MAX_PROBLEMS);
+    let room = show.saturating_sub(first.len());
+    let more = (first.len() + list.len()).saturating_sub(show) + dropped;
+    first.truncate(show);
     let lines = LineIndex::new(text);
     let shown = list.into_iter().take(room).map(|(offset, path, message)| {
         let (line, column) = offset.map(|o| lines.line_col(o)).unzip();
@@ -259,13 +262,14 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize, from: &Overridde
     };
     let mut problems = Problems::default();
     let mut kept = Kept::new(text, format, cap);
+    let show = cap.min(MAX_PROBLEMS);
     let root_path = KeyPath::root();
     let Some(obj) = root.as_object() else {
         problems.0.push((
             root_path,
             "a scene must be a table of keys (version, render, objects, ...)".into(),
         ));
-        return located(text, format, file, problems, Vec::new(), 0);
+        return located(text, format, file, problems, Vec::new(), 0, show);
     };
     for key in obj.keys().filter(|k| !TOP_KEYS.contains(&k.as_str())) {
         problems.0.push((root_path.key(key), unknown_key_message(key, &TOP_KEYS)));
@@ -288,7 +292,7 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize, from: &Overridde
                     root_path.key("version"),
                     newer_version(n.min(u32::MAX as u64) as u32),
                 )]);
-                return located(text, format, file, p, Vec::new(), 0);
+                return located(text, format, file, p, Vec::new(), 0, show);
             }
             Some(n) => n as u32,
             None => {
@@ -354,7 +358,7 @@ fn diagnose(text: &str, format: Format, file: &str, cap: usize, from: &Overridde
     }
     let (found, first) = from.split(validated);
     problems.0.extend(found.0);
-    located(text, format, file, problems, first, kept.dropped)
+    located(text, format, file, problems, first, kept.dropped, show)
 }
 
 /// Rewrites `key[i]...` in `path` to `key[at[i]]...`: from an index into the entries read to

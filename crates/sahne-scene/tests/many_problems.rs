@@ -96,6 +96,27 @@ fn problems_past_the_collection_limit_are_counted_not_kept() {
 }
 
 #[test]
+fn a_limit_below_the_shown_count_shows_that_many() {
+    // as `--limit max_problems=3`: the slow path (unknown keys) and validation (the typed pass
+    // reads the document) both tell the first three and count the rest
+    let tight = Limits { max_problems: 3, ..Limits::DEFAULT };
+    let e = parse_with_limits(&unknown_keys_toml(50), Format::Toml, "many", &tight).unwrap_err();
+    let paths: Vec<&str> = e.problems.iter().map(|p| p.path.as_str()).collect();
+    assert_eq!(paths, ["k0", "k1", "k2"]);
+    assert_eq!(e.more, 47);
+    let mut text = String::from("version = 1\n");
+    for _ in 0..10 {
+        text.push_str("[[objects]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = -1\n");
+    }
+    let e = parse_with_limits(&text, Format::Toml, "many", &tight).unwrap_err();
+    assert_eq!((e.problems.len(), e.more), (3, 7), "{e}");
+    // no limit below one: a file with problems always tells one
+    let none = Limits { max_problems: 0, ..Limits::DEFAULT };
+    let e = parse_with_limits(&text, Format::Toml, "many", &none).unwrap_err();
+    assert_eq!((e.problems.len(), e.more), (1, 9), "{e}");
+}
+
+#[test]
 fn many_objects_with_a_validation_problem_are_capped_too() {
     // the typed pass succeeds, validation finds a problem in every object
     let objects: Vec<String> = (0..4000)

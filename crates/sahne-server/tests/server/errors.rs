@@ -90,3 +90,64 @@ async fn too_many_pixels_samples_or_depth_are_a_422() {
     let res = s.post_toml("/api/render/stream?samples=5000", &sphere_scene(8, 6, 1)).await;
     json_error(res, StatusCode::UNPROCESSABLE_ENTITY, "too_many_samples").await;
 }
+
+/// A scene with an OBJ mesh of two triangles, sent with it.
+fn two_triangles() -> Form {
+    let scene = "version = 1\n[render]\nwidth = 16\nheight = 12\n\n[[objects]]\ntype = \"mesh\"\n\
+                 file = \"quad.obj\"\n\n[[lights]]\ntype = \"point\"\nposition = [0, 0, 5]\n";
+    let obj = "v -1 -1 -3\nv 1 -1 -3\nv 1 1 -3\nv -1 1 -3\nf 1 2 3\nf 1 3 4\n";
+    Form::new()
+        .part("scene", Part::text(scene).mime_str("application/toml").unwrap())
+        .part("quad.obj", Part::bytes(obj.as_bytes().to_vec()))
+}
+
+#[tokio::test]
+async fn the_readers_limits_of_the_config_are_the_ones_applied() {
+    // by default the mesh renders
+    let s = start().await;
+    let res = s.client.post(s.url("/api/render")).multipart(two_triangles()).send().await.unwrap();
+    assert_eq!(res.status(), StatusCode::OK);
+
+    // lowered (as `sahne serve --limit max_triangles=1` does), the same request is refused with
+    // the reader's message, which names the limit
+    let mut cfg = config();
+    cfg.limits.scene.max_triangles = 1;
+    let s = start_with(cfg).await;
+    let res = s.client.post(s.url("/api/render")).multipart(two_triangles()).send().await.unwrap();
+    let v = json_error(res, StatusCode::BAD_REQUEST, "scene").await;
+    let msg = v["error"]["message"].as_str().unwrap();
+    assert!(msg.contains("max_triangles") && msg.contains("over the limit of 1"), "{v}");
+    let res = s.client.post(s.url("/api/check")).multipart(two_triangles()).send().await.unwrap();
+    let v: Value = res.json().await.unwrap();
+    assert_eq!(v["ok"], false, "{v}");
+    assert!(v.to_string().contains("max_triangles"), "{v}");
+
+    // fewer problems collected: the count of the rest is still told
+    let mut cfg = config();
+    cfg.limits.scene.max_problems = 2;
+    let s = start_with(cfg).await;
+    let bad = sphere_scene(8, 6, 1)
+        + &"[[objects]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = -1\n".repeat(4);
+    let res = s.post_toml("/api/check", &bad).await;
+    let v: Value = res.json().await.unwrap();
+    assert_eq!(v["errors"].as_array().map(Vec::len), Some(2), "{v}");
+    assert!(v.to_string().contains("2 more"), "{v}");
+}
+
+#[tokio::test]
+async fn a_raised_server_limit_admits_what_the_default_refuses() {
+    let s = start().await;
+    let res =
+        s.post_toml("/api/render?width=1&height=1&samples=5000", &sphere_scene(8, 6, 1)).await;
+    json_error(res, StatusCode::UNPROCESSABLE_ENTITY, "too_many_samples").await;
+
+    let mut cfg = config();
+    cfg.limits.max_samples = 8192;
+    let s = start_with(cfg).await;
+    let res =
+        s.post_toml("/api/render?width=1&height=1&samples=5000", &sphere_scene(8, 6, 1)).await;
+    assert_eq!(res.status(), StatusCode::OK);
+    // every sample was traced: at least a camera ray each
+    let rays: u64 = res.headers()["x-sahne-rays"].to_str().unwrap().parse().unwrap();
+    assert!(rays >= 5000, "{rays} rays");
+}

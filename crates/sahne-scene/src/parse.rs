@@ -478,31 +478,95 @@ fn kind_of(v: &Value) -> &'static str {
 
 /// Deserializes one part of the document, recording its problem (with the full key path).
 fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems) -> Option<T> {
-    let v = v?;
+    part_without(v?, path, p, MAX_UNKNOWN_ROUNDS)
+}
+
+/// How many tables of one part may have their unknown keys reported all together (each such
+/// table costs one more reading of the part): past that, one unknown key per table.
+const MAX_UNKNOWN_ROUNDS: usize = 8;
+
+/// [`part`] of `v`. Where serde stops at an unknown key, every unknown key of that table is
+/// reported (from the valid keys serde names), and the part is read again without them, for
+/// its other problems, at most `rounds` more times.
+fn part_without<T: DeserializeOwned>(
+    v: &Value,
+    path: &KeyPath,
+    p: &mut Problems,
+    rounds: usize,
+) -> Option<T> {
     match serde_path_to_error::deserialize::<_, T>(v) {
         Ok(t) => Some(t),
         Err(e) => {
             let mut full = path.clone();
             // the value the error is about, to tell a bad `type` of a table from a bad word
             let mut at = Some(v);
+            let mut inside = Vec::new();
             for seg in e.path().iter() {
                 match seg {
                     serde_path_to_error::Segment::Seq { index } => {
                         full.0.push(Seg::Index(*index));
+                        inside.push(Seg::Index(*index));
                         at = at.and_then(|v| v.get(*index));
                     }
                     serde_path_to_error::Segment::Map { key } => {
                         full.0.push(Seg::Key(key.clone()));
+                        inside.push(Seg::Key(key.clone()));
                         at = at.and_then(|v| v.get(key));
                     }
                     serde_path_to_error::Segment::Enum { .. }
                     | serde_path_to_error::Segment::Unknown => {}
                 }
             }
+            let msg = e.into_inner().to_string();
+            let unknown = unknown_field(&msg);
+            if let Some((key, _)) = &unknown {
+                // the path may end at the unknown key itself: its table is one up
+                if inside.last() == Some(&Seg::Key(key.clone())) {
+                    inside.pop();
+                    full.0.pop();
+                    at = value_at(v, &inside);
+                }
+            }
+            if let (Some((_, valid)), Some(Value::Object(table))) = (unknown, at) {
+                if rounds > 0 {
+                    let valid: Vec<&str> = valid.iter().map(String::as_str).collect();
+                    let unknown: Vec<String> =
+                        table.keys().filter(|k| !valid.contains(&k.as_str())).cloned().collect();
+                    let mut meant = Vec::new();
+                    for k in &unknown {
+                        p.0.push((full.key(k), unknown_key_message(k, &valid)));
+                        meant.extend(nearest(k, valid.iter().copied()));
+                    }
+                    let mut rest = v.clone();
+                    let Some(Value::Object(t)) = value_at_mut(&mut rest, &inside) else {
+                        return None;
+                    };
+                    t.retain(|k, _| !unknown.contains(k));
+                    let before = p.0.len();
+                    // read again for the part's other problems; with a problem told, the part is
+                    // not read (as for any other problem)
+                    let _ = part_without::<T>(&rest, path, p, rounds - 1);
+                    // a key said to be meant (`radus`: did you mean `radius`?) is not missing too
+                    let mut i = before;
+                    while i < p.0.len() {
+                        let (at, message) = &p.0[i];
+                        let told = *at == full
+                            && meant
+                                .iter()
+                                .any(|m| *message == format!("missing required key `{m}`"));
+                        if told {
+                            p.0.remove(i);
+                        } else {
+                            i += 1;
+                        }
+                    }
+                    return None;
+                }
+            }
             // (a table's own `type` key keeps the words "unknown type")
             let word =
                 at.is_some_and(Value::is_string) && full.0.last() != Some(&Seg::Key("type".into()));
-            let (extra, message) = friendly(&e.into_inner().to_string(), word);
+            let (extra, message) = friendly(&msg, word);
             if let Some(k) = extra {
                 if full.0.last() != Some(&Seg::Key(k.clone())) {
                     full.0.push(Seg::Key(k));
@@ -514,18 +578,39 @@ fn part<T: DeserializeOwned>(v: Option<&Value>, path: &KeyPath, p: &mut Problems
     }
 }
 
+/// The value at `path` inside `v`.
+fn value_at<'v>(v: &'v Value, path: &[Seg]) -> Option<&'v Value> {
+    path.iter().try_fold(v, |v, seg| match seg {
+        Seg::Index(i) => v.get(*i),
+        Seg::Key(k) => v.get(k.as_str()),
+    })
+}
+
+/// The value at `path` inside `v`, to change.
+fn value_at_mut<'v>(v: &'v mut Value, path: &[Seg]) -> Option<&'v mut Value> {
+    path.iter().try_fold(v, |v, seg| match seg {
+        Seg::Index(i) => v.get_mut(*i),
+        Seg::Key(k) => v.get_mut(k.as_str()),
+    })
+}
+
+/// serde's "unknown field `k`, expected one of `a`, `b`": the key and the valid keys.
+fn unknown_field(msg: &str) -> Option<(String, Vec<String>)> {
+    let rest = msg.strip_prefix("unknown field ")?;
+    let names: Vec<String> = rest.split('`').skip(1).step_by(2).map(str::to_string).collect();
+    let (key, valid) = names.split_first()?;
+    Some((key.clone(), valid.to_vec()))
+}
+
 /// Rewrites serde's messages in the words of the format; returns a key to add to the path
 /// where the message is about a key of the table at the path. `word`: the value at the path is
 /// a string (an unknown variant is then a bad value of the key, not a bad `type` of a table).
 fn friendly(msg: &str, word: bool) -> (Option<String>, String) {
     let ticked =
         |s: &str| -> Vec<String> { s.split('`').skip(1).step_by(2).map(str::to_string).collect() };
-    if let Some(rest) = msg.strip_prefix("unknown field ") {
-        let names = ticked(rest);
-        if let Some((key, valid)) = names.split_first() {
-            let valid: Vec<&str> = valid.iter().map(String::as_str).collect();
-            return (Some(key.clone()), unknown_key_message(key, &valid));
-        }
+    if let Some((key, valid)) = unknown_field(msg) {
+        let valid: Vec<&str> = valid.iter().map(String::as_str).collect();
+        return (Some(key.clone()), unknown_key_message(&key, &valid));
     }
     if let Some(rest) = msg.strip_prefix("unknown variant ") {
         let names = ticked(rest);

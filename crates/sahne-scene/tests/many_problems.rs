@@ -147,3 +147,27 @@ fn the_shared_scene_findings_when_present_are_answered_quickly() {
         assert!(t.elapsed() < Duration::from_secs(6), "{name}: {:?}", t.elapsed());
     }
 }
+
+#[test]
+fn every_unknown_key_of_a_table_is_told_with_the_tables_other_problems() {
+    let text = "version = 1\n[render]\nwidth = 8\nwidht = 9\nsamplez = 2\n\n[[objects]]\n\
+                type = \"sphere\"\nradus = 1\ncolour = 2\n";
+    let e = parse(text, Format::Toml, "s.toml").unwrap_err();
+    let told: Vec<(&str, Option<u32>)> =
+        e.problems.iter().map(|p| (p.path.as_str(), p.line)).collect();
+    assert_eq!(
+        told,
+        [
+            ("render.widht", Some(4)),
+            ("render.samplez", Some(5)),
+            ("objects[0]", Some(7)),
+            ("objects[0].radus", Some(9)),
+            ("objects[0].colour", Some(10)),
+        ],
+        "{e}"
+    );
+    assert!(e.problems[1].message.contains("did you mean `samples`?"), "{e}");
+    // `center` is missing; `radius` is not said to be: `radus` was taken for it
+    assert_eq!(e.problems[2].message, "missing required key `center`", "{e}");
+    assert!(e.problems[3].message.contains("did you mean `radius`?"), "{e}");
+}

@@ -299,29 +299,27 @@ impl Bsdf {
         l.base.to_world(wi_b).try_normalize()
     }
 
+    /// The BSDF seen from `wo` (unit, world space, pointing away from the surface): its frame
+    /// oriented and its lobes' probabilities chosen once, for the several evaluations and draws
+    /// of one path vertex. `None` when `wo` lies in the geometric plane (or is not finite):
+    /// nothing is scattered towards it.
+    #[inline]
+    pub fn towards(&self, wo: Vec3) -> Option<Towards<'_>> {
+        let l = self.orient(wo)?;
+        let p = self.probabilities(&l, wo);
+        Some(Towards { bsdf: self, wo, l, p })
+    }
+
     /// f(wo, wi) |cos(wi, ns)| and the solid-angle pdf with which `sample` would pick `wi`; both
     /// 0 for delta lobes. `wo`, `wi` unit, world space, pointing away from the surface; either
-    /// side of the surface (transmission).
+    /// side of the surface (transmission). As [`Towards::eval`].
     pub fn eval(&self, wo: Vec3, wi: Vec3) -> BsdfEval {
-        let zero = BsdfEval { f: Rgb::BLACK, pdf: 0.0 };
-        let Some(l) = self.orient(wo) else { return zero };
-        let s = wi.dot(l.ng);
-        if s == 0.0 || !s.is_finite() {
-            return zero;
-        }
-        let p = self.probabilities(&l, wo);
-        BsdfEval { f: self.eval_f(&l, wo, wi), pdf: self.mixture_pdf(&l, &p, wo, wi) }
+        self.towards(wo).map_or(BsdfEval { f: Rgb::BLACK, pdf: 0.0 }, |t| t.eval(wi))
     }
 
     /// The solid-angle pdf with which [`Bsdf::sample`] draws `wi` from a non-delta lobe.
     pub fn pdf(&self, wo: Vec3, wi: Vec3) -> f32 {
-        let Some(l) = self.orient(wo) else { return 0.0 };
-        let s = wi.dot(l.ng);
-        if s == 0.0 || !s.is_finite() {
-            return 0.0;
-        }
-        let p = self.probabilities(&l, wo);
-        self.mixture_pdf(&l, &p, wo, wi)
+        self.towards(wo).map_or(0.0, |t| t.pdf(wi))
     }
 
     /// Picks a lobe by `uc` and draws from it: `Err(lobe)` for a delta lobe, `Ok(wi)` for a
@@ -357,35 +355,10 @@ impl Bsdf {
     }
 
     /// A direction drawn from the BSDF: `uc` in [0, 1) picks the lobe, `u` in [0, 1)^2 the
-    /// direction. `None` when nothing is reflected or transmitted along the drawn direction.
+    /// direction. `None` when nothing is reflected or transmitted along the drawn direction. As
+    /// [`Towards::sample`].
     pub fn sample(&self, wo: Vec3, uc: f32, u: Vec2) -> Option<BsdfSample> {
-        let l = self.orient(wo)?;
-        let p = self.probabilities(&l, wo);
-        let thin = self.lobes().thin;
-        match self.draw(&l, &p, wo, uc, u)? {
-            Err(lobe) => {
-                let (wi, f) = match &self.model {
-                    Model::Pbr(m) => m.delta(lobe, &l, wo)?,
-                    Model::Whitted(m) => m.delta(lobe, &l, wo)?,
-                };
-                if f.is_black() {
-                    return None;
-                }
-                let transmitted = wi.dot(l.ng) < 0.0;
-                let eta = if transmitted && !thin { l.etap } else { 1.0 };
-                Some(BsdfSample { wi, f, pdf: p[lobe], delta: true, transmitted, eta })
-            }
-            Ok(wi) => {
-                let f = self.eval_f(&l, wo, wi);
-                let pdf = self.mixture_pdf(&l, &p, wo, wi);
-                if f.is_black() || pdf.is_nan() || pdf <= 0.0 {
-                    return None;
-                }
-                let transmitted = wi.dot(l.ng) < 0.0;
-                let eta = if transmitted && !thin { l.etap } else { 1.0 };
-                Some(BsdfSample { wi, f, pdf, delta: false, transmitted, eta })
-            }
-        }
+        self.towards(wo)?.sample(uc, u)
     }
 
     /// The raw draw of [`Bsdf::sample`] for the chi-square tests: the direction of a non-delta
@@ -403,6 +376,69 @@ impl Bsdf {
         match &self.model {
             Model::Pbr(m) => m.has_non_delta(),
             Model::Whitted(m) => m.has_non_delta(),
+        }
+    }
+}
+
+/// A [`Bsdf`] seen from one `wo` ([`Bsdf::towards`]): what [`Bsdf::eval`], [`Bsdf::pdf`] and
+/// [`Bsdf::sample`] give, with the frame and the lobes' probabilities found once.
+#[derive(Clone, Copy, Debug)]
+pub struct Towards<'a> {
+    bsdf: &'a Bsdf,
+    wo: Vec3,
+    l: Local,
+    p: [f32; LOBES],
+}
+
+impl Towards<'_> {
+    /// f(wo, wi) |cos(wi, ns)| and the solid-angle pdf with which [`Towards::sample`] would
+    /// pick `wi` (both 0 for delta lobes); `wi` unit, world space, on either side.
+    pub fn eval(&self, wi: Vec3) -> BsdfEval {
+        let (b, l, wo) = (self.bsdf, &self.l, self.wo);
+        let s = wi.dot(l.ng);
+        if s == 0.0 || !s.is_finite() {
+            return BsdfEval { f: Rgb::BLACK, pdf: 0.0 };
+        }
+        BsdfEval { f: b.eval_f(l, wo, wi), pdf: b.mixture_pdf(l, &self.p, wo, wi) }
+    }
+
+    /// The solid-angle pdf with which [`Towards::sample`] draws `wi` from a non-delta lobe.
+    pub fn pdf(&self, wi: Vec3) -> f32 {
+        let s = wi.dot(self.l.ng);
+        if s == 0.0 || !s.is_finite() {
+            return 0.0;
+        }
+        self.bsdf.mixture_pdf(&self.l, &self.p, self.wo, wi)
+    }
+
+    /// A direction drawn from the BSDF: `uc` in [0, 1) picks the lobe, `u` in [0, 1)^2 the
+    /// direction. `None` when nothing is reflected or transmitted along the drawn direction.
+    pub fn sample(&self, uc: f32, u: Vec2) -> Option<BsdfSample> {
+        let (b, l, p, wo) = (self.bsdf, &self.l, &self.p, self.wo);
+        let thin = b.lobes().thin;
+        match b.draw(l, p, wo, uc, u)? {
+            Err(lobe) => {
+                let (wi, f) = match &b.model {
+                    Model::Pbr(m) => m.delta(lobe, l, wo)?,
+                    Model::Whitted(m) => m.delta(lobe, l, wo)?,
+                };
+                if f.is_black() {
+                    return None;
+                }
+                let transmitted = wi.dot(l.ng) < 0.0;
+                let eta = if transmitted && !thin { l.etap } else { 1.0 };
+                Some(BsdfSample { wi, f, pdf: p[lobe], delta: true, transmitted, eta })
+            }
+            Ok(wi) => {
+                let f = b.eval_f(l, wo, wi);
+                let pdf = b.mixture_pdf(l, p, wo, wi);
+                if f.is_black() || pdf.is_nan() || pdf <= 0.0 {
+                    return None;
+                }
+                let transmitted = wi.dot(l.ng) < 0.0;
+                let eta = if transmitted && !thin { l.etap } else { 1.0 };
+                Some(BsdfSample { wi, f, pdf, delta: false, transmitted, eta })
+            }
         }
     }
 }

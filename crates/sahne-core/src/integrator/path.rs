@@ -15,7 +15,7 @@ use super::path_record::{
     BsdfRecord, EmissionRecord, LightOutcome, NoRecord, PathEnd, PathVertex, Record, RouletteRecord,
 };
 use super::{footprint, Integrator, RayStats, Sample};
-use crate::bsdf::Bsdf;
+use crate::bsdf::Towards;
 use crate::geometry::{offset_point, spawn_ray, spawn_ray_to, Hit, Ray, SurfaceInteraction};
 use crate::light::environment::Environment;
 use crate::light::{emits_towards, Emitter};
@@ -258,16 +258,21 @@ impl PathTracer {
                 rec.end(|| if sp.unlit { PathEnd::Unlit } else { PathEnd::MaxDepth });
                 break;
             }
+            // the BSDF as `wo` sees it, for the light sample and the BSDF sample alike
+            let Some(bsdf) = sp.bsdf.towards(wo) else {
+                rec.end(|| PathEnd::Absorbed);
+                break;
+            };
             if sp.bsdf.has_non_delta() {
                 if let Some((e, pmf)) = emitters.sample(rng.next_f32()) {
                     let u = rng.next_vec2();
                     rec.light_begin(e, pmf);
-                    let c = beta * self.direct(scene, e, pmf, &si, &sp.bsdf, wo, u, stats, rec);
+                    let c = beta * self.direct(scene, e, pmf, &si, &bsdf, u, stats, rec);
                     l += c;
                     rec.light(|s| s.contribution = c);
                 }
             }
-            let Some(bs) = sp.bsdf.sample(wo, rng.next_f32(), rng.next_vec2()) else {
+            let Some(bs) = bsdf.sample(rng.next_f32(), rng.next_vec2()) else {
                 rec.end(|| PathEnd::Absorbed);
                 break;
             };
@@ -347,7 +352,7 @@ impl PathTracer {
     }
 
     /// The light that emitter `e` (chosen with probability `pmf`) sends to `si` and on towards
-    /// `wo`, through the BSDF, by light sampling weighted against BSDF sampling.
+    /// the `wo` of `bsdf`, through it, by light sampling weighted against BSDF sampling.
     #[allow(clippy::too_many_arguments)]
     fn direct(
         &self,
@@ -355,8 +360,7 @@ impl PathTracer {
         e: Emitter,
         pmf: f32,
         si: &SurfaceInteraction,
-        bsdf: &Bsdf,
-        wo: Vec3,
+        bsdf: &Towards,
         u: Vec2,
         stats: &mut RayStats,
         rec: &mut impl Record,
@@ -390,9 +394,11 @@ impl PathTracer {
                 let Some(wi) = d.try_normalize() else { return Rgb::BLACK };
                 let cos = ss.n.dot(-wi);
                 let material = scene.material_of(prim);
-                let probe = Ray::new(si.p, wi);
-                let lsi = scene.interaction(&probe, &Hit { t: dist, prim, uv: ss.hit_uv }, true);
-                let (le, two_sided) = material.emission_at(&lsi);
+                let (le, two_sided) = material.uniform_emission().unwrap_or_else(|| {
+                    let probe = Ray::new(si.p, wi);
+                    let hit = Hit { t: dist, prim, uv: ss.hit_uv };
+                    material.emission_at(&scene.interaction(&probe, &hit, true))
+                });
                 if le.is_black() || !emits_towards(ss.n, -wi, two_sided) || cos == 0.0 {
                     return Rgb::BLACK;
                 }
@@ -422,7 +428,7 @@ impl PathTracer {
         if pdf.is_nan() || pdf <= 0.0 || li.is_black() {
             return Rgb::BLACK;
         }
-        let f = bsdf.eval(wo, wi);
+        let f = bsdf.eval(wi);
         rec.light(|s| s.bsdf_pdf = f.pdf);
         if f.f.is_black() {
             rec.light(|s| s.outcome = LightOutcome::BsdfZero);

@@ -144,6 +144,18 @@ impl Material {
         }
     }
 
+    /// [`Material::emission_at`] where it is the same at every point (no emission texture):
+    /// light sampling then needs no surface interaction at the sampled point.
+    pub fn uniform_emission(&self) -> Option<(Rgb, bool)> {
+        match self {
+            Material::Whitted(m) => Some((m.emission, false)),
+            Material::Pbr(m) if m.unlit => Some((Rgb::BLACK, m.double_sided)),
+            Material::Pbr(m) => {
+                m.emission_texture.is_none().then_some((m.emission, m.double_sided))
+            }
+        }
+    }
+
     /// True when [`Material::at`] reads texture coordinates.
     pub fn needs_uv(&self) -> bool {
         match self {

@@ -11,13 +11,23 @@ use super::{sanitize, ONE_MINUS_EPSILON};
 ///
 /// Invariants: at least one step; `cdf` has `n + 1` entries rising from exactly 0 to exactly 1;
 /// every stored weight is finite and >= 0, and their sum `total` is positive (all-zero input is
-/// stored as uniform weights of 1).
+/// stored as uniform weights of 1). `guide` has `g = ceil(n / GUIDE_STEPS)` entries: `guide[k]`
+/// is the step that `u = k / g` falls in, where the search for any `u` in `[k / g, (k + 1) / g)`
+/// starts (the "guide table" of Chen and Asau, "On generating random variates from an empirical
+/// distribution", 1974): the steps between two entries hold a CDF rise of 1/g, so the expected
+/// walk is `n / g` steps along one cache line, whatever the distribution's shape, where a binary
+/// search costs log2(n) dependent reads.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Distribution1D {
     func: Vec<f32>,
     cdf: Vec<f32>,
+    guide: Vec<u32>,
     total: f32,
 }
+
+/// Steps per entry of a distribution's guide table: the expected walk of a search, and a
+/// quarter of the CDF's memory.
+const GUIDE_STEPS: usize = 4;
 
 impl Distribution1D {
     /// The distribution of `weights` (a negative, NaN or infinite weight counts as 0; all zero
@@ -43,7 +53,19 @@ impl Distribution1D {
         if let Some(last) = cdf.last_mut() {
             *last = 1.0;
         }
-        Some(Distribution1D { func, cdf, total: sum as f32 })
+        let n = func.len();
+        let g = n.div_ceil(GUIDE_STEPS);
+        let mut guide = Vec::with_capacity(g);
+        let mut i = 0usize;
+        for k in 0..g {
+            // the last step whose CDF is at most k / g: a walk along the rising CDF
+            let u = k as f32 / g as f32;
+            while i + 1 < n && cdf[i + 1] <= u {
+                i += 1;
+            }
+            guide.push(i as u32);
+        }
+        Some(Distribution1D { func, cdf, guide, total: sum as f32 })
     }
 
     /// The number of steps (at least 1).
@@ -75,8 +97,18 @@ impl Distribution1D {
     /// step of zero weight (no rise of the CDF) is never the answer while any weight is positive.
     #[inline]
     fn find(&self, u: f32) -> usize {
-        let i = self.cdf.partition_point(|&c| c <= u);
-        i.saturating_sub(1).min(self.func.len() - 1)
+        let (n, g) = (self.func.len(), self.guide.len());
+        // the guide's entry for u's bucket, then a walk to the answer: down while the CDF there
+        // is above u (the bucket's rounding), up while the next step still starts at or below u
+        let k = ((u * g as f32) as usize).min(g.saturating_sub(1));
+        let mut i = self.guide.get(k).map_or(0, |&g| g as usize);
+        while i > 0 && self.cdf[i] > u {
+            i -= 1;
+        }
+        while i + 1 < n && self.cdf[i + 1] <= u {
+            i += 1;
+        }
+        i
     }
 
     /// A point `x` in [0, 1) drawn with density `pdf(x)` from uniform `u` in [0, 1), by
@@ -123,6 +155,7 @@ impl Distribution1D {
     /// Bytes of heap this distribution holds.
     pub fn heap_bytes(&self) -> usize {
         (self.func.capacity() + self.cdf.capacity()) * std::mem::size_of::<f32>()
+            + self.guide.capacity() * std::mem::size_of::<u32>()
     }
 }
 
@@ -225,6 +258,47 @@ mod tests {
     use crate::sampling::{chi_square, chi_square_limit};
 
     const WEIGHTS: [f32; 8] = [0.5, 0.0, 2.0, 1.0, 0.0, 4.0, 0.25, 3.0];
+
+    /// The answer of `find` by binary search over the whole CDF.
+    fn find_by_search(d: &Distribution1D, u: f32) -> usize {
+        d.cdf.partition_point(|&c| c <= u).saturating_sub(1).min(d.func.len() - 1)
+    }
+
+    #[test]
+    fn the_guided_search_finds_what_a_binary_search_finds() {
+        // shapes that crowd the CDF's rise into few steps or spread it over many, runs of zero
+        // weight, one step; u at the steps' CDF values, beside them, and at random
+        let mut shapes: Vec<Vec<f32>> = vec![WEIGHTS.to_vec(), vec![1.0], vec![0.0, 0.0, 5.0]];
+        let mut rng = Rng::new(11, 0, 0);
+        for n in [2usize, 3, 17, 256, 1000] {
+            shapes.push((0..n).map(|_| rng.next_f32()).collect());
+            // a "sun": nearly all weight in one step, the rest tiny or zero
+            shapes.push(
+                (0..n)
+                    .map(|i| {
+                        if i == n / 3 {
+                            1e6
+                        } else if i % 2 == 0 {
+                            1e-3
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect(),
+            );
+            shapes.push((0..n).map(|i| (i % 7) as f32).collect());
+        }
+        for w in &shapes {
+            let d = Distribution1D::new(w).unwrap();
+            let mut us: Vec<f32> =
+                d.cdf.iter().flat_map(|&c| [c, c.next_down(), c.next_up()]).collect();
+            us.extend((0..2000).map(|_| rng.next_f32()));
+            us.extend([0.0, ONE_MINUS_EPSILON]);
+            for u in us.into_iter().map(clamp_unit) {
+                assert_eq!(d.find(u), find_by_search(&d, u), "u = {u} in {} steps", w.len());
+            }
+        }
+    }
 
     #[test]
     fn continuous_samples_follow_the_steps_by_chi_square() {
@@ -345,11 +419,12 @@ mod tests {
 
     #[test]
     fn a_4k_by_2k_distribution_takes_less_than_the_rgb_image() {
+        // weights and CDF, 8 bytes a texel, and the guide, 1: 0.75 of the image's 12
         let (nu, nv) = (4096, 2048);
         let w: Vec<f32> = (0..nu * nv).map(|i| (i % 7) as f32).collect();
         let d = Distribution2D::new(&w, nu, nv).unwrap();
         let image_bytes = nu * nv * std::mem::size_of::<crate::math::Rgb>();
         let ratio = d.heap_bytes() as f64 / image_bytes as f64;
-        assert!(ratio < 0.7, "{ratio}");
+        assert!(ratio < 0.8, "{ratio}");
     }
 }

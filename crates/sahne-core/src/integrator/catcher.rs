@@ -82,9 +82,12 @@ fn direct_light(
             let dist = d.length();
             let Some(wi) = d.try_normalize() else { return none };
             let cos = ss.n.dot(-wi);
-            let probe = Ray::new(si.p, wi);
-            let lsi = scene.interaction(&probe, &Hit { t: dist, prim, uv: ss.hit_uv }, true);
-            let (le, two_sided) = scene.material_of(prim).emission_at(&lsi);
+            let material = scene.material_of(prim);
+            let (le, two_sided) = material.uniform_emission().unwrap_or_else(|| {
+                let probe = Ray::new(si.p, wi);
+                let hit = Hit { t: dist, prim, uv: ss.hit_uv };
+                material.emission_at(&scene.interaction(&probe, &hit, true))
+            });
             if le.is_black() || !emits_towards(ss.n, -wi, two_sided) || cos == 0.0 {
                 return none;
             }

@@ -339,6 +339,12 @@ impl Scene {
         self.catchers = if c.iter().any(|&b| b) { c } else { Vec::new() };
     }
 
+    /// True when some material is a shadow catcher.
+    #[inline]
+    pub fn has_shadow_catcher(&self) -> bool {
+        !self.catchers.is_empty()
+    }
+
     /// True when the primitive's material is a shadow catcher.
     #[inline]
     pub fn is_shadow_catcher(&self, prim: u32) -> bool {

@@ -4,8 +4,6 @@
 //! Also the film's error estimate of a pixel, as `Film::relative_error` sums it.
 
 use sahne_core::film::tone::{Display, ToneMap};
-use sahne_core::film::Film;
-use sahne_core::math::Rgb;
 
 /// The name the format gives a tone mapper (`render.tone_map`).
 pub fn tone_map_name(t: ToneMap) -> &'static str {
@@ -26,27 +24,27 @@ pub fn tone_map_of(name: &str) -> Option<ToneMap> {
     }
 }
 
-fn push(out: &mut Vec<u8>, sum: [f32; 3], n: u32, display: &Display) {
-    let mean = Film::mean(Rgb::new(sum[0], sum[1], sum[2]), n);
-    let [r, g, b] = display.apply(mean).to_srgb8();
+fn push(out: &mut Vec<u8>, px: &[f32], n: u32, display: &Display) {
+    let [r, g, b] = display.apply(crate::pixels::mean(px, n)).to_srgb8();
     out.extend_from_slice(&[r, g, b, 255]);
 }
 
-/// RGBA8 of 3 linear sums a pixel, each of `samples` samples, shown through `display`.
-pub fn rgba(sums: &[f32], samples: u32, display: &Display) -> Vec<u8> {
-    let mut out = Vec::with_capacity(sums.len() / 3 * 4);
-    for c in sums.chunks_exact(3) {
-        push(&mut out, [c[0], c[1], c[2]], samples, display);
+/// RGBA8 of the page's film pixels (`stride` floats a pixel, [`crate::pixels`]), each of
+/// `samples` samples, shown through `display`.
+pub fn rgba(sums: &[f32], stride: usize, samples: u32, display: &Display) -> Vec<u8> {
+    let mut out = Vec::with_capacity(sums.len() / stride * 4);
+    for px in sums.chunks_exact(stride) {
+        push(&mut out, px, samples, display);
     }
     out
 }
 
-/// RGBA8 of 3 linear sums a pixel with each pixel's own sample count (`counts`, one a pixel;
-/// missing counts are 0: black), shown through `display`.
-pub fn rgba_counts(sums: &[f32], counts: &[u32], display: &Display) -> Vec<u8> {
-    let mut out = Vec::with_capacity(sums.len() / 3 * 4);
-    for (i, c) in sums.chunks_exact(3).enumerate() {
-        push(&mut out, [c[0], c[1], c[2]], counts.get(i).copied().unwrap_or(0), display);
+/// RGBA8 of the page's film pixels (`stride` floats a pixel) with each pixel's own sample count
+/// (`counts`, one a pixel; missing counts are 0: black), shown through `display`.
+pub fn rgba_counts(sums: &[f32], stride: usize, counts: &[u32], display: &Display) -> Vec<u8> {
+    let mut out = Vec::with_capacity(sums.len() / stride * 4);
+    for (i, px) in sums.chunks_exact(stride).enumerate() {
+        push(&mut out, px, counts.get(i).copied().unwrap_or(0), display);
     }
     out
 }
@@ -54,13 +52,17 @@ pub fn rgba_counts(sums: &[f32], counts: &[u32], display: &Display) -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sahne_core::film::{Tile, TileSums};
+    use sahne_core::film::{Film, Tile, TileSums};
+    use sahne_core::math::Rgb;
 
     #[test]
     fn the_identity_display_gives_the_plain_srgb_bytes() {
         let sums: Vec<f32> = (0..30).map(|i| i as f32 * 0.07).collect();
-        assert_eq!(rgba(&sums, 3, &Display::default()), crate::srgb::rgba(&sums, 3));
-        assert_eq!(rgba_counts(&sums, &[3; 10], &Display::default()), crate::srgb::rgba(&sums, 3));
+        assert_eq!(rgba(&sums, 3, 3, &Display::default()), crate::srgb::rgba(&sums, 3));
+        assert_eq!(
+            rgba_counts(&sums, 3, &[3; 10], &Display::default()),
+            crate::srgb::rgba(&sums, 3)
+        );
     }
 
     #[test]
@@ -71,7 +73,7 @@ mod tests {
         t.sums = vec![Rgb::new(0.3, 1.2, 4.0), Rgb::new(0.01, 0.2, 0.0)];
         t.samples = 2;
         let flat: Vec<f32> = t.sums.iter().flat_map(|c| c.to_array()).collect();
-        let bytes = rgba(&flat, 2, &display);
+        let bytes = rgba(&flat, 3, 2, &display);
         for (i, s) in t.sums.iter().enumerate() {
             let [r, g, b] = display.apply(Film::mean(*s, 2)).to_srgb8();
             assert_eq!(&bytes[4 * i..4 * i + 4], &[r, g, b, 255]);
@@ -79,7 +81,7 @@ mod tests {
         // and it is not the plain encoding: the test would see a missing tone map
         assert_ne!(bytes, crate::srgb::rgba(&flat, 2));
         // a pixel without samples is black
-        assert_eq!(&rgba_counts(&flat, &[2], &display)[4..8], &[0, 0, 0, 255]);
+        assert_eq!(&rgba_counts(&flat, 3, &[2], &display)[4..8], &[0, 0, 0, 255]);
     }
 
     #[test]

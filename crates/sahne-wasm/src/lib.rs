@@ -32,6 +32,7 @@ mod convert;
 mod display;
 mod model;
 mod overrides;
+mod pixels;
 mod srgb;
 
 use std::ops::Range;
@@ -41,7 +42,8 @@ use sahne_core::camera::Camera;
 use sahne_core::film::tone::Display;
 use sahne_core::film::{relative_variance, Tile, TileSums};
 use sahne_core::integrator::{
-    sampled_path_json, IntegratorKind, PathTracer, RayStats, Whitted, WhittedOptions, WhittedWith,
+    sampled_path_json, CatcherSample, IntegratorKind, PathTracer, RayStats, Whitted,
+    WhittedOptions, WhittedWith,
 };
 use sahne_core::math::{Rgb, Vec2, Vec3};
 use sahne_core::raytree::json::node_json;
@@ -101,6 +103,8 @@ pub struct Renderer {
     squares: Vec<f32>,
     /// What the scene holds, counted as `sahne check` counts it.
     summary: SceneSummary,
+    /// Floats a pixel of the page's film ([`pixels`]): 3, or 13 with a shadow catcher.
+    stride: usize,
 }
 
 impl Renderer {
@@ -160,7 +164,10 @@ impl Renderer {
         let display = built.display;
         let built_camera = built.scene.camera().clone();
         let size = (settings.width, settings.height);
+        let stride =
+            if built.scene.has_shadow_catcher() { pixels::WITH_CATCHER } else { pixels::PLAIN };
         Ok(Renderer {
+            stride,
             scene: built.scene,
             integrator: built.integrator,
             settings,
@@ -253,7 +260,7 @@ impl Renderer {
             return Err(format!("empty sample range {sample_start}..{sample_end} of {total}"));
         }
         if let Some((sums, squares)) = before {
-            if sums.len() != 3 * tile.area() || squares.len() != tile.area() {
+            if sums.len() != self.stride * tile.area() || squares.len() != tile.area() {
                 return Err(format!(
                     "{} sums and {} squares do not fit a tile of {} pixels",
                     sums.len(),
@@ -265,7 +272,10 @@ impl Renderer {
         self.use_camera(width, height)?;
         let settings = RenderSettings { width, height, samples: total, ..self.settings };
         if self.layer > 0 {
-            let mut sums = self.layer_sums(&settings, tile, samples);
+            let mut sums = Vec::with_capacity(self.stride * tile.area());
+            for c in self.layer_sums(&settings, tile, samples).chunks_exact(3) {
+                pixels::write(&mut sums, Rgb::new(c[0], c[1], c[2]), None, self.stride);
+            }
             if let Some((before, _)) = before {
                 sums.iter_mut().zip(before).for_each(|(s, b)| *s += b);
             }
@@ -277,8 +287,15 @@ impl Renderer {
         // estimate come with them
         let mut out = TileSums { samples: sample_start, ..TileSums::new(tile) };
         if let Some((sums, squares)) = before {
-            for (o, s) in out.sums.iter_mut().zip(sums.chunks_exact(3)) {
-                *o = Rgb::new(s[0], s[1], s[2]);
+            let mut catcher = Vec::new();
+            for (o, px) in out.sums.iter_mut().zip(sums.chunks_exact(self.stride)) {
+                let (sum, c) = pixels::read(px);
+                *o = sum;
+                catcher.extend(c);
+            }
+            // the catcher's sums go on only where a sample met it (else the film's are empty)
+            if catcher.iter().any(|c| *c != CatcherSample::default()) {
+                out.catcher = catcher;
             }
             out.squares.copy_from_slice(squares);
         }
@@ -319,13 +336,11 @@ impl Renderer {
         // never cancelled, so every row is done
         self.last_rays = stats.map_or(0, |s| s.rays);
         self.squares = out.squares;
-        // sized at once: a collect of a flat_map grows its vector step by step
-        let mut flat = Vec::with_capacity(3 * out.sums.len());
+        // the catcher's own sums go with the colour's, so that its shadow ratio is taken over
+        // all of a pixel's samples, as the core's film takes it
+        let mut flat = Vec::with_capacity(self.stride * out.sums.len());
         for (i, c) in out.sums.iter().enumerate() {
-            // the page's film keeps colour sums alone: a shadow catcher's part goes in with
-            // the shadow ratio of this pass's samples (the core film takes it over all)
-            let c = out.catcher.get(i).map_or(*c, |k| *c + k.colour());
-            flat.extend_from_slice(&c.to_array());
+            pixels::write(&mut flat, *c, out.catcher.get(i), self.stride);
         }
         Ok(flat)
     }
@@ -580,7 +595,16 @@ impl Renderer {
     /// `Rgb::to_srgb8`. The same bytes as `srgb8Rgba` when the display is the identity.
     #[wasm_bindgen(js_name = displayRgba)]
     pub fn display_rgba(&self, sums: &[f32], samples: u32) -> Vec<u8> {
-        display::rgba(sums, samples, &self.display)
+        display::rgba(sums, self.stride, samples, &self.display)
+    }
+
+    /// Floats a pixel in the sums that `renderTile` and `continueTile` return and take: 3 (the
+    /// colour), or 13 in a scene with a shadow catcher (the catcher's own sums after them, so
+    /// that its shadow ratio is taken over all of a pixel's samples, as the CLI's film takes
+    /// it). `displayRgbaCounts` and `relativeError` read either from the arrays' lengths.
+    #[wasm_bindgen(js_name = sumStride)]
+    pub fn sum_stride(&self) -> u32 {
+        self.stride as u32
     }
 
     /// The scene's `render.exposure`, stops.
@@ -706,8 +730,13 @@ pub fn scene_to_json(text: &str, format: &str) -> Result<String, JsError> {
 /// CLI's PNG is (`Film::image`, `Rgb::to_srgb8`). A worker encodes a pass's first tiles with it,
 /// so the page's main thread only copies bytes.
 #[wasm_bindgen(js_name = srgb8Rgba)]
-pub fn srgb8_rgba(sums: &[f32], samples: u32) -> Vec<u8> {
-    srgb::rgba(sums, samples)
+pub fn srgb8_rgba(sums: &[f32], samples: u32, stride: Option<u32>) -> Vec<u8> {
+    match stride.unwrap_or(3) as usize {
+        pixels::WITH_CATCHER => {
+            display::rgba(sums, pixels::WITH_CATCHER, samples, &Display::default())
+        }
+        _ => srgb::rgba(sums, samples),
+    }
 }
 
 /// [`Renderer::display_rgba`] with a sample count per pixel (`counts`, a `Uint32Array`; a
@@ -723,7 +752,8 @@ pub fn display_rgba_counts(
 ) -> Result<Vec<u8>, JsError> {
     let tone_map = display::tone_map_of(tone_map)
         .ok_or_else(|| JsError::new(&format!("unknown tone map `{tone_map}`")))?;
-    Ok(display::rgba_counts(sums, counts, &Display { exposure, tone_map }))
+    let stride = pixels::stride_of(sums.len(), counts.len()).unwrap_or(pixels::PLAIN);
+    Ok(display::rgba_counts(sums, stride, counts, &Display { exposure, tone_map }))
 }
 
 /// The samples per pixel after each pass of a render of `total` samples: the core's one pass
@@ -743,12 +773,13 @@ pub fn relative_error(sums: &[f32], squares: &[f32], counts: &[u32]) -> Option<f
 }
 
 fn relative_error_of(sums: &[f32], squares: &[f32], counts: &[u32]) -> Option<f64> {
-    if counts.is_empty() || squares.len() != counts.len() || sums.len() != 3 * counts.len() {
+    let stride = pixels::stride_of(sums.len(), counts.len())?;
+    if counts.is_empty() || squares.len() != counts.len() {
         return None;
     }
     let mut total = 0.0;
-    for ((s, &q), &n) in sums.chunks_exact(3).zip(squares).zip(counts) {
-        total += relative_variance(Rgb::new(s[0], s[1], s[2]), q, n)?;
+    for ((px, &q), &n) in sums.chunks_exact(stride).zip(squares).zip(counts) {
+        total += relative_variance(pixels::estimate_sum(px), q, n)?;
     }
     Some((total / counts.len() as f64).sqrt())
 }
@@ -1014,6 +1045,72 @@ mod tests {
         assert_eq!(squares, one_squares);
         assert_ne!(added, one, "adding passes' own sums rounds differently (the test can fail)");
         assert!(r.continue_tile_sums(16, 12, 8, tile, 0..1, &[0.0; 3], &[0.0]).is_err());
+    }
+
+    #[test]
+    fn a_shadow_catchers_ratio_is_taken_over_all_passes_as_the_cli_takes_it() {
+        // a sphere over a catching floor, lit by a point light and the environment
+        let text = format!(
+            "{PATH}[[objects]]\ntype = \"plane\"\nnormal = [0, 1, 0]\npoint = [0, -1, 0]\n\
+             material = {{ model = \"pbr\", base_color = [0.8, 0.8, 0.8], shadow_catcher = true }}\n\
+             [[lights]]\ntype = \"point\"\nposition = [1, 4, 2]\nintensity = 20\n"
+        )
+        .replace("position = [0, 0, 4]", "position = [0, 1, 4]");
+        let mut r =
+            Renderer::load(&text, "toml", MemoryResolver::new(), "c.toml", &Overrides::default())
+                .unwrap();
+        assert_eq!(r.sum_stride() as usize, pixels::WITH_CATCHER);
+        let (n, area) = (8u32, 16 * 12);
+        let tile = Tile { x0: 0, y0: 0, x1: 16, y1: 12 };
+        let (mut sums, mut squares) = (vec![0.0; 13 * area], vec![0.0; area]);
+        let mut per_pass = vec![Rgb::BLACK; area];
+        for range in Passes::new(n).ranges() {
+            let pass = r.tile_sums(16, 12, n, tile, range.clone(), None).unwrap();
+            for (p, px) in per_pass.iter_mut().zip(pass.chunks_exact(13)) {
+                // the page's old way: each pass's catcher resolved on its own
+                let (sum, c) = pixels::read(px);
+                *p += c.map_or(sum, |c| sum + c.colour());
+            }
+            sums = r.continue_tile_sums(16, 12, n, tile, range, &sums, &squares).unwrap();
+            squares = r.last_squares();
+        }
+        // the CLI's image of the same scene
+        let desc = sahne_scene::parse(&text, sahne_scene::Format::Toml, "c.toml").unwrap();
+        let built = sahne_scene::build(desc, &MemoryResolver::new(), "c.toml").unwrap();
+        let settings = RenderSettings { samples: n, ..built.settings };
+        let mut film = TileSums::new(tile);
+        for range in Passes::new(n).ranges() {
+            let never = AtomicBool::new(false);
+            render_onto(
+                &built.scene,
+                &built.integrator,
+                &settings,
+                &mut film,
+                range,
+                Strata::Whole,
+                &never,
+            )
+            .unwrap();
+        }
+        assert!(!film.catcher.is_empty(), "the camera sees the catcher");
+        let cli: Vec<Rgb> = (0..area).map(|i| film.pixel(i).0).collect();
+        let page: Vec<Rgb> = sums.chunks_exact(13).map(|px| pixels::mean(px, n)).collect();
+        assert_eq!(page, cli);
+        let old: Vec<Rgb> = per_pass.iter().map(|&s| sahne_core::film::Film::mean(s, n)).collect();
+        assert_ne!(old, cli, "a ratio per pass differs (the test can fail)");
+        // and the page's 8-bit pixels are the CLI's
+        let counts = vec![n; area];
+        let display = Display::default();
+        assert_eq!(
+            display::rgba_counts(&sums, 13, &counts, &display),
+            cli.iter()
+                .flat_map(|c| {
+                    let [r, g, b] = c.to_srgb8();
+                    [r, g, b, 255]
+                })
+                .collect::<Vec<u8>>()
+        );
+        assert!(relative_error_of(&sums, &squares, &counts).is_some());
     }
 
     #[test]

@@ -399,12 +399,14 @@ mod tests {
             let hits =
                 (0..16 * 12).filter(|i| r.pick((i % 16) as f32 + 0.5, (i / 16) as f32 + 0.5) == 0);
             assert!(hits.count() > 10, "the model fills part of the frame");
-            r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap()
+            let sums = r.render_tile_sums(16, 12, 1, 0, 0, 16, 12, 0, 1).unwrap();
+            let stride = r.sum_stride() as usize;
+            sums.chunks_exact(stride).map(|px| crate::pixels::mean(px, 1)).collect::<Vec<_>>()
         };
         let red = render(r#"{ "width": 16, "height": 12 }"#);
         let blue = render(r#"{ "width": 16, "height": 12, "variant": "blue" }"#);
-        let redder = (0..red.len() / 3).filter(|&i| red[3 * i] > blue[3 * i] + 0.05).count();
-        let bluer = (0..red.len() / 3).filter(|&i| blue[3 * i + 2] > red[3 * i + 2] + 0.05).count();
+        let redder = red.iter().zip(&blue).filter(|(r, b)| r.r > b.r + 0.05).count();
+        let bluer = red.iter().zip(&blue).filter(|(r, b)| b.b > r.b + 0.05).count();
         assert!(redder > 10 && bluer > 10, "{redder} {bluer}");
     }
 
@@ -426,10 +428,10 @@ mod tests {
         let sky = r#"{ "width": 16, "height": 12, "background": [0, 0, 0], "environment_visible": true }"#;
         let corner = |o: &str| {
             let mut r = model.studio_renderer(o).unwrap();
-            r.render_tile_sums(16, 12, 1, 0, 0, 1, 1, 0, 1).unwrap()
+            crate::pixels::mean(&r.render_tile_sums(16, 12, 1, 0, 0, 1, 1, 0, 1).unwrap(), 1)
         };
-        assert_eq!(corner(plain), vec![0.0; 3]);
-        assert!(corner(sky).iter().any(|&c| c > 0.0), "{:?}", corner(sky));
+        assert_eq!(corner(plain), sahne_core::math::Rgb::BLACK);
+        assert!(corner(sky).max_channel() > 0.0, "{:?}", corner(sky));
         // a named environment file must have been added: else the CLI's missing-file error
         let missing = r#"{ "width": 16, "height": 12, "environment": "sky.hdr" }"#;
         assert!(model.studio_renderer(missing).err().unwrap().contains("sky.hdr"));

@@ -149,7 +149,10 @@ export class App {
       const rs = renderSettings(r.doc);
       this.renderId = id;
       if (!r.edit) { this.view = null; this.layer = 0; }
-      this.dims = { width: rs.width, height: rs.height, samples: rs.samples };
+      // the film's floats a pixel as the scene shown last had them (a shadow catcher's sums
+      // make them 13): if the workers say otherwise, the frame starts again below
+      const stride = (this.committed && this.committed.stride) || 3;
+      this.dims = { width: rs.width, height: rs.height, samples: rs.samples, stride };
       this.startFrame(r.doc);
     }
     const reply = await loaded;
@@ -174,7 +177,7 @@ export class App {
     }
     this.committed = { id, width: reply.width, height: reply.height, samples: reply.samples,
       objects: reply.objects, primitives: reply.primitives, maxDepth: reply.maxDepth,
-      layers: reply.layers || ['beauty'], integrator: reply.integrator || 'whitted',
+      layers: reply.layers || ['beauty'], integrator: reply.integrator || 'whitted', stride: reply.stride || 3,
       display: { exposure: reply.exposure || 0, toneMap: reply.toneMap || 'none' } };
     if (!r.edit) this.layer = 0;
     this.assets = r.assets;
@@ -186,10 +189,11 @@ export class App {
     for (let i = id; i <= this.loadSeq; i++) ids.push(i);
     this.pool.retain(ids);
     const d = this.dims;
-    this.dims = { width: reply.width, height: reply.height, samples: reply.samples };
-    // the picture started above is right unless the workers found another size
+    this.dims = { width: reply.width, height: reply.height, samples: reply.samples, stride: reply.stride || 3 };
+    // the picture started above is right unless the workers found another size or film
     const shown = displayOf(r.doc);
     if (!r.doc || !d || d.width !== reply.width || d.height !== reply.height || d.samples !== reply.samples
+      || d.stride !== this.dims.stride
       || shown.exposure !== this.committed.display.exposure || shown.toneMap !== this.committed.display.toneMap
       || this.serverMode) {
       this.startFrame(this.doc);

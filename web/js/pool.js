@@ -20,11 +20,11 @@ const AHEAD_MS = 20;
 export const canShare = () => typeof SharedArrayBuffer === 'function' && globalThis.crossOriginIsolated === true;
 
 /** The running sums that the workers of a shared pool pass each other between a tile's passes:
- * `acc` (3 floats a pixel) and `sq` (1) of a `width x height` image, and `done[tile]`, the
- * passes of each tile in them (the workers wait on it with `Atomics.wait`). */
-export function sharedFilm(width, height, tiles) {
+ * `acc` (`stride` floats a pixel, film.js) and `sq` (1) of a `width x height` image, and
+ * `done[tile]`, the passes of each tile in them (the workers wait on it with `Atomics.wait`). */
+export function sharedFilm(width, height, tiles, stride = 3) {
   const f32 = (n) => new Float32Array(new SharedArrayBuffer(4 * n));
-  return { width, acc: f32(3 * width * height), sq: f32(width * height), done: new Int32Array(new SharedArrayBuffer(4 * Math.max(1, tiles))) };
+  return { width, stride, acc: f32(stride * width * height), sq: f32(width * height), done: new Int32Array(new SharedArrayBuffer(4 * Math.max(1, tiles))) };
 }
 
 /** A tile's work in pixel samples. */

@@ -143,7 +143,7 @@ export class Progressive {
     delete this.canvas.dataset.error;
     let film = null;
     if (f.passes.length > 1) {
-      film = this.pool.shared ? { shared: sharedFilm(w, h, tiles.length) } : {
+      film = this.pool.shared ? { shared: sharedFilm(w, h, tiles.length, spec.stride || 3) } : {
         ready: (t) => f.tilePasses[t.after[0]] >= t.after[1],
         inputs: (t) => this.tileInputs(f, t),
       };
@@ -233,8 +233,8 @@ export class Progressive {
       img = new ImageData(new Uint8ClampedArray(reply.rgba.buffer), tw, th);
     } else {
       const d = f.spec.display;
-      const px = plainDisplay(d) ? null
-        : displayRgbaCounts(data, new Uint32Array(tw * th).fill(1), d.exposure || 0, d.toneMap || 'none');
+      const px = plainDisplay(d) && (f.spec.stride || 3) === 3 ? null
+        : displayRgbaCounts(data, new Uint32Array(tw * th).fill(1), (d && d.exposure) || 0, (d && d.toneMap) || 'none');
       img = px ? new ImageData(new Uint8ClampedArray(px.buffer), tw, th) : new ImageData(tw, th);
       if (!px) encodeRect(data, new Uint32Array(tw * th).fill(1), tw, 0, 0, tw, th, img.data);
     }
@@ -260,7 +260,7 @@ export class Progressive {
   /** The running sums and squares of task `t`'s tile, for its next pass (a pool that is not
    * shared hands them to the worker). */
   tileInputs(f, t) {
-    return tileOut(f.acc, f.sq, f.spec.width, t);
+    return tileOut(f.acc, f.sq, f.spec.width, t, f.spec.stride || 3);
   }
 
   onFull(f, t, data, rgba, squares) {
@@ -294,44 +294,45 @@ export class Progressive {
   /** The tile's running sums (and squares) into the film, its pixels now of `t.s1` samples. */
   keepTile(f, t, data, squares) {
     const w = f.spec.width;
-    tileIn(f.acc, f.sq, w, t, data, squares);
+    tileIn(f.acc, f.sq, w, t, data, squares, f.spec.stride || 3);
     for (let y = t.y0; y < t.y1; y++) f.counts.fill(t.s1, y * w + t.x0, y * w + t.x1);
   }
 
   /** Puts a tile's running sums of full-resolution samples (and of the squares of their
    * luminances, when the worker sent them) into the picture. */
   addTile(f, t, data, rgba, squares) {
-    const w = f.spec.width, h = f.spec.height;
+    const w = f.spec.width, h = f.spec.height, stride = f.spec.stride || 3;
     const tw = t.x1 - t.x0;
     if (squares) f.sq ||= new Float32Array(w * h);
     if (rgba && t.s0 === 0) {
       // the pixels' first samples: the worker's pixels (through the scene's display) go to the
       // canvas as they are, and the sums are kept only if more passes follow
       if (f.passes.length > 1) {
-        f.acc ||= new Float32Array(w * h * 3);
+        f.acc ||= new Float32Array(w * h * stride);
         f.counts ||= new Uint32Array(w * h);
         this.keepTile(f, t, data, squares);
       }
       f.dirty.push({ t, img: new ImageData(new Uint8ClampedArray(rgba.buffer), tw, t.y1 - t.y0) });
       return;
     }
-    f.acc ||= new Float32Array(w * h * 3);
+    f.acc ||= new Float32Array(w * h * stride);
     f.counts ||= new Uint32Array(w * h);
     f.image ||= new ImageData(w, h);
     this.keepTile(f, t, data, squares);
     const d = f.spec.display;
-    if (plainDisplay(d)) {
+    if (plainDisplay(d) && stride === 3) {
       encodeRect(f.acc, f.counts, w, t.x0, t.y0, t.x1, t.y1, f.image.data, w);
     } else {
-      // exposure and tone map as the core applies them: the tile's sums through the module
+      // exposure and tone map as the core applies them, and a shadow catcher's ratio of all
+      // the pixel's samples: the tile's sums through the module
       const th = t.y1 - t.y0;
-      const sums = new Float32Array(tw * th * 3), counts = new Uint32Array(tw * th);
+      const sums = new Float32Array(tw * th * stride), counts = new Uint32Array(tw * th);
       for (let y = t.y0, r = 0; y < t.y1; y++, r += tw) {
         const i = y * w + t.x0;
-        sums.set(f.acc.subarray(3 * i, 3 * (i + tw)), 3 * r);
+        sums.set(f.acc.subarray(stride * i, stride * (i + tw)), stride * r);
         counts.set(f.counts.subarray(i, i + tw), r);
       }
-      const px = displayRgbaCounts(sums, counts, d.exposure || 0, d.toneMap || 'none');
+      const px = displayRgbaCounts(sums, counts, (d && d.exposure) || 0, (d && d.toneMap) || 'none');
       for (let y = t.y0, r = 0; y < t.y1; y++, r += tw) {
         f.image.data.set(px.subarray(4 * r, 4 * (r + tw)), 4 * (y * w + t.x0));
       }

@@ -167,7 +167,7 @@ async function loadModel(m) {
     const trace = { ...startup, taken: m.taken, imported: m.imported, built: clock() };
     postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
       samples: r.samples(), fileView: Array.from(r.fileView()), scene,
-      integrator: r.integratorName(), exposure: r.exposure(), toneMap: r.toneMap(),
+      integrator: r.integratorName(), exposure: r.exposure(), toneMap: r.toneMap(), stride: r.sumStride(),
       info: JSON.parse(model.m.info()), importMs: model.importMs, trace });
   } catch (err) {
     postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });
@@ -183,12 +183,12 @@ function sharedInputs(m, film) {
     if (done >= passes) break;
     Atomics.wait(film.done, tile, done, 1000);
   }
-  return tileOut(film.acc, film.sq, film.width, m);
+  return tileOut(film.acc, film.sq, film.width, m, film.stride);
 }
 
 /** Puts tile `m`'s new running sums into the shared `film` and says its pass is done. */
 function shareOutputs(m, film, data, squares) {
-  if (data) tileIn(film.acc, film.sq, film.width, m, data, squares);
+  if (data) tileIn(film.acc, film.sq, film.width, m, data, squares, film.stride);
   Atomics.store(film.done, m.tile, m.pass + 1);
   Atomics.notify(film.done, m.tile);
 }
@@ -211,7 +211,7 @@ function renderTile(m, film = null) {
     // a pixel's first samples are all it has so far: their 8-bit sRGB comes from here, and
     // the page's main thread only copies it to the canvas (through the scene's exposure and
     // tone map: the same bytes as srgb8Rgba when they change nothing)
-    const rgba = m.s0 === 0 ? (m.layer ? srgb8Rgba(data, m.s1 - m.s0) : e.r.displayRgba(data, m.s1 - m.s0)) : null;
+    const rgba = m.s0 === 0 ? (m.layer ? srgb8Rgba(data, m.s1 - m.s0, e.r.sumStride()) : e.r.displayRgba(data, m.s1 - m.s0)) : null;
     // the core film's squares, for the error estimate and the tile's next pass
     squares = m.squares ? e.r.lastSquares() : null;
     if (film && m.pass !== undefined) shareOutputs(m, film, data, squares);
@@ -276,7 +276,7 @@ const handlers = {
       if (m.view) useView(e, m.view);
       postMessage({ type: 'loaded', id: m.id, ok: true, width: r.width(), height: r.height(),
         samples: r.samples(), maxDepth: r.maxDepth(), layers: JSON.parse(r.layerNames()),
-        integrator: r.integratorName(), exposure: r.exposure(), toneMap: r.toneMap(), fileView: Array.from(r.fileView()), objects: r.objectCount(),
+        integrator: r.integratorName(), exposure: r.exposure(), toneMap: r.toneMap(), stride: r.sumStride(), fileView: Array.from(r.fileView()), objects: r.objectCount(),
         primitives: r.primitiveCount() });
     } catch (err) {
       postMessage({ type: 'loaded', id: m.id, ok: false, error: String(err && err.message || err) });

@@ -433,6 +433,7 @@ export class SahneViewer extends HTMLElement {
     // how the picture is shown and traced: the studio's display and integrator
     this.display = { exposure: reply.exposure || 0, toneMap: reply.toneMap || 'none' };
     this.integrator = reply.integrator || 'path';
+    this.stride = reply.stride || 3;
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
     if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
@@ -473,7 +474,7 @@ export class SahneViewer extends HTMLElement {
     // (Whitted's terms: a path traced product's preview is a path traced one, 1 sample a pixel)
     const previewTerms = this.bytesAt && this.integrator === 'whitted' ? PREVIEW_TERMS : undefined;
     const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height,
-      samples: this.samples, previewTerms, display: this.display });
+      samples: this.samples, previewTerms, display: this.display, stride: this.stride });
     f.fromBytes = this.bytesAt;
     this.dataset.state = 'rendering';
     f.done.then((ok) => {

@@ -10,7 +10,8 @@
 //! const r = new Renderer(text, 'toml', { 'meshes/bunny.obj': bytes }, 'bunny.toml',
 //!     { width: 160 });
 //! const sums = r.renderTile(r.width(), r.height(), r.samples(), 0, 0, 64, 64, 0, 1);
-//! // sums: Float32Array of 64 * 64 * 3 linear RGB sums of sample 0 of every pixel
+//! // sums: Float32Array of 64 * 64 * r.sumStride() floats: the linear RGB sums of sample 0 of
+//! // every pixel (and, in a scene with a shadow catcher, the catcher's sums after each)
 //! ```
 //!
 //! The same calls work natively on the rlib, which the unit tests use:

@@ -32,6 +32,7 @@ mod locate;
 mod model;
 mod overrides;
 mod parse;
+pub mod schema;
 mod split;
 pub mod studio;
 mod suggest;

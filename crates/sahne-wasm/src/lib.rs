@@ -32,6 +32,7 @@ mod convert;
 mod display;
 mod model;
 mod overrides;
+mod page;
 mod srgb;
 
 use std::ops::Range;

@@ -119,8 +119,11 @@ pub struct SceneSchema {
     pub camera: Section,
     /// `[environment]`.
     pub environment: Section,
-    /// Materials by `model`: `whitted` and `pbr`, each starting with `model`.
+    /// Materials by `model`: `whitted` and `pbr`, each starting with `model` (whose default
+    /// there is the section's own model).
     pub materials: Vec<(String, Section)>,
+    /// The model of a material without `model`.
+    pub default_model: crate::desc::MaterialModel,
     /// The keys every object has (`name`, `material`, `transform`).
     pub object_common: Section,
     /// Each object `type`'s own keys, in the parser's order of types.
@@ -141,7 +144,9 @@ impl SceneSchema {
     /// The schema as JSON: sections keyed by name, typed sections (`materials`, `objects`,
     /// `lights`, `textures`) as objects keyed by type, each key as `{ key, kind, default }` (plus
     /// `required: true` and `image: true` where they hold). A kind is a name (`"vec3"`, `"num"`,
-    /// ...) or the list of valid words.
+    /// ...) or the list of valid words. `top`, `object_types`, `light_types` and
+    /// `material_models` list the top-level keys and the types in the format's order;
+    /// `material_model` is the model of a material without `model`.
     pub fn to_json(&self) -> Value {
         let typed = |list: &[(String, Section)]| -> Value {
             let mut m = Map::new();
@@ -157,6 +162,8 @@ impl SceneSchema {
             "camera": self.camera,
             "environment": self.environment,
             "materials": typed(&self.materials),
+            "material_models": self.materials.iter().map(|(n, _)| n).collect::<Vec<_>>(),
+            "material_model": self.default_model,
             "object_common": self.object_common,
             "objects": typed(&self.objects),
             "object_types": self.objects.iter().map(|(n, _)| n).collect::<Vec<_>>(),
@@ -179,6 +186,7 @@ pub fn scene_schema() -> SceneSchema {
         camera: camera(),
         environment: environment(),
         materials: materials(),
+        default_model: Default::default(),
         object_common: object_common(),
         objects: objects(),
         light_common: light_common(),
@@ -237,6 +245,8 @@ mod tests {
         assert_eq!(models, words_of::<MaterialModel>().iter().collect::<Vec<_>>());
         let (whitted, pbr) = (typed(&s.materials, "whitted"), typed(&s.materials, "pbr"));
         assert_eq!(names(whitted.iter().chain(pbr)), sorted(keys_of::<MaterialDesc>(None)));
+        let read: MaterialDesc = serde_json::from_value(json!({})).unwrap();
+        assert_eq!(read.model, s.default_model);
         let d = MaterialDesc::default();
         for (k, _) in d.pbr_keys() {
             assert!(!names(whitted).contains(&k.to_string()), "whitted offers {k}");
@@ -478,6 +488,10 @@ mod tests {
         assert_eq!(v["render"][6]["kind"], json!(["whitted", "path"]));
         assert_eq!(v["objects"]["sphere"][1]["required"], json!(true));
         assert_eq!(v["object_types"][0], "sphere");
+        assert_eq!(
+            (&v["material_models"], &v["material_model"]),
+            (&json!(["whitted", "pbr"]), &json!("whitted"))
+        );
         assert_eq!(v["lights"]["area"][3]["default"], json!([4, 4]));
         let text = scene_schema_json();
         assert_eq!(serde_json::from_str::<Value>(&text).ok(), Some(v));

@@ -51,9 +51,9 @@ const browser = await launch();
 const page = await openPage(browser, `${server.url}?empty=1&workers=${workers}`);
 await new Promise((resolve) => setTimeout(resolve, settle));
 const refs = await page.evaluate(async ([t, n]) => {
-  const { sceneToJson } = await import('./pkg/sahne_wasm.js');
+  const { sceneToJson, sceneFormat } = await import('./pkg/sahne_wasm.js');
   const { assetPaths } = await import('./js/scene-doc.js');
-  return assetPaths(JSON.parse(sceneToJson(t, /\.json$/i.test(n) ? 'json' : 'toml')));
+  return assetPaths(JSON.parse(sceneToJson(t, sceneFormat(n, t))));
 }, [text, name]);
 const assets = Object.fromEntries(refs.map((p) => [p, readFileSync(resolve(dirname(scenePath), p)).toString('base64')]));
 

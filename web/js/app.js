@@ -3,20 +3,13 @@
 // coarse preview. A scene that fails keeps the last good picture and shows the CLI's message.
 
 import {
-  viewFromDoc, viewFromArray, viewToArray, cloneView, add, sub, scale, length, frame,
+  viewFromArray, viewToArray, viewOfSceneText, cloneView, add, sub, scale, length, frame,
 } from './camera.js';
 import {
   renderSettings, displayOf, toJsonText, newObject, newLight, translateObject, translateLight,
 } from './scene-doc.js';
-import { sceneToJson } from '../pkg/sahne_wasm.js';
+import { sceneToJson, sceneFormat } from '../pkg/sahne_wasm.js';
 import { streamOnServer } from './server.js';
-
-/** `toml` or `json`, from the file name or else the text. */
-export function detectFormat(name, text) {
-  if (name && /\.json$/i.test(name)) return 'json';
-  if (name && /\.toml$/i.test(name)) return 'toml';
-  return /^\s*\{/.test(text) ? 'json' : 'toml';
-}
 
 const PALETTE = ['#e0533d', '#3d8ee0', '#52c46b', '#e0b43d', '#a15be0', '#e07a3d'];
 const r4 = (x) => Math.round(x * 1e4) / 1e4;
@@ -63,7 +56,7 @@ export class App {
    * as the CLI's options). Resolves once every worker holds the scene; rejects with an Error
    * whose message is the CLI's text, keeping the last good picture. */
   async loadScene(text, opts = {}) {
-    const format = opts.format || detectFormat(opts.name, text);
+    const format = opts.format || sceneFormat(opts.name, text);
     const name = opts.name || `scene.${format}`;
     let doc = null;
     try {
@@ -141,14 +134,19 @@ export class App {
     if (assetsChanged) this.pool.setAssets(r.assets);
     // an edit keeps the view; a new scene starts from its own camera
     const view = r.edit && this.view ? viewToArray(this.view) : null;
-    const before = { renderId: this.renderId, view: this.view };
+    const before = { renderId: this.renderId, view: this.view, fileView: this.fileView };
     // the load goes first: each worker handles its messages in order
     const loaded = this.pool.load(id, r.text, r.format, r.file, view, r.overrides);
     if (r.doc && !this.serverMode) {
       // render at once, before the workers answer: a failed load cancels it
       const rs = renderSettings(r.doc);
       this.renderId = id;
-      if (!r.edit) { this.view = null; this.layer = 0; }
+      if (!r.edit) {
+        this.view = null;
+        this.layer = 0;
+        // the new scene's camera at once (the renderer's own), for gestures and the overlay
+        this.fileView = cameraOf(r.doc) || this.fileView;
+      }
       this.dims = { width: rs.width, height: rs.height, samples: rs.samples };
       this.startFrame(r.doc);
     }
@@ -163,6 +161,7 @@ export class App {
       if (assetsChanged) this.pool.setAssets(this.assets);
       this.renderId = before.renderId;
       this.view = before.view;
+      this.fileView = before.fileView;
       if (this.committed) this.dims = { ...this.committed };
       if (!this.serverMode) {
         const f = this.progressive.revert();
@@ -487,4 +486,11 @@ export function viewToDoc(v) {
   };
 }
 
-export { viewFromDoc };
+/** The view of a document's camera as the renderer makes it, or null when it is not valid. */
+function cameraOf(doc) {
+  try {
+    return viewOfSceneText(JSON.stringify({ version: doc.version, camera: doc.camera || {} }), 'json');
+  } catch {
+    return null;
+  }
+}

@@ -1,5 +1,8 @@
-// The view: the format's camera keys, the same math as sahne-core's Camera (so the page can
-// project points, orbit, zoom and pan without asking the workers).
+// The view: the format's camera keys as 12 numbers, and the gestures that move it (orbit,
+// zoom, pan). Its frame and projection are the core camera's, asked of the wasm module on the
+// main thread (no worker round trip; the page restates none of the camera's math).
+
+import { cameraFrame, projectPoints, viewOfScene } from '../pkg/sahne_wasm.js';
 
 export const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 export const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -9,20 +12,6 @@ export const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * 
 export const length = (a) => Math.sqrt(dot(a, a));
 export const normalize = (a) => { const l = length(a); return l > 0 ? scale(a, 1 / l) : [0, 0, 0]; };
 
-const vec = (v, d) => (Array.isArray(v) && v.length === 3 && v.every(Number.isFinite) ? v.slice() : d);
-const num = (v, d) => (Number.isFinite(v) ? v : d);
-
-/** The view of a scene document's `camera` table, with the format's defaults. */
-export function viewFromDoc(doc) {
-  const c = (doc && doc.camera) || {};
-  const position = vec(c.position, [0, 0, 0]);
-  const lookAt = vec(c.look_at, [0, 0, -1]);
-  return {
-    position, lookAt, up: vec(c.up, [0, 1, 0]), fov: num(c.fov, 60), aperture: num(c.aperture, 0),
-    focus: num(c.focus_distance, length(sub(lookAt, position))),
-  };
-}
-
 /** The 12 numbers `Renderer.setView` takes. */
 export const viewToArray = (v) => [...v.position, ...v.lookAt, ...v.up, v.fov, v.aperture, v.focus];
 export const viewFromArray = (a) => ({
@@ -31,28 +20,34 @@ export const viewFromArray = (a) => ({
 });
 export const cloneView = (v) => viewFromArray(viewToArray(v));
 
-/** Camera frame for a `w x h` image: forward, right, up (unit) and the half extents at depth 1. */
+/** The view of a scene's camera, as the renderer makes it (wasm `viewOfScene`): `text` in
+ * `format` ('toml', 'json' or a file name). Throws the CLI's message. */
+export const viewOfSceneText = (text, format) => viewFromArray(viewOfScene(text, format));
+
+/** The core camera's frame for a `w x h` image (wasm `cameraFrame`): forward, right, up (unit,
+ * world space) and `pixel`, the world length of one pixel at depth 1. */
 export function frame(v, w, h) {
-  const forward = normalize(sub(v.lookAt, v.position));
-  const right = normalize(cross(forward, v.up));
-  const up = cross(right, forward);
-  const halfH = Math.tan((v.fov * Math.PI) / 360);
-  return { forward, right, up, halfH, halfW: (halfH * w) / h };
+  const f = cameraFrame(viewToArray(v), w, h);
+  return { forward: [f[0], f[1], f[2]], right: [f[3], f[4], f[5]], up: [f[6], f[7], f[8]], pixel: f[9] };
 }
 
-/** Film position (pixels, top left origin) of world point `p`, or null behind the camera. */
-export function project(v, w, h, p) {
-  const f = frame(v, w, h);
-  const d = sub(p, v.position);
-  const z = dot(d, f.forward);
-  if (z <= 1e-6) return null;
-  const sx = dot(d, f.right) / z / f.halfW;
-  const sy = dot(d, f.up) / z / f.halfH;
-  return [((sx + 1) / 2) * w, ((1 - sy) / 2) * h, z];
+/** Film positions `[x, y, depth]` (pixels, top left origin; depth along the view direction) of
+ * world points `ps` by the core camera (wasm `projectPoints`), null for a point behind it. */
+export function projectAll(v, w, h, ps) {
+  let q;
+  try {
+    q = projectPoints(viewToArray(v), w, h, Float32Array.from(ps.flat()));
+  } catch {
+    return ps.map(() => null); // a degenerate view sees nothing
+  }
+  return ps.map((_, i) => (Number.isNaN(q[3 * i]) ? null : [q[3 * i], q[3 * i + 1], q[3 * i + 2]]));
 }
+
+/** Film position `[x, y, depth]` of world point `p`, or null behind the camera. */
+export const project = (v, w, h, p) => projectAll(v, w, h, [p])[0];
 
 /** World-space length of one pixel at depth `z` (distance along the view direction). */
-export const pixelSize = (v, w, h, z) => (2 * frame(v, w, h).halfH * z) / h;
+export const pixelSize = (v, w, h, z) => frame(v, w, h).pixel * z;
 
 function rotate(p, axis, angle) {
   // Rodrigues' rotation formula, right-hand rule about the unit `axis`
@@ -85,7 +80,7 @@ export function dolly(v, factor) {
 /** Slides eye and target across the view by a drag of (dx, dy) pixels. */
 export function pan(v, w, h, dx, dy) {
   const f = frame(v, w, h);
-  const px = pixelSize(v, w, h, length(sub(v.lookAt, v.position)));
+  const px = f.pixel * length(sub(v.lookAt, v.position));
   const d = add(scale(f.right, -dx * px), scale(f.up, dy * px));
   return { ...v, position: add(v.position, d), lookAt: add(v.lookAt, d) };
 }
@@ -118,7 +113,7 @@ export function wheelFactor(deltaY) {
 /** The world translation that follows a drag of (dx, dy) pixels at depth `z`. */
 export function dragDelta(v, w, h, z, dx, dy) {
   const f = frame(v, w, h);
-  const px = pixelSize(v, w, h, z);
+  const px = f.pixel * z;
   return add(scale(f.right, dx * px), scale(f.up, -dy * px));
 }
 

@@ -2,7 +2,9 @@
 // selected object or a light to move it, Shift+wheel to resize. The overlay marks the selection
 // and the lights (which camera rays do not see).
 
-import { dolly, pan, project, dragDelta, frame, sub, dot, dragOrbit, pinchOf, pinchView, wheelFactor } from './camera.js';
+import {
+  dolly, pan, project, projectAll, dragDelta, frame, pixelSize, sub, dot, dragOrbit, pinchOf, pinchView, wheelFactor,
+} from './camera.js';
 import { objectAnchor, lightAnchor, translateObject, translateLight, resizeObject } from './scene-doc.js';
 
 const CLICK_PX = 4;
@@ -262,7 +264,7 @@ export class Controls {
       const [a, b] = [obj.min, obj.max];
       const corners = [];
       for (let k = 0; k < 8; k++) corners.push([k & 1 ? b[0] : a[0], k & 2 ? b[1] : a[1], k & 4 ? b[2] : a[2]]);
-      const q = corners.map((p) => project(v, w, h, p));
+      const q = projectAll(v, w, h, corners);
       if (q.every(Boolean)) {
         for (const [i, j] of [[0, 1], [2, 3], [4, 5], [6, 7], [0, 2], [1, 3], [4, 6], [5, 7], [0, 4], [1, 5], [2, 6], [3, 7]]) {
           ctx.beginPath(); ctx.moveTo(q[i][0], q[i][1]); ctx.lineTo(q[j][0], q[j][1]); ctx.stroke();
@@ -275,8 +277,8 @@ export class Controls {
     if (!q) return;
     let r = 10 * px;
     if ((obj.type === 'sphere' || obj.type === 'disc') && obj.radius && !obj.transform) {
-      // one world unit at depth z covers h / (2 tan(fov/2) z) pixels
-      r = Math.max(r, (obj.radius * h) / (2 * frame(v, w, h).halfH * q[2]) + 3 * px);
+      // the radius in pixels at the centre's depth
+      r = Math.max(r, obj.radius / pixelSize(v, w, h, q[2]) + 3 * px);
     }
     ctx.beginPath(); ctx.arc(q[0], q[1], r, 0, 2 * Math.PI); ctx.stroke();
   }

@@ -3,11 +3,9 @@
 // refresh in place when the document changes elsewhere (dragging in the image).
 
 import {
-  OBJECT_KEYS, LIGHT_KEYS, LIGHT_COMMON, MATERIAL_KEYS, PBR_KEYS, ENVIRONMENT_KEYS, RENDER_KEYS,
-  CAMERA_KEYS, label, resizeObject,
+  objectKeys, lightKeys, lightCommonKeys, materialKeys, materialModels, modelOf, environmentKeys,
+  renderKeys, cameraKeys, textureKeys, textureTypes, numberTextureKeys, transformKeys, label, resizeObject,
 } from './scene-doc.js';
-
-const UNIT = new Set(['ambient', 'diffuse', 'specular', 'reflection', 'transparency']);
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -40,9 +38,10 @@ export const hexToLinear = (h) => [1, 3, 5].map((i) => Math.round(srgbToLinear(p
 // -------------------------------------------------------------------------- fields ----
 
 /**
- * One labelled input bound to `obj()[key]`. `kind`: 'num' | 'pos' | 'int' | 'unit' (a number in
- * [0, 1] with a slider) | 'bool' | 'vec3' | 'dir' | 'int2' | 'color' | 'text' | an array of
- * choices. `fallback` shows when the key is absent.
+ * One labelled input bound to `obj()[key]`. `kind` (the schema's, see scene-doc.js): 'num' |
+ * 'pos' | 'int' | 'unit' (a number in [0, 1] with a slider) | 'bool' | 'vec3' | 'dir' | 'int2' |
+ * 'color' | 'text' | an array of choices; any other kind (a table such as 'colors') is edited
+ * as JSON text. `fallback` (the format's default; null for none) shows when the key is absent.
  */
 function field(ctx, name, kind, obj, key, fallback) {
   const get = () => { const o = obj(); return o ? o[key] : undefined; };
@@ -68,13 +67,15 @@ function field(ctx, name, kind, obj, key, fallback) {
     const s = el('select', {}, ...kind.map((c) => el('option', { value: c }, c)));
     s.addEventListener('change', () => set(s.value));
     inputs.append(s);
-    update = () => { s.value = get() ?? fallback; };
+    // a key without a default (an environment's `type`) shows no choice until it has one
+    update = () => { s.value = get() ?? fallback ?? ''; };
   } else if (kind === 'vec3' || kind === 'dir' || kind === 'int2') {
     const n = kind === 'int2' ? 2 : 3;
     const boxes = [];
+    const shown = () => (Array.isArray(get()) ? get() : Array.isArray(fallback) ? fallback : new Array(n).fill(0));
     for (let c = 0; c < n; c++) {
       const b = numInput(kind === 'int2' ? 1 : 0.1, null, (v) => {
-        const cur = (Array.isArray(get()) ? get() : fallback).slice();
+        const cur = shown().slice();
         cur[c] = v ?? 0;
         set(cur);
       }, { 'aria-label': `${key} ${'xyz'[c]}` });
@@ -82,7 +83,7 @@ function field(ctx, name, kind, obj, key, fallback) {
       inputs.append(b);
     }
     update = () => {
-      const v = Array.isArray(get()) ? get() : fallback;
+      const v = shown();
       boxes.forEach((b, c) => { if (document.activeElement !== b) b.value = v[c]; });
     };
   } else if (kind === 'color') {
@@ -99,7 +100,7 @@ function field(ctx, name, kind, obj, key, fallback) {
     update = () => {
       const v = get() ?? fallback;
       c.value = colorToHex(v);
-      if (document.activeElement !== txt) txt.value = Array.isArray(v) ? `[${v.join(', ')}]` : String(v);
+      if (document.activeElement !== txt) txt.value = Array.isArray(v) ? `[${v.join(', ')}]` : String(v ?? '');
     };
   } else if (kind === 'bool') {
     const b = el('input', { type: 'checkbox', 'aria-label': key });
@@ -111,8 +112,21 @@ function field(ctx, name, kind, obj, key, fallback) {
     t.addEventListener('change', () => set(t.value === '' ? undefined : t.value));
     inputs.append(t);
     update = () => { if (document.activeElement !== t) t.value = get() ?? ''; };
+  } else if (!['num', 'pos', 'int', 'unit'].includes(kind)) {
+    // a table (colours by name, ...): its JSON text; empty removes the key
+    const t = el('input', { type: 'text', spellcheck: 'false', 'aria-label': key });
+    t.addEventListener('change', () => {
+      if (t.value.trim() === '') return set(undefined);
+      try { set(JSON.parse(t.value)); } catch { t.setCustomValidity('not JSON'); t.reportValidity(); }
+    });
+    inputs.append(t);
+    update = () => {
+      t.setCustomValidity('');
+      const v = get() ?? fallback;
+      if (document.activeElement !== t) t.value = v == null ? '' : JSON.stringify(v);
+    };
   } else {
-    const unit = kind === 'unit' || (kind === 'num' && UNIT.has(key));
+    const unit = kind === 'unit';
     const step = kind === 'int' ? 1 : unit ? 0.05 : 0.1;
     const extra = kind === 'int' || kind === 'pos' || unit ? { min: 0 } : {};
     if (kind === 'unit') extra.max = 1;
@@ -142,11 +156,11 @@ function group(title, ...rows) {
 
 /** The colour key of a material (`color`, or `base_color` of a pbr one): a colour, or a
  * checker or image texture. */
-function textureFields(ctx, mat, rebuild, key = 'color') {
+function textureFields(ctx, mat, rebuild, key, colourDefault) {
   const cur = () => (mat() || {})[key];
   const kindOf = (c) => (c && typeof c === 'object' && !Array.isArray(c) ? c.type : 'colour');
   const s = el('select', { 'aria-label': key === 'color' ? 'colour kind' : `${key} kind` },
-    ...['colour', 'checker', 'image'].map((k) => el('option', { value: k }, k)));
+    ...['colour', ...textureTypes()].map((k) => el('option', { value: k }, k)));
   s.value = kindOf(cur());
   s.addEventListener('change', () => {
     ctx.edit(() => {
@@ -160,17 +174,14 @@ function textureFields(ctx, mat, rebuild, key = 'color') {
   const title = key === 'color' ? 'colour' : key.replace('_', ' ');
   const rows = [el('div', { class: 'field' }, el('label', {}, title), el('span', { class: 'inputs' }, s))];
   const tex = () => cur();
-  switch (kindOf(cur())) {
-    case 'checker':
-      rows.push(field(ctx, 'even', 'color', tex, 'even', [1, 1, 1]), field(ctx, 'odd', 'color', tex, 'odd', [0, 0, 0]),
-        field(ctx, 'cube side', 'pos', tex, 'scale', 1));
-      break;
-    case 'image':
-      rows.push(field(ctx, 'file', 'text', tex, 'file', ''), field(ctx, 'scale', 'int2', tex, 'scale', [1, 1]));
-      break;
-    default:
-      rows.push(field(ctx, '', 'color', mat, key, [1, 1, 1]));
+  const t = kindOf(cur());
+  if (t === 'colour') {
+    rows.push(field(ctx, '', 'color', mat, key, colourDefault));
+    return rows;
   }
+  // a checker's `scale` is the side of its cubes
+  const title2 = (k) => (t === 'checker' && k === 'scale' ? 'cube side' : k.replace(/_/g, ' '));
+  for (const [k, kind, d] of textureKeys(t)) rows.push(field(ctx, title2(k), kind, tex, k, d));
   return rows;
 }
 
@@ -179,18 +190,28 @@ const pbrFrom = (m) => {
   const out = { model: 'pbr' };
   if (m.color !== undefined) out.base_color = m.color;
   if (m.emission !== undefined) out.emission = m.emission;
-  out.roughness = 0.5;
   return out;
 };
 
-/** The material's model (whitted | pbr) and the keys of that model. Switching the model keeps
- * the colour (and emission) and drops the keys the other model does not have. */
+/** An image channel standing for a number (`{ type = "image", file, channel, ... }`): its keys
+ * but `type`. */
+function numberTextureFields(ctx, mat, key) {
+  const tex = () => (mat() || {})[key];
+  const rows = [el('div', { class: 'field' }, el('label', { title: key }, key.replace(/_/g, ' ')),
+    el('span', { class: 'inputs muted' }, 'image channel'))];
+  for (const [k, kind, d] of numberTextureKeys()) if (k !== 'type') rows.push(field(ctx, k, kind, tex, k, d));
+  return rows;
+}
+
+/** The material's model (whitted | pbr) and the keys of that model, in the format's order.
+ * Switching the model keeps the colour (and emission) and drops the keys the other model does
+ * not have. */
 function materialFields(ctx, mat, rebuild) {
   const m = mat() || {};
-  const pbr = m.model === 'pbr';
+  const model = modelOf(m);
   const s = el('select', { 'aria-label': 'material model' },
-    ...['whitted', 'pbr'].map((k) => el('option', { value: k }, k)));
-  s.value = pbr ? 'pbr' : 'whitted';
+    ...materialModels().map((k) => el('option', { value: k }, k)));
+  s.value = model;
   s.addEventListener('change', () => {
     ctx.edit(() => {
       const cur = mat();
@@ -204,15 +225,17 @@ function materialFields(ctx, mat, rebuild) {
   });
   const rows = [el('div', { class: 'field', 'data-key': 'model' }, el('label', { title: 'model' }, 'model'),
     el('span', { class: 'inputs' }, s))];
-  if (pbr) {
-    rows.push(...textureFields(ctx, mat, rebuild, 'base_color'));
-    for (const [k, kind, d] of PBR_KEYS) if (k !== 'base_color') rows.push(field(ctx, k.replace(/_/g, ' '), kind, mat, k, d));
-    return rows;
+  for (const [k, kind, d, entry] of materialKeys(m)) {
+    const v = m[k];
+    if (k === 'model') continue;
+    if (kind === 'texture') rows.push(...textureFields(ctx, mat, rebuild, k, d));
+    else if (entry.image && v && typeof v === 'object') rows.push(...numberTextureFields(ctx, mat, k));
+    else rows.push(field(ctx, k.replace(/_/g, ' '), kind, mat, k, d));
   }
-  rows.push(...textureFields(ctx, mat, rebuild));
-  for (const [k, kind, d] of MATERIAL_KEYS) if (k !== 'color') rows.push(field(ctx, k, kind, mat, k, d));
   return rows;
 }
+
+const SOURCES = ['file', 'color', 'type'];
 
 /** The `[environment]`: none, the built-in studio, a colour or a file (.hdr/.exr), with its
  * intensity, rotation and visibility. `pickFile` (optional) opens a file picker for it. */
@@ -239,8 +262,11 @@ function environmentFields(ctx, doc, rebuild, pickFile) {
   if (e.file !== undefined) {
     rows.push(field(ctx, 'file', 'text', env, 'file', ''));
     if (pickFile) rows.push(el('div', { class: 'actions' }, el('button', { onclick: () => pickFile() }, 'Pick an .hdr/.exr…')));
-  } else if (e.color !== undefined) rows.push(field(ctx, 'colour', 'color', env, 'color', [1, 1, 1]));
-  for (const [k, kind, d] of ENVIRONMENT_KEYS.slice(3)) rows.push(field(ctx, k, kind, env, k, d));
+  } else if (e.color !== undefined) rows.push(field(ctx, 'colour', 'color', env, 'color', null));
+  // after the three sources (`file`, `color`, `type`, chosen above): intensity, rotation, ...
+  for (const [k, kind, d] of environmentKeys()) {
+    if (!SOURCES.includes(k)) rows.push(field(ctx, k, kind, env, k, d));
+  }
   return rows;
 }
 
@@ -280,8 +306,8 @@ export class Inspector {
       const obj = o();
       if (!obj) return;
       this.title.textContent = `${label(obj, sel.index)} (${obj.type})`;
-      const geo = (OBJECT_KEYS[obj.type] || []).filter(([, kind]) => kind !== 'vec3list')
-        .map(([k, kind, d]) => field(ctx, k, kind, o, k, d));
+      const geo = objectKeys(obj.type).filter(([, kind]) => kind !== 'vec3list' && kind !== 'vec2list')
+        .map(([k, kind, d]) => field(ctx, k.replace(/_/g, ' '), kind, o, k, d));
       if (obj.type === 'triangle') {
         for (let i = 0; i < 3; i++) geo.push(field(ctx, `vertex ${i}`, 'vec3', () => o().vertices, i, [0, 0, 0]));
       }
@@ -298,21 +324,23 @@ export class Inspector {
       const light = l();
       if (!light) return;
       this.title.textContent = `${label(light, sel.index)} (${light.type} light)`;
-      for (const [k, kind, d] of [...(LIGHT_KEYS[light.type] || []), ...LIGHT_COMMON]) {
-        this.root.append(field(ctx, k, kind, l, k, d));
-      }
+      // the name first, then the type's own keys, then colour and intensity
+      const common = lightCommonKeys();
+      const rows = [...common.filter((k) => k[0] === 'name'), ...lightKeys(light.type),
+        ...common.filter((k) => k[0] !== 'name')];
+      for (const [k, kind, d] of rows) this.root.append(field(ctx, k.replace(/_/g, ' '), kind, l, k, d));
       this.root.append(el('div', { class: 'actions' },
         el('button', { onclick: () => app.duplicateSelection() }, 'Duplicate'),
         el('button', { class: 'danger', onclick: () => app.deleteSelection() }, 'Delete')));
     } else if (sel.kind === 'render') {
       this.title.textContent = 'Render settings';
       const r = () => { doc.render = doc.render || {}; return doc.render; };
-      for (const [k, kind, d] of RENDER_KEYS) this.root.append(field(ctx, k.replace('_', ' '), kind, r, k, d));
+      for (const [k, kind, d] of renderKeys()) this.root.append(field(ctx, k.replace('_', ' '), kind, r, k, d));
       this.root.append(group('Environment', ...environmentFields(ctx, doc, rebuild, this.pickEnvironment)));
     } else if (sel.kind === 'camera') {
       this.title.textContent = 'Camera';
       const c = () => { doc.camera = doc.camera || {}; return doc.camera; };
-      for (const [k, kind, d] of CAMERA_KEYS) this.root.append(field(ctx, k.replace('_', ' '), kind, c, k, d));
+      for (const [k, kind, d] of cameraKeys()) this.root.append(field(ctx, k.replace('_', ' '), kind, c, k, d));
       this.root.append(el('div', { class: 'actions' },
         el('button', { onclick: () => { app.viewToCamera(); rebuild(); } }, 'Use the current view')));
     } else if (sel.kind === 'materials') {
@@ -370,11 +398,13 @@ export class Inspector {
         onclick: () => { this.edit(() => { o().transform = { translate: [0, 0, 0] }; }); rebuild(); },
       }, 'Add a transform'));
     }
-    const scaleKind = Array.isArray(t().scale) ? 'vec3' : 'num';
-    return group('Transform',
-      field(this, 'translate', 'vec3', t, 'translate', [0, 0, 0]),
-      field(this, 'rotate °', 'vec3', t, 'rotate', [0, 0, 0]),
-      field(this, 'scale', scaleKind, t, 'scale', scaleKind === 'vec3' ? [1, 1, 1] : 1),
+    // `scale`: one factor, or one per axis as the transform has it
+    const rows = transformKeys().map(([k, kind, d]) => {
+      if (kind !== 'scale') return field(this, k === 'rotate' ? 'rotate °' : k, kind, t, k, d);
+      const perAxis = Array.isArray(t()[k]);
+      return field(this, k, perAxis ? 'vec3' : 'num', t, k, perAxis ? [d, d, d] : d);
+    });
+    return group('Transform', ...rows,
       el('button', { onclick: () => { this.edit(() => { delete o().transform; }); rebuild(); } }, 'Remove the transform'));
   }
 }

@@ -1,11 +1,11 @@
 // The page: starts the wasm module and the worker pool, wires the panels, the gallery, files
 // (picker and drag and drop), share links and downloads, and exposes `window.sahne`.
 
-import init, { srgb8Thresholds, sceneToJson } from '../pkg/sahne_wasm.js';
+import init, { srgb8Thresholds, sceneToJson, sceneFormat } from '../pkg/sahne_wasm.js';
 import { setThresholds } from './srgb.js';
 import { Pool } from './pool.js';
 import { Progressive } from './render.js';
-import { App, detectFormat } from './app.js';
+import { App } from './app.js';
 import { Inspector, el } from './inspector.js';
 import { Controls } from './controls.js';
 import { toTomlText, toJsonText, assetPaths, label } from './scene-doc.js';
@@ -83,7 +83,7 @@ async function openExample(name, opts = {}) {
   const entry = gallery.scenes.find((s) => s.name === name || s.file === name);
   if (!entry) throw sceneError(`no example scene \`${name}\``);
   const text = entry.text ?? await (await fetch(entry.url)).text();
-  const format = entry.format || detectFormat(entry.file, text);
+  const format = entry.format || sceneFormat(entry.file, text);
   const base = sceneBase(entry);
   const doc = docOf(text, format);
   const assets = await fetchAssets(doc ? assetPaths(doc) : [], base);
@@ -139,7 +139,7 @@ async function openFiles(list) {
   if (!sceneFile) {
     // only meshes or images: they may be what the last scene was missing
     if (!lastAttempt) return app.showError('Drop a scene file (.toml or .json) together with the files it uses.');
-    const doc = docOf(lastAttempt.text, lastAttempt.opts.format || detectFormat(lastAttempt.opts.name, lastAttempt.text));
+    const doc = docOf(lastAttempt.text, lastAttempt.opts.format || sceneFormat(lastAttempt.opts.name, lastAttempt.text));
     const refs = doc ? assetPaths(doc) : [];
     // an environment image the scene does not name yet: it lights the current scene
     const env = others.find((f) => /\.(hdr|exr)$/i.test(f.name) && !refs.some((r) => r.split('/').pop() === f.name));
@@ -150,7 +150,7 @@ async function openFiles(list) {
   const text = await sceneFile.text();
   currentExample = null;
   showGallery();
-  const format = detectFormat(sceneFile.name, text);
+  const format = sceneFormat(sceneFile.name, text);
   const doc = docOf(text, format);
   const assets = await match(doc ? assetPaths(doc) : [], new Map());
   await load(text, { name: sceneFile.name, format, assets }).catch(() => {});

@@ -3,81 +3,52 @@
 // writers, the files a scene refers to, and the geometric edits (move, resize).
 
 import { add, scale, sub, length } from './camera.js';
+import { sceneSchemaObject, rows } from './schema.js';
 
-/** Keys per object type, in the order the format lists them, with editor hints. */
-export const OBJECT_KEYS = {
-  sphere: [['center', 'vec3', [0, 0, 0]], ['radius', 'pos', 1]],
-  disc: [['center', 'vec3', [0, 0, 0]], ['normal', 'dir', [0, 1, 0]], ['radius', 'pos', 1],
-    ['inner_radius', 'num', 0]],
-  plane: [['point', 'vec3', [0, 0, 0]], ['normal', 'dir', [0, 1, 0]]],
-  box: [['min', 'vec3', [-0.5, -0.5, -0.5]], ['max', 'vec3', [0.5, 0.5, 0.5]]],
-  triangle: [['vertices', 'vec3list', [[0, 0, 0], [1, 0, 0], [0, 1, 0]]]],
-  mesh: [['file', 'text', '']],
-};
-
-export const LIGHT_KEYS = {
-  point: [['position', 'vec3', [0, 5, 0]], ['falloff', ['none', 'inverse_square'], 'none']],
-  directional: [['direction', 'dir', [0, -1, 0]]],
-  spot: [['position', 'vec3', [0, 5, 0]], ['look_at', 'vec3', [0, 0, 0]], ['angle', 'num', 30],
-    ['falloff_angle', 'num', 25]],
-  area: [['position', 'vec3', [0, 5, 0]], ['u', 'vec3', [1, 0, 0]], ['v', 'vec3', [0, 0, 1]],
-    ['samples', 'int2', [4, 4]]],
-};
-export const LIGHT_COMMON = [['color', 'color', [1, 1, 1]], ['intensity', 'num', 1]];
-
-export const MATERIAL_KEYS = [
-  ['color', 'texture', [1, 1, 1]], ['ambient', 'num', 0.1], ['diffuse', 'num', 0.6],
-  ['specular', 'num', 0], ['shininess', 'num', 40], ['reflection', 'num', 0],
-  ['transparency', 'num', 0], ['ior', 'num', 1], ['emission', 'color', [0, 0, 0]],
-];
-
-export const RENDER_KEYS = [
-  ['width', 'int', 800], ['height', 'int', 600], ['samples', 'int', 1], ['max_depth', 'int', 5],
-  ['background', 'color', [0, 0, 0]], ['ambient', 'color', [1, 1, 1]],
-  ['integrator', ['whitted', 'path'], 'whitted'], ['seed', 'int', 0],
-  ['exposure', 'num', 0], ['tone_map', ['none', 'aces', 'neutral'], 'none'],
-];
-
-/** The keys of a `model = "pbr"` material (glTF 2.0's model), in the format's order. Kinds as
- * for objects; 'unit' is a number in [0, 1] with a slider. */
-export const PBR_KEYS = [
-  ['base_color', 'texture', [1, 1, 1]], ['metallic', 'unit', 0], ['roughness', 'unit', 0.5],
-  ['ior', 'num', 1.5], ['specular', 'unit', 1], ['specular_color', 'color', [1, 1, 1]],
-  ['transmission', 'unit', 0], ['thickness', 'num', 0], ['attenuation_color', 'color', [1, 1, 1]],
-  ['attenuation_distance', 'num', 0], ['sheen_color', 'color', [0, 0, 0]],
-  ['sheen_roughness', 'unit', 0], ['clearcoat', 'unit', 0], ['clearcoat_roughness', 'unit', 0],
-  ['emission', 'color', [0, 0, 0]], ['alpha', 'unit', 1], ['double_sided', 'bool', false],
-];
-
-/** The keys of `[environment]`: `file`, `color` and `type` are the three kinds of source. */
-export const ENVIRONMENT_KEYS = [
-  ['file', 'text', ''], ['color', 'color', [1, 1, 1]], ['type', ['studio'], 'studio'],
-  ['intensity', 'num', 1], ['rotate', 'num', 0], ['visible', 'bool', true],
-];
+/** The format's keys per section, in its order, as rows `[key, kind, default, entry]`: all
+ * from the wasm module's schema (schema.js). Kinds: 'vec3', 'dir', 'num', 'pos' (> 0), 'int',
+ * 'int2', 'unit' (a number in [0, 1] with a slider), 'color', 'texture' (a colour or a texture
+ * table), 'bool', 'text', 'vec3list', 'vec2list', 'colors' (colours by name), 'material',
+ * 'transform', 'scale', or the list of valid words; `entry.image`: the number may also be an
+ * image channel (`numberTextureKeys`). */
+export const objectKeys = (type) => rows(sceneSchemaObject().objects[type]);
+export const objectTypes = () => sceneSchemaObject().object_types;
+export const objectCommonKeys = () => rows(sceneSchemaObject().object_common);
+export const lightKeys = (type) => rows(sceneSchemaObject().lights[type]);
+export const lightTypes = () => sceneSchemaObject().light_types;
+export const lightCommonKeys = () => rows(sceneSchemaObject().light_common);
+export const renderKeys = () => rows(sceneSchemaObject().render);
+export const cameraKeys = () => rows(sceneSchemaObject().camera);
+export const environmentKeys = () => rows(sceneSchemaObject().environment);
+export const transformKeys = () => rows(sceneSchemaObject().transform);
+export const textureKeys = (type) => rows(sceneSchemaObject().textures[type]);
+export const textureTypes = () => Object.keys(sceneSchemaObject().textures);
+export const numberTextureKeys = () => rows(sceneSchemaObject().number_texture);
+/** The material models (`model` words), in the format's order. */
+export const materialModels = () => sceneSchemaObject().material_models;
+/** The model of material `m`: its `model`, or the format's default. */
+export const modelOf = (m) => (m && m.model) || sceneSchemaObject().material_model;
+/** The keys of material `m`'s model (starting with `model`). */
+export const materialKeys = (m) => rows(sceneSchemaObject().materials[modelOf(m)]
+  || sceneSchemaObject().materials[modelOf(null)]);
 
 /** The display of a scene's 8-bit picture: `{ exposure (stops, as the f32 the core keeps),
- * toneMap }` from `render.exposure` and `render.tone_map`. */
+ * toneMap }` from `render.exposure` and `render.tone_map`, absent keys at the format's
+ * defaults. */
 export function displayOf(doc) {
-  const r = (doc && doc.render) || {};
-  return { exposure: Math.fround(Number(r.exposure) || 0), toneMap: r.tone_map || 'none' };
+  const r = renderSettings(doc);
+  return { exposure: Math.fround(Number(r.exposure)), toneMap: r.tone_map };
 }
-
-export const CAMERA_KEYS = [
-  ['position', 'vec3', [0, 0, 0]], ['look_at', 'vec3', [0, 0, -1]], ['up', 'dir', [0, 1, 0]],
-  ['fov', 'num', 60], ['aperture', 'num', 0], ['focus_distance', 'num', null],
-];
 
 /** The `render` settings with the format's defaults filled in. */
 export function renderSettings(doc) {
   const r = (doc && doc.render) || {};
   const out = {};
-  for (const [k, , d] of RENDER_KEYS) out[k] = r[k] ?? d;
+  for (const [k, , d] of renderKeys()) out[k] = r[k] ?? d;
   return out;
 }
 
 // ---------------------------------------------------------------- key order and writers ----
-
-const TOP_ORDER = ['version', 'render', 'camera', 'environment', 'materials', 'objects', 'lights'];
 
 function ordered(obj, first) {
   const keys = Object.keys(obj);
@@ -85,23 +56,26 @@ function ordered(obj, first) {
   return [...head, ...keys.filter((k) => !head.includes(k))];
 }
 
-function itemOrder(item, table) {
-  const t = item && table[item.type];
-  const keys = ['type', 'name', ...(t ? t.map((k) => k[0]) : [])];
-  return [...keys, 'material', 'transform', ...LIGHT_COMMON.map((k) => k[0])];
+/** An entry's keys in the format's order: `type`, `name`, its type's own keys, then the keys
+ * every entry has (`material`, `transform` of objects; `color`, `intensity` of lights). */
+function itemOrder(item, own, common) {
+  const mine = item && item.type ? own(item.type).map((k) => k[0]) : [];
+  const shared = common().map((k) => k[0]).filter((k) => k !== 'name');
+  return ['type', 'name', ...mine, ...shared];
 }
 
 /** A copy with keys in the format's order (version, render, camera, materials, objects, lights;
  * inside an object: type, name, its geometry, material, transform). */
 export function canonical(doc) {
   const out = {};
-  for (const k of ordered(doc, TOP_ORDER)) {
+  const names = (keys) => keys.map((x) => x[0]);
+  for (const k of ordered(doc, sceneSchemaObject().top)) {
     const v = doc[k];
-    if (k === 'objects' && Array.isArray(v)) out[k] = v.map((o) => reorder(o, itemOrder(o, OBJECT_KEYS)));
-    else if (k === 'lights' && Array.isArray(v)) out[k] = v.map((l) => reorder(l, itemOrder(l, LIGHT_KEYS)));
-    else if (k === 'render') out[k] = reorder(v, RENDER_KEYS.map((x) => x[0]));
-    else if (k === 'camera') out[k] = reorder(v, CAMERA_KEYS.map((x) => x[0]));
-    else if (k === 'environment') out[k] = reorder(v, ENVIRONMENT_KEYS.map((x) => x[0]));
+    if (k === 'objects' && Array.isArray(v)) out[k] = v.map((o) => reorder(o, itemOrder(o, objectKeys, objectCommonKeys)));
+    else if (k === 'lights' && Array.isArray(v)) out[k] = v.map((l) => reorder(l, itemOrder(l, lightKeys, lightCommonKeys)));
+    else if (k === 'render') out[k] = reorder(v, names(renderKeys()));
+    else if (k === 'camera') out[k] = reorder(v, names(cameraKeys()));
+    else if (k === 'environment') out[k] = reorder(v, names(environmentKeys()));
     else if (k === 'materials' && v && typeof v === 'object') {
       out[k] = {};
       for (const name of Object.keys(v)) out[k][name] = reorder(v[name], materialOrder(v[name]));
@@ -111,8 +85,7 @@ export function canonical(doc) {
 }
 
 /** A material's keys in the format's order: `model` first, then the keys of its model. */
-export const materialOrder = (m) => (m && m.model === 'pbr'
-  ? ['model', ...PBR_KEYS.map((x) => x[0])] : ['model', ...MATERIAL_KEYS.map((x) => x[0])]);
+export const materialOrder = (m) => materialKeys(m).map((x) => x[0]);
 
 function reorder(obj, first) {
   if (!obj || typeof obj !== 'object' || Array.isArray(obj)) return obj;
@@ -297,16 +270,19 @@ export function newObject(type, at, size, material) {
   }
 }
 
-/** A new light of `type` near `at`. */
+/** A new light of `type` near `at`, with the keys every light has at the format's defaults. */
 export function newLight(type, at, dist) {
   const up = r4v(add(at, [0, Math.max(1, dist), 0]));
+  const common = {};
+  for (const [k, , d] of lightCommonKeys()) if (d != null) common[k] = d;
+  const own = (k) => lightKeys(type).find((x) => x[0] === k)[2];
   switch (type) {
-    case 'point': return { type, position: up, color: [1, 1, 1], intensity: 1 };
-    case 'directional': return { type, direction: [-0.3, -1, -0.4], color: [1, 1, 1], intensity: 1 };
-    case 'spot': return { type, position: up, look_at: r4v(at), angle: 30, falloff_angle: 25, color: [1, 1, 1], intensity: 1 };
+    case 'point': return { type, position: up, ...common };
+    case 'directional': return { type, direction: [-0.3, -1, -0.4], ...common };
+    case 'spot': return { type, position: up, look_at: r4v(at), angle: 30, falloff_angle: 25, ...common };
     case 'area': {
       const e = r4(Math.max(0.5, dist / 4));
-      return { type, position: up, u: [e, 0, 0], v: [0, 0, e], samples: [4, 4], color: [1, 1, 1], intensity: 1 };
+      return { type, position: up, u: [e, 0, 0], v: [0, 0, e], samples: own('samples'), ...common };
     }
     default: throw new Error(`cannot add a ${type} light`);
   }

@@ -16,7 +16,8 @@ use crate::locate::{line_col, LineIndex, Locator};
 use crate::overrides::{OverrideSource, Overrides};
 use crate::validate::{nearest, newer_version, validate, Problems, FORMAT_VERSION};
 
-const TOP_KEYS: [&str; 7] =
+/// The top-level keys, checked for unknown ones by the slow path (the schema lists the same).
+pub(crate) const TOP_KEYS: [&str; 7] =
     ["version", "render", "camera", "materials", "objects", "lights", "environment"];
 
 /// Parses and validates a scene document. `file` names it in messages. Within

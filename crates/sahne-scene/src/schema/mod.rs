@@ -232,7 +232,9 @@ mod tests {
     fn every_key_the_parser_accepts_is_in_the_schema_and_no_other() {
         let s = scene_schema();
         let top = s.top.iter().map(|k| k.to_string());
-        assert_eq!(sorted(top), sorted(keys_of::<SceneDesc>(None)));
+        assert_eq!(sorted(top.clone()), sorted(keys_of::<SceneDesc>(None)));
+        // the slow path's own list of top-level keys, too
+        assert_eq!(sorted(top), sorted(crate::parse::TOP_KEYS.map(String::from)));
         assert_eq!(names(&s.render), sorted(keys_of::<RenderDesc>(None)));
         assert_eq!(names(&s.camera), sorted(keys_of::<CameraDesc>(None)));
         assert_eq!(names(&s.environment), sorted(keys_of::<EnvironmentDesc>(None)));

@@ -33,6 +33,7 @@ mod convert;
 mod display;
 mod model;
 mod overrides;
+mod page;
 mod pixels;
 mod srgb;
 

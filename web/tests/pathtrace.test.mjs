@@ -99,6 +99,22 @@ export const tests = [
     },
   },
   {
+    name: 'a shadow-catching floor equals the CLI pixel for pixel: its shadow ratio over all the samples',
+    async run({ open }) {
+      // the ratio of sums is not the sum of each pass's ratio: the page keeps the catcher's
+      // sums in its film as the CLI's film does (16 samples come in 5 passes)
+      const text = PATH_SCENE.replace('roughness = 0.8\n', 'roughness = 0.8\nshadow_catcher = true\n');
+      for (const q of ['?empty=1', '?empty=1&shared=0']) {
+        const page = await open(q);
+        const img = await show(page, text, { name: 'catcher.toml' });
+        assert(await page.evaluate(() => window.sahne.app.committed.stride) === 13, 'the film keeps the catcher');
+        const f = sceneFile(text, 'catcher.toml');
+        const ref = await cliRender(f.name, [], f.dir);
+        assertSamePixels(img, ref, `page (${q}) vs sahne render, a shadow catcher under the sphere`);
+      }
+    },
+  },
+  {
     name: 'the error estimate falls as samples accumulate',
     async run({ open }) {
       // one worker finishes the passes in order, each in its own message; with two, a slow tile

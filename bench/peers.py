@@ -473,7 +473,7 @@ def extra_rows(a, peer_sahne):
             row["browser_wall"] = rec["median"].get("browser_wall_s")
         rows.append(row)
     model = os.path.join(SHARED, *PRODUCT)
-    if a.no_sahne:
+    if a.no_sahne or a.no_product:
         pass
     elif not os.path.isfile(model):
         log("no product row: %s not found (shared/ beside the checkout)" % model)
@@ -752,6 +752,7 @@ def main():
                     help="Mitsuba 3 variants for S4 (default scalar_rgb,llvm_ad_rgb)")
     ap.add_argument("--no-sahne", action="store_true", help="the peers only (e.g. before the CLI exists)")
     ap.add_argument("--no-browser", action="store_true", help="skip browser_rows() even if web/bench.mjs exists")
+    ap.add_argument("--no-product", action="store_true", help="skip the product-to-2%% row (S4)")
     ap.add_argument("--summary", action="store_true",
                     help="run Sahne without --quiet, so that it prints its summary line (Mrays/s)")
     ap.add_argument("--no-gen", action="store_true", help="do not (re)generate the scenes")

@@ -186,14 +186,14 @@ impl LayerImages {
     /// The colour layers with their names, in the order they add up: `ambient`, `light-0`, ...,
     /// `reflection`, `refraction`, `background` (not `beauty` nor `depth`).
     pub fn colour_layers(&self) -> Vec<(String, &Image)> {
-        let mut v = vec![("ambient".to_string(), &self.ambient)];
-        for (i, l) in self.lights.iter().enumerate() {
-            v.push((format!("light-{i}"), l));
-        }
-        v.push(("reflection".into(), &self.reflection));
-        v.push(("refraction".into(), &self.refraction));
-        v.push(("background".into(), &self.background));
-        v
+        let images = std::iter::once(&self.ambient).chain(&self.lights).chain([
+            &self.reflection,
+            &self.refraction,
+            &self.background,
+        ]);
+        // the names between `beauty` and `depth`
+        let names = crate::integrator::layer_names(self.lights.len());
+        names[1..names.len() - 1].iter().cloned().zip(images).collect()
     }
 }
 

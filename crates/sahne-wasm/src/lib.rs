@@ -362,10 +362,7 @@ impl Renderer {
     /// per light, `reflection`, `refraction`, `background` and `depth` (the ray tree's depth
     /// over `max_depth`, grey), as `sahne render --layers` writes them.
     pub fn layer_names(&self) -> Vec<String> {
-        let mut v = vec!["beauty".to_string(), "ambient".to_string()];
-        v.extend((0..self.scene.lights().len()).map(|i| format!("light-{i}")));
-        v.extend(["reflection", "refraction", "background", "depth"].map(String::from));
-        v
+        sahne_core::integrator::layer_names(self.scene.lights().len())
     }
 
     /// The sums of layer `self.layer` over `samples` for the pixels of `tile`.
@@ -378,29 +375,8 @@ impl Renderer {
         let whitted = Whitted { max_depth: self.integrator.max_depth() };
         let (sums, stats) = render_tile_layers(&self.scene, &whitted, settings, tile, samples);
         self.last_rays = stats.rays;
-        let lights = self.scene.lights().len() as u32;
-        let depth_scale = 1.0 / self.integrator.max_depth().max(1) as f32;
-        let k = self.layer;
-        sums.iter()
-            .flat_map(|l| {
-                let c = if k == 1 {
-                    l.ambient
-                } else if k < 2 + lights {
-                    l.lights[(k - 2) as usize]
-                } else if k == 2 + lights {
-                    l.reflection
-                } else if k == 3 + lights {
-                    l.refraction
-                } else if k == 4 + lights {
-                    l.background
-                } else if k == 5 + lights {
-                    Rgb::splat(l.depth * depth_scale)
-                } else {
-                    l.beauty
-                };
-                c.to_array()
-            })
-            .collect()
+        let (k, max_depth) = (self.layer as usize, self.integrator.max_depth());
+        sums.iter().flat_map(|l| l.layer(k, max_depth).to_array()).collect()
     }
 
     /// The ray tree of sample `sample` of pixel `(x, y)` of the full-size image in the current

@@ -14,6 +14,16 @@ use crate::raytree::{RayKind, RayNode};
 use crate::sampler::Rng;
 use crate::scene::Scene;
 
+/// The layers of a scene with `lights` lights, by name, in the order `sahne render --layers`
+/// writes them and the page offers them: `beauty`, `ambient`, `light-0`, ..., `reflection`,
+/// `refraction`, `background`, `depth`. [`SampleLayers::layer`] takes them by index.
+pub fn layer_names(lights: usize) -> Vec<String> {
+    let mut v = vec!["beauty".to_string(), "ambient".to_string()];
+    v.extend((0..lights).map(|i| format!("light-{i}")));
+    v.extend(["reflection", "refraction", "background", "depth"].map(String::from));
+    v
+}
+
 /// The parts of one sample (or the mean of several).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SampleLayers {
@@ -34,6 +44,22 @@ pub struct SampleLayers {
 }
 
 impl SampleLayers {
+    /// Layer `k` of [`layer_names`]: `depth` as a grey of the ray tree's depth over the depth
+    /// limit `max_depth` (1 at the limit); past the last layer, `beauty`.
+    pub fn layer(&self, k: usize, max_depth: u32) -> Rgb {
+        let lights = self.lights.len();
+        match k {
+            0 => self.beauty,
+            1 => self.ambient,
+            k if k < 2 + lights => self.lights[k - 2],
+            k if k == 2 + lights => self.reflection,
+            k if k == 3 + lights => self.refraction,
+            k if k == 4 + lights => self.background,
+            k if k == 5 + lights => Rgb::splat(self.depth / max_depth.max(1) as f32),
+            _ => self.beauty,
+        }
+    }
+
     /// All-zero parts for a scene with `lights` lights.
     pub fn zero(lights: usize) -> Self {
         SampleLayers { lights: vec![Rgb::BLACK; lights], ..Default::default() }
@@ -124,6 +150,36 @@ mod tests {
     use super::*;
     use crate::raytree::ShadowTest;
     use glam::Vec3;
+
+    #[test]
+    fn each_layer_name_takes_its_part_by_index() {
+        let names = layer_names(2);
+        assert_eq!(
+            names,
+            [
+                "beauty",
+                "ambient",
+                "light-0",
+                "light-1",
+                "reflection",
+                "refraction",
+                "background",
+                "depth"
+            ]
+        );
+        let parts = SampleLayers {
+            beauty: Rgb::splat(1.0),
+            ambient: Rgb::splat(2.0),
+            lights: vec![Rgb::splat(3.0), Rgb::splat(4.0)],
+            reflection: Rgb::splat(5.0),
+            refraction: Rgb::splat(6.0),
+            background: Rgb::splat(7.0),
+            depth: 4.0,
+        };
+        let got: Vec<f32> = (0..names.len()).map(|k| parts.layer(k, 5).r).collect();
+        assert_eq!(got, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 0.8]);
+        assert_eq!(parts.layer(names.len(), 5), parts.beauty);
+    }
 
     fn node(kind: RayKind, weight: f32, color: Rgb) -> RayNode {
         RayNode {

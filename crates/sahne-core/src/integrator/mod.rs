@@ -12,7 +12,7 @@ mod path_record;
 mod sample;
 mod whitted;
 
-pub use layers::SampleLayers;
+pub use layers::{layer_names, SampleLayers};
 pub use path::{power_heuristic, EnvSampling, PathTracer, Strategy};
 #[cfg(feature = "json")]
 pub use path_json::sampled_path_json;

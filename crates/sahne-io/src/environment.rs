@@ -67,8 +67,16 @@ fn clean(x: f32) -> f32 {
     }
 }
 
-/// `Ok` when a `width x height` image may be decoded under `max_pixels`.
-fn check_size(width: u64, height: u64, max_pixels: u64) -> Result<(), String> {
+/// At most this many pixels a byte of the file: no compression of an HDR or EXR file packs
+/// more (run-length encoding at most about 64 pixels a byte, deflate's limit of about 1032 to 1
+/// is under 200 half-float RGB pixels a byte), so a file that claims more is a decompression
+/// bomb, whatever its size under the pixel limit: a 526-byte EXR claimed 16,777,212 x 2 pixels
+/// and took 1.2 GB to fill them with nothing.
+pub const MAX_PIXELS_PER_BYTE: u64 = 1024;
+
+/// `Ok` when a `width x height` image may be decoded under `max_pixels` from a file of `bytes`
+/// bytes (see [`MAX_PIXELS_PER_BYTE`]).
+fn check_size(width: u64, height: u64, max_pixels: u64, bytes: usize) -> Result<(), String> {
     if width == 0 || height == 0 {
         return Err(format!("{width} x {height} pixels: the image is empty"));
     }
@@ -76,6 +84,12 @@ fn check_size(width: u64, height: u64, max_pixels: u64) -> Result<(), String> {
     if pixels > max_pixels {
         return Err(format!(
             "{width} x {height} pixels is more than the limit of {max_pixels} pixels"
+        ));
+    }
+    if pixels > (bytes as u64).saturating_mul(MAX_PIXELS_PER_BYTE) {
+        return Err(format!(
+            "truncated: {width} x {height} pixels cannot come from {bytes} bytes (at most \
+             {MAX_PIXELS_PER_BYTE} pixels a byte)"
         ));
     }
     Ok(())
@@ -93,7 +107,7 @@ fn decode_hdr(bytes: &[u8], max_pixels: u64) -> Result<Image, String> {
     }
     let decoder = HdrDecoder::with_strictness(Cursor::new(bytes), strict).map_err(hdr_error)?;
     let (w, h) = decoder.dimensions();
-    check_size(w as u64, h as u64, max_pixels)?;
+    check_size(w as u64, h as u64, max_pixels, bytes.len())?;
     // every scanline takes at least 4 bytes (one RGBE pixel, or the run-length marker)
     if (h as u64) * 4 > bytes.len() as u64 {
         return Err(format!("truncated: {h} scanlines cannot fit in {} bytes", bytes.len()));
@@ -125,7 +139,7 @@ fn decode_exr(bytes: &[u8], max_pixels: u64) -> Result<sahne_core::film::Image, 
     let mut chunks = 0u64;
     for header in &meta.headers {
         let size = header.layer_size;
-        check_size(size.0 as u64, size.1 as u64, max_pixels)?;
+        check_size(size.0 as u64, size.1 as u64, max_pixels, bytes.len())?;
         chunks = chunks.saturating_add(header.chunk_count as u64);
     }
     // the offset table alone holds 8 bytes per chunk

@@ -23,7 +23,7 @@ mod resolver;
 mod alpha_codec;
 pub use alpha_codec::{encode_exr_rgba, encode_png_rgba};
 
-pub use environment::decode_environment;
+pub use environment::{decode_environment, MAX_PIXELS_PER_BYTE};
 pub use error::IoError;
 pub use image_codec::{
     decode_texture, decode_texture_with_limits, decode_texture_with_stats,

@@ -149,9 +149,29 @@ fn a_header_larger_than_the_limit_is_refused_before_decoding() {
     assert!(m.contains("100000 x 100000 pixels is more than the limit"), "{m}");
     let m = message(decode_environment(&exr, "big.exr", u64::MAX));
     assert!(m.contains("truncated") || m.contains("not a valid"), "{m}");
+    // a small file claiming many pixels under the limit (the fuzz finding: 526 bytes, 16777212
+    // x 2 pixels of ZIP blocks) is refused before anything is allocated for them
+    let mut bomb = small_exr(5, 3, texel);
+    let at = bomb.windows(key.len()).position(|w| w == key).unwrap() + key.len() + 4;
+    bomb[at + 8..at + 12].copy_from_slice(&(16_777_211i32).to_le_bytes());
+    bomb[at + 12..at + 16].copy_from_slice(&1i32.to_le_bytes());
+    let m = message(decode_environment(&bomb, "bomb.exr", LIMIT * 4));
+    assert!(m.contains("16777212 x 2 pixels cannot come from") && m.contains("bytes"), "{m}");
     // the limit itself is allowed
     assert!(decode_environment(&small_exr(5, 3, texel), "ok.exr", 15).is_ok());
     assert!(decode_environment(&small_exr(5, 3, texel), "ok.exr", 14).is_err());
+}
+
+#[test]
+fn the_fuzz_findings_exr_bomb_is_refused_at_once() {
+    // found by the env_image campaign: 526 bytes whose ZIP layer claims 16777212 x 2 pixels,
+    // under the pixel limit; filling them took 4 s and 1.2 GB
+    let bytes = include_bytes!("../../../../fuzz/seeds/env_image/finding-exr-16m-pixels-526b.exr");
+    let t = std::time::Instant::now();
+    // (the scene builder's limit, sahne_scene::MAX_ENVIRONMENT_PIXELS)
+    let m = message(decode_environment(bytes, "t.exr", 1 << 25));
+    assert!(m.contains("t.exr") && m.contains("cannot come from 526 bytes"), "{m}");
+    assert!(t.elapsed() < std::time::Duration::from_millis(500), "{:?}", t.elapsed());
 }
 
 /// `shared/environments/` beside the repository (or beside the worktrees' folder), if there.

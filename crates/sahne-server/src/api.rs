@@ -18,7 +18,7 @@ use crate::engine::CancelGuard;
 use crate::error::{problem_json, ApiError};
 use crate::input::read_scene;
 use crate::job::{Prepare, Sink};
-use crate::prepare::{limit_problems, prepare, RenderQuery};
+use crate::prepare::{build, limit_problems, prepare, RenderQuery};
 use crate::AppState;
 
 /// The image formats `/api/render` answers with.
@@ -89,19 +89,7 @@ async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, Ap
     let limits = state.limits.clone();
     let (tx, rx) = oneshot::channel();
     let guard = CancelGuard::new(state.engine.stats().clone());
-    let prepare: Prepare = Box::new(move || {
-        let desc = prepare(&input, &q, &limits)?;
-        let models = sahne_scene::Models::new();
-        sahne_scene::build_with_limits(
-            desc,
-            &input.assets,
-            &input.file,
-            &models,
-            false,
-            &limits.scene,
-        )
-        .map_err(|e| ApiError::scene(&e))
-    });
+    let prepare: Prepare = Box::new(move || build(&input, &q, &limits));
     let sink =
         ImageSink { kind, answer: Some(tx), display: Default::default(), transparent: false };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));

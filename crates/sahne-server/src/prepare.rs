@@ -6,7 +6,7 @@
 use serde::Deserialize;
 use serde_json::Value;
 
-use sahne_scene::{Format, OverrideSource, Overrides, SceneDesc};
+use sahne_scene::{Built, Format, OverrideSource, Overrides, SceneDesc};
 
 use crate::config::Limits;
 use crate::error::ApiError;
@@ -48,6 +48,19 @@ pub(crate) fn prepare(
     .map_err(|e| ApiError::scene(&e))?;
     check_limits(&desc, limits)?;
     Ok(desc)
+}
+
+/// [`prepare`], then the scene built with the files sent with it, within the readers' limits:
+/// what `/api/render` and its stream render.
+pub(crate) fn build(
+    input: &SceneInput,
+    query: &RenderQuery,
+    limits: &Limits,
+) -> Result<Built, ApiError> {
+    let desc = prepare(input, query, limits)?;
+    let models = sahne_scene::Models::new();
+    sahne_scene::build_with_limits(desc, &input.assets, &input.file, &models, false, &limits.scene)
+        .map_err(|e| ApiError::scene(&e))
 }
 
 impl RenderQuery {

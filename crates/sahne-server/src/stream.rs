@@ -31,7 +31,7 @@ use crate::engine::CancelGuard;
 use crate::error::ApiError;
 use crate::input::read_scene;
 use crate::job::{Prepare, Sink};
-use crate::prepare::prepare;
+use crate::prepare::build;
 use crate::AppState;
 
 /// What the render job tells the request.
@@ -125,19 +125,7 @@ async fn start(state: Arc<AppState>, req: Request) -> Result<Response, ApiError>
     let guard = CancelGuard::new(state.engine.stats().clone());
     let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
     let queued = Arc::new(AtomicUsize::new(0));
-    let prepare: Prepare = Box::new(move || {
-        let desc = prepare(&input, &q, &limits)?;
-        let models = sahne_scene::Models::new();
-        sahne_scene::build_with_limits(
-            desc,
-            &input.assets,
-            &input.file,
-            &models,
-            false,
-            &limits.scene,
-        )
-        .map_err(|e| ApiError::scene(&e))
-    });
+    let prepare: Prepare = Box::new(move || build(&input, &q, &limits));
     let sink = StreamSink { tx, queued: queued.clone(), display: Default::default() };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     // wait for the first message, so that a refused scene gets its own status, not a stream

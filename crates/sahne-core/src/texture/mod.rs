@@ -177,40 +177,12 @@ impl Texture {
 }
 
 pub(crate) fn mapped(img: &Image, map: &UvMap, uv: Vec2) -> Rgb {
-    let (w, h) = (img.width as i64, img.height as i64);
-    if w == 0 || h == 0 {
-        return Rgb::BLACK;
-    }
-    let uv = map.matrix.transform_point2(uv);
-    let [wu, wv] = map.wrap;
-    let x = wu.apply(uv.x) * w as f32 - 0.5;
-    let y = (1.0 - wv.apply(uv.y)) * h as f32 - 0.5;
-    if !(x.is_finite() && y.is_finite()) {
-        return Rgb::BLACK;
-    }
-    let (x0, y0) = (x.floor(), y.floor());
-    let (fx, fy) = (x - x0, y - y0);
-    let texel = |i: i64, j: i64| img.get(wu.texel(i, w) as u32, wv.texel(j, h) as u32);
-    let (i, j) = (x0 as i64, y0 as i64);
-    let top = texel(i, j) * (1.0 - fx) + texel(i + 1, j) * fx;
-    let bottom = texel(i, j + 1) * (1.0 - fx) + texel(i + 1, j + 1) * fx;
-    top * (1.0 - fy) + bottom * fy
+    mip::bilerp(img, map.wrap, map.matrix.transform_point2(uv)).unwrap_or(Rgb::BLACK)
 }
 
+/// The bilinear lookup of `img` repeated in both directions (the format's `scale`d image).
 fn bilinear(img: &Image, uv: Vec2) -> Rgb {
-    let (w, h) = (img.width as i64, img.height as i64);
-    if w == 0 || h == 0 {
-        return Rgb::BLACK;
-    }
-    let x = uv.x.rem_euclid(1.0) * w as f32 - 0.5;
-    let y = (1.0 - uv.y.rem_euclid(1.0)) * h as f32 - 0.5;
-    let (x0, y0) = (x.floor(), y.floor());
-    let (fx, fy) = (x - x0, y - y0);
-    let texel = |i: i64, j: i64| img.get(i.rem_euclid(w) as u32, j.rem_euclid(h) as u32);
-    let (i, j) = (x0 as i64, y0 as i64);
-    let top = texel(i, j) * (1.0 - fx) + texel(i + 1, j) * fx;
-    let bottom = texel(i, j + 1) * (1.0 - fx) + texel(i + 1, j + 1) * fx;
-    top * (1.0 - fy) + bottom * fy
+    mip::bilerp(img, [Wrap::Repeat; 2], uv).unwrap_or(Rgb::BLACK)
 }
 
 #[cfg(test)]

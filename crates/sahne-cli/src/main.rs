@@ -1,8 +1,10 @@
 //! `sahne`: render, check and inspect scene files. Exit codes: 0 done, 2 bad input (scene or
 //! arguments), 1 anything else.
 
+mod batch;
 mod check;
 mod converge;
+mod farm;
 mod input;
 mod layers;
 mod limits;
@@ -44,6 +46,7 @@ Examples:
   sahne check scenes/textures.toml
   sahne render shoe.glb -o shoe.png --orbit 45,20 --variant beach
   sahne turntable shoe.glb --frames 36 -o spin
+  sahne batch catalogue.toml
   sahne raytree scenes/paper.toml --pixel 400,300 --json";
 
 #[derive(Parser)]
@@ -60,7 +63,7 @@ enum Command {
     #[command(
         after_help = "Examples:\n  sahne render scenes/paper.toml -o paper.png\n  sahne render scene.json -o out.exr --samples 64 --threads 2\n  sahne render shoe.glb -o shoe.png --orbit 45,20 --zoom 1.2 --variant beach\n  sahne render lamp.gltf -o lamp.png --camera 0 --background '#ffffff'"
     )]
-    Render(render::RenderArgs),
+    Render(Box<render::RenderArgs>),
     /// Validate a scene and print a summary (objects, triangles, lights, bounds); for a glTF
     /// model, its triangles, bounds, materials, variants, lights and cameras.
     #[command(after_help = "Examples:\n  sahne check scenes/mesh.toml\n  sahne check shoe.glb")]
@@ -80,16 +83,29 @@ enum Command {
         after_help = "Examples:\n  sahne serve\n  sahne serve --addr 127.0.0.1:9000 --threads 2 --max-samples 256"
     )]
     Serve(serve::ServeArgs),
+    /// Render a catalogue from a job file: products in their variants and turntable frames,
+    /// skipping what is up to date; on this machine, or on a farm with --nats.
+    #[command(
+        after_help = "Examples:\n  sahne batch catalogue.toml\n  sahne batch catalogue.toml --force --report out/report.json\n  sahne batch catalogue.toml --nats nats://farm:4222"
+    )]
+    Batch(batch::BatchArgs),
+    /// Work for a farm: pull tasks from a NATS JetStream server, render them, store the sums.
+    #[command(
+        after_help = "Examples:\n  sahne worker --nats nats://farm:4222\n  sahne worker --nats nats://farm:4222 --threads 8 --nats-user render --nats-password secret"
+    )]
+    Worker(farm::WorkerArgs),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Render(a) => render::run(a),
+        Command::Render(a) => render::run(*a),
         Command::Check(a) => check::run(a),
         Command::Raytree(a) => raytree::run(a),
         Command::Serve(a) => serve::run(a),
         Command::Turntable(a) => turntable::run(a),
+        Command::Batch(a) => batch::run(a),
+        Command::Worker(a) => farm::worker(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -50,6 +50,11 @@ pub struct RenderArgs {
     /// the scene's) are the most a pixel gets.
     #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
     pub time: Option<f64>,
+    #[command(flatten)]
+    pub farm: crate::farm::FarmArgs,
+    /// With --nats: rows of tiles in each band, each band a task for one worker.
+    #[arg(long, value_name = "ROWS", default_value_t = 4, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub band_rows: u32,
 }
 
 fn parse_noise(s: &str) -> Result<f64, String> {
@@ -76,6 +81,21 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let format = ImageFormat::from_path(&out.to_string_lossy()).ok_or_else(|| {
         bad_input(anyhow!("{}: the output must end in .png or .exr", out.display()))
     })?;
+    if args.farm.url().is_some() {
+        if args.noise.is_some() || args.time.is_some() || args.layers.is_some() || args.model.any()
+        {
+            return Err(bad_input(anyhow!(
+                "--nats renders a scene file's frame in bands: --noise, --time, --layers and the model options do not apply"
+            )));
+        }
+        return crate::farm::render_bands(
+            &args.farm,
+            &args.scene,
+            &args.overrides,
+            args.band_rows,
+            &out,
+        );
+    }
     let start = Instant::now();
     let is_model = sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy());
     if !is_model && args.model.any() {
@@ -169,16 +189,8 @@ fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Fai
     Ok((built, LoadTimes { parse, build: start.elapsed().as_secs_f64() - parse }))
 }
 
-/// Writes `bytes` to a temporary file beside `path` and renames it into place, so that a failure
-/// never leaves a truncated image or destroys an older one.
+/// Writes `bytes` to `path` whole or not at all ([`sahne_io::write_atomically`]).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().map_or("out".into(), |n| n.to_string_lossy().into_owned());
-    let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let written = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
-    if let Err(e) = written {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(Failure::Other(anyhow!("cannot write {}: {e}", path.display())));
-    }
-    Ok(())
+    sahne_io::write_atomically(path, bytes)
+        .map_err(|e| Failure::Other(anyhow!("cannot write {}: {e}", path.display())))
 }

@@ -19,6 +19,8 @@ mod image_codec;
 mod limits;
 mod obj;
 mod resolver;
+#[cfg(feature = "fs")]
+mod write;
 
 mod alpha_codec;
 pub use alpha_codec::{encode_exr_rgba, encode_png_rgba};
@@ -35,3 +37,5 @@ pub use obj::{parse_obj, parse_obj_with_limits, MeshData};
 #[cfg(feature = "fs")]
 pub use resolver::{read_file, read_file_with_limits, DirResolver};
 pub use resolver::{AssetResolver, MemoryResolver};
+#[cfg(feature = "fs")]
+pub use write::write_atomically;

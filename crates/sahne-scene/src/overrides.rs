@@ -16,6 +16,9 @@ pub enum OverrideSource {
     Query,
     /// A JavaScript object's keys: `overrides.max_depth`.
     Js,
+    /// A batch job file's keys (`docs/batch.md`): `max_depth` in a `[[product]]` or
+    /// `[defaults]`.
+    Job,
 }
 
 impl OverrideSource {
@@ -25,6 +28,7 @@ impl OverrideSource {
             OverrideSource::Cli => format!("--{}", key.replace('_', "-")),
             OverrideSource::Query => format!("?{key}="),
             OverrideSource::Js => format!("overrides.{key}"),
+            OverrideSource::Job => format!("the job's `{key}`"),
         }
     }
 }

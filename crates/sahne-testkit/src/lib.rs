@@ -14,6 +14,9 @@ use sahne_core::film::Image;
 use sahne_core::render::render;
 use sahne_scene::{Built, Format};
 
+pub mod models;
+pub mod nats;
+
 /// The repository's root folder.
 pub fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -1,0 +1,62 @@
+//! A product's sprite sheet from its frame files: the frames in a grid, row by row, as
+//! `sahne turntable` lays them out, with the layout beside it as JSON.
+
+use std::path::Path;
+
+use crate::plan::Sheet;
+
+/// Makes the sheet's PNG and JSON bytes from its frames (PNG files of one size).
+pub fn compose(sheet: &Sheet) -> Result<(Vec<u8>, Vec<u8>), String> {
+    let mut frames = Vec::with_capacity(sheet.frames.len());
+    for f in &sheet.frames {
+        let img = image::open(f).map_err(|e| format!("{}: {e}", f.display()))?.to_rgba8();
+        frames.push(img);
+    }
+    let first = frames.first().ok_or("a sheet of no frames")?;
+    let (w, h) = first.dimensions();
+    if frames.iter().any(|f| f.dimensions() != (w, h)) {
+        return Err("the frames are not all of one size".into());
+    }
+    let n = frames.len() as u32;
+    let columns = (n as f64).sqrt().ceil() as u32;
+    let rows = n.div_ceil(columns);
+    // unused cells: transparent where the frames have coverage, black where they are opaque
+    let opaque = frames.iter().all(|f| f.pixels().all(|p| p[3] == 255));
+    let fill = image::Rgba([0, 0, 0, if opaque { 255 } else { 0 }]);
+    let mut out = image::RgbaImage::from_pixel(w * columns, h * rows, fill);
+    for (k, f) in frames.iter().enumerate() {
+        let (cx, cy) = (k as u32 % columns, k as u32 / columns);
+        image::imageops::replace(&mut out, f, (cx * w) as i64, (cy * h) as i64);
+    }
+    let (width, height) = (w * columns, h * rows);
+    let (bytes, colour) = if opaque {
+        let rgb = image::DynamicImage::ImageRgba8(out).to_rgb8().into_raw();
+        (rgb, image::ExtendedColorType::Rgb8)
+    } else {
+        (out.into_raw(), image::ExtendedColorType::Rgba8)
+    };
+    let mut png = Vec::new();
+    use image::ImageEncoder;
+    image::codecs::png::PngEncoder::new_with_quality(
+        &mut png,
+        image::codecs::png::CompressionType::Fast,
+        image::codecs::png::FilterType::Sub,
+    )
+    .write_image(&bytes, width, height, colour)
+    .map_err(|e| e.to_string())?;
+    let name = |p: &Path| p.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    let layout = serde_json::json!({
+        "image": name(&sheet.path),
+        "frames": n,
+        "columns": columns,
+        "rows": rows,
+        "frame_width": w,
+        "frame_height": h,
+        "azimuth_start": sheet.azimuth[0],
+        "azimuth_step": sheet.azimuth[1],
+        "elevation": sheet.elevation,
+        "frame_files": sheet.frames.iter().map(|f| name(f)).collect::<Vec<_>>(),
+    });
+    let json = serde_json::to_vec_pretty(&layout).map_err(|e| e.to_string())?;
+    Ok((png, json))
+}

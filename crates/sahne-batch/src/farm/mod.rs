@@ -21,7 +21,7 @@ use async_nats::jetstream::{self, kv, object_store, stream};
 use serde::{Deserialize, Serialize};
 use tokio::io::AsyncReadExt;
 
-pub use submit::{render_bands, submit_job, Submitted};
+pub use submit::{render_bands, run_tasks, submit_job, Submitted};
 pub use worker::{work, WorkerOptions};
 
 use crate::bundle::sha256_hex;
@@ -167,18 +167,23 @@ impl Farm {
         doing("opening the task stream", retry(|| js.get_or_create_stream(tasks.clone())).await)?;
         let assets = open_objects(&js, ASSETS).await?;
         let results = open_objects(&js, RESULTS).await?;
-        let jobs = match js.get_key_value(JOBS).await {
-            Ok(s) => s,
-            Err(_) => {
-                let cfg = kv::Config {
-                    bucket: JOBS.into(),
-                    history: 1,
-                    storage: stream::StorageType::File,
-                    ..Default::default()
-                };
-                doing("opening the job bucket", js.create_key_value(cfg).await)?
-            }
+        // the bucket's stream made by the key-value conventions (`KV_NAME` over
+        // `$KV.NAME.>`, one value a key), as the client's own `create_key_value` makes it:
+        // that call first asks for the account's details, which Debian's server 2.9 answers
+        // in a form the client does not read
+        let bucket = stream::Config {
+            name: format!("KV_{JOBS}"),
+            subjects: vec![format!("$KV.{JOBS}.>")],
+            max_messages_per_subject: 1,
+            storage: stream::StorageType::File,
+            allow_rollup: true,
+            deny_delete: true,
+            allow_direct: true,
+            discard: stream::DiscardPolicy::New,
+            ..Default::default()
         };
+        doing("opening the job bucket", retry(|| js.get_or_create_stream(bucket.clone())).await)?;
+        let jobs = doing("opening the job bucket", js.get_key_value(JOBS).await)?;
         Ok(Farm { client, js, assets, results, jobs })
     }
 

@@ -43,7 +43,7 @@ async fn upload(farm: &Farm, bundle: &Bundle) -> Result<(), FarmError> {
 
 /// Sends `tasks` (those already done on the farm are taken as they are) and hands each one's
 /// outcome to `done` as it comes, until all have come.
-async fn run_tasks(
+pub async fn run_tasks(
     farm: &Farm,
     tasks: Vec<FarmTask>,
     mut done: impl FnMut(&FarmTask, Submitted),

@@ -37,6 +37,10 @@ pub struct ServeArgs {
     pub max_depth: Option<u32>,
     #[command(flatten)]
     pub limits: crate::limits::LimitArgs,
+    /// With --nats: `/api/render`'s pictures are rendered by the farm's workers (scenes are
+    /// still checked here, within these limits).
+    #[command(flatten)]
+    pub farm: crate::farm::FarmArgs,
 }
 
 /// Serves until interrupted.
@@ -52,6 +56,7 @@ pub fn run(a: ServeArgs) -> Result<(), Failure> {
         scene: a.limits.limits(),
         ..d
     };
-    sahne_server::serve_blocking(ServerConfig { addr: a.addr, threads: a.threads, limits })?;
+    let farm = a.farm.url().map(|_| a.farm.connect());
+    sahne_server::serve_blocking(ServerConfig { addr: a.addr, threads: a.threads, limits, farm })?;
     Ok(())
 }

@@ -86,6 +86,12 @@ async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, Ap
     // the slot first: a body is only read into memory for a request that will be served
     let ticket = state.engine.admit()?;
     let input = read_scene(req, &state.limits).await?;
+    if let Some(farm) = &state.farm {
+        let started = Instant::now();
+        let bytes =
+            crate::farm::render(&state, farm, ticket, input, q, kind == ImageKind::Exr).await?;
+        return Ok(image_response(kind, bytes, RenderStats::default(), started));
+    }
     let limits = state.limits.clone();
     let (tx, rx) = oneshot::channel();
     let guard = CancelGuard::new(state.engine.stats().clone());

@@ -14,6 +14,9 @@ pub struct ServerConfig {
     pub threads: usize,
     /// What a single request may ask for.
     pub limits: Limits,
+    /// Render `/api/render`'s pictures on the farm behind this NATS server (`docs/farm.md`)
+    /// instead of on this machine's threads, which then only check the scenes sent.
+    pub farm: Option<sahne_batch::farm::Connect>,
 }
 
 /// Limits on requests. A request over one of them is refused before anything is rendered
@@ -76,6 +79,7 @@ impl Default for ServerConfig {
             addr: SocketAddr::from(([127, 0, 0, 1], 8080)),
             threads: 0,
             limits: Limits::default(),
+            farm: None,
         }
     }
 }

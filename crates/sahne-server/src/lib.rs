@@ -26,6 +26,7 @@ mod api;
 mod config;
 mod engine;
 mod error;
+mod farm;
 mod input;
 mod job;
 mod prepare;
@@ -58,14 +59,23 @@ use error::ApiError;
 pub(crate) struct AppState {
     engine: Engine,
     limits: Limits,
+    /// The farm that renders `/api/render`'s pictures, when there is one.
+    farm: Option<sahne_batch::farm::Farm>,
 }
 
 /// How long in-flight requests may go on after a shutdown is asked for.
 const SHUTDOWN_GRACE: Duration = Duration::from_secs(5);
 
-/// The server's routes, with their render pool and limits. Fails only when the render threads
-/// cannot be started.
+/// The server's routes, with their render pool and limits (renders on this machine: a farm is
+/// opened by [`bind`]). Fails only when the render threads cannot be started.
 pub fn router(config: &ServerConfig) -> anyhow::Result<Router> {
+    router_with(config, None)
+}
+
+fn router_with(
+    config: &ServerConfig,
+    farm: Option<sahne_batch::farm::Farm>,
+) -> anyhow::Result<Router> {
     let limits = config.limits.clone();
     let engine = Engine::new(
         config.render_threads(),
@@ -74,7 +84,7 @@ pub fn router(config: &ServerConfig) -> anyhow::Result<Router> {
         limits.max_render_time,
     )
     .context("cannot start the render threads")?;
-    let state = Arc::new(AppState { engine, limits });
+    let state = Arc::new(AppState { engine, limits, farm });
     let body_limit = state.limits.max_request_bytes;
     Ok(Router::new()
         .route("/healthz", get(|| async { "ok" }))
@@ -114,9 +124,13 @@ pub struct Server {
     addr: SocketAddr,
 }
 
-/// Binds `config.addr` and sets up the routes.
+/// Binds `config.addr` and sets up the routes (connecting to the farm first, if there is one).
 pub async fn bind(config: &ServerConfig) -> anyhow::Result<Server> {
-    let router = router(config)?;
+    let farm = match &config.farm {
+        Some(c) => Some(sahne_batch::farm::Farm::open(c).await?),
+        None => None,
+    };
+    let router = router_with(config, farm)?;
     let listener = tokio::net::TcpListener::bind(config.addr)
         .await
         .with_context(|| format!("cannot listen on {}", config.addr))?;

@@ -43,7 +43,7 @@ pub const JOBS: &str = "sahne-jobs";
 pub const MAX_DELIVER: i64 = 5;
 
 /// How to reach the NATS server: its URL and, passed through to NATS, the credentials and TLS.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Connect {
     /// `nats://HOST:4222` (or `tls://`).
     pub url: String,

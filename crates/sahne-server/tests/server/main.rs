@@ -2,6 +2,7 @@
 
 mod errors;
 mod fair;
+mod farm;
 mod load;
 mod render;
 mod stream;

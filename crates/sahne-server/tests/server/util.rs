@@ -5,7 +5,7 @@ pub use std::time::{Duration, Instant};
 
 pub use reqwest::multipart::{Form, Part};
 pub use reqwest::StatusCode;
-pub use sahne_server::{Limits, ServerConfig};
+pub use sahne_server::ServerConfig;
 pub use serde_json::Value;
 
 /// A running server; stops when dropped (its runtime goes with the test).
@@ -53,7 +53,7 @@ impl TestServer {
 
 /// A test configuration: one render thread, default limits.
 pub fn config() -> ServerConfig {
-    ServerConfig { addr: "127.0.0.1:0".parse().unwrap(), threads: 1, limits: Limits::default() }
+    ServerConfig { addr: "127.0.0.1:0".parse().unwrap(), threads: 1, ..Default::default() }
 }
 
 pub async fn start() -> TestServer {

@@ -13,7 +13,7 @@
     python3 bench/farm.py [--runs 3] [--frames 8] [--threads 2] [--tasks 100000] [--sim 16]
 
 Needs `nats-server` (Debian's package) and release builds of the CLI and the example:
-    cargo build --release -p sahne-cli -p sahne-batch --example farm_throughput
+    cargo build --release -p sahne-cli && cargo build --release -p sahne-batch --example farm_throughput
 """
 
 import argparse

@@ -146,5 +146,9 @@ mod tests {
         // SHA-256("abc"), FIPS 180-2 appendix B.1
         assert_eq!(h["a.png"], "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
         assert!(b.load("b.png").unwrap_err().to_string().contains("b.png"));
+        // nothing but the files gathered: no path of the machine that builds from it
+        for outside in ["/etc/passwd", "../a.png", "tex/a.png", "/a.png/.."] {
+            assert!(b.load(outside).is_err(), "{outside}");
+        }
     }
 }

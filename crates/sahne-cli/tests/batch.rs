@@ -136,6 +136,36 @@ fn a_frame_of_a_batch_is_the_turntables_frame_to_the_bit() {
 }
 
 #[test]
+fn a_single_picture_of_a_model_is_sahne_renders_picture() {
+    let dir = folder("single");
+    let job = catalogue(&dir, "frames = 1\nazimuth = 45\nelevation = 10\nvariants = [\"oak\"]\nheight = 18\n");
+    let run = sahne(&["batch", job.to_str().unwrap(), "--quiet"]);
+    assert!(run.status.success(), "{}", text(&run));
+    let one = dir.join("one.png");
+    let model = dir.join("m/box.gltf");
+    let r = sahne(&[
+        "render",
+        model.to_str().unwrap(),
+        "-o",
+        one.to_str().unwrap(),
+        "--orbit",
+        "45,10",
+        "--variant",
+        "oak",
+        "--width",
+        "24",
+        "--height",
+        "18",
+        "--samples",
+        "2",
+        "--quiet",
+    ]);
+    assert!(r.status.success(), "{}", text(&r));
+    assert!(std::fs::read(dir.join("out/box/oak/00.png")).unwrap() == std::fs::read(&one).unwrap());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_bad_product_is_reported_with_its_place_and_the_rest_render() {
     let dir = folder("bad");
     std::fs::write(

@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use rayon::prelude::*;
 use sahne_core::film::{Film, Tile, TileSums};
-use sahne_core::render::{render_onto, render_pass, Passes, Strata};
+use sahne_core::render::{render_onto, render_pass, Passes, RenderStats, Strata};
 use sahne_io::gltf::Model;
 use sahne_io::AssetResolver;
 use sahne_scene::desc::{
@@ -263,14 +263,50 @@ pub fn render(
     Some(Sums::new(built, tiles))
 }
 
-/// The whole picture by the core's pass schedule: without a target it ends as one pass of all
-/// samples would, to the bit (as `sahne render`); with one, each pass is stratified by itself
-/// and the render stops after the pass that brings the estimated error under it.
-pub fn converge(built: &Built, noise: Option<f64>, cancel: &AtomicBool) -> Option<Film> {
+/// How a [`converge_with`] ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ended {
+    /// Every pass is in; no target was asked for.
+    Samples,
+    /// The estimated error fell under the target after a pass.
+    Noise,
+    /// Every pass is in, and the error is still over the target.
+    Cap,
+    /// `cancel` was raised within a pass.
+    Cancelled,
+}
+
+/// A film rendered by the pass schedule, and how it ended.
+pub struct Converged {
+    /// The film.
+    pub film: Film,
+    /// Rays and tiles.
+    pub stats: RenderStats,
+    /// Why it stopped.
+    pub ended: Ended,
+}
+
+/// The whole picture by the core's pass schedule, on the current rayon pool: without a target
+/// it ends as one pass of all samples would, to the bit (`Strata::Whole`); a render that may
+/// stop early (a noise target, a time limit) takes each pass stratified by itself
+/// (`Strata::PerPass`) and stops after the pass that brings the estimated error under `noise`,
+/// or within the pass where `cancel` is raised. `tick` hears of each tile of a pass of `n`
+/// samples as `n` (a progress bar's tile-samples). One loop for `sahne render`, the batch and
+/// the farm.
+pub fn converge_with(
+    built: &Built,
+    noise: Option<f64>,
+    strata: Strata,
+    cancel: &AtomicBool,
+    tick: &(dyn Fn(usize) + Sync),
+) -> Converged {
     let s = &built.settings;
-    let strata = if noise.is_some() { Strata::PerPass } else { Strata::Whole };
     let mut film = Film::new(s.width, s.height);
+    let mut stats = RenderStats::default();
+    let mut ended = Ended::Samples;
     for pass in Passes::new(s.samples).ranges() {
+        let size = pass.len();
+        let on_tile = |_, _| tick(size);
         let out = render_pass(
             &built.scene,
             &built.integrator,
@@ -279,14 +315,28 @@ pub fn converge(built: &Built, noise: Option<f64>, cancel: &AtomicBool) -> Optio
             pass,
             strata,
             cancel,
-            &|_, _| {},
+            &on_tile,
         );
+        stats.rays += out.stats.rays;
+        stats.tiles += out.stats.tiles;
         if !out.complete {
-            return None;
-        }
-        if noise.is_some_and(|t| film.relative_error().is_some_and(|e| e < t)) {
+            ended = Ended::Cancelled;
             break;
         }
+        if let Some(target) = noise {
+            if film.relative_error().is_some_and(|e| e < target) {
+                ended = Ended::Noise;
+                break;
+            }
+            ended = Ended::Cap;
+        }
     }
-    Some(film)
+    Converged { film, stats, ended }
+}
+
+/// [`converge_with`] for a picture of the batch: `None` when cancelled.
+pub fn converge(built: &Built, noise: Option<f64>, cancel: &AtomicBool) -> Option<Film> {
+    let strata = if noise.is_some() { Strata::PerPass } else { Strata::Whole };
+    let c = converge_with(built, noise, strata, cancel, &|_| {});
+    (c.ended != Ended::Cancelled).then_some(c.film)
 }

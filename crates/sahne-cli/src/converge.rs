@@ -1,12 +1,12 @@
 //! Rendering pass by pass until the samples, a noise target or a time limit say stop.
 
-use std::ops::Range;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
+use sahne_batch::task::{converge_with, Ended};
 use sahne_core::film::{Film, Tile};
-use sahne_core::render::{render_pass, Passes, RenderStats, Strata};
+use sahne_core::render::{Passes, RenderStats, Strata};
 use sahne_scene::Built;
 
 use crate::progress::Progress;
@@ -50,10 +50,10 @@ impl Stopped {
     }
 }
 
-/// Renders `built` by the core's pass schedule onto a film, stopping as `stop` says, on the
-/// current rayon pool. Without a target the film ends as one pass of all samples would, to the
-/// bit; with one, each pass is stratified by itself (`Strata::PerPass`), so that the image is
-/// evenly sampled wherever it stops.
+/// Renders `built` by the core's pass schedule onto a film ([`sahne_batch::task::converge_with`]),
+/// stopping as `stop` says, on the current rayon pool. Without a target the film ends as one
+/// pass of all samples would, to the bit; with one, each pass is stratified by itself
+/// (`Strata::PerPass`), so that the image is evenly sampled wherever it stops.
 pub fn render_converging(built: &Built, stop: &Stop, quiet: bool) -> (Film, RenderStats, Stopped) {
     let s = &built.settings;
     let passes = Passes::new(s.samples);
@@ -62,11 +62,8 @@ pub fn render_converging(built: &Built, stop: &Stop, quiet: bool) -> (Film, Rend
     let tiles = Tile::grid(s.width, s.height, s.tile_size).len();
     // the bar counts tile-samples, so its ETA follows the passes' growing sizes
     let progress = Progress::new(tiles * passes.total() as usize, quiet);
-    let mut film = Film::new(s.width, s.height);
-    let mut stats = RenderStats::default();
     let cancel = AtomicBool::new(false);
-    let mut stopped = Stopped::Samples;
-    std::thread::scope(|scope| {
+    let done = std::thread::scope(|scope| {
         let (done_tx, done_rx) = mpsc::channel::<()>();
         if let Some(limit) = stop.time {
             let cancel = &cancel;
@@ -77,39 +74,17 @@ pub fn render_converging(built: &Built, stop: &Stop, quiet: bool) -> (Film, Rend
                 }
             });
         }
-        for pass in passes.ranges() {
-            let size = pass.len();
-            let tick = |_, _| progress.tick_by(size);
-            let out = pass_onto(built, &mut film, pass, strata, &cancel, &tick);
-            stats.rays += out.stats.rays;
-            stats.tiles += out.stats.tiles;
-            if !out.complete {
-                stopped = Stopped::Time(stop.time.unwrap_or_default());
-                break;
-            }
-            if let Some(target) = stop.noise {
-                if film.relative_error().is_some_and(|e| e < target) {
-                    stopped = Stopped::Noise(target);
-                    break;
-                }
-                stopped = Stopped::Cap(target);
-            }
-        }
+        let done = converge_with(built, stop.noise, strata, &cancel, &|n| progress.tick_by(n));
         drop(done_tx);
+        done
     });
     progress.finish();
-    (film, stats, stopped)
-}
-
-/// One pass of `built` onto `film`.
-fn pass_onto(
-    built: &Built,
-    film: &mut Film,
-    pass: Range<u32>,
-    strata: Strata,
-    cancel: &AtomicBool,
-    on_tile: &(dyn Fn(sahne_core::film::TileSums, sahne_core::integrator::RayStats) + Sync),
-) -> sahne_core::render::PassOutcome {
-    let s = &built.settings;
-    render_pass(&built.scene, &built.integrator, s, film, pass, strata, cancel, on_tile)
+    let target = stop.noise.unwrap_or_default();
+    let stopped = match done.ended {
+        Ended::Samples => Stopped::Samples,
+        Ended::Noise => Stopped::Noise(target),
+        Ended::Cap => Stopped::Cap(target),
+        Ended::Cancelled => Stopped::Time(stop.time.unwrap_or_default()),
+    };
+    (done.film, done.stats, stopped)
 }

@@ -138,7 +138,10 @@ fn a_frame_of_a_batch_is_the_turntables_frame_to_the_bit() {
 #[test]
 fn a_single_picture_of_a_model_is_sahne_renders_picture() {
     let dir = folder("single");
-    let job = catalogue(&dir, "frames = 1\nazimuth = 45\nelevation = 10\nvariants = [\"oak\"]\nheight = 18\n");
+    let job = catalogue(
+        &dir,
+        "frames = 1\nazimuth = 45\nelevation = 10\nvariants = [\"oak\"]\nheight = 18\n",
+    );
     let run = sahne(&["batch", job.to_str().unwrap(), "--quiet"]);
     assert!(run.status.success(), "{}", text(&run));
     let one = dir.join("one.png");

@@ -4,23 +4,7 @@ use sahne_io::gltf::import_gltf;
 use sahne_io::{IoError, MemoryResolver};
 use serde_json::{json, Value};
 
-fn base64(bytes: &[u8]) -> String {
-    const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::new();
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
-}
+use sahne_testkit::models::base64;
 
 /// One triangle: positions (36 bytes) then u16 indices (6 bytes, padded to 8).
 fn triangle_bytes() -> Vec<u8> {

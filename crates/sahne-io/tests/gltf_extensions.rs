@@ -9,23 +9,7 @@ use sahne_io::gltf::{import_gltf, pbr_material, texture_transform_map, Model};
 use sahne_io::MemoryResolver;
 use serde_json::{json, Value};
 
-fn base64(bytes: &[u8]) -> String {
-    const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut s = String::new();
-    for c in bytes.chunks(3) {
-        let n = (c[0] as u32) << 16
-            | (*c.get(1).unwrap_or(&0) as u32) << 8
-            | *c.get(2).unwrap_or(&0) as u32;
-        for k in 0..4 {
-            if k <= c.len() {
-                s.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                s.push('=');
-            }
-        }
-    }
-    s
-}
+use sahne_testkit::models::base64;
 
 /// A 1x1 RGBA PNG as a `data:` URI.
 fn png(rgba: [u8; 4]) -> String {

@@ -1,5 +1,6 @@
 //! A task that cannot be made for a reason that will not change is terminated, not tried again,
-//! and reported with its reason; a task sent twice is made once. A real `nats-server -js`.
+//! and reported with its reason; a task sent twice is made once, and one delivered again after
+//! it was made is not made again. A real `nats-server -js`.
 
 use std::collections::BTreeMap;
 use std::sync::atomic::AtomicBool;
@@ -61,6 +62,56 @@ fn a_bad_model_is_terminated_at_its_first_delivery_and_reported() {
         let mut c: async_nats::jetstream::consumer::PullConsumer = stream.get_consumer(CONSUMER).await.unwrap();
         let info = c.info().await.unwrap();
         assert_eq!((info.num_redelivered, info.num_ack_pending), (0, 0), "delivered once, not again");
+    });
+    drop(nats);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_task_delivered_again_after_it_was_made_is_acknowledged_as_it_stands() {
+    if !available() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("sahne-farm-again-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let nats = NatsServer::start(&dir.join("store"));
+    let model = dir.join("cube.gltf");
+    sahne_testkit::models::write_variant_cube(&model, &[("red", [0.8, 0.1, 0.1])]).unwrap();
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    rt.block_on(async {
+        let farm = Farm::open(&Connect { url: nats.url(), ..Default::default() }).await.unwrap();
+        let hash = farm.put_asset(&std::fs::read(&model).unwrap()).await.unwrap();
+        let spec = TaskSpec {
+            kind: Kind::Model,
+            main: "cube.gltf".into(),
+            files: BTreeMap::from([("cube.gltf".to_string(), hash)]),
+            shot: Shot { width: Some(12), samples: Some(2), ..Default::default() },
+        };
+        let t = FarmTask { job: "j".into(), id: task_id(&spec, &None), spec, band: None };
+        let stop = Arc::new(AtomicBool::new(false));
+        let worker = {
+            let (farm, stop) = (farm.clone(), stop.clone());
+            tokio::spawn(async move { work(&farm, &options(), stop).await })
+        };
+        let mut first = None;
+        run_tasks(&farm, vec![t.clone()], |_, r| first = Some(r.unwrap())).await.unwrap();
+        let state = farm.state(&t.id).await.unwrap();
+        let stored = sahne_batch::farm::read_object(&farm.results, &t.id).await.unwrap();
+        // as if its worker had died after storing it, before the ack: the message comes again
+        let payload = serde_json::to_vec(&t).unwrap();
+        farm.js.publish("sahne.task.again", payload.into()).await.unwrap().await.unwrap();
+        let mut stream = farm.js.get_stream(TASKS).await.unwrap();
+        let start = std::time::Instant::now();
+        while stream.info().await.unwrap().state.messages > 0 {
+            assert!(start.elapsed() < Duration::from_secs(20), "the task was not taken");
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+        stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        assert_eq!(worker.await.unwrap().unwrap(), 1, "made once");
+        assert_eq!(farm.state(&t.id).await.unwrap(), state, "its state stands");
+        let again = sahne_batch::farm::read_object(&farm.results, &t.id).await.unwrap();
+        assert!(again == stored && first.unwrap().to_bytes() == stored, "one result");
     });
     drop(nats);
     let _ = std::fs::remove_dir_all(&dir);

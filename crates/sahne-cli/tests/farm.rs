@@ -231,3 +231,35 @@ fn a_frame_in_bands_is_the_local_frame_to_the_byte() {
     workers.into_iter().for_each(stop);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_farm_with_a_password_serves_only_those_who_give_it() {
+    if !available() {
+        return;
+    }
+    let dir = folder("auth");
+    let nats = NatsServer::start_with(&dir.join("store"), &["--user", "sahne", "--pass", "s3cret"]);
+    let url = nats.url();
+    let creds = ["--nats-user", "sahne", "--nats-password", "s3cret"];
+    let w = spawn(
+        &[&["worker", "--nats", &url, "--threads", "1", "--idle-exit", "60"][..], &creds].concat(),
+    );
+    let job = catalogue(&dir, 1);
+    let wrong = sahne(&[
+        "batch",
+        job.to_str().unwrap(),
+        "--nats",
+        &url,
+        "--nats-user",
+        "sahne",
+        "--nats-password",
+        "guess",
+    ]);
+    assert_eq!(wrong.status.code(), Some(1), "{}", text(&wrong));
+    assert!(text(&wrong).contains("authorization violation"), "{}", text(&wrong));
+    let right = sahne(&[&["batch", job.to_str().unwrap(), "--nats", &url][..], &creds].concat());
+    assert!(right.status.success(), "{}", text(&right));
+    assert_eq!(report(&dir)["rendered"].as_u64(), Some(20));
+    stop(w);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

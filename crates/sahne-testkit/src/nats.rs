@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 /// A `nats-server -js` of the test's; stopped when dropped.
 pub struct NatsServer {
     child: Option<Child>,
+    args: Vec<String>,
     /// Its port on 127.0.0.1.
     pub port: u16,
     /// Its JetStream store.
@@ -36,7 +37,13 @@ fn free_port() -> u16 {
 impl NatsServer {
     /// Starts a server with its store in `store`, on a free port.
     pub fn start(store: &Path) -> NatsServer {
-        let mut s = NatsServer { child: None, port: free_port(), store: store.to_path_buf() };
+        Self::start_with(store, &[])
+    }
+
+    /// As [`NatsServer::start`], with more of `nats-server`'s arguments (`--user`, `--pass`).
+    pub fn start_with(store: &Path, args: &[&str]) -> NatsServer {
+        let args = args.iter().map(|a| a.to_string()).collect();
+        let mut s = NatsServer { child: None, args, port: free_port(), store: store.to_path_buf() };
         s.restart();
         s
     }
@@ -61,6 +68,7 @@ impl NatsServer {
         let child = Command::new("nats-server")
             .args(["-js", "-a", "127.0.0.1", "-p", &self.port.to_string(), "-sd"])
             .arg(&self.store)
+            .args(&self.args)
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()

@@ -136,7 +136,6 @@ impl Farm {
     pub async fn open(c: &Connect) -> Result<Farm, FarmError> {
         let mut o = async_nats::ConnectOptions::new()
             .name("sahne")
-            .retry_on_initial_connect()
             .max_reconnects(None)
             .connection_timeout(Duration::from_secs(5));
         if let Some((u, p)) = &c.user {
@@ -154,7 +153,7 @@ impl Farm {
         if let Some((cert, key)) = &c.client_cert {
             o = o.add_client_certificate(cert.clone(), key.clone());
         }
-        let client = doing(&format!("connecting to {}", c.url), o.connect(c.url.as_str()).await)?;
+        let client = doing(&format!("connecting to {}", c.url), connect(o, &c.url).await)?;
         let js = jetstream::new(client.clone());
         let tasks = stream::Config {
             name: TASKS.into(),
@@ -223,8 +222,30 @@ impl Farm {
     }
 }
 
+/// Connects, trying again for a minute while the server is not there yet (a farm starting up);
+/// refused credentials, TLS and a bad URL fail at once.
+async fn connect(
+    o: async_nats::ConnectOptions,
+    url: &str,
+) -> Result<async_nats::Client, async_nats::ConnectError> {
+    use async_nats::ConnectErrorKind as K;
+    let deadline = tokio::time::Instant::now() + Duration::from_secs(60);
+    loop {
+        match o.clone().connect(url).await {
+            Ok(c) => return Ok(c),
+            Err(e)
+                if matches!(e.kind(), K::Io | K::TimedOut | K::Dns)
+                    && tokio::time::Instant::now() < deadline =>
+            {
+                tokio::time::sleep(Duration::from_millis(250)).await;
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
+
 /// Reads the whole object `name`.
-pub(crate) async fn read_object(
+pub async fn read_object(
     store: &object_store::ObjectStore,
     name: &str,
 ) -> Result<Vec<u8>, FarmError> {

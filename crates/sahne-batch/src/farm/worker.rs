@@ -90,6 +90,10 @@ pub async fn work(
                 }
             };
             match one(farm, &task, &mut cache, &pool, &stop, &msg, opts.ack_wait).await {
+                Ok(Some(seconds)) if seconds < 0.0 => {
+                    // made before (its worker died before the ack): its state stands
+                    let _ = msg.double_ack().await;
+                }
                 Ok(Some(seconds)) => {
                     let state = TaskState::Done { seconds, worker: opts.name.clone() };
                     farm.set_state(&task.id, &state).await?;
@@ -122,7 +126,8 @@ pub async fn work(
     Ok(done)
 }
 
-/// Makes one task: `Some(seconds)` once its sums are stored, `None` when stopped.
+/// Makes one task: `Some(seconds)` once its sums are stored (`Some(-1.0)`: they were stored
+/// before), `None` when stopped.
 async fn one(
     farm: &Farm,
     task: &FarmTask,
@@ -137,7 +142,7 @@ async fn one(
     if matches!(farm.state(&task.id).await.map_err(other)?, Some(TaskState::Done { .. }))
         && farm.results.info(&task.id).await.is_ok()
     {
-        return Ok(Some(0.0));
+        return Ok(Some(-1.0));
     }
     let start = Instant::now();
     let mut bundle = Bundle::new();

@@ -199,3 +199,35 @@ fn a_bad_job_file_is_located_and_renders_nothing() {
     assert!(!dir.join("out").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Copies the folder `from` into `to`, file by file.
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let p = e.unwrap().path();
+        let name = p.file_name().unwrap();
+        if p.is_dir() {
+            if name != "out" {
+                copy_dir(&p, &to.join(name));
+            }
+        } else if !name.to_string_lossy().starts_with("catalogue.") || name == "catalogue.toml" {
+            std::fs::copy(&p, to.join(name)).unwrap();
+        }
+    }
+}
+
+#[test]
+fn the_repositorys_example_catalogue_renders() {
+    let dir = folder("example");
+    let root = sahne_testkit::repo_root();
+    copy_dir(&root.join("scenes"), &dir.join("scenes"));
+    copy_dir(&root.join("jobs"), &dir.join("jobs"));
+    let run = sahne(&["batch", dir.join("jobs/catalogue.toml").to_str().unwrap(), "--quiet"]);
+    assert!(run.status.success(), "{}", text(&run));
+    let r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("jobs/catalogue.report.json")).unwrap()).unwrap();
+    assert_eq!((r["rendered"].as_u64(), r["failed"].as_u64()), (Some(3), Some(0)));
+    let img = image::open(dir.join("jobs/out/cornell.png")).unwrap();
+    assert_eq!((img.width(), img.height()), (400, 300));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1,9 +1,10 @@
 // Mouse, wheel and touch on <sahne-viewer>'s canvas: drag orbits about the model, the wheel or
 // a pinch zooms, right-drag, shift-drag or two fingers pan. The view math is the editor's
-// (js/camera.js); `target` has `view` (or null before a model is shown), `setView(v)` and
+// (js/camera.js); `target` has `view` (or null before a model is shown), `userView(v, kind)`
+// (kind 'orbit', 'zoom' or 'pan'; it may refuse one), `disableZoom`, `disablePan` and
 // `onGesture(active)`.
 
-import { dolly, pan, dragOrbit, pinchOf, pinchView, wheelFactor } from '../js/camera.js';
+import { dolly, pan, dragOrbit, pinchOf, wheelFactor } from '../js/camera.js';
 
 export class Gestures {
   constructor(canvas, target) {
@@ -40,7 +41,7 @@ export class Gestures {
       this.gesture = { mode: 'pinch', pinch: pinchOf(...this.pointers.values()), view };
     } else if (this.pointers.size === 1) {
       const panning = e.button === 2 || e.button === 1 || e.shiftKey;
-      this.gesture = { mode: panning ? 'pan' : 'orbit', start: p, view };
+      this.gesture = { mode: panning ? 'pan' : 'orbit', last: p };
     }
     this.target.onGesture(true);
   }
@@ -54,14 +55,23 @@ export class Gestures {
     const w = this.canvas.width, h = this.canvas.height;
     if (g.mode === 'pinch') {
       if (this.pointers.size < 2) return;
-      this.target.setView(pinchView(g.view, w, h, g.pinch, pinchOf(...this.pointers.values())));
+      // spreading the fingers zooms, moving them together pans (each unless it is off)
+      const now = pinchOf(...this.pointers.values());
+      const z = this.target.disableZoom ? g.view : dolly(g.view, g.pinch.dist / Math.max(1, now.dist));
+      const v = this.target.disablePan ? z : pan(z, w, h, now.mid[0] - g.pinch.mid[0], now.mid[1] - g.pinch.mid[1]);
+      this.target.userView(v, 'orbit');
       return;
     }
-    const dx = p[0] - g.start[0], dy = p[1] - g.start[1];
+    // step by step from the view now: each step stays small (its azimuth reads unambiguously
+    // in (-π, π]), and a limit holds the camera where it stops
+    const dx = p[0] - g.last[0], dy = p[1] - g.last[1];
+    g.last = p;
+    const view = this.target.view;
+    if (!view) return;
     if (g.mode === 'orbit') {
-      this.target.setView(dragOrbit(g.view, w, h, dx, dy));
+      this.target.userView(dragOrbit(view, w, h, dx, dy), 'orbit');
     } else {
-      this.target.setView(pan(g.view, w, h, dx, dy));
+      this.target.userView(pan(view, w, h, dx, dy), 'pan');
     }
   }
 
@@ -70,7 +80,7 @@ export class Gestures {
     this.pointers.delete(e.pointerId);
     if (this.pointers.size === 1 && this.gesture && this.gesture.mode === 'pinch') {
       // one finger of a pinch left: go on orbiting from here
-      this.gesture = { mode: 'orbit', start: [...this.pointers.values()][0], view: this.target.view };
+      this.gesture = { mode: 'orbit', last: [...this.pointers.values()][0] };
       return;
     }
     if (this.pointers.size > 0) return;
@@ -81,7 +91,8 @@ export class Gestures {
   wheel(e) {
     const view = this.target.view;
     if (!view) return;
+    if (this.target.disableZoom) return; // the page scrolls
     e.preventDefault();
-    this.target.setView(dolly(view, wheelFactor(e.deltaY)));
+    this.target.userView(dolly(view, wheelFactor(e.deltaY)), 'zoom');
   }
 }

@@ -6,20 +6,22 @@
 // its studio is the CLI's (`sahne render product.glb`: the same scene, so the same pixels), and
 // it renders with the editor's progressive renderer. Attributes: src, variant, color-material +
 // color, poster, auto-rotate, server[=URL], samples, orbit="AZ,EL", zoom, background, and
-// model-viewer's environment-image, skybox-image, exposure, tone-mapping (+ integrator). See
-// web/README.md for the JS API and the events (ready, preview, rendered, error).
+// model-viewer's environment-image, skybox-image, exposure, tone-mapping (+ integrator) and its
+// camera attributes (camera-element.js: camera-orbit, camera-target, field-of-view, ...). See
+// web/README.md for the JS API and the events (ready, preview, rendered, error, camera-change).
 
 import init, { srgb8Thresholds } from '../pkg/sahne_wasm.js';
 import { Pool } from '../js/pool.js';
 import { Progressive } from '../js/render.js';
 import { setThresholds } from '../js/srgb.js';
-import { add, length, orbit, scale, sub, viewFromArray, viewToArray } from '../js/camera.js';
+import { length, orbit, sub, viewFromArray, viewToArray } from '../js/camera.js';
+import { DEG, parseOrbit, studioFraming } from './camera-attrs.js';
+import { CAMERA_ATTRIBUTES, CAMERA_STYLE, CameraElement, PROMPT_HTML } from './camera-element.js';
 import { fetchModel } from './load-model.js';
 import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
 import { warmUpModel } from './warm-up.js';
 
-const SPIN_RAD_PER_S = (12 * Math.PI) / 180;
 // the terms of a model's first preview (worker.js useTerms: flat, local, shadows, reflection,
 // refraction, depth, one sample per light)
 const PREVIEW_TERMS = [0, 1, 0, 1, 1, 0, 1];
@@ -37,7 +39,7 @@ canvas:active { cursor: grabbing; }
 .bar select, .bar input { font: inherit; }
 .error { position: absolute; inset: auto 8px 8px 8px; padding: 8px; background: #fff3f0;
   color: #8a1c0c; border: 1px solid #e3a393; white-space: pre-wrap; }
-`;
+${CAMERA_STYLE}`;
 
 // The wasm module, compiled once as this script loads: the page and the workers of every viewer
 // instantiate it (they get it posted), so it is neither fetched nor compiled again, and the code
@@ -52,13 +54,6 @@ const thresholds = wasmModule.then((module) => init({ module_or_path: module }))
 
 let nextId = 0;
 let nextKey = 0;
-
-/** The unit direction from the target towards a camera at azimuth/elevation (degrees), as
- * sahne_scene::studio::orbit_direction. */
-function orbitDirection(az, el) {
-  const a = (az * Math.PI) / 180, e = (el * Math.PI) / 180;
-  return [Math.sin(a) * Math.cos(e), Math.sin(e), Math.cos(a) * Math.cos(e)];
-}
 
 /** model-viewer's `tone-mapping` values as the format's `render.tone_map`: `neutral` (its
  * default) and `commerce` are the Khronos PBR Neutral mapper, `aces` ACES, `none`/`linear`
@@ -97,16 +92,17 @@ function environmentUrl(el) {
   return null;
 }
 
-export class SahneViewer extends HTMLElement {
+export class SahneViewer extends CameraElement {
   static observedAttributes = ['src', 'variant', 'color-material', 'color', 'poster', 'auto-rotate',
     'server', 'samples', 'orbit', 'zoom', 'background', 'environment-image', 'skybox-image', 'exposure',
-    'tone-mapping', 'integrator'];
+    'tone-mapping', 'integrator', ...CAMERA_ATTRIBUTES];
 
   constructor() {
     super();
-    const root = this.attachShadow({ mode: 'open' });
+    // focusing the element focuses its canvas, which takes the keys
+    const root = this.attachShadow({ mode: 'open', delegatesFocus: true });
     root.innerHTML = `<style>${STYLE}</style><canvas part="canvas"></canvas>
-      <img class="poster" part="poster" alt="" hidden>
+      <img class="poster" part="poster" alt="" hidden>${PROMPT_HTML}
       <div class="bar" part="controls"><select part="variants" aria-label="Variant" hidden></select>
       <input type="color" part="color" aria-label="Colour" hidden></div>
       <div class="error" part="error" role="alert" hidden></div>`;
@@ -117,6 +113,7 @@ export class SahneViewer extends HTMLElement {
     this.errorEl = root.querySelector('.error');
     this.variantEl.addEventListener('change', () => { this.variant = this.variantEl.value; });
     this.colorEl.addEventListener('input', () => this.setAttribute('color', this.colorEl.value));
+    this.initCamera(root, this.canvas);
     this.gestures = new Gestures(this.canvas, this);
     // a new size renders again at that size, with the same view
     new ResizeObserver(() => {
@@ -164,6 +161,9 @@ export class SahneViewer extends HTMLElement {
     this.serverGen++;
     if (this.abort) this.abort.abort();
     if (this.serverAbort) this.serverAbort.abort();
+    this.camera.stop();
+    clearTimeout(this.spinTimer);
+    this.spinTimer = null;
     this.progressive.cancel();
     this.pool.terminate();
     this.pool = null;
@@ -174,6 +174,10 @@ export class SahneViewer extends HTMLElement {
 
   attributeChangedCallback(name, old, value) {
     if (old === value) return;
+    if (CAMERA_ATTRIBUTES.includes(name)) {
+      this.cameraAttributeChanged(name, value);
+      return;
+    }
     if (name === 'poster') {
       this.posterEl.src = value || '';
       this.posterEl.hidden = !value || this.dataset.state === 'done' || this.progressive?.frame?.drawn;
@@ -186,7 +190,10 @@ export class SahneViewer extends HTMLElement {
     else if (name === 'environment-image' || name === 'skybox-image') this.loadEnvironment().then(() => this.rebuild());
     else if (name === 'auto-rotate') this.spin(this.progressive.frame);
     else if (name === 'server') this.render();
-    else if (name === 'orbit' || name === 'zoom') this.rebuild({ reframe: true });
+    else if (name === 'orbit' || name === 'zoom') {
+      this.framingOrbit = this.getAttribute('camera-orbit');
+      this.rebuild({ reframe: true });
+    }
     else this.rebuild();
   }
 
@@ -211,11 +218,16 @@ export class SahneViewer extends HTMLElement {
       distance: r, target: this.view.lookAt.slice() };
   }
 
+  /** Sets the view at once (azimuth, elevation degrees; distance; missing ones kept), inside
+   * the limits (camera-element.js). */
   set orbit(o) {
-    if (!this.view || !o) return;
-    const cur = this.orbit;
-    const d = orbitDirection(o.azimuth ?? cur.azimuth, Math.max(-89, Math.min(89, o.elevation ?? cur.elevation)));
-    this.setView({ ...this.view, position: add(this.view.lookAt, scale(d, o.distance ?? cur.distance)) });
+    const cur = this.camera.current();
+    if (!cur || !o || !this.camera.frame) return;
+    const goal = { ...cur };
+    if (o.azimuth !== undefined) goal.theta = o.azimuth * DEG;
+    if (o.elevation !== undefined) goal.phi = (90 - o.elevation) * DEG;
+    if (o.distance !== undefined) goal.radius = o.distance;
+    this.camera.setGoal(goal, 'none', { jump: true });
   }
 
   /** Replaces the base colour of material `key` (its name, or `#index`) with `color`
@@ -225,10 +237,11 @@ export class SahneViewer extends HTMLElement {
     return this.rebuild();
   }
 
-  /** Moves the camera (a js/camera.js view) and renders. */
+  /** Moves the camera (a js/camera.js view) at once and renders (fires camera-change, source
+   * 'none'). */
   setView(v) {
-    this.view = v;
-    this.render();
+    this.camera.stop();
+    this.showView(v, 'none');
   }
 
   /** Back to the studio's framing. */
@@ -297,10 +310,14 @@ export class SahneViewer extends HTMLElement {
     const o = { width, height, material_colors: { ...this.colors } };
     const samples = parseInt(this.getAttribute('samples'), 10);
     if (samples > 0) o.samples = samples;
+    // the studio's framing: camera-orbit as the model came (later changes move the camera in
+    // this studio, they do not rebuild it), else the orbit and zoom attributes
+    const legacy = {};
     const orbitAttr = (this.getAttribute('orbit') || '').split(',').map(Number);
-    if (orbitAttr.length === 2 && orbitAttr.every(Number.isFinite)) o.orbit = orbitAttr;
+    if (orbitAttr.length === 2 && orbitAttr.every(Number.isFinite)) legacy.orbit = orbitAttr;
     const zoom = Number(this.getAttribute('zoom'));
-    if (zoom > 0) o.zoom = zoom;
+    if (zoom > 0) legacy.zoom = zoom;
+    Object.assign(o, studioFraming(this.parsedFraming(), legacy));
     if (this.getAttribute('background')) o.background = this.getAttribute('background');
     if (this.variant) o.variant = this.variant;
     const cm = this.getAttribute('color-material'), c = this.getAttribute('color');
@@ -337,9 +354,17 @@ export class SahneViewer extends HTMLElement {
     return env.ready;
   }
 
+  /** The camera-orbit the studio frames the model for (parsed once per value). */
+  parsedFraming() {
+    const value = this.framingOrbit ?? null;
+    if (!this.framing || this.framing.value !== value) this.framing = { value, orbit: parseOrbit(value) };
+    return this.framing.orbit;
+  }
+
   async load() {
     const src = this.getAttribute('src');
     this.loadedSrc = src;
+    this.framingOrbit = this.getAttribute('camera-orbit');
     const gen = ++this.loadGen;
     if (this.abort) this.abort.abort();
     this.abort = new AbortController();
@@ -394,7 +419,7 @@ export class SahneViewer extends HTMLElement {
     for (const [k, t] of Object.entries(reply.trace || {})) if (t) this.trace[`worker.${k}`] = t - performance.timeOrigin;
     this.timings.previewImportMs = reply.importMs;
     this.previewing = true;
-    this.adopt(id, reply, { imported: true, reframe: true });
+    this.adopt(id, reply, { imported: true, reframe: true, zoom: fields.options.zoom });
     await new Promise((resolve) => { this.previewShown = resolve; setTimeout(resolve, 2000); });
   }
 
@@ -421,13 +446,14 @@ export class SahneViewer extends HTMLElement {
     this.fullBuilt = true;
     this.previewing = false;
     if (files) this.timings.importMs = reply.importMs;
-    this.adopt(id, reply, { imported: Boolean(files), reframe });
+    this.adopt(id, reply, { imported: Boolean(files), reframe, zoom: fields.options.zoom });
   }
 
   /** Shows the studio scene `id` the workers built (`reply`): a new import when `imported`
    * (the file's variants and materials, and `ready` once per file), the studio's framing when
-   * `reframe` or there is no view yet. */
-  adopt(id, reply, { imported, reframe }) {
+   * `reframe` or there is no view yet, moved as the camera attributes say (`zoom`: the
+   * studio's, the 100% of a camera-orbit radius). */
+  adopt(id, reply, { imported, reframe, zoom }) {
     this.sceneId = id;
     this.samples = reply.samples;
     // how the picture is shown and traced: the studio's display and integrator
@@ -436,10 +462,22 @@ export class SahneViewer extends HTMLElement {
     this.stride = reply.stride || 3;
     this.doc = JSON.parse(reply.scene);
     this.fileView = reply.fileView;
-    if (reframe || !this.view) this.view = viewFromArray(reply.fileView);
+    const framed = reframe || !this.view;
+    if (framed) {
+      this.camera.stop();
+      this.view = viewFromArray(reply.fileView);
+      this.camera.reframe(this.view, zoom || 1);
+      // a radius in metres, a target, a field of view or limits: the camera moves at once
+      // (a view that is already there is left exactly the studio's)
+      this.camera.applyAttributes({ jump: true, quiet: true });
+    }
     // the tiles first: the pickers change the page, and the next read of its layout (the
     // render's size) would wait for a new one
     this.render();
+    if (framed) {
+      this.dispatchEvent(new CustomEvent('camera-change', { detail: { source: 'none' } }));
+      this.schedulePrompt();
+    }
     if (imported) {
       const first = !this.model;
       this.model = reply.info;
@@ -509,24 +547,38 @@ export class SahneViewer extends HTMLElement {
     if (previewed) this.spin(f);
   }
 
-  /** Auto-rotate: once the frame has a preview, turn on by the time passed, and render again. */
+  /** Auto-rotate: once the frame has a preview, and auto-rotate-delay ms after the first
+   * picture or the user's last touch, turn by rotation-per-second for the time passed, and
+   * render again; never while the camera moves to a goal or the page asks for reduced motion. */
   spin(f) {
     if (!this.autoRotate || this.dragging || !this.view || !f || f.spun || this.hasAttribute('server')) return;
     if (f.previewMs === null && f.samplesDone === 0) return;
+    if (this.camera.moving || !this.motionAllowed()) return;
+    const wait = this.spinWait();
+    if (wait > 0) {
+      if (!this.spinTimer) {
+        this.spinTimer = setTimeout(() => {
+          this.spinTimer = null;
+          this.spin(this.progressive && this.progressive.frame);
+        }, wait);
+      }
+      return;
+    }
     f.spun = true;
     const now = performance.now();
     const dt = this.lastSpin ? Math.min(0.25, (now - this.lastSpin) / 1000) : 1 / 30;
     this.lastSpin = now;
     requestAnimationFrame(() => {
-      if (!this.autoRotate || this.dragging || f !== this.progressive.frame) return;
-      this.setView(orbit(this.view, SPIN_RAD_PER_S * dt, 0));
+      if (!this.autoRotate || this.dragging || f !== this.progressive.frame || this.camera.moving) return;
+      const v = this.camera.constrain(orbit(this.view, this.rotationPerSecond * dt, 0));
+      this.showView(v, 'automatic');
     });
   }
 
-  /** Called by the gestures: a drag stops the spin until it ends. */
+  /** Called by the gestures: a drag stops the spin until it ends (and its delay has passed). */
   onGesture(active) {
     this.dragging = active;
-    this.lastSpin = null;
+    this.noteInteraction();
     if (!active) this.spin(this.progressive.frame);
   }
 

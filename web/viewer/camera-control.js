@@ -145,8 +145,10 @@ export class CameraControl {
   }
 
   /** The decay time, milliseconds (`interpolation-decay`, or the `interpolationDecay`
-   * property). */
+   * property); 0 (a jump) when a server renders the pictures: each frame of a smooth move
+   * would be a request. */
   decay() {
+    if (this.el.hasAttribute && this.el.hasAttribute('server')) return 0;
     return this.el.interpolationDecay;
   }
 

@@ -28,7 +28,8 @@ const PROMPT_ICON = `<svg viewBox="0 0 24 24" width="36" height="36" aria-hidden
   0l-.2 4.5.3-3a1.5 1.5 0 0 1 3 .2L18 14c0 4-2.5 7-6 7-2.6 0-4-1.2-5.4-3.3L4.3 13.6a1.5 1.5 0 0 1 2.4-1.8L9 14z"/></svg>`;
 
 /** The shadow DOM of the prompt (inside the element's root). */
-export const PROMPT_HTML = `<div class="prompt" part="interaction-prompt" hidden><slot name="interaction-prompt">${PROMPT_ICON}</slot></div>`;
+export const PROMPT_HTML = `<div class="prompt" part="interaction-prompt" hidden><slot name="interaction-prompt">${PROMPT_ICON}</slot></div>
+  <span id="camera-keys" hidden>Drag to turn the model. With the focus here, the arrow keys turn it and plus or minus zoom.</span>`;
 
 /** The styles of the focus ring and the prompt. */
 export const CAMERA_STYLE = `
@@ -51,6 +52,8 @@ export class CameraElement extends HTMLElement {
     canvas.tabIndex = 0;
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', DEFAULT_ALT);
+    // how to move it, read after the label (a hidden element still gives its text)
+    canvas.setAttribute('aria-describedby', 'camera-keys');
     canvas.addEventListener('keydown', (e) => this.onKey(e));
     this.motion = typeof matchMedia === 'function' ? matchMedia(REDUCED_MOTION) : null;
     if (this.motion) this.motion.addEventListener('change', () => this.spin(this.progressive && this.progressive.frame));

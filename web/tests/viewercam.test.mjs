@@ -65,6 +65,17 @@ export const tests = [
         });
         assert(a11y.focused && a11y.tab === 0, `focusable, the canvas takes the focus: ${JSON.stringify(a11y)}`);
         assert(a11y.role === 'img' && a11y.label === 'A blue running shoe', `alt read by screen readers: ${JSON.stringify(a11y)}`);
+        const labels = await page.evaluate(() => {
+          const v = document.getElementById('v');
+          const c = v.shadowRoot.querySelector('canvas');
+          v.alt = 'A red shoe';
+          const changed = c.getAttribute('aria-label');
+          v.removeAttribute('alt');
+          const none = c.getAttribute('aria-label');
+          v.setAttribute('alt', 'A blue running shoe');
+          return [changed, none];
+        });
+        assert(labels[0] === 'A red shoe' && labels[1] === 'A 3D model', `the label follows alt: ${labels}`);
         await recordCameraChanges(page);
         const o0 = await orbitNow(page);
         const turned = await nextPicture(page, async () => {
@@ -174,6 +185,16 @@ export const tests = [
         await page.waitForTimeout(100);
         const w = await orbitNow(page);
         assert(near(w.radius, 0.4, 1e-9), `the wheel stops at the minimum radius: ${w.radius}`);
+        // with disable-pan, a right-drag leaves the target where it is
+        const t0 = await page.evaluate(() => `${document.getElementById('v').getCameraTarget()}`);
+        await page.evaluate(() => { document.getElementById('v').disablePan = true; });
+        await dragViewer(page, [0.5, 0.5], [0.2, 0.3], { button: 'right' });
+        const t1 = await page.evaluate(() => `${document.getElementById('v').getCameraTarget()}`);
+        assert(t1 === t0, `no pan with disable-pan: ${t0} -> ${t1}`);
+        await page.evaluate(() => { document.getElementById('v').disablePan = false; });
+        await dragViewer(page, [0.5, 0.5], [0.2, 0.3], { button: 'right' });
+        const t2 = await page.evaluate(() => `${document.getElementById('v').getCameraTarget()}`);
+        assert(t2 !== t0, `a right-drag pans again: ${t0} -> ${t2}`);
         // new limits move the camera inside them
         await page.evaluate(() => { document.getElementById('v').maxCameraOrbit = '10deg 80deg 60cm'; });
         const m = await settled(page);

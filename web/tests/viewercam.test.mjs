@@ -232,6 +232,11 @@ export const tests = [
         await page.waitForFunction((a) => Math.abs(document.getElementById('v').getCameraOrbit().theta - a) > 5 * Math.PI / 180, a0, { timeout: 30_000 });
         await page.evaluate(() => { document.getElementById('v').autoRotate = false; });
       });
+      // held at a limit, the camera stops and the picture is finished
+      await withViewer(ctx, { src, 'auto-rotate': '', 'auto-rotate-delay': '0', 'rotation-per-second': '90deg', 'max-camera-orbit': '40deg auto auto' }, async (page) => {
+        await page.waitForFunction(() => Math.abs((document.getElementById('v').getCameraOrbit()?.theta ?? 0) - 40 * Math.PI / 180) < 1e-9, null, { timeout: 30_000 });
+        await viewerPicture(page);
+      });
     },
   },
   {

@@ -36,7 +36,7 @@ export function viewOfState(s, base) {
 
 /** True when two states differ by less than `rel` (of the radius for lengths; radians and
  * degrees for the angles). */
-function sameState(a, b, rel) {
+export function sameState(a, b, rel) {
   const len = rel * Math.max(a.radius, b.radius, 1e-9);
   return Math.abs(a.theta - b.theta) <= rel && Math.abs(a.phi - b.phi) <= rel && Math.abs(a.fov - b.fov) <= rel
     && ['radius', 'x', 'y', 'z'].every((k) => Math.abs(a[k] - b[k]) <= len);

@@ -17,6 +17,7 @@ import { setThresholds } from '../js/srgb.js';
 import { length, orbit, sub, viewFromArray, viewToArray } from '../js/camera.js';
 import { DEG, parseOrbit, studioFraming } from './camera-attrs.js';
 import { CAMERA_ATTRIBUTES, CAMERA_STYLE, CameraElement, PROMPT_HTML } from './camera-element.js';
+import { sameState, stateOf } from './camera-control.js';
 import { fetchModel } from './load-model.js';
 import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
@@ -571,6 +572,8 @@ export class SahneViewer extends CameraElement {
     requestAnimationFrame(() => {
       if (!this.autoRotate || this.dragging || f !== this.progressive.frame || this.camera.moving) return;
       const v = this.camera.constrain(orbit(this.view, this.rotationPerSecond * dt, 0));
+      // held at a limit of θ: the picture stays (and refines) rather than starting again
+      if (sameState(stateOf(v), stateOf(this.view), 1e-9)) return;
       this.showView(v, 'automatic');
     });
   }

@@ -232,15 +232,19 @@ export function positionOf(o, target) {
     target[2] + o.radius * s * Math.cos(o.theta)];
 }
 
+/** The studio's default orbit, degrees of azimuth and elevation (sahne_scene's DEFAULT_ORBIT). */
+export const STUDIO_ORBIT = [30, 20];
+
 /** The studio options (`orbit` [azimuth, elevation] degrees, `zoom`) that frame the model as
  * `camera-orbit` asks before the model is shown: its angles as `--orbit θ,90°-φ` and a `%`
  * radius as `--zoom 100/percent` (a radius in metres is set on the camera afterwards).
  * `legacy` is { orbit, zoom } of the element's own `orbit`/`zoom` attributes, used where
- * camera-orbit says `auto`. */
+ * camera-orbit says `auto`. A camera-orbit with any part not `auto` always gives an orbit (the
+ * file's own camera is not used: model-viewer has none, and `%` is of the fitted distance). */
 export function studioFraming(o, legacy = {}) {
   const out = {};
-  const base = legacy.orbit || [30, 20];
-  if (o.theta !== null || o.phi !== null) {
+  const base = legacy.orbit || STUDIO_ORBIT;
+  if (o.theta !== null || o.phi !== null || o.radius !== null) {
     out.orbit = [o.theta !== null ? o.theta / DEG : base[0], o.phi !== null ? 90 - o.phi / DEG : base[1]];
   } else if (legacy.orbit) {
     out.orbit = legacy.orbit;

@@ -173,7 +173,7 @@ test('the studio framing is the CLI\'s --orbit θ,90°-φ and --zoom 100/percent
   near(f.orbit[0], 60, 'azimuth', 1e-9);
   near(f.orbit[1], 45, 'elevation', 1e-9);
   near(f.zoom, 1.25, 'zoom');
-  assert.deepEqual(studioFraming(parseOrbit('auto auto 2m')), {});
+  assert.deepEqual(studioFraming(parseOrbit('auto auto 2m')), { orbit: [30, 20] }, 'the fitted camera, not the file\'s');
   assert.deepEqual(studioFraming(parseOrbit('auto')), {}, 'all auto: the studio\'s own framing');
   assert.deepEqual(studioFraming(parseOrbit('auto 90deg'), { orbit: [10, 20], zoom: 2 }), { orbit: [10, 0], zoom: 2 });
   assert.deepEqual(studioFraming(parseOrbit(null), { orbit: [10, 20] }), { orbit: [10, 20] });

@@ -87,13 +87,21 @@ export class CameraControl {
   }
 
   /** The state camera-orbit, camera-target and field-of-view ask for, `auto` parts the
-   * studio's framing, inside the limits. */
-  attributeGoal() {
+   * studio's framing, inside the limits. With `only` (one of those attribute names), the
+   * other two attributes' parts stay where the camera is (or is heading), as model-viewer
+   * syncs each attribute on its own: a new camera-orbit keeps a target the user panned to. */
+  attributeGoal(only = null) {
     const d = this.frame.state;
-    const o = resolveOrbit(this.el.parsed('camera-orbit', parseOrbit), d, this.frame.radius100);
-    const [x, y, z] = resolveTarget(this.el.parsed('camera-target', parseTarget), [d.x, d.y, d.z]);
-    const fov = this.el.parsed('field-of-view', parseFieldOfView) ?? d.fov;
-    return this.clamp({ ...o, x, y, z, fov });
+    const now = this.goal || this.current() || d;
+    const g = { ...now };
+    if (!only || only === 'camera-orbit') {
+      Object.assign(g, resolveOrbit(this.el.parsed('camera-orbit', parseOrbit), d, this.frame.radius100));
+    }
+    if (!only || only === 'camera-target') {
+      [g.x, g.y, g.z] = resolveTarget(this.el.parsed('camera-target', parseTarget), [d.x, d.y, d.z]);
+    }
+    if (!only || only === 'field-of-view') g.fov = this.el.parsed('field-of-view', parseFieldOfView) ?? d.fov;
+    return this.clamp(g);
   }
 
   /** The current state, or null before a model is shown. */
@@ -138,10 +146,10 @@ export class CameraControl {
   }
 
   /** The view moves to where the attributes say (smoothly, or at once with `jump`; `quiet`:
-   * as setGoal). */
-  applyAttributes({ jump = false, quiet = false } = {}) {
+   * as setGoal; `only`: as attributeGoal). */
+  applyAttributes({ jump = false, quiet = false, only = null } = {}) {
     if (!this.frame || !this.el.view) return;
-    this.setGoal(this.attributeGoal(), 'none', { jump, quiet });
+    this.setGoal(this.attributeGoal(only), 'none', { jump, quiet });
   }
 
   /** The decay time, milliseconds (`interpolation-decay`, or the `interpolationDecay`

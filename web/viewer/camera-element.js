@@ -74,7 +74,7 @@ export class CameraElement extends HTMLElement {
     if (name === 'alt') {
       this.canvas.setAttribute('aria-label', value || DEFAULT_ALT);
     } else if (['camera-orbit', 'camera-target', 'field-of-view'].includes(name)) {
-      this.camera.applyAttributes();
+      this.camera.applyAttributes({ only: name });
     } else if (name.startsWith('min-') || name.startsWith('max-')) {
       // the view (or the goal it heads for) moves inside the new limits
       const s = this.camera.goal || this.camera.current();

@@ -107,3 +107,24 @@ test('keys step the goal from where it is heading, and zoom keys do nothing whil
   assert.equal(c.keyGoal('+', { zoom: false }), null);
   assert.equal(c.keyGoal('a'), null);
 });
+
+test('a changed attribute moves only its own parts: a new camera-orbit keeps a panned target', () => {
+  const el = element({ 'camera-target': '1m 1m 1m' }, studioView());
+  const c = new CameraControl(el);
+  c.reframe(el.view);
+  c.applyAttributes({ jump: true });
+  // the user pans: the target moves off the attribute's
+  const panned = { ...el.view, lookAt: [2, 1, 1], position: el.view.position.map((p, i) => p + [1, 0, 0][i]) };
+  el.view = panned;
+  el.attrs['camera-orbit'] = '0deg 90deg 5m';
+  el.attrs['field-of-view'] = '27deg';
+  c.applyAttributes({ jump: true, only: 'camera-orbit' });
+  const s = stateOf(el.view);
+  assert.deepEqual([s.x, s.y, s.z], [2, 1, 1], 'the panned target stays');
+  near(s.radius, 5, 1e-12, 'the new radius');
+  assert.equal(s.fov, 30, 'field-of-view waits for its own change');
+  c.applyAttributes({ jump: true, only: 'field-of-view' });
+  assert.equal(stateOf(el.view).fov, 27);
+  c.applyAttributes({ jump: true });
+  assert.deepEqual(el.view.lookAt, [1, 1, 1], 'all of them: the attribute\'s target');
+});

@@ -358,6 +358,8 @@ export class SahneViewer extends CameraElement {
   /** The camera-orbit the studio frames the model for (parsed once per value). */
   parsedFraming() {
     const value = this.framingOrbit ?? null;
+    // the attribute as it is now: the camera's own reading (a bad value warns once)
+    if (value === this.getAttribute('camera-orbit')) return this.parsed('camera-orbit', parseOrbit);
     if (!this.framing || this.framing.value !== value) this.framing = { value, orbit: parseOrbit(value) };
     return this.framing.orbit;
   }

@@ -160,6 +160,23 @@ export const tests = [
         assert(t.target === '0.1m -0.2m 0.3m', `camera-target: ${t.target}`);
         assert(near(t.orbit, 3, 1e-9), `the orbit is about the new target: ${t.orbit}`);
         assert(t.clamped === 25 && near(t.fov, 0.3491 / DEG, 1e-9), `field-of-view: ${JSON.stringify(t)}`);
+        // a value that cannot be read: one warning, and the default (the studio's framing)
+        const bad = await page.evaluate(() => {
+          const v = document.getElementById('v');
+          const warned = [];
+          const warn = console.warn;
+          console.warn = (...a) => warned.push(a.join(' '));
+          try {
+            v.cameraOrbit = '45 degrees';
+            v.jumpCameraToGoal();
+          } finally {
+            console.warn = warn;
+          }
+          const o = v.getCameraOrbit();
+          return { warned, theta: o.theta, phi: o.phi };
+        });
+        assert(bad.warned.length === 1 && /camera-orbit="45 degrees"/.test(bad.warned[0]), `one warning: ${bad.warned}`);
+        assert(near(bad.theta, 30 * DEG, 1e-6) && near(bad.phi, 70 * DEG, 1e-6), `the studio's orbit: ${JSON.stringify(bad)}`);
         await viewerPicture(page);
       });
     },

@@ -44,8 +44,9 @@ export function sameState(a, b, rel) {
 
 /** One step of `dt` ms of a critically damped spring (natural frequency `w` per ms) from the
  * offset `e` to the goal and velocity `v`: the exact solution e(t) = (e0 + (v0 + w e0) t)
- * exp(-w t) of e'' + 2w e' + w^2 e = 0 (any mechanics text, e.g. Thornton & Marion,
- * "Classical Dynamics", 3.5), so a long frame never overshoots. */
+ * exp(-w t), e'(t) = (v0 - w (v0 + w e0) t) exp(-w t) of e'' + 2w e' + w^2 e = 0 (any
+ * mechanics text, e.g. Thornton & Marion, "Classical Dynamics", ch. 3, damped oscillations),
+ * so one long frame moves as many short ones do (no step size to keep stable). */
 export function springStep(e, v, w, dt) {
   const k = Math.exp(-w * dt);
   const c = v + w * e;

@@ -164,6 +164,7 @@ export class SahneViewer extends CameraElement {
     if (this.serverAbort) this.serverAbort.abort();
     this.camera.stop();
     clearTimeout(this.spinTimer);
+    clearTimeout(this.promptTimer);
     this.spinTimer = null;
     this.progressive.cancel();
     this.pool.terminate();

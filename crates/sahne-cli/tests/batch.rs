@@ -225,7 +225,8 @@ fn the_repositorys_example_catalogue_renders() {
     let run = sahne(&["batch", dir.join("jobs/catalogue.toml").to_str().unwrap(), "--quiet"]);
     assert!(run.status.success(), "{}", text(&run));
     let r: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.join("jobs/catalogue.report.json")).unwrap()).unwrap();
+        serde_json::from_slice(&std::fs::read(dir.join("jobs/catalogue.report.json")).unwrap())
+            .unwrap();
     assert_eq!((r["rendered"].as_u64(), r["failed"].as_u64()), (Some(3), Some(0)));
     let img = image::open(dir.join("jobs/out/cornell.png")).unwrap();
     assert_eq!((img.width(), img.height()), (400, 300));

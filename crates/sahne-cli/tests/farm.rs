@@ -263,3 +263,53 @@ fn a_farm_with_a_password_serves_only_those_who_give_it() {
     stop(w);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_worker_stopped_by_sigterm_gives_its_task_back_at_once() {
+    if !available() {
+        return;
+    }
+    let dir = folder("term");
+    let nats = NatsServer::start(&dir.join("store"));
+    let url = nats.url();
+    // long tasks, and an ack wait longer than the test may take: only a task given back comes
+    // back in time
+    let job = catalogue(&dir, 1024);
+    let long = |url: &str| {
+        spawn(&[
+            "worker",
+            "--nats",
+            url,
+            "--threads",
+            "1",
+            "--ack-wait",
+            "120",
+            "--idle-exit",
+            "60",
+        ])
+    };
+    let mut first = long(&url);
+    let batch = Command::new(env!("CARGO_BIN_EXE_sahne"))
+        .args(["batch", job.to_str().unwrap(), "--nats", &url, "--quiet"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    wait_for_files(&dir, 1);
+    let asked = Instant::now();
+    let _ = Command::new("kill").args(["-TERM", &first.id().to_string()]).status();
+    let status = first.wait().unwrap();
+    assert!(status.success(), "a clean stop");
+    assert!(
+        asked.elapsed() < Duration::from_secs(5),
+        "it stopped within the task: {:?}",
+        asked.elapsed()
+    );
+    let second = long(&url);
+    let out = batch.wait_with_output().unwrap();
+    assert!(out.status.success(), "{}", text(&out));
+    assert!(asked.elapsed() < Duration::from_secs(110), "the task came back before its ack wait");
+    assert_eq!(report(&dir)["rendered"].as_u64(), Some(20));
+    stop(second);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

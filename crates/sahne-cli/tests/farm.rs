@@ -306,9 +306,16 @@ fn a_worker_stopped_by_sigterm_gives_its_task_back_at_once() {
         asked.elapsed()
     );
     let second = long(&url);
+    let mut batch = batch;
+    while batch.try_wait().unwrap().is_none() {
+        if asked.elapsed() > Duration::from_secs(110) {
+            let _ = batch.kill();
+            panic!("the task given back did not come back before its ack wait");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
     let out = batch.wait_with_output().unwrap();
     assert!(out.status.success(), "{}", text(&out));
-    assert!(asked.elapsed() < Duration::from_secs(110), "the task came back before its ack wait");
     assert_eq!(report(&dir)["rendered"].as_u64(), Some(20));
     stop(second);
     std::fs::remove_dir_all(&dir).unwrap();

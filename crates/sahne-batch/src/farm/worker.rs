@@ -85,7 +85,7 @@ pub async fn work(
                 Ok(t) => t,
                 Err(e) => {
                     eprintln!("worker: a task that is not one ({e}): dropped");
-                    let _ = msg.ack_with(AckKind::Term).await;
+                    let _ = msg.double_ack_with(AckKind::Term).await;
                     continue;
                 }
             };
@@ -100,21 +100,23 @@ pub async fn work(
                     let _ = msg.double_ack().await;
                     done += 1;
                 }
-                // stopped: the task goes back at once
+                // stopped: the task goes back at once (confirmed by the server before the worker
+                // goes: a Nak only buffered would be lost with the process, and the task would
+                // wait out its ack wait)
                 Ok(None) => {
-                    let _ = msg.ack_with(AckKind::Nak(None)).await;
+                    let _ = msg.double_ack_with(AckKind::Nak(None)).await;
                 }
                 Err(TaskError::Input(e)) => {
                     eprintln!("worker: task {} failed for good: {e}", task.id);
                     farm.set_state(&task.id, &TaskState::Failed { error: e, bad_input: true })
                         .await?;
-                    let _ = msg.ack_with(AckKind::Term).await;
+                    let _ = msg.double_ack_with(AckKind::Term).await;
                 }
                 Err(TaskError::Other(e)) if delivered >= MAX_DELIVER => {
                     eprintln!("worker: task {} failed {delivered} times: {e}", task.id);
                     farm.set_state(&task.id, &TaskState::Failed { error: e, bad_input: false })
                         .await?;
-                    let _ = msg.ack_with(AckKind::Term).await;
+                    let _ = msg.double_ack_with(AckKind::Term).await;
                 }
                 Err(TaskError::Other(e)) => {
                     eprintln!("worker: task {} failed, to be tried again: {e}", task.id);
@@ -123,6 +125,9 @@ pub async fn work(
             }
         }
     }
+    // whatever is still buffered (a Nak, an "in progress") reaches the server before the
+    // process ends
+    let _ = farm.client.flush().await;
     Ok(done)
 }
 

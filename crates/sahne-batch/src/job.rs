@@ -31,7 +31,7 @@ pub struct JobError {
 }
 
 /// Settings of a product (in `[[product]]`) or of all products (in `[defaults]`); every one is
-/// optional, a product's own over the defaults over Sahne's (see [`Settings`]).
+/// optional, a product's own over the defaults over Sahne's own (listed in `docs/batch.md`).
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Options {

@@ -14,6 +14,7 @@ use sahne_core::film::Image;
 use sahne_core::render::render;
 use sahne_scene::{Built, Format};
 
+pub mod animated;
 pub mod models;
 pub mod nats;
 

@@ -70,7 +70,7 @@ pub fn write_variant_cube(path: &Path, variants: &[(&str, [f32; 3])]) -> std::io
 }
 
 /// Standard base64 (RFC 4648) with padding.
-fn base64(bytes: &[u8]) -> String {
+pub(crate) fn base64(bytes: &[u8]) -> String {
     const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut out = String::new();
     for c in bytes.chunks(3) {

@@ -6,6 +6,7 @@
 //! and byte range is checked before it is read, and every index is checked against its vertex
 //! count. Errors name the file and the part of it (`meshes[0].primitives[1].indices: ...`).
 
+mod anim;
 mod data;
 mod expand;
 mod extensions;
@@ -13,13 +14,17 @@ mod materials;
 mod model;
 mod nodes;
 mod pbr;
+mod rig;
+mod rig_read;
 mod tangents;
 
+pub use anim::{slerp, AnimTarget, Animation, Channel, Interpolation};
 pub use materials::texture_transform_map;
 pub use model::{
     AlphaMode, LightKind, Model, ModelCamera, ModelLight, Part, PbrMaterial, Projection, TextureRef,
 };
 pub use pbr::pbr_material;
+pub use rig::Rig;
 
 use std::collections::HashMap;
 
@@ -116,7 +121,20 @@ pub fn import_gltf_with_limits(
     model.images = materials::decode_images(doc, &model.materials, &buffers, &src, decoded, other)?;
     model.variants =
         doc.variants().map_or(Vec::new(), |v| v.map(|v| v.name().to_string()).collect());
-    nodes::walk(roots, &buffers, &src, &mut model)?;
+    if doc.animations().len() == 0 {
+        nodes::walk(roots, &buffers, &src, &mut model, None)?;
+    } else {
+        // only a file with animations keeps its rest data (a second copy of its vertices)
+        let mut budget = rig_read::Budget { unbacked: limits.max_unbacked_elements };
+        let mut walk = nodes::RigWalk::new(&mut budget);
+        nodes::walk(roots, &buffers, &src, &mut model, Some(&mut walk))?;
+        let (instances, parts) = (walk.instances, walk.parts);
+        let w = &mut model.warnings;
+        let skins = rig_read::read_skins(doc, &buffers, &src, &mut budget, w);
+        model.animations = rig_read::read_animations(doc, &buffers, &src, &mut budget, w);
+        let nodes = rig_read::read_nodes(doc);
+        model.rig = Some(std::sync::Arc::new(rig::Rig { nodes, instances, parts, skins }));
+    }
     if model.parts.iter().all(|p| p.mesh.indices.is_empty()) {
         model.warnings.push("the scene holds no triangles".into());
     }

@@ -7,6 +7,8 @@ use std::sync::Arc;
 use sahne_core::math::{Bounds3, Rgb, Vec2, Vec3};
 use sahne_core::texture::UvMap;
 
+use super::anim::Animation;
+use super::rig::Rig;
 use crate::{DecodedTexture, MeshData};
 
 /// A glTF file read into memory: what Sahne renders of it.
@@ -27,6 +29,12 @@ pub struct Model {
     /// What was skipped or ignored, one message each (unsupported optional extensions, point
     /// and line primitives, ...).
     pub warnings: Vec<String>,
+    /// The file's animations, by glTF animation index.
+    pub animations: Vec<Animation>,
+    /// What posing the model by an animation needs (the node hierarchy at rest, the parts'
+    /// vertices in mesh space, morph targets and skins); `None` when the file has no
+    /// animations. The parts above are the rest pose, placed as the file's nodes place them.
+    pub rig: Option<Arc<Rig>>,
 }
 
 impl Model {
@@ -43,6 +51,23 @@ impl Model {
     /// The index of the variant called `name`.
     pub fn variant_index(&self, name: &str) -> Option<usize> {
         self.variants.iter().position(|v| v == name)
+    }
+
+    /// The index of the animation called `key`, or at index `key`.
+    pub fn animation_index(&self, key: &str) -> Option<usize> {
+        self.animations
+            .iter()
+            .position(|a| a.name.as_deref() == Some(key))
+            .or_else(|| key.parse::<usize>().ok().filter(|&i| i < self.animations.len()))
+    }
+
+    /// The model posed at `time` seconds of animation `animation` (an index into
+    /// [`Model::animations`]): each part's positions, normals and tangents placed again by the
+    /// animated node hierarchy, morph weights and skins; materials, lights and cameras as they
+    /// are. Times before 0 or past the animation's end hold its first or last values. A model
+    /// without animations, or an index out of range, comes back unchanged.
+    pub fn posed(&self, animation: usize, time: f32) -> Model {
+        super::rig::pose(self, animation, time)
     }
 
     /// The camera called `key` (its own name or its node's), or at index `key`.

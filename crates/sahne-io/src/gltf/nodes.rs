@@ -5,8 +5,13 @@ use gltf::accessor::{DataType as D, Dimensions as N};
 use gltf::mesh::Mode;
 use sahne_core::math::{Mat3, Rgb, Vec2, Vec3};
 
+use std::collections::HashMap;
+use std::sync::Arc;
+
 use super::data::{check_accessor, Source};
 use super::model::{LightKind, Model, ModelCamera, ModelLight, Part, Projection};
+use super::rig::{Instance, RestPrimitive, RigPart};
+use super::rig_read::{read_deformers, Budget};
 use crate::{IoError, MeshData};
 
 /// How deep a node hierarchy may go: deeper is taken as a cycle.
@@ -31,29 +36,51 @@ pub(crate) fn roots(doc: &gltf::Document) -> Vec<gltf::Node<'_>> {
     }
 }
 
-/// Walks the `roots` (see [`roots`]), whose expansion [`super::expand::check`] has bounded.
+/// What the walk keeps for posing the model later (see [`super::rig`]).
+pub(crate) struct RigWalk<'a> {
+    /// The node instances, in walk order.
+    pub instances: Vec<Instance>,
+    /// One per part.
+    pub parts: Vec<RigPart>,
+    /// The rest data of each (mesh, primitive) read so far, shared by its instances.
+    cache: HashMap<(usize, usize), Arc<RestPrimitive>>,
+    /// What the deformers may still read without bytes behind it.
+    budget: &'a mut Budget,
+}
+
+impl<'a> RigWalk<'a> {
+    /// An empty one, reading within `budget`.
+    pub fn new(budget: &'a mut Budget) -> Self {
+        RigWalk { instances: Vec::new(), parts: Vec::new(), cache: HashMap::new(), budget }
+    }
+}
+
+/// Walks the `roots` (see [`roots`]), whose expansion [`super::expand::check`] has bounded;
+/// with `rig`, also keeps what posing needs.
 pub(crate) fn walk(
     roots: Vec<gltf::Node>,
     buffers: &[Vec<u8>],
     src: &Source,
     model: &mut Model,
+    rig: Option<&mut RigWalk>,
 ) -> Result<(), IoError> {
-    let mut w = Walker { buffers, src, model, path: Vec::new() };
+    let mut w = Walker { buffers, src, model, path: Vec::new(), rig };
     for n in roots {
-        w.node(&n, Mat4::IDENTITY)?;
+        w.node(&n, Mat4::IDENTITY, None)?;
     }
     Ok(())
 }
 
-struct Walker<'a, 'b> {
+struct Walker<'a, 'b, 'r> {
     buffers: &'a [Vec<u8>],
     src: &'a Source<'b>,
     model: &'a mut Model,
     path: Vec<usize>,
+    rig: Option<&'a mut RigWalk<'r>>,
 }
 
-impl Walker<'_, '_> {
-    fn node(&mut self, n: &gltf::Node, parent: Mat4) -> Result<(), IoError> {
+impl Walker<'_, '_, '_> {
+    fn node(&mut self, n: &gltf::Node, parent: Mat4, up: Option<usize>) -> Result<(), IoError> {
         if self.path.contains(&n.index()) || self.path.len() > MAX_DEPTH {
             return Err(self.src.error(format!(
                 "nodes[{}] is its own ancestor: the node hierarchy has a cycle",
@@ -68,12 +95,22 @@ impl Walker<'_, '_> {
                 .error(format!("nodes[{}]: its transform is not finite", n.index())));
         }
         self.path.push(n.index());
+        let instance = self.rig.as_deref_mut().map(|r| {
+            r.instances.push(Instance { node: n.index(), parent: up });
+            r.instances.len() - 1
+        });
         if let Some(mesh) = n.mesh() {
             for p in mesh.primitives() {
                 let what = format!("meshes[{}].primitives[{}]", mesh.index(), p.index());
                 let name = n.name().or(mesh.name()).map(str::to_string);
-                if let Some(part) = self.primitive(&p, &world, &what, name)? {
+                if let Some((part, rest)) =
+                    self.primitive(&p, (mesh.index(), p.index()), &world, &what, name)?
+                {
                     self.model.parts.push(part);
+                    if let (Some(r), Some(instance)) = (self.rig.as_deref_mut(), instance) {
+                        let skin = n.skin().map(|s| s.index()).filter(|_| !rest.joints.is_empty());
+                        r.parts.push(RigPart { instance, skin, rest });
+                    }
                 }
             }
         }
@@ -84,7 +121,7 @@ impl Walker<'_, '_> {
             self.model.cameras.push(camera(&c, n, &world));
         }
         for c in n.children() {
-            self.node(&c, world)?;
+            self.node(&c, world, instance)?;
         }
         self.path.pop();
         Ok(())
@@ -93,10 +130,11 @@ impl Walker<'_, '_> {
     fn primitive(
         &mut self,
         p: &gltf::Primitive,
+        key: (usize, usize),
         world: &Mat4,
         what: &str,
         name: Option<String>,
-    ) -> Result<Option<Part>, IoError> {
+    ) -> Result<Option<(Part, Arc<RestPrimitive>)>, IoError> {
         let mode = p.mode();
         if matches!(mode, Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip) {
             self.model.warnings.push(format!("{what}: {mode:?} primitives are not rendered"));
@@ -167,10 +205,12 @@ impl Walker<'_, '_> {
                 local_normals.iter().map(|&v| (normal_matrix * v).normalize_or_zero()).collect();
         }
         // glTF: without NORMAL the tangents are ignored
-        let mut tangents = match reader.read_tangents().filter(|_| normals_acc.is_some()) {
-            None => Vec::new(),
-            Some(r) => super::tangents::to_scene(r, &Mat3::from_mat4(*world)),
+        let mut local_tangents: Vec<[f32; 4]> = match reader.read_tangents() {
+            Some(r) if normals_acc.is_some() => r.collect(),
+            _ => Vec::new(),
         };
+        let mut tangents =
+            super::tangents::to_scene(local_tangents.iter().copied(), &Mat3::from_mat4(*world));
         if !tangents.is_empty() {
             same_count(src, what, "TANGENT", tangents.len(), n)?;
         }
@@ -206,13 +246,14 @@ impl Walker<'_, '_> {
         if tangents.is_empty() && !mesh.uvs.is_empty() && needs_tangents(&p.material()) {
             let t =
                 super::tangents::mikktspace(&local, &local_normals, &mesh.uvs, &local_triangles);
-            tangents = super::tangents::to_scene(t.into_iter(), &Mat3::from_mat4(*world));
+            tangents = super::tangents::to_scene(t.iter().copied(), &Mat3::from_mat4(*world));
+            local_tangents = t;
         }
         // a mirroring transform turns the triangles over: keep them counter-clockwise
         let flip = world.determinant() < 0.0;
         mesh.indices = local_triangles
-            .into_iter()
-            .map(|[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
+            .iter()
+            .map(|&[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
             .collect();
         let mut variant_materials = Vec::new();
         for m in p.mappings() {
@@ -223,7 +264,27 @@ impl Walker<'_, '_> {
             }
         }
         let material = p.material().index();
-        Ok(Some(Part { name, mesh, uvs1, tangents, material, variant_materials }))
+        let part = Part { name, mesh, uvs1, tangents, material, variant_materials };
+        let rest = match self.rig.as_deref_mut() {
+            None => Arc::new(RestPrimitive::default()),
+            Some(r) => {
+                let rest = r.cache.entry(key).or_insert_with(|| {
+                    let w = &mut self.model.warnings;
+                    let d = read_deformers(p, what, n, buffers, src, r.budget, w);
+                    Arc::new(RestPrimitive {
+                        positions: local,
+                        normals: local_normals,
+                        tangents: local_tangents,
+                        triangles: local_triangles,
+                        targets: d.targets,
+                        joints: d.joints,
+                        weights: d.weights,
+                    })
+                });
+                rest.clone()
+            }
+        };
+        Ok(Some((part, rest)))
     }
 }
 

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use sahne_io::gltf::{AlphaMode, PbrMaterial, Projection};
+use sahne_io::gltf::{AlphaMode, AnimTarget, PbrMaterial, Projection};
 
 use crate::input::{load_summary, Overrides};
 use crate::model::load_model;
@@ -99,6 +99,29 @@ fn check_model(args: &CheckArgs) -> Result<(), Failure> {
             Projection::Orthographic { xmag, ymag } => format!("orthographic {xmag} x {ymag}"),
         };
         println!("    {i}{name}: {kind}");
+    }
+    println!("  animations: {}", m.animations.len());
+    for (i, a) in m.animations.iter().enumerate() {
+        let name = a.name.as_deref().map_or(String::new(), |n| format!(" `{n}`"));
+        let n = a.channels.len();
+        let mut targets: Vec<&str> = Vec::new();
+        for c in &a.channels {
+            let t = match c.target {
+                AnimTarget::Translation => "translation",
+                AnimTarget::Rotation => "rotation",
+                AnimTarget::Scale => "scale",
+                AnimTarget::Weights => "morph weights",
+            };
+            if !targets.contains(&t) {
+                targets.push(t);
+            }
+        }
+        println!(
+            "    {i}{name}: {:.3} s, {n} channel{} ({})",
+            a.duration(),
+            if n == 1 { "" } else { "s" },
+            targets.join(", ")
+        );
     }
     for w in &m.warnings {
         println!("  warning:    {w}");

@@ -39,6 +39,14 @@ pub struct ModelArgs {
     /// Leave out the floor that catches the model's shadow.
     #[arg(long)]
     pub no_floor: bool,
+    /// Pose the model by its glTF animation NAME (or index; `sahne check` lists them) at
+    /// --animation-time. Without it the model is shown as its file places it.
+    #[arg(long, value_name = "NAME|INDEX")]
+    pub animation: Option<String>,
+    /// With --animation: the time in the animation, in seconds (default 0); before its start
+    /// or past its end the first or last pose is held.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_animation_time, requires = "animation")]
+    pub animation_time: Option<f64>,
 }
 
 /// `--background`: a colour or `transparent`.
@@ -60,6 +68,7 @@ impl ModelArgs {
             || self.camera.is_some()
             || self.studio
             || self.no_floor
+            || self.animation.is_some()
     }
 
     /// The studio options these arguments and `overrides` ask for, with `width` and `samples`
@@ -119,6 +128,13 @@ fn parse_orbit(s: &str) -> Result<[f64; 2], String> {
     }
 }
 
+fn parse_animation_time(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(t) if t.is_finite() && t.abs() <= 1e9 => Ok(t),
+        _ => Err(format!("expected a time in seconds, such as 1.5, found `{s}`")),
+    }
+}
+
 fn parse_zoom(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(z) if z.is_finite() && z > 0.0 => Ok(z),
@@ -163,6 +179,35 @@ pub fn load_model(path: &Path) -> Result<LoadedModel, Failure> {
 }
 
 impl LoadedModel {
+    /// The model posed by `--animation` at `--animation-time` (as it is without
+    /// `--animation`); an animation the file does not have is bad input that names the ones it
+    /// has.
+    pub fn posed(self, args: &ModelArgs) -> Result<LoadedModel, Failure> {
+        let Some(key) = &args.animation else { return Ok(self) };
+        let m = &self.model;
+        let Some(i) = m.animation_index(key) else {
+            let names: Vec<String> = m
+                .animations
+                .iter()
+                .enumerate()
+                .map(|(i, a)| a.name.as_ref().map_or(format!("{i}"), |n| format!("`{n}`")))
+                .collect();
+            return Err(bad_input(if names.is_empty() {
+                anyhow!("{}: no animation `{key}`: the file has no animations", self.shown)
+            } else {
+                anyhow!(
+                    "{}: no animation `{key}`; the file's animations are {} (or their index, 0 to {})",
+                    self.shown,
+                    names.join(", "),
+                    names.len() - 1
+                )
+            }));
+        };
+        let time = args.animation_time.unwrap_or(0.0) as f32;
+        let model = Arc::new(m.posed(i, time));
+        Ok(LoadedModel { model, ..self })
+    }
+
     /// Prints the importer's warnings.
     pub fn warn(&self, quiet: bool) {
         if !quiet {
@@ -197,6 +242,9 @@ mod tests {
         assert!(parse_orbit("10,95").unwrap_err().contains("elevation"));
         assert!(parse_orbit("10").is_err());
         assert!(parse_zoom("0").is_err());
+        assert_eq!(parse_animation_time("-0.5").unwrap(), -0.5);
+        assert!(parse_animation_time("inf").is_err());
+        assert!(parse_animation_time("1s").is_err());
         assert_eq!(parse_colour("1,0.5,0").unwrap(), [1.0, 0.5, 0.0]);
         assert!((parse_colour("#ffffff").unwrap()[0] - 1.0).abs() < 1e-9);
         assert!(parse_colour("red").is_err());

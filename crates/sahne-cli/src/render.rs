@@ -165,7 +165,7 @@ pub fn encode(
 /// Reads a glTF model and builds its studio scene.
 fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Failure> {
     let start = Instant::now();
-    let loaded = load_model(&args.scene)?;
+    let loaded = load_model(&args.scene)?.posed(&args.model)?;
     loaded.warn(args.quiet);
     let parse = start.elapsed().as_secs_f64();
     let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;

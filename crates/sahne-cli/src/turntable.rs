@@ -54,7 +54,7 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         return Err(bad_input(anyhow!("--camera does not apply to a turntable: it orbits")));
     }
     let start = Instant::now();
-    let loaded = load_model(&args.model)?;
+    let loaded = load_model(&args.model)?.posed(&args.model_args)?;
     loaded.warn(args.quiet);
     std::fs::create_dir_all(&args.output)
         .map_err(|e| anyhow!("cannot make the folder {}: {e}", args.output.display()))?;
@@ -123,7 +123,7 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         .encode_shown(&picture, sheet_alpha.as_deref(), &Display::default())
         .context("encoding the sprite sheet")?;
     write_atomically(&args.output.join("sheet.png"), &bytes)?;
-    let layout = serde_json::json!({
+    let mut layout = serde_json::json!({
         "image": "sheet.png",
         "frames": n,
         "columns": columns,
@@ -135,6 +135,10 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         "elevation": el,
         "frame_files": names,
     });
+    if let (Some(a), Some(obj)) = (&args.model_args.animation, layout.as_object_mut()) {
+        obj.insert("animation".into(), a.clone().into());
+        obj.insert("animation_time".into(), args.model_args.animation_time.unwrap_or(0.0).into());
+    }
     let json = serde_json::to_string_pretty(&layout).context("writing sheet.json")?;
     write_atomically(&args.output.join("sheet.json"), json.as_bytes())?;
     write_atomically(&args.output.join("turntable.html"), page(n, columns, w, h).as_bytes())?;

@@ -26,7 +26,7 @@ pub(crate) struct Budget {
 }
 
 impl Budget {
-    /// Takes `a`'s elements (times `width`) from the budget when no bufferView backs it; an
+    /// Takes `a`'s elements from the budget when no bufferView backs it; an
     /// error message when the budget is spent.
     fn take(&mut self, a: &gltf::Accessor) -> Result<(), String> {
         if a.view().is_some() {

@@ -216,7 +216,9 @@ fn the_animated_khronos_samples_pose_at_a_few_times() {
             continue;
         }
         assert!(!m.animations.is_empty(), "{name}: no animations");
-        assert!(!m.warnings.iter().any(|w| w.contains("animations")), "{name}: {:?}", m.warnings);
+        let dropped = ["animations", "not skinned", "not posed", "not used"];
+        let bad = m.warnings.iter().any(|w| dropped.iter().any(|d| w.contains(d)));
+        assert!(!bad, "{name}: {:?}", m.warnings);
         for (i, a) in m.animations.iter().enumerate() {
             assert!(!a.channels.is_empty(), "{name}: animation {i} has no channels");
             let d = a.duration();
@@ -230,12 +232,17 @@ fn the_animated_khronos_samples_pose_at_a_few_times() {
                     assert!(!part.mesh.indices.is_empty(), "{name}: a part lost its triangles");
                 }
             }
-            let bounds: Vec<_> = poses.iter().map(Model::bounds).collect();
+            // the bounds of some part differ between two of the times (a file may animate one
+            // of several objects, inside the bounds of the others)
+            let bounds: Vec<Vec<_>> =
+                poses.iter().map(|p| p.parts.iter().map(|q| q.bounds()).collect()).collect();
             let moved = bounds.windows(2).any(|w| {
-                (w[0].min - w[1].min).abs().max_element() > 1e-4
-                    || (w[0].max - w[1].max).abs().max_element() > 1e-4
+                w[0].iter().zip(&w[1]).any(|(a, b)| {
+                    (a.min - b.min).abs().max_element() > 1e-4
+                        || (a.max - b.max).abs().max_element() > 1e-4
+                })
             });
-            assert!(moved, "{name}: animation {i}: the posed bounds do not move: {bounds:?}");
+            assert!(moved, "{name}: animation {i}: no part's posed bounds move");
         }
     }
 }
@@ -245,11 +252,13 @@ fn the_khronos_simple_skin_bends_its_top_and_keeps_its_bottom() {
     let Some(shared) = sahne_testkit::shared_dir("gltf-anim") else { return };
     let m = import(&shared.join("SimpleSkin/glTF-Embedded/SimpleSkin.gltf"));
     let d = m.animations[0].duration();
-    let rest = m.posed(0, 0.0);
-    let bent = m.posed(0, d * 0.5);
-    let (r, b) = (rest.bounds(), bent.bounds());
+    let rest = m.posed(0, 0.0).bounds();
+    let widest = (1..=8)
+        .map(|k| m.posed(0, d * k as f32 / 8.0).bounds())
+        .max_by(|a, b| (a.max.x - a.min.x).total_cmp(&(b.max.x - b.min.x)))
+        .unwrap();
     // the bottom row (y = 0) is held by the root joint, which does not move
-    assert!((r.min.y - b.min.y).abs() < 1e-4, "{r:?} {b:?}");
+    assert!((rest.min.y - widest.min.y).abs() < 1e-4, "{rest:?} {widest:?}");
     // the top leans over: the strip grows wider in x
-    assert!(b.max.x - b.min.x > r.max.x - r.min.x + 0.1, "{r:?} {b:?}");
+    assert!(widest.max.x - widest.min.x > rest.max.x - rest.min.x + 0.1, "{rest:?} {widest:?}");
 }

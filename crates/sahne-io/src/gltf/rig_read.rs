@@ -18,6 +18,8 @@ use super::rig::{MorphTarget, RigNode, RigSkin};
 use crate::IoError;
 
 type Mat4 = glam::Mat4;
+/// JOINTS_0 and WEIGHTS_0 of a primitive, one each per vertex.
+type SkinAttributes = (Vec<[u16; 4]>, Vec<[f32; 4]>);
 
 /// What the rig's reading may still take of the elements that no bytes back.
 pub(crate) struct Budget {
@@ -184,7 +186,7 @@ pub(crate) fn read_deformers(
         warnings.push(format!("{e}; the morph targets are not used"));
         targets.clear();
     }
-    let mut skin = || -> Result<(Vec<[u16; 4]>, Vec<[f32; 4]>), String> {
+    let mut skin = || -> Result<SkinAttributes, String> {
         let (Some(j), Some(w)) =
             (p.get(&gltf::Semantic::Joints(0)), p.get(&gltf::Semantic::Weights(0)))
         else {

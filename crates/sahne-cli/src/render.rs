@@ -100,7 +100,7 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let is_model = sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy());
     if !is_model && args.model.any() {
         return Err(bad_input(anyhow!(
-            "{}: --orbit, --zoom, --variant, --camera, --studio and --no-floor apply to glTF \
+            "{}: --orbit, --zoom, --variant, --camera, --studio, --no-floor and --animation apply to glTF \
              models (.gltf, .glb) only",
             args.scene.display()
         )));
@@ -165,7 +165,7 @@ pub fn encode(
 /// Reads a glTF model and builds its studio scene.
 fn model_built(args: &RenderArgs) -> Result<(sahne_scene::Built, LoadTimes), Failure> {
     let start = Instant::now();
-    let loaded = load_model(&args.scene)?;
+    let loaded = load_model(&args.scene)?.posed(&args.model)?;
     loaded.warn(args.quiet);
     let parse = start.elapsed().as_secs_f64();
     let mut studio = loaded.studio(&args.model.studio_options(&args.overrides, 800, 4))?;

@@ -76,6 +76,10 @@ pub struct Options {
     pub background: Option<Spanned<String>>,
     /// The floor that catches a product's shadow (default true).
     pub floor: Option<bool>,
+    /// A model's animation to pose it by, by name or index (every frame takes the pose).
+    pub animation: Option<Spanned<String>>,
+    /// The time in the animation, seconds (default 0).
+    pub animation_time: Option<Spanned<f64>>,
 }
 
 /// `variants`: which of a model's variants.
@@ -205,7 +209,17 @@ impl Job {
                             format!("{key}.scene: `{}` is not a .toml or .json file", s.get_ref());
                         return Err(at(s.span(), msg));
                     }
-                    for k in ["variants", "frames", "zoom", "elevation", "azimuth", "floor"] {
+                    let model_keys = [
+                        "variants",
+                        "frames",
+                        "zoom",
+                        "elevation",
+                        "azimuth",
+                        "floor",
+                        "animation",
+                        "animation_time",
+                    ];
+                    for k in model_keys {
                         if own(p.get_ref(), k) {
                             let msg = format!(
                                 "{key}.{k}: applies to glTF models only, not to a scene file"
@@ -266,6 +280,8 @@ fn own(p: &Options, key: &str) -> bool {
         "elevation" => p.elevation.is_some(),
         "azimuth" => p.azimuth.is_some(),
         "floor" => p.floor.is_some(),
+        "animation" => p.animation.is_some(),
+        "animation_time" => p.animation_time.is_some(),
         _ => false,
     }
 }
@@ -295,7 +311,9 @@ fn merge(p: &Options, d: &Options) -> Options {
         exposure,
         tone_map,
         background,
-        floor
+        floor,
+        animation,
+        animation_time
     )
 }
 
@@ -336,6 +354,16 @@ fn check_options(
                 n.get_ref()
             );
             return Err(at(n.span(), msg));
+        }
+    }
+    if let Some(t) = &o.animation_time {
+        if !(t.get_ref().is_finite() && *t.get_ref() >= 0.0) {
+            let msg =
+                format!("{key}.animation_time: must be 0 or more seconds, found {}", t.get_ref());
+            return Err(at(t.span(), msg));
+        }
+        if o.animation.is_none() {
+            return Err(at(t.span(), format!("{key}.animation_time: needs `animation`")));
         }
     }
     if let Some(v) = &o.variants {
@@ -409,6 +437,8 @@ mod tests {
             ("output = \"a.png\"\n[[product]]\nmodel = \"a.glb\"\nvariants = \"some\"\n", "job.toml:4:12", "\"all\""),
             ("output = \"a.png\"\n[[product]]\nmodel = \"a.glb\"\nbackground = \"red\"\n", "job.toml:4:14", "#rrggbb"),
             ("output = \"a.png\"\n[defaults]\nmodel = \"a.glb\"\n[[product]]\nmodel = \"a.glb\"\n", "job.toml:3:9", "belongs in a [[product]]"),
+            ("output = \"a.png\"\n[[product]]\nmodel = \"a.glb\"\nanimation_time = 1\n", "job.toml:4:18", "needs `animation`"),
+            ("output = \"a.png\"\n[[product]]\nmodel = \"a.glb\"\nanimation = \"x\"\nanimation_time = -1\n", "job.toml:5:18", "0 or more"),
         ];
         for (text, place, words) in cases {
             let e = parse(text).map(|_| ()).unwrap_err().to_string();

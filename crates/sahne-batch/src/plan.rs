@@ -102,6 +102,7 @@ pub fn prepare(job: &Job, p: &Product) -> Result<Prepared, TaskError> {
         transparent: false,
         no_floor: o.floor == Some(false),
         turntable: false,
+        pose: None,
     };
     if let Some(b) = &o.background {
         match sahne_scene::values::parse_hex_color(b.get_ref()) {
@@ -167,6 +168,28 @@ pub fn prepare(job: &Job, p: &Product) -> Result<Prepared, TaskError> {
                     names.iter().cloned().map(Some).collect()
                 }
             };
+            if let Some(a) = &o.animation {
+                let Some(index) = model.animation_index(a.get_ref()) else {
+                    let has = if model.animations.is_empty() {
+                        "the model has no animations".to_string()
+                    } else {
+                        let names: Vec<String> = (0..model.animations.len())
+                            .map(|i| {
+                                model.animations[i]
+                                    .name
+                                    .clone()
+                                    .map_or(format!("#{i}"), |n| format!("`{n}`"))
+                            })
+                            .collect();
+                        format!("it has {}", names.join(", "))
+                    };
+                    return Err(at(format!(
+                        "animation: `{}` is not an animation of {main}: {has}",
+                        a.get_ref()
+                    )));
+                };
+                shot.pose = Some((index, o.animation_time.as_ref().map_or(0.0, |t| *t.get_ref())));
+            }
             let frames = o.frames.as_ref().map_or(1, |f| *f.get_ref());
             let az0 = o.azimuth.unwrap_or(DEFAULT_ORBIT[0]);
             let el = o.elevation.as_ref().map_or(DEFAULT_ORBIT[1], |e| *e.get_ref());

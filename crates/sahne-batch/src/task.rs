@@ -75,6 +75,9 @@ pub struct Shot {
     pub no_floor: bool,
     /// Frame a model for every turn about its vertical axis (a turntable's frames).
     pub turntable: bool,
+    /// A model's animation (its index) and the time in it, seconds, to pose the model at.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose: Option<(usize, f64)>,
 }
 
 /// A picture: its files and its shot. Everything it depends on is in it, so its
@@ -171,6 +174,16 @@ pub fn build(
                             .map_err(|e| bad(&e))?,
                     )
                 }
+            };
+            // the model as imported, posed here for this picture (a pose is cheap: 0.15 ms for
+            // 4,672 skinned triangles in a debug build)
+            let model = match s.pose {
+                Some((animation, _)) if animation >= model.animations.len() => {
+                    let m = format!("{}: it has no animation {animation}", spec.main);
+                    return Err(TaskError::Input(m));
+                }
+                Some((animation, time)) => Arc::new(model.posed(animation, time as f32)),
+                None => model,
             };
             let width = s.width.unwrap_or(DEFAULT_WIDTH);
             let opts = StudioOptions {

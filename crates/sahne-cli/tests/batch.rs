@@ -232,3 +232,58 @@ fn the_repositorys_example_catalogue_renders() {
     assert_eq!((img.width(), img.height()), (400, 300));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_posed_models_frames_are_the_posed_turntables_and_a_bad_animation_is_named() {
+    let dir = folder("anim");
+    let model = dir.join("tri.gltf");
+    sahne_testkit::animated::write_node_animations(&model).unwrap();
+    let job = dir.join("cat.toml");
+    let text =
+        "output = \"out/{product}/{frame}.png\"\n[defaults]\nwidth = 24\nsamples = 2\nframes = 2\n\
+                [[product]]\nmodel = \"tri.gltf\"\nanimation = \"squash\"\nanimation_time = 0.5\n\
+                [[product]]\nname = \"bad\"\nmodel = \"tri.gltf\"\nanimation = \"squish\"\n";
+    std::fs::write(&job, text).unwrap();
+    let run = sahne(&["batch", job.to_str().unwrap()]);
+    let out = text_of(&run);
+    assert_eq!(run.status.code(), Some(2), "{out}");
+    assert!(
+        out.contains("animation: `squish` is not an animation of tri.gltf: it has `slide`"),
+        "{out}"
+    );
+    let spin = dir.join("spin");
+    let t = sahne(&[
+        "turntable",
+        model.to_str().unwrap(),
+        "--frames",
+        "2",
+        "--width",
+        "24",
+        "--samples",
+        "2",
+        "--animation",
+        "squash",
+        "--animation-time",
+        "0.5",
+        "-o",
+        spin.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(t.status.success(), "{}", text_of(&t));
+    for i in 0..2 {
+        let a = std::fs::read(dir.join(format!("out/tri/{i}.png"))).unwrap();
+        let b = std::fs::read(spin.join(format!("frame_{i:03}.png"))).unwrap();
+        assert!(a == b, "frame {i} differs from the posed turntable's");
+    }
+    // the pose is part of the picture's key: another time makes the files again
+    std::fs::write(&job, text.replace("animation_time = 0.5", "animation_time = 0.25")).unwrap();
+    let again = sahne(&["batch", job.to_str().unwrap()]);
+    let r: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("cat.report.json")).unwrap()).unwrap();
+    assert_eq!(r["rendered"].as_u64(), Some(2), "{}", text_of(&again));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn text_of(o: &Output) -> String {
+    text(o)
+}

@@ -274,4 +274,28 @@ export const tests = [
       });
     },
   },
+  {
+    name: 'without camera-controls a drag, the wheel and the keys leave the camera still, as in model-viewer',
+    async run(ctx) {
+      await withViewer(ctx, { src, 'camera-controls': null }, async (page) => {
+        await viewerPicture(page);
+        const o0 = await orbitNow(page);
+        await dragViewer(page, [0.3, 0.5], [0.7, 0.5]);
+        const box = await page.locator('#v').boundingBox();
+        await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+        await page.mouse.wheel(0, -300);
+        await page.evaluate(() => document.getElementById('v').focus());
+        await page.keyboard.press('ArrowRight');
+        await page.keyboard.press('+');
+        await page.waitForTimeout(300);
+        const o1 = await orbitNow(page);
+        assert(o1.text === o0.text, `the camera stayed: ${o0.text} -> ${o1.text}`);
+        // the same element with camera-controls turns at a drag
+        await page.evaluate(() => document.getElementById('v').setAttribute('camera-controls', ''));
+        await dragViewer(page, [0.3, 0.5], [0.7, 0.5]);
+        const o2 = await settled(page);
+        assert(o2.text !== o0.text, `with camera-controls the drag turned it: ${o0.text} -> ${o2.text}`);
+      });
+    },
+  },
 ];

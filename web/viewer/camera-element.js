@@ -190,7 +190,7 @@ export class CameraElement extends HTMLElement {
   }
 
   onKey(e) {
-    if (e.altKey || e.ctrlKey || e.metaKey || !this.view) return;
+    if (!this.cameraControls || e.altKey || e.ctrlKey || e.metaKey || !this.view) return;
     const g = this.camera.keyGoal(e.key, { zoom: !this.disableZoom });
     if (!g) return;
     // the page does not scroll while the model turns

@@ -28,6 +28,8 @@ export class Gestures {
   }
 
   down(e) {
+    // as model-viewer: the user moves the camera only with `camera-controls`
+    if (!this.target.cameraControls) return;
     const view = this.target.view;
     if (!view) return;
     try {
@@ -90,7 +92,7 @@ export class Gestures {
 
   wheel(e) {
     const view = this.target.view;
-    if (!view) return;
+    if (!view || !this.target.cameraControls) return; // the page scrolls
     if (this.target.disableZoom) return; // the page scrolls
     e.preventDefault();
     this.target.userView(dolly(view, wheelFactor(e.deltaY)), 'zoom');

@@ -27,7 +27,10 @@ export async function withViewer({ browser, base }, attrs, fn, { width = 160, he
       for (const type of ['ready', 'preview', 'rendered', 'error']) {
         v.addEventListener(type, (e) => window.viewerEvents.push({ type, detail: e.detail }));
       }
-      for (const [k, val] of Object.entries(a)) v.setAttribute(k, val);
+      // the tests move the camera as a user would: `camera-controls` unless a test says null
+      for (const [k, val] of Object.entries({ 'camera-controls': '', ...a })) {
+        if (val !== null) v.setAttribute(k, val);
+      }
       document.body.append(v);
     }, [attrs, width, height]);
     await fn(page);

@@ -183,10 +183,7 @@ pub fn assemble(parts: &[Sums], format: ImageFormat) -> Result<Vec<u8>, String> 
     if covered != first.width as usize * first.height as usize || film.sample_range().0 == 0 {
         return Err("the parts do not cover the picture once".into());
     }
-    let alpha = (first.transparent || !film.is_opaque()).then(|| film.alpha());
-    format
-        .encode_shown(&film.into_image(), alpha.as_deref(), &first.display)
-        .map_err(|e| e.to_string())
+    format.encode_film(film, first.transparent, &first.display).map_err(|e| e.to_string())
 }
 
 #[cfg(test)]

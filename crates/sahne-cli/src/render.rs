@@ -121,7 +121,9 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     let render_s = render_start.elapsed().as_secs_f64();
     let (fewest, most) = film.sample_range();
     let error = film.relative_error();
-    let bytes = encode(film, &built, format).context("encoding the image")?;
+    let bytes = format
+        .encode_film(film, built.transparent, &built.display)
+        .context("encoding the image")?;
     write_atomically(&out, &bytes)?;
     crate::layers::write(args.layers.as_deref(), &built, args.threads, args.quiet)?;
     if !args.quiet {
@@ -148,18 +150,6 @@ pub fn run(args: RenderArgs) -> Result<(), Failure> {
     // freeing a million objects one by one takes the last tens of milliseconds of a render
     std::mem::forget(built);
     Ok(())
-}
-
-/// The film's picture as `format`'s bytes: exposure and tone mapping make the 8-bit picture
-/// (.exr stays linear). With a transparent background (or any pixel not fully covered) the
-/// file has an alpha channel: straight in the .png, premultiplied in the .exr.
-pub fn encode(
-    film: sahne_core::film::Film,
-    built: &sahne_scene::Built,
-    format: ImageFormat,
-) -> Result<Vec<u8>, sahne_io::IoError> {
-    let alpha = (built.transparent || !film.is_opaque()).then(|| film.alpha());
-    format.encode_shown(&film.into_image(), alpha.as_deref(), &built.display)
 }
 
 /// Reads a glTF model and builds its studio scene.

@@ -73,6 +73,20 @@ pub fn encode_exr_rgba(img: &Image, alpha: &[f32]) -> Result<Vec<u8>, IoError> {
 }
 
 impl crate::ImageFormat {
+    /// A film's picture as this format's bytes, as every front end writes it: with an alpha
+    /// channel where the background is `transparent` or any pixel is not fully covered
+    /// (straight in the .png, premultiplied in the .exr), else without; `display` makes the
+    /// 8-bit picture (.exr stays linear).
+    pub fn encode_film(
+        self,
+        film: sahne_core::film::Film,
+        transparent: bool,
+        display: &sahne_core::film::tone::Display,
+    ) -> Result<Vec<u8>, IoError> {
+        let alpha = (transparent || !film.is_opaque()).then(|| film.alpha());
+        self.encode_shown(&film.into_image(), alpha.as_deref(), display)
+    }
+
     /// A rendered image (linear, premultiplied by `alpha` where given) as this format's bytes:
     /// through `display` (exposure, tone map) and sRGB-encoded for .png, with straight alpha;
     /// linear and premultiplied for .exr, before `display` as the format says. Without

@@ -145,14 +145,12 @@ impl Sink for ImageSink {
     }
 
     fn done(&mut self, film: Film, stats: RenderStats, started: Instant) {
-        // an alpha channel (straight in the PNG, premultiplied in the EXR) where the scene
-        // asks for a transparent background, as the CLI writes it
-        let alpha = (self.transparent || !film.is_opaque()).then(|| film.alpha());
+        // as the CLI writes it (an alpha channel where the background is transparent)
         let format = match self.kind {
             ImageKind::Png => sahne_io::ImageFormat::Png,
             ImageKind::Exr => sahne_io::ImageFormat::Exr,
         };
-        let encoded = format.encode_shown(&film.into_image(), alpha.as_deref(), &self.display);
+        let encoded = format.encode_film(film, self.transparent, &self.display);
         let answer = encoded
             .map(|bytes| (bytes, stats, started))
             .map_err(|e| ApiError::internal(&format!("encoding a rendered image failed: {e}")));

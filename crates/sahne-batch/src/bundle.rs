@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-use sahne_io::{AssetResolver, DirResolver, IoError};
+use sahne_io::{normalize_path, AssetResolver, DirResolver, IoError};
 use sha2::{Digest, Sha256};
 
 /// The folder of the job's own files (an environment image) inside a bundle: no path that a
@@ -53,7 +53,7 @@ impl Bundle {
 
 impl AssetResolver for Bundle {
     fn load(&self, path: &str) -> Result<Vec<u8>, IoError> {
-        let key = normalize(path);
+        let key = normalize_path(path);
         match self.files.get(&key) {
             Some(b) => Ok(b.as_ref().clone()),
             None => Err(IoError::NotFound {
@@ -63,11 +63,6 @@ impl AssetResolver for Bundle {
             }),
         }
     }
-}
-
-/// `./a//b` and `a/b` name the same file; `..` is left for the lookup to miss.
-fn normalize(p: &str) -> String {
-    p.split('/').filter(|s| !s.is_empty() && *s != ".").collect::<Vec<_>>().join("/")
 }
 
 /// Reads files from a product's folder (never outside it) and the job's environment image,
@@ -104,7 +99,7 @@ impl Gather {
 
 impl AssetResolver for Gather {
     fn load(&self, path: &str) -> Result<Vec<u8>, IoError> {
-        let key = normalize(path);
+        let key = normalize_path(path);
         if let Some(b) = self.seen.lock().unwrap_or_else(|e| e.into_inner()).files.get(&key) {
             return Ok(b.as_ref().clone());
         }

@@ -34,8 +34,8 @@ pub use image_codec::{
 };
 pub use limits::Limits;
 pub use obj::{parse_obj, parse_obj_with_limits, MeshData};
+pub use resolver::{normalize_path, AssetResolver, MemoryResolver};
 #[cfg(feature = "fs")]
 pub use resolver::{read_file, read_file_with_limits, DirResolver};
-pub use resolver::{AssetResolver, MemoryResolver};
 #[cfg(feature = "fs")]
 pub use write::write_atomically;

@@ -26,7 +26,7 @@ impl MemoryResolver {
 
     /// Adds (or replaces) the file at `path`.
     pub fn insert(&mut self, path: impl Into<String>, bytes: Vec<u8>) {
-        self.files.insert(normalize(&path.into()), bytes);
+        self.files.insert(normalize_path(&path.into()), bytes);
     }
 
     /// The paths held.
@@ -35,14 +35,15 @@ impl MemoryResolver {
     }
 }
 
-/// `./a//b` and `a/b` name the same file.
-fn normalize(p: &str) -> String {
+/// A path as a key of files held in memory: `./a//b` and `a/b` name the same file (`..` is
+/// kept, for the lookup to miss).
+pub fn normalize_path(p: &str) -> String {
     p.split('/').filter(|s| !s.is_empty() && *s != ".").collect::<Vec<_>>().join("/")
 }
 
 impl AssetResolver for MemoryResolver {
     fn load(&self, path: &str) -> Result<Vec<u8>, IoError> {
-        let key = normalize(path);
+        let key = normalize_path(path);
         self.files.get(&key).cloned().ok_or_else(|| IoError::NotFound {
             path: path.to_string(),
             resolved: format!("`{key}` among the files sent with the scene"),

@@ -209,23 +209,10 @@ impl Job {
                             format!("{key}.scene: `{}` is not a .toml or .json file", s.get_ref());
                         return Err(at(s.span(), msg));
                     }
-                    let model_keys = [
-                        "variants",
-                        "frames",
-                        "zoom",
-                        "elevation",
-                        "azimuth",
-                        "floor",
-                        "animation",
-                        "animation_time",
-                    ];
-                    for k in model_keys {
-                        if own(p.get_ref(), k) {
-                            let msg = format!(
-                                "{key}.{k}: applies to glTF models only, not to a scene file"
-                            );
-                            return Err(at(span.clone(), msg));
-                        }
+                    if let Some(k) = model_keys_set(p.get_ref()).first() {
+                        let msg =
+                            format!("{key}.{k}: applies to glTF models only, not to a scene file");
+                        return Err(at(span.clone(), msg));
                     }
                     SourceFile::Scene(dir.join(s.get_ref()))
                 }
@@ -271,19 +258,19 @@ impl Job {
     }
 }
 
-/// Whether the product's own table (not the defaults) sets `key`.
-fn own(p: &Options, key: &str) -> bool {
-    match key {
-        "variants" => p.variants.is_some(),
-        "frames" => p.frames.is_some(),
-        "zoom" => p.zoom.is_some(),
-        "elevation" => p.elevation.is_some(),
-        "azimuth" => p.azimuth.is_some(),
-        "floor" => p.floor.is_some(),
-        "animation" => p.animation.is_some(),
-        "animation_time" => p.animation_time.is_some(),
-        _ => false,
-    }
+/// The keys for models only that `p` sets.
+fn model_keys_set(p: &Options) -> Vec<&'static str> {
+    let set = [
+        ("variants", p.variants.is_some()),
+        ("frames", p.frames.is_some()),
+        ("zoom", p.zoom.is_some()),
+        ("elevation", p.elevation.is_some()),
+        ("azimuth", p.azimuth.is_some()),
+        ("floor", p.floor.is_some()),
+        ("animation", p.animation.is_some()),
+        ("animation_time", p.animation_time.is_some()),
+    ];
+    set.into_iter().filter(|&(_, on)| on).map(|(k, _)| k).collect()
 }
 
 /// `p`'s settings, each taken from `d` where `p` lacks it.

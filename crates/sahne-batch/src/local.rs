@@ -50,7 +50,7 @@ pub fn run_local(job: &Job, state: &State, opts: RunOptions, tell: &dyn Fn(Event
             report.push(entry);
         }
         for sheet in &prepared.sheets {
-            let entry = make_sheet(sheet, &prepared.outputs, state, opts);
+            let entry = make_sheet(sheet, state, opts);
             tell(Event::Finished(&entry));
             report.push(entry);
         }
@@ -116,10 +116,7 @@ fn picture(prep: &mut Prepared, i: usize, state: &State, opts: RunOptions) -> En
         let cancel = AtomicBool::new(false);
         let sums = render(&built, o.spec.shot.noise, None, &cancel)
             .ok_or_else(|| TaskError::Other("the render was cancelled".into()))?;
-        let format = image_format(&o.path)?;
-        let bytes = crate::sums::assemble(&[sums], format).map_err(TaskError::Other)?;
-        write(&o.path, &bytes)?;
-        state.record(&o.path, &o.key).map_err(|e| TaskError::Other(format!("the job's state: {e}")))
+        save(o, &sums, state)
     })();
     let mut e = entry(o, Status::Rendered);
     e.seconds = start.elapsed().as_secs_f64();
@@ -127,6 +124,15 @@ fn picture(prep: &mut Prepared, i: usize, state: &State, opts: RunOptions) -> En
         Ok(()) => e,
         Err(err) => fail(e, &err),
     }
+}
+
+/// Writes picture `o` from its sums, as its file's format, and notes it in `state`: the one
+/// way a picture is written, here and from the farm.
+pub fn save(o: &Output, sums: &crate::sums::Sums, state: &State) -> Result<(), TaskError> {
+    let bytes = crate::sums::assemble(std::slice::from_ref(sums), image_format(&o.path)?)
+        .map_err(TaskError::Other)?;
+    write(&o.path, &bytes)?;
+    state.record(&o.path, &o.key).map_err(|e| TaskError::Other(format!("the job's state: {e}")))
 }
 
 /// The format of an output file, by its name.
@@ -148,11 +154,10 @@ pub fn write(path: &Path, bytes: &[u8]) -> Result<(), TaskError> {
 
 /// Makes a sprite sheet from its frame files, unless it is up to date; it fails when a frame
 /// failed.
-pub fn make_sheet(sheet: &Sheet, outputs: &[Output], state: &State, opts: RunOptions) -> Entry {
-    let product = outputs.first().map_or(String::new(), |o| o.product.clone());
+pub fn make_sheet(sheet: &Sheet, state: &State, opts: RunOptions) -> Entry {
     let mut e = Entry {
-        product,
-        variant: None,
+        product: sheet.product.clone(),
+        variant: Some(sheet.variant.clone()),
         frame: None,
         kind: "sheet",
         path: sheet.path.display().to_string(),
@@ -168,10 +173,7 @@ pub fn make_sheet(sheet: &Sheet, outputs: &[Output], state: &State, opts: RunOpt
     }
     let start = Instant::now();
     let made = (|| {
-        let frames: Vec<&Output> =
-            outputs.iter().filter(|o| sheet.frames.contains(&o.path)).collect();
-        if let Some(f) = frames.iter().find(|o| !state.is_current(&o.path, &o.key)).map(|o| &o.path)
-        {
+        if let Some((f, _)) = sheet.frames.iter().find(|(f, k)| !state.is_current(f, k)) {
             return Err(TaskError::Other(format!("its frame {} was not made", f.display())));
         }
         let (png, json) = crate::sheet::compose(sheet).map_err(TaskError::Other)?;

@@ -37,10 +37,14 @@ pub struct Output {
 /// A sprite sheet of one product and variant's frames.
 #[derive(Clone, Debug)]
 pub struct Sheet {
+    /// The product's name.
+    pub product: String,
+    /// The variant's name.
+    pub variant: String,
     /// Where it goes (its layout beside it, as `.json`).
     pub path: PathBuf,
-    /// The frames' files, in order.
-    pub frames: Vec<PathBuf>,
+    /// The frames' files and keys, in order.
+    pub frames: Vec<(PathBuf, String)>,
     /// The frames' keys hashed together.
     pub key: String,
     /// The first frame's azimuth and the step, degrees.
@@ -209,7 +213,7 @@ pub fn prepare(job: &Job, p: &Product) -> Result<Prepared, TaskError> {
             out.model = Some(Arc::new(model));
             let step = 360.0 / frames as f64;
             if let Some(sheet) = &job.sheet {
-                // filled below, once the frames' keys are known
+                // frames and key filled below, once the frames' keys are known
                 for v in &variants {
                     let name = v.clone().unwrap_or_else(|| DEFAULT_VARIANT.into());
                     let f = Fields {
@@ -221,8 +225,10 @@ pub fn prepare(job: &Job, p: &Product) -> Result<Prepared, TaskError> {
                     };
                     out.sheets.push(Sheet {
                         path: job.dir.join(sheet.fill(&f)),
+                        product: p.name.clone(),
                         frames: Vec::new(),
-                        key: name,
+                        key: String::new(),
+                        variant: name,
                         azimuth: [az0, step],
                         elevation: el,
                     });
@@ -256,9 +262,10 @@ pub fn prepare(job: &Job, p: &Product) -> Result<Prepared, TaskError> {
         out.outputs.push(Output { product: p.name.clone(), variant, frame, path, spec, key });
     }
     for sheet in &mut out.sheets {
-        let frames: Vec<&Output> = out.outputs.iter().filter(|o| o.variant == sheet.key).collect();
-        sheet.frames = frames.iter().map(|o| o.path.clone()).collect();
-        let keys: String = frames.iter().map(|o| o.key.as_str()).collect::<Vec<_>>().join("\n");
+        let frames = out.outputs.iter().filter(|o| o.variant == sheet.variant);
+        sheet.frames = frames.map(|o| (o.path.clone(), o.key.clone())).collect();
+        let keys: Vec<&str> = sheet.frames.iter().map(|(_, k)| k.as_str()).collect();
+        let keys = keys.join("\n");
         sheet.key =
             sha256_hex(format!("sheet {:?} {}\n{keys}", sheet.azimuth, sheet.elevation).as_bytes());
     }

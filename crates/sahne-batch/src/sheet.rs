@@ -8,7 +8,7 @@ use crate::plan::Sheet;
 /// Makes the sheet's PNG and JSON bytes from its frames (PNG files of one size).
 pub fn compose(sheet: &Sheet) -> Result<(Vec<u8>, Vec<u8>), String> {
     let mut frames = Vec::with_capacity(sheet.frames.len());
-    for f in &sheet.frames {
+    for (f, _) in &sheet.frames {
         let img = image::open(f).map_err(|e| format!("{}: {e}", f.display()))?.to_rgba8();
         frames.push(img);
     }
@@ -18,8 +18,7 @@ pub fn compose(sheet: &Sheet) -> Result<(Vec<u8>, Vec<u8>), String> {
         return Err("the frames are not all of one size".into());
     }
     let n = frames.len() as u32;
-    let columns = (n as f64).sqrt().ceil() as u32;
-    let rows = n.div_ceil(columns);
+    let (columns, rows) = grid(n);
     // unused cells: transparent where the frames have coverage, black where they are opaque
     let opaque = frames.iter().all(|f| f.pixels().all(|p| p[3] == 255));
     let fill = image::Rgba([0, 0, 0, if opaque { 255 } else { 0 }]);
@@ -45,18 +44,40 @@ pub fn compose(sheet: &Sheet) -> Result<(Vec<u8>, Vec<u8>), String> {
     .write_image(&bytes, width, height, colour)
     .map_err(|e| e.to_string())?;
     let name = |p: &Path| p.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
-    let layout = serde_json::json!({
-        "image": name(&sheet.path),
-        "frames": n,
-        "columns": columns,
-        "rows": rows,
-        "frame_width": w,
-        "frame_height": h,
-        "azimuth_start": sheet.azimuth[0],
-        "azimuth_step": sheet.azimuth[1],
-        "elevation": sheet.elevation,
-        "frame_files": sheet.frames.iter().map(|f| name(f)).collect::<Vec<_>>(),
-    });
+    let files = sheet.frames.iter().map(|(f, _)| name(f)).collect();
+    let layout =
+        layout(&name(&sheet.path), [columns, rows], [w, h], sheet.azimuth, sheet.elevation, files);
     let json = serde_json::to_vec_pretty(&layout).map_err(|e| e.to_string())?;
     Ok((png, json))
+}
+
+/// The columns and rows of a sheet of `n` frames: a square grid, filled row by row.
+pub fn grid(n: u32) -> (u32, u32) {
+    let columns = (n.max(1) as f64).sqrt().ceil() as u32;
+    (columns, n.div_ceil(columns))
+}
+
+/// A sheet's layout, as `sheet.json` gives it to a page: its image, its grid, each frame's size
+/// in pixels, the azimuth of the first frame and the step (degrees), the elevation and the
+/// frame files.
+pub fn layout(
+    image: &str,
+    [columns, rows]: [u32; 2],
+    [width, height]: [u32; 2],
+    azimuth: [f64; 2],
+    elevation: f64,
+    files: Vec<String>,
+) -> serde_json::Value {
+    serde_json::json!({
+        "image": image,
+        "frames": files.len(),
+        "columns": columns,
+        "rows": rows,
+        "frame_width": width,
+        "frame_height": height,
+        "azimuth_start": azimuth[0],
+        "azimuth_step": azimuth[1],
+        "elevation": elevation,
+        "frame_files": files,
+    })
 }

@@ -104,7 +104,7 @@ impl TaskSpec {
 }
 
 /// Why a picture could not be made.
-#[derive(Debug, thiserror::Error)]
+#[derive(Clone, Debug, thiserror::Error)]
 pub enum TaskError {
     /// Its scene, model or settings are bad: trying again will not help.
     #[error("{0}")]

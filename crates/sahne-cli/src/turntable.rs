@@ -109,8 +109,7 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         names.push(name);
     }
     let (w, h) = (frames[0].width, frames[0].height);
-    let columns = (n as f64).sqrt().ceil() as u32;
-    let rows = n.div_ceil(columns);
+    let (columns, rows) = sahne_batch::sheet::grid(n);
     let picture = sheet(&frames, columns, rows);
     // the frames' coverage laid out as their pixels (unused cells uncovered)
     let sheet_alpha = (alphas.len() == frames.len()).then(|| {
@@ -123,18 +122,10 @@ pub fn run(args: TurntableArgs) -> Result<(), Failure> {
         .encode_shown(&picture, sheet_alpha.as_deref(), &Display::default())
         .context("encoding the sprite sheet")?;
     write_atomically(&args.output.join("sheet.png"), &bytes)?;
-    let mut layout = serde_json::json!({
-        "image": "sheet.png",
-        "frames": n,
-        "columns": columns,
-        "rows": rows,
-        "frame_width": w,
-        "frame_height": h,
-        "azimuth_start": az0,
-        "azimuth_step": 360.0 / n as f64,
-        "elevation": el,
-        "frame_files": names,
-    });
+    let step = 360.0 / n as f64;
+    let mut layout =
+        sahne_batch::sheet::layout("sheet.png", [columns, rows], [w, h], [az0, step], el, names);
+
     if let (Some(a), Some(obj)) = (&args.model_args.animation, layout.as_object_mut()) {
         obj.insert("animation".into(), a.clone().into());
         obj.insert("animation_time".into(), args.model_args.animation_time.unwrap_or(0.0).into());

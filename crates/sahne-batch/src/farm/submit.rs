@@ -13,9 +13,7 @@ use super::{
 };
 use crate::bundle::Bundle;
 use crate::job::Job;
-use crate::local::{
-    entry, fail, failed_product, image_format, make_sheet, write, Event, RunOptions,
-};
+use crate::local::{entry, fail, failed_product, make_sheet, save, Event, RunOptions};
 use crate::plan::{prepare, Output, Sheet};
 use crate::report::{Entry, Report, Status};
 use crate::state::State;
@@ -152,7 +150,7 @@ pub fn submit_job(
         let id = job_id();
         let mut slots: Vec<Option<Entry>> = Vec::new();
         let mut pictures: BTreeMap<String, Vec<(usize, Output)>> = BTreeMap::new();
-        let mut sheets: Vec<(usize, Sheet, Vec<Output>)> = Vec::new();
+        let mut sheets: Vec<(usize, Sheet)> = Vec::new();
         let mut tasks = Vec::new();
         for p in &job.products {
             let prepared = match prepare(job, p) {
@@ -186,7 +184,7 @@ pub fn submit_job(
                 tasks.push(t);
             }
             for s in prepared.sheets {
-                sheets.push((slots.len(), s, prepared.outputs.clone()));
+                sheets.push((slots.len(), s));
                 slots.push(None);
             }
         }
@@ -199,14 +197,7 @@ pub fn submit_job(
         run_tasks(&farm, tasks, |t, outcome| {
             for (slot, o) in pictures.remove(&t.id).unwrap_or_default() {
                 let mut e = entry(&o, Status::Rendered);
-                let made = outcome.as_ref().map_err(clone_error).and_then(|sums| {
-                    let bytes = assemble(std::slice::from_ref(sums), image_format(&o.path)?)
-                        .map_err(TaskError::Other)?;
-                    write(&o.path, &bytes)?;
-                    state
-                        .record(&o.path, &o.key)
-                        .map_err(|e| TaskError::Other(format!("the job's state: {e}")))
-                });
+                let made = outcome.clone().and_then(|sums| save(&o, &sums, state));
                 e.seconds = started.elapsed().as_secs_f64();
                 let e = match made {
                     Ok(()) => e,
@@ -217,8 +208,8 @@ pub fn submit_job(
             }
         })
         .await?;
-        for (slot, sheet, outputs) in &sheets {
-            let e = make_sheet(sheet, outputs, state, opts);
+        for (slot, sheet) in &sheets {
+            let e = make_sheet(sheet, state, opts);
             tell(Event::Finished(&e));
             slots[*slot] = Some(e);
         }
@@ -227,13 +218,6 @@ pub fn submit_job(
         report.seconds = start.elapsed().as_secs_f64();
         Ok(report)
     })
-}
-
-fn clone_error(e: &TaskError) -> TaskError {
-    match e {
-        TaskError::Input(m) => TaskError::Input(m.clone()),
-        TaskError::Other(m) => TaskError::Other(m.clone()),
-    }
 }
 
 /// `sahne render --nats`: one picture in bands of `band_rows` tile rows (of `rows`), each a

@@ -177,14 +177,7 @@ pub fn prepare(job: &Job, p: &Product) -> Result<Prepared, TaskError> {
                     let has = if model.animations.is_empty() {
                         "the model has no animations".to_string()
                     } else {
-                        let names: Vec<String> = (0..model.animations.len())
-                            .map(|i| {
-                                model.animations[i]
-                                    .name
-                                    .clone()
-                                    .map_or(format!("#{i}"), |n| format!("`{n}`"))
-                            })
-                            .collect();
+                        let names = model.animation_labels();
                         format!("it has {}", names.join(", "))
                     };
                     return Err(at(format!(

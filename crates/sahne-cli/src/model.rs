@@ -186,12 +186,7 @@ impl LoadedModel {
         let Some(key) = &args.animation else { return Ok(self) };
         let m = &self.model;
         let Some(i) = m.animation_index(key) else {
-            let names: Vec<String> = m
-                .animations
-                .iter()
-                .enumerate()
-                .map(|(i, a)| a.name.as_ref().map_or(format!("{i}"), |n| format!("`{n}`")))
-                .collect();
+            let names = m.animation_labels();
             return Err(bad_input(if names.is_empty() {
                 anyhow!("{}: no animation `{key}`: the file has no animations", self.shown)
             } else {

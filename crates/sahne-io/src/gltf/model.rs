@@ -61,6 +61,15 @@ impl Model {
             .or_else(|| key.parse::<usize>().ok().filter(|&i| i < self.animations.len()))
     }
 
+    /// The animations as messages name them: `` `name` `` quoted, or the index of one without
+    /// a name.
+    pub fn animation_labels(&self) -> Vec<String> {
+        let label = |(i, a): (usize, &Animation)| {
+            a.name.as_ref().map_or(format!("{i}"), |n| format!("`{n}`"))
+        };
+        self.animations.iter().enumerate().map(label).collect()
+    }
+
     /// The model posed at `time` seconds of animation `animation` (an index into
     /// [`Model::animations`]): each part's positions, normals and tangents placed again by the
     /// animated node hierarchy, morph weights and skins; materials, lights and cameras as they

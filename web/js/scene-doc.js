@@ -8,7 +8,8 @@ import { sceneSchemaObject, rows } from './schema.js';
 /** The format's keys per section, in its order, as rows `[key, kind, default, entry]`: all
  * from the wasm module's schema (schema.js). Kinds: 'vec3', 'dir', 'num', 'pos' (> 0), 'int',
  * 'int2', 'unit' (a number in [0, 1] with a slider), 'color', 'texture' (a colour or a texture
- * table), 'bool', 'text', 'vec3list', 'vec2list', 'colors' (colours by name), 'material',
+ * table), 'bool', 'text', 'vec3list', 'vec2list', 'colors' (colours by name), 'names' (a list of names),
+ * 'table' (another table, edited as JSON), 'material',
  * 'transform', 'scale', or the list of valid words; `entry.image`: the number may also be an
  * image channel (`numberTextureKeys`). */
 export const objectKeys = (type) => rows(sceneSchemaObject().objects[type]);

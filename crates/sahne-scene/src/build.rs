@@ -25,7 +25,9 @@ use sahne_io::{
 
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
-use crate::model::{material_colors, place_model, Look, Sink};
+use crate::model::{
+    material_colors, material_indices, part_indices, place_model, Look, PartLooks, Sink,
+};
 use crate::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
 
 /// Default side of a render tile, in pixels.
@@ -224,8 +226,9 @@ impl Builder<'_> {
                     self.problems.push((path().key("material_colors").key(&key), e));
                     HashMap::new()
                 });
+                let parts = self.part_looks(&model, m, &path());
                 let material = common.material().is_some().then_some(material);
-                let look = Look { material, variant, colors: &colors };
+                let look = Look { material, variant, colors: &colors, parts: &parts };
                 let sink = Sink {
                     prims: &mut out.prims,
                     meshes: &mut out.meshes,
@@ -300,6 +303,62 @@ impl Builder<'_> {
                 None
             }
         }
+    }
+
+    /// The part by part changes of glTF mesh object `m` of `model` (`part_materials`,
+    /// `part_emission`, `hidden_parts`, `material_textures`); a key the model lacks or an image
+    /// that cannot be read is a problem at its key, and is left out.
+    fn part_looks(&mut self, model: &Model, m: &MeshDesc, path: &KeyPath) -> PartLooks {
+        let mut looks = PartLooks::default();
+        let parts = |key: &str, at: KeyPath, problems: &mut Vec<(KeyPath, String)>| {
+            part_indices(model, key).map_err(|e| problems.push((at, e))).unwrap_or_default()
+        };
+        for (part, mat) in &m.part_materials {
+            let at = path.key("part_materials").key(part);
+            let found = parts(part, at.clone(), &mut self.problems);
+            match material_indices(model, mat) {
+                Ok(ms) if ms.len() == 1 => {
+                    looks.materials.extend(found.iter().map(|&i| (i, ms[0])))
+                }
+                Ok(ms) => self.problems.push((
+                    at,
+                    format!("`{mat}` names {} materials: give one by `#index`", ms.len()),
+                )),
+                Err(e) => self.problems.push((at, e)),
+            }
+        }
+        for (part, c) in &m.part_emission {
+            let found = parts(part, path.key("part_emission").key(part), &mut self.problems);
+            looks.emission.extend(found.into_iter().map(|i| (i, rgb(c))));
+        }
+        for (k, part) in m.hidden_parts.iter().enumerate() {
+            looks.hidden.extend(parts(part, path.key("hidden_parts").index(k), &mut self.problems));
+        }
+        let limits = self.limits;
+        let decode = |b: &[u8]| decode_texture_with_stats_and_limits(b, &limits);
+        for (mat, slots) in &m.material_textures {
+            let at = path.key("material_textures").key(mat);
+            let found = match material_indices(model, mat) {
+                Ok(found) => found,
+                Err(e) => {
+                    self.problems.push((at, e));
+                    continue;
+                }
+            };
+            for (name, file) in slots {
+                // validation reports a slot the format lacks
+                let Some(slot) = TextureSlotName::parse(name) else { continue };
+                match cached(self.assets, &mut self.data_images, file, decode) {
+                    Ok(data) => {
+                        for &i in &found {
+                            looks.textures.entry(i).or_default().push((slot, data.clone()));
+                        }
+                    }
+                    Err(e) => self.asset_problem(at.key(name), e),
+                }
+            }
+        }
+        looks
     }
 
     fn asset_problem(&mut self, path: KeyPath, e: IoError) {

@@ -638,8 +638,64 @@ object_desc!(
         /// materials the variant shows. Default: none.
         #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
         material_colors: BTreeMap<String, ColorDesc>,
+        /// An addition to the format, for glTF files: the glTF material (name or `#index`) each
+        /// part shows instead of its own, in every variant, keyed by part (the name of the node
+        /// that places it, or `#index` in the order `sahne check` lists parts). Default: none.
+        #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+        part_materials: BTreeMap<String, String>,
+        /// An addition to the format, for glTF files: colours that replace the emissive factor
+        /// (linear RGB) of the material each part shows, keyed by part; an emissive texture is
+        /// multiplied by the colour. Default: none.
+        #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+        part_emission: BTreeMap<String, ColorDesc>,
+        /// An addition to the format, for glTF files: parts left out of the scene, by key.
+        #[serde(default, skip_serializing_if = "Vec::is_empty")]
+        hidden_parts: Vec<String>,
+        /// An addition to the format, for glTF files: images that replace textures of the
+        /// file's materials: material key -> { slot -> image file }, slots `base_color`,
+        /// `emissive`, `metallic_roughness`, `normal`. Default: none.
+        #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+        material_textures: BTreeMap<String, BTreeMap<String, String>>,
     }
 );
+
+/// A texture slot of a glTF material that `material_textures` can fill.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum TextureSlotName {
+    /// `baseColorTexture`: sRGB colour (and alpha).
+    BaseColor,
+    /// `emissiveTexture`: sRGB colour.
+    Emissive,
+    /// `metallicRoughnessTexture`: roughness in green, metalness in blue, as stored.
+    MetallicRoughness,
+    /// `normalTexture`: a tangent-space normal map.
+    Normal,
+}
+
+impl TextureSlotName {
+    /// Every slot.
+    pub const ALL: [TextureSlotName; 4] = [
+        TextureSlotName::BaseColor,
+        TextureSlotName::Emissive,
+        TextureSlotName::MetallicRoughness,
+        TextureSlotName::Normal,
+    ];
+
+    /// The slot the format calls `name`.
+    pub fn parse(name: &str) -> Option<TextureSlotName> {
+        TextureSlotName::ALL.into_iter().find(|s| s.name() == name)
+    }
+
+    /// The format's name of the slot.
+    pub fn name(self) -> &'static str {
+        match self {
+            TextureSlotName::BaseColor => "base_color",
+            TextureSlotName::Emissive => "emissive",
+            TextureSlotName::MetallicRoughness => "metallic_roughness",
+            TextureSlotName::Normal => "normal",
+        }
+    }
+}
 
 /// An entry of `[[objects]]`, tagged by its `type`.
 #[derive(Clone, Debug, PartialEq, Serialize)]

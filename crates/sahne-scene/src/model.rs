@@ -1,14 +1,20 @@
 //! A glTF [`Model`] placed in a scene: its parts become triangles under the object's transform,
 //! with the file's materials as physically based ones (or the object's material instead), and
-//! the base colours of `material_colors` put in.
+//! the changes of `material_colors`, `part_materials`, `part_emission`, `hidden_parts` and
+//! `material_textures` put in.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
+use std::sync::Arc;
 
 use sahne_core::material::Material;
+use sahne_core::material::TextureChannel;
 use sahne_core::math::{Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
 use sahne_core::shape::{Mesh, Shape, Triangle};
-use sahne_io::gltf::{pbr_material, Model, PbrMaterial};
+use sahne_core::texture::{Texture, TextureData, TextureSlot, UvMap};
+use sahne_io::gltf::{pbr_material, Model, PbrMaterial, TextureRef};
+
+use crate::desc::TextureSlotName;
 
 /// Where placed triangles go.
 pub(crate) struct Sink<'a> {
@@ -20,32 +26,78 @@ pub(crate) struct Sink<'a> {
     pub materials: &'a mut Vec<Material>,
 }
 
-/// How a key of `material_colors` names a glTF material.
+/// How a key names a glTF material (of `material_colors`, ...) or a part (of `part_materials`,
+/// ...): `#` and its index, or its name.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum MaterialKey<'a> {
-    /// `#3`: the material at that index.
+pub(crate) enum Key<'a> {
+    /// `#3`: the one at that index.
     Index(usize),
-    /// Every material of that name.
+    /// Every one of that name.
     Name(&'a str),
 }
 
-impl<'a> MaterialKey<'a> {
-    /// Reads a key: `#` and a decimal index, or a name.
-    pub(crate) fn parse(key: &'a str) -> Result<MaterialKey<'a>, String> {
+impl<'a> Key<'a> {
+    /// Reads a key of a `what` (`material`, `part`): `#` and a decimal index, or a name.
+    pub(crate) fn parse(key: &'a str, what: &str) -> Result<Key<'a>, String> {
         if key.is_empty() {
-            return Err("a material key must be a name or `#index`, found an empty key".into());
+            return Err(format!("a {what} key must be a name or `#index`, found an empty key"));
         }
         match key.strip_prefix('#') {
-            None => Ok(MaterialKey::Name(key)),
+            None => Ok(Key::Name(key)),
             Some(n) => match n.parse::<usize>() {
-                Ok(i) if n.bytes().all(|b| b.is_ascii_digit()) => Ok(MaterialKey::Index(i)),
-                _ => Err(format!("`{key}`: `#` must be followed by a material index, as in `#0`")),
+                Ok(i) if n.bytes().all(|b| b.is_ascii_digit()) => Ok(Key::Index(i)),
+                _ => Err(format!("`{key}`: `#` must be followed by a {what} index, as in `#0`")),
             },
         }
     }
+
+    /// The indices among `names` (by index) that the key names.
+    fn find<'n>(self, names: impl Iterator<Item = Option<&'n str>>) -> Vec<usize> {
+        names
+            .enumerate()
+            .filter(|&(i, n)| match self {
+                Key::Index(k) => k == i,
+                Key::Name(k) => n == Some(k),
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
 }
 
-/// The glTF material indices whose base colour `colors` (keys as [`MaterialKey`]) replace, with
+/// The glTF material indices that material key `key` names; or the message.
+pub(crate) fn material_indices(model: &Model, key: &str) -> Result<Vec<usize>, String> {
+    let found =
+        Key::parse(key, "material")?.find(model.materials.iter().map(|m| m.name.as_deref()));
+    if found.is_empty() {
+        return Err(unknown_material(key, model));
+    }
+    Ok(found)
+}
+
+/// The indices of the parts (of [`Model::parts`]) that part key `key` names; or the message.
+pub(crate) fn part_indices(model: &Model, key: &str) -> Result<Vec<usize>, String> {
+    let found = Key::parse(key, "part")?.find(model.parts.iter().map(|p| p.name.as_deref()));
+    if !found.is_empty() {
+        return Ok(found);
+    }
+    let mut names: Vec<&str> = model.parts.iter().filter_map(|p| p.name.as_deref()).collect();
+    names.dedup();
+    Err(if names.is_empty() {
+        format!(
+            "no part `{key}`: the file's parts have no names; use `#0` to `#{}`",
+            model.parts.len().saturating_sub(1)
+        )
+    } else {
+        let names: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+        format!(
+            "the file has no part `{key}`; its parts are {} (or `#0` to `#{}`)",
+            names.join(", "),
+            model.parts.len() - 1
+        )
+    })
+}
+
+/// The glTF material indices whose base colour `colors` (keys as [`Key`]) replace, with
 /// their colours; or, for a key the model does not have, the message.
 pub(crate) fn material_colors(
     model: &Model,
@@ -53,16 +105,7 @@ pub(crate) fn material_colors(
 ) -> Result<HashMap<usize, Rgb>, (String, String)> {
     let mut out = HashMap::new();
     for (key, &c) in colors {
-        let found: Vec<usize> = match MaterialKey::parse(key).map_err(|e| (key.clone(), e))? {
-            MaterialKey::Index(i) if i < model.materials.len() => vec![i],
-            MaterialKey::Index(_) => Vec::new(),
-            MaterialKey::Name(n) => (0..model.materials.len())
-                .filter(|&i| model.materials[i].name.as_deref() == Some(n))
-                .collect(),
-        };
-        if found.is_empty() {
-            return Err((key.clone(), unknown_material(key, model)));
-        }
+        let found = material_indices(model, key).map_err(|e| (key.clone(), e))?;
         out.extend(found.into_iter().map(|i| (i, c)));
     }
     Ok(out)
@@ -86,7 +129,7 @@ fn unknown_material(key: &str, model: &Model) -> String {
 }
 
 /// What to place: the object's material (overriding every material of the file), the variant
-/// whose materials to use otherwise, and the base colours replaced by `material_colors`.
+/// whose materials to use otherwise, and the changes of the object's other glTF keys.
 pub(crate) struct Look<'a> {
     /// The scene material that replaces every one of the file's.
     pub material: Option<u32>,
@@ -94,6 +137,56 @@ pub(crate) struct Look<'a> {
     pub variant: Option<usize>,
     /// Base colour factors (linear RGB) by glTF material index.
     pub colors: &'a HashMap<usize, Rgb>,
+    /// Changes part by part, and textures put in materials.
+    pub parts: &'a PartLooks,
+}
+
+/// A mesh object's changes to its model's parts (by part index) and materials (by glTF
+/// material index).
+#[derive(Default)]
+pub(crate) struct PartLooks {
+    /// The glTF material a part shows in every variant (`part_materials`).
+    pub materials: HashMap<usize, usize>,
+    /// The emissive factor of the material a part shows (`part_emission`).
+    pub emission: HashMap<usize, Rgb>,
+    /// Parts left out (`hidden_parts`).
+    pub hidden: HashSet<usize>,
+    /// Images that replace a material's textures (`material_textures`).
+    pub textures: HashMap<usize, Vec<(TextureSlotName, Arc<TextureData>)>>,
+}
+
+/// Core material `m` of glTF material `p` with textures `textures` put in their slots: read
+/// through the slot's own texture coordinates map when it had a texture, else the identity.
+fn with_textures(
+    mut m: sahne_core::material::PbrMaterial,
+    p: &PbrMaterial,
+    textures: &[(TextureSlotName, Arc<TextureData>)],
+) -> sahne_core::material::PbrMaterial {
+    let slot = |data: &Arc<TextureData>, t: &Option<TextureRef>| TextureSlot {
+        data: data.clone(),
+        map: t.as_ref().map_or(UvMap::default(), |t| t.map),
+    };
+    for (name, data) in textures {
+        match name {
+            TextureSlotName::BaseColor => {
+                let s = slot(data, &p.base_color_texture);
+                let [r, g, b, _] = p.base_color;
+                m.base_color = Texture::MappedImage { image: data.image.clone(), map: s.map };
+                m.base_color_factor = Rgb::new(r, g, b);
+                m.alpha_texture = Some(TextureChannel { slot: s, channel: 3 });
+            }
+            TextureSlotName::Emissive => m.emission_texture = Some(slot(data, &p.emissive_texture)),
+            TextureSlotName::MetallicRoughness => {
+                let s = slot(data, &p.metallic_roughness_texture);
+                m.metallic_texture = Some(TextureChannel { slot: s.clone(), channel: 2 });
+                m.roughness_texture = Some(TextureChannel { slot: s, channel: 1 });
+            }
+            TextureSlotName::Normal => {
+                m.normal_texture = Some((slot(data, &p.normal_texture), p.normal_scale))
+            }
+        }
+    }
+    m
 }
 
 /// Adds the model's triangles under `t`, for scene object `object`, as `look` asks. Returns the
@@ -105,31 +198,37 @@ pub(crate) fn place_model(
     object: u32,
     out: Sink,
 ) -> usize {
-    let Look { material, variant, colors } = look;
-    // one scene material per glTF material used, `None` standing for glTF's default one
-    let mut mapped: HashMap<Option<usize>, u32> = HashMap::new();
+    let Look { material, variant, colors, parts } = look;
+    // one scene material per glTF material used (`None` standing for glTF's default one) and
+    // emission given to a part (its bits)
+    let mut mapped: HashMap<(Option<usize>, Option<[u32; 3]>), u32> = HashMap::new();
     let mut triangles = 0;
-    for part in &model.parts {
-        if part.mesh.indices.is_empty() {
+    for (index, part) in model.parts.iter().enumerate() {
+        if part.mesh.indices.is_empty() || parts.hidden.contains(&index) {
             continue;
         }
-        let gltf_material = part.material_in(variant);
+        let gltf_material =
+            parts.materials.get(&index).copied().or_else(|| part.material_in(variant));
         let pbr = gltf_material.and_then(|i| model.materials.get(i));
+        let emission = parts.emission.get(&index);
         let id = match material {
             Some(id) => id,
-            None => *mapped.entry(gltf_material).or_insert_with(|| {
-                let recoloured =
-                    gltf_material.and_then(|i| colors.get(&i)).zip(pbr).map(|(c, p)| {
-                        let a = p.base_color[3];
-                        PbrMaterial { base_color: [c.r, c.g, c.b, a], ..p.clone() }
-                    });
-                let m = match (&recoloured, pbr) {
-                    (Some(p), _) | (None, Some(p)) => pbr_material(model, p),
-                    (None, None) => pbr_material(model, &PbrMaterial::default()),
-                };
-                out.materials.push(m.into());
-                out.materials.len() as u32 - 1
-            }),
+            None => {
+                let key = (gltf_material, emission.map(|c| [c.r, c.g, c.b].map(f32::to_bits)));
+                *mapped.entry(key).or_insert_with(|| {
+                    let mut p = pbr.cloned().unwrap_or_default();
+                    if let Some(c) = gltf_material.and_then(|i| colors.get(&i)) {
+                        p.base_color = [c.r, c.g, c.b, p.base_color[3]];
+                    }
+                    if let Some(c) = emission {
+                        p.emissive = [c.r, c.g, c.b];
+                    }
+                    let textures = gltf_material.and_then(|i| parts.textures.get(&i));
+                    let m = with_textures(pbr_material(model, &p), &p, textures.map_or(&[], |t| t));
+                    out.materials.push(m.into());
+                    out.materials.len() as u32 - 1
+                })
+            }
         };
         // the texture coordinates the base colour texture reads (else the normal map's, else
         // those of the first texture): a mesh keeps one set, which every texture reads

@@ -224,6 +224,10 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
         file: file.to_string(),
         variant: o.variant.clone(),
         material_colors: Default::default(),
+        part_materials: Default::default(),
+        part_emission: Default::default(),
+        hidden_parts: Vec::new(),
+        material_textures: Default::default(),
     })];
     if !o.no_floor {
         objects.push(floor(&b, &lights, background, use_file_lights, path));

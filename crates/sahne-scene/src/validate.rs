@@ -5,6 +5,7 @@ use std::collections::BTreeSet;
 
 use crate::desc::*;
 use crate::error::{KeyPath, Seg};
+use crate::model::Key;
 use crate::suggest::NameIndex;
 use crate::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
 
@@ -454,6 +455,7 @@ fn object(
                 _ => {}
             }
             material_colors(p, path, m, gltf);
+            part_keys(p, path, m, gltf);
         }
     }
 }
@@ -474,10 +476,64 @@ fn material_colors(p: &mut Problems, path: &KeyPath, m: &MeshDesc, gltf: bool) {
         return;
     }
     for (key, c) in &m.material_colors {
-        if let Err(e) = crate::model::MaterialKey::parse(key) {
+        if let Err(e) = Key::parse(key, "material") {
             p.add(colors.key(key), e);
         } else {
             p.color(&colors, key, c);
+        }
+    }
+}
+
+/// The part by part keys of a mesh object (`part_materials`, `part_emission`, `hidden_parts`,
+/// `material_textures`): glTF only, keys that name a part or material by name or index, valid
+/// colours; the ones that change materials have no effect beside `material`.
+fn part_keys(p: &mut Problems, path: &KeyPath, m: &MeshDesc, gltf: bool) {
+    let given = [
+        ("part_materials", !m.part_materials.is_empty()),
+        ("part_emission", !m.part_emission.is_empty()),
+        ("hidden_parts", !m.hidden_parts.is_empty()),
+        ("material_textures", !m.material_textures.is_empty()),
+    ];
+    for (key, _) in given.iter().filter(|(_, g)| *g) {
+        if !gltf {
+            p.add(
+                path.key(key),
+                "parts and their materials exist only for glTF files (.gltf, .glb)",
+            );
+        } else if m.material.is_some() && *key != "hidden_parts" {
+            p.add(path.key(key), "has no effect: `material` replaces every material of the file");
+        }
+    }
+    if !gltf {
+        return;
+    }
+    let key = |p: &mut Problems, at: KeyPath, k: &str, what: &str| {
+        if let Err(e) = Key::parse(k, what) {
+            p.add(at, e);
+        }
+    };
+    for (part, mat) in &m.part_materials {
+        key(p, path.key("part_materials").key(part), part, "part");
+        key(p, path.key("part_materials").key(part), mat, "material");
+    }
+    for (part, c) in &m.part_emission {
+        key(p, path.key("part_emission").key(part), part, "part");
+        p.color(&path.key("part_emission"), part, c);
+    }
+    for (i, part) in m.hidden_parts.iter().enumerate() {
+        key(p, path.key("hidden_parts").index(i), part, "part");
+    }
+    for (mat, slots) in &m.material_textures {
+        let at = path.key("material_textures").key(mat);
+        key(p, at.clone(), mat, "material");
+        for (slot, file) in slots {
+            if TextureSlotName::parse(slot).is_none() {
+                let names: Vec<&str> = TextureSlotName::ALL.iter().map(|s| s.name()).collect();
+                let e = format!("no texture slot `{slot}`; the slots are {}", names.join(", "));
+                p.add(at.key(slot), e);
+            } else if file.is_empty() {
+                p.add(at.key(slot), "must name an image file");
+            }
         }
     }
 }

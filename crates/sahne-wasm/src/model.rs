@@ -39,6 +39,15 @@ pub struct ModelOptions {
     pub variant: Option<String>,
     /// Base colours by material name or `#index`: the mesh object's `material_colors`.
     pub material_colors: BTreeMap<String, ColorDesc>,
+    /// The material each part shows, by part key: the mesh object's `part_materials`.
+    pub part_materials: BTreeMap<String, String>,
+    /// Emissive factors by part key: the mesh object's `part_emission`.
+    pub part_emission: BTreeMap<String, ColorDesc>,
+    /// Parts left out, by key: the mesh object's `hidden_parts`.
+    pub hidden_parts: Vec<String>,
+    /// Images that replace the materials' textures, by material key and slot, naming files
+    /// given to [`ModelFile::add_file`]: the mesh object's `material_textures`.
+    pub material_textures: BTreeMap<String, BTreeMap<String, String>>,
     /// A scene for a first preview: its BVH is built the quick way (the same picture, traced
     /// somewhat slower); the studio scene itself is the same.
     pub preview: bool,
@@ -61,8 +70,9 @@ pub struct ModelOptions {
 pub struct ModelFile {
     model: Arc<Model>,
     file: String,
-    /// Environment images by name ([`ModelFile::add_environment`]): the studio's files.
-    environments: MemoryResolver,
+    /// The studio's files by name: environment images ([`ModelFile::add_environment`]) and
+    /// texture images ([`ModelFile::add_file`]).
+    files: MemoryResolver,
 }
 
 impl ModelFile {
@@ -86,7 +96,7 @@ impl ModelFile {
         Ok(ModelFile {
             model: Arc::new(model),
             file: file.to_string(),
-            environments: MemoryResolver::new(),
+            files: MemoryResolver::new(),
         })
     }
 
@@ -102,7 +112,9 @@ impl ModelFile {
 
     /// What the model offers: `variants` (names), `materials` (`index`, `key` to use in
     /// `material_colors`, `name`, `color`: the base colour factor as sRGB `#rrggbb`,
-    /// `textured`), `warnings` and `triangles`.
+    /// `textured`), `parts` (`index`, `key`, `name`: its node's, the key for `part_materials`
+    /// and the others; `material`: its glTF material index or null), `warnings` and
+    /// `triangles`.
     pub fn info_value(&self) -> Value {
         let m = &self.model;
         let materials: Vec<Value> = m
@@ -120,10 +132,17 @@ impl ModelFile {
                 })
             })
             .collect();
+        let parts: Vec<Value> = m
+            .parts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| json!({ "index": i, "key": format!("#{i}"), "name": p.name, "material": p.material }))
+            .collect();
         json!({
             "file": self.file,
             "variants": m.variants,
             "materials": materials,
+            "parts": parts,
             "warnings": m.warnings,
             "triangles": m.triangle_count(),
         })
@@ -167,6 +186,10 @@ impl ModelFile {
         }
         if let Some(sahne_scene::desc::ObjectDesc::Mesh(mesh)) = desc.objects.first_mut() {
             mesh.material_colors = o.material_colors.clone();
+            mesh.part_materials = o.part_materials.clone();
+            mesh.part_emission = o.part_emission.clone();
+            mesh.hidden_parts = o.hidden_parts.clone();
+            mesh.material_textures = o.material_textures.clone();
         }
         Ok(desc)
     }
@@ -184,7 +207,7 @@ impl ModelFile {
         let o = parse_options(options)?;
         let desc = self.studio_desc(&o)?;
         let models = self.models();
-        Renderer::from_desc_with(desc, &self.environments, &self.file, &models, o.preview)
+        Renderer::from_desc_with(desc, &self.files, &self.file, &models, o.preview)
     }
 }
 
@@ -254,13 +277,20 @@ impl ModelFile {
     /// a malformed file is that call's error.
     #[wasm_bindgen(js_name = addEnvironment)]
     pub fn add_environment(&mut self, name: &str, bytes: &[u8]) {
-        self.environments.insert(name, bytes.to_vec());
+        self.files.insert(name, bytes.to_vec());
+    }
+
+    /// Adds a file (an image for `material_textures`) under `name`; it is decoded when a
+    /// renderer is built: a malformed file is that call's error, naming its key.
+    #[wasm_bindgen(js_name = addFile)]
+    pub fn add_file(&mut self, name: &str, bytes: &[u8]) {
+        self.files.insert(name, bytes.to_vec());
     }
 
     /// Whether an environment image called `name` was added.
     #[wasm_bindgen(js_name = hasEnvironment)]
     pub fn has_environment(&self, name: &str) -> bool {
-        sahne_io::AssetResolver::load(&self.environments, name).is_ok()
+        sahne_io::AssetResolver::load(&self.files, name).is_ok()
     }
 
     /// See [`ModelFile::info_value`]: JSON text.

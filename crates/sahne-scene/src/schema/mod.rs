@@ -49,6 +49,10 @@ pub enum EditorKind {
     Vec2List,
     /// A table of colours keyed by name.
     Colors,
+    /// A list of names.
+    Names,
+    /// Another table (of names, of files), edited as JSON text.
+    Table,
     /// A material name, or an inline material table.
     Material,
     /// A transform table (`transform`).
@@ -76,6 +80,8 @@ impl Serialize for EditorKind {
             EditorKind::Vec3List => "vec3list",
             EditorKind::Vec2List => "vec2list",
             EditorKind::Colors => "colors",
+            EditorKind::Names => "names",
+            EditorKind::Table => "table",
             EditorKind::Material => "material",
             EditorKind::Transform => "transform",
             EditorKind::Scale => "scale",
@@ -400,7 +406,7 @@ mod tests {
             Text => Some(json!("x")),
             Words(w) => w.iter().find(|w| json!(w) != *d).map(|w| json!(w)),
             Colors => Some(json!({"a": [1, 0, 0]})),
-            Vec3List | Vec2List | Material | Transform => None,
+            Vec3List | Vec2List | Material | Transform | Names | Table => None,
         }
     }
 

@@ -51,7 +51,8 @@ pub(crate) fn probe_value(kind: &EditorKind) -> Value {
         EditorKind::Bool => json!(false),
         EditorKind::Text | EditorKind::Material => json!(NO_KEY),
         EditorKind::Words(w) => json!(w.first()),
-        EditorKind::Colors | EditorKind::Transform => json!({}),
+        EditorKind::Colors | EditorKind::Transform | EditorKind::Table => json!({}),
+        EditorKind::Names => json!([]),
         EditorKind::Num
         | EditorKind::Pos
         | EditorKind::Int

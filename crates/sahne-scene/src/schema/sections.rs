@@ -185,7 +185,15 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                 ),
                 "mesh" => section_of::<MeshDesc>(
                     None,
-                    &[("file", Text), ("variant", Text), ("material_colors", Colors)],
+                    &[
+                        ("file", Text),
+                        ("variant", Text),
+                        ("material_colors", Colors),
+                        ("part_materials", Table),
+                        ("part_emission", Colors),
+                        ("hidden_parts", Names),
+                        ("material_textures", Table),
+                    ],
                 ),
                 // a type the parser knows and the schema not: the test names it
                 _ => Vec::new(),

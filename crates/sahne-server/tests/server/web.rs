@@ -79,17 +79,28 @@ async fn the_product_viewer_its_demo_and_its_models_are_served() {
     assert!(page.text().await.unwrap().contains("<sahne-viewer"));
     let script = get("/viewer/sahne-viewer.js").await.unwrap();
     assert_eq!(script.headers()["content-type"], "text/javascript; charset=utf-8");
-    let shoe = "/viewer/models/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe";
-    for (ext, media) in [("gltf", "model/gltf+json"), ("bin", "application/octet-stream")] {
-        let res = get(&format!("{shoe}.{ext}")).await.unwrap();
-        assert_eq!(res.status(), StatusCode::OK, "{ext}");
-        assert_eq!(res.headers()["content-type"], media, "{ext}");
-        assert_isolated(&res);
+    // the demo's models are built by web/build.sh (web/tools/make-models.mjs)
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/../../web/viewer/models");
+    if !std::path::Path::new(models).join("shoe/shoe.gltf").is_file() {
+        eprintln!("web/viewer/models not built (web/build.sh not run): not checked");
+        return;
     }
-    let jpg = get("/viewer/models/MaterialsVariantsShoe/glTF/diffuseBeach.jpg").await.unwrap();
-    assert_eq!(jpg.headers()["content-type"], "image/jpeg");
-    let licence = get("/viewer/models/MaterialsVariantsShoe/LICENSE.md").await.unwrap();
-    assert!(licence.text().await.unwrap().contains("CC BY 4.0"));
+    for (path, media) in [
+        ("shoe/shoe.gltf", "model/gltf+json"),
+        ("shoe/shoe.bin", "application/octet-stream"),
+        ("shoe/upper-beach.png", "image/png"),
+        ("phone/phone.glb", "model/gltf-binary"),
+        ("chair/chair.glb", "model/gltf-binary"),
+    ] {
+        let res = get(&format!("/viewer/models/{path}")).await.unwrap();
+        assert_eq!(res.status(), StatusCode::OK, "{path}");
+        assert_eq!(res.headers()["content-type"], media, "{path}");
+        assert_isolated(&res);
+        let on_disk = std::fs::read(format!("{models}/{path}")).unwrap();
+        assert_eq!(res.bytes().await.unwrap().to_vec(), on_disk, "{path}");
+    }
+    let demo = get("/viewer/demo/phone-screen.js").await.unwrap();
+    assert_eq!(demo.status(), StatusCode::OK);
 }
 
 #[test]

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the browser viewer/editor into web/: the wasm module (web/pkg) and a copy of the example
+# Builds the browser viewer/editor into web/: the wasm module (web/pkg), the product viewer's
+# demo models (web/viewer/models, made by web/tools/make-models.mjs) and a copy of the example
 # scenes (web/scenes, with index.json) so that web/ also works from any static file server.
 # Installs only what is missing: the wasm32 target, wasm-bindgen-cli 0.2.130 (pinned: it must
 # match the wasm-bindgen crate), and the npm dev tools (binaryen's wasm-opt).
@@ -52,6 +53,9 @@ if [ "$OPT" = 1 ]; then
 fi
 rm -rf web/pkg
 mv web/pkg.tmp web/pkg
+
+step "web/tools/make-models.mjs (the viewer's demo models, into web/viewer/models)"
+node web/tools/make-models.mjs web/viewer/models
 
 step "copy scenes/ to web/scenes/ with index.json"
 rm -rf web/scenes

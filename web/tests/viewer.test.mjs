@@ -38,7 +38,9 @@ export const tests = [
         });
         assert(v.variants.join() === 'midnight,beach,street', `variants ${v.variants}`);
         assert(v.picker === 3, `the variant picker lists them: ${v.picker}`);
-        assert(v.materials.length === 3 && v.materials.every((m) => m.name === 'phong1SG' && m.textured), JSON.stringify(v.materials));
+        // the sneaker's upper is textured in each variant; its sole and laces are not
+        const textured = v.materials.filter((m) => m.textured).map((m) => m.name);
+        assert(v.materials.length === 8 && textured.join() === 'upper-midnight,upper-beach,upper-street', JSON.stringify(v.materials));
         assert(v.samples === '4', `4 samples per pixel, as the CLI: ${v.samples}`);
         assert(v.timings.firstPreviewMs > 0 && v.timings.importMs > 0, `timings ${JSON.stringify(v.timings)}`);
         assert(v.events.join() === 'ready,preview,rendered', `events ${v.events}`);
@@ -124,20 +126,20 @@ export const tests = [
       requireCli();
       await withViewer(ctx, { src }, async (page) => {
         const plain = await viewerPicture(page);
-        const red = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setColor('phong1SG', '#ff2000')));
+        const red = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setColor('upper-midnight', '#ff2000')));
         const [r0, g0, b0] = meanWhereModel(plain, plain);
         const [r1, g1, b1] = meanWhereModel(red, plain);
         // path traced: the studio's white reflections stay white, so the shift is smaller than Whitted's
         assert(g1 < g0 * 0.92 && b1 < b0 * 0.92 && r1 > g1 * 1.05, `redder: ${[r0, g0, b0]} -> ${[r1, g1, b1]}`);
         const doc = await page.evaluate(() => document.getElementById('v').scene());
-        const c = doc.objects[0].material_colors.phong1SG; // linear RGB of sRGB #ff2000
+        const c = doc.objects[0].material_colors['upper-midnight']; // linear RGB of sRGB #ff2000
         assert(c[0] === 1 && Math.abs(c[1] - 0.01444) < 1e-4 && c[2] === 0, `the scene carries the colour: ${JSON.stringify(doc.objects[0])}`);
         assertRegionsMatch(red, await cliRenderScene(doc), 'viewer vs sahne render of its scene');
         // the attributes do the same for one material, by index
         const green = await nextPicture(page, () => page.evaluate(() => {
           const v = document.getElementById('v');
-          v.setColor('phong1SG', null);
-          v.setAttribute('color-material', '#1');
+          v.setColor('upper-midnight', null);
+          v.setAttribute('color-material', '#0'); // upper-midnight, which the default variant shows
           v.setAttribute('color', '#00c000');
         }));
         const [r2, g2] = meanWhereModel(green, plain);

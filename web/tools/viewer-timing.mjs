@@ -8,7 +8,7 @@
 // first worker to reply: its script running, its wasm instance made), posted (the preview's
 // import sent), worker.taken, worker.imported, worker.built (its studio and BVH), replied (on
 // the page), renderStart, firstBand (the first preview band drawn), preview (= first_preview_ms).
-// Usage: node web/tools/viewer-timing.mjs [--src viewer/models/.../x.gltf] [--width 480]
+// Usage: node web/tools/viewer-timing.mjs [--src viewer/models/shoe/shoe.gltf] [--width 480]
 //                                         [--height 360] [--runs 5]
 // Needs web/build.sh done (the optimized build, for numbers worth quoting).
 import { dirname, resolve } from 'node:path';
@@ -22,7 +22,7 @@ const opt = (name, d) => {
   const i = args.indexOf(`--${name}`);
   return i >= 0 ? args[i + 1] : d;
 };
-const src = opt('src', 'viewer/models/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe.gltf');
+const src = opt('src', 'viewer/models/shoe/shoe.gltf');
 const width = Number(opt('width', 480)), height = Number(opt('height', 360)), runs = Number(opt('runs', 5));
 
 const server = await serve(web);

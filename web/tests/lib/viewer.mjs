@@ -1,7 +1,10 @@
 // What the <sahne-viewer> tests share: a page with one element, its pictures and its state.
 import { assert } from './helpers.mjs';
 
-export const SHOE = 'viewer/models/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe.gltf';
+// the demo's sneaker, built by web/build.sh (web/tools/make-models.mjs)
+export const SHOE = 'viewer/models/shoe/shoe.gltf';
+// the demo's phone: named parts, a screen texture, variants
+export const PHONE = 'viewer/models/phone/phone.glb';
 
 // Messages a viewer page may log that are not failures.
 const EXPECTED = [/Failed to load resource: the server responded with a status of (404|400)/];

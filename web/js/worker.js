@@ -158,6 +158,8 @@ async function loadModel(m) {
     if (m.environment && m.environment.bytes && !model.m.hasEnvironment(m.environment.name)) {
       model.m.addEnvironment(m.environment.name, m.environment.bytes);
     }
+    // images that replace textures (<sahne-viewer> setTexture), each sent once, kept likewise
+    for (const f of m.files || []) model.m.addFile(f.name, f.bytes);
     const options = JSON.stringify(m.options || {});
     const r = model.m.renderer(options);
     const scene = model.m.studio(options);

@@ -19,6 +19,7 @@ import { DEG, parseOrbit, studioFraming } from './camera-attrs.js';
 import { CAMERA_ATTRIBUTES, CAMERA_STYLE, CameraElement, PROMPT_HTML } from './camera-element.js';
 import { sameState, stateOf } from './camera-control.js';
 import { fetchModel } from './load-model.js';
+import { Looks } from './looks.js';
 import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
 import { warmUpModel } from './warm-up.js';
@@ -127,6 +128,7 @@ export class SahneViewer extends CameraElement {
     this.view = null; // the camera (js/camera.js), moved by orbit, zoom and pan
     this.timings = {};
     this.colors = {}; // material key -> colour, from setColor()
+    this.looks = new Looks(); // parts and textures, from setMaterial() and the others
     this.loadGen = 0;
     this.buildGen = 0;
     this.serverGen = 0;
@@ -232,11 +234,89 @@ export class SahneViewer extends CameraElement {
     this.camera.setGoal(goal, 'none', { jump: true });
   }
 
+  /** The file's parts (mesh primitives in node order): { index, key, name (its node's),
+   * material (glTF index or null) }. A part's name or `#index` is its key in the calls below. */
+  get parts() { return this.model ? this.model.parts.map((p) => ({ ...p })) : []; }
+
   /** Replaces the base colour of material `key` (its name, or `#index`) with `color`
-   * ("#rrggbb" sRGB, or [r, g, b] linear); null restores the file's. Resolves when rebuilt. */
+   * ("#rrggbb" sRGB, or [r, g, b] linear); null restores the file's. Resolves when the
+   * picture shows it. */
   setColor(key, color) {
+    this.checkKey('material', key);
     if (color === null || color === undefined) delete this.colors[key]; else this.colors[key] = color;
-    return this.rebuild();
+    return this.change();
+  }
+
+  /** Part `part` shows glTF material `material` (name or `#index`) in every variant; null
+   * gives it its own again. Resolves when the picture shows it. */
+  setMaterial(part, material) {
+    this.checkKey('part', part);
+    if (material !== null && material !== undefined) this.checkKey('material', material);
+    this.looks.setMaterial(part, material);
+    return this.change();
+  }
+
+  /** The emissive factor of part `part`'s material becomes `color` ("#rrggbb" sRGB, [r, g, b]
+   * linear; [0, 0, 0] turns it off; null: the file's). Resolves when the picture shows it. */
+  setEmissive(part, color) {
+    this.checkKey('part', part);
+    this.looks.setEmissive(part, color);
+    return this.change();
+  }
+
+  /** Shows or hides part `part`. Resolves when the picture shows it. */
+  setVisible(part, visible) {
+    this.checkKey('part', part);
+    this.looks.setVisible(part, visible);
+    return this.change();
+  }
+
+  /** Texture `slot` (baseColor, emissive, metallicRoughness, normal; or model-viewer's
+   * baseColorTexture, ...) of material `material` becomes `image` (an <img>, a canvas, an
+   * OffscreenCanvas, an ImageBitmap, ImageData, a Blob or a URL); null gives back the file's.
+   * Resolves when the picture shows it. */
+  async setTexture(material, slot, image) {
+    this.checkKey('material', material);
+    await this.looks.setTexture(material, slot, image);
+    return this.change();
+  }
+
+  /** Throws a TypeError for a part or material key the loaded model does not have (before a
+   * model is loaded, the build that uses it reports it as the element's error). */
+  checkKey(what, key) {
+    if (!this.model) return;
+    const list = what === 'part' ? this.model.parts : this.model.materials;
+    const k = String(key);
+    const m = /^#(\d+)$/.exec(k);
+    if (m ? Number(m[1]) < list.length : list.some((x) => x.name === k)) return;
+    const names = [...new Set(list.map((x) => x.name).filter(Boolean))].map((n) => `\`${n}\``);
+    throw new TypeError(`${this.files ? this.files.file : 'the model'} has no ${what} \`${k}\`; its ${what}s are ${names.join(', ') || 'unnamed'} (or \`#0\` to \`#${list.length - 1}\`)`);
+  }
+
+  /** Builds the studio again for a change of the API and resolves (true) when the picture
+   * shows it; rejects with the build's error (the element shows it too). */
+  async change() {
+    // a build started meanwhile has this change too: the picture that counts is the last's
+    let b = this.rebuild();
+    for (;;) {
+      await b;
+      if (b === this.lastBuild) break;
+      b = this.lastBuild;
+    }
+    if (this.buildError) throw new Error(this.buildError);
+    return this.whenShown();
+  }
+
+  /** Resolves (true) once the current picture is on the canvas whole (its first preview or
+   * pass), following a newer picture that replaced it first; false when there is none. */
+  whenShown() {
+    if (this.hasAttribute('server')) return this.whenDone();
+    const f = this.progressive && this.progressive.frame;
+    if (!f || !f.shown) return Promise.resolve(false);
+    return Promise.race([f.shown, f.done]).then((ok) => {
+      const now = this.progressive && this.progressive.frame;
+      return ok || (now && now !== f ? this.whenShown() : false);
+    });
   }
 
   /** Moves the camera (a js/camera.js view) at once and renders (fires camera-change, source
@@ -324,7 +404,7 @@ export class SahneViewer extends CameraElement {
     if (this.variant) o.variant = this.variant;
     const cm = this.getAttribute('color-material'), c = this.getAttribute('color');
     if (cm && c) o.material_colors[cm] = c;
-    Object.assign(o, displayOptions(this));
+    Object.assign(o, displayOptions(this), this.looks.options());
     const integrator = this.getAttribute('integrator');
     if (integrator === 'whitted' || integrator === 'path') o.integrator = integrator;
     const env = this.env && this.env.name ? this.env : null;
@@ -373,6 +453,8 @@ export class SahneViewer extends CameraElement {
     if (this.abort) this.abort.abort();
     this.abort = new AbortController();
     this.progressive.cancel();
+    // the parts and textures a page changed belong to the model they were changed on
+    if (this.model) this.looks.clear();
     this.model = null;
     this.doc = null;
     this.timings = {};
@@ -414,6 +496,7 @@ export class SahneViewer extends CameraElement {
     const fields = { key: `${this.modelKey}-preview`, options: { ...this.options(), preview: true }, untextured: true,
       bytes: files.bytes, file: files.file, assets: files.buffers };
     if (this.env && this.env.name) fields.environment = { name: this.env.name, bytes: this.env.bytes };
+    fields.files = this.looks.filesFor(fields.key, true);
     // the first worker to have it renders the preview (the others join when they are done)
     this.trace = { posted: performance.now() };
     const [reply] = await Promise.all([this.pool.loadModel(id, fields, { first: true }), thresholds]);
@@ -428,8 +511,14 @@ export class SahneViewer extends CameraElement {
   }
 
   /** (Re)builds the studio in the workers, for new options or a new file; keeps the view unless
-   * `reframe`. */
-  async rebuild({ files, reframe = false } = {}) {
+   * `reframe`. Resolves when this build is shown or given up for a newer one. */
+  rebuild(args) {
+    const b = this.buildStudio(args);
+    this.lastBuild = b;
+    return b;
+  }
+
+  async buildStudio({ files, reframe = false } = {}) {
     if (!this.files || (!files && !this.doc)) return;
     const gen = ++this.buildGen;
     const id = `viewer-${++nextId}`;
@@ -439,12 +528,16 @@ export class SahneViewer extends CameraElement {
     if (files) Object.assign(fields, { bytes: files.bytes, file: files.file, assets: files.assets, images: files.images });
     // the environment image goes to each worker once per import (worker.js keeps it with the model)
     if (this.env && this.env.name) fields.environment = { name: this.env.name, bytes: this.env.bytes };
+    fields.files = this.looks.filesFor(fields.key, Boolean(files));
     const [reply] = await Promise.all([this.pool.loadModel(id, fields), thresholds]);
     if (gen !== this.buildGen) return;
     if (!reply.ok) {
+      // the workers have the files all the same
+      this.buildError = reply.error;
       this.fail(reply.error);
       return;
     }
+    this.buildError = null;
     this.showError(null);
     this.pool.retain([id]);
     this.fullBuilt = true;
@@ -518,6 +611,7 @@ export class SahneViewer extends CameraElement {
     const f = this.progressive.start({ id: this.sceneId, view: viewToArray(this.view), width, height,
       samples: this.samples, previewTerms, display: this.display, stride: this.stride });
     f.fromBytes = this.bytesAt;
+    f.shown = new Promise((resolve) => { f.markShown = resolve; });
     this.dataset.state = 'rendering';
     f.done.then((ok) => {
       // a preview without textures is never the finished picture
@@ -535,6 +629,10 @@ export class SahneViewer extends CameraElement {
     if (f.drawn) this.posterEl.hidden = true;
     this.dataset.samples = String(f.samplesDone);
     const previewed = f.previewMs !== null || f.samplesDone > 0;
+    if (previewed && f.markShown) {
+      f.markShown(true);
+      f.markShown = null;
+    }
     if (f.fromBytes && previewed) {
       // the first picture of a model: from its bytes' arrival to a whole coarse preview
       const at = f.previewMs !== null ? f.t0 + f.previewMs : f.t0 + f.firstFullMs;

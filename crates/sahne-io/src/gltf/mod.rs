@@ -21,7 +21,8 @@ mod tangents;
 pub use anim::{slerp, AnimTarget, Animation, Channel, Interpolation};
 pub use materials::texture_transform_map;
 pub use model::{
-    AlphaMode, LightKind, Model, ModelCamera, ModelLight, Part, PbrMaterial, Projection, TextureRef,
+    AlphaMode, LightKind, Model, ModelCamera, ModelLight, Part, PartOrigin, PbrMaterial,
+    Projection, TextureRef,
 };
 pub use pbr::pbr_material;
 pub use rig::Rig;

@@ -106,6 +106,24 @@ pub struct Part {
     pub material: Option<usize>,
     /// `KHR_materials_variants` mappings: `(variant index, material index)`.
     pub variant_materials: Vec<(usize, usize)>,
+    /// Where in the file the part comes from: its node, mesh and primitive.
+    pub origin: PartOrigin,
+}
+
+/// The glTF node, mesh and primitive a [`Part`] was made of, with the names the file gives
+/// them (names need not be unique; a mesh used by several nodes makes one part per node).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct PartOrigin {
+    /// The index of the node that places the mesh (`None` for a part made otherwise).
+    pub node: Option<usize>,
+    /// That node's `name`.
+    pub node_name: Option<String>,
+    /// The glTF mesh index.
+    pub mesh: Option<usize>,
+    /// That mesh's `name`.
+    pub mesh_name: Option<String>,
+    /// The index of the primitive in its mesh's `primitives`.
+    pub primitive: usize,
 }
 
 impl Part {

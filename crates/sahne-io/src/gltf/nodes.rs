@@ -9,7 +9,7 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use super::data::{check_accessor, Source};
-use super::model::{LightKind, Model, ModelCamera, ModelLight, Part, Projection};
+use super::model::{LightKind, Model, ModelCamera, ModelLight, Part, PartOrigin, Projection};
 use super::rig::{Instance, RestPrimitive, RigPart};
 use super::rig_read::{read_deformers, Budget};
 use crate::{IoError, MeshData};
@@ -102,9 +102,15 @@ impl Walker<'_, '_, '_> {
         if let Some(mesh) = n.mesh() {
             for p in mesh.primitives() {
                 let what = format!("meshes[{}].primitives[{}]", mesh.index(), p.index());
-                let name = n.name().or(mesh.name()).map(str::to_string);
+                let origin = PartOrigin {
+                    node: Some(n.index()),
+                    node_name: n.name().map(str::to_string),
+                    mesh: Some(mesh.index()),
+                    mesh_name: mesh.name().map(str::to_string),
+                    primitive: p.index(),
+                };
                 if let Some((part, rest)) =
-                    self.primitive(&p, (mesh.index(), p.index()), &world, &what, name)?
+                    self.primitive(&p, (mesh.index(), p.index()), &world, &what, origin)?
                 {
                     self.model.parts.push(part);
                     if let (Some(r), Some(instance)) = (self.rig.as_deref_mut(), instance) {
@@ -133,7 +139,7 @@ impl Walker<'_, '_, '_> {
         key: (usize, usize),
         world: &Mat4,
         what: &str,
-        name: Option<String>,
+        origin: PartOrigin,
     ) -> Result<Option<(Part, Arc<RestPrimitive>)>, IoError> {
         let mode = p.mode();
         if matches!(mode, Mode::Points | Mode::Lines | Mode::LineLoop | Mode::LineStrip) {
@@ -264,7 +270,8 @@ impl Walker<'_, '_, '_> {
             }
         }
         let material = p.material().index();
-        let part = Part { name, mesh, uvs1, tangents, material, variant_materials };
+        let name = origin.node_name.clone().or_else(|| origin.mesh_name.clone());
+        let part = Part { name, mesh, uvs1, tangents, material, variant_materials, origin };
         let rest = match self.rig.as_deref_mut() {
             None => Arc::new(RestPrimitive::default()),
             Some(r) => {
@@ -369,6 +376,66 @@ fn needs_tangents(m: &gltf::Material) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::MemoryResolver;
+    use serde_json::json;
+
+    /// Mesh 0 (`tri`, two primitives of one triangle each) placed by node 0 (`left`) and by
+    /// node 2 (no name), a child of node 1 (`holder`, no mesh); mesh 1 (no name) by node 3.
+    fn provenance_file() -> (Vec<u8>, MemoryResolver) {
+        let mut bin = Vec::new();
+        for v in [0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] {
+            bin.extend_from_slice(&v.to_le_bytes());
+        }
+        let prim = |m: u32| json!({ "attributes": { "POSITION": 0 }, "material": m });
+        let doc = json!({
+            "asset": { "version": "2.0" },
+            "scene": 0,
+            "scenes": [{ "nodes": [0, 1, 3] }],
+            "nodes": [
+                { "name": "left", "mesh": 0 },
+                { "name": "holder", "children": [2] },
+                { "mesh": 0, "translation": [2, 0, 0] },
+                { "mesh": 1 }
+            ],
+            "meshes": [{ "name": "tri", "primitives": [prim(0), prim(1)] }, { "primitives": [prim(0)] }],
+            "materials": [{ "name": "a" }, { "name": "b" }],
+            "buffers": [{ "uri": "t.bin", "byteLength": 36 }],
+            "bufferViews": [{ "buffer": 0, "byteLength": 36 }],
+            "accessors": [{ "bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                "min": [0, 0, 0], "max": [1, 1, 0] }]
+        });
+        let mut assets = MemoryResolver::new();
+        assets.insert("t.bin", bin);
+        (serde_json::to_vec(&doc).unwrap(), assets)
+    }
+
+    #[test]
+    fn each_part_knows_the_node_mesh_and_primitive_it_came_from() {
+        let (bytes, assets) = provenance_file();
+        let m = crate::gltf::import_gltf(&bytes, "p.gltf", &assets).unwrap();
+        let got: Vec<_> = m
+            .parts
+            .iter()
+            .map(|p| {
+                let o = &p.origin;
+                (o.node, o.node_name.as_deref(), o.mesh, o.mesh_name.as_deref(), o.primitive)
+            })
+            .collect();
+        assert_eq!(
+            got,
+            vec![
+                (Some(0), Some("left"), Some(0), Some("tri"), 0),
+                (Some(0), Some("left"), Some(0), Some("tri"), 1),
+                (Some(2), None, Some(0), Some("tri"), 0),
+                (Some(2), None, Some(0), Some("tri"), 1),
+                (Some(3), None, Some(1), None, 0),
+            ]
+        );
+        let names: Vec<_> = m.parts.iter().map(|p| p.name.as_deref()).collect();
+        assert_eq!(names, vec![Some("left"), Some("left"), Some("tri"), Some("tri"), None]);
+        assert_eq!(m.parts[1].material, Some(1));
+        assert_eq!(m.parts[2].mesh.positions[0], Vec3::new(2.0, 0.0, 0.0), "placed by node 2");
+    }
 
     #[test]
     fn strips_and_fans_become_counter_clockwise_triangles() {

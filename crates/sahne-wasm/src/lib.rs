@@ -34,6 +34,7 @@ mod display;
 mod model;
 mod overrides;
 mod page;
+mod pick;
 mod pixels;
 mod srgb;
 
@@ -57,6 +58,7 @@ use sahne_io::{AssetResolver, MemoryResolver};
 use wasm_bindgen::prelude::*;
 
 pub use model::{ModelFile, ModelOptions};
+pub use pick::{surface_string, PartHit, VISIBLE_TOLERANCE};
 pub use sahne_scene::View;
 pub use sahne_scene::{Format, Overrides, SceneSummary};
 
@@ -107,6 +109,8 @@ pub struct Renderer {
     summary: SceneSummary,
     /// Floats a pixel of the page's film ([`pixels`]): 3, or 13 with a shadow catcher.
     stride: usize,
+    /// The model's parts by the scene's triangles, in a studio made from a [`ModelFile`].
+    parts: Option<pick::PartMap>,
 }
 
 impl Renderer {
@@ -186,6 +190,7 @@ impl Renderer {
             display,
             squares: Vec::new(),
             summary,
+            parts: None,
         })
     }
 

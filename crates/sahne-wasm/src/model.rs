@@ -184,7 +184,12 @@ impl ModelFile {
         let o = parse_options(options)?;
         let desc = self.studio_desc(&o)?;
         let models = self.models();
-        Renderer::from_desc_with(desc, &self.environments, &self.file, &models, o.preview)
+        let mut r =
+            Renderer::from_desc_with(desc, &self.environments, &self.file, &models, o.preview)?;
+        // the studio's first object is the model
+        let variant = o.variant.as_deref().and_then(|v| self.model.variant_index(v));
+        r.parts = Some(crate::pick::PartMap::new(self.model.clone(), &r.scene, 0, variant));
+        Ok(r)
     }
 }
 

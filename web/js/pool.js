@@ -124,6 +124,34 @@ export class Pool {
     });
   }
 
+  /** Asks the first worker `type` (worker.js) about scene `id` in `view` with `fields`;
+   * resolves with its answer (null when it failed). */
+  ask(type, id, view, fields) {
+    const req = ++this.seq;
+    return new Promise((resolve) => {
+      this.picks.set(req, resolve);
+      this.workers[0].w.postMessage({ type, req, id, view, ...fields });
+    });
+  }
+
+  /** The model's part under film point (x, y) of a `w x h` film of studio `id` (the JSON of
+   * wasm `pickPart`), or null. */
+  pickPart(id, view, w, h, x, y) {
+    return this.ask('partPick', id, view, { w, h, x, y });
+  }
+
+  /** `{ width: iw, height: ih, ids }`: the part under every pixel (Int32Array, -1: none) of an
+   * `iw x ih` image of the view of a `w x h` film of studio `id`. */
+  partIds(id, view, w, h, iw, ih) {
+    return this.ask('partIds', id, view, { w, h, iw, ih });
+  }
+
+  /** A Uint8Array: 1 for each point of `points` (6 numbers each: model-space position and
+   * normal) that the camera of a `w x h` film of studio `id` sees. */
+  pointsVisible(id, view, w, h, points) {
+    return this.ask('visible', id, view, { w, h, points });
+  }
+
   /** The ray tree of sample `sample` of pixel (x, y) of scene `id`: `{ tree }` (the JSON of
    * `sahne raytree --json`, each node with `seg`: its ray in image pixels, or null) or
    * `{ error }`. */

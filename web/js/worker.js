@@ -347,6 +347,28 @@ const handlers = {
       postMessage({ type: 'pick', req: m.req, hit: { error: String(err && err.message || err) } });
     }
   },
+  // <sahne-viewer>'s parts and hotspots (viewer/parts.js, viewer/hotspots.js), once the model's
+  // studio `id` is built: the part under film point (x, y) of a w x h film (pickPart's JSON), the
+  // part under every pixel of an iw x ih image of that view (partIds), and which of `points`
+  // (6 numbers each: model-space position and normal) the camera sees (pointsVisible)
+  partPick(m) {
+    answerOnModel(m, (e) => {
+      const json = e.r.pickPart(m.w, m.h, m.x, m.y);
+      return [json ? JSON.parse(json) : null, []];
+    });
+  },
+  partIds(m) {
+    answerOnModel(m, (e) => {
+      const ids = e.r.partIds(m.w, m.h, m.iw, m.ih);
+      return [{ width: m.iw, height: m.ih, ids }, [ids.buffer]];
+    });
+  },
+  visible(m) {
+    answerOnModel(m, (e) => {
+      const v = e.r.pointsVisible(m.w, m.h, Float32Array.from(m.points));
+      return [v, [v.buffer]];
+    });
+  },
   pick(m) {
     try {
       const e = scene(m.id);
@@ -358,6 +380,21 @@ const handlers = {
     }
   },
 };
+
+/** Answers request `m` (a `pick` reply: `hit`) with `fn(scene)` = [value, transfer] once the
+ * models before it are imported, in the view `m.view`; null and `error` when it fails. */
+function answerOnModel(m, fn) {
+  models.then(() => {
+    try {
+      const e = scene(m.id);
+      useView(e, m.view);
+      const [hit, transfer] = fn(e);
+      postMessage({ type: 'pick', req: m.req, hit }, transfer);
+    } catch (err) {
+      postMessage({ type: 'pick', req: m.req, hit: null, error: String(err && err.message || err) });
+    }
+  });
+}
 
 self.onmessage = async (ev) => {
   try {

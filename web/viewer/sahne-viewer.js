@@ -20,6 +20,8 @@ import { CAMERA_ATTRIBUTES, CAMERA_STYLE, CameraElement, PROMPT_HTML } from './c
 import { sameState, stateOf } from './camera-control.js';
 import { fetchModel } from './load-model.js';
 import { Gestures } from './gestures.js';
+import { HOTSPOT_STYLE, Hotspots } from './hotspots.js';
+import { PARTS_STYLE, Parts } from './parts.js';
 import { renderOnServer } from './server-render.js';
 import { warmUpModel } from './warm-up.js';
 
@@ -40,7 +42,7 @@ canvas:active { cursor: grabbing; }
 .bar select, .bar input { font: inherit; }
 .error { position: absolute; inset: auto 8px 8px 8px; padding: 8px; background: #fff3f0;
   color: #8a1c0c; border: 1px solid #e3a393; white-space: pre-wrap; }
-${CAMERA_STYLE}`;
+${CAMERA_STYLE}${PARTS_STYLE}${HOTSPOT_STYLE}`;
 
 // The wasm module, compiled once as this script loads: the page and the workers of every viewer
 // instantiate it (they get it posted), so it is neither fetched nor compiled again, and the code
@@ -116,6 +118,9 @@ export class SahneViewer extends CameraElement {
     this.colorEl.addEventListener('input', () => this.setAttribute('color', this.colorEl.value));
     this.initCamera(root, this.canvas);
     this.gestures = new Gestures(this.canvas, this);
+    // part-click, part-hover, highlight-parts (parts.js); hotspots (hotspots.js)
+    this.parts = new Parts(this, this.canvas, root);
+    this.hotspots = new Hotspots(this, this.canvas, root);
     // a new size renders again at that size, with the same view
     new ResizeObserver(() => {
       const [w, h] = this.size();
@@ -238,6 +243,23 @@ export class SahneViewer extends CameraElement {
     if (color === null || color === undefined) delete this.colors[key]; else this.colors[key] = color;
     return this.rebuild();
   }
+
+  /** The part of the model under client position (x, y): part-click's detail without the
+   * client position (see web/README.md), or null. */
+  pickPart(clientX, clientY) { return this.parts.pickAt(clientX, clientY); }
+
+  /** model-viewer's: moves hotspot `name` to `position` and/or `normal` ("x y z" as
+   * data-position, [x, y, z] or {x, y, z} metres). */
+  updateHotspot(config) { this.hotspots.update(config); }
+
+  /** model-viewer's: a promise of `{ position, normal, uv }` of the model under client
+   * position (x, y) (model space; the normal faces the camera; uv TEXCOORD_0 or null), or of
+   * null off the model. */
+  positionAndNormalFromPoint(clientX, clientY) { return this.parts.pickAt(clientX, clientY).then(Hotspots.surfaceOf); }
+
+  /** model-viewer's: a promise of the surface under client position (x, y) as a string, "NODE
+   * PRIMITIVE A B C WA WB WC" (see web/README.md), or of null off the model. */
+  surfaceFromPoint(clientX, clientY) { return this.parts.pickAt(clientX, clientY).then((h) => (h && h.surface) || null); }
 
   /** Moves the camera (a js/camera.js view) at once and renders (fires camera-change, source
    * 'none'). */

@@ -137,6 +137,8 @@ fn a_pose_that_moves_nothing_keeps_the_rest_poses_bits_and_posing_is_repeatable(
     let b = m.posed(spin, 0.3);
     assert_eq!(a.parts[0].mesh.positions, b.parts[0].mesh.positions);
     assert_ne!(a.parts[0].mesh.positions, m.parts[0].mesh.positions);
+    let kept = a.parts.iter().zip(&m.parts).all(|(p, q)| p.origin == q.origin);
+    assert!(kept && m.parts[0].origin.node.is_some(), "posing keeps each part's origin");
     // an index out of range gives the model as it is
     assert_eq!(m.posed(99, 0.5).parts[0].mesh.positions, m.parts[0].mesh.positions);
 }

@@ -407,6 +407,10 @@ mod tests {
         assert!(r.part_hit_value(W, H, 0.5, 0.5).is_none(), "a corner sees the background");
         let (mut r, _) = renderer();
         assert!(r.part_hit_value(W, H, 0.5, 0.5).is_none());
+        // the bottom row sees the studio's floor (object 1), which is no part
+        let (x, y) = (W as f32 / 2.0, H as f32 - 0.5);
+        assert_eq!(r.hit(x, y).map(|h| h.1), Some(1), "the floor is under the bottom row");
+        assert!(r.part_hit_value(W, H, x, y).is_none());
     }
 
     #[test]

@@ -141,9 +141,9 @@ export class Hotspots {
     v.dispatchEvent(new CustomEvent('hotspots-visible', { detail: { names: list.filter((_, i) => seen[i] === 1).map(([n]) => n) } }));
   }
 
-  /** model-viewer's positionAndNormalFromPoint: `{ position, normal, uv }` ({x, y, z} model
-   * space, metres; the shading normal facing the camera; TEXCOORD_0 {u, v} or null) of the model
-   * under client position (x, y), or null. */
+  /** model-viewer's positionAndNormalFromPoint answer for pick `hit` (parts.js `pickAt`):
+   * `{ position, normal, uv }` ({x, y, z} model space, metres; the shading normal facing the
+   * camera; TEXCOORD_0 {u, v} or null), or null for no hit. */
   static surfaceOf(hit) {
     if (!hit) return null;
     const xyz = (a) => ({ x: a[0], y: a[1], z: a[2] });

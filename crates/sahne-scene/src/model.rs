@@ -64,8 +64,9 @@ impl<'a> Key<'a> {
     }
 }
 
-/// The glTF material indices that material key `key` names; or the message.
-pub(crate) fn material_indices(model: &Model, key: &str) -> Result<Vec<usize>, String> {
+/// The glTF material indices that material key `key` (a name, or `#index`) names in `model`;
+/// or the message, which lists its materials.
+pub fn material_indices(model: &Model, key: &str) -> Result<Vec<usize>, String> {
     let found =
         Key::parse(key, "material")?.find(model.materials.iter().map(|m| m.name.as_deref()));
     if found.is_empty() {
@@ -74,8 +75,9 @@ pub(crate) fn material_indices(model: &Model, key: &str) -> Result<Vec<usize>, S
     Ok(found)
 }
 
-/// The indices of the parts (of [`Model::parts`]) that part key `key` names; or the message.
-pub(crate) fn part_indices(model: &Model, key: &str) -> Result<Vec<usize>, String> {
+/// The indices of the parts (of [`Model::parts`]) that part key `key` (a node's name, or
+/// `#index`) names in `model`; or the message, which lists its parts.
+pub fn part_indices(model: &Model, key: &str) -> Result<Vec<usize>, String> {
     let found = Key::parse(key, "part")?.find(model.parts.iter().map(|p| p.name.as_deref()));
     if !found.is_empty() {
         return Ok(found);

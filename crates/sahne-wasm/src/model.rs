@@ -207,7 +207,22 @@ impl ModelFile {
         let o = parse_options(options)?;
         let desc = self.studio_desc(&o)?;
         let models = self.models();
-        Renderer::from_desc_with(desc, &self.files, &self.file, &models, o.preview)
+        let mut r = Renderer::from_desc_with(desc, &self.files, &self.file, &models, o.preview)?;
+        // the studio's first object is the model, with the parts and materials the options
+        // give it (a key it lacks failed the build above)
+        let m = &self.model;
+        let variant = o.variant.as_deref().and_then(|v| m.variant_index(v));
+        let keys = |k: &str| sahne_scene::part_indices(m, k).unwrap_or_default();
+        let hidden = o.hidden_parts.iter().flat_map(|k| keys(k)).collect();
+        let mut materials = HashMap::new();
+        for (part, mat) in &o.part_materials {
+            if let Ok([i]) = sahne_scene::material_indices(m, mat).as_deref() {
+                materials.extend(keys(part).into_iter().map(|p| (p, *i)));
+            }
+        }
+        let looks = crate::pick::PartLooks { variant, hidden, materials };
+        r.parts = Some(crate::pick::PartMap::new(m.clone(), &r.scene, 0, looks));
+        Ok(r)
     }
 }
 

@@ -1,0 +1,144 @@
+// <sahne-viewer>'s part API on the demo phone (web/viewer/models/phone, built by
+// web/tools/make-models.mjs): setTexture changes the screen's pixels and nothing else of note,
+// each change resolves once the picture shows it, and the scene the viewer renders (with the
+// format's part keys) is the CLI's picture.
+import { copyFileSync, mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { assert, assertRegionsMatch, cliRender, requireCli, WEB } from './lib/helpers.mjs';
+import { PHONE, nextPicture, viewerPicture, withViewer } from './lib/viewer.mjs';
+
+const src = `../../${PHONE}`;
+const SIZE = { width: 240, height: 180 };
+
+/** The pixels (indices) where two pictures differ by more than `tol` in a channel. */
+function changed(a, b, tol = 12) {
+  const out = new Set();
+  for (let i = 0; i < a.data.length; i += 4) {
+    if ([0, 1, 2].some((c) => Math.abs(a.data[i + c] - b.data[i + c]) > tol)) out.add(i / 4);
+  }
+  return out;
+}
+
+/** The CLI's render of the viewer's scene, beside the phone and the texture files it names. */
+function cliRenderScene(doc, files) {
+  const dir = mkdtempSync(join(tmpdir(), 'sahne-parts-'));
+  copyFileSync(join(WEB, PHONE), join(dir, 'phone.glb'));
+  for (const [name, bytes] of Object.entries(files)) writeFileSync(join(dir, name), Buffer.from(bytes));
+  writeFileSync(join(dir, 'scene.json'), JSON.stringify(doc));
+  return cliRender('scene.json', [], dir);
+}
+
+/** Draws a plain screen of colour `color` on a canvas in the page (window.menu). */
+const paintScreen = (page, color) => page.evaluate((c) => {
+  const canvas = document.createElement('canvas');
+  canvas.width = 64;
+  canvas.height = 128;
+  const g = canvas.getContext('2d');
+  g.fillStyle = c;
+  g.fillRect(0, 0, 64, 128);
+  window.menu = canvas;
+}, color);
+
+export const tests = [
+  {
+    name: 'setTexture changes the screen, resolves once the picture shows it, and renders as the CLI',
+    async run(ctx) {
+      requireCli();
+      await withViewer(ctx, { src, 'camera-orbit': '0deg 85deg auto' }, async (page) => {
+        const plain = await viewerPicture(page);
+        const parts = await page.evaluate(() => document.getElementById('v').parts.map((p) => p.name));
+        assert(['body', 'screen', 'button-power', 'button-volume-up'].every((n) => parts.includes(n)), `parts ${parts}`);
+        // the screen's pixels: those of a white screen that change when it is hidden (the black
+        // glass shows)
+        await paintScreen(page, '#ffffff');
+        const white = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setTexture('screen', 'emissive', window.menu)));
+        const hidden = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setVisible('screen', false)));
+        const screen = changed(white, hidden);
+        assert(screen.size > 0.05 * plain.width * plain.height, `the screen covers part of the picture: ${screen.size} pixels`);
+        await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setVisible('screen', true)));
+        await paintScreen(page, '#ff0000');
+        // the promise resolves with the new screen on the canvas
+        const shown = await page.evaluate(async () => {
+          const v = document.getElementById('v');
+          const ok = await v.setTexture('screen', 'emissive', window.menu);
+          const i = v.image();
+          return { ok, width: i.width, height: i.height, data: Array.from(i.data) };
+        });
+        assert(shown.ok === true, `setTexture resolved ${shown.ok}`);
+        const early = changed(white, shown);
+        assert([...early].filter((i) => screen.has(i)).length > 0.5 * screen.size, 'the screen changed as soon as the promise resolved');
+        const red = await viewerPicture(page);
+        const diff = changed(white, red);
+        const inside = [...diff].filter((i) => screen.has(i)).length;
+        assert(inside > 0.9 * screen.size, `most of the screen changed: ${inside} of ${screen.size}`);
+        // the screen's light reaches the floor and the frame a little (path traced): almost all
+        // the change is on the screen
+        assert(inside >= 0.97 * diff.size, `the change is on the screen: ${inside} of ${diff.size} changed pixels`);
+        let reds = 0;
+        for (const i of screen) if (red.data[4 * i] > red.data[4 * i + 1] + 60) reds++;
+        assert(reds > 0.9 * screen.size, `the screen is red: ${reds} of ${screen.size}`);
+        // the scene carries the texture as a file: the CLI renders the same picture
+        const { doc, files } = await page.evaluate(() => {
+          const v = document.getElementById('v');
+          return { doc: v.scene(), files: Object.fromEntries(Object.entries(v.looks.fileMap()).map(([k, b]) => [k, Array.from(b)])) };
+        });
+        const slot = doc.objects[0].material_textures.screen.emissive;
+        assert(files[slot], `the scene names the texture file ${slot}: ${Object.keys(files)}`);
+        assertRegionsMatch(red, await cliRenderScene(doc, files), 'viewer vs sahne render of its scene');
+        // null gives the file's screen back
+        const back = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setTexture('screen', 'emissiveTexture', null)));
+        assert(changed(plain, back).size <= 0.002 * plain.width * plain.height, 'the file\'s screen again');
+      }, SIZE);
+    },
+  },
+  {
+    name: 'setMaterial, setEmissive and setVisible change the parts they name, as the CLI renders them',
+    async run(ctx) {
+      requireCli();
+      await withViewer(ctx, { src, 'camera-orbit': '30deg 80deg auto' }, async (page) => {
+        const plain = await viewerPicture(page);
+        const after = await nextPicture(page, () => page.evaluate(async () => {
+          const v = document.getElementById('v');
+          v.setMaterial('body', 'coral');
+          v.setEmissive('screen', [0, 0, 0]);
+          await v.setVisible('camera-ring', false);
+        }));
+        assert(changed(plain, after).size > 0.1 * plain.width * plain.height, 'the phone changed');
+        const doc = await page.evaluate(() => document.getElementById('v').scene());
+        const mesh = doc.objects[0];
+        assert(mesh.part_materials.body === 'coral' && mesh.part_emission.screen.join() === '0,0,0' && mesh.hidden_parts.join() === 'camera-ring',
+          `the scene carries the changes: ${JSON.stringify(mesh)}`);
+        assertRegionsMatch(after, await cliRenderScene(doc, {}), 'viewer vs sahne render of its scene');
+        // a coral body: red where the phone changed
+        let r = 0, g = 0;
+        for (const i of changed(plain, after)) { r += after.data[4 * i]; g += after.data[4 * i + 1]; }
+        assert(r > g * 1.3, `coral: ${r} vs ${g}`);
+      }, SIZE);
+    },
+  },
+  {
+    name: 'a part or material the model lacks is a TypeError naming what it has',
+    async run(ctx) {
+      await withViewer(ctx, { src }, async (page) => {
+        await viewerPicture(page);
+        const errors = await page.evaluate(async () => {
+          const v = document.getElementById('v');
+          const out = [];
+          for (const call of [() => v.setMaterial('antenna', 'coral'), () => v.setMaterial('body', 'gold'),
+            () => v.setTexture('screen', 'albedo', new ImageData(2, 2)), () => v.setEmissive('screen', 'red')]) {
+            try { await call(); out.push('no error'); } catch (e) { out.push(`${e.name}: ${e.message}`); }
+          }
+          return out;
+        });
+        assert(/^TypeError: .*has no part `antenna`; its parts are `body`, `glass`, `screen`/.test(errors[0]), errors[0]);
+        assert(/^TypeError: .*has no material `gold`; its materials are `graphite`/.test(errors[1]), errors[1]);
+        assert(/^TypeError: setTexture: no texture slot `albedo`/.test(errors[2]), errors[2]);
+        assert(/^TypeError: setEmissive: a colour is/.test(errors[3]), errors[3]);
+        // nothing was changed by them: the element is still done, without an error
+        const state = await page.evaluate(() => document.getElementById('v').dataset.state);
+        assert(state === 'done', `state ${state}`);
+      });
+    },
+  },
+];

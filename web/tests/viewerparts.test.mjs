@@ -141,4 +141,53 @@ export const tests = [
       });
     },
   },
+  {
+    name: 'the demo phone at /viewer/ of sahne serve: its buttons walk the menus on its screen',
+    async run(ctx) {
+      requireCli();
+      const srv = await ctx.sahneServe();
+      const context = await ctx.browser.newContext({ viewport: { width: 1000, height: 1400 } });
+      try {
+        const page = await context.newPage();
+        const problems = [];
+        page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+        page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+        await page.goto(`${srv.url}viewer/`);
+        await demo(page);
+        assert(problems.length === 0, `errors on the page:\n    ${problems.join('\n    ')}`);
+      } finally {
+        await context.close().catch(() => {});
+      }
+    },
+  },
 ];
+
+/** Presses the demo page's phone: its own buttons, then the screen on the model. */
+async function demo(page) {
+  const status = () => page.locator('#phone-status').textContent();
+  const phonePicture = async () => {
+    await page.waitForFunction(() => document.getElementById('phone').dataset.state === 'done', null, { timeout: 60_000 });
+    return page.evaluate(() => {
+      const i = document.getElementById('phone').image();
+      return { width: i.width, height: i.height, data: Array.from(i.data) };
+    });
+  };
+  await page.waitForFunction(() => /menu: on screen/.test(document.getElementById('phone-status').textContent), null, { timeout: 60_000 });
+  const home = await phonePicture();
+  const n = home.width * home.height;
+  // the page's own button
+  await page.click('button[data-press="button-volume-down"]');
+  await page.waitForFunction(() => /button-volume-down: on screen/.test(document.getElementById('phone-status').textContent), null, { timeout: 60_000 });
+  const down = await phonePicture();
+  const moved = changed(home, down).size;
+  assert(moved > 0.002 * n && moved < 0.2 * n, `the selection moved on the screen: ${moved} of ${n} pixels`);
+  // a press on the model itself: the screen (part-click) opens the selected entry
+  const box = await page.locator('#phone').boundingBox();
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await page.waitForFunction(() => /screen: on screen/.test(document.getElementById('phone-status').textContent), null, { timeout: 60_000 });
+  const opened = await phonePicture();
+  assert(changed(down, opened).size > moved, 'another menu, with its own colour, fills the screen');
+  assert(/^screen: on screen \d+ ms after the press$/.test(await status()), await status());
+  await page.click('button[data-variant="coral"]');
+  assert(await page.evaluate(() => document.getElementById('phone').variant) === 'coral', 'the colour is a variant');
+}

@@ -184,22 +184,12 @@ impl LoadedModel {
     /// has.
     pub fn posed(self, args: &ModelArgs) -> Result<LoadedModel, Failure> {
         let Some(key) = &args.animation else { return Ok(self) };
-        let m = &self.model;
-        let Some(i) = m.animation_index(key) else {
-            let names = m.animation_labels();
-            return Err(bad_input(if names.is_empty() {
-                anyhow!("{}: no animation `{key}`: the file has no animations", self.shown)
-            } else {
-                anyhow!(
-                    "{}: no animation `{key}`; the file's animations are {} (or their index, 0 to {})",
-                    self.shown,
-                    names.join(", "),
-                    names.len() - 1
-                )
-            }));
-        };
-        let time = args.animation_time.unwrap_or(0.0) as f32;
-        let model = Arc::new(m.posed(i, time));
+        let time = args.animation_time.unwrap_or(0.0);
+        let posed = self
+            .model
+            .posed_by(key, time)
+            .map_err(|e| bad_input(anyhow!("{}: {e}", self.shown)))?;
+        let model = Arc::new(posed);
         Ok(LoadedModel { model, ..self })
     }
 

@@ -126,6 +126,27 @@ fn animations_are_found_by_name_or_index_and_listed_with_their_durations() {
 }
 
 #[test]
+fn posing_by_key_finds_names_and_indices_clamps_the_time_and_names_the_animations_it_lacks() {
+    let m = written("posed-by", animated::write_node_animations);
+    let at = |key: &str, t: f64| m.posed_by(key, t).unwrap().parts[0].mesh.positions[0];
+    // `slide` (index 0): from (1,0,0) at t = 0 to (3,0,0) at t = 2
+    assert!(close(at("slide", 0.5), [1.5, 0.0, 0.0]));
+    assert!(close(at("0", 0.5), [1.5, 0.0, 0.0]));
+    // past the end and before the start: the last and first poses, even for huge times
+    assert!(close(at("slide", 1e30), [3.0, 0.0, 0.0]));
+    assert!(close(at("slide", -7.0), [1.0, 0.0, 0.0]));
+    let e = m.posed_by("jump", 0.0).unwrap_err();
+    assert_eq!(
+        e,
+        "no animation `jump`; the file's animations are `slide`, `spin`, `hold`, `curve`, `squash` \
+         (or their index, 0 to 4)"
+    );
+    assert!(m.posed_by("slide", f64::NAN).unwrap_err().contains("finite"));
+    let still = Model::default().posed_by("0", 0.0).unwrap_err();
+    assert_eq!(still, "no animation `0`: the file has no animations");
+}
+
+#[test]
 fn a_pose_that_moves_nothing_keeps_the_rest_poses_bits_and_posing_is_repeatable() {
     let m = written("still", animated::write_node_animations);
     let spin = m.animation_index("spin").unwrap();

@@ -65,6 +65,37 @@ impl Animation {
     }
 }
 
+impl super::Model {
+    /// The model posed by the animation `key` (its name, or its index: as
+    /// [`super::Model::animation_index`] finds it) at `time` seconds, clamped to the animation's
+    /// `[0, duration]` (glTF animations start at 0 and hold their first and last values
+    /// outside their keys, so the clamp changes no pose; it keeps a huge time finite in `f32`).
+    /// This is what `sahne render --animation KEY --animation-time T` and the browser viewer's
+    /// `animation`/`animation_time` options render. The error names the animations the file
+    /// has (callers put the file's name in front); a time that is not finite is an error too.
+    pub fn posed_by(&self, key: &str, time: f64) -> Result<super::Model, String> {
+        let Some(i) = self.animation_index(key) else {
+            let names = self.animation_labels();
+            return Err(if names.is_empty() {
+                format!("no animation `{key}`: the file has no animations")
+            } else {
+                format!(
+                    "no animation `{key}`; the file's animations are {} (or their index, 0 to {})",
+                    names.join(", "),
+                    names.len() - 1
+                )
+            });
+        };
+        if !time.is_finite() {
+            return Err(format!(
+                "the animation time must be a finite number of seconds, found {time}"
+            ));
+        }
+        let duration = self.animations[i].duration() as f64;
+        Ok(self.posed(i, time.clamp(0.0, duration) as f32))
+    }
+}
+
 impl Channel {
     /// The property's value at `time` seconds, `width` floats into `out`: before the first key
     /// the first value, after the last one the last value. Rotations come out normalised.

@@ -28,6 +28,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod animation;
 mod assets;
 mod convert;
 mod display;
@@ -56,6 +57,7 @@ use sahne_core::scene::Scene;
 use sahne_io::{AssetResolver, MemoryResolver};
 use wasm_bindgen::prelude::*;
 
+pub use animation::AnimationKey;
 pub use model::{ModelFile, ModelOptions};
 pub use sahne_scene::View;
 pub use sahne_scene::{Format, Overrides, SceneSummary};

@@ -17,6 +17,7 @@ use serde::Deserialize;
 use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 
+use crate::animation::{animations_info, posed, AnimationKey};
 use crate::Renderer;
 
 /// What the page may ask of the studio: the CLI's model options, and material colours.
@@ -54,6 +55,11 @@ pub struct ModelOptions {
     /// Camera rays that escape see the environment (model-viewer's `skybox-image`); default
     /// false: they see the background.
     pub environment_visible: bool,
+    /// Pose the model by this glTF animation (`--animation`): its name or index.
+    pub animation: Option<AnimationKey>,
+    /// With `animation`: the time in it, seconds (`--animation-time`, default 0); before its
+    /// start or past its end the first or last pose is held.
+    pub animation_time: Option<f64>,
 }
 
 /// A glTF model read into memory, with the name its studio scene's `mesh` object uses.
@@ -102,7 +108,8 @@ impl ModelFile {
 
     /// What the model offers: `variants` (names), `materials` (`index`, `key` to use in
     /// `material_colors`, `name`, `color`: the base colour factor as sRGB `#rrggbb`,
-    /// `textured`), `warnings` and `triangles`.
+    /// `textured`), `warnings`, `triangles` and `animations` (`name`: its name, or its index
+    /// as text for one without; `duration`: seconds).
     pub fn info_value(&self) -> Value {
         let m = &self.model;
         let materials: Vec<Value> = m
@@ -126,12 +133,28 @@ impl ModelFile {
             "materials": materials,
             "warnings": m.warnings,
             "triangles": m.triangle_count(),
+            "animations": animations_info(m),
         })
     }
 
     /// The studio scene for `options`, with its `material_colors`: the same scene as
     /// `sahne render FILE` with the same options. Errors are the CLI's text.
     pub fn studio_desc(&self, o: &ModelOptions) -> Result<sahne_scene::SceneDesc, String> {
+        let model = self.posed(o)?;
+        self.studio_desc_of(&model, o)
+    }
+
+    /// The model as `o` poses it (by `animation` at `animation_time`; itself without them).
+    fn posed(&self, o: &ModelOptions) -> Result<Arc<Model>, String> {
+        posed(&self.model, &self.file, o.animation.as_ref(), o.animation_time)
+    }
+
+    /// The studio scene of `model` (this file's model, posed) for `o`.
+    fn studio_desc_of(
+        &self,
+        model: &Model,
+        o: &ModelOptions,
+    ) -> Result<sahne_scene::SceneDesc, String> {
         let defaults = StudioOptions::default();
         let environment = match (o.environment.as_deref(), o.environment_visible) {
             (None | Some("studio"), false) => None,
@@ -157,7 +180,7 @@ impl ModelFile {
             environment,
             ..defaults
         };
-        let mut desc = studio(&self.model, &self.file, &options)?.desc;
+        let mut desc = studio(model, &self.file, &options)?.desc;
         // as the CLI's --exposure and --tone-map replace the studio's [render] keys
         if let Some(e) = o.exposure {
             desc.render.exposure = e;
@@ -182,8 +205,10 @@ impl ModelFile {
     /// the last place).
     pub fn studio_renderer(&self, options: &str) -> Result<Renderer, String> {
         let o = parse_options(options)?;
-        let desc = self.studio_desc(&o)?;
-        let models = self.models();
+        // posed once: the studio and the scene it builds share the posed model
+        let model = self.posed(&o)?;
+        let desc = self.studio_desc_of(&model, &o)?;
+        let models = Models::from([(self.file.clone(), model)]);
         Renderer::from_desc_with(desc, &self.environments, &self.file, &models, o.preview)
     }
 }
@@ -270,7 +295,8 @@ impl ModelFile {
 
     /// The studio scene (JSON text of the scene description) for `options`, JSON text with any
     /// of `width`, `height`, `samples`, `orbit`, `zoom`, `background`, `variant`,
-    /// `material_colors` (and `preview`, which only `renderer` heeds). Throws the CLI's message
+    /// `material_colors`, `animation` (a name or index) and `animation_time` (seconds), and
+    /// `preview`, which only `renderer` heeds. Throws the CLI's message
     /// (an unknown variant, say).
     pub fn studio(&self, options: &str) -> Result<String, JsError> {
         self.studio_json(options).map_err(|e| JsError::new(&e))

@@ -7,7 +7,8 @@
 // it renders with the editor's progressive renderer. Attributes: src, variant, color-material +
 // color, poster, auto-rotate, server[=URL], samples, orbit="AZ,EL", zoom, background, and
 // model-viewer's environment-image, skybox-image, exposure, tone-mapping (+ integrator) and its
-// camera attributes (camera-element.js: camera-orbit, camera-target, field-of-view, ...). See
+// camera attributes (camera-element.js: camera-orbit, camera-target, field-of-view, ...) and
+// animations (animation.js: animation-name, autoplay, play(), currentTime, ...). See
 // web/README.md for the JS API and the events (ready, preview, rendered, error, camera-change).
 
 import init, { srgb8Thresholds } from '../pkg/sahne_wasm.js';
@@ -22,6 +23,7 @@ import { fetchModel } from './load-model.js';
 import { Gestures } from './gestures.js';
 import { renderOnServer } from './server-render.js';
 import { warmUpModel } from './warm-up.js';
+import { ANIMATION_ATTRIBUTES, Animator, installAnimationApi } from './animation.js';
 
 // the terms of a model's first preview (worker.js useTerms: flat, local, shadows, reflection,
 // refraction, depth, one sample per light)
@@ -96,7 +98,7 @@ function environmentUrl(el) {
 export class SahneViewer extends CameraElement {
   static observedAttributes = ['src', 'variant', 'color-material', 'color', 'poster', 'auto-rotate',
     'server', 'samples', 'orbit', 'zoom', 'background', 'environment-image', 'skybox-image', 'exposure',
-    'tone-mapping', 'integrator', ...CAMERA_ATTRIBUTES];
+    'tone-mapping', 'integrator', ...CAMERA_ATTRIBUTES, ...ANIMATION_ATTRIBUTES];
 
   constructor() {
     super();
@@ -131,6 +133,7 @@ export class SahneViewer extends CameraElement {
     this.buildGen = 0;
     this.serverGen = 0;
     this.dragging = false;
+    this.anim = new Animator(this); // animation.js: animation-name, play(), currentTime, ...
   }
 
   connectedCallback() {
@@ -163,6 +166,7 @@ export class SahneViewer extends CameraElement {
     if (this.abort) this.abort.abort();
     if (this.serverAbort) this.serverAbort.abort();
     this.camera.stop();
+    this.anim.halt();
     clearTimeout(this.spinTimer);
     clearTimeout(this.promptTimer);
     this.spinTimer = null;
@@ -176,6 +180,7 @@ export class SahneViewer extends CameraElement {
 
   attributeChangedCallback(name, old, value) {
     if (old === value) return;
+    if (this.anim.attributeChanged(name, value)) return;
     if (CAMERA_ATTRIBUTES.includes(name)) {
       this.cameraAttributeChanged(name, value);
       return;
@@ -330,6 +335,7 @@ export class SahneViewer extends CameraElement {
     const env = this.env && this.env.name ? this.env : null;
     if (env) o.environment = env.name;
     if (this.hasAttribute('skybox-image')) o.environment_visible = true;
+    Object.assign(o, this.anim.options()); // the pose (animation.js)
     return o;
   }
 
@@ -636,5 +642,7 @@ export class SahneViewer extends CameraElement {
     this.dispatchEvent(new CustomEvent('error', { detail: { message: msg } }));
   }
 }
+
+installAnimationApi(SahneViewer);
 
 if (!customElements.get('sahne-viewer')) customElements.define('sahne-viewer', SahneViewer);

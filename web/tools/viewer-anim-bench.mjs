@@ -10,9 +10,10 @@
 // the page has the reply), pose_shown_ms (median, from asking for a pose to its preview on the
 // canvas), import_ms (the model's import in a worker, for comparison), triangles, workers.
 // Usage: node web/tools/viewer-anim-bench.mjs [--seconds 5] [--width 480] [--height 360]
-//                                             [--model PATH.glb|.gltf ...]
+//                                             [--model PATH.glb|.gltf ...] [--shared DIR]
 // Without --model: the test's model (web/tests/lib/anim-model.mjs) and, when the shared folder
-// is there, ../shared/gltf-anim's BoxAnimated and CesiumMan (testing only; see its README).
+// is there, ../shared/gltf-anim's BoxAnimated and CesiumMan (testing only; see its README);
+// --shared: where that shared folder is (default: ../shared beside the repository).
 // Needs web/build.sh done (the optimized build, for numbers worth quoting).
 import { existsSync, readFileSync } from 'node:fs';
 import { basename, dirname, join, resolve } from 'node:path';
@@ -28,7 +29,7 @@ const opt = (name, d) => {
   return i >= 0 ? args[i + 1] : d;
 };
 const seconds = Number(opt('seconds', 5)), width = Number(opt('width', 480)), height = Number(opt('height', 360));
-const shared = resolve(web, '../../shared/gltf-anim');
+const shared = resolve(opt('shared', resolve(web, '../../shared')), 'gltf-anim');
 const models = [];
 args.forEach((a, i) => { if (a === '--model') models.push(resolve(args[i + 1])); });
 if (!models.length) {

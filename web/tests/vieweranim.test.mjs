@@ -18,7 +18,7 @@ const STILL = (() => {
   delete doc.animations;
   return JSON.stringify(doc);
 })();
-const FILES = { 'turn.gltf': TEXT, 'still.gltf': STILL };
+const FILES = { 'turn.gltf': TEXT, 'still.gltf': STILL, 'lifted.gltf': animatedModelText({ lifted: true }) };
 
 /** The files on disk, for the CLI. */
 function written() {
@@ -86,6 +86,20 @@ export const tests = [
         assert(t === 2, `currentTime is clamped to the duration: ${t}`);
         const ref2 = await cliRender(file, [...CLI_ARGS, '--animation', 'turn', '--animation-time', '2']);
         assertRegionsMatch(end, ref2, 'currentTime = 99 vs --animation-time 2');
+      });
+    },
+  },
+  {
+    name: 'a model whose rest pose is elsewhere is framed at the pose of t = 0, as the CLI frames --animation NAME',
+    async run(ctx) {
+      requireCli();
+      const file = join(written(), 'lifted.gltf');
+      await withViewer(routed(ctx), { src: 'vanim/lifted.gltf' }, async (page) => {
+        const img = await viewerPicture(page);
+        const ref = await cliRender(file, [...CLI_ARGS, '--animation', 'turn']);
+        assertRegionsMatch(img, ref, 'the first picture vs --animation turn (t = 0)');
+        const rest = await cliRender(file, CLI_ARGS);
+        assert(changedIn(ref, rest, 0, 0, 160, 120, 8) > 0.05, 'the rest pose is another picture');
       });
     },
   },

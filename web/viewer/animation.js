@@ -12,7 +12,8 @@
 // preview. A pose is asked for only once the picture of the last one has its preview: when the
 // workers are behind, frames are dropped, never queued. Paused, the pose at currentTime is built
 // the full way and refines to the finished picture. The camera keeps its view while the model
-// moves (the studio's floor and lights follow the posed model, as the CLI's studio at that time).
+// moves (framed once, at the first pose shown: SahneViewer.load asks reframes()); the studio's
+// floor and lights follow the posed model, as the CLI's studio at that time.
 
 /** The attributes this file handles. */
 export const ANIMATION_ATTRIBUTES = ['animation-name', 'autoplay'];
@@ -71,12 +72,21 @@ export class Animator {
   /** The studio options of the pose: `animation` (its index), `animation_time`, and the quick
    * BVH (`preview`) while playing; none without an animation. */
   options() {
+    // before the file's animations are known (its first preview), the rest pose
+    this.unposed = !this.el.model;
     const c = this.current();
     if (!c) return {};
     const o = { animation: c.index, animation_time: this.time };
     if (this.playing) o.preview = true;
     this.sent = `${c.index} ${this.time}`;
     return o;
+  }
+
+  /** Whether the model's own studio, about to be built, is to be framed again: the preview
+   * before it showed the rest pose, this one an animation's pose (framed as the CLI frames
+   * `--animation NAME --animation-time T`), and the user has not moved the camera yet. */
+  reframes() {
+    return Boolean(this.unposed && this.current() && !this.el.interacted);
   }
 
   get duration() {

@@ -405,7 +405,8 @@ export class SahneViewer extends CameraElement {
     // and show its coarse preview first, then import the model itself
     if (!this.hasAttribute('server')) await this.previewBuild(files);
     if (gen !== this.loadGen) return;
-    await this.rebuild({ files });
+    // (framed again when its preview was the rest pose and the model shows an animation's pose)
+    await this.rebuild({ files, reframe: this.anim.reframes() });
   }
 
   /** Shows a coarse preview of the model imported without its textures (resolves once it is on

@@ -38,8 +38,10 @@ function box(lo, hi, base) {
   return { pos, nor, idx };
 }
 
-/** The glTF file (JSON text, its buffer inline) described at the top. */
-export function animatedModelText() {
+/** The glTF file (JSON text, its buffer inline) described at the top; with `lifted`, the bar's
+ * rest pose floats 1 m higher (bounds the animations never have: "turn" holds it on the slab by
+ * a translation channel too). */
+export function animatedModelText({ lifted = false } = {}) {
   const chunks = [];
   const views = [], accessors = [];
   let length = 0;
@@ -75,11 +77,17 @@ export function animatedModelText() {
   const turnQ = add(Float32Array.from([...yaw(0), ...yaw(90), ...yaw(180)]), 'VEC4', 3, FLOAT, {});
   const wigT = add(Float32Array.from([0, 0.5]), 'SCALAR', 2, FLOAT, { min: [0], max: [0.5] });
   const wigQ = add(Float32Array.from([...yaw(0), ...yaw(30)]), 'VEC4', 2, FLOAT, {});
+  const onSlab = add(Float32Array.from([0, 0.2, 0, 0, 0.2, 0, 0, 0.2, 0]), 'VEC3', 3, FLOAT, {});
   const animation = (name, input, output) => ({
     name,
     channels: [{ sampler: 0, target: { node: 1, path: 'rotation' } }],
     samplers: [{ input, output, interpolation: 'LINEAR' }],
   });
+  const turn = animation('turn', turnT, turnQ);
+  if (lifted) {
+    turn.channels.push({ sampler: 1, target: { node: 1, path: 'translation' } });
+    turn.samplers.push({ input: turnT, output: onSlab, interpolation: 'LINEAR' });
+  }
   const buffer = new Uint8Array(length);
   let at = 0;
   for (const c of chunks) { buffer.set(c, at); at += c.length; }
@@ -88,10 +96,10 @@ export function animatedModelText() {
     asset: { version: '2.0', generator: 'sahne web/tests/lib/anim-model.mjs' },
     scene: 0,
     scenes: [{ nodes: [0, 1] }],
-    nodes: [{ name: 'slab', mesh: 0 }, { name: 'bar', mesh: 1, translation: [0, 0.2, 0] }],
+    nodes: [{ name: 'slab', mesh: 0 }, { name: 'bar', mesh: 1, translation: [0, lifted ? 1.2 : 0.2, 0] }],
     meshes,
     materials: [pbr('slab', [0.5, 0.5, 0.5]), pbr('bar', [0.8, 0.05, 0.05]), pbr('tab', [0.9, 0.5, 0.05])],
-    animations: [animation('turn', turnT, turnQ), animation('wiggle', wigT, wigQ)],
+    animations: [turn, animation('wiggle', wigT, wigQ)],
     buffers: [{ byteLength: length, uri: `data:application/octet-stream;base64,${Buffer.from(buffer).toString('base64')}` }],
     bufferViews: views,
     accessors,

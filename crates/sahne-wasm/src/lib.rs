@@ -28,6 +28,7 @@
 //! ```
 #![deny(missing_docs)]
 
+mod animation;
 mod assets;
 mod convert;
 mod display;
@@ -57,6 +58,7 @@ use sahne_core::scene::Scene;
 use sahne_io::{AssetResolver, MemoryResolver};
 use wasm_bindgen::prelude::*;
 
+pub use animation::AnimationKey;
 pub use model::{ModelFile, ModelOptions};
 pub use pick::{surface_string, PartHit, VISIBLE_TOLERANCE};
 pub use sahne_scene::View;

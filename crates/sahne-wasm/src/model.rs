@@ -17,6 +17,7 @@ use serde::Deserialize;
 use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 
+use crate::animation::{animations_info, posed, AnimationKey};
 use crate::Renderer;
 
 /// What the page may ask of the studio: the CLI's model options, and material colours.
@@ -63,6 +64,11 @@ pub struct ModelOptions {
     /// Camera rays that escape see the environment (model-viewer's `skybox-image`); default
     /// false: they see the background.
     pub environment_visible: bool,
+    /// Pose the model by this glTF animation (`--animation`): its name or index.
+    pub animation: Option<AnimationKey>,
+    /// With `animation`: the time in it, seconds (`--animation-time`, default 0); before its
+    /// start or past its end the first or last pose is held.
+    pub animation_time: Option<f64>,
 }
 
 /// A glTF model read into memory, with the name its studio scene's `mesh` object uses.
@@ -113,8 +119,9 @@ impl ModelFile {
     /// What the model offers: `variants` (names), `materials` (`index`, `key` to use in
     /// `material_colors`, `name`, `color`: the base colour factor as sRGB `#rrggbb`,
     /// `textured`), `parts` (`index`, `key`, `name`: its node's, the key for `part_materials`
-    /// and the others; `material`: its glTF material index or null), `warnings` and
-    /// `triangles`.
+    /// and the others; `material`: its glTF material index or null), `warnings`, `triangles`
+    /// and `animations` (`name`: its name, or its index as text for one without; `duration`:
+    /// seconds).
     pub fn info_value(&self) -> Value {
         let m = &self.model;
         let materials: Vec<Value> = m
@@ -145,12 +152,28 @@ impl ModelFile {
             "parts": parts,
             "warnings": m.warnings,
             "triangles": m.triangle_count(),
+            "animations": animations_info(m),
         })
     }
 
     /// The studio scene for `options`, with its `material_colors`: the same scene as
     /// `sahne render FILE` with the same options. Errors are the CLI's text.
     pub fn studio_desc(&self, o: &ModelOptions) -> Result<sahne_scene::SceneDesc, String> {
+        let model = self.posed(o)?;
+        self.studio_desc_of(&model, o)
+    }
+
+    /// The model as `o` poses it (by `animation` at `animation_time`; itself without them).
+    fn posed(&self, o: &ModelOptions) -> Result<Arc<Model>, String> {
+        posed(&self.model, &self.file, o.animation.as_ref(), o.animation_time)
+    }
+
+    /// The studio scene of `model` (this file's model, posed) for `o`.
+    fn studio_desc_of(
+        &self,
+        model: &Model,
+        o: &ModelOptions,
+    ) -> Result<sahne_scene::SceneDesc, String> {
         let defaults = StudioOptions::default();
         let environment = match (o.environment.as_deref(), o.environment_visible) {
             (None | Some("studio"), false) => None,
@@ -176,7 +199,7 @@ impl ModelFile {
             environment,
             ..defaults
         };
-        let mut desc = studio(&self.model, &self.file, &options)?.desc;
+        let mut desc = studio(model, &self.file, &options)?.desc;
         // as the CLI's --exposure and --tone-map replace the studio's [render] keys
         if let Some(e) = o.exposure {
             desc.render.exposure = e;
@@ -205,23 +228,24 @@ impl ModelFile {
     /// the last place).
     pub fn studio_renderer(&self, options: &str) -> Result<Renderer, String> {
         let o = parse_options(options)?;
-        let desc = self.studio_desc(&o)?;
-        let models = self.models();
+        // posed once: the studio and the scene it builds share the posed model
+        let model = self.posed(&o)?;
+        let desc = self.studio_desc_of(&model, &o)?;
+        let models = Models::from([(self.file.clone(), model.clone())]);
         let mut r = Renderer::from_desc_with(desc, &self.files, &self.file, &models, o.preview)?;
         // the studio's first object is the model, with the parts and materials the options
         // give it (a key it lacks failed the build above)
-        let m = &self.model;
-        let variant = o.variant.as_deref().and_then(|v| m.variant_index(v));
-        let keys = |k: &str| sahne_scene::part_indices(m, k).unwrap_or_default();
+        let variant = o.variant.as_deref().and_then(|v| model.variant_index(v));
+        let keys = |k: &str| sahne_scene::part_indices(&model, k).unwrap_or_default();
         let hidden = o.hidden_parts.iter().flat_map(|k| keys(k)).collect();
         let mut materials = HashMap::new();
         for (part, mat) in &o.part_materials {
-            if let Ok([i]) = sahne_scene::material_indices(m, mat).as_deref() {
+            if let Ok([i]) = sahne_scene::material_indices(&model, mat).as_deref() {
                 materials.extend(keys(part).into_iter().map(|p| (p, *i)));
             }
         }
         let looks = crate::pick::PartLooks { variant, hidden, materials };
-        r.parts = Some(crate::pick::PartMap::new(m.clone(), &r.scene, 0, looks));
+        r.parts = Some(crate::pick::PartMap::new(model.clone(), &r.scene, 0, looks));
         Ok(r)
     }
 }
@@ -315,7 +339,8 @@ impl ModelFile {
 
     /// The studio scene (JSON text of the scene description) for `options`, JSON text with any
     /// of `width`, `height`, `samples`, `orbit`, `zoom`, `background`, `variant`,
-    /// `material_colors` (and `preview`, which only `renderer` heeds). Throws the CLI's message
+    /// `material_colors`, `animation` (a name or index) and `animation_time` (seconds), and
+    /// `preview`, which only `renderer` heeds. Throws the CLI's message
     /// (an unknown variant, say).
     pub fn studio(&self, options: &str) -> Result<String, JsError> {
         self.studio_json(options).map_err(|e| JsError::new(&e))

@@ -408,7 +408,10 @@ mod tests {
         let (x, y) = film_of(&mut r, Vec3::new(1.0, 0.5, 0.5));
         let hit = r.part_hit_value(W, H, x, y).unwrap();
         assert_eq!((hit["nodeName"].as_str(), hit["part"].as_u64()), (Some("right"), Some(1)));
-        assert_eq!((hit["material"].as_u64(), hit["materialName"].as_str()), (Some(1), Some("red")));
+        assert_eq!(
+            (hit["material"].as_u64(), hit["materialName"].as_str()),
+            (Some(1), Some("red"))
+        );
         let (x, y) = film_of(&mut r, Vec3::new(-1.0, 0.5, 0.5));
         assert!(r.part_hit_value(W, H, x, y).is_none(), "the hidden box is not there");
     }

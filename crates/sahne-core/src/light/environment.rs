@@ -22,6 +22,7 @@ mod studio;
 mod tests;
 
 use std::f32::consts::PI;
+use std::sync::Arc;
 
 use glam::{Vec2, Vec3};
 
@@ -49,8 +50,9 @@ enum Source {
     /// The same radiance from every direction.
     Constant(Rgb),
     /// Texels (intensity applied, non-negative and finite) and their sampling distribution
-    /// over (u, v): luminance times `sin theta` of the texel's row.
-    Image { image: Image, distribution: Distribution2D },
+    /// over (u, v): luminance times `sin theta` of the texel's row. Shared: an environment
+    /// turned another way is a cheap copy.
+    Image { image: Arc<Image>, distribution: Arc<Distribution2D> },
 }
 
 /// Light from infinitely far away, all around: an equirectangular (latitude-longitude) image,
@@ -153,6 +155,7 @@ impl Environment {
             return rotated(Source::Constant(Rgb::BLACK));
         };
         let image = Image { width: image.width, height: image.height, pixels };
+        let (image, distribution) = (Arc::new(image), Arc::new(distribution));
         let mut env = rotated(Source::Image { image, distribution });
         env.mean_luminance = mean;
         env
@@ -162,6 +165,14 @@ impl Environment {
     /// Negative or non-finite channels count as 0.
     pub fn constant(color: Rgb) -> Environment {
         Environment::rotated(Source::Constant(clean_rgb(color)), 0.0)
+    }
+
+    /// The same light turned by `rotate_radians` about +y instead (its texels and their
+    /// distribution are shared, not copied).
+    pub fn turned(&self, rotate_radians: f32) -> Environment {
+        let a = if rotate_radians.is_finite() { rotate_radians } else { 0.0 };
+        let (sin_rot, cos_rot) = a.sin_cos();
+        Environment { cos_rot, sin_rot, ..self.clone() }
     }
 
     fn rotated(source: Source, rotate_radians: f32) -> Environment {

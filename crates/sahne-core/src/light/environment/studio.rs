@@ -1,6 +1,8 @@
 //! The built-in "studio" environment: soft boxes over a dim grey room, made as an image at
 //! construction (no file needed).
 
+use std::sync::OnceLock;
+
 use glam::{Vec2, Vec3};
 
 use super::{uv_to_direction, Environment};
@@ -132,6 +134,13 @@ impl Environment {
     /// 0.045 from the fill, 0.056 from the rim and 0.11 from the room around them (measured by
     /// quadrature, and tested).
     pub fn studio(intensity: f32, rotate_radians: f32) -> Environment {
+        // made once at intensity 1 (its image and distribution are a noticeable part of
+        // building a product's scene, which a viewer does for every change), then turned
+        static UNIT: OnceLock<Environment> = OnceLock::new();
+        if intensity == 1.0 {
+            let unit = UNIT.get_or_init(|| Environment::from_image(studio_image(), 1.0, 0.0));
+            return unit.turned(rotate_radians);
+        }
         Environment::from_image(studio_image(), intensity, rotate_radians)
     }
 }

@@ -365,3 +365,13 @@ fn the_density_is_luminance_over_its_integral_so_radiance_over_pdf_is_flat() {
         assert!(worst < 1e-3, "{env:?}: pdf differs from L / integral by {worst}");
     }
 }
+
+#[test]
+fn the_studio_made_once_and_turned_is_the_studio_made_anew() {
+    for t in [0.0, 0.7, -2.0] {
+        let fresh = Environment::from_image(super::studio::studio_image(), 1.0, t);
+        assert!(Environment::studio(1.0, t) == fresh, "turned by {t}");
+    }
+    // another intensity is made anew, and is not the cached one
+    assert!(Environment::studio(2.0, 0.0) != Environment::studio(1.0, 0.0));
+}

@@ -118,6 +118,28 @@ export const tests = [
     },
   },
   {
+    name: 'orientation and scale place the model, the studio fits it, and the CLI renders the same',
+    async run(ctx) {
+      requireCli();
+      await withViewer(ctx, { src }, async (page) => {
+        const upright = await viewerPicture(page);
+        // model-viewer's: a change after the model shows keeps the view until updateFraming()
+        const lying = await nextPicture(page, () => page.evaluate(async () => {
+          const v = document.getElementById('v');
+          v.setAttribute('orientation', '0deg -90deg 0deg'); // the phone on its back
+          v.setAttribute('scale', '1.5 1.5 1.5');
+          await v.updateFraming();
+        }));
+        assert(changed(upright, lying).size > 0.1 * upright.width * upright.height, 'the phone lies down');
+        const doc = await page.evaluate(() => document.getElementById('v').scene());
+        const t = doc.objects[0].transform;
+        const scale = [t && t.scale].flat(); // one factor, or one per axis
+        assert(t && Math.abs(t.rotate[0] + 90) < 1e-9 && scale.every((k) => k === 1.5), `the scene places it: ${JSON.stringify(t)}`);
+        assertRegionsMatch(lying, await cliRenderScene(doc, {}), 'viewer vs sahne render of its scene');
+      }, SIZE);
+    },
+  },
+  {
     name: 'a part or material the model lacks is a TypeError naming what it has',
     async run(ctx) {
       await withViewer(ctx, { src }, async (page) => {

@@ -86,6 +86,33 @@ export function parseOrbit(value, attr = 'camera-orbit') {
   return { theta, phi, radius };
 }
 
+/** model-viewer's `orientation` ("roll pitch yaw", angles in deg or rad; a bare number is
+ * radians): [roll, pitch, yaw] in degrees, or null for none (blank, or with a warning,
+ * unreadable). Yaw turns the model about +y first, then pitch about its x axis, then roll. */
+export function parseOrientation(value, attr = 'orientation') {
+  const ts = tokens(value);
+  if (ts.length === 0) return null;
+  const a = ts.length === 3 ? ts.map(parseAngle) : [];
+  if (a.length !== 3 || a.some((x) => x === undefined || x === null)) {
+    warnBad(attr, value, 'expected "roll pitch yaw" (three angles, deg or rad)');
+    return null;
+  }
+  return a.map((r) => r / DEG);
+}
+
+/** model-viewer's `scale` ("x y z" factors): [x, y, z], or null for none (blank, or with a
+ * warning, unreadable, zero or not three numbers). */
+export function parseScale(value, attr = 'scale') {
+  const ts = tokens(value);
+  if (ts.length === 0) return null;
+  const k = ts.map(Number);
+  if (k.length !== 3 || k.some((x) => !Number.isFinite(x) || x === 0)) {
+    warnBad(attr, value, 'expected "x y z" (three factors, not zero)');
+    return null;
+  }
+  return k;
+}
+
 /** `camera-target`: [x, y, z] in metres, each null for `auto` or left out; a warning and
  * all null when unreadable. */
 export function parseTarget(value, attr = 'camera-target') {

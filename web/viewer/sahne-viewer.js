@@ -16,7 +16,7 @@ import { Pool } from '../js/pool.js';
 import { Progressive } from '../js/render.js';
 import { setThresholds } from '../js/srgb.js';
 import { length, orbit, sub, viewFromArray, viewToArray } from '../js/camera.js';
-import { DEG, parseOrbit, studioFraming } from './camera-attrs.js';
+import { DEG, parseOrbit, parseOrientation, parseScale, studioFraming } from './camera-attrs.js';
 import { CAMERA_ATTRIBUTES, CAMERA_STYLE, CameraElement, PROMPT_HTML } from './camera-element.js';
 import { sameState, stateOf } from './camera-control.js';
 import { fetchModel } from './load-model.js';
@@ -101,7 +101,7 @@ function environmentUrl(el) {
 export class SahneViewer extends CameraElement {
   static observedAttributes = ['src', 'variant', 'color-material', 'color', 'poster', 'auto-rotate',
     'server', 'samples', 'orbit', 'zoom', 'background', 'environment-image', 'skybox-image', 'exposure',
-    'tone-mapping', 'integrator', ...CAMERA_ATTRIBUTES, ...ANIMATION_ATTRIBUTES];
+    'tone-mapping', 'integrator', 'orientation', 'scale', ...CAMERA_ATTRIBUTES, ...ANIMATION_ATTRIBUTES];
 
   constructor() {
     super();
@@ -353,6 +353,15 @@ export class SahneViewer extends CameraElement {
     this.showView(v, 'none');
   }
 
+  /** Frames the model again as the studio fits it now (as model-viewer's: after `orientation`
+   * or `scale` changed once the model showed, the view is kept until this is called).
+   * Resolves when the picture shows it. */
+  async updateFraming() {
+    const b = this.rebuild({ reframe: true });
+    await b;
+    return this.whenShown();
+  }
+
   /** Back to the studio's framing. */
   resetView() {
     if (this.doc) this.setView(viewFromArray(this.fileView));
@@ -438,6 +447,11 @@ export class SahneViewer extends CameraElement {
     if (env) o.environment = env.name;
     if (this.hasAttribute('skybox-image')) o.environment_visible = true;
     Object.assign(o, this.anim.options()); // the pose (animation.js)
+    // model-viewer's model transforms: the studio fits the model as they place it
+    const orientation = this.parsed('orientation', parseOrientation);
+    if (orientation) o.orientation = orientation;
+    const scale = this.parsed('scale', parseScale);
+    if (scale) o.scale = scale;
     return o;
   }
 

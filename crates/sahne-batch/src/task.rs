@@ -205,6 +205,8 @@ pub fn build(
                     visible: false,
                     ..Default::default()
                 }),
+                orientation: None,
+                scale: None,
             };
             let mut st =
                 studio(&model, &spec.main, &opts).map_err(|e| TaskError::Input(e.to_string()))?;

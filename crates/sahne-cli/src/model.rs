@@ -92,6 +92,8 @@ impl ModelArgs {
             turntable: false,
             integrator: o.integrator.map_or(sahne_scene::desc::IntegratorDesc::Path, Into::into),
             environment: None,
+            orientation: None,
+            scale: None,
         }
     }
 

@@ -476,7 +476,8 @@ impl Builder<'_> {
     }
 }
 
-fn transform_of(t: Option<&TransformDesc>) -> Transform {
+/// An object's `transform` as the core applies it (the identity without one).
+pub fn transform_of(t: Option<&TransformDesc>) -> Transform {
     let Some(t) = t else { return Transform::IDENTITY };
     let scale = t.scale.map_or(Vec3::ONE, |s| v3(&s.0));
     let rotate = t.rotate.map_or(Vec3::ZERO, |r| v3(&r) * (std::f32::consts::PI / 180.0));

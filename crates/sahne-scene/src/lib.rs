@@ -43,8 +43,8 @@ pub mod values;
 mod view;
 
 pub use build::{
-    build, build_quick_with, build_with, build_with_limits, Built, Models, MAX_ENVIRONMENT_PIXELS,
-    TILE_SIZE,
+    build, build_quick_with, build_with, build_with_limits, transform_of, Built, Models,
+    MAX_ENVIRONMENT_PIXELS, TILE_SIZE,
 };
 pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};

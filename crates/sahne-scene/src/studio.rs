@@ -6,11 +6,11 @@
 //! The studio is an ordinary [`SceneDesc`] with the model as a `mesh` object, so it can be
 //! written out as a scene file and edited.
 
-use sahne_core::math::{Bounds3, Vec3};
+use sahne_core::math::{Bounds3, Transform, Vec3};
 use sahne_io::gltf::{LightKind, Model, ModelCamera, Projection};
 
 use crate::desc::*;
-use crate::values::{ColorDesc, MaterialRef, TextureDesc};
+use crate::values::{ColorDesc, MaterialRef, ScaleDesc, TextureDesc};
 
 /// The vertical field of view of the fitted camera, degrees: a long lens, as product shots use.
 pub const STUDIO_FOV: f64 = 30.0;
@@ -57,6 +57,14 @@ pub struct StudioOptions {
     /// The light all around for the path tracer; `None`: the built-in studio (not seen by camera
     /// rays, which see the background).
     pub environment: Option<EnvironmentDesc>,
+    /// Turns the model (model-viewer's `orientation`): roll, pitch and yaw in degrees, yaw
+    /// about +y first, then pitch about the turned x axis (positive: the front goes down),
+    /// then roll about the turned z axis. The studio fits the model as it is turned; the file's
+    /// cameras are left out, its lights turn with it. `None`: as the file places it.
+    pub orientation: Option<[f64; 3]>,
+    /// Scales the model along its x, y and z axes (model-viewer's `scale`), before it is
+    /// turned; each factor finite and not zero. `None`: 1.
+    pub scale: Option<[f64; 3]>,
 }
 
 impl Default for StudioOptions {
@@ -76,6 +84,8 @@ impl Default for StudioOptions {
             turntable: false,
             integrator: IntegratorDesc::Path,
             environment: None,
+            orientation: None,
+            scale: None,
         }
     }
 }
@@ -146,9 +156,70 @@ fn frame_points(b: &Bounds3, turntable: bool) -> Vec<Vec3> {
     Bounds3::new(lo, hi).corners().to_vec()
 }
 
+/// `R = Ry(yaw) Rx(pitch) Rz(roll)` (model-viewer's `orientation`) as the format's rotation
+/// angles: degrees about x, then y, then z (`R = Rz(c) Ry(b) Rx(a)`), the same matrix.
+fn format_angles([roll, pitch, yaw]: [f64; 3]) -> [f64; 3] {
+    type M = [[f64; 3]; 3];
+    let mul = |a: M, b: M| -> M {
+        let mut m = [[0.0; 3]; 3];
+        for (i, row) in m.iter_mut().enumerate() {
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = (0..3).map(|k| a[i][k] * b[k][j]).sum();
+            }
+        }
+        m
+    };
+    let (r, p, y) = (roll.to_radians(), pitch.to_radians(), yaw.to_radians());
+    let rx = [[1.0, 0.0, 0.0], [0.0, p.cos(), -p.sin()], [0.0, p.sin(), p.cos()]];
+    let ry = [[y.cos(), 0.0, y.sin()], [0.0, 1.0, 0.0], [-y.sin(), 0.0, y.cos()]];
+    let rz = [[r.cos(), -r.sin(), 0.0], [r.sin(), r.cos(), 0.0], [0.0, 0.0, 1.0]];
+    let m = mul(mul(ry, rx), rz);
+    // row 2 of Rz Ry Rx is [-sin b, cos b sin a, cos b cos a]; row 1, column 0 is cos b sin c
+    let b = (-m[2][0]).clamp(-1.0, 1.0).asin();
+    let (a, c) = if m[2][0].abs() < 1.0 - 1e-12 {
+        (m[2][1].atan2(m[2][2]), m[1][0].atan2(m[0][0]))
+    } else {
+        // b = +-90 degrees: only a - c (or a + c) counts; c = 0
+        ((-m[1][2]).atan2(m[1][1]), 0.0)
+    };
+    [a, b, c].map(f64::to_degrees)
+}
+
+/// The model's transform for `orientation` and `scale`: as the format writes it and as the
+/// core applies it; `None` when neither is given.
+fn placement(o: &StudioOptions) -> Result<Option<(TransformDesc, Transform)>, String> {
+    if o.orientation.is_none() && o.scale.is_none() {
+        return Ok(None);
+    }
+    if let Some(s) = o.scale {
+        if s.iter().any(|k| *k == 0.0 || !k.is_finite()) {
+            return Err(format!("scale: each factor must be finite and not zero, found {s:?}"));
+        }
+    }
+    if let Some(a) = o.orientation {
+        if a.iter().any(|k| !k.is_finite()) {
+            return Err(format!("orientation: angles must be finite, found {a:?}"));
+        }
+    }
+    let rotate = o.orientation.map(format_angles);
+    let desc = TransformDesc { translate: None, rotate, scale: o.scale.map(ScaleDesc) };
+    let f = |v: [f64; 3]| Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
+    let t = Transform::from_srt(
+        o.scale.map_or(Vec3::ONE, f),
+        rotate.map_or(Vec3::ZERO, |r| f(r) * (std::f32::consts::PI / 180.0)),
+        Vec3::ZERO,
+    )
+    .ok_or("scale: a factor is zero")?;
+    Ok(Some((desc, t)))
+}
+
 /// The studio scene for `model`, read from `file` (as the scene's `mesh` object names it).
 pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, String> {
-    let b = model.bounds();
+    let placed = placement(o).map_err(|e| format!("{file}: {e}"))?;
+    let b = match &placed {
+        Some((_, t)) => t.bounds(&model.bounds()),
+        None => model.bounds(),
+    };
     if b.is_empty() {
         return Err(format!("{file}: the model has no triangles to render"));
     }
@@ -162,7 +233,7 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
             });
         }
     }
-    let file_camera = match (&o.camera, o.studio_only || o.orbit.is_some()) {
+    let file_camera = match (&o.camera, o.studio_only || o.orbit.is_some() || placed.is_some()) {
         (Some(key), _) => Some(model.camera(key).ok_or_else(|| no_camera(model, file, key))?),
         (None, false) => model.cameras.first(),
         (None, true) => None,
@@ -202,7 +273,15 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
     let use_file_lights = !o.studio_only && !model.lights.is_empty();
     let path = o.integrator == IntegratorDesc::Path;
     let lights = if use_file_lights {
-        model.lights.iter().map(|l| file_light(l, centre)).collect()
+        let turned = |l: &sahne_io::gltf::ModelLight| match &placed {
+            Some((_, t)) => sahne_io::gltf::ModelLight {
+                position: t.point(l.position),
+                direction: t.vector(l.direction).normalize_or_zero(),
+                ..l.clone()
+            },
+            None => l.clone(),
+        };
+        model.lights.iter().map(|l| file_light(&turned(l), centre)).collect()
     } else if path {
         // the studio environment lights the model
         Vec::new()
@@ -220,7 +299,7 @@ pub fn studio(model: &Model, file: &str, o: &StudioOptions) -> Result<Studio, St
     let mut objects = vec![ObjectDesc::Mesh(MeshDesc {
         name: Some(file.rsplit('/').next().unwrap_or(file).to_string()),
         material: None,
-        transform: None,
+        transform: placed.map(|(d, _)| Box::new(d)),
         file: file.to_string(),
         variant: o.variant.clone(),
         material_colors: Default::default(),
@@ -432,6 +511,89 @@ fn floor(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// model-viewer's order, `Ry(yaw) Rx(pitch) Rz(roll)`.
+    fn orientation_matrix([roll, pitch, yaw]: [f64; 3]) -> sahne_core::math::Mat3 {
+        use sahne_core::math::Mat3;
+        let r = |a: f64| a.to_radians() as f32;
+        Mat3::from_rotation_y(r(yaw))
+            * Mat3::from_rotation_x(r(pitch))
+            * Mat3::from_rotation_z(r(roll))
+    }
+
+    #[test]
+    fn the_format_angles_of_an_orientation_turn_every_point_as_it_does() {
+        let cases = [
+            [0.0, 0.0, 90.0],
+            [30.0, -20.0, 45.0],
+            [-170.0, 60.0, 200.0],
+            [10.0, 90.0, 25.0],
+            [0.0, -90.0, -30.0],
+            [123.0, 45.0, -67.0],
+        ];
+        for o in cases {
+            let [a, b, c] = format_angles(o).map(|d| d.to_radians() as f32);
+            let ours = Transform::from_srt(Vec3::ONE, Vec3::new(a, b, c), Vec3::ZERO).unwrap();
+            let theirs = orientation_matrix(o);
+            for p in [Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(0.3, -0.7, 0.2)] {
+                let d = ours.point(p) - theirs * p;
+                assert!(d.length() < 1e-5, "{o:?} at {p}: {} vs {}", ours.point(p), theirs * p);
+            }
+        }
+        // yaw turns the front (+z) towards +x; a positive pitch turns it down
+        assert!((orientation_matrix([0.0, 0.0, 90.0]) * Vec3::Z).distance(Vec3::X) < 1e-6);
+        assert!((orientation_matrix([0.0, 30.0, 0.0]) * Vec3::Z).y < -0.49);
+    }
+
+    /// One triangle in the xy plane, from x 0 to 2 and y 0 to 1.
+    fn triangle_model() -> Model {
+        let mesh = sahne_io::MeshData {
+            positions: vec![Vec3::ZERO, Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 1.0, 0.0)],
+            indices: vec![[0, 1, 2]],
+            ..Default::default()
+        };
+        Model {
+            parts: vec![sahne_io::gltf::Part { mesh, ..Default::default() }],
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn an_oriented_and_scaled_model_is_placed_so_and_framed_as_placed() {
+        let m = triangle_model();
+        let o = StudioOptions { width: 64, ..Default::default() };
+        let plain = studio(&m, "t.gltf", &o).unwrap().desc;
+        let turned = StudioOptions {
+            orientation: Some([0.0, 0.0, 90.0]),
+            scale: Some([2.0, 1.0, 1.0]),
+            ..o.clone()
+        };
+        let desc = studio(&m, "t.gltf", &turned).unwrap().desc;
+        let ObjectDesc::Mesh(mesh) = &desc.objects[0] else { panic!("the model first") };
+        let t = mesh.transform.as_deref().expect("placed");
+        assert_eq!(t.scale, Some(ScaleDesc([2.0, 1.0, 1.0])));
+        // the triangle now runs along -z, 4 long: the camera looks at its new centre
+        let look = desc.camera.look_at;
+        assert!(
+            (look[2] + 2.0).abs() < 1e-3 && look[0].abs() < 1e-3,
+            "{look:?} vs {:?}",
+            plain.camera.look_at
+        );
+        let built = crate::build_with(
+            desc.clone(),
+            &sahne_io::MemoryResolver::default(),
+            "t.toml",
+            &crate::Models::from([("t.gltf".to_string(), std::sync::Arc::new(m.clone()))]),
+        )
+        .unwrap();
+        let sahne_core::shape::Shape::Triangle(tri) = &built.scene.primitive(0).shape else {
+            panic!("the model's triangle first")
+        };
+        // (2, 0, 0) scaled to (4, 0, 0), then turned by yaw 90 degrees to (0, 0, -4)
+        assert!(tri.p[1].distance(Vec3::new(0.0, 0.0, -4.0)) < 1e-4, "{:?}", tri.p);
+        let bad = StudioOptions { scale: Some([1.0, 0.0, 1.0]), ..o };
+        assert!(studio(&m, "t.gltf", &bad).unwrap_err().contains("t.gltf: scale: each factor"));
+    }
 
     #[test]
     fn fitted_camera_sees_every_corner_and_no_more_than_needed() {

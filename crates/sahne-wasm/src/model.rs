@@ -64,6 +64,11 @@ pub struct ModelOptions {
     /// Camera rays that escape see the environment (model-viewer's `skybox-image`); default
     /// false: they see the background.
     pub environment_visible: bool,
+    /// Turns the model: roll, pitch, yaw in degrees (model-viewer's `orientation`; see
+    /// `StudioOptions::orientation`).
+    pub orientation: Option<[f64; 3]>,
+    /// Scales the model along x, y, z (model-viewer's `scale`).
+    pub scale: Option<[f64; 3]>,
     /// Pose the model by this glTF animation (`--animation`): its name or index.
     pub animation: Option<AnimationKey>,
     /// With `animation`: the time in it, seconds (`--animation-time`, default 0); before its
@@ -197,6 +202,8 @@ impl ModelFile {
             variant: o.variant.clone(),
             integrator: o.integrator.unwrap_or(defaults.integrator),
             environment,
+            orientation: o.orientation,
+            scale: o.scale,
             ..defaults
         };
         let mut desc = studio(model, &self.file, &options)?.desc;
@@ -231,6 +238,10 @@ impl ModelFile {
         // posed once: the studio and the scene it builds share the posed model
         let model = self.posed(&o)?;
         let desc = self.studio_desc_of(&model, &o)?;
+        let desc_transform = match desc.objects.first() {
+            Some(sahne_scene::desc::ObjectDesc::Mesh(m)) => m.transform.as_deref().cloned(),
+            _ => None,
+        };
         let models = Models::from([(self.file.clone(), model.clone())]);
         let mut r = Renderer::from_desc_with(desc, &self.files, &self.file, &models, o.preview)?;
         // the studio's first object is the model, with the parts and materials the options
@@ -244,7 +255,11 @@ impl ModelFile {
                 materials.extend(keys(part).into_iter().map(|p| (p, *i)));
             }
         }
-        let looks = crate::pick::PartLooks { variant, hidden, materials };
+        let to_world = match desc_transform {
+            Some(t) => sahne_scene::transform_of(Some(&t)),
+            None => sahne_core::math::Transform::IDENTITY,
+        };
+        let looks = crate::pick::PartLooks { variant, hidden, materials, to_world };
         r.parts = Some(crate::pick::PartMap::new(model.clone(), &r.scene, 0, looks));
         Ok(r)
     }

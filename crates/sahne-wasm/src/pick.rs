@@ -42,10 +42,12 @@ pub(crate) struct PartMap {
 
 /// How a studio shows a model's parts: its variant, the parts left out (`hidden_parts`) and the
 /// material each part shows instead of its own (`part_materials`), by part index.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub(crate) struct PartLooks {
     /// The variant the studio shows.
     pub variant: Option<usize>,
+    /// Model space to the scene's (the studio's `orientation` and `scale`).
+    pub to_world: sahne_core::math::Transform,
     /// Parts not in the scene.
     pub hidden: HashSet<usize>,
     /// glTF material by part index.
@@ -125,7 +127,12 @@ impl Renderer {
     fn part_hit_of(&self, ray: &Ray, hit: &Hit, part: usize, triangle: u32) -> PartHit {
         let si = self.scene.interaction(ray, hit, false);
         let normal = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
-        PartHit { part, triangle, bary: hit.uv, position: si.p, normal, t: hit.t }
+        // back into model space
+        let (position, normal) = match self.parts.as_ref().map(|m| m.looks.to_world.inverse()) {
+            Some(to_model) => (to_model.point(si.p), to_model.normal(normal).normalize_or_zero()),
+            None => (si.p, normal),
+        };
+        PartHit { part, triangle, bary: hit.uv, position, normal, t: hit.t }
     }
 
     /// [`Renderer::part_hit`] as model-viewer users expect it: `part`, `node`, `nodeName`,
@@ -194,7 +201,8 @@ impl Renderer {
         out
     }
 
-    /// For each point given as 6 numbers (position, then normal; model space), 1 when the
+    /// For each point given as 6 numbers (position, then normal; model space, placed as the
+    /// studio places the model), 1 when the
     /// camera of a `width x height` film sees it: the normal faces the camera (a zero normal
     /// always does) and a ray from the camera to it hits nothing short of it by more than
     /// [`VISIBLE_TOLERANCE`] of its distance (the floor included); else 0. A trailing partial
@@ -205,10 +213,15 @@ impl Renderer {
         }
         let scene = &self.scene;
         let eye = scene.camera().position();
+        let to_world = self.parts.as_ref().map(|m| m.looks.to_world);
         points
             .chunks_exact(6)
             .map(|c| {
                 let (p, n) = (Vec3::new(c[0], c[1], c[2]), Vec3::new(c[3], c[4], c[5]));
+                let (p, n) = match &to_world {
+                    Some(t) => (t.point(p), t.normal(n)),
+                    None => (p, n),
+                };
                 let d = p - eye;
                 let dist = d.length();
                 if !(dist.is_finite() && dist > 0.0) || n.dot(-d) < 0.0 {
@@ -414,6 +427,30 @@ mod tests {
         );
         let (x, y) = film_of(&mut r, Vec3::new(-1.0, 0.5, 0.5));
         assert!(r.part_hit_value(W, H, x, y).is_none(), "the hidden box is not there");
+    }
+
+    #[test]
+    fn a_turned_model_is_picked_and_seen_in_its_own_space() {
+        let (bytes, assets) = boxes();
+        let m = ModelFile::import(&bytes, "boxes.gltf", &assets).unwrap();
+        // yaw 180 degrees: the boxes' backs (-z) face the camera, `left` is on the right
+        let options =
+            r#"{ "width": 64, "height": 48, "orbit": [0, 0], "orientation": [0, 0, 180] }"#;
+        let mut r = m.studio_renderer(options).unwrap();
+        let (_, v) = renderer();
+        r.set_view_native(v);
+        let (x, y) = film_of(&mut r, Vec3::new(1.0, 0.5, 0.5));
+        let hit = r.part_hit_value(W, H, x, y).unwrap();
+        assert_eq!(hit["nodeName"], "left", "{hit}");
+        let p: Vec<f32> = serde_json::from_value(hit["position"].clone()).unwrap();
+        let n: Vec<f32> = serde_json::from_value(hit["normal"].clone()).unwrap();
+        // in the model's space: the left box's back face, facing -z
+        assert!((p[0] + 1.0).abs() < 0.05 && (p[2] + 0.5).abs() < 1e-3, "{p:?}");
+        assert!((n[2] + 1.0).abs() < 1e-4, "{n:?}");
+        // a hotspot on the back face (model space) is seen now, one on the front is not
+        let back = [-1.0, 0.5, -0.501, 0.0, 0.0, -1.0];
+        let front = [-1.0, 0.5, 0.501, 0.0, 0.0, 1.0];
+        assert_eq!(r.points_visible(W, H, &[back, front].concat()), [1, 0]);
     }
 
     #[test]

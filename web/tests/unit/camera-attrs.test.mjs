@@ -5,7 +5,7 @@ import { test, beforeEach, afterEach } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   DEG, DEFAULT_ROTATION_PER_SECOND, clampFieldOfView, clampOrbit, fovLimits, orbitLimits, orbitOf, orbitValue,
-  parseAngle, parseFieldOfView, parseLength, parseMilliseconds, parseOrbit, parseRadius, parseRotationRate,
+  parseAngle, parseFieldOfView, parseLength, parseMilliseconds, parseOrbit, parseOrientation, parseRadius, parseRotationRate, parseScale,
   parseTarget, positionOf, resolveOrbit, resolveTarget, studioFraming, targetValue,
 } from '../../viewer/camera-attrs.js';
 
@@ -177,4 +177,30 @@ test('the studio framing is the CLI\'s --orbit θ,90°-φ and --zoom 100/percent
   assert.deepEqual(studioFraming(parseOrbit('auto')), {}, 'all auto: the studio\'s own framing');
   assert.deepEqual(studioFraming(parseOrbit('auto 90deg'), { orbit: [10, 20], zoom: 2 }), { orbit: [10, 0], zoom: 2 });
   assert.deepEqual(studioFraming(parseOrbit(null), { orbit: [10, 20] }), { orbit: [10, 20] });
+});
+
+test('orientation reads three angles as degrees; anything else warns and is none', () => {
+  assert.deepEqual(parseOrientation('0deg 90deg -45deg'), [0, 90, -45]);
+  const r = parseOrientation(`0 ${Math.PI / 2} 1rad`);
+  near(r[1], 90, 'a bare number is radians');
+  near(r[2], 180 / Math.PI, 'rad');
+  assert.equal(parseOrientation(''), null);
+  assert.equal(parseOrientation(null), null);
+  assert.equal(warnings.length, 0);
+  for (const bad of ['90deg', '0 0 0 0', 'auto 0 0', '1m 0 0', 'a b c']) {
+    assert.equal(parseOrientation(bad), null, bad);
+  }
+  assert.equal(warnings.length, 5);
+  assert.match(warnings[0], /<sahne-viewer> orientation="90deg": expected "roll pitch yaw"/);
+});
+
+test('scale reads three factors; zero, words or two factors warn and are none', () => {
+  assert.deepEqual(parseScale('2 1 0.5'), [2, 1, 0.5]);
+  assert.deepEqual(parseScale(' -1  1 1 '), [-1, 1, 1]);
+  assert.equal(parseScale(''), null);
+  for (const bad of ['1 0 1', '1 1', 'big 1 1', '1 1 1 1', '1 Infinity 1']) {
+    assert.equal(parseScale(bad), null, bad);
+  }
+  assert.equal(warnings.length, 5);
+  assert.match(warnings[1], /<sahne-viewer> scale="1 1": expected "x y z"/);
 });

@@ -178,11 +178,11 @@ pub fn build(
             // the model as imported, posed here for this picture (a pose is cheap: 0.15 ms for
             // 4,672 skinned triangles in a debug build)
             let model = match s.pose {
-                Some((animation, _)) if animation >= model.animations.len() => {
-                    let m = format!("{}: it has no animation {animation}", spec.main);
-                    return Err(TaskError::Input(m));
-                }
-                Some((animation, time)) => Arc::new(model.posed(animation, time as f32)),
+                Some((animation, time)) => Arc::new(
+                    model
+                        .posed_by(&animation.to_string(), time)
+                        .map_err(|e| TaskError::Input(format!("{}: {e}", spec.main)))?,
+                ),
                 None => model,
             };
             let width = s.width.unwrap_or(DEFAULT_WIDTH);

@@ -47,6 +47,15 @@ pub struct ModelArgs {
     /// or past its end the first or last pose is held.
     #[arg(long, value_name = "SECONDS", value_parser = parse_animation_time, requires = "animation")]
     pub animation_time: Option<f64>,
+    /// Turn the model, as <sahne-viewer>'s and model-viewer's `orientation`: roll, pitch and
+    /// yaw in degrees (yaw about +y first, then pitch, positive turning the front down, then
+    /// roll). The studio fits the turned model; the file's cameras are not used.
+    #[arg(long, value_name = "ROLL,PITCH,YAW", value_parser = parse_orientation, allow_hyphen_values = true)]
+    pub orientation: Option<[f64; 3]>,
+    /// Scale the model along x, y and z ("X,Y,Z", or one factor for all), as the viewer's
+    /// `scale`; no factor zero.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_scale, allow_hyphen_values = true)]
+    pub scale: Option<[f64; 3]>,
 }
 
 /// `--background`: a colour or `transparent`.
@@ -69,6 +78,8 @@ impl ModelArgs {
             || self.studio
             || self.no_floor
             || self.animation.is_some()
+            || self.orientation.is_some()
+            || self.scale.is_some()
     }
 
     /// The studio options these arguments and `overrides` ask for, with `width` and `samples`
@@ -92,8 +103,8 @@ impl ModelArgs {
             turntable: false,
             integrator: o.integrator.map_or(sahne_scene::desc::IntegratorDesc::Path, Into::into),
             environment: None,
-            orientation: None,
-            scale: None,
+            orientation: self.orientation,
+            scale: self.scale,
         }
     }
 
@@ -128,6 +139,30 @@ fn parse_orbit(s: &str) -> Result<[f64; 2], String> {
         }
         _ => Err(format!("expected AZIMUTH,ELEVATION in degrees (for example 30,20), found `{s}`")),
     }
+}
+
+/// Comma-separated finite numbers.
+fn numbers(s: &str) -> Option<Vec<f64>> {
+    s.split(',').map(|x| x.trim().parse::<f64>().ok().filter(|v| v.is_finite())).collect()
+}
+
+fn parse_orientation(s: &str) -> Result<[f64; 3], String> {
+    match numbers(s).as_deref() {
+        Some(&[r, p, y]) => Ok([r, p, y]),
+        _ => Err(format!("expected ROLL,PITCH,YAW in degrees (for example 0,-90,0), found `{s}`")),
+    }
+}
+
+fn parse_scale(s: &str) -> Result<[f64; 3], String> {
+    let k = match numbers(s).as_deref() {
+        Some(&[k]) => [k; 3],
+        Some(&[x, y, z]) => [x, y, z],
+        _ => return Err(format!("expected X,Y,Z or one factor (for example 2), found `{s}`")),
+    };
+    if k.contains(&0.0) {
+        return Err(format!("a scale factor must not be zero, found `{s}`"));
+    }
+    Ok(k)
 }
 
 fn parse_animation_time(s: &str) -> Result<f64, String> {

@@ -187,3 +187,38 @@ fn turntable_writes_frames_a_sprite_sheet_and_its_layout() {
     assert_eq!(layout["columns"], 3);
     assert!(std::fs::read_to_string(out.join("turntable.html")).unwrap().contains("sheet.png"));
 }
+
+#[test]
+fn orientation_and_scale_place_the_model_and_the_studio_fits_it() {
+    let model = tmp("placed-cube.gltf");
+    sahne_testkit::models::write_variant_cube(&model, &[("red", [0.8, 0.1, 0.1])]).unwrap();
+    let render = |name: &str, extra: &[&str]| {
+        let out = tmp(name);
+        let mut args = vec!["render", model.to_str().unwrap(), "-o", out.to_str().unwrap(), "-q"];
+        args.extend(["--width", "48", "--height", "36", "--samples", "2"]);
+        args.extend(extra);
+        let o = sahne(&args);
+        assert!(o.status.success(), "{extra:?}: {}", text(&o.stderr));
+        image::open(&out).unwrap().to_rgb8()
+    };
+    let plain = render("plain.png", &[]);
+    // a uniform scale is fitted away: the same picture but for rounding
+    let big = render("big.png", &["--scale", "2"]);
+    assert_eq!(big, render("big3.png", &["--scale", "2,2,2"]), "one factor is all three");
+    let mean_diff = |a: &image::RgbImage, b: &image::RgbImage| {
+        let d: u64 = a.as_raw().iter().zip(b.as_raw()).map(|(x, y)| x.abs_diff(*y) as u64).sum();
+        d as f64 / a.as_raw().len() as f64
+    };
+    assert!(mean_diff(&plain, &big) < 1.0, "scaled and fitted: {}", mean_diff(&plain, &big));
+    // tipped forward by 45 degrees: another picture
+    let tipped = render("tipped.png", &["--orientation", "0,45,0"]);
+    assert!(mean_diff(&plain, &tipped) > 2.0, "tipped: {}", mean_diff(&plain, &tipped));
+    for (flag, bad, message) in [
+        ("--scale", "1,0,1", "must not be zero"),
+        ("--orientation", "0,90", "expected ROLL,PITCH,YAW"),
+    ] {
+        let o = sahne(&["render", model.to_str().unwrap(), "-o", "x.png", flag, bad]);
+        assert_eq!(o.status.code(), Some(2), "{flag} {bad}");
+        assert!(text(&o.stderr).contains(message), "{}", text(&o.stderr));
+    }
+}

@@ -140,6 +140,21 @@ export const tests = [
     },
   },
   {
+    name: 'a texture set by setTexture goes to the render server with the scene that names it',
+    async run(ctx) {
+      const srv = await ctx.sahneServe();
+      await withViewer(ctx, { src }, async (page) => {
+        await viewerPicture(page);
+        await paintScreen(page, '#ff0000');
+        const local = await nextPicture(page, () => page.evaluate(() => document.getElementById('v').setTexture('screen', 'emissive', window.menu)));
+        const remote = await nextPicture(page, () => page.evaluate((url) => document.getElementById('v').setAttribute('server', url), srv.url));
+        const err = await page.evaluate(() => document.getElementById('v').shadowRoot.querySelector('.error').textContent);
+        assert(err === '', `no error: ${err}`);
+        assertRegionsMatch(remote, local, 'server picture with the new screen');
+      }, SIZE);
+    },
+  },
+  {
     name: 'a part or material the model lacks is a TypeError naming what it has',
     async run(ctx) {
       await withViewer(ctx, { src }, async (page) => {

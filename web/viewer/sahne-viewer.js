@@ -742,7 +742,7 @@ export class SahneViewer extends CameraElement {
     this.serverAbort = new AbortController();
     let r;
     try {
-      r = await renderOnServer(endpoint, this.scene(), this.files, { signal: this.serverAbort.signal });
+      r = await renderOnServer(endpoint, this.scene(), this.files, { signal: this.serverAbort.signal, extra: this.looks.fileMap() });
     } catch {
       resolve(false);
       return;

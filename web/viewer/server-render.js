@@ -4,8 +4,9 @@
 // `error.text` is the CLI's message.
 
 /** Renders `doc` on the server at `endpoint` (a URL of `/api/render`) with the model `files`
- * ({ file, bytes, assets }). Resolves with { bitmap } or { error }. */
-export async function renderOnServer(endpoint, doc, files, { signal } = {}) {
+ * ({ file, bytes, assets }) and the `extra` files the scene names ({ name: bytes }: the images
+ * of setTexture). Resolves with { bitmap } or { error }. */
+export async function renderOnServer(endpoint, doc, files, { signal, extra = {} } = {}) {
   const r = doc.render;
   const url = new URL(endpoint);
   url.search = new URLSearchParams({ width: r.width, height: r.height, samples: r.samples });
@@ -13,6 +14,7 @@ export async function renderOnServer(endpoint, doc, files, { signal } = {}) {
   body.append('scene', new Blob([JSON.stringify(doc)], { type: 'application/json' }), 'scene.json');
   body.append(files.file, new Blob([files.bytes]), files.file.split('/').pop());
   for (const [path, bytes] of files.assets) body.append(path, new Blob([bytes]), path.split('/').pop());
+  for (const [name, bytes] of Object.entries(extra)) body.append(name, new Blob([bytes]), name);
   let res;
   try {
     res = await fetch(url, { method: 'POST', body, signal });

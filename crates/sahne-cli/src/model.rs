@@ -47,7 +47,7 @@ pub struct ModelArgs {
     /// or past its end the first or last pose is held.
     #[arg(long, value_name = "SECONDS", value_parser = parse_animation_time, requires = "animation")]
     pub animation_time: Option<f64>,
-    /// Turn the model, as <sahne-viewer>'s and model-viewer's `orientation`: roll, pitch and
+    /// Turn the model, as the viewer's and model-viewer's `orientation`: roll, pitch and
     /// yaw in degrees (yaw about +y first, then pitch, positive turning the front down, then
     /// roll). The studio fits the turned model; the file's cameras are not used.
     #[arg(long, value_name = "ROLL,PITCH,YAW", value_parser = parse_orientation, allow_hyphen_values = true)]

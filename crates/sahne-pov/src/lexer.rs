@@ -23,7 +23,7 @@ pub enum Tok {
     Str(String),
     /// `#word`: a directive, the word without the `#`.
     Directive(String),
-    /// Punctuation or an operator: one of `{ } < > ( ) [ ] , ; + - * / ! = ? : . # <= >= !=`.
+    /// Punctuation or an operator: one of `{ } < > ( ) [ ] , ; + - * / ! = ? : . & | # <= >= !=`.
     Sym(&'static str),
 }
 
@@ -36,8 +36,10 @@ pub struct Token {
     pub loc: Loc,
 }
 
-const SINGLE: [&str; 19] =
-    ["{", "}", "<", ">", "(", ")", "[", "]", ",", ";", "+", "-", "*", "/", "!", "=", "?", ":", "."];
+const SINGLE: [&str; 21] = [
+    "{", "}", "<", ">", "(", ")", "[", "]", ",", ";", "+", "-", "*", "/", "!", "=", "?", ":", ".",
+    "&", "|",
+];
 
 /// Splits `text` (the contents of `file`) into tokens, or the first lexical error: a character
 /// that starts no token, an unterminated string or comment.

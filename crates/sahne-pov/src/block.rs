@@ -1,0 +1,141 @@
+//! Blocks (`sphere { .. }`, `pigment { .. }`, `camera { .. }` ...) kept as a small tree: the
+//! reader does not know what a block means, [`crate::scene`] does. Inside a block, a word
+//! followed by `{` opens a nested block; an identifier holding a block stands for a copy of
+//! it; a word that begins an expression, a number, a string, `<`, `(` or a sign begins a value;
+//! any other word is a keyword; commas and semicolons only separate.
+
+use std::rc::Rc;
+
+use crate::error::{Loc, PovError};
+use crate::expr::starts_expression;
+use crate::lexer::{Tok, Token};
+use crate::reader::Reader;
+use crate::value::Value;
+
+/// A block: its keyword, where it starts, and what it holds in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Block {
+    /// The word before `{` (`"scene"` for the file itself).
+    pub kind: String,
+    /// Where the word is.
+    pub loc: Loc,
+    /// What the block holds.
+    pub items: Vec<Item>,
+}
+
+/// One thing in a block.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Item {
+    /// A keyword, such as `translate` or `phong`.
+    Word(String, Loc),
+    /// A value, evaluated where it was read.
+    Value(Value, Loc),
+    /// A nested block (or a copy of a declared one).
+    Block(Rc<Block>),
+}
+
+impl Item {
+    /// Where the item was read.
+    pub fn loc(&self) -> Loc {
+        match self {
+            Item::Word(_, l) | Item::Value(_, l) => l.clone(),
+            Item::Block(b) => b.loc.clone(),
+        }
+    }
+}
+
+impl Reader<'_> {
+    /// A value after `#declare X =` or as a macro argument: a block when a word and `{`
+    /// follow, else an expression.
+    pub(crate) fn value(&mut self) -> Result<Value, PovError> {
+        if let Some(Token { tok: Tok::Ident(word), loc }) = self.peek()? {
+            if !self.is_value(&word)
+                && matches!(self.raw_peek2(), Some(Token { tok: Tok::Sym("{"), .. }))
+            {
+                self.advance();
+                self.advance();
+                let b = self.block_body(word, loc)?;
+                return Ok(Value::Block(Rc::new(b)));
+            }
+        }
+        self.expr()
+    }
+
+    /// The items of a block whose `{` has been read, through its `}`.
+    pub(crate) fn block_body(&mut self, kind: String, loc: Loc) -> Result<Block, PovError> {
+        let mut items = Vec::new();
+        loop {
+            match self.item()? {
+                Some(i) => items.push(i),
+                None => {
+                    if self.eat("}")? {
+                        return Ok(Block { kind, loc, items });
+                    }
+                    let what = self.peek_item()?;
+                    return Err(match what {
+                        None => self.fail(&loc, format!("`{kind} {{` has no closing `}}`")),
+                        Some(t) => self.fail(&t.loc, "unexpected `}`"),
+                    });
+                }
+            }
+        }
+    }
+
+    /// The items of the scene file, through its end.
+    pub(crate) fn scene_items(&mut self) -> Result<Vec<Item>, PovError> {
+        let mut items = Vec::new();
+        loop {
+            match self.item()? {
+                Some(i) => items.push(i),
+                None => match self.peek_item()? {
+                    None => return Ok(items),
+                    Some(t) => return Err(self.fail(&t.loc, "unexpected `}`")),
+                },
+            }
+        }
+    }
+
+    /// The next item, or `None` at a `}` or the end (neither taken).
+    fn item(&mut self) -> Result<Option<Item>, PovError> {
+        loop {
+            let Some(t) = self.peek_item()? else {
+                return Ok(None);
+            };
+            match &t.tok {
+                Tok::Sym("}") => return Ok(None),
+                Tok::Sym("," | ";") => {
+                    self.advance();
+                }
+                Tok::Ident(word) => {
+                    if let Some(Value::Block(b)) = self.lookup(word) {
+                        let b = b.clone();
+                        self.advance();
+                        return Ok(Some(Item::Block(b)));
+                    }
+                    if !self.is_value(word)
+                        && matches!(self.raw_peek2(), Some(Token { tok: Tok::Sym("{"), .. }))
+                    {
+                        self.advance();
+                        self.advance();
+                        let b = self.block_body(word.clone(), t.loc.clone())?;
+                        return Ok(Some(Item::Block(Rc::new(b))));
+                    }
+                    if self.is_value(word) || starts_expression(word) {
+                        let v = self.expr()?;
+                        return Ok(Some(Item::Value(v, t.loc)));
+                    }
+                    self.advance();
+                    return Ok(Some(Item::Word(word.clone(), t.loc)));
+                }
+                Tok::Number(_) | Tok::Str(_) | Tok::Sym("<" | "(" | "-" | "+" | "!") => {
+                    let v = self.expr()?;
+                    return Ok(Some(Item::Value(v, t.loc)));
+                }
+                other => {
+                    let msg = format!("unexpected {}", crate::reader::describe(other));
+                    return Err(self.fail(&t.loc, msg));
+                }
+            }
+        }
+    }
+}

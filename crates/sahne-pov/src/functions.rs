@@ -1,0 +1,154 @@
+//! The built-in functions of expressions (POV-Ray 3.7 manual, section 3.3.1.3.5, "Float
+//! functions", 3.3.1.4.4, "Vector functions" and 3.3.1.7.4, "String functions"). Angles are in
+//! radians, as in POV-Ray; `log` is base 10 and `ln` natural, as in POV-Ray; `mod` keeps the
+//! sign of its first argument (C's `fmod`), `int` truncates toward zero.
+
+use crate::error::Loc;
+use crate::value::Value;
+
+fn float(args: &[(Value, Loc)], i: usize) -> Result<f64, String> {
+    args[i].0.float()
+}
+
+fn vec3(args: &[(Value, Loc)], i: usize) -> Result<[f64; 3], String> {
+    args[i].0.vec3()
+}
+
+fn string(args: &[(Value, Loc)], i: usize) -> Result<String, String> {
+    match &args[i].0 {
+        Value::Str(s) => Ok(s.clone()),
+        other => Err(format!("expected a string, found {}", other.kind())),
+    }
+}
+
+fn arity(name: &str) -> (usize, usize) {
+    match name {
+        "atan2" | "pow" | "mod" | "vdot" | "vcross" => (2, 2),
+        "min" | "max" => (1, usize::MAX),
+        "concat" => (1, usize::MAX),
+        "str" => (3, 3),
+        _ => (1, 1),
+    }
+}
+
+/// Calls the built-in `name` on `args`: the value, or what is wrong (a domain error, a wrong
+/// number or kind of arguments).
+pub fn call(name: &str, args: &[(Value, Loc)]) -> Result<Value, String> {
+    let (lo, hi) = arity(name);
+    if args.len() < lo || args.len() > hi {
+        return Err(format!("takes {lo} argument(s), found {}", args.len()));
+    }
+    let f = |x: f64| Ok(Value::Float(x));
+    match name {
+        "abs" => f(float(args, 0)?.abs()),
+        "sin" => f(float(args, 0)?.sin()),
+        "cos" => f(float(args, 0)?.cos()),
+        "tan" => f(float(args, 0)?.tan()),
+        "asin" | "acos" => {
+            let a = float(args, 0)?;
+            if !(-1.0..=1.0).contains(&a) {
+                return Err(format!("{a} is outside [-1, 1]"));
+            }
+            f(if name == "asin" { a.asin() } else { a.acos() })
+        }
+        "atan" => f(float(args, 0)?.atan()),
+        "atan2" => f(float(args, 0)?.atan2(float(args, 1)?)),
+        "sqrt" => {
+            let a = float(args, 0)?;
+            if a < 0.0 {
+                return Err(format!("the square root of the negative number {a}"));
+            }
+            f(a.sqrt())
+        }
+        "pow" => f(float(args, 0)?.powf(float(args, 1)?)),
+        "exp" => f(float(args, 0)?.exp()),
+        "log" | "ln" => {
+            let a = float(args, 0)?;
+            if a <= 0.0 {
+                return Err(format!("the logarithm of {a}, which is not positive"));
+            }
+            f(if name == "log" { a.log10() } else { a.ln() })
+        }
+        "min" | "max" => {
+            let mut m = float(args, 0)?;
+            for i in 1..args.len() {
+                let a = float(args, i)?;
+                m = if name == "min" { m.min(a) } else { m.max(a) };
+            }
+            f(m)
+        }
+        "mod" => {
+            let b = float(args, 1)?;
+            if b == 0.0 {
+                return Err("division by zero".to_string());
+            }
+            f(float(args, 0)? % b)
+        }
+        "int" => f(float(args, 0)?.trunc()),
+        "floor" => f(float(args, 0)?.floor()),
+        "ceil" => f(float(args, 0)?.ceil()),
+        "radians" => f(float(args, 0)?.to_radians()),
+        "degrees" => f(float(args, 0)?.to_degrees()),
+        "vlength" => {
+            let v = vec3(args, 0)?;
+            f(dot(v, v).sqrt())
+        }
+        "vnormalize" => {
+            let v = vec3(args, 0)?;
+            let l = dot(v, v).sqrt();
+            if l == 0.0 {
+                return Err("the zero vector has no direction".to_string());
+            }
+            Ok(Value::Vector(v.iter().map(|c| c / l).collect()))
+        }
+        "vdot" => f(dot(vec3(args, 0)?, vec3(args, 1)?)),
+        "vcross" => {
+            let (a, b) = (vec3(args, 0)?, vec3(args, 1)?);
+            Ok(Value::Vector(vec![
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]))
+        }
+        "concat" => {
+            let mut s = String::new();
+            for i in 0..args.len() {
+                s += &string(args, i)?;
+            }
+            Ok(Value::Str(s))
+        }
+        "str" => {
+            // str(value, width, precision): at least `width` characters (negative: padded
+            // with zeros), `precision` decimals (negative: 6).
+            let (v, w, p) = (float(args, 0)?, float(args, 1)?, float(args, 2)?);
+            let p = if p < 0.0 { 6 } else { p.min(20.0) as usize };
+            let w = w.clamp(-64.0, 64.0);
+            let s = if w < 0.0 {
+                format!("{v:0width$.p$}", width = (-w) as usize)
+            } else {
+                format!("{v:width$.p$}", width = w as usize)
+            };
+            Ok(Value::Str(s))
+        }
+        "strlen" => f(string(args, 0)?.chars().count() as f64),
+        "chr" => {
+            let c = float(args, 0)?;
+            char::from_u32(c as u32)
+                .filter(|_| c >= 0.0)
+                .map(|c| Value::Str(c.to_string()))
+                .ok_or_else(|| format!("{c} is not a character code"))
+        }
+        "val" => {
+            let s = string(args, 0)?;
+            s.trim()
+                .parse::<f64>()
+                .map(Value::Float)
+                .map_err(|_| format!("\"{s}\" is not a number"))
+        }
+        other => Err(format!("`{other}` is not a function")),
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}

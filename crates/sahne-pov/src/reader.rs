@@ -1,0 +1,401 @@
+//! The reader's state: the stack of token frames (the scene, included files, macro bodies),
+//! the identifier scopes, and the limits that keep any input from hanging or overflowing.
+//!
+//! Directives are interpreted as they are met ([`crate::directive`]); expressions are
+//! evaluated at once ([`crate::expr`]); blocks are kept as a small tree ([`crate::block`]).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+
+use crate::error::{Loc, PovError, Warning};
+use crate::lexer::{lex, Tok, Token};
+use crate::value::Value;
+
+/// The folder of a Debian POV-Ray 3.7's standard include files, searched last when present.
+pub const SYSTEM_INCLUDE_DIR: &str = "/usr/share/povray-3.7/include";
+
+/// Deepest nesting of `#include` files.
+pub const MAX_INCLUDE_DEPTH: usize = 32;
+/// Deepest nesting of macro calls (recursion included).
+pub const MAX_MACRO_DEPTH: usize = 200;
+/// Most loop iterations (`#while`, `#for`) in one reading, all loops together.
+pub const MAX_LOOP_STEPS: u64 = 1_000_000;
+
+/// Where the reader finds files: the scene's includes.
+pub trait Loader {
+    /// The text of the file at `path`, or `None` when there is none.
+    fn load(&self, path: &Path) -> Option<String>;
+}
+
+/// Files from the file system.
+pub struct FsLoader;
+
+impl Loader for FsLoader {
+    fn load(&self, path: &Path) -> Option<String> {
+        if path.is_file() {
+            std::fs::read_to_string(path).ok()
+        } else {
+            None
+        }
+    }
+}
+
+/// Files from memory, by path (for tests and the browser).
+#[derive(Default)]
+pub struct MemoryLoader(pub BTreeMap<PathBuf, String>);
+
+impl Loader for MemoryLoader {
+    fn load(&self, path: &Path) -> Option<String> {
+        self.0.get(path).cloned()
+    }
+}
+
+/// How to read: the include folders (POV-Ray's `+L`) and the value of `clock`.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Searched in order after the including file's folder.
+    pub include_dirs: Vec<PathBuf>,
+    /// Whether to search [`SYSTEM_INCLUDE_DIR`] last (default false here; the CLI sets it).
+    pub system_includes: bool,
+    /// The value of `clock`, default 0.
+    pub clock: f64,
+}
+
+/// A user macro: its parameters and body.
+#[derive(Debug)]
+pub(crate) struct Macro {
+    pub params: Vec<String>,
+    pub body: Rc<Vec<Token>>,
+    pub loc: Loc,
+}
+
+/// An open `#if`, loop or `#switch` in a frame.
+#[derive(Debug)]
+pub(crate) enum Ctl {
+    If(Loc),
+    While { at: usize, loc: Loc },
+    For { var: String, end: f64, step: f64, body: usize, loc: Loc },
+    Switch(Loc),
+}
+
+impl Ctl {
+    pub fn loc(&self) -> &Loc {
+        match self {
+            Ctl::If(l) | Ctl::Switch(l) => l,
+            Ctl::While { loc, .. } | Ctl::For { loc, .. } => loc,
+        }
+    }
+}
+
+#[derive(Debug)]
+pub(crate) enum FrameKind {
+    File { dir: PathBuf, included_at: Option<Loc>, name: Rc<str> },
+    Macro { name: String, called_at: Loc },
+}
+
+/// A stream of tokens being read.
+#[derive(Debug)]
+pub(crate) struct Frame {
+    pub tokens: Rc<Vec<Token>>,
+    pub pos: usize,
+    pub kind: FrameKind,
+    pub ctl: Vec<Ctl>,
+}
+
+/// The reader of one scene.
+pub struct Reader<'a> {
+    pub(crate) frames: Vec<Frame>,
+    /// Innermost last; `[0]` holds `#declare`d identifiers.
+    pub(crate) scopes: Vec<BTreeMap<String, Value>>,
+    pub(crate) macros: BTreeMap<String, Rc<Macro>>,
+    pub(crate) opts: &'a Options,
+    pub(crate) loader: &'a dyn Loader,
+    pub(crate) warnings: Vec<Warning>,
+    pub(crate) messages: Vec<String>,
+    pub(crate) steps: u64,
+    pub(crate) end_loc: Loc,
+    /// Nesting of `<..>` without parentheses between: `<` and `>` are not comparisons there.
+    pub(crate) in_vector: u32,
+}
+
+impl<'a> Reader<'a> {
+    /// A reader of `text`, the scene file `file` (its folder is searched first for includes).
+    pub fn new(
+        text: &str,
+        file: &Path,
+        opts: &'a Options,
+        loader: &'a dyn Loader,
+    ) -> Result<Reader<'a>, PovError> {
+        let name: Rc<str> = Rc::from(file.to_string_lossy().as_ref());
+        let tokens = lex(text, &name)?;
+        let end_loc =
+            tokens.last().map_or(Loc { file: name.clone(), line: 1, col: 1 }, |t| t.loc.clone());
+        let dir = file.parent().map(Path::to_path_buf).unwrap_or_default();
+        Ok(Reader {
+            frames: vec![Frame {
+                tokens: Rc::new(tokens),
+                pos: 0,
+                kind: FrameKind::File { dir, included_at: None, name },
+                ctl: Vec::new(),
+            }],
+            scopes: vec![BTreeMap::new()],
+            macros: BTreeMap::new(),
+            opts,
+            loader,
+            warnings: Vec::new(),
+            messages: Vec::new(),
+            steps: 0,
+            end_loc,
+            in_vector: 0,
+        })
+    }
+
+    /// Warnings so far (features read but not rendered, `#warning` texts).
+    pub fn warnings(&self) -> &[Warning] {
+        &self.warnings
+    }
+
+    /// The texts of `#debug` so far.
+    pub fn messages(&self) -> &[String] {
+        &self.messages
+    }
+
+    /// An error at `loc` carrying the chain of macro calls and includes being read.
+    pub(crate) fn fail(&self, loc: &Loc, message: impl Into<String>) -> PovError {
+        let mut e = PovError::new(loc.clone(), message);
+        e.chain = self.chain();
+        e
+    }
+
+    pub(crate) fn chain(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for f in self.frames.iter().rev() {
+            match &f.kind {
+                FrameKind::Macro { name, called_at } => {
+                    out.push(format!("in macro {name} called at {called_at}"))
+                }
+                FrameKind::File { included_at: Some(at), name, .. } => {
+                    out.push(format!("in file {name} included at {at}"))
+                }
+                FrameKind::File { .. } => {}
+            }
+        }
+        out
+    }
+
+    pub(crate) fn warn(&mut self, loc: &Loc, message: impl Into<String>) {
+        self.warnings.push(Warning { loc: loc.clone(), message: message.into() });
+    }
+
+    /// The next token of the top frame without leaving it, popping finished frames (a
+    /// finished frame with an open `#if` or loop is an error).
+    pub(crate) fn raw_peek(&mut self) -> Result<Option<Token>, PovError> {
+        loop {
+            let Some(top) = self.frames.last() else {
+                return Ok(None);
+            };
+            if let Some(t) = top.tokens.get(top.pos) {
+                return Ok(Some(t.clone()));
+            }
+            if let Some(open) = top.ctl.last() {
+                let loc = open.loc().clone();
+                return Err(self.fail(&loc, "this directive has no `#end`"));
+            }
+            if self.frames.len() == 1 {
+                return Ok(None);
+            }
+            self.pop_frame();
+        }
+    }
+
+    /// The token after the next one in the same frame, if any (to tell `word {` apart).
+    pub(crate) fn raw_peek2(&self) -> Option<&Token> {
+        let top = self.frames.last()?;
+        top.tokens.get(top.pos + 1)
+    }
+
+    pub(crate) fn pop_frame(&mut self) {
+        if self.frames.pop().is_some() && self.scopes.len() > 1 {
+            self.scopes.pop();
+        }
+    }
+
+    pub(crate) fn advance(&mut self) {
+        if let Some(top) = self.frames.last_mut() {
+            top.pos += 1;
+        }
+    }
+
+    /// The next token for an expression or block: macro calls are expanded, a directive is
+    /// returned as is (it ends an expression; [`Reader::peek_item`] runs it).
+    pub(crate) fn peek(&mut self) -> Result<Option<Token>, PovError> {
+        loop {
+            let Some(t) = self.raw_peek()? else {
+                return Ok(None);
+            };
+            if let Tok::Ident(name) = &t.tok {
+                if !self.is_value(name) {
+                    if let Some(m) = self.macros.get(name).cloned() {
+                        self.advance();
+                        self.call_macro(name, &m, &t.loc)?;
+                        continue;
+                    }
+                }
+            }
+            return Ok(Some(t));
+        }
+    }
+
+    /// Like [`Reader::peek`], but runs directives first: the next token of a block.
+    pub(crate) fn peek_item(&mut self) -> Result<Option<Token>, PovError> {
+        loop {
+            match self.peek()? {
+                Some(Token { tok: Tok::Directive(word), loc }) => {
+                    self.directive(&word, &loc)?;
+                }
+                other => return Ok(other),
+            }
+        }
+    }
+
+    /// Takes the next token (see [`Reader::peek`]); the end of the input is an error.
+    pub(crate) fn next(&mut self) -> Result<Token, PovError> {
+        match self.peek()? {
+            Some(t) => {
+                self.advance();
+                Ok(t)
+            }
+            None => Err(self.fail(&self.end_loc.clone(), "unexpected end of the scene")),
+        }
+    }
+
+    /// Takes the symbol `sym` or fails naming it.
+    pub(crate) fn expect(&mut self, sym: &str) -> Result<Loc, PovError> {
+        let t = self.next()?;
+        if t.tok == Tok::Sym(leak(sym)) {
+            Ok(t.loc)
+        } else {
+            Err(self.fail(&t.loc, format!("expected `{sym}`, found {}", describe(&t.tok))))
+        }
+    }
+
+    /// Takes the symbol `sym` when it is next.
+    pub(crate) fn eat(&mut self, sym: &str) -> Result<bool, PovError> {
+        if matches!(self.peek()?, Some(Token { tok: Tok::Sym(s), .. }) if s == sym) {
+            self.advance();
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
+    pub(crate) fn lookup(&self, name: &str) -> Option<&Value> {
+        self.scopes.iter().rev().find_map(|s| s.get(name))
+    }
+
+    pub(crate) fn is_value(&self, name: &str) -> bool {
+        self.lookup(name).is_some()
+    }
+
+    /// Runs a macro: binds `params` to the arguments in a new scope and reads its body.
+    pub(crate) fn call_macro(&mut self, name: &str, m: &Macro, at: &Loc) -> Result<(), PovError> {
+        let depth =
+            self.frames.iter().filter(|f| matches!(f.kind, FrameKind::Macro { .. })).count();
+        if depth >= MAX_MACRO_DEPTH {
+            return Err(self.fail(at, format!("macros nested deeper than {MAX_MACRO_DEPTH}")));
+        }
+        self.expect("(")?;
+        let mut args = Vec::new();
+        if !self.eat(")")? {
+            loop {
+                args.push(self.value()?);
+                if self.eat(")")? {
+                    break;
+                }
+                self.expect(",")?;
+            }
+        }
+        if args.len() != m.params.len() {
+            return Err(self.fail(
+                at,
+                format!(
+                    "macro {name} (declared at {}) takes {} arguments, found {}",
+                    m.loc,
+                    m.params.len(),
+                    args.len()
+                ),
+            ));
+        }
+        let scope = m.params.iter().cloned().zip(args).collect();
+        self.scopes.push(scope);
+        self.frames.push(Frame {
+            tokens: m.body.clone(),
+            pos: 0,
+            kind: FrameKind::Macro { name: name.to_string(), called_at: at.clone() },
+            ctl: Vec::new(),
+        });
+        Ok(())
+    }
+
+    /// Reads the included file `name`, looked up beside the including file, then in each
+    /// include folder, then in [`SYSTEM_INCLUDE_DIR`] when asked for and present.
+    pub(crate) fn include(&mut self, name: &str, at: &Loc) -> Result<(), PovError> {
+        let files = self.frames.iter().filter(|f| matches!(f.kind, FrameKind::File { .. })).count();
+        if files > MAX_INCLUDE_DEPTH {
+            return Err(self.fail(at, format!("includes nested deeper than {MAX_INCLUDE_DEPTH}")));
+        }
+        let here = self.frames.iter().rev().find_map(|f| match &f.kind {
+            FrameKind::File { dir, .. } => Some(dir.clone()),
+            FrameKind::Macro { .. } => None,
+        });
+        let mut dirs: Vec<PathBuf> = here.into_iter().collect();
+        dirs.extend(self.opts.include_dirs.iter().cloned());
+        if self.opts.system_includes {
+            dirs.push(PathBuf::from(SYSTEM_INCLUDE_DIR));
+        }
+        for dir in dirs {
+            let path = dir.join(name);
+            if let Some(text) = self.loader.load(&path) {
+                let shown: Rc<str> = Rc::from(path.to_string_lossy().as_ref());
+                let tokens = lex(&text, &shown).map_err(|mut e| {
+                    e.chain = self.chain();
+                    e.chain.insert(0, format!("in file {shown} included at {at}"));
+                    e
+                })?;
+                self.scopes.push(BTreeMap::new());
+                self.frames.push(Frame {
+                    tokens: Rc::new(tokens),
+                    pos: 0,
+                    kind: FrameKind::File {
+                        dir: path.parent().map(Path::to_path_buf).unwrap_or_default(),
+                        included_at: Some(at.clone()),
+                        name: shown,
+                    },
+                    ctl: Vec::new(),
+                });
+                return Ok(());
+            }
+        }
+        Err(self.fail(at, format!("include file \"{name}\" not found")))
+    }
+}
+
+/// The `&'static str` of a symbol the lexer knows (so that `expect` can compare).
+fn leak(sym: &str) -> &'static str {
+    const ALL: [&str; 25] = [
+        "{", "}", "<", ">", "(", ")", "[", "]", ",", ";", "+", "-", "*", "/", "!", "=", "?", ":",
+        ".", "#", "<=", ">=", "!=", "&", "|",
+    ];
+    ALL.iter().find(|s| **s == sym).copied().unwrap_or("")
+}
+
+/// A token as messages name it.
+pub(crate) fn describe(t: &Tok) -> String {
+    match t {
+        Tok::Ident(w) => format!("`{w}`"),
+        Tok::Number(n) => format!("the number {n}"),
+        Tok::Str(s) => format!("the string \"{s}\""),
+        Tok::Directive(d) => format!("`#{d}`"),
+        Tok::Sym(s) => format!("`{s}`"),
+    }
+}

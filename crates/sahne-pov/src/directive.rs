@@ -20,6 +20,7 @@ const OPENERS: [&str; 7] = ["if", "ifdef", "ifndef", "while", "for", "switch", "
 impl Reader<'_> {
     /// Runs the directive `#word` at `loc` (the reader stands on its token).
     pub(crate) fn directive(&mut self, word: &str, loc: &Loc) -> Result<(), PovError> {
+        self.settle();
         let at = self.frames.last().map_or(0, |f| f.pos);
         self.advance();
         match word {
@@ -208,8 +209,12 @@ impl Reader<'_> {
 
     fn step(&mut self, loc: &Loc) -> Result<(), PovError> {
         self.steps += 1;
-        if self.steps > MAX_LOOP_STEPS {
-            return Err(self.fail(loc, format!("loops ran more than {MAX_LOOP_STEPS} times")));
+        let most = match self.opts.max_loop_steps {
+            0 => MAX_LOOP_STEPS,
+            n => n,
+        };
+        if self.steps > most {
+            return Err(self.fail(loc, format!("loops ran more than {most} times")));
         }
         Ok(())
     }

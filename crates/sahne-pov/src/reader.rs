@@ -60,6 +60,8 @@ pub struct Options {
     pub system_includes: bool,
     /// The value of `clock`, default 0.
     pub clock: f64,
+    /// Most loop iterations; 0 (the default) means [`MAX_LOOP_STEPS`].
+    pub max_loop_steps: u64,
 }
 
 /// A user macro: its parameters and body.
@@ -188,29 +190,34 @@ impl<'a> Reader<'a> {
         self.warnings.push(Warning { loc: loc.clone(), message: message.into() });
     }
 
-    /// The next token of the top frame without leaving it, popping finished frames (a
-    /// finished frame with an open `#if` or loop is an error).
+    /// The next token without taking it. A finished frame stays on the stack until a token
+    /// of a frame below is taken, so that an error in the last expression of a macro still
+    /// names the macro; a finished frame with an open `#if` or loop is an error.
     pub(crate) fn raw_peek(&mut self) -> Result<Option<Token>, PovError> {
-        loop {
-            let Some(top) = self.frames.last() else {
-                return Ok(None);
-            };
-            if let Some(t) = top.tokens.get(top.pos) {
+        for f in self.frames.iter().rev() {
+            if let Some(t) = f.tokens.get(f.pos) {
                 return Ok(Some(t.clone()));
             }
-            if let Some(open) = top.ctl.last() {
+            if let Some(open) = f.ctl.last() {
                 let loc = open.loc().clone();
                 return Err(self.fail(&loc, "this directive has no `#end`"));
             }
-            if self.frames.len() == 1 {
-                return Ok(None);
-            }
+        }
+        Ok(None)
+    }
+
+    /// Drops the finished frames on top (their ends were checked by [`Reader::raw_peek`]).
+    pub(crate) fn settle(&mut self) {
+        while self.frames.len() > 1
+            && self.frames.last().is_some_and(|f| f.pos >= f.tokens.len() && f.ctl.is_empty())
+        {
             self.pop_frame();
         }
     }
 
     /// The token after the next one in the same frame, if any (to tell `word {` apart).
-    pub(crate) fn raw_peek2(&self) -> Option<&Token> {
+    pub(crate) fn raw_peek2(&mut self) -> Option<&Token> {
+        self.settle();
         let top = self.frames.last()?;
         top.tokens.get(top.pos + 1)
     }
@@ -222,6 +229,7 @@ impl<'a> Reader<'a> {
     }
 
     pub(crate) fn advance(&mut self) {
+        self.settle();
         if let Some(top) = self.frames.last_mut() {
             top.pos += 1;
         }

@@ -21,6 +21,7 @@ mod expr;
 mod functions;
 pub mod lexer;
 pub mod reader;
+pub mod transform;
 pub mod value;
 
 use std::path::Path;

@@ -21,6 +21,7 @@ mod expr;
 mod functions;
 pub mod lexer;
 pub mod reader;
+pub mod scene;
 pub mod transform;
 pub mod value;
 
@@ -57,4 +58,15 @@ pub fn read(
 /// Reads a scene that includes nothing (an `#include` is an error: file not found).
 pub fn read_str(text: &str, file: &str, opts: &Options) -> Result<Read, PovError> {
     read(text, Path::new(file), opts, &MemoryLoader::default())
+}
+
+/// Reads the scene `text` (from the file `file`, includes through `loader`) and converts it to
+/// Sahne's scene description, with every warning of both steps.
+pub fn load(
+    text: &str,
+    file: &Path,
+    opts: &Options,
+    loader: &dyn Loader,
+) -> Result<scene::Converted, PovError> {
+    scene::convert(&read(text, file, opts, loader)?)
 }

@@ -1,0 +1,290 @@
+//! The scene: POV-Ray blocks to a [`SceneDesc`].
+//!
+//! Read and rendered: `camera` (perspective: `location look_at right up direction sky
+//! angle`), `light_source { <pos>, colour }` (a point light), `background { colour }`,
+//! `global_settings { ambient_light max_trace_level }`, the objects `sphere box plane disc
+//! triangle`, and `union` / `object` (their children flattened), each with `pigment { colour
+//! }`, `finish { .. }`, `texture { .. }`, `interior { ior }` and `translate rotate scale`.
+//! Anything else is read and reported as a warning naming its place and the feature.
+//!
+//! Handedness: POV-Ray's space is left-handed (x right, y up, z into the screen), Sahne's is
+//! right-handed; a point `<x, y, z>` becomes `[x, y, -z]` and a transform `M` becomes `F M F`
+//! (see [`crate::transform`]), which keeps the picture as POV-Ray draws it. A scene whose
+//! camera is right-handed (`right` against `up x direction`, e.g. `right -x*4/3`) is taken
+//! as it is, without the mirror.
+//!
+//! The camera's aspect: POV-Ray spreads the picture over `right` horizontally and `up`
+//! vertically whatever the image size, so a 4:3 scene drawn at another size stretches.
+//! Sahne's camera keeps square pixels; the vertical field of view is POV-Ray's
+//! (`2 atan(|up| / (2 |direction|))`, with `angle` setting `|direction| = |right| / (2 tan(angle
+//! / 2))`), and the image size defaults to width 800 and the height that gives the ratio
+//! `|right| : |up|`, where both agree. At another ratio the picture is wider or narrower
+//! rather than stretched.
+//!
+//! Finish mapping onto Sahne's Whitted material (manual 3.4.6.3, "Finish"): `ambient` and
+//! `diffuse` are k_a and k_d (POV-Ray's defaults 0.1 and 0.6 are Sahne's); `phong` is k_s with
+//! `phong_size` the exponent (default 40); `specular` (Blinn's highlight, exponent
+//! `1 / roughness`) becomes k_s with the Phong exponent `1 / (4 roughness)`, the usual
+//! half-angle approximation; `reflection` (a float or colour, whose mean is taken) is k_r;
+//! `metallic` sets metallic to 1; the pigment's `filter + transmit` is k_t with `interior {
+//! ior }`. A colour given to `ambient` counts by its mean. The default pigment is black, as in
+//! POV-Ray.
+
+use std::rc::Rc;
+
+use sahne_scene::desc::{BackgroundDesc, LightDesc, MaterialDesc, PointLightDesc};
+use sahne_scene::values::ColorDesc;
+use sahne_scene::SceneDesc;
+
+use crate::block::{Block, Item};
+use crate::error::{Loc, PovError, Warning};
+use crate::transform::Affine;
+use crate::value::Value;
+use crate::Read;
+
+/// A scene converted, with the warnings of the reading and of the conversion.
+#[derive(Clone, Debug)]
+pub struct Converted {
+    /// The scene in Sahne's format.
+    pub desc: SceneDesc,
+    /// Everything read but not rendered, and `#warning` texts.
+    pub warnings: Vec<Warning>,
+}
+
+/// Converts a read scene.
+pub fn convert(read: &Read) -> Result<Converted, PovError> {
+    let mut cx = Cx {
+        desc: SceneDesc {
+            version: 1,
+            render: Default::default(),
+            camera: Default::default(),
+            materials: Default::default(),
+            objects: Vec::new(),
+            lights: Vec::new(),
+            environment: None,
+        },
+        warnings: read.warnings.clone(),
+        mirror: true,
+    };
+    cx.desc.render.background = BackgroundDesc::Color(ColorDesc([0.0; 3]));
+    let camera = read
+        .items
+        .iter()
+        .filter_map(|i| match i {
+            Item::Block(b) if b.kind == "camera" => Some(b.clone()),
+            _ => None,
+        })
+        .next_back();
+    cx.camera(camera.as_deref())?;
+    for item in &read.items {
+        match item {
+            Item::Block(b) => cx.top(b)?,
+            Item::Word(w, loc) => cx.warn(loc, format!("`{w}` is read but not rendered")),
+            Item::Value(_, loc) => cx.warn(loc, "a value outside any block is ignored"),
+        }
+    }
+    Ok(Converted { desc: cx.desc, warnings: cx.warnings })
+}
+
+struct Cx {
+    desc: SceneDesc,
+    warnings: Vec<Warning>,
+    /// Whether to mirror z (POV-Ray's usual left-handed space).
+    mirror: bool,
+}
+
+/// The items of a block, read in order.
+struct Cursor<'b> {
+    items: &'b [Item],
+    i: usize,
+    block: &'b Block,
+}
+
+impl<'b> Cursor<'b> {
+    fn new(block: &'b Block) -> Cursor<'b> {
+        Cursor { items: &block.items, i: 0, block }
+    }
+
+    fn next(&mut self) -> Option<&'b Item> {
+        let it = self.items.get(self.i);
+        self.i += 1;
+        it
+    }
+
+    fn value(&mut self, what: &str) -> Result<(&'b Value, Loc), PovError> {
+        match self.items.get(self.i) {
+            Some(Item::Value(v, loc)) => {
+                self.i += 1;
+                Ok((v, loc.clone()))
+            }
+            Some(other) => Err(PovError::new(other.loc(), format!("expected {what}"))),
+            None => Err(PovError::new(
+                self.block.loc.clone(),
+                format!("`{}` needs {what}", self.block.kind),
+            )),
+        }
+    }
+
+    fn vec3(&mut self, what: &str) -> Result<[f64; 3], PovError> {
+        let (v, loc) = self.value(what)?;
+        v.vec3().map_err(|m| PovError::new(loc, format!("{what}: {m}")))
+    }
+
+    fn float(&mut self, what: &str) -> Result<f64, PovError> {
+        let (v, loc) = self.value(what)?;
+        v.float().map_err(|m| PovError::new(loc, format!("{what}: {m}")))
+    }
+
+    fn color(&mut self, what: &str) -> Result<[f64; 5], PovError> {
+        let (v, loc) = self.value(what)?;
+        v.color().map_err(|m| PovError::new(loc, format!("{what}: {m}")))
+    }
+
+    /// A value when one comes next.
+    fn opt_value(&mut self) -> Option<&'b Value> {
+        match self.items.get(self.i) {
+            Some(Item::Value(v, _)) => {
+                self.i += 1;
+                Some(v)
+            }
+            _ => None,
+        }
+    }
+}
+
+/// What an object inherits and accumulates: its transform in POV-Ray space and its material.
+#[derive(Clone)]
+struct Ctx {
+    m: Affine,
+    mat: Option<Rc<MaterialDesc>>,
+}
+
+impl Cx {
+    fn warn(&mut self, loc: &Loc, message: impl Into<String>) {
+        self.warnings.push(Warning { loc: loc.clone(), message: message.into() });
+    }
+
+    fn p(&self, p: [f64; 3]) -> [f64; 3] {
+        if self.mirror {
+            [p[0], p[1], -p[2]]
+        } else {
+            p
+        }
+    }
+
+    fn top(&mut self, b: &Block) -> Result<(), PovError> {
+        match b.kind.as_str() {
+            "camera" => Ok(()),
+            "light_source" => self.light(b),
+            "background" => {
+                let mut c = Cursor::new(b);
+                let col = c.color("a colour")?;
+                self.desc.render.background =
+                    BackgroundDesc::Color(ColorDesc([col[0], col[1], col[2]]));
+                Ok(())
+            }
+            "global_settings" => self.global(b),
+            _ => self.object(b, &Ctx { m: Affine::IDENTITY, mat: None }),
+        }
+    }
+
+    fn global(&mut self, b: &Block) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        while let Some(item) = c.next() {
+            match item {
+                Item::Word(w, loc) if w == "ambient_light" => {
+                    let col = c.color("a colour")?;
+                    self.desc.render.ambient = ColorDesc([col[0], col[1], col[2]]);
+                    let _ = loc;
+                }
+                Item::Word(w, loc) if w == "max_trace_level" => {
+                    let n = c.float("a number")?;
+                    if n >= 1.0 {
+                        self.desc.render.max_depth = n.min(256.0) as u32;
+                    } else {
+                        self.warn(loc, "max_trace_level below 1 is ignored");
+                    }
+                }
+                Item::Word(w, loc) => {
+                    c.opt_value();
+                    self.warn(loc, format!("global setting `{w}` is read but not applied"));
+                }
+                Item::Block(inner) => {
+                    let msg = format!("`{}` is read but not rendered", inner.kind);
+                    self.warn(&inner.loc, msg);
+                }
+                Item::Value(_, loc) => self.warn(loc, "unexpected value in global_settings"),
+            }
+        }
+        Ok(())
+    }
+
+    fn light(&mut self, b: &Block) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        let pos = c.vec3("the light's position")?;
+        let mut color = [1.0; 3];
+        let mut m = Affine::IDENTITY;
+        while let Some(item) = c.next() {
+            match item {
+                Item::Value(v, loc) => {
+                    let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
+                    color = [col[0], col[1], col[2]];
+                }
+                Item::Word(w, loc) => {
+                    if let Some(t) = self.transform_word(w, loc, &mut c)? {
+                        m = m.then(&t);
+                    } else {
+                        c.opt_value();
+                        let msg = format!(
+                            "light_source `{w}` is read but not rendered (a point light is)"
+                        );
+                        self.warn(loc, msg);
+                    }
+                }
+                Item::Block(inner) => {
+                    let msg = format!("light_source `{}` is read but not rendered", inner.kind);
+                    self.warn(&inner.loc, msg);
+                }
+            }
+        }
+        self.desc.lights.push(LightDesc::Point(PointLightDesc {
+            name: None,
+            color: ColorDesc(color),
+            intensity: 1.0,
+            position: self.p(m.point(pos)),
+            falloff: Default::default(),
+        }));
+        Ok(())
+    }
+
+    /// `translate`, `rotate` and `scale` with their value, or `None` for another word.
+    fn transform_word(
+        &mut self,
+        w: &str,
+        loc: &Loc,
+        c: &mut Cursor,
+    ) -> Result<Option<Affine>, PovError> {
+        Ok(Some(match w {
+            "translate" => Affine::translate(c.vec3("a vector")?),
+            "rotate" => Affine::rotate(c.vec3("a vector")?),
+            "scale" => {
+                let s = c.vec3("a vector or factor")?;
+                if s.contains(&0.0) {
+                    return Err(PovError::new(loc.clone(), "scale by 0"));
+                }
+                Affine::scale(s)
+            }
+            _ => return Ok(None),
+        }))
+    }
+}
+
+#[path = "scene_objects.rs"]
+mod objects;
+
+#[path = "scene_camera.rs"]
+mod camera;
+
+#[cfg(test)]
+#[path = "scene_tests.rs"]
+mod tests;

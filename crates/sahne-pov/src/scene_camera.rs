@@ -1,0 +1,97 @@
+//! The camera (see the module docs of [`crate::scene`] for the aspect and handedness rules).
+//!
+//! POV-Ray 3.7 manual, 3.4.2.1 ("Placing the camera"): defaults `location <0, 0, 0>`,
+//! `direction <0, 0, 1>`, `up <0, 1, 0>`, `right <1.33, 0, 0>`, `sky <0, 1, 0>`; `angle A`
+//! sets the length of `direction` to `|right| / (2 tan(A / 2))`; `look_at` turns `direction`
+//! toward the point (its length kept) with `sky` as the up hint.
+
+use super::Cx;
+use crate::block::{Block, Item};
+use crate::error::PovError;
+
+fn len(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+impl Cx {
+    /// Sets the camera, the handedness and the default image size from the scene's last
+    /// `camera` block (or POV-Ray's default camera).
+    pub(super) fn camera(&mut self, b: Option<&Block>) -> Result<(), PovError> {
+        let mut location = [0.0; 3];
+        let mut direction = [0.0, 0.0, 1.0];
+        let mut up = [0.0, 1.0, 0.0];
+        let mut right = [1.33, 0.0, 0.0];
+        let mut sky = [0.0, 1.0, 0.0];
+        let mut look_at: Option<[f64; 3]> = None;
+        let mut angle: Option<f64> = None;
+        if let Some(b) = b {
+            let mut c = super::Cursor::new(b);
+            while let Some(item) = c.next() {
+                match item {
+                    Item::Word(w, loc) => match w.as_str() {
+                        "location" => location = c.vec3("a point")?,
+                        "look_at" => look_at = Some(c.vec3("a point")?),
+                        "direction" => direction = c.vec3("a vector")?,
+                        "up" => up = c.vec3("a vector")?,
+                        "right" => right = c.vec3("a vector")?,
+                        "sky" => sky = c.vec3("a vector")?,
+                        "angle" => {
+                            let a = c.float("an angle in degrees")?;
+                            if !(a > 0.0 && a < 180.0) {
+                                return Err(PovError::new(
+                                    loc.clone(),
+                                    format!("angle must be in (0, 180), found {a}"),
+                                ));
+                            }
+                            angle = Some(a);
+                        }
+                        "perspective" => {}
+                        other => {
+                            c.opt_value();
+                            self.warn(loc, format!("camera `{other}` is read but not rendered"));
+                        }
+                    },
+                    other => {
+                        self.warn(&other.loc(), "this part of the camera is read but not rendered")
+                    }
+                }
+            }
+        }
+        let (lr, lu) = (len(right), len(up));
+        if lr == 0.0 || lu == 0.0 || len(direction) == 0.0 {
+            let loc = b.map(|b| b.loc.clone());
+            return Err(PovError::new(
+                loc.unwrap_or_else(|| crate::Loc { file: "".into(), line: 1, col: 1 }),
+                "the camera's right, up and direction must not be zero",
+            ));
+        }
+        // POV-Ray tells the handedness from the vectors as given: `up x direction` along
+        // `right` is its usual left-handed space.
+        let c = cross(up, direction);
+        self.mirror = c[0] * right[0] + c[1] * right[1] + c[2] * right[2] >= 0.0;
+        let dlen = match angle {
+            Some(a) => lr / (2.0 * (a.to_radians() / 2.0).tan()),
+            None => len(direction),
+        };
+        let fov = 2.0 * (lu / (2.0 * dlen)).atan();
+        let target = match look_at {
+            Some(t) => t,
+            None => {
+                let d = len(direction);
+                [0, 1, 2].map(|i| location[i] + direction[i] / d)
+            }
+        };
+        let hint = if look_at.is_some() { sky } else { up };
+        self.desc.camera.position = self.p(location);
+        self.desc.camera.look_at = self.p(target);
+        self.desc.camera.up = self.p(hint);
+        self.desc.camera.fov = fov.to_degrees();
+        self.desc.render.width = 800;
+        self.desc.render.height = ((800.0 * lu / lr).round() as u32).clamp(1, 16384);
+        Ok(())
+    }
+}

@@ -1,0 +1,333 @@
+//! Objects and their textures (see the module docs of [`crate::scene`]).
+
+use std::rc::Rc;
+
+use sahne_scene::desc::{
+    BoxDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc, SphereDesc, TransformDesc, TriangleDesc,
+};
+use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
+
+use super::{Ctx, Cursor, Cx};
+use crate::block::{Block, Item};
+use crate::error::{Loc, PovError};
+use crate::transform::Affine;
+
+/// The objects POV-Ray has and Sahne does not render yet.
+const UNRENDERED: [&str; 24] = [
+    "cylinder",
+    "cone",
+    "torus",
+    "polygon",
+    "quadric",
+    "quartic",
+    "mesh",
+    "mesh2",
+    "prism",
+    "lathe",
+    "sor",
+    "blob",
+    "superellipsoid",
+    "bicubic_patch",
+    "height_field",
+    "isosurface",
+    "parametric",
+    "julia_fractal",
+    "text",
+    "sphere_sweep",
+    "smooth_triangle",
+    "difference",
+    "intersection",
+    "merge",
+];
+
+/// A shape read from its block, in POV-Ray's local space.
+enum Shape {
+    Sphere([f64; 3], f64),
+    Box([f64; 3], [f64; 3]),
+    Plane([f64; 3], f64),
+    Disc([f64; 3], [f64; 3], f64, f64),
+    Triangle([[f64; 3]; 3]),
+}
+
+impl Cx {
+    /// An object block (or `union`/`object`) under the inherited `ctx`.
+    pub(super) fn object(&mut self, b: &Block, ctx: &Ctx) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        let shape = match b.kind.as_str() {
+            "sphere" => Some(Shape::Sphere(c.vec3("the centre")?, c.float("the radius")?)),
+            "box" => Some(Shape::Box(c.vec3("a corner")?, c.vec3("the other corner")?)),
+            "plane" => Some(Shape::Plane(c.vec3("the normal")?, c.float("the distance")?)),
+            "disc" => {
+                let (center, normal, r) =
+                    (c.vec3("the centre")?, c.vec3("the normal")?, c.float("the radius")?);
+                let hole = match c.items.get(c.i) {
+                    Some(Item::Value(..)) => c.float("the hole radius")?,
+                    _ => 0.0,
+                };
+                Some(Shape::Disc(center, normal, r, hole))
+            }
+            "triangle" => Some(Shape::Triangle([
+                c.vec3("a corner")?,
+                c.vec3("a corner")?,
+                c.vec3("a corner")?,
+            ])),
+            "union" | "object" => None,
+            kind => {
+                let msg = if UNRENDERED.contains(&kind) {
+                    format!("`{kind}` is read but not rendered yet")
+                } else {
+                    format!("`{kind}` is read but not rendered")
+                };
+                self.warn(&b.loc, msg);
+                return Ok(());
+            }
+        };
+        // Children first (for union and object), then the modifiers that apply to them all.
+        let mut children: Vec<&Block> = Vec::new();
+        let mut local = Affine::IDENTITY;
+        let mut mat = ctx.mat.as_deref().cloned();
+        while let Some(item) = c.next() {
+            match item {
+                Item::Word(w, loc) => {
+                    if let Some(t) = self.transform_word(w, loc, &mut c)? {
+                        local = local.then(&t);
+                    } else {
+                        c.opt_value();
+                        self.warn(loc, format!("`{w}` is read but not rendered"));
+                    }
+                }
+                Item::Block(inner) => match inner.kind.as_str() {
+                    "pigment" | "finish" | "texture" | "interior" => {
+                        let m = mat.get_or_insert_with(default_material);
+                        self.texture(inner, m)?;
+                    }
+                    k if shape.is_none() && is_object(k) => children.push(inner),
+                    k => self.warn(&inner.loc, format!("`{k}` is read but not rendered")),
+                },
+                Item::Value(_, loc) => self.warn(loc, format!("unexpected value in `{}`", b.kind)),
+            }
+        }
+        let m = local.then(&ctx.m);
+        let inner = Ctx { m, mat: mat.map(Rc::new) };
+        let Some(shape) = shape else {
+            for child in children {
+                self.object(child, &inner)?;
+            }
+            return Ok(());
+        };
+        let mat = inner.mat.as_deref().cloned().unwrap_or_else(default_material);
+        self.shape(shape, &inner.m, mat, &b.loc)
+    }
+
+    fn shape(
+        &mut self,
+        shape: Shape,
+        m: &Affine,
+        mat: MaterialDesc,
+        loc: &Loc,
+    ) -> Result<(), PovError> {
+        let material = Some(MaterialRef::Inline(Box::new(mat)));
+        let n = if self.mirror { m.mirror_z() } else { *m };
+        let transform = if n.is_identity() {
+            None
+        } else {
+            n.to_srt().map(|s| {
+                Box::new(TransformDesc {
+                    translate: Some(s.translate),
+                    rotate: Some(s.rotate),
+                    scale: Some(ScaleDesc(s.scale)),
+                })
+            })
+        };
+        let sheared = !n.is_identity() && transform.is_none();
+        let obj = match shape {
+            Shape::Triangle(v) => ObjectDesc::Triangle(Box::new(TriangleDesc {
+                name: None,
+                material,
+                transform: None,
+                vertices: v.map(|p| self.p(m.point(p))),
+                normals: None,
+                uvs: None,
+            })),
+            Shape::Plane(normal, d) => {
+                let nn = norm(normal)
+                    .ok_or_else(|| PovError::new(loc.clone(), "a plane's normal is zero"))?;
+                let point = m.point(nn.map(|c| c * d));
+                let normal = m
+                    .normal(normal)
+                    .ok_or_else(|| PovError::new(loc.clone(), "a singular transform"))?;
+                ObjectDesc::Plane(PlaneDesc {
+                    name: None,
+                    material,
+                    transform: None,
+                    point: self.p(point),
+                    normal: self.p(normal),
+                })
+            }
+            _ if sheared => {
+                self.warn(
+                    loc,
+                    "a sheared transform of this object is not rendered; object left out",
+                );
+                return Ok(());
+            }
+            Shape::Sphere(center, radius) => ObjectDesc::Sphere(SphereDesc {
+                name: None,
+                material,
+                transform,
+                center: self.p(center),
+                radius,
+            }),
+            Shape::Box(a, b) => ObjectDesc::Box(BoxDesc {
+                name: None,
+                material,
+                transform,
+                min: self.p([a[0].min(b[0]), a[1].min(b[1]), a[2].max(b[2])]),
+                max: self.p([a[0].max(b[0]), a[1].max(b[1]), a[2].min(b[2])]),
+            }),
+            Shape::Disc(center, normal, radius, inner_radius) => ObjectDesc::Disc(DiscDesc {
+                name: None,
+                material,
+                transform,
+                center: self.p(center),
+                normal: self.p(normal),
+                radius,
+                inner_radius,
+            }),
+        };
+        self.desc.objects.push(obj);
+        Ok(())
+    }
+
+    /// Applies `pigment`, `finish`, `texture` or `interior` to `m`.
+    fn texture(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        match b.kind.as_str() {
+            "texture" => {
+                while let Some(item) = c.next() {
+                    match item {
+                        Item::Block(inner)
+                            if matches!(inner.kind.as_str(), "pigment" | "finish" | "texture") =>
+                        {
+                            self.texture(inner, m)?
+                        }
+                        Item::Word(w, loc) => {
+                            if self.transform_word(w, loc, &mut c)?.is_none() {
+                                c.opt_value();
+                            }
+                            self.warn(loc, format!("texture `{w}` is read but not rendered"));
+                        }
+                        other => self.warn(
+                            &other.loc(),
+                            "this part of the texture is read but not rendered",
+                        ),
+                    }
+                }
+            }
+            "pigment" => {
+                while let Some(item) = c.next() {
+                    match item {
+                        Item::Value(v, loc) => {
+                            let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
+                            m.color = TextureDesc::Color(ColorDesc([col[0], col[1], col[2]]));
+                            m.transparency = (col[3] + col[4]).clamp(0.0, 1.0);
+                        }
+                        Item::Block(inner) => self.texture(inner, m)?,
+                        Item::Word(w, loc) => {
+                            c.opt_value();
+                            self.warn(loc, format!("pigment `{w}` is read but not rendered"));
+                        }
+                    }
+                }
+            }
+            "finish" => self.finish(&mut c, m)?,
+            "interior" => {
+                while let Some(item) = c.next() {
+                    match item {
+                        Item::Word(w, _) if w == "ior" => m.ior = Some(c.float("a number")?),
+                        other => self.warn(
+                            &other.loc(),
+                            "this part of the interior is read but not rendered",
+                        ),
+                    }
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self, c: &mut Cursor, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let mut roughness = 0.05;
+        let mut blinn: Option<f64> = None;
+        let mut phong: Option<f64> = None;
+        while let Some(item) = c.next() {
+            match item {
+                Item::Word(w, loc) => match w.as_str() {
+                    "ambient" => m.ambient = mean(c.value("a number or colour")?)?,
+                    "diffuse" => m.diffuse = c.float("a number")?,
+                    "phong" => phong = Some(c.float("a number")?),
+                    "phong_size" => m.shininess = c.float("a number")?,
+                    "specular" => blinn = Some(c.float("a number")?),
+                    "roughness" => {
+                        roughness = c.float("a number")?;
+                        if roughness <= 0.0 {
+                            return Err(PovError::new(loc.clone(), "roughness must be positive"));
+                        }
+                    }
+                    "reflection" => m.reflection = mean(c.value("a number or colour")?)?,
+                    "metallic" => {
+                        let v = c.opt_value().map(|v| v.float()).transpose();
+                        let v = v.map_err(|e| PovError::new(loc.clone(), e))?;
+                        m.metallic = NumberDesc::Value(v.unwrap_or(1.0));
+                    }
+                    other => {
+                        c.opt_value();
+                        self.warn(loc, format!("finish `{other}` is read but not rendered"));
+                    }
+                },
+                Item::Block(inner) if inner.kind == "reflection" => {
+                    let mut r = Cursor::new(inner);
+                    m.reflection = mean(r.value("a number or colour")?)?;
+                    if r.items.len() > 1 {
+                        self.warn(&inner.loc, "reflection's options are read but not rendered");
+                    }
+                }
+                other => {
+                    self.warn(&other.loc(), "this part of the finish is read but not rendered")
+                }
+            }
+        }
+        if let Some(p) = phong {
+            m.specular = Some(NumberDesc::Value(p));
+        } else if let Some(s) = blinn {
+            m.specular = Some(NumberDesc::Value(s));
+            m.shininess = 1.0 / (4.0 * roughness);
+        }
+        Ok(())
+    }
+}
+
+/// A float, or the mean of a colour's red, green and blue.
+fn mean((v, loc): (&crate::value::Value, Loc)) -> Result<f64, PovError> {
+    if let crate::value::Value::Float(f) = v {
+        return Ok(*f);
+    }
+    let c = v.color().map_err(|e| PovError::new(loc, e))?;
+    Ok((c[0] + c[1] + c[2]) / 3.0)
+}
+
+fn is_object(kind: &str) -> bool {
+    matches!(kind, "sphere" | "box" | "plane" | "disc" | "triangle" | "union" | "object")
+        || UNRENDERED.contains(&kind)
+}
+
+/// POV-Ray's default texture: a black pigment, ambient 0.1, diffuse 0.6.
+fn default_material() -> MaterialDesc {
+    MaterialDesc { color: TextureDesc::Color(ColorDesc([0.0; 3])), ..MaterialDesc::default() }
+}
+
+fn norm(v: [f64; 3]) -> Option<[f64; 3]> {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    (l > 0.0).then(|| v.map(|c| c / l))
+}

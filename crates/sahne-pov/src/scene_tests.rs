@@ -1,0 +1,147 @@
+use sahne_scene::desc::{LightDesc, ObjectDesc};
+use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc};
+
+use super::{convert, Converted};
+use crate::{read_str, Options};
+
+fn conv(text: &str) -> Converted {
+    convert(&read_str(text, "s.pov", &Options::default()).unwrap()).unwrap()
+}
+
+fn near(a: [f64; 3], b: [f64; 3]) -> bool {
+    (0..3).all(|i| (a[i] - b[i]).abs() < 1e-9)
+}
+
+#[test]
+fn pov_ray_space_is_mirrored_in_z() {
+    let c = conv("camera { location <0, 1, -5> look_at <0, 1, 0> }\nsphere { <1, 2, 3>, 0.5 }\nlight_source { <-4, 5, -6> color rgb 1 }");
+    assert_eq!(c.desc.camera.position, [0.0, 1.0, 5.0]);
+    assert_eq!(c.desc.camera.look_at, [0.0, 1.0, 0.0]);
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    assert_eq!(s.center, [1.0, 2.0, -3.0]);
+    assert_eq!(s.radius, 0.5);
+    let LightDesc::Point(l) = &c.desc.lights[0] else { panic!() };
+    assert_eq!(l.position, [-4.0, 5.0, 6.0]);
+}
+
+#[test]
+fn a_right_handed_camera_keeps_the_coordinates() {
+    let c = conv("camera { location <0, 0, -5> right -x*4/3 look_at 0 }\nsphere { <1, 2, 3>, 1 }");
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    assert_eq!(s.center, [1.0, 2.0, 3.0]);
+    assert_eq!(c.desc.camera.position, [0.0, 0.0, -5.0]);
+}
+
+#[test]
+fn angle_sets_the_horizontal_view_and_right_the_aspect() {
+    // right 4/3, angle 90: |direction| = 2/3, vertical fov = 2 atan(1 / (4/3)) = 73.74 degrees.
+    let c = conv("camera { right x*4/3 angle 90 }");
+    assert!((c.desc.camera.fov - 2.0 * (0.75f64).atan().to_degrees()).abs() < 1e-9);
+    assert_eq!((c.desc.render.width, c.desc.render.height), (800, 600));
+    // Without angle: |direction| = 1, vertical fov = 2 atan(1/2); a square right gives 800x800.
+    let c = conv("camera { right x up y }");
+    assert!((c.desc.camera.fov - 2.0 * (0.5f64).atan().to_degrees()).abs() < 1e-9);
+    assert_eq!((c.desc.render.width, c.desc.render.height), (800, 800));
+}
+
+#[test]
+fn transforms_apply_in_order_in_pov_ray_space() {
+    // +z rotated 90 degrees about y is +x in POV-Ray; then translated by y.
+    let c = conv("triangle { <0, 0, 1>, <0, 0, 2>, <0, 1, 1> rotate y*90 translate y }");
+    let ObjectDesc::Triangle(t) = &c.desc.objects[0] else { panic!() };
+    assert!(near(t.vertices[0], [1.0, 1.0, 0.0]), "{:?}", t.vertices);
+    assert!(near(t.vertices[1], [2.0, 1.0, 0.0]), "{:?}", t.vertices);
+    // A sphere keeps its shape and carries the transform, mirrored: POV-Ray's point <0, 0, 1>
+    // of the sphere goes where the triangle's did.
+    let c = conv("sphere { <0, 0, 1>, 1 scale 2 rotate y*90 }");
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    let t = s.transform.as_ref().unwrap();
+    let srt = crate::transform::Affine::scale(t.scale.unwrap().0)
+        .then(&crate::transform::Affine::rotate(t.rotate.unwrap()))
+        .then(&crate::transform::Affine::translate(t.translate.unwrap()));
+    assert!(near(srt.point(s.center), [2.0, 0.0, 0.0]), "{:?}", srt.point(s.center));
+}
+
+#[test]
+fn planes_keep_their_side_and_distance() {
+    let c = conv("plane { y, -1 }\nplane { z, 2 }");
+    let ObjectDesc::Plane(p) = &c.desc.objects[0] else { panic!() };
+    assert_eq!((p.point, p.normal), ([0.0, -1.0, 0.0], [0.0, 1.0, 0.0]));
+    let ObjectDesc::Plane(p) = &c.desc.objects[1] else { panic!() };
+    assert_eq!((p.point, p.normal), ([0.0, 0.0, -2.0], [0.0, 0.0, -1.0]));
+}
+
+#[test]
+fn pigment_and_finish_map_onto_the_whitted_material() {
+    let c = conv(
+        "sphere { 0, 1 pigment { color rgbt <1, 0.5, 0, 0.25> } \
+         finish { ambient 0.2 diffuse 0.7 phong 0.9 phong_size 60 reflection { 0.3 } } \
+         interior { ior 1.5 } }\n\
+         box { 0, 1 texture { pigment { rgb <0, 1, 0> } finish { specular 0.5 roughness 0.01 metallic } } }\n\
+         disc { 0, y, 1 }",
+    );
+    let mat = |i: usize| match &c.desc.objects[i] {
+        ObjectDesc::Sphere(o) => o.material.clone(),
+        ObjectDesc::Box(o) => o.material.clone(),
+        ObjectDesc::Disc(o) => o.material.clone(),
+        _ => None,
+    };
+    let Some(MaterialRef::Inline(m)) = mat(0) else { panic!() };
+    assert_eq!(m.color, TextureDesc::Color(ColorDesc([1.0, 0.5, 0.0])));
+    assert_eq!((m.ambient, m.diffuse, m.shininess, m.reflection), (0.2, 0.7, 60.0, 0.3));
+    assert_eq!(
+        (m.specular.clone(), m.transparency, m.ior),
+        (Some(NumberDesc::Value(0.9)), 0.25, Some(1.5))
+    );
+    let Some(MaterialRef::Inline(m)) = mat(1) else { panic!() };
+    assert_eq!(m.color, TextureDesc::Color(ColorDesc([0.0, 1.0, 0.0])));
+    assert_eq!(m.specular, Some(NumberDesc::Value(0.5)));
+    assert!((m.shininess - 25.0).abs() < 1e-9);
+    assert_eq!(m.metallic, NumberDesc::Value(1.0));
+    let Some(MaterialRef::Inline(m)) = mat(2) else { panic!() };
+    assert_eq!(
+        m.color,
+        TextureDesc::Color(ColorDesc([0.0; 3])),
+        "POV-Ray's default pigment is black"
+    );
+}
+
+#[test]
+fn unions_and_objects_pass_their_transform_and_texture_to_children() {
+    let c = conv(
+        "#declare Pair = union { sphere { <1, 0, 0>, 1 } sphere { <-1, 0, 0>, 1 pigment { rgb x } } }\n\
+         object { Pair translate z*10 pigment { rgb y } }",
+    );
+    assert_eq!(c.desc.objects.len(), 2);
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    let t = s.transform.as_ref().unwrap();
+    assert!(near(t.translate.unwrap(), [0.0, 0.0, -10.0]));
+    let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
+    assert_eq!(m.color, TextureDesc::Color(ColorDesc([0.0, 1.0, 0.0])));
+}
+
+#[test]
+fn features_not_rendered_are_warnings_at_their_place() {
+    let c = conv(
+        "sphere { 0, 1 }\n  cylinder { 0, y, 1 }\nmedia { }\nsphere { 0, 1 normal { bumps 0.5 } }",
+    );
+    let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(
+        w,
+        [
+            "s.pov:2:3: warning: `cylinder` is read but not rendered yet",
+            "s.pov:3:1: warning: `media` is read but not rendered",
+            "s.pov:4:15: warning: `normal` is read but not rendered",
+        ]
+    );
+    assert_eq!(c.desc.objects.len(), 2);
+}
+
+#[test]
+fn bad_object_arguments_are_located_errors() {
+    let read = read_str("\nsphere { <0, 0, 0>, \"big\" }", "s.pov", &Options::default()).unwrap();
+    let e = convert(&read).unwrap_err();
+    assert_eq!(e.to_string(), "s.pov:2:21: the radius: expected a float, found a string");
+    let read = read_str("box { 0 }", "s.pov", &Options::default()).unwrap();
+    assert_eq!(convert(&read).unwrap_err().to_string(), "s.pov:1:1: `box` needs the other corner");
+}

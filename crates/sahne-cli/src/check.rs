@@ -13,8 +13,12 @@ use crate::Failure;
 /// Arguments of `sahne check`.
 #[derive(Args, Debug)]
 pub struct CheckArgs {
-    /// The scene file (.toml or .json), or a glTF model (.gltf or .glb).
+    /// The scene file (.toml, .json or a POV-Ray .pov), or a glTF model (.gltf or .glb).
     pub scene: PathBuf,
+    /// A folder searched for a POV-Ray scene's `#include` files, after the scene's own;
+    /// repeatable.
+    #[arg(long = "include", value_name = "DIR")]
+    pub include: Vec<PathBuf>,
     #[command(flatten)]
     pub limits: crate::limits::LimitArgs,
 }
@@ -24,7 +28,8 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     if sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy()) {
         return check_model(&args);
     }
-    let s = load_summary(&args.scene, &Overrides::default(), &args.limits.limits())?;
+    let overrides = Overrides { include: args.include.clone(), ..Overrides::default() };
+    let s = load_summary(&args.scene, &overrides, &args.limits.limits())?;
     let kinds: Vec<String> = s.kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
     println!("{}: ok", args.scene.display());
     println!("  objects:    {} ({})", s.objects, kinds.join(", "));

@@ -45,6 +45,10 @@ pub struct Overrides {
     /// Tone mapping of 8-bit output.
     #[arg(long, value_enum)]
     pub tone_map: Option<ToneMapArg>,
+    /// A folder searched for a POV-Ray scene's `#include` files, after the scene's own
+    /// (POV-Ray's `+L`); repeatable.
+    #[arg(long = "include", value_name = "DIR")]
+    pub include: Vec<PathBuf>,
 }
 
 /// `--integrator`.
@@ -199,8 +203,11 @@ fn read_desc(
     limits: &Limits,
 ) -> Result<(SceneDesc, PathBuf, String), Failure> {
     let name = path.display().to_string();
+    if name.to_ascii_lowercase().ends_with(".pov") {
+        return read_pov(path, overrides, limits);
+    }
     let format = Format::from_path(&name).ok_or_else(|| {
-        bad_input(anyhow!("{name}: unknown scene format: expected a .toml or .json file"))
+        bad_input(anyhow!("{name}: unknown scene format: expected a .toml, .json or .pov file"))
     })?;
     let cannot = |e: &dyn std::fmt::Display| anyhow!("{name}: cannot read the scene file: {e}");
     let bytes = sahne_io::read_file_with_limits(path, limits).map_err(|e| bad_input(cannot(&e)))?;
@@ -215,6 +222,35 @@ fn read_desc(
     )
     .map_err(bad_input)?;
     drop(text);
+    let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
+    Ok((desc, dir, name))
+}
+
+/// Reads a POV-Ray scene through `sahne-pov` (warnings to stderr), then applies `overrides`
+/// and validates it as a scene file is.
+fn read_pov(
+    path: &Path,
+    overrides: &Overrides,
+    limits: &Limits,
+) -> Result<(SceneDesc, PathBuf, String), Failure> {
+    let name = path.display().to_string();
+    let cannot = |e: &dyn std::fmt::Display| anyhow!("{name}: cannot read the scene file: {e}");
+    let bytes = sahne_io::read_file_with_limits(path, limits).map_err(|e| bad_input(cannot(&e)))?;
+    let text = String::from_utf8(bytes).map_err(|e| bad_input(cannot(&e)))?;
+    let opts = sahne_pov::Options {
+        include_dirs: overrides.include.clone(),
+        system_includes: true,
+        ..sahne_pov::Options::default()
+    };
+    let converted = sahne_pov::load(&text, path, &opts, &sahne_pov::FsLoader)
+        .map_err(|e| bad_input(anyhow!("{e}")))?;
+    for w in &converted.warnings {
+        eprintln!("{w}");
+    }
+    let mut desc = converted.desc;
+    sahne_scene::apply_overrides(&mut desc, &overrides.scene(), OverrideSource::Cli, &name)
+        .map_err(bad_input)?;
     let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
     let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
     Ok((desc, dir, name))

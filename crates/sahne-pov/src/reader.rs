@@ -1,8 +1,8 @@
 //! The reader's state: the stack of token frames (the scene, included files, macro bodies),
 //! the identifier scopes, and the limits that keep any input from hanging or overflowing.
 //!
-//! Directives are interpreted as they are met ([`crate::directive`]); expressions are
-//! evaluated at once ([`crate::expr`]); blocks are kept as a small tree ([`crate::block`]).
+//! Directives are interpreted as they are met (the `directive` module); expressions are
+//! evaluated at once (the `expr` module); blocks are kept as a small tree ([`crate::block`]).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

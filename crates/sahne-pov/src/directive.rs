@@ -69,7 +69,7 @@ impl Reader<'_> {
             "case" | "range" => match self.top_ctl() {
                 // Falling through from the case above: read and ignore the label.
                 Some(Ctl::Switch(_)) => {
-                    self.expr()?;
+                    self.directive_value()?;
                     Ok(())
                 }
                 _ => Err(self.fail(loc, format!("`#{word}` outside `#switch`"))),
@@ -141,8 +141,22 @@ impl Reader<'_> {
     }
 
     fn condition(&mut self, loc: &Loc) -> Result<bool, PovError> {
-        let v = self.expr()?;
+        let v = self.directive_value()?;
         v.truth().map_err(|m| self.fail(loc, m))
+    }
+
+    /// The value a directive takes (`#if (..)`, `#while (..)`, `#switch (..)`, `#case (..)`):
+    /// in parentheses it ends at the `)`, and nothing after it is looked at: the expression
+    /// reader's look for an operator would otherwise expand a macro call that follows (in the
+    /// branch's body) before the directive has opened its branch.
+    fn directive_value(&mut self) -> Result<Value, PovError> {
+        if !matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym("("), .. })) {
+            return self.expr();
+        }
+        self.expect("(")?;
+        let v = self.expr()?;
+        self.expect(")")?;
+        Ok(v)
     }
 
     fn top_ctl(&self) -> Option<&Ctl> {
@@ -207,14 +221,18 @@ impl Reader<'_> {
         Ok(())
     }
 
-    fn step(&mut self, loc: &Loc) -> Result<(), PovError> {
+    /// Counts one step of work that input can repeat (a loop's turn, a macro call, an
+    /// include): past the limit the reading stops with an error, so that no input runs for
+    /// ever (a macro that calls itself twice would otherwise take 2^depth calls).
+    pub(crate) fn step(&mut self, loc: &Loc) -> Result<(), PovError> {
         self.steps += 1;
         let most = match self.opts.max_loop_steps {
             0 => MAX_LOOP_STEPS,
             n => n,
         };
         if self.steps > most {
-            return Err(self.fail(loc, format!("loops ran more than {most} times")));
+            return Err(self
+                .fail(loc, format!("loops, macro calls and includes ran more than {most} steps")));
         }
         Ok(())
     }
@@ -243,11 +261,11 @@ impl Reader<'_> {
     }
 
     fn switch(&mut self, loc: &Loc) -> Result<(), PovError> {
-        let v = self.expr()?.float().map_err(|m| self.fail(loc, m))?;
+        let v = self.directive_value()?.float().map_err(|m| self.fail(loc, m))?;
         loop {
             match self.skip_to(&["case", "range", "else", "end"], loc)?.as_str() {
                 "case" => {
-                    let c = self.expr()?.float().map_err(|m| self.fail(loc, m))?;
+                    let c = self.directive_value()?.float().map_err(|m| self.fail(loc, m))?;
                     if c == v {
                         break;
                     }

@@ -168,12 +168,24 @@ fn runaway_recursion_loops_and_includes_are_errors_not_hangs() {
     assert!(err("#macro F() F() #end F()").contains("macros nested deeper than 200"));
     let few = Options { max_loop_steps: 1000, ..Options::default() };
     let e = read_str("#while (1) #end", "d.pov", &few).unwrap_err();
-    assert_eq!(e.to_string(), "d.pov:1:12: loops ran more than 1000 times");
+    assert_eq!(
+        e.to_string(),
+        "d.pov:1:12: loops, macro calls and includes ran more than 1000 steps"
+    );
     let mut files = MemoryLoader::default();
     files.0.insert(PathBuf::from("self.inc"), "#include \"self.inc\"".into());
     let e =
         read("#include \"self.inc\"", Path::new("s.pov"), &Options::default(), &files).unwrap_err();
     assert!(e.message.contains("includes nested deeper than 32"), "{e}");
+    // a macro that calls itself twice would take 2^100 calls: the steps stop it
+    let e = read_str("#macro F(N) #if (N < 100) F(N + 1) F(N + 1) #end #end F(0)", "d.pov", &few)
+        .unwrap_err();
+    assert!(e.message.contains("ran more than 1000 steps"), "{e}");
+    // an include is a step too: 1001 of them stop as 1001 turns of a loop would
+    files.0.insert(PathBuf::from("one.inc"), "#declare K = K + 1;".into());
+    let many = format!("#declare K = 0; {}", "#include \"one.inc\" ".repeat(1001));
+    let e = read(&many, Path::new("s.pov"), &few, &files).unwrap_err();
+    assert!(e.message.contains("ran more than 1000 steps"), "{e}");
 }
 
 #[test]
@@ -187,4 +199,20 @@ fn unbalanced_directives_are_located_errors() {
         err("#macro M(A) A #end M(1, 2)").lines().next().unwrap(),
         "d.pov:1:20: macro M (declared at d.pov:1:1) takes 1 arguments, found 2"
     );
+}
+
+#[test]
+fn a_macro_called_first_in_a_branch_or_loop_runs_inside_it() {
+    let r = read_str(
+        "#declare C = 0; #macro G() #declare C = C + 1; #end\n\
+         #if (1) G() G() #end #while (C < 5) G() #end\n\
+         #switch (C) #case (5) G() #break #else G() G() #end\n\
+         #macro F(N) #if (N < 3) F(N + 1) F(N + 1) #end #declare C = C + 1; #end F(0)\n\
+         box { C }",
+        "d.pov",
+        &Options::default(),
+    )
+    .unwrap();
+    // 2 in the #if, 3 more in the #while, 1 in the #case, then F: 15 calls of a binary tree
+    assert_eq!(floats(&r.items), [21.0]);
 }

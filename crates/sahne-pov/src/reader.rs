@@ -312,6 +312,7 @@ impl<'a> Reader<'a> {
         if depth >= MAX_MACRO_DEPTH {
             return Err(self.fail(at, format!("macros nested deeper than {MAX_MACRO_DEPTH}")));
         }
+        self.step(at)?;
         self.expect("(")?;
         let mut args = Vec::new();
         if !self.eat(")")? {
@@ -352,6 +353,7 @@ impl<'a> Reader<'a> {
         if files > MAX_INCLUDE_DEPTH {
             return Err(self.fail(at, format!("includes nested deeper than {MAX_INCLUDE_DEPTH}")));
         }
+        self.step(at)?;
         let here = self.frames.iter().rev().find_map(|f| match &f.kind {
             FrameKind::File { dir, .. } => Some(dir.clone()),
             FrameKind::Macro { .. } => None,

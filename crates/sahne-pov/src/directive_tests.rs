@@ -216,3 +216,9 @@ fn a_macro_called_first_in_a_branch_or_loop_runs_inside_it() {
     // 2 in the #if, 3 more in the #while, 1 in the #case, then F: 15 calls of a binary tree
     assert_eq!(floats(&r.items), [21.0]);
 }
+
+#[test]
+fn a_string_that_doubles_in_a_loop_stops_at_its_limit() {
+    let e = err("#declare S = \"ab\"; #while (1) #declare S = concat(S, S); #end");
+    assert!(e.contains("concat: strings are at most 1048576 bytes"), "{e}");
+}

@@ -31,6 +31,9 @@ fn arity(name: &str) -> (usize, usize) {
     }
 }
 
+/// The longest string `concat` makes, bytes.
+pub const MAX_STRING: usize = 1 << 20;
+
 /// Calls the built-in `name` on `args`: the value, or what is wrong (a domain error, a wrong
 /// number or kind of arguments).
 pub fn call(name: &str, args: &[(Value, Loc)]) -> Result<Value, String> {
@@ -114,6 +117,10 @@ pub fn call(name: &str, args: &[(Value, Loc)]) -> Result<Value, String> {
             let mut s = String::new();
             for i in 0..args.len() {
                 s += &string(args, i)?;
+                // a string that doubles in a loop would take all memory
+                if s.len() > MAX_STRING {
+                    return Err(format!("concat: strings are at most {MAX_STRING} bytes"));
+                }
             }
             Ok(Value::Str(s))
         }

@@ -65,6 +65,7 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
         },
         warnings: read.warnings.clone(),
         mirror: true,
+        objects_met: 0,
     };
     cx.desc.render.background = BackgroundDesc::Color(ColorDesc([0.0; 3]));
     let camera = read
@@ -91,7 +92,13 @@ struct Cx {
     warnings: Vec<Warning>,
     /// Whether to mirror z (POV-Ray's usual left-handed space).
     mirror: bool,
+    /// Object blocks met so far (a union of a union of ... declared in a loop doubles them).
+    objects_met: u64,
 }
+
+/// The most object blocks (unions and their members, counted each time they are met) a scene
+/// converts.
+pub const MAX_OBJECT_BLOCKS: u64 = 1_000_000;
 
 /// The items of a block, read in order.
 struct Cursor<'b> {

@@ -52,6 +52,11 @@ enum Shape {
 impl Cx {
     /// An object block (or `union`/`object`) under the inherited `ctx`.
     pub(super) fn object(&mut self, b: &Block, ctx: &Ctx) -> Result<(), PovError> {
+        self.objects_met += 1;
+        if self.objects_met > super::MAX_OBJECT_BLOCKS {
+            let most = super::MAX_OBJECT_BLOCKS;
+            return Err(PovError::new(b.loc.clone(), format!("more than {most} objects")));
+        }
         let mut c = Cursor::new(b);
         let shape = match b.kind.as_str() {
             "sphere" => Some(Shape::Sphere(c.vec3("the centre")?, c.float("the radius")?)),

@@ -145,3 +145,13 @@ fn bad_object_arguments_are_located_errors() {
     let read = read_str("box { 0 }", "s.pov", &Options::default()).unwrap();
     assert_eq!(convert(&read).unwrap_err().to_string(), "s.pov:1:1: `box` needs the other corner");
 }
+
+#[test]
+fn a_union_doubled_in_a_loop_stops_at_the_object_limit() {
+    let text = "#declare B = sphere { 0, 1 }\n\
+                #for (I, 1, 40) #declare B = union { object { B } object { B } } #end\n\
+                object { B }";
+    let read = crate::read_str(text, "d.pov", &crate::Options::default()).unwrap();
+    let e = super::convert(&read).unwrap_err();
+    assert!(e.to_string().contains("more than 1000000 objects"), "{e}");
+}

@@ -130,10 +130,13 @@ export const tests = [
       const seen = await page.evaluate(() => window.errors);
       assert(seen.length >= 3, `an estimate after each pass from 2 samples on: ${JSON.stringify(seen)}`);
       const [first, last] = [seen[0], seen[seen.length - 1]];
-      // the first estimate the observer sees comes after the first passes (2 or 4 samples)
-      assert(first[0] <= 4 && last[0] === 32, `from the first passes to 32 samples: ${JSON.stringify(seen)}`);
-      // 1/sqrt(n): from 4 to 32 samples a factor of 2.8; well under 0.6 of the first
-      assert(last[1] < 0.6 * first[1], `the error fell: ${JSON.stringify(seen)}`);
+      // the first estimate the observer sees comes after the first passes (2, 4 or, on a quick
+      // machine where several passes land before the observer runs, 8 samples)
+      assert(first[0] <= 8 && last[0] === 32, `from the first passes to 32 samples: ${JSON.stringify(seen)}`);
+      // 1/sqrt(n): from n to 32 samples a factor of sqrt(32 / n) (2.8 from 4, 2 from 8); the
+      // estimate is itself noisy, so within 1.6 times that
+      const expected = Math.sqrt(first[0] / last[0]);
+      assert(last[1] < 1.6 * expected * first[1], `the error fell as 1/sqrt(n): ${JSON.stringify(seen)}`);
     },
   },
   {

@@ -26,7 +26,7 @@ use sahne_io::{
 use crate::desc::*;
 use crate::error::{KeyPath, SceneError};
 use crate::model::{
-    material_colors, material_indices, part_indices, place_model, Look, PartLooks, Sink,
+    material_colors, material_indices, part_indices, place_model, Look, PartChoice, PartLooks, Sink,
 };
 use crate::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
 
@@ -309,30 +309,14 @@ impl Builder<'_> {
     /// `part_emission`, `hidden_parts`, `material_textures`); a key the model lacks or an image
     /// that cannot be read is a problem at its key, and is left out.
     fn part_looks(&mut self, model: &Model, m: &MeshDesc, path: &KeyPath) -> PartLooks {
-        let mut looks = PartLooks::default();
-        let parts = |key: &str, at: KeyPath, problems: &mut Vec<(KeyPath, String)>| {
-            part_indices(model, key).map_err(|e| problems.push((at, e))).unwrap_or_default()
-        };
-        for (part, mat) in &m.part_materials {
-            let at = path.key("part_materials").key(part);
-            let found = parts(part, at.clone(), &mut self.problems);
-            match material_indices(model, mat) {
-                Ok(ms) if ms.len() == 1 => {
-                    looks.materials.extend(found.iter().map(|&i| (i, ms[0])))
-                }
-                Ok(ms) => self.problems.push((
-                    at,
-                    format!("`{mat}` names {} materials: give one by `#index`", ms.len()),
-                )),
-                Err(e) => self.problems.push((at, e)),
-            }
-        }
+        let (choice, problems) = PartChoice::resolve(model, m, path);
+        self.problems.extend(problems);
+        let mut looks = PartLooks { choice, emission: HashMap::new(), textures: HashMap::new() };
         for (part, c) in &m.part_emission {
-            let found = parts(part, path.key("part_emission").key(part), &mut self.problems);
-            looks.emission.extend(found.into_iter().map(|i| (i, rgb(c))));
-        }
-        for (k, part) in m.hidden_parts.iter().enumerate() {
-            looks.hidden.extend(parts(part, path.key("hidden_parts").index(k), &mut self.problems));
+            match part_indices(model, part) {
+                Ok(found) => looks.emission.extend(found.into_iter().map(|i| (i, rgb(c)))),
+                Err(e) => self.problems.push((path.key("part_emission").key(part), e)),
+            }
         }
         let limits = self.limits;
         let decode = |b: &[u8]| decode_texture_with_stats_and_limits(b, &limits);

@@ -50,7 +50,7 @@ pub use desc::SceneDesc;
 pub use error::{KeyPath, Problem, SceneError, Seg, MAX_PROBLEMS};
 pub use format::Format;
 pub use locate::line_col;
-pub use model::{material_indices, part_indices};
+pub use model::{material_indices, part_indices, PartChoice};
 pub use overrides::{OverrideSource, Overrides};
 pub use parse::{apply_overrides, parse, parse_with_limits, parse_with_overrides};
 pub use summary::{build_summarized, BoundsSummary, SceneSummary};

@@ -14,7 +14,8 @@ use sahne_core::shape::{Mesh, Shape, Triangle};
 use sahne_core::texture::{Texture, TextureData, TextureSlot, UvMap};
 use sahne_io::gltf::{pbr_material, Model, PbrMaterial, TextureRef};
 
-use crate::desc::TextureSlotName;
+use crate::desc::{MeshDesc, TextureSlotName};
+use crate::error::KeyPath;
 
 /// Where placed triangles go.
 pub(crate) struct Sink<'a> {
@@ -147,14 +148,61 @@ pub(crate) struct Look<'a> {
 /// material index).
 #[derive(Default)]
 pub(crate) struct PartLooks {
-    /// The glTF material a part shows in every variant (`part_materials`).
-    pub materials: HashMap<usize, usize>,
+    /// Which parts are placed, and the material each shows.
+    pub choice: PartChoice,
     /// The emissive factor of the material a part shows (`part_emission`).
     pub emission: HashMap<usize, Rgb>,
-    /// Parts left out (`hidden_parts`).
-    pub hidden: HashSet<usize>,
     /// Images that replace a material's textures (`material_textures`).
     pub textures: HashMap<usize, Vec<(TextureSlotName, Arc<TextureData>)>>,
+}
+
+/// Which of a glTF model's parts a `mesh` object places and the glTF material each shows
+/// instead of its own, by part index: its `hidden_parts` and `part_materials` resolved against
+/// the model. The build places parts by it, and a viewer's pick maps hits back by it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PartChoice {
+    /// Parts left out (`hidden_parts`).
+    pub hidden: HashSet<usize>,
+    /// The glTF material a part shows in every variant (`part_materials`).
+    pub materials: HashMap<usize, usize>,
+}
+
+impl PartChoice {
+    /// The choice of mesh object `m` over `model`, with a problem (key path below `path`,
+    /// message) for each key the model lacks, which is left out.
+    pub fn resolve(
+        model: &Model,
+        m: &MeshDesc,
+        path: &KeyPath,
+    ) -> (PartChoice, Vec<(KeyPath, String)>) {
+        let mut c = PartChoice::default();
+        let mut problems = Vec::new();
+        let parts = |key: &str, at: KeyPath, problems: &mut Vec<(KeyPath, String)>| {
+            part_indices(model, key).map_err(|e| problems.push((at, e))).unwrap_or_default()
+        };
+        for (part, mat) in &m.part_materials {
+            let at = path.key("part_materials").key(part);
+            let found = parts(part, at.clone(), &mut problems);
+            match material_indices(model, mat) {
+                Ok(ms) if ms.len() == 1 => c.materials.extend(found.iter().map(|&i| (i, ms[0]))),
+                Ok(ms) => problems.push((
+                    at,
+                    format!("`{mat}` names {} materials: give one by `#index`", ms.len()),
+                )),
+                Err(e) => problems.push((at, e)),
+            }
+        }
+        for (k, part) in m.hidden_parts.iter().enumerate() {
+            c.hidden.extend(parts(part, path.key("hidden_parts").index(k), &mut problems));
+        }
+        (c, problems)
+    }
+
+    /// The choice of mesh object `m` over `model`, leaving out what it lacks (a build of the
+    /// same object reports it).
+    pub fn of(model: &Model, m: &MeshDesc) -> PartChoice {
+        PartChoice::resolve(model, m, &KeyPath::root()).0
+    }
 }
 
 /// Core material `m` of glTF material `p` with textures `textures` put in their slots: read
@@ -206,11 +254,11 @@ pub(crate) fn place_model(
     let mut mapped: HashMap<(Option<usize>, Option<[u32; 3]>), u32> = HashMap::new();
     let mut triangles = 0;
     for (index, part) in model.parts.iter().enumerate() {
-        if part.mesh.indices.is_empty() || parts.hidden.contains(&index) {
+        if part.mesh.indices.is_empty() || parts.choice.hidden.contains(&index) {
             continue;
         }
         let gltf_material =
-            parts.materials.get(&index).copied().or_else(|| part.material_in(variant));
+            parts.choice.materials.get(&index).copied().or_else(|| part.material_in(variant));
         let pbr = gltf_material.and_then(|i| model.materials.get(i));
         let emission = parts.emission.get(&index);
         let id = match material {

@@ -238,28 +238,19 @@ impl ModelFile {
         // posed once: the studio and the scene it builds share the posed model
         let model = self.posed(&o)?;
         let desc = self.studio_desc_of(&model, &o)?;
-        let desc_transform = match desc.objects.first() {
-            Some(sahne_scene::desc::ObjectDesc::Mesh(m)) => m.transform.as_deref().cloned(),
-            _ => None,
+        // the studio's first object is the model: where it is placed, and which parts with
+        // which materials (a key it lacks fails the build below)
+        let (to_world, choice) = match desc.objects.first() {
+            Some(sahne_scene::desc::ObjectDesc::Mesh(m)) => (
+                sahne_scene::transform_of(m.transform.as_deref()),
+                sahne_scene::PartChoice::of(&model, m),
+            ),
+            _ => (sahne_core::math::Transform::IDENTITY, Default::default()),
         };
         let models = Models::from([(self.file.clone(), model.clone())]);
         let mut r = Renderer::from_desc_with(desc, &self.files, &self.file, &models, o.preview)?;
-        // the studio's first object is the model, with the parts and materials the options
-        // give it (a key it lacks failed the build above)
         let variant = o.variant.as_deref().and_then(|v| model.variant_index(v));
-        let keys = |k: &str| sahne_scene::part_indices(&model, k).unwrap_or_default();
-        let hidden = o.hidden_parts.iter().flat_map(|k| keys(k)).collect();
-        let mut materials = HashMap::new();
-        for (part, mat) in &o.part_materials {
-            if let Ok([i]) = sahne_scene::material_indices(&model, mat).as_deref() {
-                materials.extend(keys(part).into_iter().map(|p| (p, *i)));
-            }
-        }
-        let to_world = match desc_transform {
-            Some(t) => sahne_scene::transform_of(Some(&t)),
-            None => sahne_core::math::Transform::IDENTITY,
-        };
-        let looks = crate::pick::PartLooks { variant, hidden, materials, to_world };
+        let looks = crate::pick::PartLooks { variant, choice, to_world };
         r.parts = Some(crate::pick::PartMap::new(model.clone(), &r.scene, 0, looks));
         Ok(r)
     }

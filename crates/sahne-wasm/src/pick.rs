@@ -9,7 +9,6 @@
 //! keep their index in the part (`sahne_scene` `place_model`), so a triangle's mesh index names
 //! its part.
 
-use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 use sahne_core::geometry::{Hit, Ray};
@@ -40,18 +39,16 @@ pub(crate) struct PartMap {
     looks: PartLooks,
 }
 
-/// How a studio shows a model's parts: its variant, the parts left out (`hidden_parts`) and the
-/// material each part shows instead of its own (`part_materials`), by part index.
+/// How a studio shows a model's parts: its variant, the parts it places and the material each
+/// shows (as the build placed them), and where it places the model.
 #[derive(Clone, Debug)]
 pub(crate) struct PartLooks {
     /// The variant the studio shows.
     pub variant: Option<usize>,
     /// Model space to the scene's (the studio's `orientation` and `scale`).
     pub to_world: sahne_core::math::Transform,
-    /// Parts not in the scene.
-    pub hidden: HashSet<usize>,
-    /// glTF material by part index.
-    pub materials: HashMap<usize, usize>,
+    /// The parts left out and the materials given (`hidden_parts`, `part_materials`).
+    pub choice: sahne_scene::PartChoice,
 }
 
 impl PartMap {
@@ -71,7 +68,7 @@ impl PartMap {
             .parts
             .iter()
             .enumerate()
-            .filter(|(i, p)| !p.mesh.indices.is_empty() && !looks.hidden.contains(i))
+            .filter(|(i, p)| !p.mesh.indices.is_empty() && !looks.choice.hidden.contains(i))
             .map(|(i, _)| i);
         PartMap { parts: parts.collect(), model, object, first_mesh, looks }
     }
@@ -145,8 +142,13 @@ impl Renderer {
         let map = self.parts.as_ref()?;
         let model = &map.model;
         let p = model.parts.get(h.part)?;
-        let material =
-            map.looks.materials.get(&h.part).copied().or_else(|| p.material_in(map.looks.variant));
+        let material = map
+            .looks
+            .choice
+            .materials
+            .get(&h.part)
+            .copied()
+            .or_else(|| p.material_in(map.looks.variant));
         let material_name =
             material.and_then(|m| model.materials.get(m)).and_then(|m| m.name.clone());
         let corners = p.mesh.indices.get(h.triangle as usize).copied();

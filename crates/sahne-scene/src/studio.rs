@@ -6,6 +6,7 @@
 //! The studio is an ordinary [`SceneDesc`] with the model as a `mesh` object, so it can be
 //! written out as a scene file and edited.
 
+use glam::{DQuat, EulerRot};
 use sahne_core::math::{Bounds3, Transform, Vec3};
 use sahne_io::gltf::{LightKind, Model, ModelCamera, Projection};
 
@@ -159,29 +160,10 @@ fn frame_points(b: &Bounds3, turntable: bool) -> Vec<Vec3> {
 /// `R = Ry(yaw) Rx(pitch) Rz(roll)` (model-viewer's `orientation`) as the format's rotation
 /// angles: degrees about x, then y, then z (`R = Rz(c) Ry(b) Rx(a)`), the same matrix.
 fn format_angles([roll, pitch, yaw]: [f64; 3]) -> [f64; 3] {
-    type M = [[f64; 3]; 3];
-    let mul = |a: M, b: M| -> M {
-        let mut m = [[0.0; 3]; 3];
-        for (i, row) in m.iter_mut().enumerate() {
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = (0..3).map(|k| a[i][k] * b[k][j]).sum();
-            }
-        }
-        m
-    };
-    let (r, p, y) = (roll.to_radians(), pitch.to_radians(), yaw.to_radians());
-    let rx = [[1.0, 0.0, 0.0], [0.0, p.cos(), -p.sin()], [0.0, p.sin(), p.cos()]];
-    let ry = [[y.cos(), 0.0, y.sin()], [0.0, 1.0, 0.0], [-y.sin(), 0.0, y.cos()]];
-    let rz = [[r.cos(), -r.sin(), 0.0], [r.sin(), r.cos(), 0.0], [0.0, 0.0, 1.0]];
-    let m = mul(mul(ry, rx), rz);
-    // row 2 of Rz Ry Rx is [-sin b, cos b sin a, cos b cos a]; row 1, column 0 is cos b sin c
-    let b = (-m[2][0]).clamp(-1.0, 1.0).asin();
-    let (a, c) = if m[2][0].abs() < 1.0 - 1e-12 {
-        (m[2][1].atan2(m[2][2]), m[1][0].atan2(m[0][0]))
-    } else {
-        // b = +-90 degrees: only a - c (or a + c) counts; c = 0
-        ((-m[1][2]).atan2(m[1][1]), 0.0)
-    };
+    let r = |d: f64| d.to_radians();
+    let q = DQuat::from_euler(EulerRot::YXZ, r(yaw), r(pitch), r(roll));
+    // the format's order: about the fixed x, then y, then z axes
+    let (a, b, c) = q.to_euler(EulerRot::XYZEx);
     [a, b, c].map(f64::to_degrees)
 }
 
@@ -540,6 +522,9 @@ mod tests {
                 assert!(d.length() < 1e-5, "{o:?} at {p}: {} vs {}", ours.point(p), theirs * p);
             }
         }
+        // a pure pitch is a pure turn about x, to the last digits (a viewer's scene carries it)
+        let [a, b, c] = format_angles([0.0, -90.0, 0.0]);
+        assert!((a + 90.0).abs() < 1e-9 && b.abs() < 1e-9 && c.abs() < 1e-9, "{a} {b} {c}");
         // yaw turns the front (+z) towards +x; a positive pitch turns it down
         assert!((orientation_matrix([0.0, 0.0, 90.0]) * Vec3::Z).distance(Vec3::X) < 1e-6);
         assert!((orientation_matrix([0.0, 30.0, 0.0]) * Vec3::Z).y < -0.49);

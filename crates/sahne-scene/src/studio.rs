@@ -185,13 +185,8 @@ fn placement(o: &StudioOptions) -> Result<Option<(TransformDesc, Transform)>, St
     }
     let rotate = o.orientation.map(format_angles);
     let desc = TransformDesc { translate: None, rotate, scale: o.scale.map(ScaleDesc) };
-    let f = |v: [f64; 3]| Vec3::new(v[0] as f32, v[1] as f32, v[2] as f32);
-    let t = Transform::from_srt(
-        o.scale.map_or(Vec3::ONE, f),
-        rotate.map_or(Vec3::ZERO, |r| f(r) * (std::f32::consts::PI / 180.0)),
-        Vec3::ZERO,
-    )
-    .ok_or("scale: a factor is zero")?;
+    // as the build will place the mesh object
+    let t = crate::transform_of(Some(&desc));
     Ok(Some((desc, t)))
 }
 

@@ -9,13 +9,14 @@ use std::rc::Rc;
 use crate::error::{Loc, PovError};
 use crate::expr::starts_expression;
 use crate::lexer::{Tok, Token};
-use crate::reader::Reader;
+use crate::reader::{describe, Reader};
 use crate::value::Value;
 
 /// A block: its keyword, where it starts, and what it holds in order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Block {
-    /// The word before `{` (`"scene"` for the file itself).
+    /// The word before `{` (`"scene"` for the file itself; `"["` for an entry of a map,
+    /// `[0.5 color Red]`).
     pub kind: String,
     /// Where the word is.
     pub loc: Loc,
@@ -50,6 +51,7 @@ impl Reader<'_> {
     pub(crate) fn value(&mut self) -> Result<Value, PovError> {
         if let Some(Token { tok: Tok::Ident(word), loc }) = self.peek()? {
             if !self.is_value(&word)
+                && word != "function"
                 && matches!(self.raw_peek2(), Some(Token { tok: Tok::Sym("{"), .. }))
             {
                 self.advance();
@@ -63,18 +65,26 @@ impl Reader<'_> {
 
     /// The items of a block whose `{` has been read, through its `}`.
     pub(crate) fn block_body(&mut self, kind: String, loc: Loc) -> Result<Block, PovError> {
+        self.block_until(&kind, loc, "}")
+    }
+
+    /// The items up to `close` (`}` of a block, `]` of a map entry).
+    fn block_until(&mut self, kind: &str, loc: Loc, close: &str) -> Result<Block, PovError> {
         let mut items = Vec::new();
         loop {
             match self.item()? {
                 Some(i) => items.push(i),
                 None => {
-                    if self.eat("}")? {
-                        return Ok(Block { kind, loc, items });
+                    if self.eat(close)? {
+                        return Ok(Block { kind: kind.to_string(), loc, items });
                     }
                     let what = self.peek_item()?;
+                    let open = if close == "]" { "[" } else { "{" };
                     return Err(match what {
-                        None => self.fail(&loc, format!("`{kind} {{` has no closing `}}`")),
-                        Some(t) => self.fail(&t.loc, "unexpected `}`"),
+                        None => {
+                            self.fail(&loc, format!("`{kind} {open}` has no closing `{close}`"))
+                        }
+                        Some(t) => self.fail(&t.loc, format!("unexpected {}", describe(&t.tok))),
                     });
                 }
             }
@@ -102,7 +112,13 @@ impl Reader<'_> {
                 return Ok(None);
             };
             match &t.tok {
-                Tok::Sym("}") => return Ok(None),
+                Tok::Sym("}" | "]") => return Ok(None),
+                Tok::Sym("[") => {
+                    // an entry of a map: `[0.5 color Red]`, `[0.2, 0.4 ..]`, `[1 Texture]`
+                    self.advance();
+                    let b = self.block_until("[", t.loc.clone(), "]")?;
+                    return Ok(Some(Item::Block(Rc::new(b))));
+                }
                 Tok::Sym("," | ";") => {
                     self.advance();
                 }
@@ -113,6 +129,7 @@ impl Reader<'_> {
                         return Ok(Some(Item::Block(b)));
                     }
                     if !self.is_value(word)
+                        && word != "function"
                         && matches!(self.raw_peek2(), Some(Token { tok: Tok::Sym("{"), .. }))
                     {
                         self.advance();
@@ -121,8 +138,11 @@ impl Reader<'_> {
                         return Ok(Some(Item::Block(Rc::new(b))));
                     }
                     if self.is_value(word) || starts_expression(word) {
-                        let v = self.expr()?;
-                        return Ok(Some(Item::Value(v, t.loc)));
+                        return Ok(Some(match self.expr()? {
+                            // an array's element holding an object
+                            Value::Block(b) => Item::Block(b),
+                            v => Item::Value(v, t.loc),
+                        }));
                     }
                     self.advance();
                     return Ok(Some(Item::Word(word.clone(), t.loc)));

@@ -42,8 +42,16 @@ impl Reader<'_> {
             "ifdef" | "ifndef" => {
                 self.expect("(")?;
                 let name = self.raw_name()?;
+                let defined = match self.lookup(&name).cloned() {
+                    Some(Value::Array(a))
+                        if matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym("["), .. })) =>
+                    {
+                        self.element_defined(&a, loc)?
+                    }
+                    Some(_) => true,
+                    None => self.macros.contains_key(&name),
+                };
                 self.expect(")")?;
-                let defined = self.is_value(&name) || self.macros.contains_key(&name);
                 self.branch(defined == (word == "ifdef"), loc)
             }
             "elseif" | "else" => match self.top_ctl() {
@@ -128,9 +136,21 @@ impl Reader<'_> {
     }
 
     fn declare(&mut self, local: bool, loc: &Loc) -> Result<(), PovError> {
-        let name = self.raw_name()?;
-        if self.eat("[")? {
-            return Err(self.fail(loc, "arrays are not read yet"));
+        let mut name = self.raw_name()?;
+        if name == "deprecated" {
+            // `#declare deprecated [once] "message" NAME = ..`: the message is for POV-Ray's
+            // users of NAME; the declaration is an ordinary one
+            if matches!(self.raw_peek()?, Some(Token { tok: Tok::Ident(ref w), .. }) if w == "once")
+            {
+                self.advance();
+            }
+            if matches!(self.raw_peek()?, Some(Token { tok: Tok::Str(_), .. })) {
+                self.advance();
+            }
+            name = self.raw_name()?;
+        }
+        if matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym("["), .. })) {
+            return self.assign_element(&name, loc);
         }
         self.expect("=")?;
         let v = self.value()?;
@@ -336,20 +356,27 @@ impl Reader<'_> {
         let name = self.raw_name()?;
         self.expect("(")?;
         let mut params = Vec::new();
-        if !self.eat(")")? {
-            loop {
-                params.push(self.raw_name()?);
-                if self.eat(")")? {
-                    break;
-                }
-                self.expect(",")?;
+        let mut required = 0;
+        // a trailing comma before `)` is allowed, as in POV-Ray (shapes3.inc has one)
+        while !self.eat(")")? {
+            let mut name = self.raw_name()?;
+            if name == "optional" {
+                name = self.raw_name()?;
+            } else {
+                required = params.len() + 1;
             }
+            params.push(name);
+            // POV-Ray also takes parameters without a comma between (shapes3.inc has them)
+            self.eat(",")?;
         }
         let start = self.frames.last().map_or(0, |f| f.pos);
         self.skip_to(&["end"], loc)?;
         let frame = self.frames.last().ok_or_else(|| self.fail(loc, "no input"))?;
         let body: Vec<Token> = frame.tokens[start..frame.pos - 1].to_vec();
-        self.macros.insert(name, Rc::new(Macro { params, body: Rc::new(body), loc: loc.clone() }));
+        self.macros.insert(
+            name,
+            Rc::new(Macro { params, required, body: Rc::new(body), loc: loc.clone() }),
+        );
         Ok(())
     }
 }

@@ -13,6 +13,9 @@ use crate::lexer::{Tok, Token};
 use crate::reader::{describe, Reader};
 use crate::value::{arith, Op, Value};
 
+/// Most components of a `< .. >` list.
+pub const MAX_COMPONENTS: usize = 120;
+
 /// The words that begin an expression besides identifiers holding values.
 pub(crate) fn starts_expression(word: &str) -> bool {
     matches!(
@@ -43,6 +46,20 @@ pub(crate) fn starts_expression(word: &str) -> bool {
             | "srgbft"
             | "color"
             | "colour"
+            | "image_width"
+            | "image_height"
+            | "clock_on"
+            | "initial_clock"
+            | "final_clock"
+            | "frame_number"
+            | "initial_frame"
+            | "final_frame"
+            | "array"
+            | "function"
+            | "seed"
+            | "rand"
+            | "dimensions"
+            | "dimension_size"
     ) || is_function(word)
 }
 
@@ -58,6 +75,21 @@ fn is_function(word: &str) -> bool {
             | "atan"
             | "atan2"
             | "sqrt"
+            | "vrotate"
+            | "vaxis_rotate"
+            | "select"
+            | "div"
+            | "sinh"
+            | "cosh"
+            | "tanh"
+            | "asinh"
+            | "acosh"
+            | "atanh"
+            | "strupr"
+            | "strlwr"
+            | "asc"
+            | "strcmp"
+            | "substr"
             | "pow"
             | "exp"
             | "log"
@@ -207,7 +239,18 @@ impl Reader<'_> {
 
     fn postfix(&mut self) -> Result<Value, PovError> {
         let mut a = self.primary()?;
-        while sym(&self.peek()?) == Some(".") {
+        loop {
+            if let Value::Array(arr) = &a {
+                if sym(&self.peek()?) == Some("[") {
+                    let arr = arr.clone();
+                    let loc = self.peek()?.map_or(self.end_loc.clone(), |t| t.loc);
+                    a = self.index_value(&arr, &loc)?;
+                    continue;
+                }
+            }
+            if sym(&self.peek()?) != Some(".") {
+                break;
+            }
             let loc = self.next()?.loc;
             let t = self.next()?;
             let Tok::Ident(word) = &t.tok else {
@@ -272,10 +315,12 @@ impl Reader<'_> {
                 let v = self.vector_items();
                 self.in_vector -= 1;
                 let v = v?;
-                if !(2..=5).contains(&v.len()) {
+                // POV-Ray's vectors have 2 to 5 components; the coefficient lists of `quartic`
+                // and `poly` (35 and up to 120) are written the same way
+                if !(2..=MAX_COMPONENTS).contains(&v.len()) {
                     return Err(self.fail(
                         &t.loc,
-                        format!("a vector has 2 to 5 components, found {}", v.len()),
+                        format!("a vector has 2 to {MAX_COMPONENTS} components, found {}", v.len()),
                     ));
                 }
                 Ok(Value::Vector(v))
@@ -297,17 +342,38 @@ impl Reader<'_> {
             if self.eat(">")? {
                 return Ok(out);
             }
-            self.expect(",")?;
+            // POV-Ray reads `< -1 0 0 >` without commas too (woods.inc has one)
+            if !self.eat(",")? && out.len() >= MAX_COMPONENTS {
+                self.expect(",")?;
+            }
         }
     }
 
     fn word(&mut self, word: &str, loc: &Loc) -> Result<Value, PovError> {
-        if let Some(v) = self.lookup(word) {
-            return Ok(v.clone());
+        if let Some(v) = self.lookup(word).cloned() {
+            if let Value::Function(func) = &v {
+                if sym(&self.peek()?) == Some("(") {
+                    return self.call_function(word, func, loc);
+                }
+            }
+            return Ok(v);
         }
         let f = |x: f64| Ok(Value::Float(x));
         let vector = |c: &[f64]| Ok(Value::Vector(c.to_vec()));
+        let (width, height) = self.opts.image_size();
         match word {
+            "image_width" => f(f64::from(width)),
+            "image_height" => f(f64::from(height)),
+            // a single frame, not an animation (POV-Ray's defaults)
+            "clock_on" | "initial_clock" | "frame_number" | "initial_frame" | "final_frame" => {
+                f(0.0)
+            }
+            "final_clock" => f(1.0),
+            "array" => self.array_value(loc),
+            "function" => self.function_value(loc),
+            "seed" => self.seed(loc),
+            "rand" => self.rand(loc),
+            "dimensions" | "dimension_size" => self.array_function(word, loc),
             "pi" => f(std::f64::consts::PI),
             "tau" => f(std::f64::consts::TAU),
             "clock" => f(self.opts.clock),
@@ -382,7 +448,7 @@ impl Reader<'_> {
         Ok(Value::Color(c))
     }
 
-    fn args(&mut self) -> Result<Vec<(Value, Loc)>, PovError> {
+    pub(crate) fn args(&mut self) -> Result<Vec<(Value, Loc)>, PovError> {
         self.expect("(")?;
         let saved = std::mem::take(&mut self.in_vector);
         let mut out = Vec::new();

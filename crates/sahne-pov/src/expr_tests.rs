@@ -167,7 +167,7 @@ fn bad_operations_are_located_errors() {
         ("vnormalize(0)", "e.pov:1:14: vnormalize: the zero vector has no direction"),
         ("exp(1000)", "e.pov:1:14: exp: the result is not a finite number"),
         ("nothing + 1", "e.pov:1:14: undeclared identifier `nothing`"),
-        ("<1>", "e.pov:1:14: a vector has 2 to 5 components, found 1"),
+        ("<1>", "e.pov:1:14: a vector has 2 to 120 components, found 1"),
         ("\"a\" + 1", "e.pov:1:18: expected a number or vector, found a string"),
         ("pow(2)", "e.pov:1:14: pow: takes 2 argument(s), found 1"),
     ];

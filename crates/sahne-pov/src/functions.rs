@@ -23,7 +23,9 @@ fn string(args: &[(Value, Loc)], i: usize) -> Result<String, String> {
 
 fn arity(name: &str) -> (usize, usize) {
     match name {
-        "atan2" | "pow" | "mod" | "vdot" | "vcross" => (2, 2),
+        "atan2" | "pow" | "mod" | "vdot" | "vcross" | "vrotate" | "div" | "strcmp" => (2, 2),
+        "vaxis_rotate" | "substr" => (3, 3),
+        "select" => (3, 4),
         "min" | "max" => (1, usize::MAX),
         "concat" => (1, usize::MAX),
         "str" => (3, 3),
@@ -112,6 +114,69 @@ pub fn call(name: &str, args: &[(Value, Loc)]) -> Result<Value, String> {
                 a[2] * b[0] - a[0] * b[2],
                 a[0] * b[1] - a[1] * b[0],
             ]))
+        }
+        "vrotate" => Ok(Value::Vector(
+            crate::transform::Affine::rotate(vec3(args, 1)?).point(vec3(args, 0)?).to_vec(),
+        )),
+        "vaxis_rotate" => {
+            // Rodrigues' rotation about the axis, in POV-Ray's left-handed sense (as `rotate`)
+            let (p, a) = (vec3(args, 0)?, vec3(args, 1)?);
+            let l = dot(a, a).sqrt();
+            if l == 0.0 {
+                return Err("the zero vector is no axis".to_string());
+            }
+            let k = a.map(|c| c / l);
+            let th = float(args, 2)?.to_radians();
+            let (s, c) = th.sin_cos();
+            let kxp =
+                [k[1] * p[2] - k[2] * p[1], k[2] * p[0] - k[0] * p[2], k[0] * p[1] - k[1] * p[0]];
+            let kp = dot(k, p);
+            Ok(Value::Vector(
+                (0..3).map(|i| p[i] * c + kxp[i] * s + k[i] * kp * (1.0 - c)).collect(),
+            ))
+        }
+        "select" => {
+            // select(a, neg, zero, pos) or select(a, neg, non-negative)
+            let a = float(args, 0)?;
+            let i = if a < 0.0 {
+                1
+            } else if args.len() == 3 || a > 0.0 {
+                args.len() - 1
+            } else {
+                2
+            };
+            Ok(args[i].0.clone())
+        }
+        "div" => {
+            let b = float(args, 1)?;
+            if b == 0.0 {
+                return Err("division by zero".to_string());
+            }
+            f((float(args, 0)? / b).trunc())
+        }
+        "sinh" => f(float(args, 0)?.sinh()),
+        "cosh" => f(float(args, 0)?.cosh()),
+        "tanh" => f(float(args, 0)?.tanh()),
+        "asinh" => f(float(args, 0)?.asinh()),
+        "acosh" => f(float(args, 0)?.acosh()),
+        "atanh" => f(float(args, 0)?.atanh()),
+        "strupr" => Ok(Value::Str(string(args, 0)?.to_uppercase())),
+        "strlwr" => Ok(Value::Str(string(args, 0)?.to_lowercase())),
+        "asc" => f(string(args, 0)?.chars().next().map_or(0.0, |c| c as u32 as f64)),
+        "strcmp" => f(match string(args, 0)?.cmp(&string(args, 1)?) {
+            std::cmp::Ordering::Less => -1.0,
+            std::cmp::Ordering::Equal => 0.0,
+            std::cmp::Ordering::Greater => 1.0,
+        }),
+        "substr" => {
+            // POV-Ray counts from 1
+            let s: Vec<char> = string(args, 0)?.chars().collect();
+            let (start, len) = (float(args, 1)?, float(args, 2)?);
+            if start < 1.0 || len < 0.0 || (start - 1.0 + len) as usize > s.len() {
+                return Err(format!("substr: {start}, {len} is outside the string"));
+            }
+            let a = start as usize - 1;
+            Ok(Value::Str(s[a..a + len as usize].iter().collect()))
         }
         "concat" => {
             let mut s = String::new();

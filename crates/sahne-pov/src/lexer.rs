@@ -179,9 +179,8 @@ impl Lexer<'_> {
         let mut s = String::new();
         loop {
             match self.bump() {
-                None | Some('\n') => {
-                    return Err(PovError::new(loc.clone(), "unterminated string"));
-                }
+                // a string may span lines, as in POV-Ray (shapes3.inc has one)
+                None => return Err(PovError::new(loc.clone(), "unterminated string")),
                 Some('"') => return Ok(s),
                 Some('\\') => match self.bump() {
                     None => return Err(PovError::new(loc.clone(), "unterminated string")),
@@ -368,7 +367,7 @@ mod tests {
     fn lexical_errors_are_located() {
         assert_eq!(err("a\n  $"), "t.pov:2:3: unexpected character `$`");
         assert_eq!(err("x \"abc"), "t.pov:1:3: unterminated string");
-        assert_eq!(err("x \"ab\nc\""), "t.pov:1:3: unterminated string");
+        assert_eq!(err("x \"ab\nc"), "t.pov:1:3: unterminated string");
         assert_eq!(err("1 /* a /* b */"), "t.pov:1:3: unterminated comment `/*`");
     }
 

@@ -15,6 +15,7 @@
 #![deny(missing_docs)]
 
 pub mod block;
+mod compound;
 mod directive;
 pub mod error;
 mod expr;
@@ -29,7 +30,7 @@ use std::path::Path;
 
 pub use block::{Block, Item};
 pub use error::{Loc, PovError, Warning};
-pub use reader::{FsLoader, Loader, MemoryLoader, Options, Reader};
+pub use reader::{FsLoader, Loader, MemoryLoader, Options, Reader, SYSTEM_INCLUDE_DIR};
 pub use value::Value;
 
 /// A scene file read: its top-level items, the warnings and the `#debug` texts.

@@ -33,11 +33,16 @@ pub struct FsLoader;
 
 impl Loader for FsLoader {
     fn load(&self, path: &Path) -> Option<String> {
-        if path.is_file() {
-            std::fs::read_to_string(path).ok()
-        } else {
-            None
+        if !path.is_file() {
+            return None;
         }
+        let bytes = std::fs::read(path).ok()?;
+        // many scenes and includes are Latin-1 (makegrass.inc is): a byte that is not UTF-8
+        // is read as the Latin-1 character of its value
+        Some(match String::from_utf8(bytes) {
+            Ok(s) => s,
+            Err(e) => e.into_bytes().into_iter().map(char::from).collect(),
+        })
     }
 }
 
@@ -62,12 +67,24 @@ pub struct Options {
     pub clock: f64,
     /// Most loop iterations; 0 (the default) means [`MAX_LOOP_STEPS`].
     pub max_loop_steps: u64,
+    /// The picture's size in pixels, as `image_width` and `image_height` read it; `None`
+    /// means POV-Ray's default, 800 x 600.
+    pub image_size: Option<(u32, u32)>,
+}
+
+impl Options {
+    /// `image_width` and `image_height`.
+    pub fn image_size(&self) -> (u32, u32) {
+        self.image_size.unwrap_or((800, 600))
+    }
 }
 
 /// A user macro: its parameters and body.
 #[derive(Debug)]
 pub(crate) struct Macro {
     pub params: Vec<String>,
+    /// How many of the first parameters must be given (the rest are `optional`).
+    pub required: usize,
     pub body: Rc<Vec<Token>>,
     pub loc: Loc,
 }
@@ -103,6 +120,8 @@ pub(crate) struct Frame {
     pub pos: usize,
     pub kind: FrameKind,
     pub ctl: Vec<Ctl>,
+    /// A function's body: reading stops at its end instead of going on in the caller.
+    pub fence: bool,
 }
 
 /// The reader of one scene.
@@ -119,6 +138,8 @@ pub struct Reader<'a> {
     pub(crate) end_loc: Loc,
     /// Nesting of `<..>` without parentheses between: `<` and `>` are not comparisons there.
     pub(crate) in_vector: u32,
+    /// The states of the random number streams made by `seed`.
+    pub(crate) streams: Vec<u64>,
 }
 
 impl<'a> Reader<'a> {
@@ -140,6 +161,7 @@ impl<'a> Reader<'a> {
                 pos: 0,
                 kind: FrameKind::File { dir, included_at: None, name },
                 ctl: Vec::new(),
+                fence: false,
             }],
             scopes: vec![BTreeMap::new()],
             macros: BTreeMap::new(),
@@ -150,6 +172,7 @@ impl<'a> Reader<'a> {
             steps: 0,
             end_loc,
             in_vector: 0,
+            streams: Vec::new(),
         })
     }
 
@@ -174,6 +197,9 @@ impl<'a> Reader<'a> {
         let mut out = Vec::new();
         for f in self.frames.iter().rev() {
             match &f.kind {
+                FrameKind::Macro { name, called_at } if f.fence => {
+                    out.push(format!("in function {name} called at {called_at}"))
+                }
                 FrameKind::Macro { name, called_at } => {
                     out.push(format!("in macro {name} called at {called_at}"))
                 }
@@ -202,6 +228,9 @@ impl<'a> Reader<'a> {
                 let loc = open.loc().clone();
                 return Err(self.fail(&loc, "this directive has no `#end`"));
             }
+            if f.fence {
+                return Ok(None);
+            }
         }
         Ok(None)
     }
@@ -209,7 +238,10 @@ impl<'a> Reader<'a> {
     /// Drops the finished frames on top (their ends were checked by [`Reader::raw_peek`]).
     pub(crate) fn settle(&mut self) {
         while self.frames.len() > 1
-            && self.frames.last().is_some_and(|f| f.pos >= f.tokens.len() && f.ctl.is_empty())
+            && self
+                .frames
+                .last()
+                .is_some_and(|f| f.pos >= f.tokens.len() && f.ctl.is_empty() && !f.fence)
         {
             self.pop_frame();
         }
@@ -314,34 +346,46 @@ impl<'a> Reader<'a> {
         }
         self.step(at)?;
         self.expect("(")?;
-        let mut args = Vec::new();
+        // an optional argument may be left empty (`Foo(1, , 3)`) or out at the end
+        let mut args: Vec<Option<Value>> = Vec::new();
         if !self.eat(")")? {
             loop {
-                args.push(self.value()?);
+                if matches!(self.peek()?, Some(Token { tok: Tok::Sym("," | ")"), .. })) {
+                    args.push(None);
+                } else {
+                    args.push(Some(self.value()?));
+                }
                 if self.eat(")")? {
                     break;
                 }
                 self.expect(",")?;
             }
         }
-        if args.len() != m.params.len() {
+        let given = args.iter().take(m.required).filter(|a| a.is_some()).count();
+        if given < m.required || args.len() > m.params.len() {
+            let n = if m.required == m.params.len() {
+                m.params.len().to_string()
+            } else {
+                format!("{} to {}", m.required, m.params.len())
+            };
             return Err(self.fail(
                 at,
                 format!(
-                    "macro {name} (declared at {}) takes {} arguments, found {}",
+                    "macro {name} (declared at {}) takes {n} arguments, found {}",
                     m.loc,
-                    m.params.len(),
                     args.len()
                 ),
             ));
         }
-        let scope = m.params.iter().cloned().zip(args).collect();
+        let scope =
+            m.params.iter().cloned().zip(args).filter_map(|(p, a)| a.map(|a| (p, a))).collect();
         self.scopes.push(scope);
         self.frames.push(Frame {
             tokens: m.body.clone(),
             pos: 0,
             kind: FrameKind::Macro { name: name.to_string(), called_at: at.clone() },
             ctl: Vec::new(),
+            fence: false,
         });
         Ok(())
     }
@@ -382,6 +426,7 @@ impl<'a> Reader<'a> {
                         name: shown,
                     },
                     ctl: Vec::new(),
+                    fence: false,
                 });
                 return Ok(());
             }

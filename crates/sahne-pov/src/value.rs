@@ -23,6 +23,34 @@ pub enum Value {
     Str(String),
     /// An object, texture, pigment, finish or other block, read but not yet interpreted.
     Block(Rc<Block>),
+    /// An array (`array[2][3] { .. }`): its dimensions and its elements in row-major order,
+    /// `None` where nothing was assigned yet.
+    Array(Rc<Array>),
+    /// A user function (`function(a, b) { a * b }`): its parameters and body, evaluated with
+    /// the expression reader when called.
+    Function(Rc<Function>),
+    /// A random number stream made by `seed(n)`: its index in the reader's streams.
+    Stream(usize),
+}
+
+/// An SDL array.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Array {
+    /// The size of each dimension, outermost first (at least one, each at least 1).
+    pub dims: Vec<usize>,
+    /// `dims.iter().product()` elements, row-major.
+    pub items: Vec<Option<Value>>,
+}
+
+/// A user function of SDL expressions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Function {
+    /// Parameter names; `x, y, z` when the declaration names none.
+    pub params: Vec<String>,
+    /// The tokens between the braces.
+    pub body: Rc<Vec<crate::lexer::Token>>,
+    /// Where `function` was written.
+    pub loc: crate::error::Loc,
 }
 
 /// A binary arithmetic operator.
@@ -47,6 +75,9 @@ impl Value {
             Value::Color(_) => "a colour",
             Value::Str(_) => "a string",
             Value::Block(_) => "an object or texture block",
+            Value::Array(_) => "an array",
+            Value::Function(_) => "a function",
+            Value::Stream(_) => "a random number stream",
         }
     }
 

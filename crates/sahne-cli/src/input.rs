@@ -238,9 +238,18 @@ fn read_pov(
     let cannot = |e: &dyn std::fmt::Display| anyhow!("{name}: cannot read the scene file: {e}");
     let bytes = sahne_io::read_file_with_limits(path, limits).map_err(|e| bad_input(cannot(&e)))?;
     let text = String::from_utf8(bytes).map_err(|e| bad_input(cannot(&e)))?;
+    // image_width and image_height are the size asked for; one side alone keeps POV-Ray's
+    // default 4:3
+    let image_size = match (overrides.width, overrides.height) {
+        (Some(w), Some(h)) => Some((w, h)),
+        (Some(w), None) => Some((w, (w * 3 / 4).max(1))),
+        (None, Some(h)) => Some(((h * 4 / 3).max(1), h)),
+        (None, None) => None,
+    };
     let opts = sahne_pov::Options {
         include_dirs: overrides.include.clone(),
         system_includes: true,
+        image_size,
         ..sahne_pov::Options::default()
     };
     let converted = sahne_pov::load(&text, path, &opts, &sahne_pov::FsLoader)

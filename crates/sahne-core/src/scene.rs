@@ -89,6 +89,8 @@ pub struct Scene {
     transparent_background: bool,
     /// Per material: a shadow catcher (`shadow_catcher = true`); empty when none is.
     catchers: Vec<bool>,
+    /// Fog filling the scene (the Whitted integrator's).
+    fog: Option<crate::integrator::Fog>,
 }
 
 impl Scene {
@@ -153,6 +155,7 @@ impl Scene {
             pyramids,
             texture_filter: FilterMode::default(),
             transparent_background: false,
+            fog: None,
             catchers: Vec::new(),
         }
     }
@@ -312,6 +315,17 @@ impl Scene {
             Emitters::new(&self.lights, &surfaces, self.prims.len(), lum, self.bounds());
         self.environment = environment;
         self.environment_visible = visible;
+    }
+
+    /// The fog filling the scene, if any.
+    #[inline]
+    pub fn fog(&self) -> Option<&crate::integrator::Fog> {
+        self.fog.as_ref()
+    }
+
+    /// Sets the fog (the Whitted integrator's; the path tracer ignores it).
+    pub fn set_fog(&mut self, fog: Option<crate::integrator::Fog>) {
+        self.fog = fog;
     }
 
     /// True when camera rays that escape give alpha 0 (`render.background = "transparent"`).

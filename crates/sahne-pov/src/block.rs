@@ -70,6 +70,14 @@ impl Reader<'_> {
 
     /// The items up to `close` (`}` of a block, `]` of a map entry).
     fn block_until(&mut self, kind: &str, loc: Loc, close: &str) -> Result<Block, PovError> {
+        // in a block `<` starts a vector, even in a block that is a declared value
+        let saved = std::mem::replace(&mut self.in_vector, 1);
+        let b = self.block_items(kind, loc, close);
+        self.in_vector = saved;
+        b
+    }
+
+    fn block_items(&mut self, kind: &str, loc: Loc, close: &str) -> Result<Block, PovError> {
         let mut items = Vec::new();
         loop {
             match self.item()? {

@@ -244,7 +244,10 @@ impl Reader<'_> {
             ctl: Vec::new(),
             fence: true,
         });
-        let v = self.expr()?;
+        let saved = std::mem::take(&mut self.in_vector);
+        let v = self.expr();
+        self.in_vector = saved;
+        let v = v?;
         if let Some(t) = self.raw_peek()? {
             return Err(self.fail(&t.loc, format!("unexpected {} in a function", describe(&t.tok))));
         }

@@ -131,3 +131,30 @@ fn image_width_and_height_are_the_options_size() {
     let Item::Block(b) = &r.items[0] else { panic!() };
     assert!(matches!(b.items[0], Item::Value(Value::Float(f), _) if (f - 4.0 / 3.0).abs() < 1e-12));
 }
+
+#[test]
+fn in_a_block_a_number_or_vector_then_a_vector_are_two_values() {
+    // bezier.pov's `v_steps 8 <0, 0, 2>` and sor1.pov's `<0, 0> <1, 0>`
+    let r = read_str(
+        "bicubic_patch { v_steps 8 <0, 0, 2> }\nsor { 2, <0, 0> <1, 0> }",
+        "c.pov",
+        &Options::default(),
+    )
+    .unwrap();
+    let lens: Vec<usize> = r
+        .items
+        .iter()
+        .map(|i| match i {
+            Item::Block(b) => b.items.len(),
+            _ => 0,
+        })
+        .collect();
+    assert_eq!(lens, [3, 3]);
+    assert_eq!(out("#declare B = 1 < 2;\nbox { B (2 < 1) }").unwrap(), [1.0, 0.0]);
+    let r = read_str(
+        "#declare S = sor { 2, <0, 0> <1, 0> }\nobject { S }",
+        "c.pov",
+        &Options::default(),
+    );
+    assert!(r.is_ok(), "{r:?}");
+}

@@ -153,7 +153,11 @@ impl Reader<'_> {
             return self.assign_element(&name, loc);
         }
         self.expect("=")?;
-        let v = self.value()?;
+        // a declared value may compare without parentheses (`#declare B = A < 2;`)
+        let saved = std::mem::take(&mut self.in_vector);
+        let v = self.value();
+        self.in_vector = saved;
+        let v = v?;
         self.eat(";")?;
         let scope = if local { self.scopes.len() - 1 } else { 0 };
         self.scopes[scope].insert(name, v);
@@ -170,13 +174,20 @@ impl Reader<'_> {
     /// reader's look for an operator would otherwise expand a macro call that follows (in the
     /// branch's body) before the directive has opened its branch.
     fn directive_value(&mut self) -> Result<Value, PovError> {
-        if !matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym("("), .. })) {
-            return self.expr();
-        }
-        self.expect("(")?;
-        let v = self.expr()?;
-        self.expect(")")?;
-        Ok(v)
+        let saved = std::mem::take(&mut self.in_vector);
+        let parens = matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym("("), .. }));
+        let v = (|| {
+            if parens {
+                self.expect("(")?;
+            }
+            let v = self.expr()?;
+            if parens {
+                self.expect(")")?;
+            }
+            Ok(v)
+        })();
+        self.in_vector = saved;
+        v
     }
 
     fn top_ctl(&self) -> Option<&Ctl> {

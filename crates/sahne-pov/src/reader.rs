@@ -136,7 +136,11 @@ pub struct Reader<'a> {
     pub(crate) messages: Vec<String>,
     pub(crate) steps: u64,
     pub(crate) end_loc: Loc,
-    /// Nesting of `<..>` without parentheses between: `<` and `>` are not comparisons there.
+    /// Nesting of `<..>` without parentheses between, plus one outside every parenthesis:
+    /// `<` and `>` are comparisons only where this is 0: inside parentheses, function
+    /// arguments and bodies, directives' conditions and `#declare`d values. In a block
+    /// `8 <0, 1, 2>` is a number and a vector (bezier.pov) and `<0, 0> <1, 0>` two vectors
+    /// (sor1.pov), as POV-Ray reads them.
     pub(crate) in_vector: u32,
     /// The states of the random number streams made by `seed`.
     pub(crate) streams: Vec<u64>,
@@ -171,7 +175,7 @@ impl<'a> Reader<'a> {
             messages: Vec::new(),
             steps: 0,
             end_loc,
-            in_vector: 0,
+            in_vector: 1,
             streams: Vec::new(),
         })
     }

@@ -191,8 +191,77 @@ impl Cx {
                 Ok(())
             }
             "global_settings" => self.global(b),
+            "fog" => self.fog(b),
+            "sky_sphere" => {
+                // a plain pigment is the colour of every ray that leaves the scene
+                let mut m = MaterialDesc::default();
+                for item in &b.items {
+                    match item {
+                        Item::Block(p) if p.kind == "pigment" => self.pigment(p, &mut m)?,
+                        other => self.warn(&other.loc(), "this part of sky_sphere is not rendered"),
+                    }
+                }
+                match m.color {
+                    sahne_scene::values::TextureDesc::Color(c) => {
+                        self.desc.render.background = BackgroundDesc::Color(c)
+                    }
+                    _ => self.warn(
+                        &b.loc,
+                        "a sky_sphere with a pattern is not rendered (only a plain colour is)",
+                    ),
+                }
+                Ok(())
+            }
             _ => self.object(b, &Ctx { m: Affine::IDENTITY, mat: None }),
         }
+    }
+
+    /// `fog { colour C distance D }`: constant fog (`fog_type 1`, the default).
+    fn fog(&mut self, b: &Block) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        let (mut color, mut distance) = ([0.0; 5], None);
+        while let Some(item) = c.next() {
+            match item {
+                Item::Value(v, loc) => {
+                    color = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
+                }
+                Item::Word(w, loc) => match w.as_str() {
+                    "distance" => {
+                        let d = c.float("a distance")?;
+                        if d <= 0.0 {
+                            return Err(PovError::new(
+                                loc.clone(),
+                                "a fog's distance must be positive",
+                            ));
+                        }
+                        distance = Some(d);
+                    }
+                    "fog_type" => {
+                        if c.float("a fog type")? != 1.0 {
+                            self.warn(loc, "ground fog (fog_type 2) is not rendered");
+                            return Ok(());
+                        }
+                    }
+                    other => {
+                        c.opt_value();
+                        self.warn(loc, format!("fog `{other}` is read but not rendered"));
+                    }
+                },
+                Item::Block(inner) => {
+                    self.warn(&inner.loc, format!("fog `{}` is read but not rendered", inner.kind))
+                }
+            }
+        }
+        let Some(distance) = distance else {
+            return Err(PovError::new(b.loc.clone(), "a fog needs a `distance`"));
+        };
+        self.desc.render.fog = Some(sahne_scene::desc::FogDesc {
+            color: ColorDesc([color[0], color[1], color[2]]),
+            distance,
+            filter: color[3].clamp(0.0, 1.0),
+            transmit: color[4].clamp(0.0, 1.0),
+        });
+        Ok(())
     }
 
     fn global(&mut self, b: &Block) -> Result<(), PovError> {
@@ -291,6 +360,9 @@ mod objects;
 
 #[path = "scene_camera.rs"]
 mod camera;
+
+#[path = "scene_pigment.rs"]
+mod pigment;
 
 #[cfg(test)]
 #[path = "scene_tests.rs"]

@@ -7,6 +7,7 @@ use sahne_scene::desc::{
 };
 use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
 
+use super::pigment::has_pattern;
 use super::{Ctx, Cursor, Cx};
 use crate::block::{Block, Item};
 use crate::error::{Loc, PovError};
@@ -91,11 +92,16 @@ impl Cx {
         let mut children: Vec<&Block> = Vec::new();
         let mut local = Affine::IDENTITY;
         let mut mat = ctx.mat.as_deref().cloned();
+        // whether this block gave the object a pattern, which its later transforms move
+        let mut own_pattern = false;
         while let Some(item) = c.next() {
             match item {
                 Item::Word(w, loc) => {
                     if let Some(t) = self.transform_word(w, loc, &mut c)? {
                         local = local.then(&t);
+                        if let (true, Some(m)) = (own_pattern, mat.as_mut()) {
+                            self.place_pattern(m, &t);
+                        }
                     } else {
                         c.opt_value();
                         self.warn(loc, format!("`{w}` is read but not rendered"));
@@ -104,13 +110,20 @@ impl Cx {
                 Item::Block(inner) => match inner.kind.as_str() {
                     "pigment" | "finish" | "texture" | "interior" => {
                         let m = mat.get_or_insert_with(default_material);
+                        let before = m.color.clone();
                         self.texture(inner, m)?;
+                        if m.color != before {
+                            own_pattern = has_pattern(m);
+                        }
                     }
                     k if shape.is_none() && is_object(k) => children.push(inner),
                     k => self.warn(&inner.loc, format!("`{k}` is read but not rendered")),
                 },
                 Item::Value(_, loc) => self.warn(loc, format!("unexpected value in `{}`", b.kind)),
             }
+        }
+        if let (true, Some(m)) = (own_pattern, mat.as_mut()) {
+            self.finish_pattern(m, &ctx.m);
         }
         let m = local.then(&ctx.m);
         let inner = Ctx { m, mat: mat.map(Rc::new) };
@@ -205,7 +218,7 @@ impl Cx {
     }
 
     /// Applies `pigment`, `finish`, `texture` or `interior` to `m`.
-    fn texture(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+    pub(super) fn texture(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
         match b.kind.as_str() {
             "texture" => {
@@ -216,12 +229,13 @@ impl Cx {
                         {
                             self.texture(inner, m)?
                         }
-                        Item::Word(w, loc) => {
-                            if self.transform_word(w, loc, &mut c)?.is_none() {
+                        Item::Word(w, loc) => match self.transform_word(w, loc, &mut c)? {
+                            Some(t) => self.place_pattern(m, &t),
+                            None => {
                                 c.opt_value();
+                                self.warn(loc, format!("texture `{w}` is read but not rendered"));
                             }
-                            self.warn(loc, format!("texture `{w}` is read but not rendered"));
-                        }
+                        },
                         other => self.warn(
                             &other.loc(),
                             "this part of the texture is read but not rendered",
@@ -229,22 +243,7 @@ impl Cx {
                     }
                 }
             }
-            "pigment" => {
-                while let Some(item) = c.next() {
-                    match item {
-                        Item::Value(v, loc) => {
-                            let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
-                            m.color = TextureDesc::Color(ColorDesc([col[0], col[1], col[2]]));
-                            m.transparency = (col[3] + col[4]).clamp(0.0, 1.0);
-                        }
-                        Item::Block(inner) => self.texture(inner, m)?,
-                        Item::Word(w, loc) => {
-                            c.opt_value();
-                            self.warn(loc, format!("pigment `{w}` is read but not rendered"));
-                        }
-                    }
-                }
-            }
+            "pigment" => self.pigment(b, m)?,
             "finish" => self.finish(&mut c, m)?,
             "interior" => {
                 while let Some(item) = c.next() {

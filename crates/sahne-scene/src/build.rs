@@ -355,6 +355,9 @@ impl Builder<'_> {
             TextureDesc::Table(TextureTableDesc::Checker { even, odd, scale }) => {
                 Texture::Checker { even: rgb(even), odd: rgb(odd), scale: *scale as f32 }
             }
+            TextureDesc::Table(t @ TextureTableDesc::Pattern { .. }) => {
+                Texture::Pattern(std::sync::Arc::new(solid_pattern(t)))
+            }
             TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
                 let scale = Vec2::new(scale[0] as f32, scale[1] as f32);
                 let limits = self.limits;
@@ -666,6 +669,12 @@ fn build_inner(
         scene.set_environment(Some(env), visible);
     }
     scene.set_transparent_background(transparent);
+    scene.set_fog(r.fog.as_ref().map(|f| sahne_core::integrator::Fog {
+        color: rgb(&f.color),
+        distance: f.distance as f32,
+        filter: f.filter as f32,
+        transmit: f.transmit as f32,
+    }));
     if !catchers.is_empty() {
         scene.set_shadow_catchers(&catchers);
     }
@@ -727,6 +736,74 @@ fn light(l: &LightDesc) -> Light {
             nv: a.samples[1],
             intensity: power,
         },
+    }
+}
+
+/// The core's solid pattern of a validated `type = "pattern"` table.
+fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
+    use crate::values::{PatternName as N, WaveName as W};
+    use sahne_core::texture::{Colors, Pattern, SolidPattern, Wave};
+    let TextureTableDesc::Pattern {
+        pattern,
+        vector,
+        arms,
+        map,
+        colors,
+        wave,
+        exponent,
+        frequency,
+        phase,
+        matrix,
+    } = t
+    else {
+        unreachable!("solid_pattern takes pattern tables")
+    };
+    let pattern = match pattern {
+        N::Gradient => {
+            let v = vector.map_or(Vec3::X, |v| v3(&v));
+            Pattern::Gradient(v.normalize_or(Vec3::X))
+        }
+        N::Onion => Pattern::Onion,
+        N::Spherical => Pattern::Spherical,
+        N::Cylindrical => Pattern::Cylindrical,
+        N::Boxed => Pattern::Boxed,
+        N::Planar => Pattern::Planar,
+        N::Leopard => Pattern::Leopard,
+        N::Wood => Pattern::Wood,
+        N::Marble => Pattern::Marble,
+        N::Radial => Pattern::Radial,
+        N::Spiral1 => Pattern::Spiral1(arms.unwrap_or(1.0) as f32),
+        N::Checker => Pattern::Checker,
+    };
+    let wave = match wave {
+        None => pattern.default_wave(),
+        Some(W::Ramp) => Wave::Ramp,
+        Some(W::Triangle) => Wave::Triangle,
+        Some(W::Sine) => Wave::Sine,
+        Some(W::Scallop) => Wave::Scallop,
+        Some(W::Cubic) => Wave::Cubic,
+        Some(W::Poly) => Wave::Poly(exponent.unwrap_or(1.0) as f32),
+    };
+    let colors = if matches!(pattern, Pattern::Checker) {
+        let c = colors.clone().unwrap_or_else(|| vec![ColorDesc([1.0; 3]), ColorDesc([0.0; 3])]);
+        Colors::List(c.iter().map(rgb).collect())
+    } else {
+        let m = map
+            .clone()
+            .unwrap_or_else(|| vec![(0.0, ColorDesc([0.0; 3])), (1.0, ColorDesc([1.0; 3]))]);
+        Colors::Map(m.iter().map(|(v, c)| (*v as f32, rgb(c))).collect())
+    };
+    let to_world = matrix.map_or(glam::Affine3A::IDENTITY, |m| {
+        let col = |j: usize| Vec3::new(m[0][j] as f32, m[1][j] as f32, m[2][j] as f32);
+        glam::Affine3A::from_cols(col(0).into(), col(1).into(), col(2).into(), col(3).into())
+    });
+    SolidPattern {
+        pattern,
+        to_pattern: to_world.inverse(),
+        wave,
+        frequency: *frequency as f32,
+        phase: *phase as f32,
+        colors,
     }
 }
 

@@ -83,6 +83,27 @@ pub struct RenderDesc {
     /// `"none"` (default: clamp), `"aces"` or `"neutral"`; 8-bit output only.
     #[serde(skip_serializing_if = "is_none_tone_map")]
     pub tone_map: ToneMapDesc,
+    /// Constant fog filling the scene (an addition, for POV-Ray's `fog`; the Whitted
+    /// integrator draws it), default none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fog: Option<FogDesc>,
+}
+
+/// `render.fog`: light crossing a distance `d` keeps `k = max(exp(-d / distance), transmit)`,
+/// tinted by the fog's colour as much as `filter` says; the fog's colour fills the rest.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FogDesc {
+    /// The fog's colour.
+    pub color: ColorDesc,
+    /// The distance over which light falls to 1/e, > 0.
+    pub distance: f64,
+    /// How much the light that passes is tinted by the colour, in [0, 1], default 0.
+    #[serde(default)]
+    pub filter: f64,
+    /// The least fraction of light that passes however far, in [0, 1], default 0.
+    #[serde(default)]
+    pub transmit: f64,
 }
 
 fn is_none_tone_map(t: &ToneMapDesc) -> bool {
@@ -102,6 +123,7 @@ impl Default for RenderDesc {
             seed: 0,
             exposure: 0.0,
             tone_map: ToneMapDesc::None,
+            fog: None,
         }
     }
 }

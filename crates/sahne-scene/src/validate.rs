@@ -147,6 +147,16 @@ fn render(p: &mut Problems, r: &RenderDesc) {
         BackgroundDesc::Transparent => {}
     }
     p.color(&path, "ambient", &r.ambient);
+    if let Some(f) = &r.fog {
+        let fp = path.key("fog");
+        p.color(&fp, "color", &f.color);
+        p.positive(&fp, "distance", f.distance);
+        for (k, v) in [("filter", f.filter), ("transmit", f.transmit)] {
+            if !(0.0..=1.0).contains(&v) {
+                p.add(fp.key(k), format!("must be between 0 and 1, found {v}"));
+            }
+        }
+    }
     if p.finite(&path, "exposure", r.exposure) && r.exposure.abs() > 64.0 {
         p.add(
             path.key("exposure"),
@@ -336,6 +346,82 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
             p.color(&t, "even", even);
             p.color(&t, "odd", odd);
             p.positive(&t, "scale", *scale);
+        }
+        TextureDesc::Table(TextureTableDesc::Pattern {
+            pattern,
+            vector,
+            arms,
+            map,
+            colors,
+            exponent,
+            frequency,
+            phase,
+            matrix,
+            ..
+        }) => {
+            let t = path.key(&key);
+            if let Some(v) = vector {
+                if !v.iter().all(|c| c.is_finite()) || v.iter().all(|c| *c == 0.0) {
+                    p.add(
+                        t.key("vector"),
+                        format!("must be a finite, non-zero vector, found {v:?}"),
+                    );
+                }
+            }
+            if let Some(a) = arms {
+                if !a.is_finite() {
+                    p.add(t.key("arms"), format!("must be a finite number, found {a}"));
+                }
+            }
+            if let Some(e) = exponent {
+                p.positive(&t, "exponent", *e);
+            }
+            for (k, v) in [("frequency", frequency), ("phase", phase)] {
+                if !v.is_finite() {
+                    p.add(t.key(k), format!("must be a finite number, found {v}"));
+                }
+            }
+            if let Some(map) = map {
+                if map.is_empty() {
+                    p.add(t.key("map"), "must hold at least one [value, colour] entry");
+                }
+                let mut last = f64::NEG_INFINITY;
+                for (i, (v, c)) in map.iter().enumerate() {
+                    let at = t.key("map").index(i);
+                    if !(0.0..=1.0).contains(v) || *v < last {
+                        p.add(at.clone(), format!("values must ascend within [0, 1], found {v}"));
+                    }
+                    last = *v;
+                    if !c.0.iter().all(|v| v.is_finite() && *v >= 0.0) {
+                        p.add(
+                            at,
+                            format!("colours must hold finite numbers >= 0, found {:?}", c.0),
+                        );
+                    }
+                }
+            }
+            if let Some(colors) = colors {
+                if *pattern != crate::values::PatternName::Checker {
+                    p.add(t.key("colors"), "is the checker's; other patterns take a `map`");
+                } else if colors.len() != 2 {
+                    p.add(t.key("colors"), format!("must hold 2 colours, found {}", colors.len()));
+                }
+                for (i, c) in colors.iter().enumerate() {
+                    if !c.0.iter().all(|v| v.is_finite() && *v >= 0.0) {
+                        let at = t.key("colors").index(i);
+                        p.add(at, format!("must hold finite numbers >= 0, found {:?}", c.0));
+                    }
+                }
+            }
+            if let Some(m) = matrix {
+                let finite = m.iter().flatten().all(|c| c.is_finite());
+                let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                    - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                    + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+                if !finite || det.abs() < 1e-12 {
+                    p.add(t.key("matrix"), "must be a finite, invertible map");
+                }
+            }
         }
         TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
             let t = path.key(&key);

@@ -79,6 +79,76 @@ pub enum TextureTableDesc {
         #[serde(default = "ones")]
         scale: [f64; 2],
     },
+    /// A solid pattern (an addition to the format, for POV-Ray's pattern pigments): a value
+    /// computed from the point in the pattern's space, shaped by frequency, phase and a wave,
+    /// looked up in a colour map (`checker`: one of two colours).
+    Pattern {
+        /// Which pattern.
+        pattern: PatternName,
+        /// `gradient`'s direction, default `[1, 0, 0]`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        vector: Option<[f64; 3]>,
+        /// `spiral1`'s number of arms, default 1.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        arms: Option<f64>,
+        /// `[value, colour]` pairs, values ascending in [0, 1]; default black at 0 to white
+        /// at 1. Every pattern but `checker`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        map: Option<Vec<(f64, ColorDesc)>>,
+        /// `checker`'s two colours, default white and black.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        colors: Option<Vec<ColorDesc>>,
+        /// `ramp`, `triangle`, `sine`, `scallop`, `cubic` or `poly`; default `triangle` for
+        /// wood, marble and spiral1, `ramp` for the others.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        wave: Option<WaveName>,
+        /// `poly`'s exponent, default 1.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        exponent: Option<f64>,
+        /// The value is multiplied by this, default 1 ...
+        #[serde(default = "one")]
+        frequency: f64,
+        /// ... and this is added, default 0.
+        #[serde(default)]
+        phase: f64,
+        /// Where the pattern's space is in the world: three rows of an affine map from pattern
+        /// space to world space, `[[a, b, c, tx], [d, e, f, ty], [g, h, i, tz]]`; default the
+        /// identity.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        matrix: Option<[[f64; 4]; 3]>,
+    },
+}
+
+/// A solid pattern's name (see `sahne_core::texture::Pattern`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[allow(missing_docs)]
+pub enum PatternName {
+    Gradient,
+    Onion,
+    Spherical,
+    Cylindrical,
+    Boxed,
+    Planar,
+    Leopard,
+    Wood,
+    Marble,
+    Radial,
+    Spiral1,
+    Checker,
+}
+
+/// A pattern's wave (see `sahne_core::texture::Wave`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+#[allow(missing_docs)]
+pub enum WaveName {
+    Ramp,
+    Triangle,
+    Sine,
+    Scallop,
+    Cubic,
+    Poly,
 }
 
 fn one() -> f64 {
@@ -89,6 +159,8 @@ fn ones() -> [f64; 2] {
 }
 
 /// Where a material expects a colour: a colour, or a texture table.
+// a scene has few materials: the pattern table's size is not worth a box
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum TextureDesc {
     /// One colour.
@@ -112,7 +184,7 @@ impl<'de> Visitor<'de> for TextureVisitor {
     type Value = TextureDesc;
 
     fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        f.write_str("a colour ([r, g, b] or \"#rrggbb\") or a texture table ({ type = \"checker\" | \"image\", ... })")
+        f.write_str("a colour ([r, g, b] or \"#rrggbb\") or a texture table ({ type = \"checker\" | \"image\" | \"pattern\", ... })")
     }
 
     fn visit_str<E: de::Error>(self, v: &str) -> Result<TextureDesc, E> {

@@ -187,6 +187,19 @@ pub fn check_golden(name: &str, img: &Image) -> Result<Difference, String> {
     Ok(diff)
 }
 
+/// The peak signal-to-noise ratio of two RGB8 buffers of equal size, in dB (PSNR = 10
+/// log10(255^2 / MSE)); `f64::INFINITY` for equal buffers.
+pub fn psnr_rgb8(a: &[u8], b: &[u8]) -> f64 {
+    assert_eq!(a.len(), b.len(), "images of different sizes");
+    let se: f64 = a.iter().zip(b).map(|(x, y)| (f64::from(*x) - f64::from(*y)).powi(2)).sum();
+    let mse = se / a.len().max(1) as f64;
+    if mse == 0.0 {
+        f64::INFINITY
+    } else {
+        10.0 * (255.0f64 * 255.0 / mse).log10()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -202,5 +215,16 @@ mod tests {
         assert!(!compare_rgb8(&a, &b).passes(), "a difference of 20 fails");
         let c: Vec<u8> = a.iter().map(|v| v + 2).collect();
         assert!(!compare_rgb8(&a, &c).passes(), "a shift of 2 everywhere fails");
+    }
+
+    #[test]
+    fn psnr_is_infinite_for_equal_buffers_and_falls_with_the_error() {
+        let a = [10u8, 20, 30, 40];
+        assert_eq!(super::psnr_rgb8(&a, &a), f64::INFINITY);
+        let near = super::psnr_rgb8(&a, &[11, 20, 30, 40]);
+        let far = super::psnr_rgb8(&a, &[60, 20, 30, 40]);
+        // one channel of four off by 1: MSE 0.25, 10 log10(255^2 / 0.25) = 54.15 dB
+        assert!((near - 54.15).abs() < 0.01, "{near}");
+        assert!(far < near);
     }
 }

@@ -3,6 +3,7 @@
 mod catcher;
 #[cfg(test)]
 mod filter_tests;
+mod fog;
 mod footprint;
 mod layers;
 mod path;
@@ -12,6 +13,7 @@ mod path_record;
 mod sample;
 mod whitted;
 
+pub use fog::Fog;
 pub use layers::{layer_names, SampleLayers};
 pub use path::{power_heuristic, EnvSampling, PathTracer, Strategy};
 #[cfg(feature = "json")]

@@ -154,6 +154,10 @@ impl Whitted {
                 }
                 _ => c.scene.background(),
             };
+            let bg = match c.scene.fog() {
+                Some(f) => f.apply(bg, f32::INFINITY),
+                None => bg,
+            };
             if let Some(t) = recorder::<R>(c) {
                 let mut node = empty_node(kind, depth, ray, weight);
                 node.local = bg;
@@ -212,6 +216,9 @@ impl Whitted {
                 _ => d.reflected(&si, dp, -ray.dir, n, dir),
             });
             total += self.trace::<R>(c, spawn_ray(si.p, si.ng, dir), td, depth + 1, kind, w) * w;
+        }
+        if let Some(f) = c.scene.fog() {
+            total = f.apply(total, hit.t * ray.dir.length());
         }
         if let Some(t) = recorder::<R>(c) {
             t.close(total);

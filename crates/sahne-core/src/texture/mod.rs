@@ -11,10 +11,12 @@ mod data;
 mod ewa;
 mod filter;
 mod mip;
+mod pattern;
 pub use data::{TextureData, TextureSlot};
 pub use ewa::MAX_ANISOTROPY;
 pub use filter::{FilterMode, Filtering, PyramidRequests, Pyramids, UvFootprint};
 pub use mip::{bilerp, downsample, Grid, Level, Pyramid, RawGrid, Texel};
+pub use pattern::{Colors, Pattern, SolidPattern, Wave};
 
 /// Keeps a floor lying exactly on a cube face of a checker on one colour (see the format).
 const CHECKER_EPSILON: f32 = 1e-6;
@@ -42,6 +44,8 @@ pub enum Texture {
         /// How many times the image repeats per unit of (u, v).
         scale: Vec2,
     },
+    /// A solid pattern of the point in 3D (POV-Ray's pattern pigments).
+    Pattern(Arc<SolidPattern>),
     /// An image looked up through an affine map of (u, v) and per-axis wrap modes (glTF's
     /// samplers and `KHR_texture_transform`), bilinearly filtered in linear RGB. The same
     /// convention as [`Texture::Image`]: after the map, `v = 0` is the bottom row.
@@ -139,6 +143,7 @@ impl Texture {
             }
             Texture::Image { image, scale } => bilinear(image, uv * *scale),
             Texture::MappedImage { image, map } => mapped(image, map, uv),
+            Texture::Pattern(pat) => pat.eval(p),
         }
     }
 
@@ -171,7 +176,7 @@ impl Texture {
     pub fn request_pyramids(&self, req: &mut PyramidRequests) {
         match self {
             Texture::Image { image, .. } | Texture::MappedImage { image, .. } => req.colour(image),
-            Texture::Constant(_) | Texture::Checker { .. } => {}
+            Texture::Constant(_) | Texture::Checker { .. } | Texture::Pattern(_) => {}
         }
     }
 }

@@ -359,6 +359,7 @@ mod tests {
             Place::Texture(t) => {
                 let base = match t {
                     "checker" => json!({"type": t, "even": [1, 1, 1], "odd": [0, 0, 0]}),
+                    "pattern" => json!({"type": t, "pattern": "gradient"}),
                     _ => json!({"type": t, "file": "t.png"}),
                 };
                 d["objects"][0]["material"] = json!({"color": with(base)});

@@ -48,6 +48,7 @@ pub(crate) fn render() -> Section {
         key("seed", Int, d.seed),
         key("exposure", Num, d.exposure),
         key("tone_map", Words(words_of::<ToneMapDesc>()), d.tone_map),
+        key("fog", Table, d.fog),
     ]
 }
 
@@ -264,6 +265,21 @@ pub(crate) fn textures() -> Vec<(String, Section)> {
                 "checker" => section_of::<TextureTableDesc>(
                     Some("checker"),
                     &[("even", Color), ("odd", Color), ("scale", Pos)],
+                ),
+                "pattern" => section_of::<TextureTableDesc>(
+                    Some("pattern"),
+                    &[
+                        ("pattern", Words(words_of::<crate::values::PatternName>())),
+                        ("vector", Vec3),
+                        ("arms", Num),
+                        ("map", Table),
+                        ("colors", Table),
+                        ("wave", Words(words_of::<crate::values::WaveName>())),
+                        ("exponent", Pos),
+                        ("frequency", Num),
+                        ("phase", Num),
+                        ("matrix", Table),
+                    ],
                 ),
                 "image" => section_of::<TextureTableDesc>(
                     Some("image"),

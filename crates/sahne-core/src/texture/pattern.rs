@@ -1,0 +1,280 @@
+//! Solid patterns: a colour from a function of the point in 3D, as POV-Ray's pattern pigments
+//! make it (POV-Ray 3.7 manual, section 3.5.11, "Patterns"). The point is taken into the
+//! pattern's own space (its transform, and the object's, undone), the pattern gives a value,
+//! frequency, phase and a wave shape it, and a colour map turns it into a colour; the
+//! checker gives one of a list of colours instead.
+//!
+//! The patterns' formulas in pattern space, (x, y, z) and r = |p| (POV-Ray's left-handed
+//! axes, as the reader keeps them there):
+//! gradient `p . a / |a|`; onion `r`; spherical `max(0, 1 - r)`; cylindrical
+//! `max(0, 1 - sqrt(x^2 + z^2))`; boxed `max(0, 1 - max(|x|, |y|, |z|))`; planar
+//! `max(0, 1 - |y|)`; leopard `(sin x + sin y + sin z)^2 / 9`; wood `sqrt(x^2 + y^2)` and
+//! marble `x` (both with the triangle wave by default); radial `atan2(x, z) / 2 pi + 3/4`;
+//! spiral1 `sqrt(x^2 + y^2) + n atan2(y, x) / 2 pi + z + 1/4` for n arms (triangle wave by
+//! default). These were checked value by value against POV-Ray 3.7's pictures of each pattern
+//! on a plane (a grey ramp from 0 to 1, read back from its PNG).
+
+use glam::{Affine3A, Vec3};
+
+use crate::math::Rgb;
+
+/// What a pattern computes at a point of its space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Pattern {
+    /// Along a direction (unit vector).
+    Gradient(Vec3),
+    /// Concentric spheres.
+    Onion,
+    /// One at the centre, falling to 0 at distance 1.
+    Spherical,
+    /// One on the y axis, falling to 0 at distance 1.
+    Cylindrical,
+    /// One at the centre, falling to 0 on the faces of the cube of side 2.
+    Boxed,
+    /// One on the plane y = 0, falling to 0 at distance 1.
+    Planar,
+    /// Regular spots.
+    Leopard,
+    /// Concentric cylinders around the z axis.
+    Wood,
+    /// Bands along x.
+    Marble,
+    /// The angle around the y axis, in turns.
+    Radial,
+    /// A spiral around the z axis with this many arms.
+    Spiral1(f32),
+    /// Cubes of side 1 alternating between two colours.
+    Checker,
+}
+
+impl Pattern {
+    /// The pattern's own value at `p`, before frequency, phase and wave.
+    pub fn value(&self, p: Vec3) -> f32 {
+        use std::f32::consts::TAU;
+        match *self {
+            Pattern::Gradient(a) => p.dot(a),
+            Pattern::Onion => p.length(),
+            Pattern::Spherical => (1.0 - p.length()).max(0.0),
+            Pattern::Cylindrical => (1.0 - (p.x * p.x + p.z * p.z).sqrt()).max(0.0),
+            Pattern::Boxed => (1.0 - p.abs().max_element()).max(0.0),
+            Pattern::Planar => (1.0 - p.y.abs()).max(0.0),
+            Pattern::Leopard => {
+                let s = p.x.sin() + p.y.sin() + p.z.sin();
+                s * s / 9.0
+            }
+            Pattern::Wood => (p.x * p.x + p.y * p.y).sqrt(),
+            Pattern::Marble => p.x,
+            Pattern::Radial => p.x.atan2(p.z) / TAU + 0.75,
+            Pattern::Spiral1(arms) => {
+                (p.x * p.x + p.y * p.y).sqrt() + arms * p.y.atan2(p.x) / TAU + p.z + 0.25
+            }
+            Pattern::Checker => {
+                // a point on a face belongs to the cube above it, as on the format's checker
+                let q = (p + Vec3::splat(1e-6)).floor();
+                ((q.x as i64 + q.y as i64 + q.z as i64).rem_euclid(2)) as f32
+            }
+        }
+    }
+
+    /// The wave a pattern takes when none is given: the triangle for wood, marble and
+    /// spiral1, the ramp for the others.
+    pub fn default_wave(&self) -> Wave {
+        match self {
+            Pattern::Wood | Pattern::Marble | Pattern::Spiral1(_) => Wave::Triangle,
+            _ => Wave::Ramp,
+        }
+    }
+}
+
+/// How a pattern's value, after frequency and phase, becomes a place in the colour map.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Wave {
+    /// The fractional part: 0 up to 1, then 0 again.
+    Ramp,
+    /// Up from 0 to 1 and back down, once per unit.
+    Triangle,
+    /// `(1 + sin(2 pi v)) / 2`.
+    Sine,
+    /// `|sin(pi v)|`.
+    Scallop,
+    /// The ramp eased at both ends, `3 f^2 - 2 f^3`.
+    Cubic,
+    /// The ramp raised to a power.
+    Poly(f32),
+}
+
+impl Wave {
+    /// The wave at `v`.
+    pub fn apply(self, v: f32) -> f32 {
+        let f = v - v.floor();
+        match self {
+            Wave::Ramp => f,
+            Wave::Triangle => {
+                if f < 0.5 {
+                    2.0 * f
+                } else {
+                    2.0 - 2.0 * f
+                }
+            }
+            Wave::Sine => 0.5 + 0.5 * (std::f32::consts::TAU * v).sin(),
+            Wave::Scallop => (std::f32::consts::PI * v).sin().abs(),
+            Wave::Cubic => f * f * (3.0 - 2.0 * f),
+            Wave::Poly(e) => f.powf(e),
+        }
+    }
+}
+
+/// A solid pattern's colour: where its space is, how its value is shaped and which colours it
+/// takes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolidPattern {
+    /// What is computed.
+    pub pattern: Pattern,
+    /// From world space to the pattern's space.
+    pub to_pattern: Affine3A,
+    /// Shapes the value.
+    pub wave: Wave,
+    /// The value is multiplied by this, then `phase` is added, before the wave.
+    pub frequency: f32,
+    /// See `frequency`.
+    pub phase: f32,
+    /// The colours: a map for every pattern but the checker, a list of two for the checker.
+    pub colors: Colors,
+}
+
+/// The colours a pattern takes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Colors {
+    /// Values in [0, 1] ascending, each with its colour: between two entries the colour is
+    /// interpolated linearly, below the first and above the last it is theirs. Two entries at
+    /// one value make a sharp edge.
+    Map(Vec<(f32, Rgb)>),
+    /// One colour per value of a pattern of whole values (the checker's 0 and 1).
+    List(Vec<Rgb>),
+}
+
+impl Colors {
+    /// The colour at `v`.
+    pub fn at(&self, v: f32) -> Rgb {
+        match self {
+            Colors::List(list) => {
+                let i = (v.max(0.0) as usize).min(list.len().saturating_sub(1));
+                list.get(i).copied().unwrap_or(Rgb::BLACK)
+            }
+            Colors::Map(map) => {
+                let (Some(first), Some(last)) = (map.first(), map.last()) else {
+                    return Rgb::BLACK;
+                };
+                if v <= first.0 {
+                    return first.1;
+                }
+                if v >= last.0 {
+                    return last.1;
+                }
+                let i = map.partition_point(|e| e.0 <= v);
+                let (a, b) = (map[i - 1], map[i]);
+                let t = if b.0 > a.0 { (v - a.0) / (b.0 - a.0) } else { 1.0 };
+                a.1 * (1.0 - t) + b.1 * t
+            }
+        }
+    }
+}
+
+impl SolidPattern {
+    /// The colour at world point `p`.
+    pub fn eval(&self, p: Vec3) -> Rgb {
+        let q = self.to_pattern.transform_point3(p);
+        let v = self.pattern.value(q);
+        let v = match self.pattern {
+            Pattern::Checker => v,
+            _ => self.wave.apply(v * self.frequency + self.phase),
+        };
+        self.colors.at(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grey(p: Pattern) -> SolidPattern {
+        SolidPattern {
+            pattern: p,
+            to_pattern: Affine3A::IDENTITY,
+            wave: p.default_wave(),
+            frequency: 1.0,
+            phase: 0.0,
+            colors: Colors::Map(vec![(0.0, Rgb::BLACK), (1.0, Rgb::WHITE)]),
+        }
+    }
+
+    #[test]
+    fn a_gradient_ramps_along_its_axis_and_repeats() {
+        let g = grey(Pattern::Gradient(Vec3::X));
+        assert!((g.eval(Vec3::new(0.25, 7.0, -3.0)).r - 0.25).abs() < 1e-6);
+        assert!((g.eval(Vec3::new(1.75, 0.0, 0.0)).r - 0.75).abs() < 1e-5);
+        assert!((g.eval(Vec3::new(-0.25, 0.0, 0.0)).r - 0.75).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_transform_moves_the_pattern() {
+        let mut g = grey(Pattern::Onion);
+        // a pattern scaled by 2 in the world: its space is the world halved
+        g.to_pattern = Affine3A::from_scale(Vec3::splat(0.5));
+        assert!((g.eval(Vec3::new(1.0, 0.0, 0.0)).r - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn frequency_and_phase_come_before_the_wave() {
+        let mut g = grey(Pattern::Gradient(Vec3::X));
+        g.frequency = 2.0;
+        g.phase = 0.1;
+        assert!((g.eval(Vec3::new(0.2, 0.0, 0.0)).r - 0.5).abs() < 1e-6);
+        g.wave = Wave::Triangle;
+        assert!((g.eval(Vec3::new(0.4, 0.0, 0.0)).r - 0.2).abs() < 1e-5);
+    }
+
+    #[test]
+    fn a_map_interpolates_between_entries_and_keeps_its_ends() {
+        let m = Colors::Map(vec![
+            (0.2, Rgb::BLACK),
+            (0.6, Rgb::new(1.0, 0.0, 0.0)),
+            (0.6, Rgb::new(0.0, 0.0, 1.0)),
+        ]);
+        assert_eq!(m.at(0.0), Rgb::BLACK);
+        assert!((m.at(0.4).r - 0.5).abs() < 1e-6);
+        assert_eq!(m.at(0.7), Rgb::new(0.0, 0.0, 1.0));
+        assert_eq!(m.at(0.59999).b, 0.0);
+    }
+
+    #[test]
+    fn the_checker_alternates_cubes_of_side_one() {
+        let mut c = grey(Pattern::Checker);
+        c.colors = Colors::List(vec![Rgb::WHITE, Rgb::BLACK]);
+        assert_eq!(c.eval(Vec3::new(0.5, 0.5, 0.5)), Rgb::WHITE);
+        assert_eq!(c.eval(Vec3::new(1.5, 0.5, 0.5)), Rgb::BLACK);
+        assert_eq!(c.eval(Vec3::new(-0.5, 0.5, 0.5)), Rgb::BLACK);
+        assert_eq!(c.eval(Vec3::new(-0.5, -0.5, 0.5)), Rgb::WHITE);
+    }
+
+    #[test]
+    fn bounded_patterns_fall_from_one_to_zero() {
+        for p in [Pattern::Spherical, Pattern::Cylindrical, Pattern::Boxed, Pattern::Planar] {
+            assert!((p.value(Vec3::ZERO) - 1.0).abs() < 1e-6, "{p:?}");
+            assert_eq!(p.value(Vec3::splat(3.0)), 0.0, "{p:?}");
+        }
+        assert!((Pattern::Boxed.value(Vec3::new(0.5, -0.25, 0.1)) - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn waves_stay_in_zero_one() {
+        for w in
+            [Wave::Ramp, Wave::Triangle, Wave::Sine, Wave::Scallop, Wave::Cubic, Wave::Poly(2.0)]
+        {
+            for i in -50..50 {
+                let v = w.apply(i as f32 * 0.137);
+                assert!((0.0..=1.0).contains(&v), "{w:?} {v}");
+            }
+        }
+    }
+}

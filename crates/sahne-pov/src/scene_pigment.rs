@@ -1,0 +1,239 @@
+//! Pigments: a colour, or a pattern with its colour map (POV-Ray 3.7 manual, sections 3.5.1,
+//! "Pigment", and 3.5.11, "Patterns"), as the format's `type = "pattern"` texture.
+//!
+//! A pattern's place is POV-Ray's: transforms inside the pigment, then those of the texture
+//! and of the object written after it, then the parents' (a transform before the texture
+//! statement moves the object, not its texture). While an object is read the pattern's matrix
+//! maps pattern space to the space read so far; [`Cx::place_pattern`] composes the transforms
+//! that follow, and [`Cx::finish_pattern`] the parents' and the mirror into Sahne's world.
+//!
+//! Read and rendered: the patterns `checker gradient onion spherical cylindrical boxed planar
+//! leopard wood marble radial spiral1`, `color_map`/`colour_map` (entries `[v colour]` and the
+//! old `[v1, v2 colour colour]`), `frequency phase` and the waves `ramp_wave triangle_wave
+//! sine_wave scallop_wave cubic_wave poly_wave`. Filter and transmit of a map's colours are
+//! left out (the material has one transparency). Noise (`turbulence`, `bozo`, `granite` ...)
+//! and the other patterns are warnings.
+
+use sahne_scene::desc::MaterialDesc;
+use sahne_scene::values::{ColorDesc, PatternName, TextureDesc, TextureTableDesc, WaveName};
+
+use super::{Cursor, Cx};
+use crate::block::{Block, Item};
+use crate::error::PovError;
+use crate::transform::Affine;
+use crate::value::Value;
+
+impl Cx {
+    /// A `pigment { .. }` block into `m.color` (and `m.transparency`).
+    pub(super) fn pigment(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        let mut pattern: Option<(PatternName, Option<[f64; 3]>, Option<f64>)> = None;
+        let mut list: Vec<ColorDesc> = Vec::new();
+        let mut map: Option<Vec<(f64, ColorDesc)>> = None;
+        let mut wave = None;
+        let mut exponent = None;
+        let (mut frequency, mut phase) = (1.0, 0.0);
+        let mut place = Affine::IDENTITY;
+        while let Some(item) = c.next() {
+            match item {
+                Item::Value(v, loc) => {
+                    let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
+                    if matches!(pattern, Some((PatternName::Checker, ..))) {
+                        list.push(ColorDesc([col[0], col[1], col[2]]));
+                    } else {
+                        m.color = TextureDesc::Color(ColorDesc([col[0], col[1], col[2]]));
+                        m.transparency = (col[3] + col[4]).clamp(0.0, 1.0);
+                        pattern = None;
+                    }
+                }
+                Item::Block(inner) => match inner.kind.as_str() {
+                    "color_map" | "colour_map" => map = Some(self.color_map(inner)?),
+                    "pigment" if matches!(pattern, Some((PatternName::Checker, ..))) => {
+                        // `checker pigment { .. }, pigment { .. }`: each one's own colour
+                        let mut sub = MaterialDesc::default();
+                        self.pigment(inner, &mut sub)?;
+                        match sub.color {
+                            TextureDesc::Color(col) => list.push(col),
+                            _ => {
+                                self.warn(
+                                    &inner.loc,
+                                    "a pattern inside a checker is not rendered: white is used",
+                                );
+                                list.push(ColorDesc([1.0; 3]));
+                            }
+                        }
+                    }
+                    _ => self.texture(inner, m)?,
+                },
+                Item::Word(w, loc) => {
+                    if let Some(t) = self.transform_word(w, loc, &mut c)? {
+                        place = place.then(&t);
+                        continue;
+                    }
+                    let name = match w.as_str() {
+                        "checker" => Some(PatternName::Checker),
+                        "gradient" => Some(PatternName::Gradient),
+                        "onion" => Some(PatternName::Onion),
+                        "spherical" => Some(PatternName::Spherical),
+                        "cylindrical" => Some(PatternName::Cylindrical),
+                        "boxed" => Some(PatternName::Boxed),
+                        "planar" => Some(PatternName::Planar),
+                        "leopard" => Some(PatternName::Leopard),
+                        "wood" => Some(PatternName::Wood),
+                        "marble" => Some(PatternName::Marble),
+                        "radial" => Some(PatternName::Radial),
+                        "spiral1" => Some(PatternName::Spiral1),
+                        _ => None,
+                    };
+                    if let Some(name) = name {
+                        let vector = match name {
+                            PatternName::Gradient => Some(c.vec3("a direction")?),
+                            _ => None,
+                        };
+                        let arms = match name {
+                            PatternName::Spiral1 => Some(c.float("the number of arms")?),
+                            _ => None,
+                        };
+                        pattern = Some((name, vector, arms));
+                        continue;
+                    }
+                    match w.as_str() {
+                        "frequency" => frequency = c.float("a number")?,
+                        "phase" => phase = c.float("a number")?,
+                        "ramp_wave" => wave = Some(WaveName::Ramp),
+                        "triangle_wave" => wave = Some(WaveName::Triangle),
+                        "sine_wave" => wave = Some(WaveName::Sine),
+                        "scallop_wave" => wave = Some(WaveName::Scallop),
+                        "cubic_wave" => wave = Some(WaveName::Cubic),
+                        "poly_wave" => {
+                            wave = Some(WaveName::Poly);
+                            exponent = c.opt_value().map(Value::float).transpose().ok().flatten();
+                        }
+                        "turbulence" | "octaves" | "omega" | "lambda" => {
+                            c.opt_value();
+                            self.warn(
+                                loc,
+                                format!("pigment `{w}` (noise) is read but not rendered"),
+                            );
+                        }
+                        other => {
+                            c.opt_value();
+                            self.warn(loc, format!("pigment `{other}` is read but not rendered"));
+                        }
+                    }
+                }
+            }
+        }
+        let Some((name, vector, arms)) = pattern else {
+            return Ok(());
+        };
+        if name == PatternName::Checker {
+            // POV-Ray's checker: blue and green unless given
+            let defaults = [ColorDesc([0.0, 0.0, 1.0]), ColorDesc([0.0, 1.0, 0.0])];
+            while list.len() < 2 {
+                list.push(defaults[list.len()]);
+            }
+            list.truncate(2);
+        }
+        m.color = TextureDesc::Table(TextureTableDesc::Pattern {
+            pattern: name,
+            vector,
+            arms,
+            map: if name == PatternName::Checker { None } else { map },
+            colors: (name == PatternName::Checker).then_some(list),
+            wave,
+            exponent,
+            frequency,
+            phase,
+            matrix: Some(rows(&place)),
+        });
+        m.transparency = 0.0;
+        Ok(())
+    }
+
+    /// `color_map { [v colour] .. }` (or the old `[v1, v2 colour colour]`).
+    fn color_map(&mut self, b: &Block) -> Result<Vec<(f64, ColorDesc)>, PovError> {
+        let mut out: Vec<(f64, ColorDesc)> = Vec::new();
+        for item in &b.items {
+            match item {
+                Item::Block(e) if e.kind == "[" => {
+                    let mut nums = Vec::new();
+                    let mut cols = Vec::new();
+                    for i in &e.items {
+                        match i {
+                            Item::Value(Value::Float(f), _) if cols.is_empty() => nums.push(*f),
+                            Item::Value(v, loc) => {
+                                let c = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
+                                cols.push(ColorDesc([c[0], c[1], c[2]]));
+                            }
+                            other => {
+                                return Err(PovError::new(
+                                    other.loc(),
+                                    "expected a value and a colour in this colour map entry",
+                                ))
+                            }
+                        }
+                    }
+                    match (nums.as_slice(), cols.as_slice()) {
+                        ([v], [c]) => out.push((*v, *c)),
+                        ([a, b], [c, d]) => {
+                            out.push((*a, *c));
+                            out.push((*b, *d));
+                        }
+                        _ => return Err(PovError::new(
+                            e.loc.clone(),
+                            "a colour map entry is `[value colour]` or `[v1, v2 colour colour]`",
+                        )),
+                    }
+                }
+                Item::Block(inner) if matches!(inner.kind.as_str(), "color_map" | "colour_map") => {
+                    out.extend(self.color_map(inner)?)
+                }
+                other => self.warn(&other.loc(), "this part of the colour map is not rendered"),
+            }
+        }
+        // POV-Ray clamps a map's values into [0, 1] and reads them in order
+        let mut last = 0.0f64;
+        for (v, _) in out.iter_mut() {
+            *v = v.clamp(last, 1.0);
+            last = *v;
+        }
+        if out.is_empty() {
+            return Err(PovError::new(b.loc.clone(), "an empty colour map"));
+        }
+        Ok(out)
+    }
+
+    /// Composes `t` onto the pattern of `m`, if it has one (a transform written after it).
+    pub(super) fn place_pattern(&self, m: &mut MaterialDesc, t: &Affine) {
+        if let TextureDesc::Table(TextureTableDesc::Pattern { matrix: Some(rows_), .. }) =
+            &mut m.color
+        {
+            *rows_ = rows(&from_rows(rows_).then(t));
+        }
+    }
+
+    /// Places the pattern of `m` in Sahne's world: `outer` (the parents' transforms), then the
+    /// mirror of POV-Ray's left-handed space when the scene is mirrored.
+    pub(super) fn finish_pattern(&self, m: &mut MaterialDesc, outer: &Affine) {
+        self.place_pattern(m, outer);
+        if self.mirror {
+            let mut f = Affine::IDENTITY;
+            f.l[2][2] = -1.0;
+            self.place_pattern(m, &f);
+        }
+    }
+}
+
+/// Whether `m`'s colour is a pattern.
+pub(super) fn has_pattern(m: &MaterialDesc) -> bool {
+    matches!(m.color, TextureDesc::Table(TextureTableDesc::Pattern { .. }))
+}
+
+fn rows(a: &Affine) -> [[f64; 4]; 3] {
+    [0, 1, 2].map(|r| [a.l[r][0], a.l[r][1], a.l[r][2], a.t[r]])
+}
+
+fn from_rows(m: &[[f64; 4]; 3]) -> Affine {
+    Affine { l: [0, 1, 2].map(|r| [m[r][0], m[r][1], m[r][2]]), t: [m[0][3], m[1][3], m[2][3]] }
+}

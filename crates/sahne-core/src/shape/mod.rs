@@ -9,10 +9,15 @@ mod aabox;
 mod cone;
 mod disc;
 mod plane;
+mod poly;
 mod sample;
+mod solid_cone;
+#[cfg(test)]
+mod solid_tests;
 mod sphere;
 #[cfg(test)]
 mod tangent_tests;
+mod torus;
 mod transformed;
 mod triangle;
 
@@ -20,7 +25,9 @@ pub use aabox::AaBox;
 pub use disc::Disc;
 pub use plane::Plane;
 pub use sample::SurfaceSample;
+pub use solid_cone::Cone;
 pub use sphere::Sphere;
+pub use torus::Torus;
 pub use transformed::Transformed;
 pub use triangle::{Mesh, Triangle};
 
@@ -98,6 +105,10 @@ pub enum Shape {
     Triangle(Triangle),
     /// An axis-aligned box.
     AaBox(AaBox),
+    /// A truncated cone or a cylinder, capped or open.
+    Cone(Cone),
+    /// A torus around the y axis.
+    Torus(Torus),
     /// A shape under a transform that could not be folded into its parameters.
     Transformed(Box<Transformed>),
 }
@@ -111,6 +122,8 @@ impl Shape {
             Shape::Plane(_) => None,
             Shape::Triangle(t) => Some(t.bounds()),
             Shape::AaBox(b) => Some(b.bounds()),
+            Shape::Cone(c) => Some(c.bounds()),
+            Shape::Torus(t) => Some(t.bounds()),
             Shape::Transformed(t) => t.bounds(),
         }
     }
@@ -124,12 +137,14 @@ impl Shape {
             Shape::Plane(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Triangle(t) => t.intersect(q, t_max),
             Shape::AaBox(b) => b.intersect(&q.ray, q.inv_dir, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Cone(c) => c.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Torus(t) => t.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Transformed(t) => t.intersect(&q.ray, t_max),
         }
     }
 
     /// How many times the segment `(0, t_max)` of the ray crosses the surface: 0, 1, or 2 for a
-    /// closed shape the segment passes through. The shadow term multiplies one k_t per crossing.
+    /// closed shape the segment passes through (up to 4 for a torus). The shadow term multiplies one k_t per crossing.
     #[inline]
     pub fn crossings(&self, q: &RayQuery, t_max: f32) -> u32 {
         let inside = |t: f32| (t > 0.0 && t < t_max) as u32;
@@ -142,6 +157,8 @@ impl Shape {
             Shape::AaBox(b) => {
                 b.interval(&q.ray, q.inv_dir).map_or(0, |(t0, t1)| inside(t0) + inside(t1))
             }
+            Shape::Cone(c) => c.crossings(&q.ray, t_max),
+            Shape::Torus(t) => t.crossings(&q.ray, t_max),
             Shape::Transformed(t) => t.crossings(&q.ray, t_max),
             _ => self.intersect(q, t_max).is_some() as u32,
         }
@@ -164,6 +181,8 @@ impl Shape {
             Shape::Plane(p) => p.interaction(ray, t),
             Shape::Triangle(tri) => tri.interaction(ray, t, uv, meshes),
             Shape::AaBox(b) => b.interaction(ray, t),
+            Shape::Cone(c) => c.interaction(ray, t),
+            Shape::Torus(tor) => tor.interaction(ray, t),
             Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
         }
     }

@@ -7,7 +7,9 @@ use glam::{Vec2, Vec3};
 use proptest::prelude::*;
 
 use super::testutil::{dir, unit};
-use super::{AaBox, Disc, Mesh, Plane, RayQuery, Shape, Sphere, Transformed, Triangle};
+use super::{
+    AaBox, Cone, Disc, Mesh, Plane, RayQuery, Shape, Sphere, Torus, Transformed, Triangle,
+};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Transform;
 
@@ -121,6 +123,38 @@ proptest! {
                 check_frame(&t, &[], xf.point(a * 8.0), xf.point(a * 0.6), 1e-3);
             }
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn cones_and_tori_have_a_unit_tangent_along_u_and_a_bitangent_along_v(
+        axis in dir(), f in 0.2f32..0.8, phi in 0.0f32..std::f32::consts::TAU, r0 in 0.3f32..1.5, r1 in 0.0f32..1.5,
+        theta in 0.0f32..std::f32::consts::TAU, psi in 0.0f32..std::f32::consts::TAU, minor in 0.1f32..0.9,
+    ) {
+        let base = Vec3::new(0.3, -0.2, 0.1);
+        let c = Cone::new(base, r0, base + axis * 2.0, r1, false).unwrap();
+        let shape = Shape::Cone(c);
+        // the side, away from the seam's neighbourhood being a problem (u wraps in uv_step)
+        let k = (r1 - r0) / c.height;
+        let radial = c.axis_u * phi.cos() + c.axis_v * phi.sin();
+        let p = base + radial * (r0 + (r1 - r0) * f) + axis * (f * c.height);
+        let n = (radial - axis * k).normalize();
+        check_frame(&shape, &[], p + n * 0.5, p, 1e-3);
+        // both caps, half-way out from the axis
+        check_frame(&shape, &[], base + radial * (0.5 * r0) - axis, base + radial * (0.5 * r0), 1e-3);
+        if r1 > 0.3 {
+            let top = base + axis * c.height + radial * (0.5 * r1);
+            check_frame(&shape, &[], top + axis, top, 1e-3);
+        }
+        // a torus, aimed from just off the tube so that no other part of it is in the way
+        let tor = Torus { center: Vec3::new(0.1, 0.2, -0.3), major_radius: 1.0, minor_radius: minor };
+        let across = Vec3::new(theta.cos(), 0.0, -theta.sin());
+        let n = across * psi.cos() + Vec3::Y * psi.sin();
+        let p = tor.center + across + n * minor;
+        check_frame(&Shape::Torus(tor), &[], p + n * (0.2 * minor), p, 1e-4);
     }
 }
 

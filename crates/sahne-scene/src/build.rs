@@ -14,7 +14,9 @@ use sahne_core::math::{Affine2, Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
 use sahne_core::render::RenderSettings;
 use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
-use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
+use sahne_core::shape::{
+    AaBox, Cone, Disc, Mesh, Plane, Shape, Sphere, Torus, Transformed, Triangle,
+};
 use sahne_core::texture::{Texture, TextureData, TextureSlot, UvMap};
 use sahne_io::gltf::import_gltf_limited;
 use sahne_io::gltf::Model;
@@ -70,7 +72,32 @@ struct Out {
     catchers: Vec<u32>,
 }
 
-/// The shape of a sphere, disc, plane or box, before its transform; `None` for other objects.
+/// The core's cone of a `cylinder` or `cone` object; `None` for other objects, and for a cone
+/// the core refuses (validation reports those, with this same test).
+pub(crate) fn cone_of(o: &ObjectDesc) -> Option<Cone> {
+    match o {
+        ObjectDesc::Cylinder(c) => Cone::cylinder(v3(&c.base), v3(&c.cap), c.radius as f32, c.open),
+        ObjectDesc::Cone(c) => {
+            Cone::new(v3(&c.base), c.base_radius as f32, v3(&c.cap), c.cap_radius as f32, c.open)
+        }
+        _ => None,
+    }
+}
+
+/// The core's torus of a `torus` object; `None` for other objects, and for radii that are not
+/// those of a ring torus in f32 (validation reports those, with this same test).
+pub(crate) fn torus_of(o: &ObjectDesc) -> Option<Torus> {
+    let ObjectDesc::Torus(t) = o else { return None };
+    let (major, minor) = (t.major_radius as f32, t.minor_radius as f32);
+    (minor > 0.0 && minor < major && major.is_finite()).then(|| Torus {
+        center: v3(&t.center),
+        major_radius: major,
+        minor_radius: minor,
+    })
+}
+
+/// The shape of a sphere, disc, plane, box, cylinder, cone or torus, before its transform;
+/// `None` for other objects.
 fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
     Some(match o {
         ObjectDesc::Sphere(s) => {
@@ -86,6 +113,8 @@ fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
             Shape::Plane(Plane { point: v3(&p.point), normal: v3(&p.normal).normalize() })
         }
         ObjectDesc::Box(bx) => Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) }),
+        ObjectDesc::Cylinder(_) | ObjectDesc::Cone(_) => Shape::Cone(cone_of(o)?),
+        ObjectDesc::Torus(_) => Shape::Torus(torus_of(o)?),
         ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) => return None,
     })
 }
@@ -182,7 +211,10 @@ impl Builder<'_> {
             ObjectDesc::Sphere(_)
             | ObjectDesc::Disc(_)
             | ObjectDesc::Plane(_)
-            | ObjectDesc::Box(_) => {
+            | ObjectDesc::Box(_)
+            | ObjectDesc::Cylinder(_)
+            | ObjectDesc::Cone(_)
+            | ObjectDesc::Torus(_) => {
                 push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
             }
             ObjectDesc::Triangle(tr) => {
@@ -471,7 +503,8 @@ pub fn transform_of(t: Option<&TransformDesc>) -> Transform {
 }
 
 /// A shape under a transform: folded into the shape's parameters where the shape stays of its
-/// kind (spheres and discs under similarities, boxes under axis-aligned maps), wrapped otherwise.
+/// kind (spheres, discs and cones under similarities, boxes under axis-aligned maps, tori under
+/// similarities that keep the y axis), wrapped otherwise.
 fn place(shape: Shape, t: &Transform) -> Shape {
     if *t == Transform::IDENTITY {
         return shape;
@@ -488,6 +521,22 @@ fn place(shape: Shape, t: &Transform) -> Shape {
         }),
         (Shape::Plane(p), _) => {
             Shape::Plane(Plane { point: t.point(p.point), normal: t.normal(p.normal).normalize() })
+        }
+        (Shape::Cone(c), Some(k)) => {
+            let (base, cap) = (t.point(c.base), t.point(c.cap));
+            match Cone::new(base, c.base_radius * k, cap, c.cap_radius * k, c.open) {
+                Some(c) => Shape::Cone(c),
+                None => Shape::Transformed(Box::new(Transformed::new(shape, *t))),
+            }
+        }
+        (Shape::Torus(tor), Some(k))
+            if (t.vector(Vec3::Y).abs() - Vec3::Y * k).length() <= 1e-6 * k =>
+        {
+            Shape::Torus(Torus {
+                center: t.point(tor.center),
+                major_radius: tor.major_radius * k,
+                minor_radius: tor.minor_radius * k,
+            })
         }
         (Shape::AaBox(b), _) if t.is_axis_aligned() => {
             let (a, c) = (t.point(b.min), t.point(b.max));

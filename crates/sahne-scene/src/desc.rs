@@ -624,6 +624,56 @@ object_desc!(
 );
 
 object_desc!(
+    /// `type = "cylinder"` (an addition to the format, after POV-Ray's `cylinder`): a round
+    /// cylinder from `base` to `cap`, closed by two flat ends unless `open`.
+    CylinderDesc {
+        /// The centre of one end.
+        base: Vec3Desc,
+        /// The centre of the other end, not equal to `base`.
+        cap: Vec3Desc,
+        /// The radius, > 0.
+        radius: f64,
+        /// Whether the two flat ends are left out (a tube), default false.
+        #[serde(default)]
+        open: bool,
+    }
+);
+
+object_desc!(
+    /// `type = "cone"` (an addition to the format, after POV-Ray's `cone`): a truncated cone
+    /// from `base` (radius `base_radius`) to `cap` (radius `cap_radius`); a radius of 0 makes
+    /// a point. Closed by flat ends unless `open`.
+    ConeDesc {
+        /// The centre of the base end.
+        base: Vec3Desc,
+        /// The radius at the base, >= 0.
+        base_radius: f64,
+        /// The centre of the cap end, not equal to `base`.
+        cap: Vec3Desc,
+        /// The radius at the cap end, >= 0; not both radii 0.
+        cap_radius: f64,
+        /// Whether the flat ends are left out, default false.
+        #[serde(default)]
+        open: bool,
+    }
+);
+
+object_desc!(
+    /// `type = "torus"` (an addition to the format, after POV-Ray's `torus`): the points
+    /// within `minor_radius` of the circle of `major_radius` around `center` across +y (in the
+    /// plane y = center.y); the transform places it otherwise.
+    TorusDesc {
+        /// The centre, default the origin.
+        #[serde(default)]
+        center: Vec3Desc,
+        /// The radius of the circle the tube follows, > `minor_radius`.
+        major_radius: f64,
+        /// The radius of the tube, > 0 and < `major_radius` (a ring torus).
+        minor_radius: f64,
+    }
+);
+
+object_desc!(
     /// `type = "mesh"`.
     MeshDesc {
         /// A Wavefront `.obj`, or a glTF `.gltf` or `.glb` file, relative to the scene's folder.
@@ -711,6 +761,12 @@ pub enum ObjectDesc {
     Triangle(Box<TriangleDesc>),
     /// An axis-aligned box.
     Box(BoxDesc),
+    /// A cylinder.
+    Cylinder(CylinderDesc),
+    /// A truncated cone.
+    Cone(ConeDesc),
+    /// A torus.
+    Torus(TorusDesc),
     /// A triangle mesh from a file.
     Mesh(MeshDesc),
 }
@@ -724,6 +780,9 @@ impl ObjectDesc {
             ObjectDesc::Plane(o) => o,
             ObjectDesc::Triangle(o) => o.as_ref(),
             ObjectDesc::Box(o) => o,
+            ObjectDesc::Cylinder(o) => o,
+            ObjectDesc::Cone(o) => o,
+            ObjectDesc::Torus(o) => o,
             ObjectDesc::Mesh(o) => o,
         }
     }
@@ -736,6 +795,9 @@ impl ObjectDesc {
             ObjectDesc::Plane(_) => "plane",
             ObjectDesc::Triangle(_) => "triangle",
             ObjectDesc::Box(_) => "box",
+            ObjectDesc::Cylinder(_) => "cylinder",
+            ObjectDesc::Cone(_) => "cone",
+            ObjectDesc::Torus(_) => "torus",
             ObjectDesc::Mesh(_) => "mesh",
         }
     }
@@ -869,6 +931,9 @@ crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
     Plane => plane(PlaneDesc),
     Triangle => triangle(Box<TriangleDesc>),
     Box => r#box(BoxDesc),
+    Cylinder => cylinder(CylinderDesc),
+    Cone => cone(ConeDesc),
+    Torus => torus(TorusDesc),
     Mesh => mesh(MeshDesc),
 });
 

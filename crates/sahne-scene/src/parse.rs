@@ -409,6 +409,9 @@ fn object_variant(kind: &str, v: &Value, path: &KeyPath, p: &mut Problems) -> bo
         "plane" => part::<PlaneDesc>(v, path, p).is_none(),
         "triangle" => part::<TriangleDesc>(v, path, p).is_none(),
         "box" => part::<BoxDesc>(v, path, p).is_none(),
+        "cylinder" => part::<CylinderDesc>(v, path, p).is_none(),
+        "cone" => part::<ConeDesc>(v, path, p).is_none(),
+        "torus" => part::<TorusDesc>(v, path, p).is_none(),
         "mesh" => part::<MeshDesc>(v, path, p).is_none(),
         _ => false,
     }

@@ -437,6 +437,52 @@ fn object(
                 );
             }
         }
+        ObjectDesc::Cylinder(c) => {
+            let before = p.0.len();
+            let ends = p.vector(path, "base", &c.base) & p.vector(path, "cap", &c.cap);
+            p.positive(path, "radius", c.radius);
+            let ok = p.0.len() == before;
+            if ends && c.base == c.cap {
+                p.add(
+                    path.key("cap"),
+                    format!("must differ from base, found {:?} for both", c.cap),
+                );
+            } else if ok && crate::build::cone_of(o).is_none() {
+                p.add(path.key("cap"), "lies too close to base for a cylinder of this radius");
+            }
+        }
+        ObjectDesc::Cone(c) => {
+            let before = p.0.len();
+            let ends = p.vector(path, "base", &c.base) & p.vector(path, "cap", &c.cap);
+            p.non_negative(path, "base_radius", c.base_radius);
+            p.non_negative(path, "cap_radius", c.cap_radius);
+            let ok = p.0.len() == before;
+            if c.base_radius == 0.0 && c.cap_radius == 0.0 {
+                p.add(path.key("cap_radius"), "base_radius and cap_radius must not both be 0");
+            } else if ends && c.base == c.cap {
+                p.add(
+                    path.key("cap"),
+                    format!("must differ from base, found {:?} for both", c.cap),
+                );
+            } else if ok && crate::build::cone_of(o).is_none() {
+                p.add(path.key("cap"), "lies too close to base for a cone of these radii");
+            }
+        }
+        ObjectDesc::Torus(t) => {
+            let before = p.0.len();
+            p.vector(path, "center", &t.center);
+            p.positive(path, "major_radius", t.major_radius);
+            p.positive(path, "minor_radius", t.minor_radius);
+            if p.0.len() == before && crate::build::torus_of(o).is_none() {
+                p.add(
+                    path.key("minor_radius"),
+                    format!(
+                        "must be less than major_radius ({}), found {}: spindle and horn tori are not supported",
+                        t.major_radius, t.minor_radius
+                    ),
+                );
+            }
+        }
         ObjectDesc::Mesh(m) => {
             let lower = m.file.to_ascii_lowercase();
             let gltf = sahne_io::gltf::is_gltf_path(&m.file);

@@ -308,6 +308,11 @@ mod tests {
             "disc" => json!({"type": t, "center": [0, 0, -3], "normal": [0, 0, 1], "radius": 1}),
             "plane" => json!({"type": t, "normal": [0, 1, 0]}),
             "box" => json!({"type": t, "min": [-1, -1, -4], "max": [1, 1, 2]}),
+            "cylinder" => json!({"type": t, "base": [0, -1, -3], "cap": [0, 1, -3], "radius": 1}),
+            "cone" => {
+                json!({"type": t, "base": [0, -1, -3], "base_radius": 1, "cap": [0, 1, -3], "cap_radius": 0})
+            }
+            "torus" => json!({"type": t, "major_radius": 3, "minor_radius": 0.25}),
             "triangle" => json!({"type": t, "vertices": [[0, 0, -3], [1, 0, -3], [0, 1, -3]]}),
             "mesh" => json!({"type": t, "file": "m.glb"}),
             _ => panic!("no base object of type {t}"),

@@ -10,9 +10,10 @@ use sahne_core::math::{Rgb, Vec3 as Point};
 use super::probe::{section_of, words_of, words_of_tagged};
 use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
-    AreaLightDesc, BoxDesc, CameraDesc, DirectionalLightDesc, DiscDesc, EnvironmentDesc,
-    FalloffDesc, IntegratorDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind,
-    PlaneDesc, PointLightDesc, RenderDesc, SphereDesc, SpotLightDesc, ToneMapDesc, TriangleDesc,
+    AreaLightDesc, BoxDesc, CameraDesc, ConeDesc, CylinderDesc, DirectionalLightDesc, DiscDesc,
+    EnvironmentDesc, FalloffDesc, IntegratorDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc,
+    ObjectKind, PlaneDesc, PointLightDesc, RenderDesc, SphereDesc, SpotLightDesc, ToneMapDesc,
+    TorusDesc, TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -179,6 +180,24 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                 ),
                 "plane" => section_of::<PlaneDesc>(None, &[("point", Vec3), ("normal", Dir)]),
                 "box" => section_of::<BoxDesc>(None, &[("min", Vec3), ("max", Vec3)]),
+                "cylinder" => section_of::<CylinderDesc>(
+                    None,
+                    &[("base", Vec3), ("cap", Vec3), ("radius", Pos), ("open", Bool)],
+                ),
+                "cone" => section_of::<ConeDesc>(
+                    None,
+                    &[
+                        ("base", Vec3),
+                        ("base_radius", Num),
+                        ("cap", Vec3),
+                        ("cap_radius", Num),
+                        ("open", Bool),
+                    ],
+                ),
+                "torus" => section_of::<TorusDesc>(
+                    None,
+                    &[("center", Vec3), ("major_radius", Pos), ("minor_radius", Pos)],
+                ),
                 "triangle" => section_of::<TriangleDesc>(
                     None,
                     &[("vertices", Vec3List), ("normals", Vec3List), ("uvs", Vec2List)],

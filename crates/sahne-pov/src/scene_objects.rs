@@ -3,7 +3,8 @@
 use std::rc::Rc;
 
 use sahne_scene::desc::{
-    BoxDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc, SphereDesc, TransformDesc, TriangleDesc,
+    BoxDesc, ConeDesc, CylinderDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc, SphereDesc,
+    TorusDesc, TransformDesc, TriangleDesc,
 };
 use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
 
@@ -13,10 +14,7 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 24] = [
-    "cylinder",
-    "cone",
-    "torus",
+const UNRENDERED: [&str; 21] = [
     "polygon",
     "quadric",
     "quartic",
@@ -47,6 +45,30 @@ enum Shape {
     Plane([f64; 3], f64),
     Disc([f64; 3], [f64; 3], f64, f64),
     Triangle([[f64; 3]; 3]),
+    /// Base, base radius, cap, cap radius, open; a cylinder has equal radii.
+    Cone([f64; 3], f64, [f64; 3], f64, bool),
+    /// Major and minor radius.
+    Torus(f64, f64),
+}
+
+/// Why a cylinder, cone or torus makes no solid, if it does not (POV-Ray warns and leaves a
+/// degenerate cylinder or cone out, and Sahne has no spindle tori).
+fn degenerate(shape: &Shape) -> Option<&'static str> {
+    match *shape {
+        Shape::Cone(b, r0, c, r1, _) => {
+            if b == c {
+                Some("its base and cap are the same point")
+            } else if r0 < 0.0 || r1 < 0.0 || r0.max(r1) <= 0.0 {
+                Some("it needs radii >= 0, one of them > 0")
+            } else {
+                None
+            }
+        }
+        Shape::Torus(big, r) if !(r > 0.0 && r < big) => {
+            Some("a torus needs 0 < minor radius < major radius (spindle tori are not rendered)")
+        }
+        _ => None,
+    }
 }
 
 impl Cx {
@@ -58,7 +80,7 @@ impl Cx {
             return Err(PovError::new(b.loc.clone(), format!("more than {most} objects")));
         }
         let mut c = Cursor::new(b);
-        let shape = match b.kind.as_str() {
+        let mut shape = match b.kind.as_str() {
             "sphere" => Some(Shape::Sphere(c.vec3("the centre")?, c.float("the radius")?)),
             "box" => Some(Shape::Box(c.vec3("a corner")?, c.vec3("the other corner")?)),
             "plane" => Some(Shape::Plane(c.vec3("the normal")?, c.float("the distance")?)),
@@ -76,6 +98,21 @@ impl Cx {
                 c.vec3("a corner")?,
                 c.vec3("a corner")?,
             ])),
+            "cylinder" => {
+                let (base, cap) = (c.vec3("the base point")?, c.vec3("the cap point")?);
+                let r = c.float("the radius")?;
+                Some(Shape::Cone(base, r, cap, r, false))
+            }
+            "cone" => Some(Shape::Cone(
+                c.vec3("the base point")?,
+                c.float("the base radius")?,
+                c.vec3("the cap point")?,
+                c.float("the cap radius")?,
+                false,
+            )),
+            "torus" => {
+                Some(Shape::Torus(c.float("the major radius")?, c.float("the minor radius")?))
+            }
             "union" | "object" => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
@@ -94,7 +131,11 @@ impl Cx {
         while let Some(item) = c.next() {
             match item {
                 Item::Word(w, loc) => {
-                    if let Some(t) = self.transform_word(w, loc, &mut c)? {
+                    if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
+                        *open = true;
+                    } else if let (Some(Shape::Torus(..)), "sturm") = (&shape, w.as_str()) {
+                        // Sahne's quartic solver isolates every root anyway
+                    } else if let Some(t) = self.transform_word(w, loc, &mut c)? {
                         local = local.then(&t);
                     } else {
                         c.opt_value();
@@ -120,6 +161,10 @@ impl Cx {
             }
             return Ok(());
         };
+        if let Some(why) = degenerate(&shape) {
+            self.warn(&b.loc, format!("`{}` left out: {why}", b.kind));
+            return Ok(());
+        }
         let mat = inner.mat.as_deref().cloned().unwrap_or_else(default_material);
         self.shape(shape, &inner.m, mat, &b.loc)
     }
@@ -198,6 +243,36 @@ impl Cx {
                 normal: self.p(normal),
                 radius,
                 inner_radius,
+            }),
+            Shape::Cone(base, base_radius, cap, cap_radius, open) if base_radius == cap_radius => {
+                ObjectDesc::Cylinder(CylinderDesc {
+                    name: None,
+                    material,
+                    transform,
+                    base: self.p(base),
+                    cap: self.p(cap),
+                    radius: base_radius,
+                    open,
+                })
+            }
+            Shape::Cone(base, base_radius, cap, cap_radius, open) => ObjectDesc::Cone(ConeDesc {
+                name: None,
+                material,
+                transform,
+                base: self.p(base),
+                base_radius,
+                cap: self.p(cap),
+                cap_radius,
+                open,
+            }),
+            // POV-Ray's torus lies in the xz plane around y, as Sahne's: the z mirror keeps it
+            Shape::Torus(major_radius, minor_radius) => ObjectDesc::Torus(TorusDesc {
+                name: None,
+                material,
+                transform,
+                center: [0.0; 3],
+                major_radius,
+                minor_radius,
             }),
         };
         self.desc.objects.push(obj);
@@ -323,8 +398,19 @@ fn mean((v, loc): (&crate::value::Value, Loc)) -> Result<f64, PovError> {
 }
 
 fn is_object(kind: &str) -> bool {
-    matches!(kind, "sphere" | "box" | "plane" | "disc" | "triangle" | "union" | "object")
-        || UNRENDERED.contains(&kind)
+    matches!(
+        kind,
+        "sphere"
+            | "box"
+            | "plane"
+            | "disc"
+            | "triangle"
+            | "cylinder"
+            | "cone"
+            | "torus"
+            | "union"
+            | "object"
+    ) || UNRENDERED.contains(&kind)
 }
 
 /// POV-Ray's default texture: a black pigment, ambient 0.1, diffuse 0.6.
@@ -336,3 +422,7 @@ fn norm(v: [f64; 3]) -> Option<[f64; 3]> {
     let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     (l > 0.0).then(|| v.map(|c| c / l))
 }
+
+#[cfg(test)]
+#[path = "scene_solids_tests.rs"]
+mod solids_tests;

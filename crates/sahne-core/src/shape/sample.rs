@@ -3,15 +3,16 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{AaBox, Disc, Shape, Sphere, Triangle};
+use super::{AaBox, Cone, Disc, Shape, Sphere, Torus, Triangle};
 
 /// A point on a surface with the surface's outward (front-face) unit normal there.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SurfaceSample {
     /// The point, world space.
     pub p: Vec3,
-    /// The unit normal of the front face at `p`: outwards for spheres and boxes, the side the
-    /// vertices run counter-clockwise from for triangles, `normal` for discs.
+    /// The unit normal of the front face at `p`: outwards for spheres, boxes, cones and tori
+    /// (an open cone's outer side), the side the vertices run counter-clockwise from for
+    /// triangles, `normal` for discs.
     pub n: Vec3,
     /// The shape-specific hit parameters of `p` (a [`crate::geometry::Hit`]'s `uv`: the
     /// barycentrics of vertices 1 and 2 for triangles, unused otherwise).
@@ -32,7 +33,11 @@ impl Shape {
                 let e = b.max - b.min;
                 Some(2.0 * (e.x * e.y + e.y * e.z + e.z * e.x))
             }
-            Shape::Plane(_) | Shape::Cone(_) | Shape::Torus(_) | Shape::Transformed(_) => None,
+            Shape::Cone(c) => Some(cone_areas(c).iter().sum()),
+            Shape::Torus(t) => {
+                Some(4.0 * std::f32::consts::PI.powi(2) * t.major_radius * t.minor_radius)
+            }
+            Shape::Plane(_) | Shape::Transformed(_) => None,
         }
     }
 
@@ -43,7 +48,9 @@ impl Shape {
             Shape::Disc(d) => Some(disc(d, u)),
             Shape::Triangle(t) => Some(triangle(t, u)),
             Shape::AaBox(b) => Some(aabox(b, u)),
-            Shape::Plane(_) | Shape::Cone(_) | Shape::Torus(_) | Shape::Transformed(_) => None,
+            Shape::Cone(c) => Some(cone(c, u)),
+            Shape::Torus(t) => Some(torus(t, u)),
+            Shape::Plane(_) | Shape::Transformed(_) => None,
         }
     }
 }
@@ -108,6 +115,63 @@ fn aabox(b: &AaBox, u: Vec2) -> SurfaceSample {
     SurfaceSample { p, n, hit_uv: Vec2::ZERO }
 }
 
+/// The areas of a cone's side, base end and cap end (the ends 0 when open): the side of a
+/// frustum is `pi (r0 + r1) L`, with `L` its slant height.
+fn cone_areas(c: &Cone) -> [f32; 3] {
+    let pi = std::f32::consts::PI;
+    let (r0, r1) = (c.base_radius, c.cap_radius);
+    let slant = (c.height * c.height + (r1 - r0) * (r1 - r0)).sqrt();
+    let ends = if c.open { 0.0 } else { 1.0 };
+    [pi * (r0 + r1) * slant, ends * pi * r0 * r0, ends * pi * r1 * r1]
+}
+
+fn cone(c: &Cone, u: Vec2) -> SurfaceSample {
+    let areas = cone_areas(c);
+    let total: f32 = areas.iter().sum();
+    let phi = 2.0 * std::f32::consts::PI * u.y;
+    let radial = c.axis_u * phi.cos() + c.axis_v * phi.sin();
+    let (r0, r1) = (c.base_radius, c.cap_radius);
+    // the part by area with u.x, and what is left of u.x across the part
+    let x = u.x * total;
+    if x < areas[0] || areas[1] + areas[2] <= 0.0 {
+        // the side: the height fraction f has density proportional to r(f) = r0 + (r1 - r0) f;
+        // its cdf (r0 f + (r1 - r0) f^2 / 2) / ((r0 + r1) / 2) = s, solved in the form without
+        // cancellation when r1 is near r0
+        let s = (x / areas[0].max(f32::MIN_POSITIVE)).clamp(0.0, 1.0);
+        let root = r0 + (r0 * r0 + s * (r1 * r1 - r0 * r0)).max(0.0).sqrt();
+        let f = if root > 0.0 { (s * (r0 + r1) / root).clamp(0.0, 1.0) } else { 0.0 };
+        let k = (r1 - r0) / c.height;
+        let p = c.base + radial * (r0 + (r1 - r0) * f) + c.axis * (f * c.height);
+        let n = (radial - c.axis * k).normalize();
+        return SurfaceSample { p, n, hit_uv: Vec2::ZERO };
+    }
+    // an end: uniform on its disc
+    let (x, area, center, r, n) = if x < areas[0] + areas[1] {
+        (x - areas[0], areas[1], c.base, r0, -c.axis)
+    } else {
+        (x - areas[0] - areas[1], areas[2], c.cap, r1, c.axis)
+    };
+    let s = (x / area.max(f32::MIN_POSITIVE)).clamp(0.0, 1.0);
+    SurfaceSample { p: center + radial * (r * s.sqrt()), n, hit_uv: Vec2::ZERO }
+}
+
+fn torus(t: &Torus, u: Vec2) -> SurfaceSample {
+    let tau = std::f32::consts::TAU;
+    let (big, r) = (t.major_radius, t.minor_radius);
+    // the area element is (R + r cos phi) dtheta dphi: theta uniform, phi by inverting its cdf
+    // (R phi + r sin phi) / (2 pi R) = u.x, which is monotonic (R > r), by Newton steps
+    let target = tau * big * u.x;
+    let mut phi = tau * u.x;
+    for _ in 0..8 {
+        let g = big * phi + r * phi.sin() - target;
+        phi = (phi - g / (big + r * phi.cos())).clamp(0.0, tau);
+    }
+    let theta = tau * u.y;
+    let across = Vec3::new(theta.cos(), 0.0, -theta.sin());
+    let n = across * phi.cos() + Vec3::Y * phi.sin();
+    SurfaceSample { p: t.center + across * big + n * r, n, hit_uv: Vec2::ZERO }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,6 +205,63 @@ mod tests {
         let sphere = Sphere { center: Vec3::ZERO, radius: 2.0 };
         let q = Shape::Sphere(sphere).sample_area(Vec2::new(0.3, 0.7)).unwrap();
         assert!((q.p.length() - 2.0).abs() < 1e-5 && q.p.normalize().dot(q.n) > 0.9999);
+    }
+
+    #[test]
+    fn cone_and_torus_samples_lie_on_the_surface_with_the_area_density() {
+        let pointed =
+            Cone::new(Vec3::new(0.5, 0.0, 0.0), 1.0, Vec3::new(0.5, 3.0, 0.0), 0.0, false).unwrap();
+        let tube = Cone::cylinder(Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0), 0.5, true).unwrap();
+        let ring = Torus { center: Vec3::new(0.0, 1.0, 0.0), major_radius: 1.0, minor_radius: 0.5 };
+        let mut rng = Rng::new(4, 5, 6);
+        let n = 20_000;
+        let (mut base, mut side, mut height) = (0, 0, 0.0);
+        let mut outer = 0;
+        for _ in 0..n {
+            for c in [&pointed, &tube] {
+                let q = cone(c, rng.next_vec2());
+                assert!((q.n.length() - 1.0).abs() < 1e-4);
+                // a step along the normal leaves the solid, one against it enters it, away
+                // from the rims (where a step inwards can leave through the other part)
+                let rel = q.p - c.base;
+                let z = rel.dot(c.axis) / c.height;
+                let rho = (rel - c.axis * rel.dot(c.axis)).length();
+                let end = q.n.dot(c.axis).abs() > 0.999;
+                let rim = if end {
+                    rho > 0.99 * c.base_radius.max(c.cap_radius)
+                } else {
+                    !(0.01..0.99).contains(&z)
+                };
+                let eps = 1e-3;
+                assert!(
+                    rim || (!c.contains(q.p + q.n * eps) && c.contains(q.p - q.n * eps)),
+                    "{q:?}"
+                );
+            }
+            let q = cone(&pointed, rng.next_vec2());
+            if q.n.y < -0.99 {
+                base += 1;
+            } else {
+                side += 1;
+                height += q.p.y / 3.0;
+            }
+            let q = torus(&ring, rng.next_vec2());
+            let rel = q.p - ring.center;
+            let rho = (rel.x * rel.x + rel.z * rel.z).sqrt();
+            assert!((((rho - 1.0).powi(2) + rel.y * rel.y).sqrt() - 0.5).abs() < 1e-4);
+            outer += (rho > 1.0) as u32;
+        }
+        // the base's share of the area: pi / (pi + pi sqrt(10)); the side's mean height
+        // fraction (r0 + 2 r1) / (3 (r0 + r1)) = 1/3; the outer half of the torus's share
+        // 1/2 + r / (pi R)
+        let share = base as f32 / n as f32;
+        assert!((share - 1.0 / (1.0 + 10f32.sqrt())).abs() < 0.01, "{share}");
+        let mean = height / side as f32;
+        assert!((mean - 1.0 / 3.0).abs() < 0.01, "{mean}");
+        let outer = outer as f32 / n as f32;
+        assert!((outer - (0.5 + 0.5 / std::f32::consts::PI)).abs() < 0.015, "{outer}");
+        let area = Shape::Torus(ring).area().unwrap();
+        assert!((area - 2.0 * std::f32::consts::PI.powi(2)).abs() < 1e-4);
     }
 
     #[test]

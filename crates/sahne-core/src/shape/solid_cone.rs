@@ -138,7 +138,7 @@ impl Cone {
     fn interval(&self, o: DVec3, d: DVec3) -> Option<(f64, f64)> {
         let h = self.height as f64;
         // the slab
-        let (mut s0, mut s1) = if d.z == 0.0 {
+        let (s0, s1) = if d.z == 0.0 {
             if o.z < 0.0 || o.z > h {
                 return None;
             }
@@ -172,9 +172,7 @@ impl Cone {
             }
         }
         let (t0, t1) = best?;
-        s0 = t0;
-        s1 = t1;
-        (s0.is_finite() && s1.is_finite()).then_some((s0, s1))
+        (t0.is_finite() && t1.is_finite()).then_some((t0, t1))
     }
 
     /// The parameters where the side's surface (within the height range) meets the line.
@@ -273,7 +271,8 @@ impl Cone {
         let q = p - self.base;
         let (x, y, z) = (q.dot(self.axis_u), q.dot(self.axis_v), q.dot(self.axis));
         let (eu, ev, ew) = (self.axis_u, self.axis_v, self.axis);
-        match self.part(x, y, z) {
+        let part = self.part(x, y, z);
+        match part {
             Part::Side => {
                 let k = self.slope() as f32;
                 let rho = (x * x + y * y).sqrt();
@@ -297,7 +296,7 @@ impl Cone {
                 SurfaceInteraction { dpduv, dnduv, ..si }
             }
             Part::Base | Part::Cap => {
-                let (n, r, sign) = match self.part(x, y, z) {
+                let (n, r, sign) = match part {
                     Part::Base => (-ew, self.base_radius, -1.0),
                     _ => (ew, self.cap_radius, 1.0),
                 };

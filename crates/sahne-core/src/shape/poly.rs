@@ -6,13 +6,14 @@
 //! finds close pairs of roots (grazing rays) that closed-form quartic solutions lose to
 //! cancellation, and never reports a root twice.
 
-/// The real roots of `c[0] + c[1] t + ... + c[n] t^n` (`n = c.len() - 1 <= 4`) in `(lo, hi)` at
-/// which the polynomial changes sign, ascending; the count of valid entries is returned beside
+/// The real roots of `c[0] + c[1] t + ... + c[n] t^n` (`n = c.len() - 1 <= 4`) in the finite
+/// interval `(lo, hi)` at which the polynomial changes sign, ascending; the count of valid entries is returned beside
 /// them. Roots of even multiplicity (tangencies) are left out.
 pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; 4], usize) {
     let mut out = [0.0; 4];
     let n = c.len().saturating_sub(1);
-    if n == 0 || n > 4 || lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
+    let finite = lo.is_finite() && hi.is_finite();
+    if n == 0 || n > 4 || !finite || lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
         return (out, 0);
     }
     if n == 1 {
@@ -57,11 +58,14 @@ pub(crate) fn eval(c: &[f64], t: f64) -> f64 {
 
 /// The single root in `[a, b]` of a polynomial monotonic there whose sign differs at the two
 /// ends (`fa` its value at `a`): Newton steps, falling back to bisection whenever a step would
-/// leave the bracket or shrink it too slowly.
+/// leave the bracket or not shrink to half the step before last (the rule of `rtsafe`).
 fn bracketed_root(c: &[f64], dc: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
     let neg_at_a = fa < 0.0;
     let mut t = 0.5 * (a + b);
-    let mut last_width = b - a;
+    let (mut dx, mut dx_old) = (b - a, b - a);
+    // done when a step is below 1e-13 of the first bracket (and of t): far below what the f32
+    // result keeps, and reached in a few Newton steps
+    let tol0 = 1e-13 * (b - a);
     for _ in 0..100 {
         let f = eval(c, t);
         if f == 0.0 {
@@ -75,17 +79,15 @@ fn bracketed_root(c: &[f64], dc: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64
         }
         let df = eval(dc, t);
         let newton = t - f / df;
-        let width = b - a;
-        let next = if df != 0.0 && newton > a && newton < b && width < 0.75 * last_width {
-            newton
-        } else {
-            0.5 * (a + b)
-        };
-        last_width = width;
-        if (next - t).abs() <= 1e-15 * t.abs().max(1e-300) || width <= 1e-15 * t.abs() {
-            return next;
-        }
+        let slow = (2.0 * f).abs() > (dx_old * df).abs();
+        dx_old = dx;
+        let next =
+            if df == 0.0 || !(newton > a && newton < b) || slow { 0.5 * (a + b) } else { newton };
+        dx = next - t;
         t = next;
+        if dx.abs() <= tol0.max(1e-15 * t.abs()) {
+            return t;
+        }
     }
     t
 }

@@ -51,13 +51,18 @@ impl Torus {
         let r = self.minor_radius as f64;
         // the line's part inside the bounding box (slabs)
         let ext = DVec3::new(big + r, r, big + r);
-        let inv = d.recip();
-        let (ta, tb) = ((-ext - o) * inv, (ext - o) * inv);
-        let (mut t0, mut t1) = (ta.min(tb).max_element(), ta.max(tb).min_element());
-        // a direction component of 0 gives NaN for an origin on that slab's plane: inside
-        if t0.is_nan() || t1.is_nan() {
-            let inside = (o.abs() - ext).max_element() <= 0.0;
-            (t0, t1) = if inside { (f64::NEG_INFINITY, f64::INFINITY) } else { (1.0, 0.0) };
+        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+        for i in 0..3 {
+            if d[i] == 0.0 {
+                // parallel to this slab: inside it throughout, or never
+                if o[i].abs() > ext[i] {
+                    return none;
+                }
+                continue;
+            }
+            let (a, b) = ((-ext[i] - o[i]) / d[i], (ext[i] - o[i]) / d[i]);
+            t0 = t0.max(a.min(b));
+            t1 = t1.min(a.max(b));
         }
         let (t0, t1) = (t0.max(lo), t1.min(hi));
         if t0 > t1 || t0.is_nan() || t1.is_nan() {

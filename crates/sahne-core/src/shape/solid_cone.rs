@@ -244,7 +244,7 @@ impl Cone {
         x * x + y * y <= r * r
     }
 
-    /// The part a point of the surface lies on: the nearest one.
+    /// The part a point of the surface lies on: the nearest one (never an end of radius 0).
     fn part(&self, x: f32, y: f32, z: f32) -> Part {
         if self.open {
             return Part::Side;
@@ -254,7 +254,10 @@ impl Cone {
         let r = self.base_radius + k * z;
         // distance to the side along its normal: (rho - r) cos(atan k)
         let side = (rho - r).abs() / (1.0 + k * k).sqrt();
-        let (base, cap) = (z.abs(), (self.height - z).abs());
+        // an end of radius 0 is a point, not a part
+        let gone = |r: f32| if r > 0.0 { 0.0 } else { f32::INFINITY };
+        let base = z.abs() + gone(self.base_radius);
+        let cap = (self.height - z).abs() + gone(self.cap_radius);
         if side <= base && side <= cap {
             Part::Side
         } else if base <= cap {

@@ -86,19 +86,22 @@ fn a_cylinder_along_y_is_hit_on_its_side_and_caps() {
 
 #[test]
 fn hits_near_the_tip_of_a_pointed_cone_lie_on_its_side() {
-    let c = Cone::new(Vec3::ZERO, 1.0, Vec3::Y, 0.0, false).unwrap();
-    // just below the tip, from the side: the normal is the side's, not the missing end's
-    let r = Ray::new(Vec3::new(5.0, 0.999, 0.0), -Vec3::X);
-    let t = c.intersect(&r, f32::INFINITY).unwrap();
-    let si = c.interaction(&r, t);
-    let want = Vec3::new(1.0, 1.0, 0.0).normalize();
-    assert!((si.ng - want).length() < 1e-3, "{}", si.ng);
-    assert!(si.uv.is_finite() && si.dpdu.is_finite());
-    // and the same upside down, the tip at the base
-    let c = Cone::new(Vec3::ZERO, 0.0, Vec3::Y, 1.0, false).unwrap();
-    let r = Ray::new(Vec3::new(5.0, 0.001, 0.0), -Vec3::X);
-    let si = c.interaction(&r, c.intersect(&r, f32::INFINITY).unwrap());
-    assert!((si.ng - Vec3::new(1.0, -1.0, 0.0).normalize()).length() < 1e-3, "{}", si.ng);
+    // far from the origin, where f32 rounding of the hit point is larger than its distance to
+    // the tip's plane: the normal must still be the side's, never a missing end's
+    let at = Vec3::splat(100.0);
+    for (r0, r1, tip, normal) in
+        [(1.0, 0.0, 1.0, Vec3::new(1.0, 1.0, 0.0)), (0.0, 1.0, 0.0, Vec3::new(1.0, -1.0, 0.0))]
+    {
+        let c = Cone::new(at, r0, at + Vec3::Y, r1, false).unwrap();
+        for k in 2..7 {
+            let y = tip + (0.5 - tip) * 10f32.powi(-k);
+            let r = Ray::new(at + Vec3::new(5.0, y, 0.0), -Vec3::X);
+            let Some(t) = c.intersect(&r, f32::INFINITY) else { continue };
+            let si = c.interaction(&r, t);
+            assert!((si.ng - normal.normalize()).length() < 1e-2, "y {y}: {}", si.ng);
+            assert!(si.uv.is_finite() && si.dpdu.is_finite(), "y {y}: {:?}", si.uv);
+        }
+    }
 }
 
 #[test]

@@ -27,7 +27,9 @@ impl Cx {
         let mut right = [1.33, 0.0, 0.0];
         let mut sky = [0.0, 1.0, 0.0];
         let mut look_at: Option<[f64; 3]> = None;
-        let mut angle: Option<f64> = None;
+        let mut angle: Option<(f64, crate::Loc)> = None;
+        let mut ortho = false;
+        let mut other_type: Option<String> = None;
         if let Some(b) = b {
             let mut c = super::Cursor::new(b);
             while let Some(item) = c.next() {
@@ -41,15 +43,28 @@ impl Cx {
                         "sky" => sky = c.vec3("a vector")?,
                         "angle" => {
                             let a = c.float("an angle in degrees")?;
-                            if !(a > 0.0 && a < 180.0) {
+                            // fisheye and the other wide cameras take up to 360
+                            if !(a > 0.0 && a <= 360.0) {
                                 return Err(PovError::new(
                                     loc.clone(),
-                                    format!("angle must be in (0, 180), found {a}"),
+                                    format!("angle must be in (0, 360], found {a}"),
                                 ));
                             }
-                            angle = Some(a);
+                            angle = Some((a, loc.clone()));
                         }
                         "perspective" => {}
+                        "orthographic" => ortho = true,
+                        kind @ ("fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic"
+                        | "cylinder" | "spherical" | "mesh_camera") => {
+                            if kind == "cylinder" {
+                                c.opt_value();
+                            }
+                            other_type = Some(kind.to_string());
+                            self.warn(
+                                loc,
+                                format!("the {kind} camera is not rendered; a perspective camera is used"),
+                            );
+                        }
                         other => {
                             c.opt_value();
                             self.warn(loc, format!("camera `{other}` is read but not rendered"));
@@ -73,6 +88,18 @@ impl Cx {
         // `right` is its usual left-handed space.
         let c = cross(up, direction);
         self.mirror = c[0] * right[0] + c[1] * right[1] + c[2] * right[2] >= 0.0;
+        let angle = match angle {
+            Some((a, loc)) if a >= 180.0 => {
+                if other_type.is_none() {
+                    return Err(PovError::new(
+                        loc,
+                        format!("a perspective camera's angle must be below 180, found {a}"),
+                    ));
+                }
+                None
+            }
+            other => other.map(|(a, _)| a),
+        };
         let dlen = match angle {
             Some(a) => lr / (2.0 * (a.to_radians() / 2.0).tan()),
             None => len(direction),
@@ -90,6 +117,15 @@ impl Cx {
         self.desc.camera.look_at = self.p(target);
         self.desc.camera.up = self.p(hint);
         self.desc.camera.fov = fov.to_degrees();
+        // POV-Ray's orthographic view is `right` by `up`; with `angle`, its width is what the
+        // angle sees at the distance of `look_at` (manual 3.4.2.2.2)
+        self.desc.camera.view_height = ortho.then(|| match (angle, look_at) {
+            (Some(a), Some(t)) => {
+                let d = len([0, 1, 2].map(|i| t[i] - location[i]));
+                2.0 * d * (a.to_radians() / 2.0).tan() * lu / lr
+            }
+            _ => lu,
+        });
         self.desc.render.width = 800;
         self.desc.render.height = ((800.0 * lu / lr).round() as u32).clamp(1, 16384);
         Ok(())

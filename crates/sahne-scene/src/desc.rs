@@ -145,6 +145,11 @@ pub struct CameraDesc {
     /// Default: the distance from position to look_at.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub focus_distance: Option<f64>,
+    /// When given, the camera is orthographic (an addition, for POV-Ray's): parallel rays
+    /// along the view from the plane through `position`, showing this many units from the top
+    /// of the image to the bottom; `fov` and `aperture` are not used.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub view_height: Option<f64>,
 }
 
 impl Default for CameraDesc {
@@ -156,6 +161,7 @@ impl Default for CameraDesc {
             fov: 60.0,
             aperture: 0.0,
             focus_distance: None,
+            view_height: None,
         }
     }
 }

@@ -297,6 +297,9 @@ fn camera(p: &mut Problems, c: &CameraDesc) {
     if let Some(f) = c.focus_distance {
         p.positive(&path, "focus_distance", f);
     }
+    if let Some(h) = c.view_height {
+        p.positive(&path, "view_height", h);
+    }
 }
 
 fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {

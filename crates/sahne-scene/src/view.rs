@@ -22,6 +22,10 @@ pub struct View {
     pub aperture: f32,
     /// Distance in focus, along the view direction.
     pub focus_distance: f32,
+    /// An orthographic camera's view height (see `camera.view_height`); `None` for a
+    /// perspective one. Not part of [`View::to_array`]: the page's camera moves are
+    /// perspective.
+    pub view_height: Option<f32>,
 }
 
 impl View {
@@ -37,6 +41,7 @@ impl View {
             fov: c.fov as f32,
             aperture: c.aperture as f32,
             focus_distance: c.focus_distance.map_or((look_at - position).length(), |f| f as f32),
+            view_height: c.view_height.map(|h| h as f32),
         }
     }
 
@@ -52,6 +57,7 @@ impl View {
             fov: a[9],
             aperture: a[10],
             focus_distance: a[11],
+            view_height: None,
         })
     }
 
@@ -68,6 +74,23 @@ impl View {
     /// The camera of this view for an image of `width x height` pixels (a side of 0 counts as
     /// 1); the error names the `[camera]` key at fault.
     pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
+        if let Some(h) = self.view_height {
+            return Camera::orthographic(
+                self.position,
+                self.look_at,
+                self.up,
+                h,
+                width.max(1),
+                height.max(1),
+            )
+            .map_err(|e| match e {
+                CameraError::NoViewDirection => "camera: look_at equals position".to_string(),
+                CameraError::UpParallelToView => {
+                    "camera: up is zero or parallel to the view direction".to_string()
+                }
+                CameraError::BadFov => "camera: view_height must be positive".to_string(),
+            });
+        }
         Camera::new(
             self.position,
             self.look_at,

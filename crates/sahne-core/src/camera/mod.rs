@@ -20,6 +20,9 @@ pub struct Camera {
     height: f32,
     aperture: f32,
     focus_distance: f32,
+    /// Orthographic: rays leave the image plane in parallel, and `half_width`/`half_height`
+    /// are the half sizes of the view in world units.
+    ortho: bool,
 }
 
 /// Why a camera cannot be made.
@@ -66,10 +69,33 @@ impl Camera {
             height: height as f32,
             aperture,
             focus_distance,
+            ortho: false,
         })
     }
 
-    /// The eye point.
+    /// An orthographic camera: parallel rays along the view direction from the plane through
+    /// `position`, which shows `view_height` world units from top to bottom (the width by the
+    /// image's aspect). No depth of field.
+    pub fn orthographic(
+        position: Vec3,
+        look_at: Vec3,
+        up: Vec3,
+        view_height: f32,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, CameraError> {
+        if !(view_height > 0.0 && view_height.is_finite()) {
+            return Err(CameraError::BadFov);
+        }
+        // a pinhole of some field of view, then its sizes in world units
+        let mut c = Camera::new(position, look_at, up, 1.0, 0.0, 1.0, width, height)?;
+        c.half_height = 0.5 * view_height;
+        c.half_width = c.half_height * width as f32 / height as f32;
+        c.ortho = true;
+        Ok(c)
+    }
+
+    /// The eye point (an orthographic camera's centre of its image plane).
     pub fn position(&self) -> Vec3 {
         self.origin
     }
@@ -80,6 +106,9 @@ impl Camera {
     pub fn generate_ray(&self, film: Vec2, lens: Vec2) -> Ray {
         let sx = (2.0 * film.x / self.width - 1.0) * self.half_width;
         let sy = (1.0 - 2.0 * film.y / self.height) * self.half_height;
+        if self.ortho {
+            return Ray::new(self.origin + sx * self.right + sy * self.up, self.forward);
+        }
         let dir = (self.forward + sx * self.right + sy * self.up).normalize();
         if self.aperture <= 0.0 {
             return Ray::new(self.origin, dir);
@@ -119,6 +148,15 @@ impl Camera {
             return None;
         }
         let (dx, dy) = self.pixel_steps();
+        if self.ortho {
+            // the neighbours start one pixel over, in parallel
+            return Some(RayDifferential {
+                rx_origin: ray.origin + dx,
+                rx_dir: ray.dir,
+                ry_origin: ray.origin + dy,
+                ry_dir: ray.dir,
+            });
+        }
         let (rx_dir, ry_dir) = if self.aperture <= 0.0 {
             let d = ray.dir / depth;
             (d + dx, d + dy)
@@ -137,6 +175,21 @@ impl Camera {
     /// `Camera::Approximate_dp_dxy`), for points that secondary rays reach. `None` for a point
     /// behind the camera.
     pub fn differential_towards(&self, p: Vec3) -> Option<RayDifferential> {
+        if self.ortho {
+            let depth = (p - self.origin).dot(self.forward);
+            if depth.is_nan() || depth <= 0.0 {
+                return None;
+            }
+            let o = p - self.forward * depth;
+            let (dx, dy) = self.pixel_steps();
+            let d = self.forward;
+            return Some(RayDifferential {
+                rx_origin: o + dx,
+                rx_dir: d,
+                ry_origin: o + dy,
+                ry_dir: d,
+            });
+        }
         let dir = (p - self.origin).try_normalize()?;
         let depth = dir.dot(self.forward);
         if depth.is_nan() || depth <= 0.0 {
@@ -148,7 +201,8 @@ impl Camera {
         Some(RayDifferential { rx_origin: self.origin, rx_dir, ry_origin: self.origin, ry_dir })
     }
 
-    /// One pixel to the right and one pixel down, on the film plane at unit distance.
+    /// One pixel to the right and one pixel down, on the film plane at unit distance (in world
+    /// units on an orthographic camera's plane).
     #[inline]
     fn pixel_steps(&self) -> (Vec3, Vec3) {
         let dx = self.right * (2.0 * self.half_width / self.width);
@@ -164,6 +218,7 @@ impl Camera {
         if z <= 1e-6 {
             return None;
         }
+        let z = if self.ortho { 1.0 } else { z };
         let sx = d.dot(self.right) / z / self.half_width;
         let sy = d.dot(self.up) / z / self.half_height;
         Some(Vec2::new((sx + 1.0) * 0.5 * self.width, (1.0 - sy) * 0.5 * self.height))
@@ -268,5 +323,25 @@ mod tests {
         let e = |p, l, u| Camera::new(p, l, u, 1.0, 0.0, 1.0, 10, 10).unwrap_err();
         assert_eq!(e(Vec3::ZERO, Vec3::ZERO, Vec3::Y), CameraError::NoViewDirection);
         assert_eq!(e(Vec3::ZERO, Vec3::Y, Vec3::Y), CameraError::UpParallelToView);
+    }
+
+    #[test]
+    fn an_orthographic_camera_sends_parallel_rays_over_its_view_height() {
+        let c = Camera::orthographic(Vec3::new(0.0, 0.0, 5.0), Vec3::ZERO, Vec3::Y, 4.0, 200, 100)
+            .unwrap();
+        let top = c.generate_ray(Vec2::new(100.0, 0.0), Vec2::ZERO);
+        let corner = c.generate_ray(Vec2::new(0.0, 100.0), Vec2::ZERO);
+        assert_eq!(top.dir, -Vec3::Z);
+        assert_eq!(corner.dir, -Vec3::Z);
+        assert!((top.origin - Vec3::new(0.0, 2.0, 5.0)).length() < 1e-5, "{top:?}");
+        assert!((corner.origin - Vec3::new(-4.0, -2.0, 5.0)).length() < 1e-5, "{corner:?}");
+        // project is its inverse
+        let p = c.project(Vec3::new(1.0, -1.0, -20.0)).unwrap();
+        let r = c.generate_ray(p, Vec2::ZERO);
+        assert!((r.origin.truncate() - glam::Vec2::new(1.0, -1.0)).length() < 1e-4, "{r:?}");
+        let d = c.differential(&r).unwrap();
+        assert_eq!(d.rx_dir, r.dir);
+        assert!((d.rx_origin - r.origin - Vec3::new(8.0 / 200.0, 0.0, 0.0)).length() < 1e-5);
+        assert!(Camera::orthographic(Vec3::ZERO, -Vec3::Z, Vec3::Y, 0.0, 10, 10).is_err());
     }
 }

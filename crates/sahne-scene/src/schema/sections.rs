@@ -64,6 +64,8 @@ pub(crate) fn camera() -> Section {
         key("aperture", Num, d.aperture),
         // absent: the distance from position to look_at
         key("focus_distance", Pos, d.focus_distance),
+        // absent: a perspective camera
+        key("view_height", Pos, d.view_height),
     ]
 }
 

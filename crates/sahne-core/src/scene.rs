@@ -91,6 +91,9 @@ pub struct Scene {
     catchers: Vec<bool>,
     /// Fog filling the scene (the Whitted integrator's).
     fog: Option<crate::integrator::Fog>,
+    /// The gamma of the space the scene's colours are in (POV-Ray's `assumed_gamma`); 1:
+    /// linear.
+    assumed_gamma: f32,
 }
 
 impl Scene {
@@ -156,6 +159,7 @@ impl Scene {
             texture_filter: FilterMode::default(),
             transparent_background: false,
             fog: None,
+            assumed_gamma: 1.0,
             catchers: Vec::new(),
         }
     }
@@ -321,6 +325,31 @@ impl Scene {
     #[inline]
     pub fn fog(&self) -> Option<&crate::integrator::Fog> {
         self.fog.as_ref()
+    }
+
+    /// The gamma of the space the scene's colours are in (see [`Scene::set_assumed_gamma`]).
+    #[inline]
+    pub fn assumed_gamma(&self) -> f32 {
+        self.assumed_gamma
+    }
+
+    /// Says the scene's colours are in a space of gamma `g` (POV-Ray's `assumed_gamma`): the
+    /// Whitted integrator computes in that space and its result `v` is taken to linear as
+    /// `v^g` (clamped at 0) before the picture is encoded, so that 0.5 lit at full strength is
+    /// written as 0.5 of the 8-bit range when `g` is 2.2, as POV-Ray writes it.
+    pub fn set_assumed_gamma(&mut self, g: f32) {
+        self.assumed_gamma = g;
+    }
+
+    /// `c`, computed in the scene's colour space, in linear terms (see
+    /// [`Scene::set_assumed_gamma`]).
+    #[inline]
+    pub fn to_linear(&self, c: Rgb) -> Rgb {
+        if self.assumed_gamma == 1.0 {
+            return c;
+        }
+        let g = self.assumed_gamma;
+        Rgb::new(c.r.max(0.0).powf(g), c.g.max(0.0).powf(g), c.b.max(0.0).powf(g))
     }
 
     /// Sets the fog (the Whitted integrator's; the path tracer ignores it).

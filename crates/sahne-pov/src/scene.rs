@@ -273,6 +273,14 @@ impl Cx {
                     self.desc.render.ambient = ColorDesc([col[0], col[1], col[2]]);
                     let _ = loc;
                 }
+                Item::Word(w, loc) if w == "assumed_gamma" => {
+                    let g = c.float("a gamma")?;
+                    if g > 0.0 && g.is_finite() {
+                        self.desc.render.assumed_gamma = g;
+                    } else {
+                        self.warn(loc, "assumed_gamma must be positive; 1 is used");
+                    }
+                }
                 Item::Word(w, loc) if w == "max_trace_level" => {
                     let n = c.float("a number")?;
                     if n >= 1.0 {

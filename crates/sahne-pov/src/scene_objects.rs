@@ -345,6 +345,13 @@ impl Cx {
                 Item::Word(w, loc) => match w.as_str() {
                     "ambient" => m.ambient = mean(c.value("a number or colour")?)?,
                     "diffuse" => m.diffuse = c.float("a number")?,
+                    "brilliance" => {
+                        let b = c.float("a number")?;
+                        if b <= 0.0 {
+                            return Err(PovError::new(loc.clone(), "brilliance must be positive"));
+                        }
+                        m.brilliance = b;
+                    }
                     "phong" => phong = Some(c.float("a number")?),
                     "phong_size" => m.shininess = c.float("a number")?,
                     "specular" => blinn = Some(c.float("a number")?),
@@ -365,6 +372,11 @@ impl Cx {
                         self.warn(loc, format!("finish `{other}` is read but not rendered"));
                     }
                 },
+                // a declared finish, amended by what follows
+                Item::Block(inner) if inner.kind == "finish" => {
+                    let mut inner_c = Cursor::new(inner);
+                    self.finish(&mut inner_c, m)?;
+                }
                 Item::Block(inner) if inner.kind == "reflection" => {
                     let mut r = Cursor::new(inner);
                     m.reflection = mean(r.value("a number or colour")?)?;
@@ -380,8 +392,10 @@ impl Cx {
         if let Some(p) = phong {
             m.specular = Some(NumberDesc::Value(p));
         } else if let Some(s) = blinn {
+            // POV-Ray's specular: (N.H)^(1 / roughness)
             m.specular = Some(NumberDesc::Value(s));
-            m.shininess = 1.0 / (4.0 * roughness);
+            m.highlight = sahne_scene::desc::HighlightDesc::Blinn;
+            m.shininess = 1.0 / roughness;
         }
         Ok(())
     }

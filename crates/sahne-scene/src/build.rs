@@ -433,6 +433,8 @@ impl Builder<'_> {
             diffuse: m.diffuse as f32,
             specular: m.specular.as_ref().map_or(0.0, NumberDesc::value) as f32,
             shininess: m.shininess as f32,
+            brilliance: m.brilliance as f32,
+            blinn: m.highlight == crate::desc::HighlightDesc::Blinn,
             reflection: m.reflection as f32,
             transparency: m.transparency as f32,
             ior: m.ior.unwrap_or(1.0) as f32,
@@ -718,6 +720,7 @@ fn build_inner(
         scene.set_environment(Some(env), visible);
     }
     scene.set_transparent_background(transparent);
+    scene.set_assumed_gamma(r.assumed_gamma as f32);
     scene.set_fog(r.fog.as_ref().map(|f| sahne_core::integrator::Fog {
         color: rgb(&f.color),
         distance: f.distance as f32,

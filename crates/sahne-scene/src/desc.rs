@@ -87,6 +87,15 @@ pub struct RenderDesc {
     /// integrator draws it), default none.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fog: Option<FogDesc>,
+    /// The gamma of the space the scene's colours are in (an addition, POV-Ray's
+    /// `assumed_gamma`), default 1 (linear): the Whitted integrator computes in that space and
+    /// its result `v` is written as the linear `v^assumed_gamma`.
+    #[serde(skip_serializing_if = "is_one")]
+    pub assumed_gamma: f64,
+}
+
+fn is_one(v: &f64) -> bool {
+    *v == 1.0
 }
 
 /// `render.fog`: light crossing a distance `d` keeps `k = max(exp(-d / distance), transmit)`,
@@ -124,6 +133,7 @@ impl Default for RenderDesc {
             exposure: 0.0,
             tone_map: ToneMapDesc::None,
             fog: None,
+            assumed_gamma: 1.0,
         }
     }
 }
@@ -195,6 +205,12 @@ pub struct MaterialDesc {
     pub specular: Option<NumberDesc>,
     /// Phong exponent n, default 40 ("whitted").
     pub shininess: f64,
+    /// The exponent of N.L in the diffuse term, default 1 ("whitted"; an addition, POV-Ray's
+    /// `brilliance`): above 1 the light falls off faster away from the normal, as on metals.
+    pub brilliance: f64,
+    /// `"phong"` (default: `(R.V)^n`) or `"blinn"` (`(N.H)^n` with H half way between the
+    /// light and the eye, POV-Ray's `specular`) ("whitted"; an addition).
+    pub highlight: HighlightDesc,
     /// k_r, default 0 ("whitted").
     pub reflection: f64,
     /// k_t, default 0 ("whitted").
@@ -258,6 +274,8 @@ impl Default for MaterialDesc {
             diffuse: 0.6,
             specular: None,
             shininess: 40.0,
+            brilliance: 1.0,
+            highlight: HighlightDesc::Phong,
             reflection: 0.0,
             transparency: 0.0,
             ior: None,
@@ -303,9 +321,11 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 6] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 8] {
         let d = MaterialDesc::default();
         [
+            ("brilliance", self.brilliance != d.brilliance),
+            ("highlight", self.highlight != d.highlight),
             ("color", self.color != d.color),
             ("ambient", self.ambient != d.ambient),
             ("diffuse", self.diffuse != d.diffuse),
@@ -324,6 +344,10 @@ struct WhittedView<'a> {
     diffuse: f64,
     specular: f64,
     shininess: f64,
+    #[serde(skip_serializing_if = "is_one")]
+    brilliance: f64,
+    #[serde(skip_serializing_if = "is_phong")]
+    highlight: HighlightDesc,
     reflection: f64,
     transparency: f64,
     ior: f64,
@@ -376,6 +400,21 @@ struct PbrView<'a> {
     shadow_catcher: bool,
 }
 
+fn is_phong(h: &HighlightDesc) -> bool {
+    *h == HighlightDesc::Phong
+}
+
+/// A "whitted" material's highlight.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HighlightDesc {
+    /// `(R.V)^n`, R the light's mirror direction.
+    #[default]
+    Phong,
+    /// `(N.H)^n`, H the half vector of the light and the eye.
+    Blinn,
+}
+
 fn is_false(b: &bool) -> bool {
     !*b
 }
@@ -393,6 +432,8 @@ impl Serialize for MaterialDesc {
                 diffuse: self.diffuse,
                 specular: self.specular.as_ref().map_or(0.0, NumberDesc::value),
                 shininess: self.shininess,
+                brilliance: self.brilliance,
+                highlight: self.highlight,
                 reflection: self.reflection,
                 transparency: self.transparency,
                 ior: self.ior.unwrap_or(1.0),

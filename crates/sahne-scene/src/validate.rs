@@ -147,6 +147,7 @@ fn render(p: &mut Problems, r: &RenderDesc) {
         BackgroundDesc::Transparent => {}
     }
     p.color(&path, "ambient", &r.ambient);
+    p.positive(&path, "assumed_gamma", r.assumed_gamma);
     if let Some(f) = &r.fog {
         let fp = path.key("fog");
         p.color(&fp, "color", &f.color);
@@ -327,6 +328,7 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         p.non_negative(path, key, v);
     }
     p.positive(path, "ior", m.ior.unwrap_or(1.0));
+    p.positive(path, "brilliance", m.brilliance);
     if let Some(metallic) = plain_number(p, path, "metallic", &m.metallic) {
         if p.finite(path, "metallic", metallic) && !(0.0..=1.0).contains(&metallic) {
             p.add(path.key("metallic"), format!("must be between 0 and 1, found {metallic}"));

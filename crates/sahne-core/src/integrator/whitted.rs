@@ -71,7 +71,14 @@ impl Integrator for WhittedWith {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: self.options };
         let diff = primary_differential(scene, &ray);
-        self.whitted.trace::<false>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE)
+        scene.to_linear(self.whitted.trace::<false>(
+            &mut ctx,
+            ray,
+            diff,
+            1,
+            RayKind::Primary,
+            Rgb::WHITE,
+        ))
     }
 }
 
@@ -87,7 +94,7 @@ impl Integrator for Whitted {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: WhittedOptions::default() };
         let diff = primary_differential(scene, &ray);
-        self.trace::<false>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE)
+        scene.to_linear(self.trace::<false>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE))
     }
 
     /// On a transparent background the coverage is whether the camera ray meets anything (one
@@ -253,12 +260,18 @@ impl Whitted {
                 if ndl <= 0.0 {
                     continue;
                 }
-                let mut local = *color * (m.diffuse * ndl);
+                let lambert =
+                    if m.brilliance == 1.0 { ndl } else { crate::math::powf(ndl, m.brilliance) };
+                let mut local = *color * (m.diffuse * lambert);
                 if m.specular > 0.0 {
-                    let r = 2.0 * ndl * n - ls.wi;
-                    let rv = r.dot(v);
-                    if rv > 0.0 {
-                        local += tint * (m.specular * crate::math::powf(rv, m.shininess));
+                    // Phong's cosine of R and V, or Blinn's of N and the half vector
+                    let cos = if m.blinn {
+                        n.dot((ls.wi + v).normalize_or_zero())
+                    } else {
+                        (2.0 * ndl * n - ls.wi).dot(v)
+                    };
+                    if cos > 0.0 {
+                        local += tint * (m.specular * crate::math::powf(cos, m.shininess));
                     }
                 }
                 let unshadowed = ls.li * local;

@@ -119,6 +119,7 @@ impl WhittedMaterial {
             ior: if m.thickness > 0.0 && transmission > 0.0 { m.ior.max(1e-3) } else { 1.0 },
             emission,
             metallic,
+            ..WhittedMaterial::default()
         }
     }
 }

@@ -17,6 +17,11 @@ pub struct WhittedMaterial {
     pub specular: f32,
     /// The Phong exponent n.
     pub shininess: f32,
+    /// The exponent of N.L in the diffuse term (POV-Ray's `brilliance`), 1 by default.
+    pub brilliance: f32,
+    /// The highlight is Blinn's `(N.H)^n` (POV-Ray's `specular`) rather than Phong's
+    /// `(R.V)^n`.
+    pub blinn: bool,
     /// k_r, the mirror reflection coefficient.
     pub reflection: f32,
     /// k_t, the transparency coefficient (also the shadow term's factor per crossing).
@@ -51,6 +56,8 @@ impl Default for WhittedMaterial {
             diffuse: 0.6,
             specular: 0.0,
             shininess: 40.0,
+            brilliance: 1.0,
+            blinn: false,
             reflection: 0.0,
             transparency: 0.0,
             ior: 1.0,

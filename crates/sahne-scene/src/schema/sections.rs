@@ -50,6 +50,7 @@ pub(crate) fn render() -> Section {
         key("exposure", Num, d.exposure),
         key("tone_map", Words(words_of::<ToneMapDesc>()), d.tone_map),
         key("fog", Table, d.fog),
+        key("assumed_gamma", Pos, d.assumed_gamma),
     ]
 }
 
@@ -102,6 +103,8 @@ fn whitted_material() -> Section {
         key("diffuse", Unit, d.diffuse),
         key("specular", Unit, written("specular")),
         key("shininess", Num, d.shininess),
+        key("brilliance", Pos, d.brilliance),
+        key("highlight", Words(words_of::<crate::desc::HighlightDesc>()), d.highlight),
         key("reflection", Unit, d.reflection),
         key("transparency", Unit, d.transparency),
         key("ior", Pos, written("ior")),

@@ -116,7 +116,11 @@ impl Reader<'_> {
     /// The next item, or `None` at a `}` or the end (neither taken).
     fn item(&mut self) -> Result<Option<Item>, PovError> {
         loop {
-            let Some(t) = self.peek_item()? else {
+            let next = self.peek_item()?;
+            if let Some(b) = self.pending.take() {
+                return Ok(Some(Item::Block(b)));
+            }
+            let Some(t) = next else {
                 return Ok(None);
             };
             match &t.tok {

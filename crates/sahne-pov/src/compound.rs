@@ -243,6 +243,7 @@ impl Reader<'_> {
             kind: FrameKind::Macro { name: name.to_string(), called_at: at.clone() },
             ctl: Vec::new(),
             fence: true,
+            refs: Vec::new(),
         });
         let saved = std::mem::take(&mut self.in_vector);
         let v = self.expr();

@@ -158,3 +158,33 @@ fn in_a_block_a_number_or_vector_then_a_vector_are_two_values() {
     );
     assert!(r.is_ok(), "{r:?}");
 }
+
+#[test]
+fn a_macro_declaring_its_parameter_sets_the_callers_identifier() {
+    // macro2.pov's Turn_Me: POV-Ray passes a bare identifier by reference
+    let text = "#macro Twice(V) #declare V = V * 2; #end\n#declare A = 3;\nTwice(A) Twice(A)\n\
+                #declare B = 5;\nTwice(B + 0)\nbox { A B }";
+    assert_eq!(out(text).unwrap(), [12.0, 5.0]);
+}
+
+#[test]
+fn default_textures_reach_the_objects_after_them() {
+    let text = "sphere { 0, 1 }\n#default { finish { ambient 0.5 } }\nsphere { 0, 1 }";
+    let c = crate::load(
+        text,
+        std::path::Path::new("c.pov"),
+        &Options::default(),
+        &crate::MemoryLoader::default(),
+    )
+    .unwrap();
+    let ambient: Vec<f64> = c
+        .desc
+        .objects
+        .iter()
+        .map(|o| match o.common().material() {
+            Some(sahne_scene::values::MaterialRef::Inline(m)) => m.ambient,
+            _ => -1.0,
+        })
+        .collect();
+    assert_eq!(ambient, [0.1, 0.5]);
+}

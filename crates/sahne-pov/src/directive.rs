@@ -112,9 +112,10 @@ impl Reader<'_> {
                 Ok(())
             }
             "default" => {
-                self.warn(loc, "`#default` is read but not applied");
+                // handed to the scene as an item (see `pending`), in its place among the objects
                 self.expect("{")?;
-                self.block_body("default".into(), loc.clone())?;
+                let b = self.block_body("#default".into(), loc.clone())?;
+                self.pending = Some(Rc::new(b));
                 Ok(())
             }
             other => Err(self.fail(loc, format!("unknown or unsupported directive `#{other}`"))),
@@ -159,9 +160,37 @@ impl Reader<'_> {
         self.in_vector = saved;
         let v = v?;
         self.eat(";")?;
+        if !local && self.assign_through_reference(&name, &v) {
+            return Ok(());
+        }
         let scope = if local { self.scopes.len() - 1 } else { 0 };
         self.scopes[scope].insert(name, v);
         Ok(())
+    }
+
+    /// `#declare P = v` where P is a parameter of the macro being read that was passed a bare
+    /// identifier: sets the parameter and the caller's identifier (POV-Ray's by-reference
+    /// parameters). False when P is no such parameter.
+    fn assign_through_reference(&mut self, name: &str, v: &Value) -> bool {
+        // the innermost macro's frame, and its scope (frame i has scope i)
+        let Some((fi, caller)) =
+            self.frames.iter().enumerate().rev().find_map(|(i, f)| match f.kind {
+                crate::reader::FrameKind::Macro { .. } if !f.fence => {
+                    Some((i, f.refs.iter().find(|(p, _)| p == name).map(|(_, c)| c.clone())))
+                }
+                _ => None,
+            })
+        else {
+            return false;
+        };
+        let Some(caller) = caller else { return false };
+        if fi >= self.scopes.len() {
+            return false;
+        }
+        self.scopes[fi].insert(name.to_string(), v.clone());
+        let target = (0..fi).rev().find(|&i| self.scopes[i].contains_key(&caller)).unwrap_or(0);
+        self.scopes[target].insert(caller, v.clone());
+        true
     }
 
     fn condition(&mut self, loc: &Loc) -> Result<bool, PovError> {

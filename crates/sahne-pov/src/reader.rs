@@ -122,6 +122,9 @@ pub(crate) struct Frame {
     pub ctl: Vec<Ctl>,
     /// A function's body: reading stops at its end instead of going on in the caller.
     pub fence: bool,
+    /// A macro's parameters passed a bare identifier, with that identifier: POV-Ray passes
+    /// those by reference, so `#declare Param = ..` in the macro sets the caller's too.
+    pub refs: Vec<(String, String)>,
 }
 
 /// The reader of one scene.
@@ -144,6 +147,8 @@ pub struct Reader<'a> {
     pub(crate) in_vector: u32,
     /// The states of the random number streams made by `seed`.
     pub(crate) streams: Vec<u64>,
+    /// A `#default { .. }` just read, to be the next item of the block being read.
+    pub(crate) pending: Option<Rc<crate::block::Block>>,
 }
 
 impl<'a> Reader<'a> {
@@ -166,6 +171,7 @@ impl<'a> Reader<'a> {
                 kind: FrameKind::File { dir, included_at: None, name },
                 ctl: Vec::new(),
                 fence: false,
+                refs: Vec::new(),
             }],
             scopes: vec![BTreeMap::new()],
             macros: BTreeMap::new(),
@@ -177,6 +183,7 @@ impl<'a> Reader<'a> {
             end_loc,
             in_vector: 1,
             streams: Vec::new(),
+            pending: None,
         })
     }
 
@@ -352,11 +359,23 @@ impl<'a> Reader<'a> {
         self.expect("(")?;
         // an optional argument may be left empty (`Foo(1, , 3)`) or out at the end
         let mut args: Vec<Option<Value>> = Vec::new();
+        let mut refs = Vec::new();
         if !self.eat(")")? {
             loop {
                 if matches!(self.peek()?, Some(Token { tok: Tok::Sym("," | ")"), .. })) {
                     args.push(None);
                 } else {
+                    if let Some(Token { tok: Tok::Ident(id), .. }) = self.raw_peek()? {
+                        let bare = matches!(
+                            self.raw_peek2(),
+                            Some(Token { tok: Tok::Sym("," | ")"), .. })
+                        );
+                        if bare && self.is_value(&id) {
+                            if let Some(p) = m.params.get(args.len()) {
+                                refs.push((p.clone(), id));
+                            }
+                        }
+                    }
                     args.push(Some(self.value()?));
                 }
                 if self.eat(")")? {
@@ -390,6 +409,7 @@ impl<'a> Reader<'a> {
             kind: FrameKind::Macro { name: name.to_string(), called_at: at.clone() },
             ctl: Vec::new(),
             fence: false,
+            refs,
         });
         Ok(())
     }
@@ -431,6 +451,7 @@ impl<'a> Reader<'a> {
                     },
                     ctl: Vec::new(),
                     fence: false,
+                    refs: Vec::new(),
                 });
                 return Ok(());
             }

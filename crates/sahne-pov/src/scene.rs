@@ -66,6 +66,7 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
         warnings: read.warnings.clone(),
         mirror: true,
         objects_met: 0,
+        default_mat: objects::default_material(),
     };
     cx.desc.render.background = BackgroundDesc::Color(ColorDesc([0.0; 3]));
     let camera = read
@@ -79,6 +80,17 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
     cx.camera(camera.as_deref())?;
     for item in &read.items {
         match item {
+            Item::Block(b) if b.kind == "#default" => {
+                // `#default { texture | pigment | finish }`: for the objects after it
+                let mut m = cx.default_mat.clone();
+                for i in &b.items {
+                    match i {
+                        Item::Block(t) => cx.texture(t, &mut m)?,
+                        other => cx.warn(&other.loc(), "this part of `#default` is not applied"),
+                    }
+                }
+                cx.default_mat = m;
+            }
             Item::Block(b) => cx.top(b)?,
             Item::Word(w, loc) => cx.warn(loc, format!("`{w}` is read but not rendered")),
             Item::Value(_, loc) => cx.warn(loc, "a value outside any block is ignored"),
@@ -94,6 +106,8 @@ struct Cx {
     mirror: bool,
     /// Object blocks met so far (a union of a union of ... declared in a loop doubles them).
     objects_met: u64,
+    /// The texture of objects that give none: POV-Ray's default, as `#default` amends it.
+    default_mat: MaterialDesc,
 }
 
 /// The most object blocks (unions and their members, counted each time they are met) a scene

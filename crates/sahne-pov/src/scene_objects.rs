@@ -150,7 +150,7 @@ impl Cx {
                 }
                 Item::Block(inner) => match inner.kind.as_str() {
                     "pigment" | "finish" | "texture" | "interior" => {
-                        let m = mat.get_or_insert_with(default_material);
+                        let m = mat.get_or_insert_with(|| self.default_mat.clone());
                         let before = m.color.clone();
                         self.texture(inner, m)?;
                         if m.color != before {
@@ -178,7 +178,7 @@ impl Cx {
             self.warn(&b.loc, format!("`{}` left out: {why}", b.kind));
             return Ok(());
         }
-        let mat = inner.mat.as_deref().cloned().unwrap_or_else(default_material);
+        let mat = inner.mat.as_deref().cloned().unwrap_or_else(|| self.default_mat.clone());
         self.shape(shape, &inner.m, mat, &b.loc)
     }
 
@@ -427,7 +427,7 @@ fn is_object(kind: &str) -> bool {
 }
 
 /// POV-Ray's default texture: a black pigment, ambient 0.1, diffuse 0.6.
-fn default_material() -> MaterialDesc {
+pub(super) fn default_material() -> MaterialDesc {
     MaterialDesc { color: TextureDesc::Color(ColorDesc([0.0; 3])), ..MaterialDesc::default() }
 }
 

@@ -96,7 +96,9 @@ fn pigment_and_finish_map_onto_the_whitted_material() {
     let Some(MaterialRef::Inline(m)) = mat(1) else { panic!() };
     assert_eq!(m.color, TextureDesc::Color(ColorDesc([0.0, 1.0, 0.0])));
     assert_eq!(m.specular, Some(NumberDesc::Value(0.5)));
-    assert!((m.shininess - 25.0).abs() < 1e-9);
+    // POV-Ray's specular is Blinn's (N.H)^(1 / roughness): roughness 0.01 here
+    assert!((m.shininess - 100.0).abs() < 1e-9, "{}", m.shininess);
+    assert_eq!(m.highlight, sahne_scene::desc::HighlightDesc::Blinn);
     assert_eq!(m.metallic, NumberDesc::Value(1.0));
     let Some(MaterialRef::Inline(m)) = mat(2) else { panic!() };
     assert_eq!(

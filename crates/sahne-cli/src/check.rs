@@ -19,6 +19,12 @@ pub struct CheckArgs {
     /// repeatable.
     #[arg(long = "include", value_name = "DIR")]
     pub include: Vec<PathBuf>,
+    /// The value of a POV-Ray scene's `clock` (default 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub clock: Option<f64>,
+    /// A POV-Ray scene's warnings (features read but not rendered) are errors.
+    #[arg(long)]
+    pub strict: bool,
     #[command(flatten)]
     pub limits: crate::limits::LimitArgs,
 }
@@ -28,7 +34,12 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     if sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy()) {
         return check_model(&args);
     }
-    let overrides = Overrides { include: args.include.clone(), ..Overrides::default() };
+    let overrides = Overrides {
+        include: args.include.clone(),
+        clock: args.clock,
+        strict: args.strict,
+        ..Overrides::default()
+    };
     let s = load_summary(&args.scene, &overrides, &args.limits.limits())?;
     let kinds: Vec<String> = s.kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
     println!("{}: ok", args.scene.display());

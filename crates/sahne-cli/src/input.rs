@@ -49,6 +49,12 @@ pub struct Overrides {
     /// (POV-Ray's `+L`); repeatable.
     #[arg(long = "include", value_name = "DIR")]
     pub include: Vec<PathBuf>,
+    /// The value of a POV-Ray scene's `clock` (default 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub clock: Option<f64>,
+    /// A POV-Ray scene's warnings (features read but not rendered) are errors.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// `--integrator`.
@@ -235,6 +241,26 @@ fn read_pov(
     limits: &Limits,
 ) -> Result<(SceneDesc, PathBuf, String), Failure> {
     let name = path.display().to_string();
+    let converted = convert_pov(path, overrides, limits)?;
+    for w in &converted.warnings {
+        eprintln!("{w}");
+    }
+    let mut desc = converted.desc;
+    sahne_scene::apply_overrides(&mut desc, &overrides.scene(), OverrideSource::Cli, &name)
+        .map_err(bad_input)?;
+    let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
+    Ok((desc, dir, name))
+}
+
+/// Reads a POV-Ray scene and converts it to Sahne's description, with its warnings; under
+/// `--strict` a warning is an error.
+pub fn convert_pov(
+    path: &Path,
+    overrides: &Overrides,
+    limits: &Limits,
+) -> Result<sahne_pov::scene::Converted, Failure> {
+    let name = path.display().to_string();
     let cannot = |e: &dyn std::fmt::Display| anyhow!("{name}: cannot read the scene file: {e}");
     let bytes = sahne_io::read_file_with_limits(path, limits).map_err(|e| bad_input(cannot(&e)))?;
     let text = String::from_utf8(bytes).map_err(|e| bad_input(cannot(&e)))?;
@@ -250,19 +276,20 @@ fn read_pov(
         include_dirs: overrides.include.clone(),
         system_includes: true,
         image_size,
+        clock: overrides.clock.unwrap_or(0.0),
         ..sahne_pov::Options::default()
     };
     let converted = sahne_pov::load(&text, path, &opts, &sahne_pov::FsLoader)
         .map_err(|e| bad_input(anyhow!("{e}")))?;
-    for w in &converted.warnings {
-        eprintln!("{w}");
+    if overrides.strict && !converted.warnings.is_empty() {
+        let all: Vec<String> = converted.warnings.iter().map(ToString::to_string).collect();
+        return Err(bad_input(anyhow!(
+            "{name}: {} feature(s) not rendered (--strict):\n{}",
+            all.len(),
+            all.join("\n")
+        )));
     }
-    let mut desc = converted.desc;
-    sahne_scene::apply_overrides(&mut desc, &overrides.scene(), OverrideSource::Cli, &name)
-        .map_err(bad_input)?;
-    let dir: PathBuf = path.parent().map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let dir = if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir };
-    Ok((desc, dir, name))
+    Ok(converted)
 }
 
 /// Runs `f` on a rayon pool of `threads` threads (all cores when `None`).

@@ -4,6 +4,7 @@
 mod batch;
 mod check;
 mod converge;
+mod convert;
 mod farm;
 mod input;
 mod layers;
@@ -68,6 +69,12 @@ enum Command {
     /// model, its triangles, bounds, materials, variants, lights and cameras.
     #[command(after_help = "Examples:\n  sahne check scenes/mesh.toml\n  sahne check shoe.glb")]
     Check(check::CheckArgs),
+    /// Write a POV-Ray scene (.pov) in Sahne's own format (.toml or .json), listing what the
+    /// format cannot express.
+    #[command(
+        after_help = "Examples:\n  sahne convert scene.pov -o scene.toml\n  sahne convert scene.pov -o scene.json --include ~/pov/include --strict"
+    )]
+    Convert(convert::ConvertArgs),
     /// Print the ray tree that the Whitted integrator traced for one pixel.
     #[command(
         after_help = "Examples:\n  sahne raytree scenes/paper.toml --pixel 400,300\n  sahne raytree scenes/paper.toml --pixel 400,300 --samples 1 --json"
@@ -101,6 +108,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Render(a) => render::run(*a),
         Command::Check(a) => check::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Raytree(a) => raytree::run(a),
         Command::Serve(a) => serve::run(a),
         Command::Turntable(a) => turntable::run(a),

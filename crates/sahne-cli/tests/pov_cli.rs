@@ -98,9 +98,120 @@ fn a_bad_pov_scene_exits_2_naming_file_line_and_column() {
 #[test]
 fn features_not_rendered_are_warned_about_and_the_rest_renders() {
     let scene = tmp("warn.pov");
-    std::fs::write(&scene, "sphere { <0, 0, 5>, 1 pigment { rgb 1 } }\ncylinder { 0, y, 1 }\nlight_source { <0, 5, 0> rgb 1 }\n").unwrap();
+    std::fs::write(&scene, "sphere { <0, 0, 5>, 1 pigment { rgb 1 } }\nlathe { linear_spline 2, <0, 0>, <1, 1> }\nlight_source { <0, 5, 0> rgb 1 }\n").unwrap();
     let o = sahne(&["check", scene.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let want = format!("{}:2:1: warning: `cylinder` is read but not rendered yet", scene.display());
+    let want = format!("{}:2:1: warning: `lathe` is read but not rendered yet", scene.display());
     assert!(stderr(&o).contains(&want), "{}", stderr(&o));
+}
+
+const PATTERNED: &str = r#"// A gradient ball in fog, whose size follows the clock.
+camera { location <0, 0, -5> look_at <0, 0, 0> }
+light_source { <10, 10, -5> rgb 1 }
+sphere { 0, 1 + clock pigment { gradient x color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } scale 0.5 } }
+fog { rgb 0.5 distance 20 }
+"#;
+
+#[test]
+fn convert_writes_a_scene_that_renders_the_same_picture() {
+    let scene = tmp("patterned.pov");
+    std::fs::write(&scene, PATTERNED).unwrap();
+    let (toml, json) = (tmp("patterned.toml"), tmp("patterned.json"));
+    for out in [&toml, &json] {
+        let o = sahne(&[
+            "convert",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--width",
+            "64",
+            "--height",
+            "48",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    let text = std::fs::read_to_string(&toml).unwrap();
+    assert!(text.contains("type = \"pattern\"") && text.contains("[render.fog]"), "{text}");
+    let render = |input: &PathBuf, name: &str| {
+        let out = tmp(name);
+        let mut args =
+            vec!["render", input.to_str().unwrap(), "-o", out.to_str().unwrap(), "--quiet"];
+        if input.extension().is_some_and(|e| e == "pov") {
+            args.extend(["--width", "64", "--height", "48"]);
+        }
+        let o = sahne(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read(out).unwrap()
+    };
+    let direct = render(&scene, "direct.png");
+    assert_eq!(render(&toml, "from-toml.png"), direct, "the TOML renders another picture");
+    assert_eq!(render(&json, "from-json.png"), direct, "the JSON renders another picture");
+    // not a .pov, or an unknown output format: exit 2 with the reason
+    let o = sahne(&["convert", toml.to_str().unwrap(), "-o", tmp("x.toml").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = sahne(&["convert", scene.to_str().unwrap(), "-o", tmp("x.yaml").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+#[test]
+fn clock_sets_the_scenes_clock_and_strict_refuses_what_is_not_rendered() {
+    let scene = tmp("clocked.pov");
+    std::fs::write(&scene, PATTERNED).unwrap();
+    let render = |extra: &[&str], name: &str| {
+        let out = tmp(name);
+        let mut args = vec![
+            "render",
+            scene.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--quiet",
+        ];
+        args.extend(extra);
+        let o = sahne(&args);
+        (o.status.code(), stderr(&o), image::open(&out).ok().map(|i| i.to_rgb8()))
+    };
+    let (_, _, small) = render(&[], "clock0.png");
+    let (_, _, big) = render(&["--clock", "0.5"], "clock05.png");
+    let (small, big) = (small.unwrap(), big.unwrap());
+    // a ball of radius 1.5 covers pixels that radius 1 leaves to the fog
+    let covered =
+        |img: &image::RgbImage| img.pixels().filter(|p| p[0] != p[1] || p[1] != p[2]).count();
+    assert!(covered(&big) > covered(&small) * 2, "{} vs {}", covered(&big), covered(&small));
+    // a scene with something not rendered: a warning, or under --strict an error naming it
+    let odd = tmp("odd.pov");
+    std::fs::write(
+        &odd,
+        "camera { location <0, 0, -5> look_at 0 }\nsphere { 0, 1 pigment { bozo } }\n",
+    )
+    .unwrap();
+    let o = sahne(&[
+        "render",
+        odd.to_str().unwrap(),
+        "-o",
+        tmp("odd.png").to_str().unwrap(),
+        "--width",
+        "16",
+        "--height",
+        "12",
+        "--quiet",
+    ]);
+    assert!(o.status.success() && stderr(&o).contains("odd.pov:2:25: warning"), "{}", stderr(&o));
+    let o = sahne(&[
+        "render",
+        odd.to_str().unwrap(),
+        "-o",
+        tmp("odd2.png").to_str().unwrap(),
+        "--strict",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("(--strict)") && stderr(&o).contains("odd.pov:2:25"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!tmp("odd2.png").exists());
 }

@@ -219,10 +219,18 @@ impl Cx {
                     sahne_scene::values::TextureDesc::Color(c) => {
                         self.desc.render.background = BackgroundDesc::Color(c)
                     }
-                    _ => self.warn(
-                        &b.loc,
-                        "a sky_sphere with a pattern is not rendered (only a plain colour is)",
-                    ),
+                    _ => {
+                        // a pattern of the direction: Sahne's pattern environment, seen by
+                        // camera rays and in reflections
+                        self.finish_pattern(&mut m, &Affine::IDENTITY);
+                        let sahne_scene::values::TextureDesc::Table(t) = m.color else {
+                            return Ok(());
+                        };
+                        self.desc.environment = Some(sahne_scene::desc::EnvironmentDesc {
+                            pattern: Some(t),
+                            ..Default::default()
+                        });
+                    }
                 }
                 Ok(())
             }

@@ -747,6 +747,11 @@ fn environment(
     if e.kind == Some(EnvironmentType::Studio) {
         return Ok(Environment::studio(intensity, rotate));
     }
+    if let Some(t @ TextureTableDesc::Pattern { .. }) = &e.pattern {
+        // a table of 1024 x 512 directions for sampling; the radiance is the pattern's own
+        let p = std::sync::Arc::new(solid_pattern(t));
+        return Ok(Environment::from_pattern(p, intensity, rotate, 1024));
+    }
     let file = e.file.as_deref().unwrap_or_default();
     let bytes = assets.load(file).map_err(|err| err.to_string())?;
     let image = decode_environment(&bytes, file, MAX_ENVIRONMENT_PIXELS.min(max_pixels))

@@ -489,6 +489,10 @@ pub struct EnvironmentDesc {
     /// Instead of `file`: a built-in environment (`"studio"`).
     #[serde(rename = "type", skip_serializing_if = "Option::is_none")]
     pub kind: Option<EnvironmentType>,
+    /// Instead of `file` (an addition, for POV-Ray's `sky_sphere`): a `type = "pattern"`
+    /// texture table evaluated at the point of the unit sphere in each direction.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pattern: Option<crate::values::TextureTableDesc>,
     /// A multiplier, default 1.
     pub intensity: f64,
     /// Degrees about +y, right-hand rule, default 0.
@@ -503,6 +507,7 @@ impl Default for EnvironmentDesc {
             file: None,
             color: None,
             kind: None,
+            pattern: None,
             intensity: 1.0,
             rotate: 0.0,
             visible: true,

@@ -168,11 +168,21 @@ fn render(p: &mut Problems, r: &RenderDesc) {
 
 fn environment(p: &mut Problems, e: &EnvironmentDesc) {
     let path = KeyPath::root().key("environment");
-    let given = [e.file.is_some(), e.color.is_some(), e.kind.is_some()];
+    let given = [e.file.is_some(), e.color.is_some(), e.kind.is_some(), e.pattern.is_some()];
     match given.iter().filter(|&&g| g).count() {
-        0 => p.add(path.clone(), "needs one of `file`, `color` or `type = \"studio\"`"),
+        0 => p.add(
+            path.clone(),
+            "needs one of `file`, `color`, `type = \"studio\"` or `pattern`",
+        ),
         1 => {}
-        _ => p.add(path.clone(), "give only one of `file`, `color` and `type`"),
+        _ => p.add(path.clone(), "give only one of `file`, `color`, `type` and `pattern`"),
+    }
+    match &e.pattern {
+        Some(t @ TextureTableDesc::Pattern { .. }) => {
+            texture(p, &path.key("pattern"), &TextureDesc::Table(t.clone()))
+        }
+        Some(_) => p.add(path.key("pattern"), "must be a `type = \"pattern\"` table"),
+        None => {}
     }
     if let Some(f) = &e.file {
         if f.is_empty() {

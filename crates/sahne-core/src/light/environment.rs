@@ -65,6 +65,9 @@ pub struct Environment {
     cos_rot: f32,
     sin_rot: f32,
     mean_luminance: f32,
+    /// A solid pattern of the direction, and its intensity: the exact radiance (the image is
+    /// its table, for sampling).
+    pattern: Option<(Arc<crate::texture::SolidPattern>, f32)>,
 }
 
 impl std::fmt::Debug for Environment {
@@ -182,7 +185,34 @@ impl Environment {
             Source::Image { .. } => 0.0,
         };
         let (sin_rot, cos_rot) = a.sin_cos();
-        Environment { source, cos_rot, sin_rot, mean_luminance }
+        Environment { source, cos_rot, sin_rot, mean_luminance, pattern: None }
+    }
+
+    /// A sky whose colour in direction `d` is the solid pattern at the point `d` of the unit
+    /// sphere (POV-Ray's `sky_sphere`), times `intensity`, turned by `rotate_radians` about +y.
+    /// The radiance is the pattern's, exactly; sampling draws from its table of `width x
+    /// width / 2` texels, and the pdf is that table's.
+    pub fn from_pattern(
+        pattern: Arc<crate::texture::SolidPattern>,
+        intensity: f32,
+        rotate_radians: f32,
+        width: u32,
+    ) -> Environment {
+        let (w, h) = (width.max(2), (width / 2).max(1));
+        let mut pixels = Vec::with_capacity((w * h) as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let uv = Vec2::new((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
+                pixels.push(pattern.eval(uv_to_direction(uv)));
+            }
+        }
+        let mut env = Environment::from_image(
+            Image { width: w, height: h, pixels },
+            intensity,
+            rotate_radians,
+        );
+        env.pattern = Some((pattern, clean(intensity)));
+        env
     }
 
     /// The image behind the environment (intensity applied), or `None` for a constant colour.
@@ -219,6 +249,9 @@ impl Environment {
     /// Radiance arriving from unit world direction `dir` (the light travels along `-dir`).
     #[inline]
     pub fn radiance(&self, dir: Vec3) -> Rgb {
+        if let Some((p, k)) = &self.pattern {
+            return clean_rgb(p.eval(self.to_local(dir)) * *k);
+        }
         match &self.source {
             Source::Constant(c) => *c,
             Source::Image { image, .. } => {
@@ -254,8 +287,12 @@ impl Environment {
                     return None;
                 }
                 let pdf = pdf_uv / (2.0 * PI * PI * sin_theta);
-                let radiance = image.pixels[y * image.width as usize + x];
-                Some(EnvSample { wi: self.to_world(local).normalize(), radiance, pdf })
+                let wi = self.to_world(local).normalize();
+                let radiance = match &self.pattern {
+                    Some(_) => self.radiance(wi),
+                    None => image.pixels[y * image.width as usize + x],
+                };
+                Some(EnvSample { wi, radiance, pdf })
             }
         }
     }

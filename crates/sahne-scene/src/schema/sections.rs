@@ -74,10 +74,11 @@ pub(crate) fn environment() -> Section {
     use EditorKind::*;
     let d = EnvironmentDesc::default();
     vec![
-        // the three sources, one of which is given: none has a default
+        // the four sources, one of which is given: none has a default
         key("file", Text, d.file),
         key("color", Color, d.color),
         key("type", Words(words_of::<crate::desc::EnvironmentType>()), d.kind),
+        key("pattern", Table, d.pattern),
         key("intensity", Num, d.intensity),
         key("rotate", Num, d.rotate),
         key("visible", Bool, d.visible),

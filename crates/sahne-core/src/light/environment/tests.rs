@@ -375,3 +375,32 @@ fn the_studio_made_once_and_turned_is_the_studio_made_anew() {
     // another intensity is made anew, and is not the cached one
     assert!(Environment::studio(2.0, 0.0) != Environment::studio(1.0, 0.0));
 }
+
+#[test]
+fn a_pattern_sky_gives_its_pattern_exactly_and_samples_where_it_is_bright() {
+    use crate::texture::{Colors, Pattern, SolidPattern, Wave};
+    // POV-Ray's usual sky: gradient y from dark at the horizon to bright at the zenith
+    let p = SolidPattern {
+        pattern: Pattern::Gradient(Vec3::Y),
+        to_pattern: glam::Affine3A::IDENTITY,
+        wave: Wave::Ramp,
+        frequency: 1.0,
+        phase: 0.0,
+        colors: Colors::Map(vec![(0.0, Rgb::splat(0.1)), (1.0, Rgb::splat(1.0))]),
+    };
+    let env = Environment::from_pattern(std::sync::Arc::new(p.clone()), 2.0, 0.0, 64);
+    let d = Vec3::new(0.3, 0.8, -0.52).normalize();
+    assert_eq!(env.radiance(d), p.eval(d) * 2.0);
+    let mut rng = crate::sampler::Rng::new(3, 1, 4);
+    let (mut up, n) = (0, 2000);
+    for _ in 0..n {
+        let Some(s) = env.sample(rng.next_vec2()) else { continue };
+        assert_eq!(s.radiance, env.radiance(s.wi));
+        assert!((s.pdf - env.pdf(s.wi)).abs() <= 1e-3 * s.pdf.max(1.0), "{} vs {}", s.pdf, env.pdf(s.wi));
+        up += (s.wi.y > 0.5) as u32;
+    }
+    // the cap above y = 0.5 is a quarter of the sphere (y is uniform on it) and holds
+    // 0.3875 of the 1.1 of light (L = 0.1 + 0.9 frac(y); the ramp repeats below the horizon)
+    let share = up as f32 / n as f32;
+    assert!((share - 0.3875 / 1.1).abs() < 0.03, "{up} of {n}");
+}

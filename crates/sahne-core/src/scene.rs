@@ -230,6 +230,14 @@ impl Scene {
         let q = self.query(ray);
         let mut s = 1.0f32;
         let mut cross = |p: &Primitive, t_max: f32| {
+            if let Shape::Csg(c) = &p.shape {
+                // each crossing of a CSG is a leaf's surface, with that leaf's k_t
+                c.for_each_crossing(&q.ray, t_max, |m| {
+                    s *= self.whitted[m as usize].transparency;
+                    s == 0.0
+                });
+                return s == 0.0;
+            }
             let n = p.shape.crossings(&q, t_max);
             if n > 0 {
                 let kt = self.whitted[p.material as usize].transparency;
@@ -263,7 +271,7 @@ impl Scene {
         let mut v = 1.0f32;
         for _ in 0..64 {
             let Some(hit) = self.intersect(&ray, t_max) else { return v };
-            let m = self.material_of(hit.prim);
+            let m = self.material_at(&hit);
             let si = self.interaction(&ray, &hit, m.needs_uv());
             let c = m.at(&si).coverage;
             v *= 1.0 - c;
@@ -367,9 +375,33 @@ impl Scene {
         &self.prims[index as usize]
     }
 
-    /// The material of a primitive.
+    /// The material of a primitive (of a CSG: its default material; for a hit, see
+    /// [`Scene::material_at`]).
     pub fn material_of(&self, prim: u32) -> &Material {
         &self.materials[self.prims[prim as usize].material as usize]
+    }
+
+    /// The material at a hit: the primitive's, or for constructive solid geometry the one of
+    /// the leaf hit.
+    #[inline]
+    pub fn material_at(&self, hit: &Hit) -> &Material {
+        &self.materials[self.material_index(hit)]
+    }
+
+    /// The material at a hit as the Whitted integrator reads it (see [`Scene::material_at`]).
+    #[inline]
+    pub fn whitted_material_at(&self, hit: &Hit) -> &WhittedMaterial {
+        &self.whitted[self.material_index(hit)]
+    }
+
+    #[inline]
+    fn material_index(&self, hit: &Hit) -> usize {
+        let p = &self.prims[hit.prim as usize];
+        let m = match &p.shape {
+            Shape::Csg(c) => c.leaf_material(hit.uv).unwrap_or(p.material),
+            _ => p.material,
+        };
+        m as usize
     }
 
     /// The material of a primitive as the Whitted integrator reads it.

@@ -196,7 +196,7 @@ impl PathTracer {
                 });
                 break;
             };
-            let material = scene.material_of(hit.prim);
+            let material = scene.material_at(&hit);
             let mut si = scene.interaction(&ray, &hit, material.needs_uv());
             let dp = if filtering { footprint::at(scene, &mut si, diff, material) } else { None };
             // emission is filtered only where no light sample is weighed against it

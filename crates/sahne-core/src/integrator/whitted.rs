@@ -162,7 +162,7 @@ impl Whitted {
             }
             return bg;
         };
-        let m = c.scene.whitted_material_of(hit.prim);
+        let m = c.scene.whitted_material_at(&hit);
         let mut si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
         // the pixel's footprint here: for this surface's texture, and for the rays it sends on

@@ -30,6 +30,23 @@ impl AaBox {
         (t0 <= t1).then_some((t0, t1))
     }
 
+    /// Every parameter where the ray's line crosses the box's surface, of any sign, ascending:
+    /// none, or where it enters and leaves ([`AaBox::interval`]; an edge or corner grazed gives
+    /// the same root twice). The count is the second value.
+    #[inline]
+    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+        match self.interval(ray, ray.dir.recip()) {
+            Some((t0, t1)) => ([t0, t1, 0.0, 0.0], 2),
+            None => ([0.0; 4], 0),
+        }
+    }
+
+    /// True when `p` lies inside the box or on its surface.
+    #[inline]
+    pub fn contains(&self, p: Vec3) -> bool {
+        self.min.cmple(p).all() && p.cmple(self.max).all()
+    }
+
     /// The closest hit in `(0, t_max)`: the entry point, or the exit point from inside.
     #[inline]
     pub fn intersect(&self, ray: &Ray, inv_dir: Vec3, t_max: f32) -> Option<f32> {

@@ -7,9 +7,11 @@
 
 mod aabox;
 mod cone;
+mod csg;
 mod disc;
 mod plane;
 mod sample;
+mod solid;
 mod sphere;
 #[cfg(test)]
 mod tangent_tests;
@@ -17,6 +19,7 @@ mod transformed;
 mod triangle;
 
 pub use aabox::AaBox;
+pub use csg::{Csg, CsgError, CsgLeaf, CsgOp, CsgTree};
 pub use disc::Disc;
 pub use plane::Plane;
 pub use sample::SurfaceSample;
@@ -100,6 +103,8 @@ pub enum Shape {
     AaBox(AaBox),
     /// A shape under a transform that could not be folded into its parameters.
     Transformed(Box<Transformed>),
+    /// Constructive solid geometry over closed shapes, each with its own material.
+    Csg(Box<Csg>),
 }
 
 impl Shape {
@@ -112,10 +117,12 @@ impl Shape {
             Shape::Triangle(t) => Some(t.bounds()),
             Shape::AaBox(b) => Some(b.bounds()),
             Shape::Transformed(t) => t.bounds(),
+            Shape::Csg(c) => c.bounds(),
         }
     }
 
-    /// The closest hit in `(0, t_max)`: the ray parameter and shape-specific parameters.
+    /// The closest hit in `(0, t_max)`: the ray parameter and shape-specific parameters (a
+    /// triangle's barycentrics, the leaf of a [`Csg`] hit).
     #[inline(always)]
     pub fn intersect(&self, q: &RayQuery, t_max: f32) -> Option<(f32, Vec2)> {
         match self {
@@ -125,6 +132,7 @@ impl Shape {
             Shape::Triangle(t) => t.intersect(q, t_max),
             Shape::AaBox(b) => b.intersect(&q.ray, q.inv_dir, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Transformed(t) => t.intersect(&q.ray, t_max),
+            Shape::Csg(c) => c.intersect(&q.ray, t_max),
         }
     }
 
@@ -143,6 +151,7 @@ impl Shape {
                 b.interval(&q.ray, q.inv_dir).map_or(0, |(t0, t1)| inside(t0) + inside(t1))
             }
             Shape::Transformed(t) => t.crossings(&q.ray, t_max),
+            Shape::Csg(c) => c.crossings(&q.ray, t_max),
             _ => self.intersect(q, t_max).is_some() as u32,
         }
     }
@@ -165,6 +174,7 @@ impl Shape {
             Shape::Triangle(tri) => tri.interaction(ray, t, uv, meshes),
             Shape::AaBox(b) => b.interaction(ray, t),
             Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
+            Shape::Csg(c) => c.interaction(ray, t, uv, meshes, want_uv),
         }
     }
 }

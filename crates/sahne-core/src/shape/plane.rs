@@ -21,6 +21,25 @@ impl Plane {
         plane_t(self.point, self.normal, ray, t_max)
     }
 
+    /// The parameter where the ray's line crosses the plane, of any sign (none when the line
+    /// is parallel to it); the count is the second value. As a solid, a plane is the half-space
+    /// behind it (see [`Plane::contains`]).
+    #[inline]
+    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+        let denom = ray.dir.dot(self.normal);
+        if denom == 0.0 {
+            return ([0.0; 4], 0);
+        }
+        ([(self.point - ray.origin).dot(self.normal) / denom, 0.0, 0.0, 0.0], 1)
+    }
+
+    /// True when `p` lies in the half-space behind the plane (opposite its normal) or on it:
+    /// POV-Ray's inside of a plane, for constructive solid geometry.
+    #[inline]
+    pub fn contains(&self, p: Vec3) -> bool {
+        (p - self.point).dot(self.normal) <= 0.0
+    }
+
     /// The surface interaction at parameter `t`.
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);

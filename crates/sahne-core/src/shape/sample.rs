@@ -32,7 +32,7 @@ impl Shape {
                 let e = b.max - b.min;
                 Some(2.0 * (e.x * e.y + e.y * e.z + e.z * e.x))
             }
-            Shape::Plane(_) | Shape::Transformed(_) => None,
+            Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
         }
     }
 
@@ -43,7 +43,7 @@ impl Shape {
             Shape::Disc(d) => Some(disc(d, u)),
             Shape::Triangle(t) => Some(triangle(t, u)),
             Shape::AaBox(b) => Some(aabox(b, u)),
-            Shape::Plane(_) | Shape::Transformed(_) => None,
+            Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
         }
     }
 }

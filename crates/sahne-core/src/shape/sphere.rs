@@ -64,6 +64,24 @@ impl Sphere {
         }
     }
 
+    /// Every parameter where the ray's line crosses the sphere, of any sign, ascending: none,
+    /// a tangent root twice, or the two roots of [`Sphere::all_roots`]; the count is the second
+    /// value. The interval query of constructive solid geometry.
+    #[inline]
+    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+        match self.all_roots(ray) {
+            Roots::None => ([0.0; 4], 0),
+            Roots::One(t) => ([t, t, 0.0, 0.0], 2),
+            Roots::Two(t0, t1) => ([t0, t1, 0.0, 0.0], 2),
+        }
+    }
+
+    /// True when `p` lies inside the sphere or on it.
+    #[inline]
+    pub fn contains(&self, p: Vec3) -> bool {
+        (p - self.center).length_squared() <= self.radius * self.radius
+    }
+
     /// The closest root in `(0, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {

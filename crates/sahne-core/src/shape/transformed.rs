@@ -38,6 +38,20 @@ impl Transformed {
         self.shape.intersect(&RayQuery::new(self.object_ray(ray)), t_max)
     }
 
+    /// Every parameter where the ray's line crosses the closed surface, of any sign, ascending
+    /// (the ray mapped into object space keeps `t`); `None` when the shape is not closed.
+    #[inline]
+    pub fn line_roots(&self, ray: &Ray) -> Option<([f32; 4], usize)> {
+        self.shape.line_roots(&self.object_ray(ray))
+    }
+
+    /// Whether the world-space point `p` lies inside the closed shape; `None` when the shape is
+    /// not closed.
+    #[inline]
+    pub fn contains(&self, p: Vec3) -> Option<bool> {
+        self.shape.contains(self.object_from_world.point(p))
+    }
+
     /// Crossings of the segment `(0, t_max)` with the surface.
     pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
         self.shape.crossings(&RayQuery::new(self.object_ray(ray)), t_max)

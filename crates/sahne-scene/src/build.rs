@@ -14,7 +14,9 @@ use sahne_core::math::{Affine2, Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
 use sahne_core::render::RenderSettings;
 use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
-use sahne_core::shape::{AaBox, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle};
+use sahne_core::shape::{
+    AaBox, Csg, CsgLeaf, CsgOp, CsgTree, Disc, Mesh, Plane, Shape, Sphere, Transformed, Triangle,
+};
 use sahne_core::texture::{Texture, TextureData, TextureSlot, UvMap};
 use sahne_io::gltf::import_gltf_limited;
 use sahne_io::gltf::Model;
@@ -86,7 +88,7 @@ fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
             Shape::Plane(Plane { point: v3(&p.point), normal: v3(&p.normal).normalize() })
         }
         ObjectDesc::Box(bx) => Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) }),
-        ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) => return None,
+        ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) | ObjectDesc::Csg(_) => return None,
     })
 }
 
@@ -109,7 +111,7 @@ fn simple_primitive(o: &ObjectDesc, i: usize, named: &BTreeMap<&str, u32>) -> Op
 
 /// Whether [`simple_primitive`] makes the object's primitive.
 fn is_simple(o: &ObjectDesc) -> bool {
-    !matches!(o, ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_))
+    !matches!(o, ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) | ObjectDesc::Csg(_))
         && !matches!(o.common().material(), Some(MaterialRef::Inline(_)))
 }
 
@@ -161,18 +163,7 @@ impl Builder<'_> {
         let root = KeyPath::root();
         let path = || root.key("objects").index(i);
         let common = o.common();
-        let material = match common.material() {
-            None => 0,
-            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
-            Some(MaterialRef::Inline(m)) => {
-                out.materials.push(self.material(m, &path().key("material")));
-                let index = out.materials.len() as u32 - 1;
-                if m.shadow_catcher {
-                    out.catchers.push(index);
-                }
-                index
-            }
-        };
+        let material = self.material_index(common.material(), 0, &path(), named, out);
         let t = transform_of(common.transform());
         let object = i as u32;
         let mut push =
@@ -184,6 +175,20 @@ impl Builder<'_> {
             | ObjectDesc::Plane(_)
             | ObjectDesc::Box(_) => {
                 push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
+            }
+            ObjectDesc::Csg(c) => {
+                let tree = self.csg_tree(c, false, material, &t, &path(), named, out);
+                match Csg::new(tree) {
+                    Ok(csg) => {
+                        // the leaves are placed already: the tree is not wrapped in a transform
+                        out.prims.push(Primitive {
+                            shape: Shape::Csg(Box::new(csg)),
+                            material,
+                            object,
+                        })
+                    }
+                    Err(e) => self.problems.push((path(), e.to_string())),
+                }
             }
             ObjectDesc::Triangle(tr) => {
                 let mesh = Mesh {
@@ -280,6 +285,76 @@ impl Builder<'_> {
             }
         }
         out.objects.push(object_info(o, triangles));
+    }
+
+    /// The index of the material `r` names (an inline one is added to `out`), or `default`
+    /// when there is none.
+    fn material_index(
+        &mut self,
+        r: Option<&MaterialRef>,
+        default: u32,
+        path: &KeyPath,
+        named: &BTreeMap<&str, u32>,
+        out: &mut Out,
+    ) -> u32 {
+        match r {
+            None => default,
+            Some(MaterialRef::Named(n)) => named.get(n.as_str()).copied().unwrap_or(0),
+            Some(MaterialRef::Inline(m)) => {
+                out.materials.push(self.material(m, &path.key("material")));
+                let index = out.materials.len() as u32 - 1;
+                if m.shadow_catcher {
+                    out.catchers.push(index);
+                }
+                index
+            }
+        }
+    }
+
+    /// The tree of `csg` object `c` placed by `t` (its own transform and its parents'), its
+    /// children without a material of their own showing `material`. A child that is not a
+    /// closed solid is a problem at its path (validation reports it first), and left out.
+    #[allow(clippy::too_many_arguments)]
+    fn csg_tree(
+        &mut self,
+        c: &CsgDesc,
+        inverse: bool,
+        material: u32,
+        t: &Transform,
+        path: &KeyPath,
+        named: &BTreeMap<&str, u32>,
+        out: &mut Out,
+    ) -> CsgTree {
+        let mut children = Vec::with_capacity(c.children.len());
+        for (i, child) in c.children.iter().enumerate() {
+            let cp = path.key("children").index(i);
+            let o = &child.object;
+            let m = self.material_index(o.common().material(), material, &cp, named, out);
+            let world = then(t, &transform_of(o.common().transform()));
+            if let ObjectDesc::Csg(inner) = o {
+                children.push(self.csg_tree(inner, child.inverse, m, &world, &cp, named, out));
+                continue;
+            }
+            match simple_shape(o).map(|s| place(s, &world)).filter(Shape::is_closed) {
+                Some(shape) => children.push(CsgTree::Leaf(CsgLeaf {
+                    shape,
+                    material: m,
+                    inverse: child.inverse,
+                    clip_only: false,
+                })),
+                None => self.problems.push((
+                    cp.key("type"),
+                    format!("a csg child must be a closed solid, found `{}`", o.kind()),
+                )),
+            }
+        }
+        let op = match c.operation {
+            CsgOperationDesc::Union => CsgOp::Union,
+            CsgOperationDesc::Merge => CsgOp::Merge,
+            CsgOperationDesc::Intersection => CsgOp::Intersection,
+            CsgOperationDesc::Difference => CsgOp::Difference,
+        };
+        CsgTree::Node { op, inverse: inverse ^ c.inverse, children }
     }
 
     /// The glTF model at `file`, read once per build; `None` (with the problem noted) when it
@@ -457,6 +532,15 @@ impl Builder<'_> {
             double_sided: m.double_sided.unwrap_or(false),
             ..d
         }
+    }
+}
+
+/// The map `outer` after `inner`: a child's transform under its csg's.
+fn then(outer: &Transform, inner: &Transform) -> Transform {
+    Transform {
+        linear: outer.linear * inner.linear,
+        translation: outer.linear * inner.translation + outer.translation,
+        inv_linear: inner.inv_linear * outer.inv_linear,
     }
 }
 

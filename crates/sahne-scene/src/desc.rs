@@ -348,7 +348,7 @@ struct PbrView<'a> {
     shadow_catcher: bool,
 }
 
-fn is_false(b: &bool) -> bool {
+pub(crate) fn is_false(b: &bool) -> bool {
     !*b
 }
 
@@ -563,6 +563,9 @@ macro_rules! object_desc {
     };
 }
 
+mod csg;
+pub use csg::{CsgChildDesc, CsgDesc, CsgOperationDesc};
+
 object_desc!(
     /// `type = "sphere"`.
     SphereDesc {
@@ -713,6 +716,8 @@ pub enum ObjectDesc {
     Box(BoxDesc),
     /// A triangle mesh from a file.
     Mesh(MeshDesc),
+    /// Constructive solid geometry (an addition to the format; boxed, as it holds others).
+    Csg(Box<CsgDesc>),
 }
 
 impl ObjectDesc {
@@ -725,6 +730,7 @@ impl ObjectDesc {
             ObjectDesc::Triangle(o) => o.as_ref(),
             ObjectDesc::Box(o) => o,
             ObjectDesc::Mesh(o) => o,
+            ObjectDesc::Csg(o) => o.as_ref(),
         }
     }
 
@@ -737,6 +743,7 @@ impl ObjectDesc {
             ObjectDesc::Triangle(_) => "triangle",
             ObjectDesc::Box(_) => "box",
             ObjectDesc::Mesh(_) => "mesh",
+            ObjectDesc::Csg(_) => "csg",
         }
     }
 }
@@ -870,6 +877,7 @@ crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
     Triangle => triangle(Box<TriangleDesc>),
     Box => r#box(BoxDesc),
     Mesh => mesh(MeshDesc),
+    Csg => csg(Box<CsgDesc>),
 });
 
 crate::tagged::tagged_enum!(LightDesc, LightKind, "light", {

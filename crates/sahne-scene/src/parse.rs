@@ -410,8 +410,45 @@ fn object_variant(kind: &str, v: &Value, path: &KeyPath, p: &mut Problems) -> bo
         "triangle" => part::<TriangleDesc>(v, path, p).is_none(),
         "box" => part::<BoxDesc>(v, path, p).is_none(),
         "mesh" => part::<MeshDesc>(v, path, p).is_none(),
+        "csg" => v.is_some_and(|v| csg_variant(v, path, p)),
         _ => false,
     }
+}
+
+/// The problems of a `csg` entry: its own keys, then each child as an object of its own (with
+/// its `inverse` taken out), so that a problem deep in a child has the child's key path.
+fn csg_variant(v: &Value, path: &KeyPath, p: &mut Problems) -> bool {
+    let before = p.0.len();
+    let mut own = v.clone();
+    let children = own.as_object_mut().and_then(|m| m.remove("children"));
+    if let Some(m) = own.as_object_mut() {
+        m.insert("children".into(), Value::Array(Vec::new()));
+    }
+    let _ = part::<crate::desc::CsgDesc>(Some(&own), path, p);
+    let at = path.key("children");
+    match children {
+        None => p.0.push((at, "missing required key `children`".into())),
+        Some(Value::Array(items)) => {
+            for (i, item) in items.iter().enumerate() {
+                let child = at.index(i);
+                let mut item = item.clone();
+                if let Some(m) = item.as_object_mut() {
+                    match m.remove("inverse") {
+                        None | Some(Value::Bool(_)) => {}
+                        Some(other) => p.0.push((
+                            child.key("inverse"),
+                            format!("must be true or false, found {}", kind_of(&other)),
+                        )),
+                    }
+                }
+                tagged::<ObjectDesc>(&item, &child, p, object_variant, |_| {});
+            }
+        }
+        Some(other) => {
+            p.0.push((at, format!("must be an array of tables, found {}", kind_of(&other))))
+        }
+    }
+    p.0.len() > before
 }
 
 fn light_variant(kind: &str, v: &Value, path: &KeyPath, p: &mut Problems) -> bool {

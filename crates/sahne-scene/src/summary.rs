@@ -6,7 +6,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use serde::Serialize;
 
 use crate::build::{build_with_limits, Built, Models};
-use crate::desc::{MaterialDesc, SceneDesc};
+use crate::desc::{MaterialDesc, ObjectDesc, SceneDesc};
 use crate::error::SceneError;
 use crate::values::{MaterialRef, TextureDesc, TextureTableDesc};
 
@@ -119,9 +119,14 @@ fn texture_files(desc: &SceneDesc) -> usize {
         }
     };
     desc.materials.values().for_each(&mut add);
-    for o in &desc.objects {
+    // a csg's children have materials of their own
+    let mut stack: Vec<&ObjectDesc> = desc.objects.iter().collect();
+    while let Some(o) = stack.pop() {
         if let Some(MaterialRef::Inline(m)) = o.common().material() {
             add(m);
+        }
+        if let ObjectDesc::Csg(c) = o {
+            stack.extend(c.children.iter().map(|c| &c.object));
         }
     }
     files.len()

@@ -457,6 +457,29 @@ fn object(
             material_colors(p, path, m, gltf);
             part_keys(p, path, m, gltf);
         }
+        ObjectDesc::Csg(c) => {
+            let at = path.key("children");
+            if c.children.is_empty() {
+                p.add(at.clone(), "must hold at least one object");
+            }
+            for (i, child) in c.children.iter().enumerate() {
+                let cp = at.index(i);
+                match &child.object {
+                    ObjectDesc::Sphere(_)
+                    | ObjectDesc::Box(_)
+                    | ObjectDesc::Plane(_)
+                    | ObjectDesc::Csg(_) => object(p, &cp, &child.object, known, names),
+                    other => p.add(
+                        cp.key("type"),
+                        format!(
+                            "a csg child must be a closed solid (sphere, box, plane or csg), \
+                             found `{}`",
+                            other.kind()
+                        ),
+                    ),
+                }
+            }
+        }
     }
 }
 

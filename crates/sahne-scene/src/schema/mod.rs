@@ -310,6 +310,8 @@ mod tests {
             "box" => json!({"type": t, "min": [-1, -1, -4], "max": [1, 1, 2]}),
             "triangle" => json!({"type": t, "vertices": [[0, 0, -3], [1, 0, -3], [0, 1, -3]]}),
             "mesh" => json!({"type": t, "file": "m.glb"}),
+            "csg" => json!({"type": t, "operation": "merge", "children": [
+                {"type": "sphere", "center": [0, 0, -3], "radius": 1}]}),
             _ => panic!("no base object of type {t}"),
         }
     }

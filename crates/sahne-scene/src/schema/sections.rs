@@ -10,9 +10,10 @@ use sahne_core::math::{Rgb, Vec3 as Point};
 use super::probe::{section_of, words_of, words_of_tagged};
 use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
-    AreaLightDesc, BoxDesc, CameraDesc, DirectionalLightDesc, DiscDesc, EnvironmentDesc,
-    FalloffDesc, IntegratorDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind,
-    PlaneDesc, PointLightDesc, RenderDesc, SphereDesc, SpotLightDesc, ToneMapDesc, TriangleDesc,
+    AreaLightDesc, BoxDesc, CameraDesc, CsgDesc, CsgOperationDesc, DirectionalLightDesc, DiscDesc,
+    EnvironmentDesc, FalloffDesc, IntegratorDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc,
+    ObjectKind, PlaneDesc, PointLightDesc, RenderDesc, SphereDesc, SpotLightDesc, ToneMapDesc,
+    TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -179,6 +180,15 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                 ),
                 "plane" => section_of::<PlaneDesc>(None, &[("point", Vec3), ("normal", Dir)]),
                 "box" => section_of::<BoxDesc>(None, &[("min", Vec3), ("max", Vec3)]),
+                // the children are objects: edited as JSON text
+                "csg" => section_of::<CsgDesc>(
+                    None,
+                    &[
+                        ("operation", Words(words_of::<CsgOperationDesc>())),
+                        ("children", Table),
+                        ("inverse", Bool),
+                    ],
+                ),
                 "triangle" => section_of::<TriangleDesc>(
                     None,
                     &[("vertices", Vec3List), ("normals", Vec3List), ("uvs", Vec2List)],

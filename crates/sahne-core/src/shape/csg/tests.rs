@@ -160,7 +160,11 @@ proptest! {
             (Some(x), Some(y)) => Some(x.min(y)),
             (x, y) => x.or(y),
         };
-        prop_assert_eq!(csg.intersect(&q.ray, FAR).map(|h| h.0), expected);
+        // the sphere's own test and its line roots may differ in the last bit
+        match (csg.intersect(&q.ray, FAR).map(|h| h.0), expected) {
+            (Some(t), Some(e)) => prop_assert!((t - e).abs() <= 1e-5 * e.max(1.0), "{} vs {}", t, e),
+            (t, e) => prop_assert_eq!(t, e),
+        }
         let separate = sa.crossings(&q, FAR) + sb.crossings(&q, FAR);
         prop_assert_eq!(csg.crossings(&q.ray, FAR), separate);
     }

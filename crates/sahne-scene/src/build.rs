@@ -177,7 +177,7 @@ impl Builder<'_> {
                 push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
             }
             ObjectDesc::Csg(c) => {
-                let tree = self.csg_tree(c, false, material, &t, &path(), named, out);
+                let tree = self.csg_tree(c, (false, false), material, &t, &path(), named, out);
                 match Csg::new(tree) {
                     Ok(csg) => {
                         // the leaves are placed already: the tree is not wrapped in a transform
@@ -312,13 +312,15 @@ impl Builder<'_> {
     }
 
     /// The tree of `csg` object `c` placed by `t` (its own transform and its parents'), its
-    /// children without a material of their own showing `material`. A child that is not a
-    /// closed solid is a problem at its path (validation reports it first), and left out.
+    /// children without a material of their own showing `material`; `(inverse, clip)`: the
+    /// flags of `c` as a child (a clip-only csg makes every leaf below clip-only). A child
+    /// that is not a closed solid is a problem at its path (validation reports it first), and
+    /// left out.
     #[allow(clippy::too_many_arguments)]
     fn csg_tree(
         &mut self,
         c: &CsgDesc,
-        inverse: bool,
+        (inverse, clip): (bool, bool),
         material: u32,
         t: &Transform,
         path: &KeyPath,
@@ -332,7 +334,8 @@ impl Builder<'_> {
             let m = self.material_index(o.common().material(), material, &cp, named, out);
             let world = then(t, &transform_of(o.common().transform()));
             if let ObjectDesc::Csg(inner) = o {
-                children.push(self.csg_tree(inner, child.inverse, m, &world, &cp, named, out));
+                let flags = (child.inverse, clip || child.clip_only);
+                children.push(self.csg_tree(inner, flags, m, &world, &cp, named, out));
                 continue;
             }
             match simple_shape(o).map(|s| place(s, &world)).filter(Shape::is_closed) {
@@ -340,7 +343,7 @@ impl Builder<'_> {
                     shape,
                     material: m,
                     inverse: child.inverse,
-                    clip_only: false,
+                    clip_only: clip || child.clip_only,
                 })),
                 None => self.problems.push((
                     cp.key("type"),

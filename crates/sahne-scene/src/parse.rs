@@ -416,7 +416,7 @@ fn object_variant(kind: &str, v: &Value, path: &KeyPath, p: &mut Problems) -> bo
 }
 
 /// The problems of a `csg` entry: its own keys, then each child as an object of its own (with
-/// its `inverse` taken out), so that a problem deep in a child has the child's key path.
+/// its `inverse` and `clip_only` taken out), so that a problem deep in a child has the child's key path.
 fn csg_variant(v: &Value, path: &KeyPath, p: &mut Problems) -> bool {
     let before = p.0.len();
     let mut own = v.clone();
@@ -433,12 +433,14 @@ fn csg_variant(v: &Value, path: &KeyPath, p: &mut Problems) -> bool {
                 let child = at.index(i);
                 let mut item = item.clone();
                 if let Some(m) = item.as_object_mut() {
-                    match m.remove("inverse") {
-                        None | Some(Value::Bool(_)) => {}
-                        Some(other) => p.0.push((
-                            child.key("inverse"),
-                            format!("must be true or false, found {}", kind_of(&other)),
-                        )),
+                    for key in ["inverse", "clip_only"] {
+                        match m.remove(key) {
+                            None | Some(Value::Bool(_)) => {}
+                            Some(other) => p.0.push((
+                                child.key(key),
+                                format!("must be true or false, found {}", kind_of(&other)),
+                            )),
+                        }
                     }
                 }
                 tagged::<ObjectDesc>(&item, &child, p, object_variant, |_| {});

@@ -105,6 +105,25 @@ fn the_same_csg_reads_from_json_with_nested_children_inverse_and_transforms() {
 }
 
 #[test]
+fn a_clip_only_child_cuts_a_hole_through_which_the_inside_shows() {
+    let text = "version = 1\n[[objects]]\ntype = \"csg\"\noperation = \"intersection\"\n\
+                [[objects.children]]\ntype = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\n\
+                [[objects.children]]\ntype = \"plane\"\nnormal = [0, 0, 1]\npoint = [0, 0, 0.5]\n\
+                clip_only = true\nmaterial = { color = [0, 0, 1] }\n";
+    let built = load(text, Format::Toml, "s.toml", &MemoryResolver::new()).unwrap();
+    // through the cut at z = 0.5 onto the inside of the sphere's far half
+    let (t, c) = color_at(&built, Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).unwrap();
+    assert!((t - 6.0).abs() < 1e-4, "{t}");
+    assert_ne!(c, [0.0, 0.0, 1.0], "the clip's own surface is never drawn");
+    // without clip_only the cut is a lid
+    let lid = text.replace("clip_only = true\n", "");
+    let built = load(&lid, Format::Toml, "s.toml", &MemoryResolver::new()).unwrap();
+    let (t, c) = color_at(&built, Vec3::new(0.0, 0.0, 5.0), -Vec3::Z).unwrap();
+    assert!((t - 4.5).abs() < 1e-4, "{t}");
+    assert_eq!(c, [0.0, 0.0, 1.0]);
+}
+
+#[test]
 fn shadow_rays_through_a_glass_merge_multiply_the_k_t_of_each_leaf_crossed() {
     let scene = |op: &str| {
         format!(

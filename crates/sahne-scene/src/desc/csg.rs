@@ -36,14 +36,17 @@ object_desc!(
     }
 );
 
-/// A child of a `csg`: an object table with, besides its type's keys, `inverse` (the
-/// complement of the child; default false).
+/// A child of a `csg`: an object table with, besides its type's keys, `inverse` and
+/// `clip_only`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CsgChildDesc {
     /// The object.
     pub object: ObjectDesc,
-    /// The complement of the object.
+    /// `inverse`: the complement of the object; default false.
     pub inverse: bool,
+    /// `clip_only`: the child cuts the solid but its own surface is never drawn, so the solid
+    /// is open where it cuts (POV-Ray's `clipped_by`); default false.
+    pub clip_only: bool,
 }
 
 impl Serialize for CsgChildDesc {
@@ -54,8 +57,11 @@ impl Serialize for CsgChildDesc {
             object: &'a ObjectDesc,
             #[serde(skip_serializing_if = "is_false")]
             inverse: bool,
+            #[serde(skip_serializing_if = "is_false")]
+            clip_only: bool,
         }
-        Flat { object: &self.object, inverse: self.inverse }.serialize(s)
+        let (object, inverse, clip_only) = (&self.object, self.inverse, self.clip_only);
+        Flat { object, inverse, clip_only }.serialize(s)
     }
 }
 
@@ -63,20 +69,19 @@ impl<'de> Deserialize<'de> for CsgChildDesc {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         use serde::de::Error;
         // a child is small: read it whole (as a TOML table, which keeps NaN for validation to
-        // report), take `inverse` out, and read the rest as the object it is
+        // report), take its own keys out, and read the rest as the object it is
         let mut t = toml::Table::deserialize(d)?;
-        let inverse = match t.remove("inverse") {
-            None => false,
-            Some(toml::Value::Boolean(b)) => b,
-            Some(other) => {
-                return Err(D::Error::custom(format!(
-                    "`inverse` must be true or false, found {}",
-                    other.type_str()
-                )))
-            }
+        let mut flag = |key: &str| match t.remove(key) {
+            None => Ok(false),
+            Some(toml::Value::Boolean(b)) => Ok(b),
+            Some(other) => Err(D::Error::custom(format!(
+                "`{key}` must be true or false, found {}",
+                other.type_str()
+            ))),
         };
+        let (inverse, clip_only) = (flag("inverse")?, flag("clip_only")?);
         let object = ObjectDesc::deserialize(toml::Value::Table(t))
             .map_err(|e| D::Error::custom(e.message()))?;
-        Ok(CsgChildDesc { object, inverse })
+        Ok(CsgChildDesc { object, inverse, clip_only })
     }
 }

@@ -3,7 +3,8 @@
 use std::rc::Rc;
 
 use sahne_scene::desc::{
-    BoxDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc, SphereDesc, TransformDesc, TriangleDesc,
+    BoxDesc, CsgChildDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc, SphereDesc,
+    TransformDesc, TriangleDesc,
 };
 use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
 
@@ -13,7 +14,7 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 24] = [
+const UNRENDERED: [&str; 21] = [
     "cylinder",
     "cone",
     "torus",
@@ -35,10 +36,10 @@ const UNRENDERED: [&str; 24] = [
     "text",
     "sphere_sweep",
     "smooth_triangle",
-    "difference",
-    "intersection",
-    "merge",
 ];
+
+#[path = "scene_csg.rs"]
+mod csg;
 
 /// A shape read from its block, in POV-Ray's local space.
 enum Shape {
@@ -50,8 +51,25 @@ enum Shape {
 }
 
 impl Cx {
-    /// An object block (or `union`/`object`) under the inherited `ctx`.
+    /// An object block (an object, `union`, `object` or a CSG) under the inherited `ctx`, added
+    /// to the scene: a plain `union` is flattened into its members; what needs CSG (`merge`,
+    /// `intersection`, `difference`, `inverse`, `clipped_by`) becomes a `csg` object.
     pub(super) fn object(&mut self, b: &Block, ctx: &Ctx) -> Result<(), PovError> {
+        let mut out = Vec::new();
+        self.solid(b, ctx, false, &mut out)?;
+        self.desc.objects.extend(out.into_iter().map(csg::alone));
+        Ok(())
+    }
+
+    /// An object block under `ctx`, as CSG operands put into `out` (several for a flattened
+    /// `union`). `in_csg`: the block is an operand of a CSG, where a `union` is a node.
+    fn solid(
+        &mut self,
+        b: &Block,
+        ctx: &Ctx,
+        in_csg: bool,
+        out: &mut Vec<CsgChildDesc>,
+    ) -> Result<(), PovError> {
         self.objects_met += 1;
         if self.objects_met > super::MAX_OBJECT_BLOCKS {
             let most = super::MAX_OBJECT_BLOCKS;
@@ -76,7 +94,7 @@ impl Cx {
                 c.vec3("a corner")?,
                 c.vec3("a corner")?,
             ])),
-            "union" | "object" => None,
+            k if csg::operation(k).is_some() => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
                     format!("`{kind}` is read but not rendered yet")
@@ -87,12 +105,15 @@ impl Cx {
                 return Ok(());
             }
         };
-        // Children first (for union and object), then the modifiers that apply to them all.
+        // Children first (for union, object and CSG), then the modifiers that apply to them
+        // all.
         let mut children: Vec<&Block> = Vec::new();
         let mut local = Affine::IDENTITY;
         let mut mat = ctx.mat.as_deref().cloned();
+        let mut mods = csg::Modifiers::default();
         while let Some(item) = c.next() {
             match item {
+                Item::Word(w, _) if w == "inverse" => mods.inverse = true,
                 Item::Word(w, loc) => {
                     if let Some(t) = self.transform_word(w, loc, &mut c)? {
                         local = local.then(&t);
@@ -106,6 +127,7 @@ impl Cx {
                         let m = mat.get_or_insert_with(default_material);
                         self.texture(inner, m)?;
                     }
+                    "clipped_by" | "bounded_by" => self.clip_or_bound(inner, &mut mods),
                     k if shape.is_none() && is_object(k) => children.push(inner),
                     k => self.warn(&inner.loc, format!("`{k}` is read but not rendered")),
                 },
@@ -114,23 +136,54 @@ impl Cx {
         }
         let m = local.then(&ctx.m);
         let inner = Ctx { m, mat: mat.map(Rc::new) };
-        let Some(shape) = shape else {
-            for child in children {
-                self.object(child, &inner)?;
+        let made = match shape {
+            Some(shape) => {
+                let mat = inner.mat.as_deref().cloned().unwrap_or_else(default_material);
+                let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..));
+                let Some(object) = self.shape(shape, &inner.m, mat, &b.loc)? else {
+                    return Ok(());
+                };
+                if open && (in_csg || !mods.clips.is_empty()) {
+                    // a disc or triangle encloses no volume: as an operand it cannot be
+                    // classified, and a clip of it is not drawn
+                    if in_csg {
+                        let msg = format!("a `{}` encloses no volume: left out of the CSG", b.kind);
+                        self.warn(&b.loc, msg);
+                        return Ok(());
+                    }
+                    self.warn(&b.loc, format!("`clipped_by` of a `{}` is not rendered", b.kind));
+                    mods.clips.clear();
+                }
+                CsgChildDesc { object, inverse: false, clip_only: false }
             }
-            return Ok(());
+            None => {
+                let flat = !in_csg && !mods.inverse && mods.clips.is_empty();
+                if flat && matches!(b.kind.as_str(), "union" | "object") {
+                    for child in children {
+                        self.solid(child, &inner, false, out)?;
+                    }
+                    return Ok(());
+                }
+                match self.operation(b, &children, &inner)? {
+                    Some(made) => made,
+                    None => return Ok(()),
+                }
+            }
         };
-        let mat = inner.mat.as_deref().cloned().unwrap_or_else(default_material);
-        self.shape(shape, &inner.m, mat, &b.loc)
+        let made = self.modified(made, mods, &inner)?;
+        out.push(made);
+        Ok(())
     }
 
+    /// The object of `shape` placed by `m` with material `mat`; `None` (with a warning) when it
+    /// cannot be placed.
     fn shape(
         &mut self,
         shape: Shape,
         m: &Affine,
         mat: MaterialDesc,
         loc: &Loc,
-    ) -> Result<(), PovError> {
+    ) -> Result<Option<ObjectDesc>, PovError> {
         let material = Some(MaterialRef::Inline(Box::new(mat)));
         let n = if self.mirror { m.mirror_z() } else { *m };
         let transform = if n.is_identity() {
@@ -174,7 +227,7 @@ impl Cx {
                     loc,
                     "a sheared transform of this object is not rendered; object left out",
                 );
-                return Ok(());
+                return Ok(None);
             }
             Shape::Sphere(center, radius) => ObjectDesc::Sphere(SphereDesc {
                 name: None,
@@ -200,8 +253,7 @@ impl Cx {
                 inner_radius,
             }),
         };
-        self.desc.objects.push(obj);
-        Ok(())
+        Ok(Some(obj))
     }
 
     /// Applies `pigment`, `finish`, `texture` or `interior` to `m`.
@@ -324,6 +376,7 @@ fn mean((v, loc): (&crate::value::Value, Loc)) -> Result<f64, PovError> {
 
 fn is_object(kind: &str) -> bool {
     matches!(kind, "sphere" | "box" | "plane" | "disc" | "triangle" | "union" | "object")
+        || csg::operation(kind).is_some()
         || UNRENDERED.contains(&kind)
 }
 

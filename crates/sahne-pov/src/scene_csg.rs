@@ -277,6 +277,9 @@ mod tests {
             c.warnings
         );
         // a difference without its first operand is nothing
+        // alone, a disc stays a disc, its inverse and clip aside
+        let c = conv("disc { 0, z, 1 inverse clipped_by { plane { x, 0 } } }");
+        assert!(matches!(c.desc.objects[..], [ObjectDesc::Disc(_)]), "{:?}", c.desc.objects);
         let c = conv("difference { triangle { 0, x, y } sphere { 0, 1 } }");
         assert!(c.desc.objects.is_empty(), "{:?}", c.desc.objects);
         assert!(c.warnings.iter().any(|w| w.message.contains("first operand")), "{:?}", c.warnings);

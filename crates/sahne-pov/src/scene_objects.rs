@@ -143,16 +143,20 @@ impl Cx {
                 let Some(object) = self.shape(shape, &inner.m, mat, &b.loc)? else {
                     return Ok(());
                 };
-                if open && (in_csg || !mods.clips.is_empty()) {
+                if open {
                     // a disc or triangle encloses no volume: as an operand it cannot be
-                    // classified, and a clip of it is not drawn
+                    // classified, a clip of it is not drawn, and its inverse looks the same
                     if in_csg {
                         let msg = format!("a `{}` encloses no volume: left out of the CSG", b.kind);
                         self.warn(&b.loc, msg);
                         return Ok(());
                     }
-                    self.warn(&b.loc, format!("`clipped_by` of a `{}` is not rendered", b.kind));
-                    mods.clips.clear();
+                    if !mods.clips.is_empty() {
+                        let msg = format!("`clipped_by` of a `{}` is not rendered", b.kind);
+                        self.warn(&b.loc, msg);
+                        mods.clips.clear();
+                    }
+                    mods.inverse = false;
                 }
                 CsgChildDesc { object, inverse: false, clip_only: false }
             }

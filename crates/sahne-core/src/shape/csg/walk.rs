@@ -55,6 +55,8 @@ struct Scratch<'a> {
 impl Csg {
     /// The closest surface of the result in `(0, t_max)`: its `t`, and in `uv.x` the index of
     /// the leaf it lies on (read back by [`Csg::interaction`] and [`Csg::leaf_material`]).
+    // kept out of line: the walk must not weigh on the inlined tests of ordinary shapes
+    #[inline(never)]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<(f32, Vec2)> {
         let mut hit = None;
         self.walk(ray, t_max, |t, leaf| {
@@ -66,6 +68,8 @@ impl Csg {
 
     /// How many times the segment `(0, t_max)` crosses the result's surface (clip-only
     /// surfaces are not surfaces), for the shadow term's k_t factors.
+    // kept out of line: the walk must not weigh on the inlined tests of ordinary shapes
+    #[inline(never)]
     pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
         let mut n = 0;
         self.walk(ray, t_max, |_, _| {
@@ -77,6 +81,8 @@ impl Csg {
 
     /// Calls `f` with the material of the leaf at each crossing of the result's surface in
     /// `(0, t_max)`, nearest first, until it returns true.
+    // kept out of line: the walk must not weigh on the inlined tests of ordinary shapes
+    #[inline(never)]
     pub fn for_each_crossing(&self, ray: &Ray, t_max: f32, mut f: impl FnMut(u32) -> bool) {
         self.walk(ray, t_max, |_, leaf| f(self.leaves[leaf as usize].material));
     }

@@ -3,8 +3,8 @@
 use std::rc::Rc;
 
 use sahne_scene::desc::{
-    BoxDesc, ConeDesc, CylinderDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc, SphereDesc,
-    TorusDesc, TransformDesc, TriangleDesc,
+    BoxDesc, ConeDesc, CsgChildDesc, CylinderDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc,
+    SphereDesc, TorusDesc, TransformDesc, TriangleDesc,
 };
 use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
 
@@ -15,7 +15,7 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 21] = [
+const UNRENDERED: [&str; 18] = [
     "polygon",
     "quadric",
     "quartic",
@@ -34,10 +34,10 @@ const UNRENDERED: [&str; 21] = [
     "text",
     "sphere_sweep",
     "smooth_triangle",
-    "difference",
-    "intersection",
-    "merge",
 ];
+
+#[path = "scene_csg.rs"]
+mod csg;
 
 /// A shape read from its block, in POV-Ray's local space.
 enum Shape {
@@ -73,8 +73,25 @@ fn degenerate(shape: &Shape) -> Option<&'static str> {
 }
 
 impl Cx {
-    /// An object block (or `union`/`object`) under the inherited `ctx`.
+    /// An object block (an object, `union`, `object` or a CSG) under the inherited `ctx`, added
+    /// to the scene: a plain `union` is flattened into its members; what needs CSG (`merge`,
+    /// `intersection`, `difference`, `inverse`, `clipped_by`) becomes a `csg` object.
     pub(super) fn object(&mut self, b: &Block, ctx: &Ctx) -> Result<(), PovError> {
+        let mut out = Vec::new();
+        self.solid(b, ctx, false, &mut out)?;
+        self.desc.objects.extend(out.into_iter().map(csg::alone));
+        Ok(())
+    }
+
+    /// An object block under `ctx`, as CSG operands put into `out` (several for a flattened
+    /// `union`). `in_csg`: the block is an operand of a CSG, where a `union` is a node.
+    fn solid(
+        &mut self,
+        b: &Block,
+        ctx: &Ctx,
+        in_csg: bool,
+        out: &mut Vec<CsgChildDesc>,
+    ) -> Result<(), PovError> {
         self.objects_met += 1;
         if self.objects_met > super::MAX_OBJECT_BLOCKS {
             let most = super::MAX_OBJECT_BLOCKS;
@@ -114,7 +131,7 @@ impl Cx {
             "torus" => {
                 Some(Shape::Torus(c.float("the major radius")?, c.float("the minor radius")?))
             }
-            "union" | "object" => None,
+            k if csg::operation(k).is_some() => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
                     format!("`{kind}` is read but not rendered yet")
@@ -125,14 +142,17 @@ impl Cx {
                 return Ok(());
             }
         };
-        // Children first (for union and object), then the modifiers that apply to them all.
+        // Children first (for union, object and CSG), then the modifiers that apply to them
+        // all.
         let mut children: Vec<&Block> = Vec::new();
         let mut local = Affine::IDENTITY;
         let mut mat = ctx.mat.as_deref().cloned();
         // whether this block gave the object a pattern, which its later transforms move
         let mut own_pattern = false;
+        let mut mods = csg::Modifiers::default();
         while let Some(item) = c.next() {
             match item {
+                Item::Word(w, _) if w == "inverse" => mods.inverse = true,
                 Item::Word(w, loc) => {
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
@@ -157,6 +177,7 @@ impl Cx {
                             own_pattern = has_pattern(m);
                         }
                     }
+                    "clipped_by" | "bounded_by" => self.clip_or_bound(inner, &mut mods),
                     k if shape.is_none() && is_object(k) => children.push(inner),
                     k => self.warn(&inner.loc, format!("`{k}` is read but not rendered")),
                 },
@@ -168,27 +189,62 @@ impl Cx {
         }
         let m = local.then(&ctx.m);
         let inner = Ctx { m, mat: mat.map(Rc::new) };
-        let Some(shape) = shape else {
-            for child in children {
-                self.object(child, &inner)?;
+        let made = match shape {
+            Some(shape) => {
+                if let Some(why) = degenerate(&shape) {
+                    self.warn(&b.loc, format!("`{}` left out: {why}", b.kind));
+                    return Ok(());
+                }
+                let mat = inner.mat.as_deref().cloned().unwrap_or_else(|| self.default_mat.clone());
+                let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..));
+                let Some(object) = self.shape(shape, &inner.m, mat, &b.loc)? else {
+                    return Ok(());
+                };
+                if open {
+                    // a disc or triangle encloses no volume: as an operand it cannot be
+                    // classified, a clip of it is not drawn, and its inverse looks the same
+                    if in_csg {
+                        let msg = format!("a `{}` encloses no volume: left out of the CSG", b.kind);
+                        self.warn(&b.loc, msg);
+                        return Ok(());
+                    }
+                    if !mods.clips.is_empty() {
+                        let msg = format!("`clipped_by` of a `{}` is not rendered", b.kind);
+                        self.warn(&b.loc, msg);
+                        mods.clips.clear();
+                    }
+                    mods.inverse = false;
+                }
+                CsgChildDesc { object, inverse: false, clip_only: false }
             }
-            return Ok(());
+            None => {
+                let flat = !in_csg && !mods.inverse && mods.clips.is_empty();
+                if flat && matches!(b.kind.as_str(), "union" | "object") {
+                    for child in children {
+                        self.solid(child, &inner, false, out)?;
+                    }
+                    return Ok(());
+                }
+                match self.operation(b, &children, &inner)? {
+                    Some(made) => made,
+                    None => return Ok(()),
+                }
+            }
         };
-        if let Some(why) = degenerate(&shape) {
-            self.warn(&b.loc, format!("`{}` left out: {why}", b.kind));
-            return Ok(());
-        }
-        let mat = inner.mat.as_deref().cloned().unwrap_or_else(|| self.default_mat.clone());
-        self.shape(shape, &inner.m, mat, &b.loc)
+        let made = self.modified(made, mods, &inner)?;
+        out.push(made);
+        Ok(())
     }
 
+    /// The object of `shape` placed by `m` with material `mat`; `None` (with a warning) when it
+    /// cannot be placed.
     fn shape(
         &mut self,
         shape: Shape,
         m: &Affine,
         mat: MaterialDesc,
         loc: &Loc,
-    ) -> Result<(), PovError> {
+    ) -> Result<Option<ObjectDesc>, PovError> {
         let material = Some(MaterialRef::Inline(Box::new(mat)));
         let n = if self.mirror { m.mirror_z() } else { *m };
         let transform = if n.is_identity() {
@@ -232,7 +288,7 @@ impl Cx {
                     loc,
                     "a sheared transform of this object is not rendered; object left out",
                 );
-                return Ok(());
+                return Ok(None);
             }
             Shape::Sphere(center, radius) => ObjectDesc::Sphere(SphereDesc {
                 name: None,
@@ -288,8 +344,7 @@ impl Cx {
                 minor_radius,
             }),
         };
-        self.desc.objects.push(obj);
-        Ok(())
+        Ok(Some(obj))
     }
 
     /// Applies `pigment`, `finish`, `texture` or `interior` to `m`.
@@ -423,7 +478,8 @@ fn is_object(kind: &str) -> bool {
             | "torus"
             | "union"
             | "object"
-    ) || UNRENDERED.contains(&kind)
+    ) || csg::operation(kind).is_some()
+        || UNRENDERED.contains(&kind)
 }
 
 /// POV-Ray's default texture: a black pigment, ambient 0.1, diffuse 0.6.

@@ -415,7 +415,7 @@ pub enum HighlightDesc {
     Blinn,
 }
 
-fn is_false(b: &bool) -> bool {
+pub(crate) fn is_false(b: &bool) -> bool {
     !*b
 }
 
@@ -637,6 +637,9 @@ macro_rules! object_desc {
     };
 }
 
+mod csg;
+pub use csg::{CsgChildDesc, CsgDesc, CsgOperationDesc};
+
 object_desc!(
     /// `type = "sphere"`.
     SphereDesc {
@@ -843,6 +846,8 @@ pub enum ObjectDesc {
     Torus(TorusDesc),
     /// A triangle mesh from a file.
     Mesh(MeshDesc),
+    /// Constructive solid geometry (an addition to the format; boxed, as it holds others).
+    Csg(Box<CsgDesc>),
 }
 
 impl ObjectDesc {
@@ -858,6 +863,7 @@ impl ObjectDesc {
             ObjectDesc::Cone(o) => o,
             ObjectDesc::Torus(o) => o,
             ObjectDesc::Mesh(o) => o,
+            ObjectDesc::Csg(o) => o.as_ref(),
         }
     }
 
@@ -873,6 +879,7 @@ impl ObjectDesc {
             ObjectDesc::Cone(_) => "cone",
             ObjectDesc::Torus(_) => "torus",
             ObjectDesc::Mesh(_) => "mesh",
+            ObjectDesc::Csg(_) => "csg",
         }
     }
 }
@@ -1009,6 +1016,7 @@ crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
     Cone => cone(ConeDesc),
     Torus => torus(TorusDesc),
     Mesh => mesh(MeshDesc),
+    Csg => csg(Box<CsgDesc>),
 });
 
 crate::tagged::tagged_enum!(LightDesc, LightKind, "light", {

@@ -170,10 +170,7 @@ fn environment(p: &mut Problems, e: &EnvironmentDesc) {
     let path = KeyPath::root().key("environment");
     let given = [e.file.is_some(), e.color.is_some(), e.kind.is_some(), e.pattern.is_some()];
     match given.iter().filter(|&&g| g).count() {
-        0 => p.add(
-            path.clone(),
-            "needs one of `file`, `color`, `type = \"studio\"` or `pattern`",
-        ),
+        0 => p.add(path.clone(), "needs one of `file`, `color`, `type = \"studio\"` or `pattern`"),
         1 => {}
         _ => p.add(path.clone(), "give only one of `file`, `color`, `type` and `pattern`"),
     }
@@ -603,6 +600,39 @@ fn object(
             }
             material_colors(p, path, m, gltf);
             part_keys(p, path, m, gltf);
+        }
+        ObjectDesc::Csg(c) => {
+            let at = path.key("children");
+            if c.children.is_empty() {
+                p.add(at.clone(), "must hold at least one object");
+            }
+            for (i, child) in c.children.iter().enumerate() {
+                let cp = at.index(i);
+                match &child.object {
+                    ObjectDesc::Cylinder(o) if o.open => p.add(
+                        cp.key("open"),
+                        "an open cylinder encloses no volume: not a csg child",
+                    ),
+                    ObjectDesc::Cone(o) if o.open => {
+                        p.add(cp.key("open"), "an open cone encloses no volume: not a csg child")
+                    }
+                    ObjectDesc::Sphere(_)
+                    | ObjectDesc::Box(_)
+                    | ObjectDesc::Plane(_)
+                    | ObjectDesc::Cylinder(_)
+                    | ObjectDesc::Cone(_)
+                    | ObjectDesc::Torus(_)
+                    | ObjectDesc::Csg(_) => object(p, &cp, &child.object, known, names),
+                    other => p.add(
+                        cp.key("type"),
+                        format!(
+                            "a csg child must be a closed solid (sphere, box, plane, cylinder, \
+                             cone, torus or csg), found `{}`",
+                            other.kind()
+                        ),
+                    ),
+                }
+            }
         }
     }
 }

@@ -7,10 +7,12 @@
 
 mod aabox;
 mod cone;
+mod csg;
 mod disc;
 mod plane;
 mod poly;
 mod sample;
+mod solid;
 mod solid_cone;
 #[cfg(test)]
 mod solid_tests;
@@ -22,6 +24,7 @@ mod transformed;
 mod triangle;
 
 pub use aabox::AaBox;
+pub use csg::{Csg, CsgError, CsgLeaf, CsgOp, CsgTree};
 pub use disc::Disc;
 pub use plane::Plane;
 pub use sample::SurfaceSample;
@@ -111,6 +114,8 @@ pub enum Shape {
     Torus(Torus),
     /// A shape under a transform that could not be folded into its parameters.
     Transformed(Box<Transformed>),
+    /// Constructive solid geometry over closed shapes, each with its own material.
+    Csg(Box<Csg>),
 }
 
 impl Shape {
@@ -125,10 +130,12 @@ impl Shape {
             Shape::Cone(c) => Some(c.bounds()),
             Shape::Torus(t) => Some(t.bounds()),
             Shape::Transformed(t) => t.bounds(),
+            Shape::Csg(c) => c.bounds(),
         }
     }
 
-    /// The closest hit in `(0, t_max)`: the ray parameter and shape-specific parameters.
+    /// The closest hit in `(0, t_max)`: the ray parameter and shape-specific parameters (a
+    /// triangle's barycentrics, the leaf of a [`Csg`] hit).
     #[inline(always)]
     pub fn intersect(&self, q: &RayQuery, t_max: f32) -> Option<(f32, Vec2)> {
         match self {
@@ -140,6 +147,7 @@ impl Shape {
             Shape::Cone(c) => c.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Torus(t) => t.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Transformed(t) => t.intersect(&q.ray, t_max),
+            Shape::Csg(c) => c.intersect(&q.ray, t_max),
         }
     }
 
@@ -160,6 +168,7 @@ impl Shape {
             Shape::Cone(c) => c.crossings(&q.ray, t_max),
             Shape::Torus(t) => t.crossings(&q.ray, t_max),
             Shape::Transformed(t) => t.crossings(&q.ray, t_max),
+            Shape::Csg(c) => c.crossings(&q.ray, t_max),
             _ => self.intersect(q, t_max).is_some() as u32,
         }
     }
@@ -184,6 +193,7 @@ impl Shape {
             Shape::Cone(c) => c.interaction(ray, t),
             Shape::Torus(tor) => tor.interaction(ray, t),
             Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
+            Shape::Csg(c) => c.interaction(ray, t, uv, meshes, want_uv),
         }
     }
 }

@@ -37,7 +37,7 @@ impl Shape {
             Shape::Torus(t) => {
                 Some(4.0 * std::f32::consts::PI.powi(2) * t.major_radius * t.minor_radius)
             }
-            Shape::Plane(_) | Shape::Transformed(_) => None,
+            Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
         }
     }
 
@@ -50,7 +50,7 @@ impl Shape {
             Shape::AaBox(b) => Some(aabox(b, u)),
             Shape::Cone(c) => Some(cone(c, u)),
             Shape::Torus(t) => Some(torus(t, u)),
-            Shape::Plane(_) | Shape::Transformed(_) => None,
+            Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
         }
     }
 }

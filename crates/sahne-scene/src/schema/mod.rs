@@ -315,6 +315,8 @@ mod tests {
             "torus" => json!({"type": t, "major_radius": 3, "minor_radius": 0.25}),
             "triangle" => json!({"type": t, "vertices": [[0, 0, -3], [1, 0, -3], [0, 1, -3]]}),
             "mesh" => json!({"type": t, "file": "m.glb"}),
+            "csg" => json!({"type": t, "operation": "merge", "children": [
+                {"type": "sphere", "center": [0, 0, -3], "radius": 1}]}),
             _ => panic!("no base object of type {t}"),
         }
     }

@@ -10,10 +10,10 @@ use sahne_core::math::{Rgb, Vec3 as Point};
 use super::probe::{section_of, words_of, words_of_tagged};
 use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
-    AreaLightDesc, BoxDesc, CameraDesc, ConeDesc, CylinderDesc, DirectionalLightDesc, DiscDesc,
-    EnvironmentDesc, FalloffDesc, IntegratorDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc,
-    ObjectKind, PlaneDesc, PointLightDesc, RenderDesc, SphereDesc, SpotLightDesc, ToneMapDesc,
-    TorusDesc, TriangleDesc,
+    AreaLightDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc, CsgOperationDesc, CylinderDesc,
+    DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc, LightKind,
+    MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc, RenderDesc,
+    SphereDesc, SpotLightDesc, ToneMapDesc, TorusDesc, TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -204,6 +204,15 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                 "torus" => section_of::<TorusDesc>(
                     None,
                     &[("center", Vec3), ("major_radius", Pos), ("minor_radius", Pos)],
+                ),
+                // the children are objects: edited as JSON text
+                "csg" => section_of::<CsgDesc>(
+                    None,
+                    &[
+                        ("operation", Words(words_of::<CsgOperationDesc>())),
+                        ("children", Table),
+                        ("inverse", Bool),
+                    ],
                 ),
                 "triangle" => section_of::<TriangleDesc>(
                     None,

@@ -396,7 +396,12 @@ fn a_pattern_sky_gives_its_pattern_exactly_and_samples_where_it_is_bright() {
     for _ in 0..n {
         let Some(s) = env.sample(rng.next_vec2()) else { continue };
         assert_eq!(s.radiance, env.radiance(s.wi));
-        assert!((s.pdf - env.pdf(s.wi)).abs() <= 1e-3 * s.pdf.max(1.0), "{} vs {}", s.pdf, env.pdf(s.wi));
+        assert!(
+            (s.pdf - env.pdf(s.wi)).abs() <= 1e-3 * s.pdf.max(1.0),
+            "{} vs {}",
+            s.pdf,
+            env.pdf(s.wi)
+        );
         up += (s.wi.y > 0.5) as u32;
     }
     // the cap above y = 0.5 is a quarter of the sphere (y is uniform on it) and holds

@@ -158,7 +158,24 @@ impl Reader<'_> {
         let saved = std::mem::take(&mut self.in_vector);
         let v = self.value();
         self.in_vector = saved;
-        let v = v?;
+        let mut v = v?;
+        if let Value::Block(first) = &v {
+            if first.kind == "texture" {
+                // a layered texture, `texture { .. } texture { .. }`: the layers above the
+                // first are kept as `texture layer` blocks inside it (the scene warns of them
+                // where the texture is used)
+                let mut layered = (**first).clone();
+                while matches!(self.raw_peek()?, Some(Token { tok: Tok::Ident(ref w), .. }) if w == "texture")
+                    && matches!(self.raw_peek2(), Some(Token { tok: Tok::Sym("{"), .. }))
+                {
+                    let at = self.next()?.loc;
+                    self.expect("{")?;
+                    let layer = self.block_body("texture layer".into(), at)?;
+                    layered.items.push(crate::block::Item::Block(Rc::new(layer)));
+                }
+                v = Value::Block(Rc::new(layered));
+            }
+        }
         self.eat(";")?;
         if !local && self.assign_through_reference(&name, &v) {
             return Ok(());

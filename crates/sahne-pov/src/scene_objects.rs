@@ -359,6 +359,10 @@ impl Cx {
                         {
                             self.texture(inner, m)?
                         }
+                        Item::Block(inner) if inner.kind == "texture layer" => self.warn(
+                            &inner.loc,
+                            "the upper layers of a layered texture are not rendered",
+                        ),
                         Item::Word(w, loc) => match self.transform_word(w, loc, &mut c)? {
                             Some(t) => self.place_pattern(m, &t),
                             None => {

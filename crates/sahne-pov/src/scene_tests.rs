@@ -157,3 +157,36 @@ fn a_union_doubled_in_a_loop_stops_at_the_object_limit() {
     let e = super::convert(&read).unwrap_err();
     assert!(e.to_string().contains("more than 1000000 objects"), "{e}");
 }
+
+#[test]
+fn spot_parallel_and_area_lights_become_sahnes() {
+    let c = conv(
+        "light_source { <0, 10, 0> rgb 1 spotlight point_at <0, 0, 1> radius 10 falloff 20 }\n\
+         light_source { <0, 10, 0> rgb 1 parallel point_at <1, 0, 0> }\n\
+         light_source { <0, 10, 0> rgb 0.5 area_light x * 2, z, 4, 3 adaptive 1 jitter }\n\
+         light_source { <1, 2, 3> rgb 1 spotlight translate <0, 0, 1> }",
+    );
+    let LightDesc::Spot(s) = &c.desc.lights[0] else { panic!("{:?}", c.desc.lights[0]) };
+    assert_eq!((s.position, s.look_at), ([0.0, 10.0, 0.0], [0.0, 0.0, -1.0]));
+    assert_eq!((s.angle, s.falloff_angle), (20.0, Some(10.0)));
+    let LightDesc::Directional(d) = &c.desc.lights[1] else { panic!() };
+    assert!(near(d.direction, [1.0, -10.0, 0.0]), "{:?}", d.direction);
+    let LightDesc::Area(a) = &c.desc.lights[2] else { panic!() };
+    assert_eq!((a.u, a.v, a.samples), ([2.0, 0.0, 0.0], [0.0, 0.0, -1.0], [4, 3]));
+    // POV-Ray's default spot: point_at <0, 0, 1>, radius 30, falloff 45; moved with the light
+    let LightDesc::Spot(s) = &c.desc.lights[3] else { panic!() };
+    assert_eq!((s.position, s.look_at), ([1.0, 2.0, -4.0], [0.0, 0.0, -2.0]));
+    assert_eq!((s.angle, s.falloff_angle), (45.0, Some(30.0)));
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+}
+
+#[test]
+fn a_layered_texture_keeps_its_first_layer_and_warns_where_it_is_used() {
+    let unused = conv(
+        "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } }\nsphere { 0, 1 }",
+    );
+    assert!(unused.warnings.is_empty(), "{:?}", unused.warnings);
+    let used = conv("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } }\nsphere { 0, 1 texture { T } }");
+    assert_eq!(used.warnings.len(), 1, "{:?}", used.warnings);
+    assert!(used.warnings[0].to_string().contains("s.pov:1:44"), "{}", used.warnings[0]);
+}

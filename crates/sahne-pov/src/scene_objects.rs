@@ -169,11 +169,11 @@ impl Cx {
                     }
                 }
                 Item::Block(inner) => match inner.kind.as_str() {
-                    "pigment" | "finish" | "texture" | "interior" => {
+                    "pigment" | "finish" | "texture" | "interior" | "normal" => {
                         let m = mat.get_or_insert_with(|| self.default_mat.clone());
-                        let before = m.color.clone();
+                        let before = (m.color.clone(), m.bump.clone());
                         self.texture(inner, m)?;
-                        if m.color != before {
+                        if (&m.color, &m.bump) != (&before.0, &before.1) {
                             own_pattern = has_pattern(m);
                         }
                     }
@@ -355,7 +355,10 @@ impl Cx {
                 while let Some(item) = c.next() {
                     match item {
                         Item::Block(inner)
-                            if matches!(inner.kind.as_str(), "pigment" | "finish" | "texture") =>
+                            if matches!(
+                                inner.kind.as_str(),
+                                "pigment" | "finish" | "texture" | "normal"
+                            ) =>
                         {
                             self.texture(inner, m)?
                         }
@@ -379,6 +382,7 @@ impl Cx {
             }
             "pigment" => self.pigment(b, m)?,
             "finish" => self.finish(&mut c, m)?,
+            "normal" => self.normal(b, m)?,
             "interior" => {
                 while let Some(item) = c.next() {
                     match item {

@@ -14,7 +14,7 @@
 //! left out (the material has one transparency). Noise (`turbulence`, `bozo`, `granite` ...)
 //! and the other patterns are warnings.
 
-use sahne_scene::desc::MaterialDesc;
+use sahne_scene::desc::{BumpDesc, MaterialDesc};
 use sahne_scene::values::{ColorDesc, PatternName, TextureDesc, TextureTableDesc, WaveName};
 
 use super::{Cursor, Cx};
@@ -70,31 +70,8 @@ impl Cx {
                         place = place.then(&t);
                         continue;
                     }
-                    let name = match w.as_str() {
-                        "checker" => Some(PatternName::Checker),
-                        "gradient" => Some(PatternName::Gradient),
-                        "onion" => Some(PatternName::Onion),
-                        "spherical" => Some(PatternName::Spherical),
-                        "cylindrical" => Some(PatternName::Cylindrical),
-                        "boxed" => Some(PatternName::Boxed),
-                        "planar" => Some(PatternName::Planar),
-                        "leopard" => Some(PatternName::Leopard),
-                        "wood" => Some(PatternName::Wood),
-                        "marble" => Some(PatternName::Marble),
-                        "radial" => Some(PatternName::Radial),
-                        "spiral1" => Some(PatternName::Spiral1),
-                        _ => None,
-                    };
-                    if let Some(name) = name {
-                        let vector = match name {
-                            PatternName::Gradient => Some(c.vec3("a direction")?),
-                            _ => None,
-                        };
-                        let arms = match name {
-                            PatternName::Spiral1 => Some(c.float("the number of arms")?),
-                            _ => None,
-                        };
-                        pattern = Some((name, vector, arms));
+                    if let Some(p) = pattern_word(w, &mut c)? {
+                        pattern = Some(p);
                         continue;
                     }
                     match w.as_str() {
@@ -151,6 +128,87 @@ impl Cx {
         Ok(())
     }
 
+    /// A `normal { pattern [amount] .. }` block into `m.bump` (POV-Ray's default amount is
+    /// 0.5); noise and the normal-only patterns (`bumps dents ripples waves wrinkles` ...)
+    /// are warnings.
+    pub(super) fn normal(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        let mut pattern = None;
+        let mut amount = 0.5;
+        let mut wave = None;
+        let mut exponent = None;
+        let (mut frequency, mut phase) = (1.0, 0.0);
+        let mut place = Affine::IDENTITY;
+        while let Some(item) = c.next() {
+            match item {
+                Item::Value(v, loc) => {
+                    amount = v.float().map_err(|e| PovError::new(loc.clone(), e))?;
+                }
+                Item::Block(inner) if inner.kind == "normal" => self.normal(inner, m)?,
+                Item::Block(inner) => self
+                    .warn(&inner.loc, format!("normal `{}` is read but not rendered", inner.kind)),
+                Item::Word(w, loc) => {
+                    if let Some(t) = self.transform_word(w, loc, &mut c)? {
+                        place = place.then(&t);
+                        if let Some(bump) = m.bump.as_mut() {
+                            if pattern.is_none() {
+                                // a transform of a declared normal read above
+                                move_pattern(&mut bump.pattern, &t);
+                            }
+                        }
+                        continue;
+                    }
+                    if let Some(p) = pattern_word(w, &mut c)? {
+                        pattern = Some(p);
+                        continue;
+                    }
+                    match w.as_str() {
+                        "bump_size" => amount = c.float("a number")?,
+                        "frequency" => frequency = c.float("a number")?,
+                        "phase" => phase = c.float("a number")?,
+                        "ramp_wave" => wave = Some(WaveName::Ramp),
+                        "triangle_wave" => wave = Some(WaveName::Triangle),
+                        "sine_wave" => wave = Some(WaveName::Sine),
+                        "scallop_wave" => wave = Some(WaveName::Scallop),
+                        "cubic_wave" => wave = Some(WaveName::Cubic),
+                        "poly_wave" => {
+                            wave = Some(WaveName::Poly);
+                            exponent = c.opt_value().map(Value::float).transpose().ok().flatten();
+                        }
+                        other => {
+                            c.opt_value();
+                            self.warn(loc, format!("normal `{other}` is read but not rendered"));
+                            return Ok(());
+                        }
+                    }
+                }
+            }
+        }
+        let Some((name, vector, arms)) = pattern else {
+            return Ok(());
+        };
+        if name == PatternName::Checker {
+            self.warn(&b.loc, "a checker normal is not rendered");
+            return Ok(());
+        }
+        m.bump = Some(BumpDesc {
+            amount,
+            pattern: TextureTableDesc::Pattern {
+                pattern: name,
+                vector,
+                arms,
+                map: None,
+                colors: None,
+                wave,
+                exponent,
+                frequency,
+                phase,
+                matrix: Some(rows(&place)),
+            },
+        });
+        Ok(())
+    }
+
     /// `color_map { [v colour] .. }` (or the old `[v1, v2 colour colour]`).
     fn color_map(&mut self, b: &Block) -> Result<Vec<(f64, ColorDesc)>, PovError> {
         let mut out: Vec<(f64, ColorDesc)> = Vec::new();
@@ -204,12 +262,14 @@ impl Cx {
         Ok(out)
     }
 
-    /// Composes `t` onto the pattern of `m`, if it has one (a transform written after it).
+    /// Composes `t` onto the patterns of `m` (its colour's and its bump's), if it has them (a
+    /// transform written after them).
     pub(super) fn place_pattern(&self, m: &mut MaterialDesc, t: &Affine) {
-        if let TextureDesc::Table(TextureTableDesc::Pattern { matrix: Some(rows_), .. }) =
-            &mut m.color
-        {
-            *rows_ = rows(&from_rows(rows_).then(t));
+        if let TextureDesc::Table(p) = &mut m.color {
+            move_pattern(p, t);
+        }
+        if let Some(b) = m.bump.as_mut() {
+            move_pattern(&mut b.pattern, t);
         }
     }
 
@@ -225,9 +285,47 @@ impl Cx {
     }
 }
 
-/// Whether `m`'s colour is a pattern.
+/// Whether `m`'s colour or bump is a pattern.
 pub(super) fn has_pattern(m: &MaterialDesc) -> bool {
-    matches!(m.color, TextureDesc::Table(TextureTableDesc::Pattern { .. }))
+    matches!(m.color, TextureDesc::Table(TextureTableDesc::Pattern { .. })) || m.bump.is_some()
+}
+
+/// Composes `t` onto a pattern table's matrix.
+fn move_pattern(p: &mut TextureTableDesc, t: &Affine) {
+    if let TextureTableDesc::Pattern { matrix: Some(rows_), .. } = p {
+        *rows_ = rows(&from_rows(rows_).then(t));
+    }
+}
+
+/// A pattern's name and its arguments (`gradient`'s vector, `spiral1`'s arms), or `None` for a
+/// word that is no pattern Sahne draws.
+type PatternWord = (PatternName, Option<[f64; 3]>, Option<f64>);
+
+fn pattern_word(w: &str, c: &mut Cursor) -> Result<Option<PatternWord>, PovError> {
+    let name = match w {
+        "checker" => PatternName::Checker,
+        "gradient" => PatternName::Gradient,
+        "onion" => PatternName::Onion,
+        "spherical" => PatternName::Spherical,
+        "cylindrical" => PatternName::Cylindrical,
+        "boxed" => PatternName::Boxed,
+        "planar" => PatternName::Planar,
+        "leopard" => PatternName::Leopard,
+        "wood" => PatternName::Wood,
+        "marble" => PatternName::Marble,
+        "radial" => PatternName::Radial,
+        "spiral1" => PatternName::Spiral1,
+        _ => return Ok(None),
+    };
+    let vector = match name {
+        PatternName::Gradient => Some(c.vec3("a direction")?),
+        _ => None,
+    };
+    let arms = match name {
+        PatternName::Spiral1 => Some(c.float("the number of arms")?),
+        _ => None,
+    };
+    Ok(Some((name, vector, arms)))
 }
 
 fn rows(a: &Affine) -> [[f64; 4]; 3] {

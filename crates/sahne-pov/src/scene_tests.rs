@@ -133,7 +133,7 @@ fn features_not_rendered_are_warnings_at_their_place() {
         [
             "s.pov:2:3: warning: `lathe` is read but not rendered yet",
             "s.pov:3:1: warning: `media` is read but not rendered",
-            "s.pov:4:15: warning: `normal` is read but not rendered",
+            "s.pov:4:24: warning: normal `bumps` is read but not rendered",
         ]
     );
     assert_eq!(c.desc.objects.len(), 2);
@@ -189,4 +189,21 @@ fn a_layered_texture_keeps_its_first_layer_and_warns_where_it_is_used() {
     let used = conv("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } }\nsphere { 0, 1 texture { T } }");
     assert_eq!(used.warnings.len(), 1, "{:?}", used.warnings);
     assert!(used.warnings[0].to_string().contains("s.pov:1:44"), "{}", used.warnings[0]);
+}
+
+#[test]
+fn a_normal_pattern_becomes_a_bump_moved_with_its_object() {
+    let c = conv("sphere { 0, 1 normal { gradient x, 2 scale 0.5 } translate <1, 0, 0> }");
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
+    let b = m.bump.as_ref().expect("a bump");
+    assert_eq!(b.amount, 2.0);
+    let sahne_scene::values::TextureTableDesc::Pattern { matrix: Some(rows), vector, .. } =
+        &b.pattern
+    else {
+        panic!("{:?}", b.pattern)
+    };
+    assert_eq!(*vector, Some([1.0, 0.0, 0.0]));
+    // scaled by 0.5, then moved by x, then mirrored in z
+    assert_eq!(*rows, [[0.5, 0.0, 0.0, 1.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, -0.5, 0.0]]);
 }

@@ -512,6 +512,15 @@ impl Builder<'_> {
             shininess: m.shininess as f32,
             brilliance: m.brilliance as f32,
             blinn: m.highlight == crate::desc::HighlightDesc::Blinn,
+            bump: m.bump.as_ref().and_then(|b| match &b.pattern {
+                t @ TextureTableDesc::Pattern { .. } => {
+                    Some(std::sync::Arc::new(sahne_core::texture::SolidBump {
+                        pattern: solid_pattern(t),
+                        amount: b.amount as f32,
+                    }))
+                }
+                _ => None,
+            }),
             reflection: m.reflection as f32,
             transparency: m.transparency as f32,
             ior: m.ior.unwrap_or(1.0) as f32,

@@ -211,6 +211,9 @@ pub struct MaterialDesc {
     /// `"phong"` (default: `(R.V)^n`) or `"blinn"` (`(N.H)^n` with H half way between the
     /// light and the eye, POV-Ray's `specular`) ("whitted"; an addition).
     pub highlight: HighlightDesc,
+    /// A solid pattern leaning the shading normal ("whitted"; an addition, POV-Ray's
+    /// `normal`), default none.
+    pub bump: Option<BumpDesc>,
     /// k_r, default 0 ("whitted").
     pub reflection: f64,
     /// k_t, default 0 ("whitted").
@@ -276,6 +279,7 @@ impl Default for MaterialDesc {
             shininess: 40.0,
             brilliance: 1.0,
             highlight: HighlightDesc::Phong,
+            bump: None,
             reflection: 0.0,
             transparency: 0.0,
             ior: None,
@@ -321,9 +325,10 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 8] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 9] {
         let d = MaterialDesc::default();
         [
+            ("bump", self.bump.is_some()),
             ("brilliance", self.brilliance != d.brilliance),
             ("highlight", self.highlight != d.highlight),
             ("color", self.color != d.color),
@@ -348,6 +353,8 @@ struct WhittedView<'a> {
     brilliance: f64,
     #[serde(skip_serializing_if = "is_phong")]
     highlight: HighlightDesc,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bump: Option<&'a BumpDesc>,
     reflection: f64,
     transparency: f64,
     ior: f64,
@@ -404,6 +411,19 @@ fn is_phong(h: &HighlightDesc) -> bool {
     *h == HighlightDesc::Phong
 }
 
+/// A "whitted" material's `bump`: `{ amount = A, pattern = { type = "pattern", .. } }`. The
+/// shading normal leans away from the direction in which the pattern grows, by `0.134 A` (the
+/// tangent of the lean) per unit of the pattern's gradient in its own space, as POV-Ray's
+/// `normal { pattern A }` leans it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BumpDesc {
+    /// How far the normal leans (may be negative: the other way).
+    pub amount: f64,
+    /// A `type = "pattern"` texture table; its colours are not used.
+    pub pattern: crate::values::TextureTableDesc,
+}
+
 /// A "whitted" material's highlight.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -434,6 +454,7 @@ impl Serialize for MaterialDesc {
                 shininess: self.shininess,
                 brilliance: self.brilliance,
                 highlight: self.highlight,
+                bump: self.bump.as_ref(),
                 reflection: self.reflection,
                 transparency: self.transparency,
                 ior: self.ior.unwrap_or(1.0),

@@ -336,6 +336,16 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
     }
     p.positive(path, "ior", m.ior.unwrap_or(1.0));
     p.positive(path, "brilliance", m.brilliance);
+    if let Some(b) = &m.bump {
+        let at = path.key("bump");
+        p.finite(&at, "amount", b.amount);
+        match &b.pattern {
+            t @ TextureTableDesc::Pattern { .. } => {
+                texture(p, &at.key("pattern"), &TextureDesc::Table(t.clone()))
+            }
+            _ => p.add(at.key("pattern"), "must be a `type = \"pattern\"` table"),
+        }
+    }
     if let Some(metallic) = plain_number(p, path, "metallic", &m.metallic) {
         if p.finite(path, "metallic", metallic) && !(0.0..=1.0).contains(&metallic) {
             p.add(path.key("metallic"), format!("must be between 0 and 1, found {metallic}"));

@@ -175,6 +175,9 @@ impl Whitted {
         };
         let m = c.scene.whitted_material_at(&hit);
         let mut si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
+        if let Some(b) = &m.bump {
+            si.ns = b.perturb(si.ns, si.p);
+        }
         let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
         // the pixel's footprint here: for this surface's texture, and for the rays it sends on
         let dp = diff.and_then(|d| d.at(&si));

@@ -22,6 +22,8 @@ pub struct WhittedMaterial {
     /// The highlight is Blinn's `(N.H)^n` (POV-Ray's `specular`) rather than Phong's
     /// `(R.V)^n`.
     pub blinn: bool,
+    /// A solid bump pattern leaning the shading normal (POV-Ray's `normal`).
+    pub bump: Option<std::sync::Arc<crate::texture::SolidBump>>,
     /// k_r, the mirror reflection coefficient.
     pub reflection: f32,
     /// k_t, the transparency coefficient (also the shadow term's factor per crossing).
@@ -58,6 +60,7 @@ impl Default for WhittedMaterial {
             shininess: 40.0,
             brilliance: 1.0,
             blinn: false,
+            bump: None,
             reflection: 0.0,
             transparency: 0.0,
             ior: 1.0,

@@ -183,13 +183,58 @@ impl Colors {
 impl SolidPattern {
     /// The colour at world point `p`.
     pub fn eval(&self, p: Vec3) -> Rgb {
-        let q = self.to_pattern.transform_point3(p);
+        self.colors.at(self.shaped(self.to_pattern.transform_point3(p)))
+    }
+
+    /// The value at pattern-space point `q`, after frequency, phase and wave.
+    #[inline]
+    pub fn shaped(&self, q: Vec3) -> f32 {
         let v = self.pattern.value(q);
-        let v = match self.pattern {
+        match self.pattern {
             Pattern::Checker => v,
             _ => self.wave.apply(v * self.frequency + self.phase),
-        };
-        self.colors.at(v)
+        }
+    }
+}
+
+/// A solid pattern used as a bump map (POV-Ray's `normal { pattern amount }`): the shading
+/// normal leans away from the direction in which the pattern's value grows.
+///
+/// With `g` the gradient of the shaped value in pattern space (central differences over
+/// `BUMP_STEP`), turned into world space as a direction of the same length, the normal becomes
+/// `normalize(n - BUMP_SCALE amount (g - (g . n) n))`. The lean does not depend on the
+/// pattern's scale, and `BUMP_SCALE` is POV-Ray's: both were measured on its pictures of a plane
+/// with `normal { gradient x, A }` under a light along the normal (`tan` of the lean is 0.134 A
+/// at every scale) and from the side (the normal leans towards -x).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolidBump {
+    /// The pattern (its colours are not used).
+    pub pattern: SolidPattern,
+    /// How far the normal leans.
+    pub amount: f32,
+}
+
+/// The lean of a bump per unit of amount and of gradient (POV-Ray's, measured).
+pub const BUMP_SCALE: f32 = 0.134;
+/// The step of the central differences, in pattern space.
+const BUMP_STEP: f32 = 1e-3;
+
+impl SolidBump {
+    /// The unit normal `n` (outward) at world point `p`, perturbed.
+    pub fn perturb(&self, n: Vec3, p: Vec3) -> Vec3 {
+        let sp = &self.pattern;
+        let q = sp.to_pattern.transform_point3(p);
+        let d = |e: Vec3| (sp.shaped(q + e) - sp.shaped(q - e)) / (2.0 * BUMP_STEP);
+        let g = Vec3::new(d(Vec3::X * BUMP_STEP), d(Vec3::Y * BUMP_STEP), d(Vec3::Z * BUMP_STEP));
+        let len = g.length();
+        if !(len > 0.0 && len.is_finite()) {
+            return n;
+        }
+        // pattern space to world as a direction: the inverse's linear part
+        let to_world = sp.to_pattern.matrix3.inverse();
+        let gw = (to_world * g).normalize_or_zero() * len;
+        let t = gw - gw.dot(n) * n;
+        (n - t * (BUMP_SCALE * self.amount)).normalize_or(n)
     }
 }
 
@@ -264,6 +309,19 @@ mod tests {
             assert_eq!(p.value(Vec3::splat(3.0)), 0.0, "{p:?}");
         }
         assert!((Pattern::Boxed.value(Vec3::new(0.5, -0.25, 0.1)) - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_bump_leans_the_normal_against_the_gradient_by_povrays_measure() {
+        let mut pattern = grey(Pattern::Gradient(Vec3::X));
+        for scale in [1.0, 4.0] {
+            pattern.to_pattern = Affine3A::from_scale(Vec3::splat(1.0 / scale));
+            let b = SolidBump { pattern: pattern.clone(), amount: 2.0 };
+            let n = b.perturb(Vec3::Z, Vec3::new(0.3 * scale, 0.2, 0.0));
+            // tan of the lean 0.134 * 2, towards -x, at any scale
+            assert!((n.x / n.z + 0.268).abs() < 1e-3, "{n:?} at scale {scale}");
+            assert!(n.y.abs() < 1e-6 && (n.length() - 1.0).abs() < 1e-5);
+        }
     }
 
     #[test]

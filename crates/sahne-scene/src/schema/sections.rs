@@ -106,6 +106,7 @@ fn whitted_material() -> Section {
         key("shininess", Num, d.shininess),
         key("brilliance", Pos, d.brilliance),
         key("highlight", Words(words_of::<crate::desc::HighlightDesc>()), d.highlight),
+        key("bump", Table, d.bump),
         key("reflection", Unit, d.reflection),
         key("transparency", Unit, d.transparency),
         key("ior", Pos, written("ior")),

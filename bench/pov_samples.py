@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""POV-Ray's own sample scenes (issue 13's public set): Sahne against POV-Ray 3.7 in one run.
+
+Usage:
+
+    python3 bench/pov_samples.py                  # the set at 320x240, 3 runs each, 2 threads
+    python3 bench/pov_samples.py --size 640x480 --runs 5 --no-build
+
+The set is the one of crates/sahne-cli/tests/pov_samples.rs (read from that file, so the two
+never disagree), from Debian's povray-examples (/usr/share/doc/povray/examples). Each scene is
+rendered by `povray +W.. +H.. -D -A +WT2` and by `sahne render SCENE --width .. --height ..
+--threads 2`, both without anti-aliasing, as fresh processes (parsing included) under
+bench/timing.measure(); the table gives the median wall time of each and their ratio per
+scene, and the totals over the set. Results: bench/work/pov-samples.md.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import timing  # noqa: E402
+
+EXAMPLES = "/usr/share/doc/povray/examples"
+SET_FILE = os.path.join(ROOT, "crates", "sahne-cli", "tests", "pov_samples.rs")
+
+
+def scenes():
+    text = open(SET_FILE).read()
+    block = text[text.index("const SET"):]
+    block = block[:block.index("];")]
+    return re.findall(r'\(\s*"([^"]+)"', block)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--size", default="320x240")
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--no-build", action="store_true")
+    a = ap.parse_args()
+    w, h = a.size.split("x")
+    if not shutil.which("povray") or not os.path.isdir(EXAMPLES):
+        sys.exit("POV-Ray and its examples are needed: apt-get install povray povray-examples")
+    if not a.no_build:
+        subprocess.run(["cargo", "build", "--release", "-q", "-p", "sahne-cli"], cwd=ROOT, check=True)
+    sahne = os.path.join(ROOT, "target", "release", "sahne")
+    out_dir = os.path.join(HERE, "work", "pov-samples")
+    os.makedirs(out_dir, exist_ok=True)
+    rows = []
+    for name in scenes():
+        scene = os.path.join(EXAMPLES, name + ".pov")
+        cwd = os.path.dirname(scene)
+        slug = name.replace("/", "_")
+        pov = timing.measure("pov-samples/%s/povray" % name, name, "povray", a.size, [
+            "povray", "+W" + w, "+H" + h, "-D", "-A", "-GA", "+WT%d" % a.threads, "+L" + cwd,
+            "+O" + os.path.join(out_dir, slug + ".pov.png"), "+I" + scene], cwd, runs=a.runs)
+        ours = timing.measure("pov-samples/%s/sahne" % name, name, "sahne", a.size, [
+            sahne, "render", scene, "--width", w, "--height", h, "--threads", str(a.threads),
+            "--quiet", "-o", os.path.join(out_dir, slug + ".png")], cwd, runs=a.runs)
+        pw, sw = pov["median"].get("wall_s"), ours["median"].get("wall_s")
+        rows.append((name, pw, sw))
+    lines = ["| scene | POV-Ray 3.7 (s) | Sahne (s) | POV-Ray / Sahne |", "| --- | --- | --- | --- |"]
+    for name, pw, sw in rows:
+        lines.append("| %s | %.3f | %.3f | %.1fx |" % (name, pw, sw, pw / sw if sw else float("nan")))
+    tp, ts = sum(r[1] for r in rows), sum(r[2] for r in rows)
+    lines.append("| **total** | %.3f | %.3f | **%.1fx** |" % (tp, ts, tp / ts))
+    table = "\n".join(lines)
+    print(table)
+    with open(os.path.join(HERE, "work", "pov-samples.md"), "w") as f:
+        f.write("%s, %d threads, no anti-aliasing, medians of %d runs (wall time per process)\n\n%s\n"
+                % (a.size, a.threads, a.runs, table))
+
+
+if __name__ == "__main__":
+    main()

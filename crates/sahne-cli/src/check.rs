@@ -15,16 +15,8 @@ use crate::Failure;
 pub struct CheckArgs {
     /// The scene file (.toml, .json or a POV-Ray .pov), or a glTF model (.gltf or .glb).
     pub scene: PathBuf,
-    /// A folder searched for a POV-Ray scene's `#include` files, after the scene's own;
-    /// repeatable.
-    #[arg(long = "include", value_name = "DIR")]
-    pub include: Vec<PathBuf>,
-    /// The value of a POV-Ray scene's `clock` (default 0).
-    #[arg(long, allow_negative_numbers = true)]
-    pub clock: Option<f64>,
-    /// A POV-Ray scene's warnings (features read but not rendered) are errors.
-    #[arg(long)]
-    pub strict: bool,
+    #[command(flatten)]
+    pub pov: crate::input::PovArgs,
     #[command(flatten)]
     pub limits: crate::limits::LimitArgs,
 }
@@ -34,12 +26,7 @@ pub fn run(args: CheckArgs) -> Result<(), Failure> {
     if sahne_io::gltf::is_gltf_path(&args.scene.to_string_lossy()) {
         return check_model(&args);
     }
-    let overrides = Overrides {
-        include: args.include.clone(),
-        clock: args.clock,
-        strict: args.strict,
-        ..Overrides::default()
-    };
+    let overrides = Overrides { pov: args.pov.clone(), ..Overrides::default() };
     let s = load_summary(&args.scene, &overrides, &args.limits.limits())?;
     let kinds: Vec<String> = s.kinds.iter().map(|(k, n)| format!("{n} {k}")).collect();
     println!("{}: ok", args.scene.display());

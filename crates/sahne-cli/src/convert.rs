@@ -23,15 +23,8 @@ pub struct ConvertArgs {
     /// Image height in pixels (`image_height`).
     #[arg(long)]
     pub height: Option<u32>,
-    /// A folder searched for the scene's `#include` files, after the scene's own; repeatable.
-    #[arg(long = "include", value_name = "DIR")]
-    pub include: Vec<PathBuf>,
-    /// The value of the scene's `clock` (default 0).
-    #[arg(long, allow_negative_numbers = true)]
-    pub clock: Option<f64>,
-    /// What cannot be expressed is an error instead of a warning.
-    #[arg(long)]
-    pub strict: bool,
+    #[command(flatten)]
+    pub pov: crate::input::PovArgs,
     #[command(flatten)]
     pub limits: crate::limits::LimitArgs,
 }
@@ -50,9 +43,7 @@ pub fn run(args: ConvertArgs) -> Result<(), Failure> {
     let overrides = Overrides {
         width: args.width,
         height: args.height,
-        include: args.include.clone(),
-        clock: args.clock,
-        strict: args.strict,
+        pov: args.pov.clone(),
         ..Overrides::default()
     };
     let mut converted = convert_pov(&args.scene, &overrides, &args.limits.limits())?;

@@ -45,6 +45,13 @@ pub struct Overrides {
     /// Tone mapping of 8-bit output.
     #[arg(long, value_enum)]
     pub tone_map: Option<ToneMapArg>,
+    #[command(flatten)]
+    pub pov: PovArgs,
+}
+
+/// How a POV-Ray scene (`.pov`) is read: the options of `render`, `check` and `convert`.
+#[derive(Args, Debug, Clone, Default)]
+pub struct PovArgs {
     /// A folder searched for a POV-Ray scene's `#include` files, after the scene's own
     /// (POV-Ray's `+L`); repeatable.
     #[arg(long = "include", value_name = "DIR")]
@@ -273,15 +280,15 @@ pub fn convert_pov(
         (None, None) => None,
     };
     let opts = sahne_pov::Options {
-        include_dirs: overrides.include.clone(),
+        include_dirs: overrides.pov.include.clone(),
         system_includes: true,
         image_size,
-        clock: overrides.clock.unwrap_or(0.0),
+        clock: overrides.pov.clock.unwrap_or(0.0),
         ..sahne_pov::Options::default()
     };
     let converted = sahne_pov::load(&text, path, &opts, &sahne_pov::FsLoader)
         .map_err(|e| bad_input(anyhow!("{e}")))?;
-    if overrides.strict && !converted.warnings.is_empty() {
+    if overrides.pov.strict && !converted.warnings.is_empty() {
         let all: Vec<String> = converted.warnings.iter().map(ToString::to_string).collect();
         return Err(bad_input(anyhow!(
             "{name}: {} feature(s) not rendered (--strict):\n{}",

@@ -30,9 +30,7 @@ impl Cx {
         let mut pattern: Option<(PatternName, Option<[f64; 3]>, Option<f64>)> = None;
         let mut list: Vec<ColorDesc> = Vec::new();
         let mut map: Option<Vec<(f64, ColorDesc)>> = None;
-        let mut wave = None;
-        let mut exponent = None;
-        let (mut frequency, mut phase) = (1.0, 0.0);
+        let mut shaping = Shaping::default();
         let mut place = Affine::IDENTITY;
         while let Some(item) = c.next() {
             match item {
@@ -74,18 +72,10 @@ impl Cx {
                         pattern = Some(p);
                         continue;
                     }
+                    if shaping.read(w, &mut c)? {
+                        continue;
+                    }
                     match w.as_str() {
-                        "frequency" => frequency = c.float("a number")?,
-                        "phase" => phase = c.float("a number")?,
-                        "ramp_wave" => wave = Some(WaveName::Ramp),
-                        "triangle_wave" => wave = Some(WaveName::Triangle),
-                        "sine_wave" => wave = Some(WaveName::Sine),
-                        "scallop_wave" => wave = Some(WaveName::Scallop),
-                        "cubic_wave" => wave = Some(WaveName::Cubic),
-                        "poly_wave" => {
-                            wave = Some(WaveName::Poly);
-                            exponent = c.opt_value().map(Value::float).transpose().ok().flatten();
-                        }
                         "turbulence" | "octaves" | "omega" | "lambda" => {
                             c.opt_value();
                             self.warn(
@@ -118,10 +108,10 @@ impl Cx {
             arms,
             map: if name == PatternName::Checker { None } else { map },
             colors: (name == PatternName::Checker).then_some(list),
-            wave,
-            exponent,
-            frequency,
-            phase,
+            wave: shaping.wave,
+            exponent: shaping.exponent,
+            frequency: shaping.frequency,
+            phase: shaping.phase,
             matrix: Some(rows(&place)),
         });
         m.transparency = 0.0;
@@ -135,9 +125,7 @@ impl Cx {
         let mut c = Cursor::new(b);
         let mut pattern = None;
         let mut amount = 0.5;
-        let mut wave = None;
-        let mut exponent = None;
-        let (mut frequency, mut phase) = (1.0, 0.0);
+        let mut shaping = Shaping::default();
         let mut place = Affine::IDENTITY;
         while let Some(item) = c.next() {
             match item {
@@ -162,19 +150,11 @@ impl Cx {
                         pattern = Some(p);
                         continue;
                     }
+                    if shaping.read(w, &mut c)? {
+                        continue;
+                    }
                     match w.as_str() {
                         "bump_size" => amount = c.float("a number")?,
-                        "frequency" => frequency = c.float("a number")?,
-                        "phase" => phase = c.float("a number")?,
-                        "ramp_wave" => wave = Some(WaveName::Ramp),
-                        "triangle_wave" => wave = Some(WaveName::Triangle),
-                        "sine_wave" => wave = Some(WaveName::Sine),
-                        "scallop_wave" => wave = Some(WaveName::Scallop),
-                        "cubic_wave" => wave = Some(WaveName::Cubic),
-                        "poly_wave" => {
-                            wave = Some(WaveName::Poly);
-                            exponent = c.opt_value().map(Value::float).transpose().ok().flatten();
-                        }
                         other => {
                             c.opt_value();
                             self.warn(loc, format!("normal `{other}` is read but not rendered"));
@@ -199,10 +179,10 @@ impl Cx {
                 arms,
                 map: None,
                 colors: None,
-                wave,
-                exponent,
-                frequency,
-                phase,
+                wave: shaping.wave,
+                exponent: shaping.exponent,
+                frequency: shaping.frequency,
+                phase: shaping.phase,
                 matrix: Some(rows(&place)),
             },
         });
@@ -282,6 +262,41 @@ impl Cx {
             f.l[2][2] = -1.0;
             self.place_pattern(m, &f);
         }
+    }
+}
+
+/// How a pattern's value is shaped: `frequency`, `phase` and the wave words.
+struct Shaping {
+    wave: Option<WaveName>,
+    exponent: Option<f64>,
+    frequency: f64,
+    phase: f64,
+}
+
+impl Default for Shaping {
+    fn default() -> Self {
+        Shaping { wave: None, exponent: None, frequency: 1.0, phase: 0.0 }
+    }
+}
+
+impl Shaping {
+    /// Reads `w` (and its value) when it is one of the shaping words.
+    fn read(&mut self, w: &str, c: &mut Cursor) -> Result<bool, PovError> {
+        match w {
+            "frequency" => self.frequency = c.float("a number")?,
+            "phase" => self.phase = c.float("a number")?,
+            "ramp_wave" => self.wave = Some(WaveName::Ramp),
+            "triangle_wave" => self.wave = Some(WaveName::Triangle),
+            "sine_wave" => self.wave = Some(WaveName::Sine),
+            "scallop_wave" => self.wave = Some(WaveName::Scallop),
+            "cubic_wave" => self.wave = Some(WaveName::Cubic),
+            "poly_wave" => {
+                self.wave = Some(WaveName::Poly);
+                self.exponent = c.opt_value().map(Value::float).transpose().ok().flatten();
+            }
+            _ => return Ok(false),
+        }
+        Ok(true)
     }
 }
 

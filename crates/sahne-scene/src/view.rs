@@ -83,13 +83,7 @@ impl View {
                 width.max(1),
                 height.max(1),
             )
-            .map_err(|e| match e {
-                CameraError::NoViewDirection => "camera: look_at equals position".to_string(),
-                CameraError::UpParallelToView => {
-                    "camera: up is zero or parallel to the view direction".to_string()
-                }
-                CameraError::BadFov => "camera: view_height must be positive".to_string(),
-            });
+            .map_err(|e| message(e, "view_height must be positive"));
         }
         Camera::new(
             self.position,
@@ -101,13 +95,19 @@ impl View {
             width.max(1),
             height.max(1),
         )
-        .map_err(|e| match e {
-            CameraError::NoViewDirection => "camera: look_at equals position".to_string(),
-            CameraError::UpParallelToView => {
-                "camera: up is zero or parallel to the view direction".to_string()
-            }
-            CameraError::BadFov => "camera: fov must lie strictly between 0 and 180".to_string(),
-        })
+        .map_err(|e| message(e, "fov must lie strictly between 0 and 180"))
+    }
+}
+
+/// The message of a camera that cannot be made; `size` says what is wrong with its field of
+/// view or view height.
+fn message(e: CameraError, size: &str) -> String {
+    match e {
+        CameraError::NoViewDirection => "camera: look_at equals position".to_string(),
+        CameraError::UpParallelToView => {
+            "camera: up is zero or parallel to the view direction".to_string()
+        }
+        CameraError::BadFov => format!("camera: {size}"),
     }
 }
 

@@ -1,6 +1,7 @@
 //! `POST /api/render` (a scene in, an image out) and `POST /api/check` (a scene in, its
 //! problems or a summary out).
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -95,12 +96,23 @@ async fn render_image(state: Arc<AppState>, req: Request) -> Result<Response, Ap
     let limits = state.limits.clone();
     let (tx, rx) = oneshot::channel();
     let guard = CancelGuard::new(state.engine.stats().clone());
-    let prepare: Prepare = Box::new(move || build(&input, &q, &limits));
+    let warned = Arc::new(AtomicUsize::new(0));
+    let counted = warned.clone();
+    let prepare: Prepare = Box::new(move || {
+        build(&input, &q, &limits).map(|(built, warnings)| {
+            counted.store(warnings.len(), Ordering::Relaxed);
+            built
+        })
+    });
     let sink =
         ImageSink { kind, answer: Some(tx), display: Default::default(), transparent: false };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     let (bytes, stats, started) = state.engine.answer(guard, rx).await?;
-    Ok(image_response(kind, bytes, stats, started))
+    let mut res = image_response(kind, bytes, stats, started);
+    // a POV-Ray scene's warnings, counted (`/api/check` gives their texts)
+    let warnings = warned.load(Ordering::Relaxed) as u64;
+    res.headers_mut().insert("x-sahne-warnings", HeaderValue::from(warnings));
+    Ok(res)
 }
 
 /// The answer of a render: the encoded image, its stats and when it began.
@@ -207,13 +219,13 @@ async fn check(state: Arc<AppState>, req: Request) -> Result<Value, ApiError> {
                 max_depth: u32::MAX,
                 ..limits.clone()
             };
-            let desc = match prepare(&input, &q, &unlimited) {
-                Ok(d) => d,
+            let (desc, mut warnings) = match prepare(&input, &q, &unlimited) {
+                Ok(p) => (p.desc, p.warnings),
                 Err(e) if e.status().is_client_error() => return Some(Ok(not_ok(&e))),
                 Err(e) => return Some(Err(e)),
             };
-            let warnings: Vec<Value> =
-                limit_problems(&desc, &limits).iter().map(|e| e.body()["error"].clone()).collect();
+            warnings
+                .extend(limit_problems(&desc, &limits).iter().map(|e| e.body()["error"].clone()));
             let models = sahne_scene::Models::new();
             let (assets, file) = (&input.assets, &input.file);
             let built =

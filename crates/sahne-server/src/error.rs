@@ -46,6 +46,12 @@ impl ApiError {
         self
     }
 
+    /// Sets the `errors` list (every problem, as [`problem_json`] gives them).
+    pub(crate) fn with_errors(mut self, errors: Vec<Value>) -> Self {
+        self.errors = Some(errors);
+        self
+    }
+
     /// Asks the client to try again after `seconds` (the `Retry-After` header).
     pub(crate) fn retry_after(mut self, seconds: u32) -> Self {
         self.retry_after = Some(seconds);

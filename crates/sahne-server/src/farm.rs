@@ -12,7 +12,7 @@ use sahne_io::AssetResolver;
 
 use crate::engine::Ticket;
 use crate::error::ApiError;
-use crate::input::SceneInput;
+use crate::input::{InputFormat, SceneInput};
 use crate::prepare::{build, RenderQuery};
 use crate::AppState;
 
@@ -59,13 +59,22 @@ fn task(
     q: &RenderQuery,
     limits: &crate::config::Limits,
 ) -> Result<(TaskSpec, Bundle), ApiError> {
-    drop(build(input, q, limits)?);
-    let main = match input.format {
-        sahne_scene::Format::Toml => "scene.toml",
-        sahne_scene::Format::Json => "scene.json",
+    let (built, _) = build(input, q, limits)?;
+    drop(built);
+    let (main, text) = match input.format {
+        InputFormat::Scene(sahne_scene::Format::Toml) => ("scene.toml", input.text.clone()),
+        InputFormat::Scene(sahne_scene::Format::Json) => ("scene.json", input.text.clone()),
+        // the workers read Sahne's format: the converted scene goes to them as TOML
+        InputFormat::Pov => {
+            let desc = crate::prepare::prepare(input, q, limits)?.desc;
+            let text = toml::to_string(&desc).map_err(|e| {
+                ApiError::internal(&format!("a converted POV-Ray scene is not TOML: {e}"))
+            })?;
+            ("scene.toml", text)
+        }
     };
     let mut bundle = Bundle::new();
-    bundle.insert(main, Arc::new(input.text.clone().into_bytes()));
+    bundle.insert(main, Arc::new(text.into_bytes()));
     for name in input.assets.names() {
         let bytes = input.assets.load(name).map_err(|e| ApiError::internal(&e.to_string()))?;
         bundle.insert(name.clone(), Arc::new(bytes));

@@ -1,6 +1,8 @@
-//! Reading a scene from a request: a TOML or JSON body chosen by `Content-Type`, or a
+//! Reading a scene from a request: a TOML, JSON or POV-Ray body chosen by `Content-Type`, or a
 //! `multipart/form-data` form with a part `scene` and one part per asset, named by the path the
-//! scene uses for it. Assets come only from the request, never from the server's files.
+//! scene uses for it. Assets come only from the request, never from the server's files (a
+//! POV-Ray scene's `#include`s may also come from POV-Ray's standard include folder: see
+//! [`crate::pov`]).
 
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Multipart, Request};
@@ -11,12 +13,51 @@ use sahne_scene::Format;
 use crate::config::Limits;
 use crate::error::ApiError;
 
+/// The language of a sent scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum InputFormat {
+    /// A scene document in Sahne's format (TOML or JSON).
+    Scene(Format),
+    /// POV-Ray's scene description language, converted by `sahne-pov`.
+    Pov,
+}
+
+impl InputFormat {
+    /// The format named by a media type (`text/x-povray` or `application/x-povray` for
+    /// POV-Ray), if it names one.
+    fn from_media_type(media: &str) -> Option<InputFormat> {
+        match media {
+            "text/x-povray" | "application/x-povray" | "text/x-pov" => Some(InputFormat::Pov),
+            _ => Format::from_media_type(media).map(InputFormat::Scene),
+        }
+    }
+
+    /// A form part's format: its media type, then its file name (`.pov`), then its text.
+    fn detect(media: Option<&str>, name: Option<&str>, text: &str) -> InputFormat {
+        if let Some(f) = media.and_then(InputFormat::from_media_type) {
+            return f;
+        }
+        if name.is_some_and(|n| n.to_ascii_lowercase().ends_with(".pov")) {
+            return InputFormat::Pov;
+        }
+        InputFormat::Scene(Format::detect(media, name, text))
+    }
+
+    /// The file name used in messages when the request gives none.
+    fn default_file(self) -> &'static str {
+        match self {
+            InputFormat::Scene(f) => f.default_file(),
+            InputFormat::Pov => "scene.pov",
+        }
+    }
+}
+
 /// A scene as sent, not yet parsed.
 pub(crate) struct SceneInput {
     /// The scene document.
     pub text: String,
-    /// TOML or JSON.
-    pub format: Format,
+    /// TOML, JSON or POV-Ray.
+    pub format: InputFormat,
     /// The name used in messages (`scene.toml`, or the name of the uploaded file).
     pub file: String,
     /// The files sent with it.
@@ -41,6 +82,12 @@ impl SentFiles {
     /// The paths sent, in the order they came.
     pub(crate) fn names(&self) -> &[String] {
         &self.names
+    }
+
+    /// The file sent at `path` (relative to the scene's folder), if any.
+    pub(crate) fn get(&self, path: &str) -> Option<Vec<u8>> {
+        let rel = relative_path(path).ok()?;
+        self.files.load(&rel).ok()
     }
 }
 
@@ -84,8 +131,8 @@ fn media_type(value: &str) -> String {
     value.split(';').next().unwrap_or("").trim().to_ascii_lowercase()
 }
 
-const ACCEPTED: &str = "application/toml (or text/x-toml), application/json, or \
-                        multipart/form-data with a part `scene`";
+const ACCEPTED: &str = "application/toml (or text/x-toml), application/json, text/x-povray, \
+                        or multipart/form-data with a part `scene`";
 
 /// Reads the scene and its files from `req`, within the size and time limits.
 pub(crate) async fn read_scene(req: Request, limits: &Limits) -> Result<SceneInput, ApiError> {
@@ -114,7 +161,7 @@ async fn read_body(req: Request, max_bytes: usize) -> Result<SceneInput, ApiErro
     if media == "multipart/form-data" {
         return read_multipart(req, max_bytes).await;
     }
-    let Some(format) = Format::from_media_type(&media) else {
+    let Some(format) = InputFormat::from_media_type(&media) else {
         return Err(unsupported(format!("Content-Type `{media}` is not a scene; send {ACCEPTED}")));
     };
     let bytes = Bytes::from_request(req, &())
@@ -141,7 +188,7 @@ async fn read_multipart(req: Request, max_bytes: usize) -> Result<SceneInput, Ap
     let mut form = Multipart::from_request(req, &())
         .await
         .map_err(|e| ApiError::bad_request("bad_multipart", e.body_text()))?;
-    let mut scene: Option<(String, Format, String)> = None;
+    let mut scene: Option<(String, InputFormat, String)> = None;
     let mut assets = SentFiles::default();
     loop {
         let field = form.next_field().await.map_err(|e| multipart_error(&e, max_bytes))?;
@@ -158,7 +205,7 @@ async fn read_multipart(req: Request, max_bytes: usize) -> Result<SceneInput, Ap
                 ));
             }
             let text = utf8(bytes.to_vec(), "the part `scene`")?;
-            let format = Format::detect(media.as_deref(), file_name.as_deref(), &text);
+            let format = InputFormat::detect(media.as_deref(), file_name.as_deref(), &text);
             let file = display_name(file_name.as_deref(), format);
             scene = Some((text, format, file));
         } else {
@@ -207,7 +254,7 @@ fn field_name(field: &axum::extract::multipart::Field<'_>) -> String {
 }
 
 /// The uploaded file's own name (its last segment only) for messages, or `scene.toml`.
-fn display_name(file_name: Option<&str>, format: Format) -> String {
+fn display_name(file_name: Option<&str>, format: InputFormat) -> String {
     let base = file_name.and_then(|n| n.rsplit(['/', '\\']).next()).filter(|n| !n.is_empty());
     base.map_or_else(|| format.default_file().to_string(), str::to_string)
 }
@@ -270,6 +317,16 @@ mod tests {
         assert_eq!(Format::detect(None, Some("a.JSON"), ""), Format::Json);
         assert_eq!(Format::detect(Some("application/octet-stream"), None, "{}"), Format::Json);
         assert_eq!(Format::detect(Some("application/octet-stream"), None, "a = 1"), Format::Toml);
+    }
+
+    #[test]
+    fn povray_is_told_by_its_media_type_or_its_file_name() {
+        assert_eq!(InputFormat::from_media_type("text/x-povray"), Some(InputFormat::Pov));
+        let toml = InputFormat::Scene(Format::Toml);
+        assert_eq!(InputFormat::from_media_type("text/x-toml"), Some(toml));
+        assert_eq!(InputFormat::detect(None, Some("Balls.POV"), "sphere {}"), InputFormat::Pov);
+        assert_eq!(InputFormat::detect(Some("text/x-toml"), Some("a.pov"), ""), toml);
+        assert_eq!(InputFormat::detect(None, Some("a.toml"), "a = 1"), toml);
     }
 
     #[test]

@@ -29,6 +29,7 @@ mod error;
 mod farm;
 mod input;
 mod job;
+mod pov;
 mod prepare;
 mod schedule;
 mod stall;

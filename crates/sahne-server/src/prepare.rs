@@ -10,7 +10,7 @@ use sahne_scene::{Built, Format, OverrideSource, Overrides, SceneDesc};
 
 use crate::config::Limits;
 use crate::error::ApiError;
-use crate::input::{relative_path, SceneInput};
+use crate::input::{relative_path, InputFormat, SceneInput};
 
 /// What the query string of `/api/render`, `/api/render/stream` and `/api/check` may say.
 /// Unknown keys are refused, so a misspelt `sample=` does not pass unnoticed.
@@ -29,37 +29,66 @@ pub(crate) struct RenderQuery {
     pub format: Option<String>,
 }
 
-/// Parses the scene and applies `query`; `Err` is the answer to give.
+/// A sent scene read: its description, and the warnings of its reading (a POV-Ray scene's
+/// features read but not rendered, as JSON objects of [`crate::pov::warning_json`]).
+pub(crate) struct Prepared {
+    /// The scene, validated, with the query's overrides.
+    pub desc: SceneDesc,
+    /// The reader's warnings, in the order they were met.
+    pub warnings: Vec<Value>,
+}
+
+/// Parses the scene (or converts a POV-Ray scene) and applies `query`; `Err` is the answer to
+/// give.
 pub(crate) fn prepare(
     input: &SceneInput,
     query: &RenderQuery,
     limits: &Limits,
-) -> Result<SceneDesc, ApiError> {
-    // paths first: a traversal is named as such, whatever else is wrong with the scene
-    check_paths(&input.text, input.format, &input.file)?;
-    let desc = sahne_scene::parse_with_overrides(
-        &input.text,
-        input.format,
-        &input.file,
-        &query.overrides(),
-        OverrideSource::Query,
-        &limits.scene,
-    )
-    .map_err(|e| ApiError::scene(&e))?;
+) -> Result<Prepared, ApiError> {
+    let (desc, warnings) = match input.format {
+        InputFormat::Scene(format) => {
+            // paths first: a traversal is named as such, whatever else is wrong with the scene
+            check_paths(&input.text, format, &input.file)?;
+            let desc = sahne_scene::parse_with_overrides(
+                &input.text,
+                format,
+                &input.file,
+                &query.overrides(),
+                OverrideSource::Query,
+                &limits.scene,
+            )
+            .map_err(|e| ApiError::scene(&e))?;
+            (desc, Vec::new())
+        }
+        InputFormat::Pov => {
+            let max_bytes = limits.max_request_bytes as u64;
+            let (mut desc, warnings) =
+                crate::pov::convert(&input.text, &input.file, &input.assets, query, max_bytes)?;
+            sahne_scene::apply_overrides(
+                &mut desc,
+                &query.overrides(),
+                OverrideSource::Query,
+                &input.file,
+            )
+            .map_err(|e| ApiError::scene(&e))?;
+            (desc, warnings.iter().map(crate::pov::warning_json).collect())
+        }
+    };
     check_limits(&desc, limits)?;
-    Ok(desc)
+    Ok(Prepared { desc, warnings })
 }
 
 /// [`prepare`], then the scene built with the files sent with it, within the readers' limits:
-/// what `/api/render` and its stream render.
+/// what `/api/render` and its stream render, and the reading's warnings.
 pub(crate) fn build(
     input: &SceneInput,
     query: &RenderQuery,
     limits: &Limits,
-) -> Result<Built, ApiError> {
-    let desc = prepare(input, query, limits)?;
+) -> Result<(Built, Vec<Value>), ApiError> {
+    let Prepared { desc, warnings } = prepare(input, query, limits)?;
     let models = sahne_scene::Models::new();
     sahne_scene::build_with_limits(desc, &input.assets, &input.file, &models, false, &limits.scene)
+        .map(|built| (built, warnings))
         .map_err(|e| ApiError::scene(&e))
 }
 

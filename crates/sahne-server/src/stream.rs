@@ -125,7 +125,7 @@ async fn start(state: Arc<AppState>, req: Request) -> Result<Response, ApiError>
     let guard = CancelGuard::new(state.engine.stats().clone());
     let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
     let queued = Arc::new(AtomicUsize::new(0));
-    let prepare: Prepare = Box::new(move || build(&input, &q, &limits));
+    let prepare: Prepare = Box::new(move || build(&input, &q, &limits).map(|(built, _)| built));
     let sink = StreamSink { tx, queued: queued.clone(), display: Default::default() };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     // wait for the first message, so that a refused scene gets its own status, not a stream

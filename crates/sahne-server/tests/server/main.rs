@@ -4,6 +4,7 @@ mod errors;
 mod fair;
 mod farm;
 mod load;
+mod pov;
 mod render;
 mod stream;
 mod util;

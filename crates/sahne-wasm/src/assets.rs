@@ -8,6 +8,16 @@ use wasm_bindgen::{JsCast, JsValue};
 /// `undefined` and `null` mean none.
 pub fn from_js(assets: &JsValue) -> Result<MemoryResolver, String> {
     let mut files = MemoryResolver::new();
+    for (path, bytes) in entries(assets)? {
+        files.insert(path, bytes);
+    }
+    Ok(files)
+}
+
+/// The (path, bytes) pairs of a JS `Map` or plain object, in its order, as [`from_js`] reads
+/// them.
+pub fn entries(assets: &JsValue) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let mut files = Vec::new();
     if assets.is_undefined() || assets.is_null() {
         return Ok(files);
     }
@@ -35,7 +45,7 @@ pub fn from_js(assets: &JsValue) -> Result<MemoryResolver, String> {
         } else {
             return Err(format!("assets: `{path}`: expected a Uint8Array, ArrayBuffer or string"));
         };
-        files.insert(path, bytes);
+        files.push((path, bytes));
     }
     Ok(files)
 }

@@ -37,6 +37,7 @@ mod overrides;
 mod page;
 mod pick;
 mod pixels;
+mod pov;
 mod srgb;
 
 use std::ops::Range;
@@ -61,6 +62,7 @@ use wasm_bindgen::prelude::*;
 pub use animation::AnimationKey;
 pub use model::{ModelFile, ModelOptions};
 pub use pick::{surface_string, PartHit, VISIBLE_TOLERANCE};
+pub use pov::{pov_to_scene, PovScene};
 pub use sahne_scene::View;
 pub use sahne_scene::{Format, Overrides, SceneSummary};
 
@@ -708,6 +710,18 @@ pub fn scene_format(name: Option<String>, text: &str) -> String {
 pub fn scene_to_json(text: &str, format: &str) -> Result<String, JsError> {
     let fmt = format_of(format).map_err(|e| JsError::new(&e))?;
     convert::to_json_value(text, fmt).map(|v| v.to_string()).map_err(|e| JsError::new(&e))
+}
+
+/// A POV-Ray scene (`text`, named `file`) converted into a scene document: JSON text
+/// `{"toml": "...", "warnings": [{"message", "file", "line", "column", "text"}]}`. Includes
+/// come from `files` only (a `Map` or object from relative path to bytes or text). Throws the
+/// reader's located message (`file:line:column: message`).
+#[wasm_bindgen(js_name = povToScene)]
+pub fn pov_to_scene_js(text: &str, file: &str, files: JsValue) -> Result<String, JsError> {
+    let files = assets::entries(&files).map_err(|e| JsError::new(&e))?;
+    pov::pov_to_scene(text, file, files)
+        .map(|s| s.to_json().to_string())
+        .map_err(|e| JsError::new(&e))
 }
 
 /// The 8-bit sRGB RGBA pixels (alpha 255) of linear `sums` (3 floats a pixel, as `renderTile`

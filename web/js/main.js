@@ -1,7 +1,7 @@
 // The page: starts the wasm module and the worker pool, wires the panels, the gallery, files
 // (picker and drag and drop), share links and downloads, and exposes `window.sahne`.
 
-import init, { srgb8Thresholds, sceneToJson, sceneFormat } from '../pkg/sahne_wasm.js';
+import init, { srgb8Thresholds, sceneToJson, sceneFormat, povToScene } from '../pkg/sahne_wasm.js';
 import { setThresholds } from './srgb.js';
 import { Pool } from './pool.js';
 import { Progressive } from './render.js';
@@ -113,10 +113,45 @@ function showGallery() {
 
 let lastAttempt = null; // the last scene asked for, to retry when its files are dropped later
 
+/** Whether `opts` (name, format) say the text is a POV-Ray scene. */
+const isPov = (opts) => opts.format === 'pov' || /\.pov$/i.test(opts.name || '');
+
+/** A POV-Ray scene as the scene document (TOML) it becomes, with the reader's warnings: from
+ * here on it is a scene like any other. `opts.assets` holds its include files (no standard
+ * includes in the browser). Throws the reader's located message. */
+function fromPov(text, opts) {
+  const name = (opts.name || 'scene.pov').split('/').pop();
+  const conv = JSON.parse(povToScene(text, name, opts.assets || new Map()));
+  const tomlName = `${name.replace(/\.pov$/i, '')}.toml`;
+  return { text: conv.toml, opts: { ...opts, name: tomlName, format: 'toml' }, warnings: conv.warnings };
+}
+
+/** Shows the reader's warnings where errors are shown (an error shown wins), or hides them. */
+function showWarnings(warnings) {
+  const box = $('error');
+  canvas.dataset.warnings = String(warnings.length);
+  if (app.error !== null && app.error !== undefined) return;
+  box.classList.toggle('warning', warnings.length > 0);
+  box.hidden = warnings.length === 0;
+  $('error-text').textContent = warnings.map((w) => w.text).join('\n');
+}
+
 async function load(text, opts) {
   lastAttempt = { text, opts };
+  let warnings = [];
+  if (isPov(opts)) {
+    try {
+      ({ text, opts, warnings } = fromPov(text, opts));
+    } catch (e) {
+      const message = String(e.message || e);
+      app.showError(message);
+      throw sceneError(message);
+    }
+  }
   try {
-    return await app.loadScene(text, opts);
+    const info = await app.loadScene(text, opts);
+    showWarnings(warnings);
+    return info;
   } catch (e) {
     throw sceneError(e.message);
   }
@@ -125,7 +160,7 @@ async function load(text, opts) {
 async function openFiles(list) {
   const files = [...list];
   if (!files.length) return;
-  const sceneFile = files.find((f) => /\.(toml|json)$/i.test(f.name));
+  const sceneFile = files.find((f) => /\.(toml|json|pov)$/i.test(f.name));
   const others = files.filter((f) => f !== sceneFile);
   const relative = (f) => (f.webkitRelativePath ? f.webkitRelativePath.split('/').slice(1).join('/') : f.name);
   const match = async (refs, into) => {
@@ -138,7 +173,13 @@ async function openFiles(list) {
   };
   if (!sceneFile) {
     // only meshes or images: they may be what the last scene was missing
-    if (!lastAttempt) return app.showError('Drop a scene file (.toml or .json) together with the files it uses.');
+    if (!lastAttempt) return app.showError('Drop a scene file (.toml, .json or .pov) together with the files it uses.');
+    if (isPov(lastAttempt.opts)) {
+      // a POV-Ray scene's includes: every file dropped, by its path
+      const assets = new Map(lastAttempt.opts.assets || []);
+      for (const f of others) assets.set(relative(f), new Uint8Array(await f.arrayBuffer()));
+      return load(lastAttempt.text, { ...lastAttempt.opts, assets }).catch(() => {});
+    }
     const doc = docOf(lastAttempt.text, lastAttempt.opts.format || sceneFormat(lastAttempt.opts.name, lastAttempt.text));
     const refs = doc ? assetPaths(doc) : [];
     // an environment image the scene does not name yet: it lights the current scene
@@ -150,6 +191,17 @@ async function openFiles(list) {
   const text = await sceneFile.text();
   currentExample = null;
   showGallery();
+  if (/\.pov$/i.test(sceneFile.name)) {
+    // the files dropped with a POV-Ray scene are its includes, by their paths
+    const assets = new Map();
+    for (const f of others) assets.set(relative(f), new Uint8Array(await f.arrayBuffer()));
+    await load(text, { name: sceneFile.name, format: 'pov', assets }).catch(() => {});
+    const url = new URL(location.href);
+    url.searchParams.delete('scene');
+    url.hash = '';
+    history.replaceState(null, '', url);
+    return;
+  }
   const format = sceneFormat(sceneFile.name, text);
   const doc = docOf(text, format);
   const assets = await match(doc ? assetPaths(doc) : [], new Map());
@@ -334,11 +386,12 @@ app.on('frame', (f) => {
   showLayers();
 });
 app.on('error', (text) => {
+  $('error').classList.remove('warning');
   $('error').hidden = text === null;
   $('error-text').textContent = text || '';
   canvas.dataset.error = text === null ? '' : 'yes';
 });
-$('error-close').onclick = () => app.clearError();
+$('error-close').onclick = () => { app.clearError(); $('error').hidden = true; };
 
 for (const b of document.querySelectorAll('[data-add-object]')) b.onclick = () => app.addObject(b.dataset.addObject);
 for (const b of document.querySelectorAll('[data-add-light]')) b.onclick = () => app.addLight(b.dataset.addLight);
@@ -382,7 +435,8 @@ window.addEventListener('hashchange', () => { openShared(location.hash).catch(()
 
 Object.assign(window.sahne, {
   app,
-  /** Loads scene text (TOML or JSON); resolves when loaded, rejects with the CLI's message. */
+  /** Loads scene text (TOML, JSON, or POV-Ray's with `{ name: 'x.pov' }` or `{ format: 'pov' }`,
+   * its includes in `assets`); resolves when loaded, rejects with the CLI's message. */
   loadScene: (text, opts = {}) => load(text, opts),
   /** Renders the current scene again; resolves when the picture is complete. */
   render: () => { app.startFrame(); return app.whenDone(); },

@@ -13,7 +13,8 @@ export const tests = [
       await page.setInputFiles('#file-input', [join(FIXTURES, 'red.pov')]);
       await page.waitForFunction(() => document.getElementById('scene-name').textContent === 'red.toml');
       const img = await picture(page);
-      assert(img.width === 800 && img.height === 600, `POV-Ray's default size: ${img.width}x${img.height}`);
+      // POV-Ray's default 800 wide; the converter fits the height to the camera's `right` 1.33
+      assert(img.width === 800 && Math.abs(img.height - 600) <= 2, `POV-Ray's default size: ${img.width}x${img.height}`);
       // the sphere is left of the centre (POV-Ray's +x is to the right); the right is background
       const [r, g, b] = pixel(img, 280, 300);
       assert(r > 100 && g < 20 && b < 20, `red sphere at (280, 300): ${[r, g, b]}`);

@@ -11,7 +11,7 @@
 
 use std::convert::Infallible;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use axum::extract::{Request, State};
@@ -59,6 +59,8 @@ struct StreamSink {
     queued: Arc<AtomicUsize>,
     /// Exposure and tone map of the scene: the tiles are what the PNG shows.
     display: sahne_core::film::tone::Display,
+    /// The reading's warnings (a POV-Ray scene's), put here by the job's preparation.
+    warnings: Arc<Mutex<Vec<Value>>>,
 }
 
 impl StreamSink {
@@ -72,9 +74,11 @@ impl Sink for StreamSink {
     fn start(&mut self, built: &Built, passes: &Passes, tiles: usize) -> bool {
         self.display = built.display;
         let s = &built.settings;
+        // a poisoned lock is a panic elsewhere, already answered; the stream goes on without
+        let warnings = self.warnings.lock().map(|w| w.clone()).unwrap_or_default();
         self.send(Msg::Start(json!({
             "width": s.width, "height": s.height, "samples": s.samples,
-            "tiles": tiles, "passes": passes.ends(),
+            "tiles": tiles, "passes": passes.ends(), "warnings": warnings,
         })))
     }
 
@@ -125,8 +129,17 @@ async fn start(state: Arc<AppState>, req: Request) -> Result<Response, ApiError>
     let guard = CancelGuard::new(state.engine.stats().clone());
     let (tx, mut rx) = mpsc::unbounded_channel::<Msg>();
     let queued = Arc::new(AtomicUsize::new(0));
-    let prepare: Prepare = Box::new(move || build(&input, &q, &limits).map(|(built, _)| built));
-    let sink = StreamSink { tx, queued: queued.clone(), display: Default::default() };
+    let warnings = Arc::new(Mutex::new(Vec::new()));
+    let found = warnings.clone();
+    let prepare: Prepare = Box::new(move || {
+        build(&input, &q, &limits).map(|(built, w)| {
+            if let Ok(mut slot) = found.lock() {
+                *slot = w;
+            }
+            built
+        })
+    });
+    let sink = StreamSink { tx, queued: queued.clone(), display: Default::default(), warnings };
     state.engine.render(ticket, guard.flag(), prepare, Box::new(sink));
     // wait for the first message, so that a refused scene gets its own status, not a stream
     let first = match tokio::time::timeout_at(deadline, rx.recv()).await {

@@ -136,3 +136,24 @@ async fn includes_outside_the_include_folder_are_refused() {
         assert_eq!(v["ok"], true, "{v}");
     }
 }
+
+#[tokio::test]
+async fn a_pov_scene_streams_with_its_warnings_in_the_start_event() {
+    let s = start().await;
+    let res = post_pov(&s, "/api/render/stream?width=16&height=12", RED_SPHERE).await;
+    assert_eq!(res.status(), StatusCode::OK);
+    let text = res.text().await.unwrap();
+    let start = text
+        .split("\n\n")
+        .find(|b| b.starts_with("event: start"))
+        .and_then(|b| b.lines().find_map(|l| l.strip_prefix("data: ")))
+        .unwrap_or_else(|| panic!("no start event: {}", &text[..text.len().min(300)]));
+    let start: Value = serde_json::from_str(start).unwrap();
+    assert_eq!(start["width"], 16, "{start}");
+    assert_eq!(start["warnings"][0]["code"], "pov", "{start}");
+    assert_eq!(start["warnings"][0]["line"], 2, "{start}");
+    assert!(text.contains("event: done"), "the stream ends");
+
+    let res = post_pov(&s, "/api/render/stream", "sphere { <0, 0, 0> 1 }}").await;
+    json_error(res, StatusCode::BAD_REQUEST, "pov").await;
+}

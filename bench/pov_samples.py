@@ -62,13 +62,15 @@ def main():
         ours = timing.measure("pov-samples/%s/sahne" % name, name, "sahne", a.size, [
             sahne, "render", scene, "--width", w, "--height", h, "--threads", str(a.threads),
             "--quiet", "-o", os.path.join(out_dir, slug + ".png")], cwd, runs=a.runs)
-        pw, sw = pov["median"].get("wall_s"), ours["median"].get("wall_s")
-        rows.append((name, pw, sw))
-    lines = ["| scene | POV-Ray 3.7 (s) | Sahne (s) | POV-Ray / Sahne |", "| --- | --- | --- | --- |"]
-    for name, pw, sw in rows:
-        lines.append("| %s | %.3f | %.3f | %.1fx |" % (name, pw, sw, pw / sw if sw else float("nan")))
-    tp, ts = sum(r[1] for r in rows), sum(r[2] for r in rows)
-    lines.append("| **total** | %.3f | %.3f | **%.1fx** |" % (tp, ts, tp / ts))
+        med = lambda r, k: r["median"].get(k, float("nan"))
+        rows.append((name, med(pov, "wall_s"), med(ours, "wall_s"), med(pov, "user_s"), med(ours, "user_s")))
+    lines = ["| scene | POV-Ray 3.7 wall (s) | Sahne wall (s) | ratio | POV-Ray user (s) | Sahne user (s) |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for name, pw, sw, pu, su in rows:
+        lines.append("| %s | %.3f | %.3f | %.1fx | %.3f | %.3f |" % (name, pw, sw, pw / sw if sw else float("nan"), pu, su))
+    tot = [sum(r[i] for r in rows) for i in range(1, 5)]
+    lines.append("| **total** | %.3f | %.3f | **%.1fx** | %.3f | %.3f (%.1fx) |"
+                 % (tot[0], tot[1], tot[0] / tot[1], tot[2], tot[3], tot[2] / tot[3] if tot[3] else float("nan")))
     table = "\n".join(lines)
     print(table)
     with open(os.path.join(HERE, "work", "pov-samples.md"), "w") as f:

@@ -22,7 +22,15 @@ pub struct Block {
     pub loc: Loc,
     /// What the block holds.
     pub items: Vec<Item>,
+    /// How deep values nest in it: 1 for a block holding no block or array (see
+    /// [`MAX_VALUE_DEPTH`]).
+    pub depth: u32,
 }
+
+/// Deepest nesting of blocks and arrays in one value, through declared identifiers (`#declare
+/// A = union { object { A } }` in a loop nests without bound): deeper is an error, not a
+/// stack overflow when the value is dropped or converted.
+pub const MAX_VALUE_DEPTH: u32 = 200;
 
 /// One thing in a block.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,6 +44,15 @@ pub enum Item {
 }
 
 impl Item {
+    /// How deep blocks and arrays nest in it (0 for a word or a plain value).
+    pub fn depth(&self) -> u32 {
+        match self {
+            Item::Word(..) => 0,
+            Item::Value(v, _) => v.depth(),
+            Item::Block(b) => b.depth,
+        }
+    }
+
     /// Where the item was read.
     pub fn loc(&self) -> Loc {
         match self {
@@ -72,7 +89,7 @@ impl Reader<'_> {
     fn block_until(&mut self, kind: &str, loc: Loc, close: &str) -> Result<Block, PovError> {
         // in a block `<` starts a vector, even in a block that is a declared value
         let saved = std::mem::replace(&mut self.in_vector, 1);
-        let b = self.block_items(kind, loc, close);
+        let b = self.nested(&loc.clone(), |r| r.block_items(kind, loc, close));
         self.in_vector = saved;
         b
     }
@@ -84,7 +101,14 @@ impl Reader<'_> {
                 Some(i) => items.push(i),
                 None => {
                     if self.eat(close)? {
-                        return Ok(Block { kind: kind.to_string(), loc, items });
+                        let depth = 1 + items.iter().map(Item::depth).max().unwrap_or(0);
+                        if depth > MAX_VALUE_DEPTH {
+                            return Err(self.fail(
+                                &loc,
+                                format!("blocks nested deeper than {MAX_VALUE_DEPTH} (through declared identifiers)"),
+                            ));
+                        }
+                        return Ok(Block { kind: kind.to_string(), loc, items, depth });
                     }
                     let what = self.peek_item()?;
                     let open = if close == "]" { "[" } else { "{" };

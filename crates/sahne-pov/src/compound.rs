@@ -11,6 +11,7 @@
 
 use std::rc::Rc;
 
+use crate::block::MAX_VALUE_DEPTH;
 use crate::error::{Loc, PovError};
 use crate::lexer::{Tok, Token};
 use crate::reader::{describe, Frame, FrameKind, Reader, MAX_MACRO_DEPTH};
@@ -45,7 +46,11 @@ impl Reader<'_> {
             let mut at = 0;
             self.array_init(&dims, &mut items, &mut at)?;
         }
-        Ok(Value::Array(Rc::new(Array { dims, items })))
+        let depth = 1 + items.iter().flatten().map(Value::depth).max().unwrap_or(0);
+        if depth > MAX_VALUE_DEPTH {
+            return Err(self.fail(loc, format!("values nested deeper than {MAX_VALUE_DEPTH}")));
+        }
+        Ok(Value::Array(Rc::new(Array { dims, items, depth })))
     }
 
     /// `{ v, v, .. }` for the dimensions `dims`, nested braces for the inner ones.
@@ -115,7 +120,8 @@ impl Reader<'_> {
         if k < a.dims.len() {
             let n: usize = a.dims[k..].iter().product();
             let items = a.items[at..at + n].to_vec();
-            return Ok(Value::Array(Rc::new(Array { dims: a.dims[k..].to_vec(), items })));
+            let depth = a.depth;
+            return Ok(Value::Array(Rc::new(Array { dims: a.dims[k..].to_vec(), items, depth })));
         }
         a.items[at].clone().ok_or_else(|| self.fail(loc, "this array element was never assigned"))
     }
@@ -138,8 +144,13 @@ impl Reader<'_> {
         self.expect("=")?;
         let v = self.value()?;
         self.eat(";")?;
+        if v.depth() + 1 > MAX_VALUE_DEPTH {
+            return Err(self.fail(loc, format!("values nested deeper than {MAX_VALUE_DEPTH}")));
+        }
         if let Some(Value::Array(a)) = self.scopes[scope].get_mut(name) {
-            Rc::make_mut(a).items[at] = Some(v);
+            let a = Rc::make_mut(a);
+            a.depth = a.depth.max(v.depth() + 1);
+            a.items[at] = Some(v);
         }
         Ok(())
     }

@@ -188,3 +188,26 @@ fn default_textures_reach_the_objects_after_them() {
         .collect();
     assert_eq!(ambient, [0.1, 0.5]);
 }
+
+#[test]
+fn nesting_without_bound_is_an_error_not_a_stack_overflow() {
+    // a union holding itself, declared again and again
+    let e = err("#declare A = sphere { 0, 1 }\n#for (I, 1, 100000) #declare A = union { object { A } } #end\nobject { A }");
+    assert!(e.contains("nested deeper than"), "{e}");
+    // an array holding itself
+    let e = err("#declare A = array[1]\n#for (I, 1, 100000) #declare B = array[1] #declare B[0] = A; #declare A = B; #end");
+    assert!(e.contains("nested deeper than"), "{e}");
+    // parentheses, calls and signs
+    let deep = |open: &str, close: &str| {
+        format!("box {{ {}1{} }}", open.repeat(100_000), close.repeat(100_000))
+    };
+    for text in [deep("(", ")"), deep("abs(", ")"), deep("-", ""), deep("sphere { ", " }")] {
+        let e = err(&text);
+        assert!(e.contains("nested deeper than"), "{e}");
+    }
+    // the fuzzer's: a loop's `#end` inside a block opens a block per turn
+    let e = err(
+        "#declare I = 0;\n#while (I < 100000)\n sphere { 0, 1 pigment { #declare I = I + 1; #end",
+    );
+    assert!(e.contains("nested deeper than"), "{e}");
+}

@@ -124,6 +124,11 @@ fn sym(t: &Option<Token>) -> Option<&'static str> {
 impl Reader<'_> {
     /// An expression.
     pub(crate) fn expr(&mut self) -> Result<Value, PovError> {
+        let loc = self.peek()?.map_or(self.end_loc.clone(), |t| t.loc);
+        self.nested(&loc, Reader::expr_inner)
+    }
+
+    fn expr_inner(&mut self) -> Result<Value, PovError> {
         let c = self.or()?;
         if sym(&self.peek()?) == Some("?") {
             let loc = self.next()?.loc;
@@ -220,16 +225,16 @@ impl Reader<'_> {
         match sym(&self.peek()?) {
             Some("-") => {
                 let loc = self.next()?.loc;
-                let a = self.unary()?;
+                let a = self.nested(&loc, Reader::unary)?;
                 arith(Op::Mul, &Value::Float(-1.0), &a).map_err(|m| self.fail(&loc, m))
             }
             Some("+") => {
-                self.next()?;
-                self.unary()
+                let loc = self.next()?.loc;
+                self.nested(&loc, Reader::unary)
             }
             Some("!") => {
                 let loc = self.next()?.loc;
-                let a = self.unary()?;
+                let a = self.nested(&loc, Reader::unary)?;
                 let t = a.truth().map_err(|m| self.fail(&loc, m))?;
                 Ok(Value::Float(f64::from(u8::from(!t))))
             }

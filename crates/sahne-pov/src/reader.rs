@@ -19,6 +19,9 @@ pub const SYSTEM_INCLUDE_DIR: &str = "/usr/share/povray-3.7/include";
 pub const MAX_INCLUDE_DEPTH: usize = 32;
 /// Deepest nesting of macro calls (recursion included).
 pub const MAX_MACRO_DEPTH: usize = 200;
+/// Deepest nesting of blocks and expressions together (`sphere { pigment { ..`, `((..`,
+/// `f(g(..`): deeper input is an error, not a stack overflow.
+pub const MAX_NESTING: u32 = 128;
 /// Most loop iterations (`#while`, `#for`) in one reading, all loops together.
 pub const MAX_LOOP_STEPS: u64 = 1_000_000;
 
@@ -149,6 +152,8 @@ pub struct Reader<'a> {
     pub(crate) streams: Vec<u64>,
     /// A `#default { .. }` just read, to be the next item of the block being read.
     pub(crate) pending: Option<Rc<crate::block::Block>>,
+    /// Blocks and expressions open now (see [`MAX_NESTING`]).
+    pub(crate) nesting: u32,
 }
 
 impl<'a> Reader<'a> {
@@ -184,6 +189,7 @@ impl<'a> Reader<'a> {
             in_vector: 1,
             streams: Vec::new(),
             pending: None,
+            nesting: 0,
         })
     }
 
@@ -221,6 +227,23 @@ impl<'a> Reader<'a> {
             }
         }
         out
+    }
+
+    /// Runs `f` one level of nesting deeper (see [`MAX_NESTING`]).
+    pub(crate) fn nested<T>(
+        &mut self,
+        loc: &Loc,
+        f: impl FnOnce(&mut Self) -> Result<T, PovError>,
+    ) -> Result<T, PovError> {
+        if self.nesting >= MAX_NESTING {
+            return Err(
+                self.fail(loc, format!("blocks and expressions nested deeper than {MAX_NESTING}"))
+            );
+        }
+        self.nesting += 1;
+        let r = f(self);
+        self.nesting -= 1;
+        r
     }
 
     pub(crate) fn warn(&mut self, loc: &Loc, message: impl Into<String>) {

@@ -67,6 +67,7 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
         mirror: true,
         objects_met: 0,
         default_mat: objects::default_material(),
+        depth: 0,
     };
     cx.desc.render.background = BackgroundDesc::Color(ColorDesc([0.0; 3]));
     let camera = read
@@ -108,7 +109,13 @@ struct Cx {
     objects_met: u64,
     /// The texture of objects that give none: POV-Ray's default, as `#default` amends it.
     default_mat: MaterialDesc,
+    /// Blocks being converted now, one inside the other (see [`MAX_BLOCK_DEPTH`]).
+    depth: u32,
 }
+
+/// Deepest nesting of objects and textures converted (a union holding a declared union
+/// holding ..., declared in a loop, nests without bound): deeper is an error.
+pub const MAX_BLOCK_DEPTH: u32 = 256;
 
 /// The most object blocks (unions and their members, counted each time they are met) a scene
 /// converts.
@@ -181,6 +188,22 @@ struct Ctx {
 }
 
 impl Cx {
+    /// Runs `f` one block deeper (see [`MAX_BLOCK_DEPTH`]).
+    fn deeper<T>(
+        &mut self,
+        loc: &Loc,
+        f: impl FnOnce(&mut Self) -> Result<T, PovError>,
+    ) -> Result<T, PovError> {
+        if self.depth >= MAX_BLOCK_DEPTH {
+            let msg = format!("objects and textures nested deeper than {MAX_BLOCK_DEPTH}");
+            return Err(PovError::new(loc.clone(), msg));
+        }
+        self.depth += 1;
+        let r = f(self);
+        self.depth -= 1;
+        r
+    }
+
     fn warn(&mut self, loc: &Loc, message: impl Into<String>) {
         self.warnings.push(Warning { loc: loc.clone(), message: message.into() });
     }

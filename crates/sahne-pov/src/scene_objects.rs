@@ -92,6 +92,16 @@ impl Cx {
         in_csg: bool,
         out: &mut Vec<CsgChildDesc>,
     ) -> Result<(), PovError> {
+        self.deeper(&b.loc, |cx| cx.solid_at(b, ctx, in_csg, out))
+    }
+
+    fn solid_at(
+        &mut self,
+        b: &Block,
+        ctx: &Ctx,
+        in_csg: bool,
+        out: &mut Vec<CsgChildDesc>,
+    ) -> Result<(), PovError> {
         self.objects_met += 1;
         if self.objects_met > super::MAX_OBJECT_BLOCKS {
             let most = super::MAX_OBJECT_BLOCKS;
@@ -349,6 +359,10 @@ impl Cx {
 
     /// Applies `pigment`, `finish`, `texture` or `interior` to `m`.
     pub(super) fn texture(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        self.deeper(&b.loc, |cx| cx.texture_at(b, m))
+    }
+
+    fn texture_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
         match b.kind.as_str() {
             "texture" => {
@@ -437,8 +451,7 @@ impl Cx {
                 },
                 // a declared finish, amended by what follows
                 Item::Block(inner) if inner.kind == "finish" => {
-                    let mut inner_c = Cursor::new(inner);
-                    self.finish(&mut inner_c, m)?;
+                    self.deeper(&inner.loc, |cx| cx.finish(&mut Cursor::new(inner), m))?;
                 }
                 Item::Block(inner) if inner.kind == "reflection" => {
                     let mut r = Cursor::new(inner);

@@ -26,6 +26,10 @@ use crate::value::Value;
 impl Cx {
     /// A `pigment { .. }` block into `m.color` (and `m.transparency`).
     pub(super) fn pigment(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        self.deeper(&b.loc, |cx| cx.pigment_at(b, m))
+    }
+
+    fn pigment_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
         let mut pattern: Option<(PatternName, Option<[f64; 3]>, Option<f64>)> = None;
         let mut list: Vec<ColorDesc> = Vec::new();
@@ -122,6 +126,10 @@ impl Cx {
     /// 0.5); noise and the normal-only patterns (`bumps dents ripples waves wrinkles` ...)
     /// are warnings.
     pub(super) fn normal(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        self.deeper(&b.loc, |cx| cx.normal_at(b, m))
+    }
+
+    fn normal_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
         let mut pattern = None;
         let mut amount = 0.5;
@@ -191,6 +199,10 @@ impl Cx {
 
     /// `color_map { [v colour] .. }` (or the old `[v1, v2 colour colour]`).
     fn color_map(&mut self, b: &Block) -> Result<Vec<(f64, ColorDesc)>, PovError> {
+        self.deeper(&b.loc, |cx| cx.color_map_at(b))
+    }
+
+    fn color_map_at(&mut self, b: &Block) -> Result<Vec<(f64, ColorDesc)>, PovError> {
         let mut out: Vec<(f64, ColorDesc)> = Vec::new();
         for item in &b.items {
             match item {

@@ -40,6 +40,8 @@ pub struct Array {
     pub dims: Vec<usize>,
     /// `dims.iter().product()` elements, row-major.
     pub items: Vec<Option<Value>>,
+    /// 1 + the deepest nesting of its elements (see `block::MAX_VALUE_DEPTH`).
+    pub depth: u32,
 }
 
 /// A user function of SDL expressions.
@@ -78,6 +80,15 @@ impl Value {
             Value::Array(_) => "an array",
             Value::Function(_) => "a function",
             Value::Stream(_) => "a random number stream",
+        }
+    }
+
+    /// How deep blocks and arrays nest in it (0 for a plain value).
+    pub fn depth(&self) -> u32 {
+        match self {
+            Value::Block(b) => b.depth,
+            Value::Array(a) => a.depth,
+            _ => 0,
         }
     }
 

@@ -500,6 +500,9 @@ mod camera;
 #[path = "scene_pigment.rs"]
 mod pigment;
 
+#[path = "scene_mesh.rs"]
+mod mesh;
+
 #[cfg(test)]
 #[path = "scene_tests.rs"]
 mod tests;

@@ -15,12 +15,9 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 18] = [
-    "polygon",
+const UNRENDERED: [&str; 14] = [
     "quadric",
     "quartic",
-    "mesh",
-    "mesh2",
     "prism",
     "lathe",
     "sor",
@@ -33,7 +30,6 @@ const UNRENDERED: [&str; 18] = [
     "julia_fractal",
     "text",
     "sphere_sweep",
-    "smooth_triangle",
 ];
 
 #[path = "scene_csg.rs"]
@@ -45,7 +41,10 @@ enum Shape {
     Box([f64; 3], [f64; 3]),
     Plane([f64; 3], f64),
     Disc([f64; 3], [f64; 3], f64, f64),
-    Triangle([[f64; 3]; 3]),
+    /// Corners, and corner normals for a smooth triangle.
+    Triangle([[f64; 3]; 3], Option<[[f64; 3]; 3]>),
+    /// The triangles of a mesh, mesh2 or polygon.
+    Mesh(Vec<super::mesh::Tri>),
     /// Base, base radius, cap, cap radius, open; a cylinder has equal radii.
     Cone([f64; 3], f64, [f64; 3], f64, bool),
     /// Major and minor radius.
@@ -121,11 +120,29 @@ impl Cx {
                 };
                 Some(Shape::Disc(center, normal, r, hole))
             }
-            "triangle" => Some(Shape::Triangle([
-                c.vec3("a corner")?,
-                c.vec3("a corner")?,
-                c.vec3("a corner")?,
-            ])),
+            "triangle" | "smooth_triangle" => {
+                let (v, n) = super::mesh::triangle(b)?;
+                // the corners (and normals) are read; the cursor passes them
+                c.i = if n.is_some() { 6 } else { 3 };
+                Some(Shape::Triangle(v, n))
+            }
+            "mesh" | "mesh2" | "polygon" => {
+                let mut notes = Vec::new();
+                let tris = match b.kind.as_str() {
+                    "mesh" => super::mesh::mesh(b, &mut notes)?,
+                    "mesh2" => super::mesh::mesh2(b, &mut notes)?,
+                    _ => {
+                        let n = super::mesh::polygon(b, &mut notes)?;
+                        // the count and the points are read
+                        c.i = b.items.iter().take_while(|i| matches!(i, Item::Value(..))).count();
+                        n
+                    }
+                };
+                for (loc, msg) in notes {
+                    self.warn(&loc, msg);
+                }
+                Some(Shape::Mesh(tris))
+            }
             "cylinder" => {
                 let (base, cap) = (c.vec3("the base point")?, c.vec3("the cap point")?);
                 let r = c.float("the radius")?;
@@ -178,6 +195,21 @@ impl Cx {
                         self.warn(loc, format!("`{w}` is read but not rendered"));
                     }
                 }
+                // a mesh's own parts, read with its shape
+                Item::Block(inner)
+                    if matches!(b.kind.as_str(), "mesh" | "mesh2")
+                        && matches!(
+                            inner.kind.as_str(),
+                            "triangle"
+                                | "smooth_triangle"
+                                | "vertex_vectors"
+                                | "normal_vectors"
+                                | "uv_vectors"
+                                | "texture_list"
+                                | "face_indices"
+                                | "normal_indices"
+                                | "uv_indices"
+                        ) => {}
                 Item::Block(inner) => match inner.kind.as_str() {
                     "pigment" | "finish" | "texture" | "interior" | "normal" => {
                         let m = mat.get_or_insert_with(|| self.default_mat.clone());
@@ -206,6 +238,22 @@ impl Cx {
                     return Ok(());
                 }
                 let mat = inner.mat.as_deref().cloned().unwrap_or_else(|| self.default_mat.clone());
+                if let Shape::Mesh(tris) = shape {
+                    // triangles enclose no volume: not an operand, not clipped, not inverted
+                    if in_csg || mods.inverse || !mods.clips.is_empty() {
+                        let msg =
+                            format!("a `{}` in CSG, inverted or clipped is not rendered", b.kind);
+                        self.warn(&b.loc, msg);
+                        return Ok(());
+                    }
+                    for (v, n) in tris {
+                        let tri = Shape::Triangle(v, n);
+                        if let Some(object) = self.shape(tri, &inner.m, mat.clone(), &b.loc)? {
+                            out.push(CsgChildDesc { object, inverse: false, clip_only: false });
+                        }
+                    }
+                    return Ok(());
+                }
                 let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..));
                 let Some(object) = self.shape(shape, &inner.m, mat, &b.loc)? else {
                     return Ok(());
@@ -270,14 +318,30 @@ impl Cx {
         };
         let sheared = !n.is_identity() && transform.is_none();
         let obj = match shape {
-            Shape::Triangle(v) => ObjectDesc::Triangle(Box::new(TriangleDesc {
-                name: None,
-                material,
-                transform: None,
-                vertices: v.map(|p| self.p(m.point(p))),
-                normals: None,
-                uvs: None,
-            })),
+            Shape::Triangle(v, n) => {
+                let normals = match n {
+                    Some(n) => {
+                        let mut out = [[0.0; 3]; 3];
+                        for (o, x) in out.iter_mut().zip(n) {
+                            let t = m.normal(x).ok_or_else(|| {
+                                PovError::new(loc.clone(), "a singular transform")
+                            })?;
+                            *o = self.p(norm(t).unwrap_or([0.0, 1.0, 0.0]));
+                        }
+                        Some(out)
+                    }
+                    None => None,
+                };
+                ObjectDesc::Triangle(Box::new(TriangleDesc {
+                    name: None,
+                    material,
+                    transform: None,
+                    vertices: v.map(|p| self.p(m.point(p))),
+                    normals,
+                    uvs: None,
+                }))
+            }
+            Shape::Mesh(_) => return Ok(None),
             Shape::Plane(normal, d) => {
                 let nn = norm(normal)
                     .ok_or_else(|| PovError::new(loc.clone(), "a plane's normal is zero"))?;
@@ -497,6 +561,10 @@ fn is_object(kind: &str) -> bool {
             | "cylinder"
             | "cone"
             | "torus"
+            | "smooth_triangle"
+            | "mesh"
+            | "mesh2"
+            | "polygon"
             | "union"
             | "object"
     ) || csg::operation(kind).is_some()

@@ -207,3 +207,38 @@ fn a_normal_pattern_becomes_a_bump_moved_with_its_object() {
     // scaled by 0.5, then moved by x, then mirrored in z
     assert_eq!(*rows, [[0.5, 0.0, 0.0, 1.0], [0.0, 0.5, 0.0, 0.0], [0.0, 0.0, -0.5, 0.0]]);
 }
+
+#[test]
+fn meshes_mesh2_polygons_and_smooth_triangles_become_triangles() {
+    let c = conv(
+        "mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } smooth_triangle { <0, 0, 0>, y, <1, 0, 0>, y, <0, 0, 1>, y } translate x }\n\
+         mesh2 { vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <1, 1, 0>, <0, 1, 0> } face_indices { 2, <0, 1, 2>, <0, 2, 3> } }\n\
+         polygon { 5, <0, 0>, <2, 0>, <2, 2>, <0, 2>, <0, 0> }",
+    );
+    let tris: Vec<&sahne_scene::desc::TriangleDesc> = c
+        .desc
+        .objects
+        .iter()
+        .map(|o| match o {
+            ObjectDesc::Triangle(t) => t.as_ref(),
+            other => panic!("{other:?}"),
+        })
+        .collect();
+    assert_eq!(tris.len(), 2 + 2 + 2);
+    // the mesh's transform moves its triangles; z is mirrored into Sahne's space
+    assert_eq!(tris[0].vertices, [[1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [1.0, 1.0, 0.0]]);
+    assert_eq!(tris[1].normals, Some([[0.0, 1.0, 0.0]; 3]));
+    assert_eq!(tris[1].vertices[2], [1.0, 0.0, -1.0]);
+    assert_eq!(tris[3].vertices, [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]]);
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let e = convert(
+        &read_str(
+            "mesh2 { vertex_vectors { 1, <0, 0, 0> } face_indices { 1, <0, 1, 2> } }",
+            "s.pov",
+            &Options::default(),
+        )
+        .unwrap(),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("index 1 is outside the 1 entries"), "{e}");
+}

@@ -17,13 +17,9 @@ const EXAMPLES: &str = "/usr/share/doc/povray/examples";
 const SET: &[(&str, f64, &str)] = &[
     ("camera/perspective", 75.0, ""),
     ("incdemo/debug", 60.0, ""),
-    (
-        "incdemo/metals/brasses",
-        16.5,
-        "highlights and reflections differ: POV-Ray's metallic and reflection model is not Sahne's",
-    ),
-    ("incdemo/metals/coppers", 16.0, "as brasses"),
-    ("incdemo/metals/silvers", 22.5, "as brasses"),
+    ("incdemo/metals/brasses", 22.5, "POV-Ray's metallic highlights are not Sahne's"),
+    ("incdemo/metals/coppers", 24.0, "as brasses"),
+    ("incdemo/metals/silvers", 23.0, "as brasses"),
     ("interior/fog_f", 60.0, ""),
     ("interior/fog_ft", 60.0, ""),
     ("language/macros/macro2", 43.0, ""),

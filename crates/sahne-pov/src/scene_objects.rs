@@ -478,6 +478,7 @@ impl Cx {
     }
 
     fn finish(&mut self, c: &mut Cursor, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let (mut highlight_metallic, mut reflection_metallic) = (None, None);
         let mut roughness = 0.05;
         let mut blinn: Option<f64> = None;
         let mut phong: Option<f64> = None;
@@ -506,7 +507,7 @@ impl Cx {
                     "metallic" => {
                         let v = c.opt_value().map(|v| v.float()).transpose();
                         let v = v.map_err(|e| PovError::new(loc.clone(), e))?;
-                        m.metallic = NumberDesc::Value(v.unwrap_or(1.0));
+                        highlight_metallic = Some(v.unwrap_or(1.0));
                     }
                     other => {
                         c.opt_value();
@@ -518,16 +519,42 @@ impl Cx {
                     self.deeper(&inner.loc, |cx| cx.finish(&mut Cursor::new(inner), m))?;
                 }
                 Item::Block(inner) if inner.kind == "reflection" => {
+                    // `reflection { [min,] max [metallic [m]] ... }`: the mean of min and max
+                    // stands for POV-Ray's angle-dependent amount
                     let mut r = Cursor::new(inner);
-                    m.reflection = mean(r.value("a number or colour")?)?;
-                    if r.items.len() > 1 {
-                        self.warn(&inner.loc, "reflection's options are read but not rendered");
+                    let mut amounts = Vec::new();
+                    while let Some(item) = r.next() {
+                        match item {
+                            Item::Value(v, l) => amounts.push(mean((v, l.clone()))?),
+                            Item::Word(w, l) if w == "metallic" => {
+                                let v = r.opt_value().map(|v| v.float()).transpose();
+                                let v = v.map_err(|e| PovError::new(l.clone(), e))?;
+                                reflection_metallic = Some(v.unwrap_or(1.0));
+                            }
+                            Item::Word(w, l) => {
+                                r.opt_value();
+                                self.warn(l, format!("reflection `{w}` is read but not rendered"));
+                            }
+                            other => self
+                                .warn(&other.loc(), "this part of the reflection is not rendered"),
+                        }
+                    }
+                    if !amounts.is_empty() {
+                        m.reflection = amounts.iter().sum::<f64>() / amounts.len() as f64;
                     }
                 }
                 other => {
                     self.warn(&other.loc(), "this part of the finish is read but not rendered")
                 }
             }
+        }
+        // POV-Ray's finish `metallic` tints the highlights, `reflection { metallic }` the
+        // reflection; Sahne's `metallic` tints both: a tinted reflection is taken over a tinted
+        // highlight, which shows less
+        match (highlight_metallic, reflection_metallic) {
+            (_, Some(r)) => m.metallic = NumberDesc::Value(r),
+            (Some(h), None) if m.reflection == 0.0 => m.metallic = NumberDesc::Value(h),
+            _ => {}
         }
         if let Some(p) = phong {
             m.specular = Some(NumberDesc::Value(p));

@@ -242,3 +242,20 @@ fn meshes_mesh2_polygons_and_smooth_triangles_become_triangles() {
     .unwrap_err();
     assert!(e.to_string().contains("index 1 is outside the 1 entries"), "{e}");
 }
+
+#[test]
+fn metallic_tints_the_reflection_only_when_povray_tints_it() {
+    let metallic = |finish: &str| {
+        let c = conv(&format!("sphere {{ 0, 1 finish {{ {finish} }} }}"));
+        let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+        let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
+        (m.metallic.clone(), m.reflection)
+    };
+    // the finish's metallic tints highlights: with a plain reflection Sahne's tint is left off
+    assert_eq!(metallic("metallic specular 0.5"), (NumberDesc::Value(1.0), 0.0));
+    assert_eq!(metallic("metallic reflection 0.3"), (NumberDesc::Value(0.0), 0.3));
+    assert_eq!(
+        metallic("reflection { 0.2, 0.4 metallic 0.5 }"),
+        (NumberDesc::Value(0.5), 0.30000000000000004)
+    );
+}

@@ -303,7 +303,7 @@ impl Cx {
         mat: MaterialDesc,
         loc: &Loc,
     ) -> Result<Option<ObjectDesc>, PovError> {
-        let material = Some(MaterialRef::Inline(Box::new(mat)));
+        let material = Some(MaterialRef::Inline(Box::new(opacity_applied(mat))));
         let n = if self.mirror { m.mirror_z() } else { *m };
         let transform = if n.is_identity() {
             None
@@ -566,6 +566,18 @@ impl Cx {
         }
         Ok(())
     }
+}
+
+/// POV-Ray lights a surface in proportion to how opaque its pigment is: its ambient and
+/// diffuse terms are scaled by `1 - filter - transmit` (the light that passes is the
+/// refracted ray's).
+fn opacity_applied(mut m: MaterialDesc) -> MaterialDesc {
+    if m.transparency > 0.0 {
+        let opaque = (1.0 - m.transparency).max(0.0);
+        m.ambient *= opaque;
+        m.diffuse *= opaque;
+    }
+    m
 }
 
 /// A float, or the mean of a colour's red, green and blue.

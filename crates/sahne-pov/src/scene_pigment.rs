@@ -45,6 +45,12 @@ impl Cx {
                     } else {
                         m.color = TextureDesc::Color(ColorDesc([col[0], col[1], col[2]]));
                         m.transparency = (col[3] + col[4]).clamp(0.0, 1.0);
+                        // the share of it that the colour tints: filter against transmit
+                        m.filter = if col[3] + col[4] > 0.0 {
+                            (col[3].max(0.0) / (col[3].max(0.0) + col[4].max(0.0))).clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        };
                         pattern = None;
                     }
                 }

@@ -88,10 +88,12 @@ fn pigment_and_finish_map_onto_the_whitted_material() {
     };
     let Some(MaterialRef::Inline(m)) = mat(0) else { panic!() };
     assert_eq!(m.color, TextureDesc::Color(ColorDesc([1.0, 0.5, 0.0])));
-    assert_eq!((m.ambient, m.diffuse, m.shininess, m.reflection), (0.2, 0.7, 60.0, 0.3));
+    // a quarter transmitted: ambient and diffuse light three quarters of the surface
+    assert!((m.ambient - 0.15).abs() < 1e-12 && (m.diffuse - 0.525).abs() < 1e-12, "{m:?}");
+    assert_eq!((m.shininess, m.reflection), (60.0, 0.3));
     assert_eq!(
-        (m.specular.clone(), m.transparency, m.ior),
-        (Some(NumberDesc::Value(0.9)), 0.25, Some(1.5))
+        (m.specular.clone(), m.transparency, m.filter, m.ior),
+        (Some(NumberDesc::Value(0.9)), 0.25, 0.0, Some(1.5))
     );
     let Some(MaterialRef::Inline(m)) = mat(1) else { panic!() };
     assert_eq!(m.color, TextureDesc::Color(ColorDesc([0.0, 1.0, 0.0])));

@@ -523,6 +523,7 @@ impl Builder<'_> {
             }),
             reflection: m.reflection as f32,
             transparency: m.transparency as f32,
+            filter: m.filter as f32,
             ior: m.ior.unwrap_or(1.0) as f32,
             emission: rgb(&m.emission),
             metallic: m.metallic.value() as f32,

@@ -218,6 +218,9 @@ pub struct MaterialDesc {
     pub reflection: f64,
     /// k_t, default 0 ("whitted").
     pub transparency: f64,
+    /// The share of k_t the surface colour tints, in [0, 1], default 0 ("whitted"; an
+    /// addition, POV-Ray's `filter` against `transmit`).
+    pub filter: f64,
     /// Index of refraction of the inside: default 1 ("whitted"), 1.5 ("pbr").
     pub ior: Option<f64>,
     /// Light the surface gives off, default black: radiance from its front face under "path".
@@ -282,6 +285,7 @@ impl Default for MaterialDesc {
             bump: None,
             reflection: 0.0,
             transparency: 0.0,
+            filter: 0.0,
             ior: None,
             emission: d_black(),
             metallic: NumberDesc::Value(0.0),
@@ -325,9 +329,10 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 9] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 10] {
         let d = MaterialDesc::default();
         [
+            ("filter", self.filter != d.filter),
             ("bump", self.bump.is_some()),
             ("brilliance", self.brilliance != d.brilliance),
             ("highlight", self.highlight != d.highlight),
@@ -357,6 +362,8 @@ struct WhittedView<'a> {
     bump: Option<&'a BumpDesc>,
     reflection: f64,
     transparency: f64,
+    #[serde(skip_serializing_if = "is_zero")]
+    filter: f64,
     ior: f64,
     emission: &'a ColorDesc,
     #[serde(skip_serializing_if = "is_no_number")]
@@ -457,6 +464,7 @@ impl Serialize for MaterialDesc {
                 bump: self.bump.as_ref(),
                 reflection: self.reflection,
                 transparency: self.transparency,
+                filter: self.filter,
                 ior: self.ior.unwrap_or(1.0),
                 emission: &self.emission,
                 metallic: &self.metallic,

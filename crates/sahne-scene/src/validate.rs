@@ -336,6 +336,9 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
     }
     p.positive(path, "ior", m.ior.unwrap_or(1.0));
     p.positive(path, "brilliance", m.brilliance);
+    if !(0.0..=1.0).contains(&m.filter) {
+        p.add(path.key("filter"), format!("must be between 0 and 1, found {}", m.filter));
+    }
     if let Some(b) = &m.bump {
         let at = path.key("bump");
         p.finite(&at, "amount", b.amount);

@@ -216,7 +216,11 @@ impl Whitted {
         if m.transparency > 0.0 && depth < self.max_depth && c.opts.refraction {
             // Snell's law with the ratio decided by the geometric side the ray arrives from
             let eta = if si.front_face { 1.0 / m.ior } else { m.ior };
-            let w = Rgb::splat(m.transparency);
+            let w = if m.filter > 0.0 {
+                (Rgb::splat(1.0 - m.filter) + color * m.filter) * m.transparency
+            } else {
+                Rgb::splat(m.transparency)
+            };
             let (dir, kind) = match refract(ray.dir, n, eta) {
                 Some(t) => (t, RayKind::Refracted),
                 None => (reflect(ray.dir, n), RayKind::TotalInternalReflection),

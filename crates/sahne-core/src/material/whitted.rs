@@ -28,6 +28,9 @@ pub struct WhittedMaterial {
     pub reflection: f32,
     /// k_t, the transparency coefficient (also the shadow term's factor per crossing).
     pub transparency: f32,
+    /// The share of k_t that the surface colour tints (POV-Ray's `filter` against its
+    /// `transmit`), in [0, 1]: the refracted ray's weight is `k_t lerp(1, C, filter)`.
+    pub filter: f32,
     /// Index of refraction of the inside.
     pub ior: f32,
     /// Light the surface gives off.
@@ -63,6 +66,7 @@ impl Default for WhittedMaterial {
             bump: None,
             reflection: 0.0,
             transparency: 0.0,
+            filter: 0.0,
             ior: 1.0,
             emission: Rgb::BLACK,
             metallic: 0.0,

@@ -109,6 +109,7 @@ fn whitted_material() -> Section {
         key("bump", Table, d.bump),
         key("reflection", Unit, d.reflection),
         key("transparency", Unit, d.transparency),
+        key("filter", Unit, d.filter),
         key("ior", Pos, written("ior")),
         key("emission", Color, d.emission),
         key("metallic", Unit, d.metallic.value()),

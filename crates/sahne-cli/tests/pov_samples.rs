@@ -42,6 +42,13 @@ const SET: &[(&str, f64, &str)] = &[
     ("camera/fisheye", 2.0, "the fisheye camera is drawn as a perspective one"),
     ("camera/panoramic", 11.5, "the panoramic camera is drawn as a perspective one"),
     ("camera/orthographic", 45.0, ""),
+    ("interior/fog_std", 60.0, ""),
+    ("interior/skysph1", 60.0, ""),
+    ("interior/skysph2", 24.0, "noise in the sky's pigment is not drawn"),
+    ("objects/chesmsh", 60.0, ""),
+    ("objects/polygon", 17.5, "a polygon's holes are not cut"),
+    ("lights/parallel_lights", 35.0, ""),
+    ("lights/arealit1", 27.0, "layered textures keep their first layer"),
 ];
 
 fn povray_available() -> bool {

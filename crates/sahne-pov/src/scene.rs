@@ -232,11 +232,8 @@ impl Cx {
             "sky_sphere" => {
                 // a plain pigment is the colour of every ray that leaves the scene
                 let mut m = MaterialDesc::default();
-                for item in &b.items {
-                    match item {
-                        Item::Block(p) if p.kind == "pigment" => self.pigment(p, &mut m)?,
-                        other => self.warn(&other.loc(), "this part of sky_sphere is not rendered"),
-                    }
+                if !self.sky_pigment(b, &mut m)? {
+                    return Ok(());
                 }
                 match m.color {
                     sahne_scene::values::TextureDesc::Color(c) => {
@@ -259,6 +256,25 @@ impl Cx {
             }
             _ => self.object(b, &Ctx { m: Affine::IDENTITY, mat: None }),
         }
+    }
+
+    /// The pigment of a `sky_sphere` (or of a declared one inside it) into `m`; false when it
+    /// has none.
+    fn sky_pigment(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<bool, PovError> {
+        let mut found = false;
+        for item in &b.items {
+            match item {
+                Item::Block(p) if p.kind == "pigment" => {
+                    self.pigment(p, m)?;
+                    found = true;
+                }
+                Item::Block(s) if s.kind == "sky_sphere" => {
+                    found |= self.deeper(&s.loc, |cx| cx.sky_pigment(s, m))?
+                }
+                other => self.warn(&other.loc(), "this part of sky_sphere is not rendered"),
+            }
+        }
+        Ok(found)
     }
 
     /// `fog { colour C distance D }`: constant fog (`fog_type 1`, the default).

@@ -261,3 +261,18 @@ fn metallic_tints_the_reflection_only_when_povray_tints_it() {
         (NumberDesc::Value(0.5), 0.30000000000000004)
     );
 }
+
+#[test]
+fn a_declared_sky_sphere_inside_another_gives_its_pigment() {
+    let c = conv("#declare S = sky_sphere { pigment { rgb <0.1, 0.2, 0.3> } }\nsky_sphere { S }");
+    assert_eq!(
+        c.desc.render.background,
+        sahne_scene::desc::BackgroundDesc::Color(ColorDesc([0.1, 0.2, 0.3]))
+    );
+    // a sky without a pigment changes nothing
+    let c = conv("sky_sphere { }");
+    assert_eq!(
+        c.desc.render.background,
+        sahne_scene::desc::BackgroundDesc::Color(ColorDesc([0.0; 3]))
+    );
+}

@@ -216,8 +216,9 @@ pub struct SolidBump {
 
 /// The lean of a bump per unit of amount and of gradient (POV-Ray's, measured).
 pub const BUMP_SCALE: f32 = 0.134;
-/// The step of the central differences, in pattern space.
-const BUMP_STEP: f32 = 1e-3;
+/// The step of the central differences, in pattern space: POV-Ray's default `accuracy`, so that
+/// a wave's jump shows as the same thin line it draws there.
+const BUMP_STEP: f32 = 0.02;
 
 impl SolidBump {
     /// The unit normal `n` (outward) at world point `p`, perturbed.

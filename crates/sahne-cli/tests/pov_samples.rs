@@ -46,7 +46,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("interior/skysph1", 60.0, ""),
     ("interior/skysph2", 24.0, "noise in the sky's pigment is not drawn"),
     ("objects/chesmsh", 60.0, ""),
-    ("objects/polygon", 17.5, "a polygon's holes are not cut"),
+    ("objects/polygon", 60.0, ""),
     ("lights/parallel_lights", 35.0, ""),
     ("lights/arealit1", 27.0, "layered textures keep their first layer"),
 ];

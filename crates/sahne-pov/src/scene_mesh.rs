@@ -3,11 +3,11 @@
 //! (POV-Ray 3.7 manual, sections 3.4.5.2.5-3.4.5.2.6 and 3.4.5.3.6), as Sahne's triangles.
 //!
 //! A polygon's points are split into parts where a point repeats the first point of its part
-//! (POV-Ray's rule); each part is cut into triangles by ear clipping in its own plane (Meisters,
-//! "Polygons have ears", 1975). POV-Ray fills the parts by the even-odd rule, so a part inside
-//! another is a hole there; here each part is filled on its own, and a polygon of more than
-//! one part warns. The triangles of a mesh take the mesh's texture; their own textures and
-//! mesh2's `texture_list` and `uv_vectors` are warnings.
+//! (POV-Ray's rule); the parts are filled by the even-odd rule, as POV-Ray fills them (a part
+//! inside another is a hole), each hole bridged to its outline, and cut into triangles by ear
+//! clipping in the polygon's plane (Meisters, "Polygons have ears", 1975). The triangles of a
+//! mesh take the mesh's texture; their own textures and mesh2's `texture_list` and
+//! `uv_vectors` are warnings.
 
 use crate::block::{Block, Item};
 use crate::error::{Loc, PovError};
@@ -154,7 +154,7 @@ pub(super) fn mesh2(b: &Block, warn: &mut Vec<(Loc, String)>) -> Result<Vec<Tri>
 }
 
 /// The triangles of a `polygon { n, p1 .. pn }` block.
-pub(super) fn polygon(b: &Block, warn: &mut Vec<(Loc, String)>) -> Result<Vec<Tri>, PovError> {
+pub(super) fn polygon(b: &Block) -> Result<Vec<Tri>, PovError> {
     let v = values(b);
     let Some(((n, _), rest)) = v.split_first() else {
         return Err(PovError::new(b.loc.clone(), "`polygon` needs its number of points"));
@@ -181,17 +181,12 @@ pub(super) fn polygon(b: &Block, warn: &mut Vec<(Loc, String)>) -> Result<Vec<Tr
     if cur.len() >= 3 {
         parts.push(cur);
     }
-    if parts.len() > 1 {
-        warn.push((
-            b.loc.clone(),
-            "a polygon of several parts: each is filled, holes are not cut".into(),
-        ));
-    }
-    Ok(parts.iter().flat_map(|p| ear_clip(p)).map(|t| (t, None)).collect())
+    Ok(fill_even_odd(&parts).into_iter().map(|t| (t, None)).collect())
 }
 
-/// Triangles covering the simple polygon `p` (ear clipping in the plane of Newell's normal).
-fn ear_clip(p: &[[f64; 3]]) -> Vec<[[f64; 3]; 3]> {
+/// The plane of a polygon as a projection: the two axes kept and the sign that keeps the
+/// winding counter-clockwise (from Newell's normal of `p`).
+fn projection(p: &[[f64; 3]]) -> (usize, usize, f64) {
     let mut nrm = [0.0; 3];
     for i in 0..p.len() {
         let (a, b) = (p[i], p[(i + 1) % p.len()]);
@@ -199,10 +194,101 @@ fn ear_clip(p: &[[f64; 3]]) -> Vec<[[f64; 3]; 3]> {
         nrm[1] += (a[2] - b[2]) * (a[0] + b[0]);
         nrm[2] += (a[0] - b[0]) * (a[1] + b[1]);
     }
-    // drop the axis the normal is largest along; the sign keeps the winding counter-clockwise
+    // drop the axis the normal is largest along
     let k = (0..3).max_by(|&i, &j| nrm[i].abs().total_cmp(&nrm[j].abs())).unwrap_or(2);
     let (u, w) = [(1, 2), (2, 0), (0, 1)][k];
-    let s = if nrm[k] < 0.0 { -1.0 } else { 1.0 };
+    (u, w, if nrm[k] < 0.0 { -1.0 } else { 1.0 })
+}
+
+fn signed_area(q: &[(f64, f64)]) -> f64 {
+    let n = q.len();
+    (0..n).map(|i| q[i].0 * q[(i + 1) % n].1 - q[(i + 1) % n].0 * q[i].1).sum::<f64>() / 2.0
+}
+
+/// Whether `x` lies inside the outline `q` (crossing parity).
+fn inside(q: &[(f64, f64)], x: (f64, f64)) -> bool {
+    let mut c = false;
+    for i in 0..q.len() {
+        let (a, b) = (q[i], q[(i + 1) % q.len()]);
+        if (a.1 > x.1) != (b.1 > x.1) && x.0 < a.0 + (x.1 - a.1) / (b.1 - a.1) * (b.0 - a.0) {
+            c = !c;
+        }
+    }
+    c
+}
+
+/// Whether segments ab and cd cross (touching at an end does not count).
+fn crosses(a: (f64, f64), b: (f64, f64), c: (f64, f64), d: (f64, f64)) -> bool {
+    let o = |p: (f64, f64), q: (f64, f64), r: (f64, f64)| {
+        (q.0 - p.0) * (r.1 - p.1) - (q.1 - p.1) * (r.0 - p.0)
+    };
+    o(a, b, c) * o(a, b, d) < 0.0 && o(c, d, a) * o(c, d, b) < 0.0
+}
+
+/// Triangles filling the parts of a polygon by the even-odd rule, as POV-Ray fills them: a
+/// part inside an odd number of others is a hole, joined to the part around it by a bridge to
+/// the nearest corner it reaches without crossing an edge (Eberly, "Triangulation by ear
+/// clipping", 2002), then the whole is ear-clipped.
+fn fill_even_odd(parts: &[Vec<[f64; 3]>]) -> Vec<[[f64; 3]; 3]> {
+    let Some(big) = parts.iter().max_by_key(|p| p.len()) else { return Vec::new() };
+    let (u, w, s) = projection(big);
+    let flat = |p: &[[f64; 3]]| -> Vec<(f64, f64)> { p.iter().map(|v| (v[u], s * v[w])).collect() };
+    let q: Vec<Vec<(f64, f64)>> = parts.iter().map(|p| flat(p)).collect();
+    // how many parts each part lies in
+    let depth: Vec<usize> = (0..parts.len())
+        .map(|i| (0..parts.len()).filter(|&j| j != i && inside(&q[j], q[i][0])).count())
+        .collect();
+    let mut out = Vec::new();
+    for (i, outer) in parts.iter().enumerate() {
+        if depth[i] % 2 == 1 {
+            continue;
+        }
+        // a counter-clockwise outline and clockwise holes (those directly inside it)
+        let mut poly: Vec<[f64; 3]> = outer.clone();
+        if signed_area(&q[i]) < 0.0 {
+            poly.reverse();
+        }
+        let mut holes: Vec<Vec<[f64; 3]>> = (0..parts.len())
+            .filter(|&j| depth[j] == depth[i] + 1 && inside(&q[i], q[j][0]))
+            .map(|j| {
+                let mut h = parts[j].clone();
+                if signed_area(&q[j]) > 0.0 {
+                    h.reverse();
+                }
+                h
+            })
+            .collect();
+        // the hole reaching furthest along the first axis first
+        let reach = |h: &Vec<[f64; 3]>| h.iter().map(|v| v[u]).fold(f64::MIN, f64::max);
+        holes.sort_by(|a, b| reach(b).total_cmp(&reach(a)));
+        for (k, hole) in holes.iter().enumerate() {
+            let (hq, pq) = (flat(hole), flat(&poly));
+            let mi = (0..hq.len()).max_by(|&a, &b| hq[a].0.total_cmp(&hq[b].0)).unwrap_or(0);
+            let m = hq[mi];
+            let later: Vec<Vec<(f64, f64)>> = holes[k + 1..].iter().map(|h| flat(h)).collect();
+            let ring = |r: &[(f64, f64)], a, b| {
+                (0..r.len()).any(|e| crosses(a, b, r[e], r[(e + 1) % r.len()]))
+            };
+            let blocked =
+                |a, b| ring(&pq, a, b) || ring(&hq, a, b) || later.iter().any(|r| ring(r, a, b));
+            let dist = |j: usize| (pq[j].0 - m.0).powi(2) + (pq[j].1 - m.1).powi(2);
+            let best = (0..pq.len())
+                .filter(|&j| !blocked(m, pq[j]))
+                .min_by(|&a, &b| dist(a).total_cmp(&dist(b)));
+            let Some(j) = best else { continue };
+            let mut merged = poly[..=j].to_vec();
+            merged.extend((0..=hole.len()).map(|t| hole[(mi + t) % hole.len()]));
+            merged.extend_from_slice(&poly[j..]);
+            poly = merged;
+        }
+        out.extend(ear_clip(&poly));
+    }
+    out
+}
+
+/// Triangles covering the simple polygon `p` (ear clipping in the plane of Newell's normal).
+fn ear_clip(p: &[[f64; 3]]) -> Vec<[[f64; 3]; 3]> {
+    let (u, w, s) = projection(p);
     let q: Vec<(f64, f64)> = p.iter().map(|v| (v[u], s * v[w])).collect();
     let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
         (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
@@ -245,6 +331,24 @@ mod tests {
             ([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]);
         let x = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
         0.5 * (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+    }
+
+    #[test]
+    fn a_part_inside_another_is_a_hole() {
+        // a square of side 4 with a square hole of side 2, as the "O" of polygon.pov
+        let outer = vec![[0.0, 0.0, 0.0], [4.0, 0.0, 0.0], [4.0, 4.0, 0.0], [0.0, 4.0, 0.0]];
+        let hole = vec![[1.0, 1.0, 0.0], [3.0, 1.0, 0.0], [3.0, 3.0, 0.0], [1.0, 3.0, 0.0]];
+        let t = fill_even_odd(&[outer.clone(), hole]);
+        let total: f64 = t.iter().map(area).sum();
+        assert!((total - 12.0).abs() < 1e-9, "{total} in {} triangles", t.len());
+        for tri in &t {
+            let q: Vec<(f64, f64)> = tri.iter().map(|v| (v[0], v[1])).collect();
+            assert!(!inside(&q, (2.0, 2.0)), "{tri:?} covers the hole");
+        }
+        // two parts apart are both filled
+        let apart = vec![[10.0, 0.0, 0.0], [11.0, 0.0, 0.0], [11.0, 1.0, 0.0]];
+        let t = fill_even_odd(&[outer, apart]);
+        assert!((t.iter().map(area).sum::<f64>() - 16.5).abs() < 1e-9);
     }
 
     #[test]

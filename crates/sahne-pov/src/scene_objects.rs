@@ -132,7 +132,7 @@ impl Cx {
                     "mesh" => super::mesh::mesh(b, &mut notes)?,
                     "mesh2" => super::mesh::mesh2(b, &mut notes)?,
                     _ => {
-                        let n = super::mesh::polygon(b, &mut notes)?;
+                        let n = super::mesh::polygon(b)?;
                         // the count and the points are read
                         c.i = b.items.iter().take_while(|i| matches!(i, Item::Value(..))).count();
                         n

@@ -138,3 +138,28 @@ position = [0, 0.5, 0]
     }
     assert!(tir > 0, "the slab reflects totally");
 }
+
+#[test]
+fn a_ray_trees_colour_is_its_pixel_in_a_gamma_space_scene_too() {
+    // POV-Ray's assumed_gamma 2.2: the pixel is the tree's colour taken to linear
+    let built = load_scene(&repo_root().join("scenes/paper.toml"), |d| {
+        d.render.width = 80;
+        d.render.height = 60;
+        d.render.samples = 1;
+        d.render.assumed_gamma = 2.2;
+    })
+    .unwrap();
+    let img = render_built(&built, 2);
+    let mut differs = 0;
+    for y in (0..60).step_by(4) {
+        for x in (0..80).step_by(4) {
+            let (ray, mut rng) = pixel_sample(&built.scene, &built.settings, x, y, 0);
+            let whitted = built.integrator.whitted().expect("a whitted scene");
+            let (c, tree) =
+                whitted.trace_tree(&built.scene, ray, &mut rng, &mut RayStats::default());
+            assert_eq!(c, img.get(x, y), "pixel ({x}, {y})");
+            differs += (tree.color != c) as u32;
+        }
+    }
+    assert!(differs > 0, "the tree keeps the scene's colour space");
+}

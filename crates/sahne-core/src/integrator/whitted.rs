@@ -70,15 +70,7 @@ pub struct WhittedWith {
 impl Integrator for WhittedWith {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: self.options };
-        let diff = primary_differential(scene, &ray);
-        scene.to_linear(self.whitted.trace::<false>(
-            &mut ctx,
-            ray,
-            diff,
-            1,
-            RayKind::Primary,
-            Rgb::WHITE,
-        ))
+        self.whitted.camera_ray::<false>(&mut ctx, ray)
     }
 }
 
@@ -93,8 +85,7 @@ struct Ctx<'a> {
 impl Integrator for Whitted {
     fn radiance(&self, scene: &Scene, ray: Ray, rng: &mut Rng, stats: &mut RayStats) -> Rgb {
         let mut ctx = Ctx { scene, rng, stats, tree: None, opts: WhittedOptions::default() };
-        let diff = primary_differential(scene, &ray);
-        scene.to_linear(self.trace::<false>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE))
+        self.camera_ray::<false>(&mut ctx, ray)
     }
 
     /// On a transparent background the coverage is whether the camera ray meets anything (one
@@ -129,11 +120,19 @@ impl Whitted {
         let mut rec = Recorder::default();
         let mut ctx =
             Ctx { scene, rng, stats, tree: Some(&mut rec), opts: WhittedOptions::default() };
-        let diff = primary_differential(scene, &ray);
-        let color = self.trace::<true>(&mut ctx, ray, diff, 1, RayKind::Primary, Rgb::WHITE);
+        let color = self.camera_ray::<true>(&mut ctx, ray);
         let root =
             rec.root.take().unwrap_or_else(|| empty_node(RayKind::Primary, 1, ray, Rgb::WHITE));
         (color, root)
+    }
+
+    /// A camera ray's colour: traced with its differentials, then taken from the scene's colour
+    /// space to linear ([`Scene::to_linear`]; the recorded tree keeps the scene's space).
+    #[inline]
+    fn camera_ray<const R: bool>(&self, c: &mut Ctx, ray: Ray) -> Rgb {
+        let diff = primary_differential(c.scene, &ray);
+        let color = self.trace::<R>(c, ray, diff, 1, RayKind::Primary, Rgb::WHITE);
+        c.scene.to_linear(color)
     }
 
     /// Traces one ray, with its differentials when textures are filtered; `R` says whether its

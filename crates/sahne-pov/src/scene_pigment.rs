@@ -31,16 +31,15 @@ impl Cx {
 
     fn pigment_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
-        let mut pattern: Option<(PatternName, Option<[f64; 3]>, Option<f64>)> = None;
+        let mut spec = Spec::default();
         let mut list: Vec<ColorDesc> = Vec::new();
         let mut map: Option<Vec<(f64, ColorDesc)>> = None;
-        let mut shaping = Shaping::default();
         let mut place = Affine::IDENTITY;
         while let Some(item) = c.next() {
             match item {
                 Item::Value(v, loc) => {
                     let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
-                    if matches!(pattern, Some((PatternName::Checker, ..))) {
+                    if spec.is_checker() {
                         list.push(ColorDesc([col[0], col[1], col[2]]));
                     } else {
                         m.color = TextureDesc::Color(ColorDesc([col[0], col[1], col[2]]));
@@ -51,12 +50,12 @@ impl Cx {
                         } else {
                             0.0
                         };
-                        pattern = None;
+                        spec.pattern = None;
                     }
                 }
                 Item::Block(inner) => match inner.kind.as_str() {
                     "color_map" | "colour_map" => map = Some(self.color_map(inner)?),
-                    "pigment" if matches!(pattern, Some((PatternName::Checker, ..))) => {
+                    "pigment" if spec.is_checker() => {
                         // `checker pigment { .. }, pigment { .. }`: each one's own colour
                         let mut sub = MaterialDesc::default();
                         self.pigment(inner, &mut sub)?;
@@ -78,11 +77,7 @@ impl Cx {
                         place = place.then(&t);
                         continue;
                     }
-                    if let Some(p) = pattern_word(w, &mut c)? {
-                        pattern = Some(p);
-                        continue;
-                    }
-                    if shaping.read(w, &mut c)? {
+                    if spec.read(w, &mut c)? {
                         continue;
                     }
                     match w.as_str() {
@@ -101,10 +96,7 @@ impl Cx {
                 }
             }
         }
-        let Some((name, vector, arms)) = pattern else {
-            return Ok(());
-        };
-        if name == PatternName::Checker {
+        if spec.is_checker() {
             // POV-Ray's checker: blue and green unless given
             let defaults = [ColorDesc([0.0, 0.0, 1.0]), ColorDesc([0.0, 1.0, 0.0])];
             while list.len() < 2 {
@@ -112,19 +104,13 @@ impl Cx {
             }
             list.truncate(2);
         }
-        m.color = TextureDesc::Table(TextureTableDesc::Pattern {
-            pattern: name,
-            vector,
-            arms,
-            map: if name == PatternName::Checker { None } else { map },
-            colors: (name == PatternName::Checker).then_some(list),
-            wave: shaping.wave,
-            exponent: shaping.exponent,
-            frequency: shaping.frequency,
-            phase: shaping.phase,
-            matrix: Some(rows(&place)),
-        });
+        let (map, colors) = if spec.is_checker() { (None, Some(list)) } else { (map, None) };
+        let Some(table) = spec.table(map, colors, &place) else {
+            return Ok(());
+        };
+        m.color = TextureDesc::Table(table);
         m.transparency = 0.0;
+        m.filter = 0.0;
         Ok(())
     }
 
@@ -137,9 +123,8 @@ impl Cx {
 
     fn normal_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
-        let mut pattern = None;
+        let mut spec = Spec::default();
         let mut amount = 0.5;
-        let mut shaping = Shaping::default();
         let mut place = Affine::IDENTITY;
         while let Some(item) = c.next() {
             match item {
@@ -153,18 +138,14 @@ impl Cx {
                     if let Some(t) = self.transform_word(w, loc, &mut c)? {
                         place = place.then(&t);
                         if let Some(bump) = m.bump.as_mut() {
-                            if pattern.is_none() {
+                            if spec.pattern.is_none() {
                                 // a transform of a declared normal read above
                                 move_pattern(&mut bump.pattern, &t);
                             }
                         }
                         continue;
                     }
-                    if let Some(p) = pattern_word(w, &mut c)? {
-                        pattern = Some(p);
-                        continue;
-                    }
-                    if shaping.read(w, &mut c)? {
+                    if spec.read(w, &mut c)? {
                         continue;
                     }
                     match w.as_str() {
@@ -178,28 +159,13 @@ impl Cx {
                 }
             }
         }
-        let Some((name, vector, arms)) = pattern else {
-            return Ok(());
-        };
-        if name == PatternName::Checker {
+        if spec.is_checker() {
             self.warn(&b.loc, "a checker normal is not rendered");
             return Ok(());
         }
-        m.bump = Some(BumpDesc {
-            amount,
-            pattern: TextureTableDesc::Pattern {
-                pattern: name,
-                vector,
-                arms,
-                map: None,
-                colors: None,
-                wave: shaping.wave,
-                exponent: shaping.exponent,
-                frequency: shaping.frequency,
-                phase: shaping.phase,
-                matrix: Some(rows(&place)),
-            },
-        });
+        if let Some(pattern) = spec.table(None, None, &place) {
+            m.bump = Some(BumpDesc { amount, pattern });
+        }
         Ok(())
     }
 
@@ -283,23 +249,29 @@ impl Cx {
     }
 }
 
-/// How a pattern's value is shaped: `frequency`, `phase` and the wave words.
-struct Shaping {
+/// A pattern as a pigment or normal block writes it: which pattern with its arguments, and how
+/// its value is shaped (`frequency`, `phase`, the wave words).
+struct Spec {
+    pattern: Option<PatternWord>,
     wave: Option<WaveName>,
     exponent: Option<f64>,
     frequency: f64,
     phase: f64,
 }
 
-impl Default for Shaping {
+impl Default for Spec {
     fn default() -> Self {
-        Shaping { wave: None, exponent: None, frequency: 1.0, phase: 0.0 }
+        Spec { pattern: None, wave: None, exponent: None, frequency: 1.0, phase: 0.0 }
     }
 }
 
-impl Shaping {
-    /// Reads `w` (and its value) when it is one of the shaping words.
+impl Spec {
+    /// Reads `w` (and its arguments) when it is a pattern's name or one of the shaping words.
     fn read(&mut self, w: &str, c: &mut Cursor) -> Result<bool, PovError> {
+        if let Some(p) = pattern_word(w, c)? {
+            self.pattern = Some(p);
+            return Ok(true);
+        }
         match w {
             "frequency" => self.frequency = c.float("a number")?,
             "phase" => self.phase = c.float("a number")?,
@@ -315,6 +287,34 @@ impl Shaping {
             _ => return Ok(false),
         }
         Ok(true)
+    }
+
+    /// Whether the pattern read is the checker.
+    fn is_checker(&self) -> bool {
+        matches!(self.pattern, Some((PatternName::Checker, ..)))
+    }
+
+    /// The format's pattern table of the pattern read, placed by `place` (pattern space to the
+    /// space read so far); `None` when no pattern was read.
+    fn table(
+        &self,
+        map: Option<Vec<(f64, ColorDesc)>>,
+        colors: Option<Vec<ColorDesc>>,
+        place: &Affine,
+    ) -> Option<TextureTableDesc> {
+        let (name, vector, arms) = self.pattern?;
+        Some(TextureTableDesc::Pattern {
+            pattern: name,
+            vector,
+            arms,
+            map,
+            colors,
+            wave: self.wave,
+            exponent: self.exponent,
+            frequency: self.frequency,
+            phase: self.phase,
+            matrix: Some(rows(place)),
+        })
     }
 }
 

@@ -513,12 +513,9 @@ impl Builder<'_> {
             brilliance: m.brilliance as f32,
             blinn: m.highlight == crate::desc::HighlightDesc::Blinn,
             bump: m.bump.as_ref().and_then(|b| match &b.pattern {
-                t @ TextureTableDesc::Pattern { .. } => {
-                    Some(std::sync::Arc::new(sahne_core::texture::SolidBump {
-                        pattern: solid_pattern(t),
-                        amount: b.amount as f32,
-                    }))
-                }
+                t @ TextureTableDesc::Pattern { .. } => Some(std::sync::Arc::new(
+                    sahne_core::texture::SolidBump::new(solid_pattern(t), b.amount as f32),
+                )),
                 _ => None,
             }),
             reflection: m.reflection as f32,

@@ -212,6 +212,8 @@ pub struct SolidBump {
     pub pattern: SolidPattern,
     /// How far the normal leans.
     pub amount: f32,
+    /// Pattern space to world, as directions: the inverse of the pattern's linear part.
+    to_world: glam::Mat3A,
 }
 
 /// The lean of a bump per unit of amount and of gradient (POV-Ray's, measured).
@@ -221,6 +223,12 @@ pub const BUMP_SCALE: f32 = 0.134;
 const BUMP_STEP: f32 = 0.02;
 
 impl SolidBump {
+    /// A bump of `pattern`, leaning by `amount`.
+    pub fn new(pattern: SolidPattern, amount: f32) -> SolidBump {
+        let to_world = pattern.to_pattern.matrix3.inverse();
+        SolidBump { pattern, amount, to_world }
+    }
+
     /// The unit normal `n` (outward) at world point `p`, perturbed.
     pub fn perturb(&self, n: Vec3, p: Vec3) -> Vec3 {
         let sp = &self.pattern;
@@ -231,9 +239,8 @@ impl SolidBump {
         if !(len > 0.0 && len.is_finite()) {
             return n;
         }
-        // pattern space to world as a direction: the inverse's linear part
-        let to_world = sp.to_pattern.matrix3.inverse();
-        let gw = (to_world * g).normalize_or_zero() * len;
+        let gw = (self.to_world * glam::Vec3A::from(g)).normalize_or_zero() * len;
+        let gw = Vec3::from(gw);
         let t = gw - gw.dot(n) * n;
         (n - t * (BUMP_SCALE * self.amount)).normalize_or(n)
     }
@@ -317,7 +324,7 @@ mod tests {
         let mut pattern = grey(Pattern::Gradient(Vec3::X));
         for scale in [1.0, 4.0] {
             pattern.to_pattern = Affine3A::from_scale(Vec3::splat(1.0 / scale));
-            let b = SolidBump { pattern: pattern.clone(), amount: 2.0 };
+            let b = SolidBump::new(pattern.clone(), 2.0);
             let n = b.perturb(Vec3::Z, Vec3::new(0.3 * scale, 0.2, 0.0));
             // tan of the lean 0.134 * 2, towards -x, at any scale
             assert!((n.x / n.z + 0.268).abs() < 1e-3, "{n:?} at scale {scale}");

@@ -1,6 +1,6 @@
 use glam::{Vec2, Vec3};
 
-use super::oriented;
+use super::{oriented, LineRoots};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -32,12 +32,12 @@ impl AaBox {
 
     /// Every parameter where the ray's line crosses the box's surface, of any sign, ascending:
     /// none, or where it enters and leaves ([`AaBox::interval`]; an edge or corner grazed gives
-    /// the same root twice). The count is the second value.
+    /// the same root twice).
     #[inline]
-    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         match self.interval(ray, ray.dir.recip()) {
-            Some((t0, t1)) => ([t0, t1, 0.0, 0.0], 2),
-            None => ([0.0; 4], 0),
+            Some((t0, t1)) => LineRoots::from_slice(&[t0, t1]),
+            None => LineRoots::EMPTY,
         }
     }
 

@@ -1,6 +1,6 @@
 use glam::{Vec2, Vec3};
 
-use super::oriented;
+use super::{oriented, LineRoots};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Frame;
 
@@ -22,15 +22,15 @@ impl Plane {
     }
 
     /// The parameter where the ray's line crosses the plane, of any sign (none when the line
-    /// is parallel to it); the count is the second value. As a solid, a plane is the half-space
+    /// is parallel to it). As a solid, a plane is the half-space
     /// behind it (see [`Plane::contains`]).
     #[inline]
-    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let denom = ray.dir.dot(self.normal);
         if denom == 0.0 {
-            return ([0.0; 4], 0);
+            return LineRoots::EMPTY;
         }
-        ([(self.point - ray.origin).dot(self.normal) / denom, 0.0, 0.0, 0.0], 1)
+        LineRoots::from_slice(&[(self.point - ray.origin).dot(self.normal) / denom])
     }
 
     /// True when `p` lies in the half-space behind the plane (opposite its normal) or on it:

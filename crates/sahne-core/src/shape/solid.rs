@@ -5,16 +5,16 @@
 
 use glam::Vec3;
 
-use super::Shape;
+use super::{LineRoots, Shape};
 use crate::geometry::Ray;
 
 impl Shape {
     /// Every parameter `t`, of any sign, where the ray's infinite line crosses the closed
-    /// surface, in ascending order, and how many there are (at most 4); a tangent root counts
+    /// surface, in ascending order; a tangent root counts
     /// twice or not at all, so that the inside state flips at each root. `None` for a shape
     /// that encloses no volume (a disc, a triangle). The ray's direction need not be unit.
     #[inline]
-    pub fn line_roots(&self, ray: &Ray) -> Option<([f32; 4], usize)> {
+    pub fn line_roots(&self, ray: &Ray) -> Option<LineRoots> {
         match self {
             Shape::Sphere(s) => Some(s.line_roots(ray)),
             Shape::AaBox(b) => Some(b.line_roots(ray)),
@@ -88,9 +88,8 @@ mod tests {
         let p = Shape::Plane(Plane { point: Vec3::ZERO, normal: Vec3::Y });
         assert_eq!(p.contains(-Vec3::Y), Some(true));
         assert_eq!(p.contains(Vec3::Y), Some(false));
-        let (t, n) =
-            p.line_roots(&Ray::new(Vec3::new(0.0, 2.0, 0.0), Vec3::new(0.0, -0.5, 0.0))).unwrap();
-        assert_eq!((n, t[0]), (1, 4.0));
+        let t = p.line_roots(&Ray::new(Vec3::new(0.0, 2.0, 0.0), Vec3::new(0.0, -0.5, 0.0)));
+        assert_eq!(t.unwrap().as_slice(), &[4.0]);
     }
 
     proptest! {
@@ -98,8 +97,8 @@ mod tests {
         fn the_inside_state_flips_exactly_at_the_line_roots(o in vec3(4.0), d in dir()) {
             let ray = Ray::new(o, d * 1.7);
             for s in solids() {
-                let (roots, n) = s.line_roots(&ray).unwrap();
-                let roots = &roots[..n];
+                let roots = s.line_roots(&ray).unwrap();
+                let roots = roots.as_slice();
                 prop_assert!(roots.windows(2).all(|w| w[0] <= w[1]));
                 // between and beyond the roots, the point's state must follow the parity of the
                 // roots passed; the far ends fix the state at t = -inf (outside unless unbounded)

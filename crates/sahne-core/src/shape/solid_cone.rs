@@ -1,6 +1,6 @@
 use glam::{DVec3, Vec2, Vec3};
 
-use super::oriented;
+use super::{oriented, LineRoots};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -194,41 +194,35 @@ impl Cone {
     }
 
     /// Every parameter `t` (any sign) at which the infinite line `ray.origin + t ray.dir`
-    /// crosses the surface, ascending; the count of valid entries beside them. For a closed
+    /// crosses the surface, ascending. For a closed
     /// cone: none or two (where the line enters and leaves; a tangent line gives the same
     /// point twice). For an `open` cone, which is not a closed solid, the side's crossings
     /// only: 0, 1 or 2.
-    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let (o, d) = self.local_ray(ray);
-        let mut out = [0.0f32; 4];
+        let mut out = LineRoots::EMPTY;
         if self.open {
             let (r, n) = self.open_roots(o, d);
-            for i in 0..n {
-                out[i] = r[i] as f32;
+            for &t in &r[..n] {
+                out.push(t as f32);
             }
-            return (out, n);
+            return out;
         }
         match self.interval(o, d) {
-            Some((t0, t1)) => {
-                out[0] = t0 as f32;
-                out[1] = t1 as f32;
-                (out, 2)
-            }
-            None => (out, 0),
+            Some((t0, t1)) => LineRoots::from_slice(&[t0 as f32, t1 as f32]),
+            None => out,
         }
     }
 
     /// The closest hit in `(0, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        let (r, n) = self.line_roots(ray);
-        r[..n].iter().copied().find(|&t| t > 0.0 && t < t_max)
+        self.line_roots(ray).iter().copied().find(|&t| t > 0.0 && t < t_max)
     }
 
     /// How many times the segment `(0, t_max)` of the ray crosses the surface.
     pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
-        let (r, n) = self.line_roots(ray);
-        r[..n].iter().filter(|&&t| t > 0.0 && t < t_max).count() as u32
+        self.line_roots(ray).iter().filter(|&&t| t > 0.0 && t < t_max).count() as u32
     }
 
     /// Whether `p` lies inside the closed solid (its surface included). An open cone answers

@@ -69,7 +69,7 @@ fn side_point(c: &Cone, f: f32, phi: f32) -> (Vec3, Vec3) {
 fn a_cylinder_along_y_is_hit_on_its_side_and_caps() {
     let c = Cone::cylinder(Vec3::ZERO, Vec3::new(0.0, 2.0, 0.0), 1.0, false).unwrap();
     let side = Ray::new(Vec3::new(0.0, 1.0, 5.0), -Vec3::Z);
-    assert_eq!(c.line_roots(&side), ([4.0, 6.0, 0.0, 0.0], 2));
+    assert_eq!(c.line_roots(&side).as_slice(), &[4.0, 6.0]);
     let si = c.interaction(&side, c.intersect(&side, f32::INFINITY).unwrap());
     assert!((si.ng - Vec3::Z).length() < 1e-6 && si.front_face);
     let down = Ray::new(Vec3::new(0.5, 5.0, 0.0), -Vec3::Y);
@@ -116,7 +116,8 @@ fn cone_and_torus_constructors_refuse_degenerate_shapes() {
 fn a_torus_seen_edge_on_gives_its_four_analytic_roots() {
     let t = Torus { center: Vec3::ZERO, major_radius: 2.0, minor_radius: 0.5 };
     let r = Ray::new(Vec3::new(-10.0, 0.0, 0.0), Vec3::X);
-    let (roots, n) = t.line_roots(&r);
+    let roots = t.line_roots(&r);
+    let n = roots.len();
     assert_eq!(n, 4);
     for (got, want) in roots.iter().zip([7.5, 8.5, 11.5, 12.5]) {
         assert!((got - want).abs() < 1e-5, "{roots:?}");
@@ -124,7 +125,7 @@ fn a_torus_seen_edge_on_gives_its_four_analytic_roots() {
     assert_eq!(t.intersect(&r, f32::INFINITY), Some(roots[0]));
     assert_eq!(Shape::Torus(t).crossings(&RayQuery::new(r), 10.0), 2);
     // through the hole, along the axis: nothing
-    assert_eq!(t.line_roots(&Ray::new(Vec3::new(0.0, 5.0, 0.0), -Vec3::Y)).1, 0);
+    assert!(t.line_roots(&Ray::new(Vec3::new(0.0, 5.0, 0.0), -Vec3::Y)).is_empty());
 }
 
 #[test]
@@ -132,7 +133,8 @@ fn rays_grazing_the_top_of_the_tube_hit_just_below_and_miss_just_above() {
     let t = Torus { center: Vec3::ZERO, major_radius: 2.0, minor_radius: 0.5 };
     for (y, want) in [(0.5 * (1.0 - 1e-4), 4), (0.5 * (1.0 + 1e-4), 0)] {
         let r = Ray::new(Vec3::new(-10.0, y, 0.0), Vec3::X);
-        let (roots, n) = t.line_roots(&r);
+        let roots = t.line_roots(&r);
+        let n = roots.len();
         assert_eq!(n, want, "y = {y}: {roots:?}");
         if n == 4 {
             let s = (0.25f32 - y * y).sqrt();
@@ -180,7 +182,8 @@ proptest! {
     #[test]
     fn cone_line_roots_toggle_the_inside_state(c in cone_strategy(), o in vec3(6.0), d in dir()) {
         let ray = Ray::new(o, d);
-        let (roots, n) = c.line_roots(&ray);
+        let roots = c.line_roots(&ray);
+    let n = roots.len();
         prop_assert!(n == 0 || n == 2);
         prop_assert!(roots[..n].windows(2).all(|w| w[0] <= w[1]));
         march_agrees(&roots[..n], &ray, |p| c.contains(p), (-20.0, 20.0), 2e-3)?;
@@ -243,8 +246,9 @@ proptest! {
     fn open_cone_roots_lie_on_the_side_within_its_height(c in cone_strategy(), o in vec3(6.0), d in dir()) {
         let open = Cone { open: true, ..c };
         let ray = Ray::new(o, d);
-        let (roots, n) = open.line_roots(&ray);
-        let (_, closed_n) = c.line_roots(&ray);
+        let roots = open.line_roots(&ray);
+    let n = roots.len();
+        let closed_n = c.line_roots(&ray).len();
         prop_assert!(n <= 2 && (n == 0 || closed_n == 2));
         for &t in &roots[..n] {
             let q = ray.at(t) - c.base;
@@ -261,7 +265,8 @@ proptest! {
     ) {
         let tor = Torus { center: ctr, major_radius: big, minor_radius: f * big };
         let ray = Ray::new(o, d);
-        let (roots, n) = tor.line_roots(&ray);
+        let roots = tor.line_roots(&ray);
+    let n = roots.len();
         prop_assert!(n % 2 == 0);
         prop_assert!(roots[..n].windows(2).all(|w| w[0] <= w[1]));
         march_agrees(&roots[..n], &ray, |p| tor.contains(p), (-25.0, 25.0), 2e-3)?;
@@ -281,7 +286,8 @@ proptest! {
         let p = across * big + tube * (r * (1.0 + 0.01 * off));
         let tor = Torus { center: Vec3::ZERO, major_radius: big, minor_radius: r };
         let ray = Ray::new(p - w * (4.0 * big), w);
-        let (roots, n) = tor.line_roots(&ray);
+        let roots = tor.line_roots(&ray);
+    let n = roots.len();
         prop_assert!(n % 2 == 0);
         march_agrees(&roots[..n], &ray, |q| tor.contains(q), (0.0, 8.0 * big), 1e-3 * big)?;
     }

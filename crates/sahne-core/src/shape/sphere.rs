@@ -1,7 +1,7 @@
 use glam::{Vec2, Vec3};
 
 use super::oriented;
-use super::RayQuery;
+use super::{LineRoots, RayQuery};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -65,14 +65,13 @@ impl Sphere {
     }
 
     /// Every parameter where the ray's line crosses the sphere, of any sign, ascending: none,
-    /// a tangent root twice, or the two roots of [`Sphere::all_roots`]; the count is the second
-    /// value. The interval query of constructive solid geometry.
+    /// a tangent root twice, or the two roots of [`Sphere::all_roots`]. The interval query of constructive solid geometry.
     #[inline]
-    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         match self.all_roots(ray) {
-            Roots::None => ([0.0; 4], 0),
-            Roots::One(t) => ([t, t, 0.0, 0.0], 2),
-            Roots::Two(t0, t1) => ([t0, t1, 0.0, 0.0], 2),
+            Roots::None => LineRoots::EMPTY,
+            Roots::One(t) => LineRoots::from_slice(&[t, t]),
+            Roots::Two(t0, t1) => LineRoots::from_slice(&[t0, t1]),
         }
     }
 

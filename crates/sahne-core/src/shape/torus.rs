@@ -1,7 +1,7 @@
 use glam::{DVec3, Vec2, Vec3};
 
-use super::oriented;
 use super::poly::roots_in;
+use super::{oriented, LineRoots};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -98,11 +98,15 @@ impl Torus {
     }
 
     /// Every parameter `t` (any sign) at which the infinite line `ray.origin + t ray.dir`
-    /// crosses the surface, ascending: 0, 2 or 4 of them (the count beside them). A tangent
+    /// crosses the surface, ascending: 0, 2 or 4 of them. A tangent
     /// line's double root is left out, so the inside state toggles at every root returned.
-    pub fn line_roots(&self, ray: &Ray) -> ([f32; 4], usize) {
+    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let (r, n) = self.roots(ray, f64::NEG_INFINITY, f64::INFINITY);
-        (r.map(|t| t as f32), n)
+        let mut out = LineRoots::EMPTY;
+        for &t in &r[..n] {
+            out.push(t as f32);
+        }
+        out
     }
 
     /// The closest hit in `(0, t_max)`.

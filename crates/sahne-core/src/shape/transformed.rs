@@ -41,7 +41,7 @@ impl Transformed {
     /// Every parameter where the ray's line crosses the closed surface, of any sign, ascending
     /// (the ray mapped into object space keeps `t`); `None` when the shape is not closed.
     #[inline]
-    pub fn line_roots(&self, ray: &Ray) -> Option<([f32; 4], usize)> {
+    pub fn line_roots(&self, ray: &Ray) -> Option<super::LineRoots> {
         self.shape.line_roots(&self.object_ray(ray))
     }
 

@@ -111,8 +111,8 @@ proptest! {
         // every leaf root on the segment: between two of them the oracle is constant
         let mut roots: Vec<(f32, usize)> = Vec::new();
         for (i, s) in shapes.iter().enumerate() {
-            let (r, n) = s.line_roots(&ray).unwrap();
-            roots.extend(r[..n].iter().filter(|&&t| t > 0.0 && t < FAR).map(|&t| (t, i)));
+            let r = s.line_roots(&ray).unwrap();
+            roots.extend(r.iter().filter(|&&t| t > 0.0 && t < FAR).map(|&t| (t, i)));
         }
         roots.sort_by(|a, b| a.0.total_cmp(&b.0));
         let gap = 2e-3;

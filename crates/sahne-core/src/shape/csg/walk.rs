@@ -19,6 +19,7 @@ use glam::Vec2;
 
 use super::{Csg, CsgOp, Node};
 use crate::geometry::Ray;
+use crate::shape::MAX_LINE_ROOTS;
 
 /// A leaf's crossing with the ray.
 #[derive(Clone, Copy, Debug, Default)]
@@ -92,7 +93,7 @@ impl Csg {
     fn walk(&self, ray: &Ray, t_max: f32, visit: impl FnMut(f32, u32) -> bool) {
         let (n, m) = (self.leaves.len(), self.nodes.len());
         if n <= STACK_LEAVES && m <= 2 * STACK_LEAVES {
-            let mut events = [Event::default(); 4 * STACK_LEAVES];
+            let mut events = [Event::default(); MAX_LINE_ROOTS * STACK_LEAVES];
             let mut inside = [false; STACK_LEAVES];
             let mut flipped = [false; STACK_LEAVES];
             let mut values = [Value::default(); 2 * STACK_LEAVES];
@@ -104,7 +105,7 @@ impl Csg {
             };
             self.walk_in(ray, t_max, s, visit);
         } else {
-            let mut events = vec![Event::default(); 4 * n];
+            let mut events = vec![Event::default(); MAX_LINE_ROOTS * n];
             let (mut inside, mut flipped) = (vec![false; n], vec![false; n]);
             let mut values = vec![Value::default(); m];
             let s = Scratch {
@@ -126,8 +127,8 @@ impl Csg {
     ) {
         let mut count = 0;
         for (i, leaf) in self.leaves.iter().enumerate() {
-            let (roots, k) = leaf.shape.line_roots(ray).unwrap_or(([0.0; 4], 0));
-            let roots = &roots[..k.min(4)];
+            let roots = leaf.shape.line_roots(ray).unwrap_or_default();
+            let roots = roots.as_slice();
             // a bounded solid is outside at t = -inf; an unbounded one is asked before its
             // first crossing (or anywhere, if its surface never crosses the line)
             let mut inside = leaf.unbounded && {

@@ -1,4 +1,4 @@
-//! Real roots of polynomials of degree <= 4 inside an interval, by isolating them between the
+//! Real roots of polynomials of degree <= [`MAX_DEGREE`] inside an interval, by isolating them between the
 //! roots of the derivative (recursively) and polishing each bracketed root by safeguarded
 //! Newton steps (Press et al., "Numerical Recipes", 3rd ed., section 9.4, `rtsafe`). Between two
 //! consecutive critical points a polynomial is monotonic, so a sign change there brackets
@@ -6,14 +6,18 @@
 //! finds close pairs of roots (grazing rays) that closed-form quartic solutions lose to
 //! cancellation, and never reports a root twice.
 
-/// The real roots of `c[0] + c[1] t + ... + c[n] t^n` (`n = c.len() - 1 <= 4`) in the finite
-/// interval `(lo, hi)` at which the polynomial changes sign, ascending; the count of valid entries is returned beside
-/// them. Roots of even multiplicity (tangencies) are left out.
-pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; 4], usize) {
-    let mut out = [0.0; 4];
+/// The highest degree [`roots_in`] solves (POV-Ray's `poly` goes to 15).
+pub(crate) const MAX_DEGREE: usize = 16;
+
+/// The real roots of `c[0] + c[1] t + ... + c[n] t^n` (`n = c.len() - 1 <= MAX_DEGREE`) in the
+/// finite interval `(lo, hi)` at which the polynomial changes sign, ascending; the count of
+/// valid entries is returned beside them. Roots of even multiplicity (tangencies) are left out.
+pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize) {
+    let mut out = [0.0; MAX_DEGREE];
     let n = c.len().saturating_sub(1);
     let finite = lo.is_finite() && hi.is_finite();
-    if n == 0 || n > 4 || !finite || lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
+    if n == 0 || n > MAX_DEGREE || !finite || lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less)
+    {
         return (out, 0);
     }
     if n == 1 {
@@ -28,13 +32,13 @@ pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; 4], usize) {
         return (out, 0);
     }
     // the derivative's coefficients
-    let mut dc = [0.0; 4];
+    let mut dc = [0.0; MAX_DEGREE];
     for i in 1..=n {
         dc[i - 1] = c[i] * i as f64;
     }
     let (crit, nc) = roots_in(&dc[..n], lo, hi);
     // the monotonic pieces: lo, the critical points, hi
-    let mut ends = [0.0; 6];
+    let mut ends = [0.0; MAX_DEGREE + 2];
     ends[0] = lo;
     ends[1..=nc].copy_from_slice(&crit[..nc]);
     ends[nc + 1] = hi;
@@ -42,7 +46,7 @@ pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; 4], usize) {
     for w in ends[..nc + 2].windows(2) {
         let (a, b) = (w[0], w[1]);
         let (fa, fb) = (eval(c, a), eval(c, b));
-        if (fa < 0.0) != (fb < 0.0) && count < 4 {
+        if (fa < 0.0) != (fb < 0.0) && count < MAX_DEGREE {
             out[count] = bracketed_root(c, &dc[..n], a, b, fa);
             count += 1;
         }
@@ -103,6 +107,27 @@ mod tests {
         assert_eq!(n, 4);
         for (i, want) in [1.0, 2.0, 3.0, 4.0].iter().enumerate() {
             assert!((r[i] - want).abs() < 1e-12, "{r:?}");
+        }
+    }
+
+    #[test]
+    fn the_roots_of_a_degree_seven_product_are_all_found() {
+        // (t + 3)(t + 2)(t + 1) t (t - 1)(t - 2)(t - 3), expanded
+        let want = [-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0];
+        let mut c = vec![1.0];
+        for r in want {
+            // multiply by (t - r)
+            let mut next = vec![0.0; c.len() + 1];
+            for (i, k) in c.iter().enumerate() {
+                next[i + 1] += k;
+                next[i] -= r * k;
+            }
+            c = next;
+        }
+        let (r, n) = roots_in(&c, -10.0, 10.0);
+        assert_eq!(n, 7, "{r:?}");
+        for (got, want) in r.iter().zip(want) {
+            assert!((got - want).abs() < 1e-10, "{r:?}");
         }
     }
 

@@ -1,6 +1,6 @@
 use glam::{DVec3, Vec2, Vec3};
 
-use super::poly::roots_in;
+use super::poly::{roots_in, MAX_DEGREE};
 use super::{oriented, LineRoots};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
@@ -39,8 +39,8 @@ impl Torus {
     /// inside the bounding box is searched; the roots are isolated between the critical
     /// points and polished by Newton steps (see `poly`), so grazing rays and rays seen
     /// edge-on keep both roots of a close pair.
-    fn roots(&self, ray: &Ray, lo: f64, hi: f64) -> ([f64; 4], usize) {
-        let none = ([0.0; 4], 0);
+    fn roots(&self, ray: &Ray, lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize) {
+        let none = ([0.0; MAX_DEGREE], 0);
         let o = ray.origin.as_dvec3() - self.center.as_dvec3();
         let d = ray.dir.as_dvec3();
         let len = d.length();

@@ -70,12 +70,39 @@ pub fn pixel_sample_in(
     k: u32,
     stratum: (u32, u32),
 ) -> (Ray, Rng) {
+    let (film, lens, rng) = film_sample(settings, x, y, k, stratum);
+    (scene.camera().generate_ray(film, lens), rng)
+}
+
+/// [`pixel_sample_in`], with `None` for a sample the camera does not see (outside a fisheye's
+/// circle, which is black).
+pub fn pixel_sample_seen(
+    scene: &Scene,
+    settings: &RenderSettings,
+    x: u32,
+    y: u32,
+    k: u32,
+    stratum: (u32, u32),
+) -> (Option<Ray>, Rng) {
+    let (film, lens, rng) = film_sample(settings, x, y, k, stratum);
+    let camera = scene.camera();
+    (camera.sees(film).then(|| camera.generate_ray(film, lens)), rng)
+}
+
+/// The film and lens points of sample `k` of pixel `(x, y)` in its stratum, and the sample's
+/// random numbers after them.
+fn film_sample(
+    settings: &RenderSettings,
+    x: u32,
+    y: u32,
+    k: u32,
+    stratum: (u32, u32),
+) -> (Vec2, Vec2, Rng) {
     let pixel = y as u64 * settings.width as u64 + x as u64;
     let mut rng = Rng::new(settings.seed, pixel, k as u64);
     let offset = pixel_offset(stratum.0, stratum.1, &mut rng);
     let lens = rng.next_vec2();
-    let film = Vec2::new(x as f32, y as f32) + offset;
-    (scene.camera().generate_ray(film, lens), rng)
+    (Vec2::new(x as f32, y as f32) + offset, lens, rng)
 }
 
 /// Renders samples `samples` (of `settings.samples`) of every pixel of `tile`.

@@ -8,6 +8,7 @@
 use super::Cx;
 use crate::block::{Block, Item};
 use crate::error::PovError;
+use sahne_scene::desc::ProjectionDesc;
 
 fn len(v: [f64; 3]) -> f64 {
     (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
@@ -28,8 +29,11 @@ impl Cx {
         let mut sky = [0.0, 1.0, 0.0];
         let mut look_at: Option<[f64; 3]> = None;
         let mut angle: Option<(f64, crate::Loc)> = None;
+        // the second angle of a spherical camera
+        let mut v_angle: Option<f64> = None;
         let mut ortho = false;
         let mut other_type: Option<String> = None;
+        let mut cylinder = 1;
         if let Some(b) = b {
             let mut c = super::Cursor::new(b);
             while let Some(item) = c.next() {
@@ -51,14 +55,29 @@ impl Cx {
                                 ));
                             }
                             angle = Some((a, loc.clone()));
+                            if let Some(crate::value::Value::Float(v)) = c.opt_value() {
+                                v_angle = Some(*v);
+                            }
                         }
                         "perspective" => {}
                         "orthographic" => ortho = true,
-                        kind @ ("fisheye" | "ultra_wide_angle" | "omnimax" | "panoramic"
-                        | "cylinder" | "spherical" | "mesh_camera") => {
+                        kind @ ("fisheye" | "ultra_wide_angle" | "panoramic" | "cylinder"
+                        | "spherical") => {
                             if kind == "cylinder" {
-                                c.opt_value();
+                                let k = c.float("the cylinder type (1 to 4)")?;
+                                if ![1.0, 2.0, 3.0, 4.0].contains(&k) {
+                                    return Err(PovError::new(
+                                        loc.clone(),
+                                        format!(
+                                            "the cylinder camera's type is 1, 2, 3 or 4, found {k}"
+                                        ),
+                                    ));
+                                }
+                                cylinder = k as u8;
                             }
+                            other_type = Some(kind.to_string());
+                        }
+                        kind @ ("omnimax" | "mesh_camera") => {
                             other_type = Some(kind.to_string());
                             self.warn(
                                 loc,
@@ -88,6 +107,7 @@ impl Cx {
         // `right` is its usual left-handed space.
         let c = cross(up, direction);
         self.mirror = c[0] * right[0] + c[1] * right[1] + c[2] * right[2] >= 0.0;
+        let wide_angle = angle.as_ref().map(|(a, _)| *a);
         let angle = match angle {
             Some((a, loc)) if a >= 180.0 => {
                 if other_type.is_none() {
@@ -126,6 +146,35 @@ impl Cx {
             }
             _ => lu,
         });
+        // the wide projections, as POV-Ray draws them with `up` of length 1 and `right` as long
+        // as the picture is wide (the usual `right x*image_width/image_height`)
+        let degrees = |default: f64| wide_angle.unwrap_or(default);
+        self.desc.camera.projection = match other_type.as_deref() {
+            Some("fisheye") => Some(ProjectionDesc::Fisheye { angle: degrees(90.0) }),
+            Some("ultra_wide_angle") => Some(ProjectionDesc::UltraWide { angle: degrees(90.0) }),
+            Some("panoramic") => Some(ProjectionDesc::Panoramic),
+            Some("cylinder") => Some(ProjectionDesc::Cylinder {
+                angle: degrees(90.0),
+                horizontal: cylinder % 2 == 0,
+                moving: cylinder > 2,
+                length: Some(if cylinder % 2 == 0 { lr } else { lu }),
+            }),
+            Some("spherical") => Some(ProjectionDesc::Spherical {
+                angle: degrees(360.0),
+                v_angle: v_angle.unwrap_or(180.0).clamp(f64::MIN_POSITIVE, 180.0),
+            }),
+            _ => None,
+        };
+        if let (Some(kind), Some(b)) = (other_type.as_deref(), b) {
+            let cylinder =
+                matches!(self.desc.camera.projection, Some(ProjectionDesc::Cylinder { .. }));
+            if self.desc.camera.projection.is_some() && !cylinder && (lu - 1.0).abs() > 1e-9 {
+                let msg = format!(
+                    "the {kind} camera is drawn as with `up` of length 1 (this one is {lu})"
+                );
+                self.warn(&b.loc, msg);
+            }
+        }
         self.desc.render.width = 800;
         self.desc.render.height = ((800.0 * lu / lr).round() as u32).clamp(1, 16384);
         Ok(())

@@ -45,6 +45,33 @@ fn angle_sets_the_horizontal_view_and_right_the_aspect() {
 }
 
 #[test]
+fn wide_cameras_become_projections_with_their_angles_and_lengths() {
+    use sahne_scene::desc::ProjectionDesc;
+    let c = conv("camera { fisheye angle 360 right x*4/3 }");
+    assert_eq!(c.desc.camera.projection, Some(ProjectionDesc::Fisheye { angle: 360.0 }));
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let c = conv("camera { cylinder 3 up y*20 angle 200 }");
+    let want = ProjectionDesc::Cylinder {
+        angle: 200.0,
+        horizontal: false,
+        moving: true,
+        length: Some(20.0),
+    };
+    assert_eq!(c.desc.camera.projection, Some(want));
+    let c = conv("camera { spherical angle 300 100 }");
+    let want = ProjectionDesc::Spherical { angle: 300.0, v_angle: 100.0 };
+    assert_eq!(c.desc.camera.projection, Some(want));
+    // defaults: POV-Ray's 90 degrees, 360 by 180 for the sphere
+    let c = conv("camera { ultra_wide_angle }");
+    assert_eq!(c.desc.camera.projection, Some(ProjectionDesc::UltraWide { angle: 90.0 }));
+    let read = read_str("camera { cylinder 5 }", "s.pov", &Options::default()).unwrap();
+    let e = convert(&read).unwrap_err().to_string();
+    assert!(e.starts_with("s.pov:1:10: the cylinder camera's type is 1, 2, 3 or 4"), "{e}");
+    let c = conv("camera { fisheye up y*2 }");
+    assert!(c.warnings[0].to_string().contains("`up` of length 1"), "{:?}", c.warnings);
+}
+
+#[test]
 fn transforms_apply_in_order_in_pov_ray_space() {
     // +z rotated 90 degrees about y is +x in POV-Ray; then translated by y.
     let c = conv("triangle { <0, 0, 1>, <0, 0, 2>, <0, 1, 1> rotate y*90 translate y }");

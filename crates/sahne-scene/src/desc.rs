@@ -160,6 +160,70 @@ pub struct CameraDesc {
     /// of the image to the bottom; `fov` and `aperture` are not used.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub view_height: Option<f64>,
+    /// A wide projection instead of the perspective one (an addition, for POV-Ray's cameras);
+    /// `fov`, `aperture` and `view_height` are then not used.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub projection: Option<ProjectionDesc>,
+}
+
+/// `camera.projection`: a wide projection, angles in degrees (POV-Ray's camera types).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ProjectionDesc {
+    /// Equidistant fisheye: a circle as high as the picture spans `angle` (up to 360).
+    Fisheye {
+        /// Default 90.
+        #[serde(default = "ninety")]
+        angle: f64,
+    },
+    /// POV-Ray's `ultra_wide_angle`: `angle` across the picture's width (up to 360).
+    UltraWide {
+        /// Default 90.
+        #[serde(default = "ninety")]
+        angle: f64,
+    },
+    /// POV-Ray's `panoramic`: a half circle across, pole to pole from bottom to top.
+    Panoramic,
+    /// A cylindrical projection: the rays turn through `angle` about the vertical axis (or
+    /// the horizontal one with `horizontal`), and lean along it, or with `moving` start
+    /// from points along it.
+    Cylinder {
+        /// Default 90.
+        #[serde(default = "ninety")]
+        angle: f64,
+        /// The cylinder's axis is the camera's right vector instead of its up vector.
+        #[serde(default)]
+        horizontal: bool,
+        /// The eye moves along the axis instead of the rays leaning.
+        #[serde(default)]
+        moving: bool,
+        /// The length of the axis the picture spans at unit distance; default 1 for a vertical
+        /// axis, the picture's aspect (width / height) for a horizontal one.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        length: Option<f64>,
+    },
+    /// Equirectangular: `angle` across (default 360), `v_angle` from bottom to top (default
+    /// 180).
+    Spherical {
+        /// Default 360.
+        #[serde(default = "full_turn")]
+        angle: f64,
+        /// Default 180.
+        #[serde(default = "half_turn")]
+        v_angle: f64,
+    },
+}
+
+fn ninety() -> f64 {
+    90.0
+}
+
+fn full_turn() -> f64 {
+    360.0
+}
+
+fn half_turn() -> f64 {
+    180.0
 }
 
 impl Default for CameraDesc {
@@ -172,6 +236,7 @@ impl Default for CameraDesc {
             aperture: 0.0,
             focus_distance: None,
             view_height: None,
+            projection: None,
         }
     }
 }

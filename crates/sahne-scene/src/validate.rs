@@ -308,6 +308,28 @@ fn camera(p: &mut Problems, c: &CameraDesc) {
     if let Some(h) = c.view_height {
         p.positive(&path, "view_height", h);
     }
+    if let Some(w) = &c.projection {
+        let path = path.key("projection");
+        let mut angle = |key: &str, a: f64, most: f64| {
+            if p.finite(&path, key, a) && !(a > 0.0 && a <= most) {
+                p.add(path.key(key), format!("must be in (0, {most}] degrees, found {a}"));
+            }
+        };
+        match *w {
+            ProjectionDesc::Fisheye { angle: a }
+            | ProjectionDesc::UltraWide { angle: a }
+            | ProjectionDesc::Cylinder { angle: a, length: None, .. } => angle("angle", a, 360.0),
+            ProjectionDesc::Cylinder { angle: a, length: Some(l), .. } => {
+                angle("angle", a, 360.0);
+                p.positive(&path, "length", l);
+            }
+            ProjectionDesc::Spherical { angle: a, v_angle } => {
+                angle("angle", a, 360.0);
+                angle("v_angle", v_angle, 180.0);
+            }
+            ProjectionDesc::Panoramic => {}
+        }
+    }
 }
 
 fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {

@@ -4,7 +4,8 @@
 //! resolution).
 
 use crate::desc::CameraDesc;
-use sahne_core::camera::{Camera, CameraError};
+use crate::desc::ProjectionDesc;
+use sahne_core::camera::{Camera, CameraError, Wide};
 use sahne_core::math::Vec3;
 
 /// Where the camera is and how it sees: the format's `[camera]` keys, angles in degrees.
@@ -26,6 +27,9 @@ pub struct View {
     /// perspective one. Not part of [`View::to_array`]: the page's camera moves are
     /// perspective.
     pub view_height: Option<f32>,
+    /// A wide projection (see `camera.projection`); like `view_height`, not part of
+    /// [`View::to_array`].
+    pub wide: Option<ProjectionDesc>,
 }
 
 impl View {
@@ -42,6 +46,7 @@ impl View {
             aperture: c.aperture as f32,
             focus_distance: c.focus_distance.map_or((look_at - position).length(), |f| f as f32),
             view_height: c.view_height.map(|h| h as f32),
+            wide: c.projection,
         }
     }
 
@@ -58,6 +63,7 @@ impl View {
             aperture: a[10],
             focus_distance: a[11],
             view_height: None,
+            wide: None,
         })
     }
 
@@ -74,6 +80,12 @@ impl View {
     /// The camera of this view for an image of `width x height` pixels (a side of 0 counts as
     /// 1); the error names the `[camera]` key at fault.
     pub fn camera(&self, width: u32, height: u32) -> Result<Camera, String> {
+        if let Some(w) = self.wide {
+            let (width, height) = (width.max(1), height.max(1));
+            let w = wide(w, width as f32 / height as f32);
+            return Camera::wide(self.position, self.look_at, self.up, w, width, height)
+                .map_err(|e| message(e, "projection angles must be positive"));
+        }
         if let Some(h) = self.view_height {
             return Camera::orthographic(
                 self.position,
@@ -96,6 +108,25 @@ impl View {
             height.max(1),
         )
         .map_err(|e| message(e, "fov must lie strictly between 0 and 180"))
+    }
+}
+
+/// The core's projection of `camera.projection` for a picture of `aspect`, angles in radians.
+fn wide(p: ProjectionDesc, aspect: f32) -> Wide {
+    let rad = |a: f64| (a as f32).to_radians();
+    match p {
+        ProjectionDesc::Fisheye { angle } => Wide::Fisheye { angle: rad(angle) },
+        ProjectionDesc::UltraWide { angle } => Wide::UltraWide { angle: rad(angle) },
+        ProjectionDesc::Panoramic => Wide::Panoramic,
+        ProjectionDesc::Cylinder { angle, horizontal, moving, length } => Wide::Cylinder {
+            vertical: !horizontal,
+            moving,
+            angle: rad(angle),
+            length: length.map_or(if horizontal { aspect } else { 1.0 }, |l| l as f32),
+        },
+        ProjectionDesc::Spherical { angle, v_angle } => {
+            Wide::Spherical { h: rad(angle), v: rad(v_angle) }
+        }
     }
 }
 

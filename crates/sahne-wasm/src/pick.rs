@@ -368,6 +368,7 @@ mod tests {
             aperture: 0.0,
             focus_distance: 6.0,
             view_height: None,
+            wide: None,
         };
         r.set_view_native(v);
         (r, v)
@@ -468,6 +469,7 @@ mod tests {
             aperture: 0.0,
             focus_distance: 5.5,
             view_height: None,
+            wide: None,
         });
         let (x, y) = film_of(&mut r, Vec3::new(1.0, 1.2, 0.0));
         let v = r.part_hit_value(W, H, x, y).unwrap();
@@ -538,6 +540,7 @@ mod tests {
             aperture: 0.0,
             focus_distance: 6.0,
             view_height: None,
+            wide: None,
         });
         assert_eq!(r.points_visible(W, H, &pts(&list[..2])), vec![0, 1]);
         assert!(r.points_visible(W, H, &[1.0; 5]).is_empty(), "a partial point is left out");

@@ -1,4 +1,9 @@
-//! The camera: a pinhole, or a thin lens for depth of field. It makes rays; it never renders.
+//! The camera: a pinhole, or a thin lens for depth of field, orthographic, or one of the wide
+//! projections ([`Wide`]). It makes rays; it never renders.
+
+mod wide;
+
+pub use wide::Wide;
 
 use glam::{Vec2, Vec3};
 
@@ -23,6 +28,8 @@ pub struct Camera {
     /// Orthographic: rays leave the image plane in parallel, and `half_width`/`half_height`
     /// are the half sizes of the view in world units.
     ortho: bool,
+    /// A wide projection instead of the pinhole's (no lens).
+    wide: Option<Wide>,
 }
 
 /// Why a camera cannot be made.
@@ -70,6 +77,7 @@ impl Camera {
             aperture,
             focus_distance,
             ortho: false,
+            wide: None,
         })
     }
 
@@ -95,6 +103,38 @@ impl Camera {
         Ok(c)
     }
 
+    /// A camera of a wide projection ([`Wide`]) from `position` towards `look_at`: its angles
+    /// are in the projection; no depth of field, no ray differentials (textures seen through it
+    /// are not filtered), no projection of points back onto the film.
+    pub fn wide(
+        position: Vec3,
+        look_at: Vec3,
+        up: Vec3,
+        wide: Wide,
+        width: u32,
+        height: u32,
+    ) -> Result<Self, CameraError> {
+        let mut c = Camera::new(position, look_at, up, 1.0, 0.0, 1.0, width, height)?;
+        c.wide = Some(wide);
+        Ok(c)
+    }
+
+    /// The film point `film` in [-1, 1]^2, left to right and bottom to top.
+    #[inline]
+    fn unit_film(&self, film: Vec2) -> Vec2 {
+        Vec2::new(2.0 * film.x / self.width - 1.0, 1.0 - 2.0 * film.y / self.height)
+    }
+
+    /// Whether the film point sees the scene: false only outside a fisheye's circle, where
+    /// the picture is black.
+    #[inline]
+    pub fn sees(&self, film: Vec2) -> bool {
+        match &self.wide {
+            Some(w) => w.sees(self.unit_film(film), self.width / self.height),
+            None => true,
+        }
+    }
+
     /// The eye point (an orthographic camera's centre of its image plane).
     pub fn position(&self) -> Vec3 {
         self.origin
@@ -104,6 +144,11 @@ impl Camera {
     /// picks the point on the lens when the aperture is open.
     #[inline]
     pub fn generate_ray(&self, film: Vec2, lens: Vec2) -> Ray {
+        if let Some(w) = &self.wide {
+            let (o, d) = w.local(self.unit_film(film), self.width / self.height);
+            let origin = self.origin + o.x * self.right + o.y * self.up;
+            return Ray::new(origin, d.x * self.right + d.y * self.up + d.z * self.forward);
+        }
         let sx = (2.0 * film.x / self.width - 1.0) * self.half_width;
         let sy = (1.0 - 2.0 * film.y / self.height) * self.half_height;
         if self.ortho {
@@ -143,6 +188,9 @@ impl Camera {
     /// pixel there (pbrt-v4, `ThinLensCamera`, section 5.2.3). `None` for a ray that does not
     /// look forwards.
     pub fn differential(&self, ray: &Ray) -> Option<RayDifferential> {
+        if self.wide.is_some() {
+            return None;
+        }
         let depth = ray.dir.dot(self.forward);
         if depth.is_nan() || depth <= 0.0 {
             return None;
@@ -175,6 +223,9 @@ impl Camera {
     /// `Camera::Approximate_dp_dxy`), for points that secondary rays reach. `None` for a point
     /// behind the camera.
     pub fn differential_towards(&self, p: Vec3) -> Option<RayDifferential> {
+        if self.wide.is_some() {
+            return None;
+        }
         if self.ortho {
             let depth = (p - self.origin).dot(self.forward);
             if depth.is_nan() || depth <= 0.0 {
@@ -211,8 +262,12 @@ impl Camera {
     }
 
     /// Where a world point lands on the film (continuous pixel coordinates), if it lies in front
-    /// of the camera. The inverse of [`Camera::generate_ray`] for a pinhole.
+    /// of the camera. The inverse of [`Camera::generate_ray`] for a pinhole; `None` for a wide
+    /// projection.
     pub fn project(&self, p: Vec3) -> Option<Vec2> {
+        if self.wide.is_some() {
+            return None;
+        }
         let d = p - self.origin;
         let z = d.dot(self.forward);
         if z <= 1e-6 {
@@ -316,6 +371,25 @@ mod tests {
         let ray = Ray::new(Vec3::ZERO, p.normalize());
         assert_eq!(c.differential_towards(p), c.differential(&ray));
         assert!(c.differential_towards(Vec3::Z).is_none());
+    }
+
+    #[test]
+    fn a_wide_camera_turns_its_local_directions_into_the_world() {
+        // looking along -z, up y: right is +x
+        let w = Wide::Panoramic;
+        let c = Camera::wide(Vec3::ZERO, -Vec3::Z, Vec3::Y, w, 64, 48).unwrap();
+        let r = c.generate_ray(Vec2::new(32.0, 24.0), Vec2::ZERO);
+        assert!((r.dir - -Vec3::Z).length() < 1e-6, "{r:?}");
+        // the left edge of a panoramic camera looks a quarter turn left
+        let left = c.generate_ray(Vec2::new(0.0, 24.0), Vec2::ZERO);
+        assert!((left.dir - -Vec3::X).length() < 1e-5, "{left:?}");
+        assert!(c.project(Vec3::new(0.0, 0.0, -5.0)).is_none());
+        assert!(c.differential(&r).is_none());
+        let fish =
+            Camera::wide(Vec3::ZERO, -Vec3::Z, Vec3::Y, Wide::Fisheye { angle: 3.0 }, 64, 48)
+                .unwrap();
+        assert!(fish.sees(Vec2::new(32.0, 1.0)) && !fish.sees(Vec2::new(1.0, 1.0)));
+        assert!(c.sees(Vec2::new(1.0, 1.0)));
     }
 
     #[test]

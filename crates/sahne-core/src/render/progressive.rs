@@ -9,7 +9,7 @@ use crate::film::{luminance, Film, Tile, TileSums};
 use crate::integrator::{CatcherSample, Integrator, RayStats};
 use crate::scene::Scene;
 
-use super::{pixel_sample_in, RenderSettings, RenderStats};
+use super::{pixel_sample_seen, RenderSettings, RenderStats};
 
 /// How a pixel's samples are spread over it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -98,7 +98,12 @@ pub(super) fn continue_rows(
         for (i, x) in (at..at + width).zip(tile.x0..tile.x1) {
             for k in samples.clone() {
                 let cell = strata.cell(k, &samples, settings);
-                let (ray, mut rng) = pixel_sample_in(scene, settings, x, y, k, cell);
+                let (ray, mut rng) = pixel_sample_seen(scene, settings, x, y, k, cell);
+                let Some(ray) = ray else {
+                    // black and opaque, as POV-Ray leaves a fisheye's corners
+                    t.alpha[i] += 1.0;
+                    continue;
+                };
                 let s = integrator.sample(scene, ray, &mut rng, &mut stats);
                 // a NaN or infinity from a degenerate surface must not spread over the image
                 if s.is_finite() {

@@ -67,6 +67,8 @@ pub(crate) fn camera() -> Section {
         key("focus_distance", Pos, d.focus_distance),
         // absent: a perspective camera
         key("view_height", Pos, d.view_height),
+        // absent: a perspective (or orthographic) camera
+        key("projection", Table, d.projection),
     ]
 }
 

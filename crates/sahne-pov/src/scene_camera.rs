@@ -34,6 +34,8 @@ impl Cx {
         let mut ortho = false;
         let mut other_type: Option<String> = None;
         let mut cylinder = 1;
+        // the camera's transforms, applied to the frame the other keywords make
+        let mut moved = crate::transform::Affine::IDENTITY;
         if let Some(b) = b {
             let mut c = super::Cursor::new(b);
             while let Some(item) = c.next() {
@@ -85,8 +87,12 @@ impl Cx {
                             );
                         }
                         other => {
-                            c.opt_value();
-                            self.warn(loc, format!("camera `{other}` is read but not rendered"));
+                            if let Some(t) = self.transform_word(other, loc, &mut c)? {
+                                moved = moved.then(&t);
+                            } else {
+                                c.opt_value();
+                                self.warn(loc, format!("camera `{other}` is read but not rendered"));
+                            }
                         }
                     },
                     other => {
@@ -133,6 +139,8 @@ impl Cx {
             }
         };
         let hint = if look_at.is_some() { sky } else { up };
+        let (location, target) = (moved.point(location), moved.point(target));
+        let hint = [0, 1, 2].map(|i| (0..3).map(|j| moved.l[i][j] * hint[j]).sum::<f64>());
         self.desc.camera.position = self.p(location);
         self.desc.camera.look_at = self.p(target);
         self.desc.camera.up = self.p(hint);

@@ -72,6 +72,14 @@ fn wide_cameras_become_projections_with_their_angles_and_lengths() {
 }
 
 #[test]
+fn a_cameras_transforms_move_its_frame() {
+    let c = conv("camera { location <0, 0, -5> look_at 0 rotate y*90 translate y }");
+    assert!(near(c.desc.camera.position, [-5.0, 1.0, 0.0]), "{:?}", c.desc.camera.position);
+    assert!(near(c.desc.camera.look_at, [0.0, 1.0, 0.0]), "{:?}", c.desc.camera.look_at);
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+}
+
+#[test]
 fn transforms_apply_in_order_in_pov_ray_space() {
     // +z rotated 90 degrees about y is +x in POV-Ray; then translated by y.
     let c = conv("triangle { <0, 0, 1>, <0, 0, 2>, <0, 1, 1> rotate y*90 translate y }");

@@ -264,6 +264,11 @@ impl Cx {
         let mut found = false;
         for item in &b.items {
             match item {
+                Item::Block(p) if p.kind == "pigment" && found => {
+                    // POV-Ray lays each further pigment over the ones before (clouds of
+                    // filtered colours over a sky): Sahne's sky keeps the first
+                    self.warn(&p.loc, "an upper layer of the sky_sphere is not rendered");
+                }
                 Item::Block(p) if p.kind == "pigment" => {
                     self.pigment(p, m)?;
                     found = true;

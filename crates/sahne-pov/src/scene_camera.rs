@@ -91,7 +91,10 @@ impl Cx {
                                 moved = moved.then(&t);
                             } else {
                                 c.opt_value();
-                                self.warn(loc, format!("camera `{other}` is read but not rendered"));
+                                self.warn(
+                                    loc,
+                                    format!("camera `{other}` is read but not rendered"),
+                                );
                             }
                         }
                     },

@@ -11,8 +11,10 @@
 //! leopard wood marble radial spiral1`, `color_map`/`colour_map` (entries `[v colour]` and the
 //! old `[v1, v2 colour colour]`), `frequency phase` and the waves `ramp_wave triangle_wave
 //! sine_wave scallop_wave cubic_wave poly_wave`. Filter and transmit of a map's colours are
-//! left out (the material has one transparency). Noise (`turbulence`, `bozo`, `granite` ...)
-//! and the other patterns are warnings.
+//! left out (the material has one transparency). The noise patterns (`bozo spotted bumps
+//! granite agate wrinkles dents crackle`) and `turbulence octaves omega lambda` render with
+//! Sahne's own noise and a warning (its values are not POV-Ray's); `ripples` and `waves` are
+//! drawn as their formula in the core; the other patterns are warnings.
 
 use sahne_scene::desc::{BumpDesc, MaterialDesc};
 use sahne_scene::values::{ColorDesc, PatternName, TextureDesc, TextureTableDesc, WaveName};
@@ -77,22 +79,11 @@ impl Cx {
                         place = place.then(&t);
                         continue;
                     }
-                    if spec.read(w, &mut c)? {
+                    if spec.read(w, loc, &mut c)? {
                         continue;
                     }
-                    match w.as_str() {
-                        "turbulence" | "octaves" | "omega" | "lambda" => {
-                            c.opt_value();
-                            self.warn(
-                                loc,
-                                format!("pigment `{w}` (noise) is read but not rendered"),
-                            );
-                        }
-                        other => {
-                            c.opt_value();
-                            self.warn(loc, format!("pigment `{other}` is read but not rendered"));
-                        }
-                    }
+                    c.opt_value();
+                    self.warn(loc, format!("pigment `{w}` is read but not rendered"));
                 }
             }
         }
@@ -105,6 +96,7 @@ impl Cx {
             list.truncate(2);
         }
         let (map, colors) = if spec.is_checker() { (None, Some(list)) } else { (map, None) };
+        spec.warn_noise(self);
         let Some(table) = spec.table(map, colors, &place) else {
             return Ok(());
         };
@@ -145,7 +137,7 @@ impl Cx {
                         }
                         continue;
                     }
-                    if spec.read(w, &mut c)? {
+                    if spec.read(w, loc, &mut c)? {
                         continue;
                     }
                     match w.as_str() {
@@ -163,6 +155,7 @@ impl Cx {
             self.warn(&b.loc, "a checker normal is not rendered");
             return Ok(());
         }
+        spec.warn_noise(self);
         if let Some(pattern) = spec.table(None, None, &place) {
             m.bump = Some(BumpDesc { amount, pattern });
         }
@@ -257,22 +250,56 @@ struct Spec {
     exponent: Option<f64>,
     frequency: f64,
     phase: f64,
+    turbulence: Option<[f64; 3]>,
+    octaves: Option<u32>,
+    omega: Option<f64>,
+    lambda: Option<f64>,
+    /// Where the noise was asked for (a noise pattern or `turbulence`), for one warning.
+    noise_at: Option<crate::Loc>,
 }
 
 impl Default for Spec {
     fn default() -> Self {
-        Spec { pattern: None, wave: None, exponent: None, frequency: 1.0, phase: 0.0 }
+        Spec {
+            pattern: None,
+            wave: None,
+            exponent: None,
+            frequency: 1.0,
+            phase: 0.0,
+            turbulence: None,
+            octaves: None,
+            omega: None,
+            lambda: None,
+            noise_at: None,
+        }
     }
 }
 
 impl Spec {
     /// Reads `w` (and its arguments) when it is a pattern's name or one of the shaping words.
-    fn read(&mut self, w: &str, c: &mut Cursor) -> Result<bool, PovError> {
+    fn read(&mut self, w: &str, loc: &crate::Loc, c: &mut Cursor) -> Result<bool, PovError> {
         if let Some(p) = pattern_word(w, c)? {
+            if NOISE.contains(&w) {
+                self.noise_at.get_or_insert_with(|| loc.clone());
+            }
             self.pattern = Some(p);
             return Ok(true);
         }
         match w {
+            "turbulence" => {
+                let v = c.opt_value().ok_or_else(|| {
+                    PovError::new(loc.clone(), "`turbulence` needs an amount or a vector")
+                })?;
+                let t = match v {
+                    Value::Float(f) => [*f; 3],
+                    other => other.vec3().map_err(|e| PovError::new(loc.clone(), e))?,
+                };
+                self.turbulence = Some(t);
+                self.noise_at.get_or_insert_with(|| loc.clone());
+            }
+            "octaves" => self.octaves = Some(c.float("a count")?.round().clamp(1.0, 10.0) as u32),
+            "omega" => self.omega = Some(c.float("a number")?),
+            "lambda" => self.lambda = Some(c.float("a number")?),
             "frequency" => self.frequency = c.float("a number")?,
             "phase" => self.phase = c.float("a number")?,
             "ramp_wave" => self.wave = Some(WaveName::Ramp),
@@ -314,9 +341,27 @@ impl Spec {
             frequency: self.frequency,
             phase: self.phase,
             matrix: Some(rows(place)),
+            turbulence: self.turbulence,
+            octaves: self.octaves,
+            omega: self.omega,
+            lambda: self.lambda,
         })
     }
+
+    /// Warns once, where the block first asked for noise, that Sahne's noise is not POV-Ray's.
+    fn warn_noise(&self, cx: &mut Cx) {
+        if let (Some(loc), Some(_)) = (&self.noise_at, &self.pattern) {
+            cx.warn(
+                loc,
+                "noise is drawn with Sahne's own noise: the pattern differs from POV-Ray's",
+            );
+        }
+    }
 }
+
+/// The patterns made of noise.
+const NOISE: &[&str] =
+    &["bozo", "spotted", "bumps", "granite", "agate", "wrinkles", "dents", "crackle"];
 
 /// Whether `m`'s colour or bump is a pattern.
 pub(super) fn has_pattern(m: &MaterialDesc) -> bool {
@@ -348,6 +393,14 @@ fn pattern_word(w: &str, c: &mut Cursor) -> Result<Option<PatternWord>, PovError
         "marble" => PatternName::Marble,
         "radial" => PatternName::Radial,
         "spiral1" => PatternName::Spiral1,
+        "bozo" | "spotted" | "bumps" => PatternName::Bozo,
+        "granite" => PatternName::Granite,
+        "agate" => PatternName::Agate,
+        "wrinkles" => PatternName::Wrinkles,
+        "dents" => PatternName::Dents,
+        "crackle" => PatternName::Crackle,
+        "ripples" => PatternName::Ripples,
+        "waves" => PatternName::Waves,
         _ => return Ok(None),
     };
     let vector = match name {

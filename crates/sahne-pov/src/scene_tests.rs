@@ -162,7 +162,7 @@ fn unions_and_objects_pass_their_transform_and_texture_to_children() {
 #[test]
 fn features_not_rendered_are_warnings_at_their_place() {
     let c = conv(
-        "sphere { 0, 1 }\n  lathe { 0, y, 1 }\nmedia { }\nsphere { 0, 1 normal { bumps 0.5 } }",
+        "sphere { 0, 1 }\n  lathe { 0, y, 1 }\nmedia { }\nsphere { 0, 1 normal { hexagon 0.5 } }",
     );
     let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
     assert_eq!(
@@ -170,10 +170,42 @@ fn features_not_rendered_are_warnings_at_their_place() {
         [
             "s.pov:2:3: warning: `lathe` is read but not rendered yet",
             "s.pov:3:1: warning: `media` is read but not rendered",
-            "s.pov:4:24: warning: normal `bumps` is read but not rendered",
+            "s.pov:4:24: warning: normal `hexagon` is read but not rendered",
         ]
     );
     assert_eq!(c.desc.objects.len(), 2);
+}
+
+#[test]
+fn noise_patterns_and_turbulence_render_with_one_warning_each() {
+    let c = conv(
+        "sphere { 0, 1 pigment { granite turbulence 0.5 octaves 3 } }\n\
+         sphere { 0, 1 normal { bumps 0.4 scale 0.1 } }",
+    );
+    let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(w.len(), 2, "{w:?}");
+    assert!(
+        w[0].starts_with("s.pov:1:25: warning: noise is drawn with Sahne's own noise"),
+        "{w:?}"
+    );
+    let m = |i: usize| match &c.desc.objects[i] {
+        ObjectDesc::Sphere(s) => s.material.clone(),
+        _ => panic!(),
+    };
+    let Some(MaterialRef::Inline(a)) = m(0) else { panic!() };
+    let TextureDesc::Table(sahne_scene::values::TextureTableDesc::Pattern {
+        pattern,
+        turbulence,
+        octaves,
+        ..
+    }) = &a.color
+    else {
+        panic!("{:?}", a.color)
+    };
+    assert_eq!(*pattern, sahne_scene::values::PatternName::Granite);
+    assert_eq!((*turbulence, *octaves), (Some([0.5; 3]), Some(3)));
+    let Some(MaterialRef::Inline(b)) = m(1) else { panic!() };
+    assert_eq!(b.bump.as_ref().map(|b| b.amount), Some(0.4));
 }
 
 #[test]

@@ -904,6 +904,10 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         frequency,
         phase,
         matrix,
+        turbulence,
+        octaves,
+        omega,
+        lambda,
     } = t
     else {
         unreachable!("solid_pattern takes pattern tables")
@@ -924,7 +928,23 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         N::Radial => Pattern::Radial,
         N::Spiral1 => Pattern::Spiral1(arms.unwrap_or(1.0) as f32),
         N::Checker => Pattern::Checker,
+        N::Bozo => Pattern::Bozo,
+        N::Granite => Pattern::Granite,
+        N::Agate => Pattern::Agate,
+        N::Wrinkles => Pattern::Wrinkles,
+        N::Dents => Pattern::Dents,
+        N::Crackle => Pattern::Crackle,
+        N::Ripples => Pattern::Ripples,
+        N::Waves => Pattern::Waves,
     };
+    let turbulence = turbulence.map(|t| sahne_core::texture::Turbulence {
+        amount: v3(&t),
+        octaves: sahne_core::texture::noise::Octaves {
+            octaves: octaves.unwrap_or(6),
+            omega: omega.unwrap_or(0.5) as f32,
+            lambda: lambda.unwrap_or(2.0) as f32,
+        },
+    });
     let wave = match wave {
         None => pattern.default_wave(),
         Some(W::Ramp) => Wave::Ramp,
@@ -954,6 +974,7 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         frequency: *frequency as f32,
         phase: *phase as f32,
         colors,
+        turbulence,
     }
 }
 

@@ -404,9 +404,30 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
             frequency,
             phase,
             matrix,
+            turbulence,
+            octaves,
+            omega,
+            lambda,
             ..
         }) => {
             let t = path.key(&key);
+            if let Some(v) = turbulence {
+                if !v.iter().all(|c| c.is_finite()) {
+                    p.add(t.key("turbulence"), format!("must be finite, found {v:?}"));
+                }
+            }
+            if let Some(n) = octaves {
+                if !(1..=10).contains(n) {
+                    p.add(t.key("octaves"), format!("must be 1 to 10, found {n}"));
+                }
+            }
+            for (k, v) in [("omega", omega), ("lambda", lambda)] {
+                if let Some(v) = v {
+                    if !v.is_finite() {
+                        p.add(t.key(k), format!("must be a finite number, found {v}"));
+                    }
+                }
+            }
             if let Some(v) = vector {
                 if !v.iter().all(|c| c.is_finite()) || v.iter().all(|c| *c == 0.0) {
                     p.add(

@@ -58,6 +58,8 @@ impl<'de> Deserialize<'de> for ColorDesc {
 }
 
 /// A texture table, tagged by `type`.
+// a scene has few texture tables: the pattern table's size is not worth a box
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 pub enum TextureTableDesc {
@@ -116,6 +118,19 @@ pub enum TextureTableDesc {
         /// identity.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         matrix: Option<[[f64; 4]; 3]>,
+        /// A turbulence warp's scale per axis (POV-Ray's `turbulence`), default none: the point
+        /// moves by this times a sum of noise before the pattern is computed.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        turbulence: Option<[f64; 3]>,
+        /// The turbulence's number of noise octaves, 1 to 10, default 6.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        octaves: Option<u32>,
+        /// The amplitude ratio between octaves, default 0.5.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        omega: Option<f64>,
+        /// The frequency ratio between octaves, default 2.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        lambda: Option<f64>,
     },
 }
 
@@ -136,6 +151,14 @@ pub enum PatternName {
     Radial,
     Spiral1,
     Checker,
+    Bozo,
+    Granite,
+    Agate,
+    Wrinkles,
+    Dents,
+    Crackle,
+    Ripples,
+    Waves,
 }
 
 /// A pattern's wave (see `sahne_core::texture::Wave`).

@@ -11,12 +11,13 @@ mod data;
 mod ewa;
 mod filter;
 mod mip;
+pub mod noise;
 mod pattern;
 pub use data::{TextureData, TextureSlot};
 pub use ewa::MAX_ANISOTROPY;
 pub use filter::{FilterMode, Filtering, PyramidRequests, Pyramids, UvFootprint};
 pub use mip::{bilerp, downsample, Grid, Level, Pyramid, RawGrid, Texel};
-pub use pattern::{Colors, Pattern, SolidBump, SolidPattern, Wave, BUMP_SCALE};
+pub use pattern::{Colors, Pattern, SolidBump, SolidPattern, Turbulence, Wave, BUMP_SCALE};
 
 /// Keeps a floor lying exactly on a cube face of a checker on one colour (see the format).
 const CHECKER_EPSILON: f32 = 1e-6;

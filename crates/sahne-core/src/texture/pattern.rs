@@ -13,9 +13,18 @@
 //! spiral1 `sqrt(x^2 + y^2) + n atan2(y, x) / 2 pi + z + 1/4` for n arms (triangle wave by
 //! default). These were checked value by value against POV-Ray 3.7's pictures of each pattern
 //! on a plane (a grey ramp from 0 to 1, read back from its PNG).
+//!
+//! The noise patterns (see [`super::noise`]) have POV-Ray's character, not its values: bozo
+//! `noise(p)`; granite `min(1, sum_{i<6} |n(4 2^i p)| / 2^i)`; wrinkles `(sum_{i<10}
+//! n(2^i p) / 2^i) / 2 + 1/2`; agate `(1 + sin(pi (z + 3 turbulence(p)))) / 2`; dents `noise(p)^3`;
+//! crackle `min(1, F2 - F1)` of cellular noise; ripples and waves the mean of `(1 + cos(2 pi
+//! d)) / 2` (waves: divided by `1 + d`) over ten centres in the unit cube, `d` the distance to
+//! each. `n` is the signed noise. A turbulence warp ([`Turbulence`]) moves the point before
+//! any pattern.
 
 use glam::{Affine3A, Vec3};
 
+use super::noise::{self, Octaves};
 use crate::math::Rgb;
 
 /// What a pattern computes at a point of its space.
@@ -45,6 +54,46 @@ pub enum Pattern {
     Spiral1(f32),
     /// Cubes of side 1 alternating between two colours.
     Checker,
+    /// Noise (POV-Ray's bozo, spotted, bumps).
+    Bozo,
+    /// Fractal noise of many fine octaves.
+    Granite,
+    /// Turbulent bands along z.
+    Agate,
+    /// Fractal noise of ten octaves.
+    Wrinkles,
+    /// Cubed noise: mostly low, with sharp rises.
+    Dents,
+    /// Cellular noise: the cells' borders.
+    Crackle,
+    /// Concentric rings around ten centres.
+    Ripples,
+    /// Rings around ten centres, fading with the distance.
+    Waves,
+}
+
+/// The ten centres of ripples and waves: fixed points of the unit cube.
+const CENTRES: [Vec3; 10] = [
+    Vec3::new(0.52, 0.18, 0.83),
+    Vec3::new(0.07, 0.64, 0.29),
+    Vec3::new(0.91, 0.41, 0.11),
+    Vec3::new(0.33, 0.97, 0.58),
+    Vec3::new(0.68, 0.03, 0.47),
+    Vec3::new(0.15, 0.36, 0.94),
+    Vec3::new(0.79, 0.72, 0.66),
+    Vec3::new(0.44, 0.55, 0.02),
+    Vec3::new(0.26, 0.09, 0.38),
+    Vec3::new(0.97, 0.88, 0.75),
+];
+
+/// A turbulence warp: the point moves by `amount` (per axis) times the vector turbulence of
+/// its `octaves` before the pattern is computed (POV-Ray's `turbulence octaves omega lambda`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Turbulence {
+    /// The displacement's scale per axis.
+    pub amount: Vec3,
+    /// The octaves of the sum.
+    pub octaves: Octaves,
 }
 
 impl Pattern {
@@ -73,7 +122,51 @@ impl Pattern {
                 let q = (p + Vec3::splat(1e-6)).floor();
                 ((q.x as i64 + q.y as i64 + q.z as i64).rem_euclid(2)) as f32
             }
+            Pattern::Bozo => noise::noise(p),
+            Pattern::Granite => fractal(p * 4.0, 6),
+            Pattern::Wrinkles => {
+                let o = Octaves { octaves: 10, omega: 0.5, lambda: 2.0 };
+                (0.5 + 0.5 * o.signed_sum(p)).clamp(0.0, 1.0)
+            }
+            Pattern::Agate => {
+                let t = Octaves::default().turbulence(p);
+                0.5 + 0.5 * (std::f32::consts::PI * (p.z + 3.0 * t)).sin()
+            }
+            Pattern::Dents => noise::noise(p).powi(3),
+            Pattern::Crackle => {
+                let (d1, d2) = noise::cells(p);
+                (d2 - d1).min(1.0)
+            }
+            Pattern::Ripples | Pattern::Waves => {
+                let fade = matches!(self, Pattern::Waves);
+                let sum: f32 = CENTRES
+                    .iter()
+                    .map(|c| {
+                        let d = (p - *c).length();
+                        let ring = 0.5 + 0.5 * (TAU * d).cos();
+                        if fade {
+                            ring / (1.0 + d)
+                        } else {
+                            ring
+                        }
+                    })
+                    .sum();
+                sum / CENTRES.len() as f32
+            }
         }
+    }
+
+    /// Whether the pattern is made of noise (its values are Sahne's, not POV-Ray's).
+    pub fn is_noise(&self) -> bool {
+        matches!(
+            self,
+            Pattern::Bozo
+                | Pattern::Granite
+                | Pattern::Agate
+                | Pattern::Wrinkles
+                | Pattern::Dents
+                | Pattern::Crackle
+        )
     }
 
     /// The wave a pattern takes when none is given: the triangle for wood, marble and
@@ -84,6 +177,11 @@ impl Pattern {
             _ => Wave::Ramp,
         }
     }
+}
+
+/// `min(1, sum_{i < n} |signed_noise(2^i p)| / 2^i)`.
+fn fractal(p: Vec3, n: u32) -> f32 {
+    Octaves { octaves: n, omega: 0.5, lambda: 2.0 }.turbulence(p).min(1.0)
 }
 
 /// How a pattern's value, after frequency and phase, becomes a place in the colour map.
@@ -140,6 +238,8 @@ pub struct SolidPattern {
     pub phase: f32,
     /// The colours: a map for every pattern but the checker, a list of two for the checker.
     pub colors: Colors,
+    /// A warp of the point before the pattern, if any.
+    pub turbulence: Option<Turbulence>,
 }
 
 /// The colours a pattern takes.
@@ -189,6 +289,10 @@ impl SolidPattern {
     /// The value at pattern-space point `q`, after frequency, phase and wave.
     #[inline]
     pub fn shaped(&self, q: Vec3) -> f32 {
+        let q = match &self.turbulence {
+            Some(t) => q + t.amount * t.octaves.vector_turbulence(q),
+            None => q,
+        };
         let v = self.pattern.value(q);
         match self.pattern {
             Pattern::Checker => v,
@@ -258,6 +362,7 @@ mod tests {
             frequency: 1.0,
             phase: 0.0,
             colors: Colors::Map(vec![(0.0, Rgb::BLACK), (1.0, Rgb::WHITE)]),
+            turbulence: None,
         }
     }
 
@@ -342,5 +447,41 @@ mod tests {
                 assert!((0.0..=1.0).contains(&v), "{w:?} {v}");
             }
         }
+    }
+
+    #[test]
+    fn noise_patterns_stay_in_the_unit_interval_and_vary() {
+        let mut rng = crate::sampler::Rng::new(11, 2, 3);
+        for p in [
+            Pattern::Bozo,
+            Pattern::Granite,
+            Pattern::Agate,
+            Pattern::Wrinkles,
+            Pattern::Dents,
+            Pattern::Crackle,
+            Pattern::Ripples,
+            Pattern::Waves,
+        ] {
+            let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+            for _ in 0..2000 {
+                let q = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 8.0 - 4.0;
+                let v = p.value(q);
+                assert!((0.0..=1.0).contains(&v), "{p:?} at {q}: {v}");
+                (lo, hi) = (lo.min(v), hi.max(v));
+            }
+            assert!(hi - lo > 0.2, "{p:?} varies: {lo}..{hi}");
+        }
+    }
+
+    #[test]
+    fn a_turbulence_warp_moves_the_point_before_the_pattern() {
+        let mut warped = grey(Pattern::Gradient(Vec3::X));
+        let q = Vec3::new(0.3, 0.4, 0.5);
+        assert_eq!(warped.shaped(q), 0.3);
+        let octaves = Octaves::default();
+        warped.turbulence = Some(Turbulence { amount: Vec3::new(0.5, 0.0, 0.0), octaves });
+        let want = 0.3 + 0.5 * octaves.vector_turbulence(q).x;
+        assert!((warped.shaped(q) - want.rem_euclid(1.0)).abs() < 1e-6);
+        assert_ne!(warped.shaped(q), 0.3);
     }
 }

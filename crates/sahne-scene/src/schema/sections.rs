@@ -317,6 +317,10 @@ pub(crate) fn textures() -> Vec<(String, Section)> {
                         ("frequency", Num),
                         ("phase", Num),
                         ("matrix", Table),
+                        ("turbulence", Vec3),
+                        ("octaves", Int),
+                        ("omega", Num),
+                        ("lambda", Num),
                     ],
                 ),
                 "image" => section_of::<TextureTableDesc>(

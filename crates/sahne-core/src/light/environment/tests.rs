@@ -387,6 +387,7 @@ fn a_pattern_sky_gives_its_pattern_exactly_and_samples_where_it_is_bright() {
         frequency: 1.0,
         phase: 0.0,
         colors: Colors::Map(vec![(0.0, Rgb::splat(0.1)), (1.0, Rgb::splat(1.0))]),
+        turbulence: None,
     };
     let env = Environment::from_pattern(std::sync::Arc::new(p.clone()), 2.0, 0.0, 64);
     let d = Vec3::new(0.3, 0.8, -0.52).normalize();

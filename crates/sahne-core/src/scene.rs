@@ -91,6 +91,8 @@ pub struct Scene {
     catchers: Vec<bool>,
     /// Fog filling the scene (the Whitted integrator's).
     fog: Option<crate::integrator::Fog>,
+    /// Per light: it casts no shadows (POV-Ray's `shadowless`); empty when every light does.
+    shadowless: Vec<bool>,
     /// The gamma of the space the scene's colours are in (POV-Ray's `assumed_gamma`); 1:
     /// linear.
     assumed_gamma: f32,
@@ -159,6 +161,7 @@ impl Scene {
             texture_filter: FilterMode::default(),
             transparent_background: false,
             fog: None,
+            shadowless: Vec::new(),
             assumed_gamma: 1.0,
             catchers: Vec::new(),
         }
@@ -363,6 +366,19 @@ impl Scene {
     /// Sets the fog (the Whitted integrator's; the path tracer ignores it).
     pub fn set_fog(&mut self, fog: Option<crate::integrator::Fog>) {
         self.fog = fog;
+    }
+
+    /// Marks the lights that cast no shadows (POV-Ray's `shadowless`), one flag per light in
+    /// the order of [`Scene::lights`]: the Whitted integrator lights with them as if nothing
+    /// stood in their way. The path tracer ignores it.
+    pub fn set_shadowless(&mut self, shadowless: Vec<bool>) {
+        self.shadowless = shadowless;
+    }
+
+    /// Whether light `i` casts no shadows (see [`Scene::set_shadowless`]).
+    #[inline]
+    pub fn is_shadowless(&self, i: usize) -> bool {
+        self.shadowless.get(i).copied().unwrap_or(false)
     }
 
     /// True when camera rays that escape give alpha 0 (`render.background = "transparent"`).

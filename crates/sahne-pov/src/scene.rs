@@ -32,7 +32,10 @@
 
 use std::rc::Rc;
 
-use sahne_scene::desc::{BackgroundDesc, LightDesc, MaterialDesc, PointLightDesc};
+use sahne_scene::desc::{
+    AreaLightDesc, BackgroundDesc, DirectionalLightDesc, LightDesc, MaterialDesc, PointLightDesc,
+    SpotLightDesc,
+};
 use sahne_scene::values::ColorDesc;
 use sahne_scene::SceneDesc;
 
@@ -380,6 +383,8 @@ impl Cx {
         // POV-Ray's defaults (manual 3.4.4.1.2 and 3.4.4.1.4)
         let (mut point_at, mut radius, mut falloff) = ([0.0, 0.0, 1.0], 30.0, 45.0);
         let mut area: Option<([f64; 3], [f64; 3], u32, u32)> = None;
+        let mut shadows = true;
+        let mut fade: (Option<f64>, Option<f64>) = (None, None);
         while let Some(item) = c.next() {
             match item {
                 Item::Value(v, loc) => {
@@ -398,6 +403,18 @@ impl Cx {
                             point_at = [0.0; 3];
                         }
                         "point_at" => point_at = c.vec3("a point")?,
+                        "shadowless" => shadows = false,
+                        "fade_distance" => {
+                            let d = c.float("a distance")?;
+                            if d <= 0.0 {
+                                return Err(PovError::new(
+                                    loc.clone(),
+                                    format!("fade_distance must be positive, found {d}"),
+                                ));
+                            }
+                            fade.0 = Some(d);
+                        }
+                        "fade_power" => fade.1 = Some(c.float("a power")?.max(0.0)),
                         "radius" => radius = c.float("an angle in degrees")?,
                         "falloff" => falloff = c.float("an angle in degrees")?,
                         "area_light" => {
@@ -440,6 +457,7 @@ impl Cx {
                     name: None,
                     color,
                     intensity: 1.0,
+                    shadows: true,
                     position,
                     look_at: target,
                     angle: outer,
@@ -458,6 +476,7 @@ impl Cx {
                     name: None,
                     color,
                     intensity: 1.0,
+                    shadows: true,
                     direction: d,
                 })
             }
@@ -472,6 +491,7 @@ impl Cx {
                     name: None,
                     color,
                     intensity: 1.0,
+                    shadows: true,
                     position,
                     u: axis(u),
                     v: axis(v),
@@ -482,9 +502,25 @@ impl Cx {
                 name: None,
                 color,
                 intensity: 1.0,
+                shadows: true,
                 position,
                 falloff: Default::default(),
+                // POV-Ray fades only with both given (fade_power 0 is no fading)
+                fade_distance: fade.0.filter(|_| fade.1.is_some()),
+                fade_power: fade.0.and(fade.1),
             }),
+        };
+        if (kind != "point" || area.is_some()) && fade.0.is_some() && fade.1.is_some() {
+            let kind = if area.is_some() { "area" } else { kind };
+            self.warn(&b.loc, format!("the fading of a {kind} light is not rendered"));
+        }
+        let light = match light {
+            LightDesc::Point(l) => LightDesc::Point(PointLightDesc { shadows, ..l }),
+            LightDesc::Directional(l) => {
+                LightDesc::Directional(DirectionalLightDesc { shadows, ..l })
+            }
+            LightDesc::Spot(l) => LightDesc::Spot(SpotLightDesc { shadows, ..l }),
+            LightDesc::Area(l) => LightDesc::Area(AreaLightDesc { shadows, ..l }),
         };
         self.desc.lights.push(light);
         Ok(())

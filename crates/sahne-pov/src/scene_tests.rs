@@ -250,6 +250,23 @@ fn spot_parallel_and_area_lights_become_sahnes() {
 }
 
 #[test]
+fn shadowless_and_fading_lights_keep_their_options() {
+    let c = conv(
+        "light_source { <0, 5, 0> rgb 1 shadowless fade_distance 3 fade_power 2 }\n\
+         light_source { <0, 5, 0> rgb 1 fade_distance 3 }\n\
+         light_source { <0, 5, 0> rgb 1 spotlight fade_distance 3 fade_power 1 }",
+    );
+    let LightDesc::Point(a) = &c.desc.lights[0] else { panic!() };
+    assert!(!a.shadows);
+    assert_eq!((a.fade_distance, a.fade_power), (Some(3.0), Some(2.0)));
+    // POV-Ray's fade_power defaults to 0: no fading without it
+    let LightDesc::Point(b) = &c.desc.lights[1] else { panic!() };
+    assert!(b.shadows && b.fade_distance.is_none());
+    let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(w, ["s.pov:3:1: warning: the fading of a spot light is not rendered"]);
+}
+
+#[test]
 fn a_layered_texture_keeps_its_first_layer_and_warns_where_it_is_used() {
     let unused = conv(
         "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } }\nsphere { 0, 1 }",

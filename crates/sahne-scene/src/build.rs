@@ -823,6 +823,9 @@ fn build_inner(
     if !catchers.is_empty() {
         scene.set_shadow_catchers(&catchers);
     }
+    if desc.lights.iter().any(|l| !l.shadows()) {
+        scene.set_shadowless(desc.lights.iter().map(|l| !l.shadows()).collect());
+    }
     Ok(Built { scene, settings, integrator, display, transparent })
 }
 
@@ -859,9 +862,12 @@ fn light(l: &LightDesc) -> Light {
         LightDesc::Point(p) => Light::Point {
             position: v3(&p.position),
             intensity: power,
-            falloff: match p.falloff {
-                FalloffDesc::None => Falloff::None,
-                FalloffDesc::InverseSquare => Falloff::InverseSquare,
+            falloff: match (p.falloff, p.fade_distance) {
+                (_, Some(d)) => {
+                    Falloff::Fade { distance: d as f32, power: p.fade_power.unwrap_or(2.0) as f32 }
+                }
+                (FalloffDesc::None, None) => Falloff::None,
+                (FalloffDesc::InverseSquare, None) => Falloff::InverseSquare,
             },
         },
         LightDesc::Directional(d) => {

@@ -16,6 +16,12 @@ fn d_white() -> ColorDesc {
 fn d_black() -> ColorDesc {
     ColorDesc([0.0, 0.0, 0.0])
 }
+fn d_true() -> bool {
+    true
+}
+fn is_true(b: &bool) -> bool {
+    *b
+}
 fn d_one() -> f64 {
     1.0
 }
@@ -1006,6 +1012,10 @@ macro_rules! light_desc {
             /// Default 1.
             #[serde(default = "d_one")]
             pub intensity: f64,
+            /// Whether the light casts shadows (an addition, POV-Ray's `shadowless` is
+            /// false), default true; the "whitted" integrator honours it.
+            #[serde(default = "d_true", skip_serializing_if = "is_true")]
+            pub shadows: bool,
             $($(#[$fattr])* pub $field: $ty,)*
         }
     };
@@ -1019,6 +1029,13 @@ light_desc!(
         /// `"none"` (default) or `"inverse_square"`.
         #[serde(default)]
         falloff: FalloffDesc,
+        /// POV-Ray's fading (an addition): the intensity is `2 / (1 + (d / fade_distance)^
+        /// fade_power)` times the light's at distance `d`; default none.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fade_distance: Option<f64>,
+        /// The fading's power, default 2 (with `fade_distance` only).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fade_power: Option<f64>,
     }
 );
 
@@ -1086,6 +1103,16 @@ impl LightDesc {
             LightDesc::Directional(l) => (&l.color, l.intensity),
             LightDesc::Spot(l) => (&l.color, l.intensity),
             LightDesc::Area(l) => (&l.color, l.intensity),
+        }
+    }
+
+    /// Whether the light casts shadows.
+    pub fn shadows(&self) -> bool {
+        match self {
+            LightDesc::Point(l) => l.shadows,
+            LightDesc::Directional(l) => l.shadows,
+            LightDesc::Spot(l) => l.shadows,
+            LightDesc::Area(l) => l.shadows,
         }
     }
 

@@ -255,6 +255,7 @@ impl Whitted {
         let tint = m.reflection_tint(*color);
         let one = c.opts.one_sample_per_light;
         for (li, light) in c.scene.lights().iter().enumerate() {
+            let shadowless = c.scene.is_shadowless(li);
             for k in 0..if one { 1 } else { light.sample_count() } {
                 let ls = if one {
                     light.sample_whole(si.p, c.rng)
@@ -284,7 +285,7 @@ impl Whitted {
                 if unshadowed.is_black() {
                     continue;
                 }
-                let (s, ray, first) = self.shadow::<R>(c, si, &ls);
+                let (s, ray, first) = self.shadow::<R>(c, si, &ls, shadowless);
                 *total += unshadowed * s;
                 if let Some(t) = recorder::<R>(c) {
                     let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(s));
@@ -311,12 +312,13 @@ impl Whitted {
         c: &mut Ctx,
         si: &SurfaceInteraction,
         ls: &LightSample,
+        shadowless: bool,
     ) -> (f32, Ray, Option<RayHit>) {
         let (ray, t_max) = match ls.point {
             Some(q) => spawn_ray_to(si.p, si.ng, q),
             None => (spawn_ray(si.p, si.ng, ls.wi), f32::INFINITY),
         };
-        if !c.opts.shadows {
+        if !c.opts.shadows || shadowless {
             return (1.0, ray, None);
         }
         c.stats.rays += 1;

@@ -13,13 +13,21 @@ pub use emitters::{emits_towards, Emitter, Emitters, EmittingSurface};
 pub use physical::{LightHit, LightLi};
 
 /// How a point light's intensity falls off with distance.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Falloff {
     /// No fall-off: the format's default.
     #[default]
     None,
     /// `1 / d^2`.
     InverseSquare,
+    /// POV-Ray's fading, `2 / (1 + (d / distance)^power)` (manual 3.4.4.1.9, "Light
+    /// fading"): full intensity at `distance`, twice it close to the light.
+    Fade {
+        /// The distance of full intensity, > 0.
+        distance: f32,
+        /// How fast it fades, >= 0 (0: no fading).
+        power: f32,
+    },
 }
 
 /// A light source. `intensity` is the format's `color * intensity`.
@@ -103,6 +111,10 @@ impl Light {
                 let li = match falloff {
                     Falloff::None => intensity,
                     Falloff::InverseSquare => intensity / d2,
+                    Falloff::Fade { distance, power } => {
+                        let f = crate::math::powf(d2.sqrt() / distance, power);
+                        intensity * (2.0 / (1.0 + f))
+                    }
                 };
                 point_sample(position, d, li)
             }
@@ -170,6 +182,17 @@ mod tests {
         let s = l.sample(Vec3::ZERO, 0, &mut Rng::new(0, 0, 0)).unwrap();
         assert_eq!(s.li, Rgb::splat(0.25));
         assert_eq!(s.wi, Vec3::Y);
+    }
+
+    #[test]
+    fn a_fading_light_is_full_at_its_distance_and_twice_as_bright_at_the_light() {
+        let fade = Falloff::Fade { distance: 2.0, power: 2.0 };
+        let l = Light::Point { position: Vec3::ZERO, intensity: Rgb::WHITE, falloff: fade };
+        let at = |x: f32| l.sample(Vec3::new(x, 0.0, 0.0), 0, &mut Rng::new(0, 0, 0)).unwrap().li.r;
+        assert!((at(2.0) - 1.0).abs() < 1e-6);
+        assert!((at(1e-3) - 2.0).abs() < 1e-4);
+        // 2 / (1 + (6 / 2)^2) = 0.2
+        assert!((at(6.0) - 0.2).abs() < 1e-6);
     }
 
     #[test]

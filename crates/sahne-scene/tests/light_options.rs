@@ -1,0 +1,49 @@
+//! The lights' additions for POV-Ray: `shadows = false` (its `shadowless`) and the fading of
+//! point lights (`fade_distance`, `fade_power`), rendered and refused with located errors.
+
+use glam::Vec2;
+use sahne_core::integrator::{Integrator, Whitted};
+use sahne_core::sampler::Rng;
+use sahne_io::MemoryResolver;
+use sahne_scene::{load, Built, Format, SceneError};
+
+/// A floor under a ball under a light: the centre pixel looks at the floor below the ball.
+fn scene(light: &str) -> Result<Built, SceneError> {
+    let text = format!(
+        "version = 1\n[render]\nwidth = 9\nheight = 9\n[camera]\nposition = [0, 8, 0.01]\n\
+         look_at = [0, 0, 0]\nfov = 10\n[[objects]]\ntype = \"plane\"\npoint = [0, 0, 0]\n\
+         normal = [0, 1, 0]\nmaterial = {{ color = [1, 1, 1], diffuse = 1, ambient = 0 }}\n\
+         [[objects]]\ntype = \"sphere\"\ncenter = [3, 2, 0]\nradius = 0.5\n\
+         [[lights]]\ntype = \"point\"\nposition = [6, 4, 0]\n{light}\n"
+    );
+    load(&text, Format::Toml, "l.toml", &MemoryResolver::new())
+}
+
+fn centre(b: &Built) -> f32 {
+    let ray = b.scene.camera().generate_ray(Vec2::new(4.5, 4.5), Vec2::ZERO);
+    let mut stats = Default::default();
+    let w = Whitted { max_depth: 5 };
+    w.sample(&b.scene, ray, &mut Rng::new(1, 2, 3), &mut stats).rgb.r
+}
+
+#[test]
+fn a_shadowless_light_lights_what_an_object_hides_from_it() {
+    let shadowed = centre(&scene("").unwrap());
+    let lit = centre(&scene("shadows = false").unwrap());
+    assert!(shadowed < 1e-6, "the ball hides the floor's centre: {shadowed}");
+    assert!(lit > 0.1, "{lit}");
+}
+
+#[test]
+fn a_fading_light_dims_with_distance_as_povray_fades() {
+    let plain = centre(&scene("shadows = false").unwrap());
+    // d = sqrt(6^2 + 4^2) = 7.21 from the floor's centre: 2 / (1 + (7.21 / 3.6)^2) = 0.399
+    let faded =
+        centre(&scene("shadows = false\nfade_distance = 3.6055513\nfade_power = 2").unwrap());
+    assert!((faded / plain - 0.4).abs() < 1e-3, "{faded} / {plain}");
+    let e = scene("fade_power = 2").unwrap_err();
+    assert_eq!(e.problems[0].path.to_string(), "lights[0].fade_power", "{:?}", e.problems);
+    let e = scene("fade_distance = -1").unwrap_err();
+    assert_eq!(e.problems[0].path.to_string(), "lights[0].fade_distance");
+    assert_eq!(e.problems[0].line, Some(21));
+}

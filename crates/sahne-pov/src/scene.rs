@@ -33,8 +33,8 @@
 use std::rc::Rc;
 
 use sahne_scene::desc::{
-    AreaLightDesc, BackgroundDesc, DirectionalLightDesc, LightDesc, MaterialDesc, PointLightDesc,
-    SpotLightDesc,
+    AreaLightDesc, BackgroundDesc, DirectionalLightDesc, FadeDesc, LightDesc, MaterialDesc,
+    PointLightDesc, SpotLightDesc,
 };
 use sahne_scene::values::ColorDesc;
 use sahne_scene::SceneDesc;
@@ -383,7 +383,7 @@ impl Cx {
         // POV-Ray's defaults (manual 3.4.4.1.2 and 3.4.4.1.4)
         let (mut point_at, mut radius, mut falloff) = ([0.0, 0.0, 1.0], 30.0, 45.0);
         let mut area: Option<([f64; 3], [f64; 3], u32, u32)> = None;
-        let mut shadows = true;
+        let mut shadowless = false;
         let mut fade: (Option<f64>, Option<f64>) = (None, None);
         while let Some(item) = c.next() {
             match item {
@@ -403,7 +403,7 @@ impl Cx {
                             point_at = [0.0; 3];
                         }
                         "point_at" => point_at = c.vec3("a point")?,
-                        "shadowless" => shadows = false,
+                        "shadowless" => shadowless = true,
                         "fade_distance" => {
                             let d = c.float("a distance")?;
                             if d <= 0.0 {
@@ -457,7 +457,7 @@ impl Cx {
                     name: None,
                     color,
                     intensity: 1.0,
-                    shadows: true,
+                    shadowless: false,
                     position,
                     look_at: target,
                     angle: outer,
@@ -476,7 +476,7 @@ impl Cx {
                     name: None,
                     color,
                     intensity: 1.0,
-                    shadows: true,
+                    shadowless: false,
                     direction: d,
                 })
             }
@@ -491,7 +491,7 @@ impl Cx {
                     name: None,
                     color,
                     intensity: 1.0,
-                    shadows: true,
+                    shadowless: false,
                     position,
                     u: axis(u),
                     v: axis(v),
@@ -502,12 +502,14 @@ impl Cx {
                 name: None,
                 color,
                 intensity: 1.0,
-                shadows: true,
+                shadowless: false,
                 position,
                 falloff: Default::default(),
                 // POV-Ray fades only with both given (fade_power 0 is no fading)
-                fade_distance: fade.0.filter(|_| fade.1.is_some()),
-                fade_power: fade.0.and(fade.1),
+                fade: match fade {
+                    (Some(distance), Some(power)) => Some(FadeDesc { distance, power }),
+                    _ => None,
+                },
             }),
         };
         if (kind != "point" || area.is_some()) && fade.0.is_some() && fade.1.is_some() {
@@ -515,12 +517,12 @@ impl Cx {
             self.warn(&b.loc, format!("the fading of a {kind} light is not rendered"));
         }
         let light = match light {
-            LightDesc::Point(l) => LightDesc::Point(PointLightDesc { shadows, ..l }),
+            LightDesc::Point(l) => LightDesc::Point(PointLightDesc { shadowless, ..l }),
             LightDesc::Directional(l) => {
-                LightDesc::Directional(DirectionalLightDesc { shadows, ..l })
+                LightDesc::Directional(DirectionalLightDesc { shadowless, ..l })
             }
-            LightDesc::Spot(l) => LightDesc::Spot(SpotLightDesc { shadows, ..l }),
-            LightDesc::Area(l) => LightDesc::Area(AreaLightDesc { shadows, ..l }),
+            LightDesc::Spot(l) => LightDesc::Spot(SpotLightDesc { shadowless, ..l }),
+            LightDesc::Area(l) => LightDesc::Area(AreaLightDesc { shadowless, ..l }),
         };
         self.desc.lights.push(light);
         Ok(())

@@ -257,11 +257,11 @@ fn shadowless_and_fading_lights_keep_their_options() {
          light_source { <0, 5, 0> rgb 1 spotlight fade_distance 3 fade_power 1 }",
     );
     let LightDesc::Point(a) = &c.desc.lights[0] else { panic!() };
-    assert!(!a.shadows);
-    assert_eq!((a.fade_distance, a.fade_power), (Some(3.0), Some(2.0)));
+    assert!(a.shadowless);
+    assert_eq!(a.fade, Some(sahne_scene::desc::FadeDesc { distance: 3.0, power: 2.0 }));
     // POV-Ray's fade_power defaults to 0: no fading without it
     let LightDesc::Point(b) = &c.desc.lights[1] else { panic!() };
-    assert!(b.shadows && b.fade_distance.is_none());
+    assert!(!b.shadowless && b.fade.is_none());
     let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
     assert_eq!(w, ["s.pov:3:1: warning: the fading of a spot light is not rendered"]);
 }

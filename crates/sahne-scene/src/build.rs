@@ -823,8 +823,8 @@ fn build_inner(
     if !catchers.is_empty() {
         scene.set_shadow_catchers(&catchers);
     }
-    if desc.lights.iter().any(|l| !l.shadows()) {
-        scene.set_shadowless(desc.lights.iter().map(|l| !l.shadows()).collect());
+    if desc.lights.iter().any(LightDesc::shadowless) {
+        scene.set_shadowless(desc.lights.iter().map(LightDesc::shadowless).collect());
     }
     Ok(Built { scene, settings, integrator, display, transparent })
 }
@@ -862,9 +862,9 @@ fn light(l: &LightDesc) -> Light {
         LightDesc::Point(p) => Light::Point {
             position: v3(&p.position),
             intensity: power,
-            falloff: match (p.falloff, p.fade_distance) {
-                (_, Some(d)) => {
-                    Falloff::Fade { distance: d as f32, power: p.fade_power.unwrap_or(2.0) as f32 }
+            falloff: match (p.falloff, p.fade) {
+                (_, Some(f)) => {
+                    Falloff::Fade { distance: f.distance as f32, power: f.power as f32 }
                 }
                 (FalloffDesc::None, None) => Falloff::None,
                 (FalloffDesc::InverseSquare, None) => Falloff::InverseSquare,

@@ -16,12 +16,6 @@ fn d_white() -> ColorDesc {
 fn d_black() -> ColorDesc {
     ColorDesc([0.0, 0.0, 0.0])
 }
-fn d_true() -> bool {
-    true
-}
-fn is_true(b: &bool) -> bool {
-    *b
-}
 fn d_one() -> f64 {
     1.0
 }
@@ -1012,10 +1006,10 @@ macro_rules! light_desc {
             /// Default 1.
             #[serde(default = "d_one")]
             pub intensity: f64,
-            /// Whether the light casts shadows (an addition, POV-Ray's `shadowless` is
-            /// false), default true; the "whitted" integrator honours it.
-            #[serde(default = "d_true", skip_serializing_if = "is_true")]
-            pub shadows: bool,
+            /// The light casts no shadows (an addition, POV-Ray's `shadowless`), default
+            /// false; the "whitted" integrator honours it.
+            #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+            pub shadowless: bool,
             $($(#[$fattr])* pub $field: $ty,)*
         }
     };
@@ -1029,15 +1023,27 @@ light_desc!(
         /// `"none"` (default) or `"inverse_square"`.
         #[serde(default)]
         falloff: FalloffDesc,
-        /// POV-Ray's fading (an addition): the intensity is `2 / (1 + (d / fade_distance)^
-        /// fade_power)` times the light's at distance `d`; default none.
+        /// POV-Ray's fading (an addition), default none.
         #[serde(default, skip_serializing_if = "Option::is_none")]
-        fade_distance: Option<f64>,
-        /// The fading's power, default 2 (with `fade_distance` only).
-        #[serde(default, skip_serializing_if = "Option::is_none")]
-        fade_power: Option<f64>,
+        fade: Option<FadeDesc>,
     }
 );
+
+/// A point light's fading: at distance `d` it brings `2 / (1 + (d / distance)^power)` times its
+/// light (POV-Ray's `fade_distance` and `fade_power`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FadeDesc {
+    /// The distance of full intensity, > 0.
+    pub distance: f64,
+    /// How fast it fades, >= 0; default 2.
+    #[serde(default = "d_two")]
+    pub power: f64,
+}
+
+fn d_two() -> f64 {
+    2.0
+}
 
 light_desc!(
     /// `type = "directional"`.
@@ -1106,13 +1112,13 @@ impl LightDesc {
         }
     }
 
-    /// Whether the light casts shadows.
-    pub fn shadows(&self) -> bool {
+    /// Whether the light casts no shadows.
+    pub fn shadowless(&self) -> bool {
         match self {
-            LightDesc::Point(l) => l.shadows,
-            LightDesc::Directional(l) => l.shadows,
-            LightDesc::Spot(l) => l.shadows,
-            LightDesc::Area(l) => l.shadows,
+            LightDesc::Point(l) => l.shadowless,
+            LightDesc::Directional(l) => l.shadowless,
+            LightDesc::Spot(l) => l.shadowless,
+            LightDesc::Area(l) => l.shadowless,
         }
     }
 

@@ -778,16 +778,12 @@ fn light(p: &mut Problems, path: &KeyPath, l: &LightDesc) {
     match l {
         LightDesc::Point(pl) => {
             p.vector(path, "position", &pl.position);
-            if let Some(d) = pl.fade_distance {
-                p.positive(path, "fade_distance", d);
+            if let Some(f) = pl.fade {
+                let at = path.key("fade");
+                p.positive(&at, "distance", f.distance);
+                p.non_negative(&at, "power", f.power);
                 if pl.falloff != FalloffDesc::None {
-                    p.add(path.key("fade_distance"), "fades a light of `falloff = \"none\"` only");
-                }
-            }
-            if let Some(f) = pl.fade_power {
-                p.non_negative(path, "fade_power", f);
-                if pl.fade_distance.is_none() {
-                    p.add(path.key("fade_power"), "needs `fade_distance`");
+                    p.add(at, "fades a light of `falloff = \"none\"` only");
                 }
             }
         }

@@ -1,5 +1,5 @@
-//! The lights' additions for POV-Ray: `shadows = false` (its `shadowless`) and the fading of
-//! point lights (`fade_distance`, `fade_power`), rendered and refused with located errors.
+//! The lights' additions for POV-Ray: `shadowless = true` (its `shadowless`) and the fading of
+//! point lights (`fade`), rendered and refused with located errors.
 
 use glam::Vec2;
 use sahne_core::integrator::{Integrator, Whitted};
@@ -29,21 +29,20 @@ fn centre(b: &Built) -> f32 {
 #[test]
 fn a_shadowless_light_lights_what_an_object_hides_from_it() {
     let shadowed = centre(&scene("").unwrap());
-    let lit = centre(&scene("shadows = false").unwrap());
+    let lit = centre(&scene("shadowless = true").unwrap());
     assert!(shadowed < 1e-6, "the ball hides the floor's centre: {shadowed}");
     assert!(lit > 0.1, "{lit}");
 }
 
 #[test]
 fn a_fading_light_dims_with_distance_as_povray_fades() {
-    let plain = centre(&scene("shadows = false").unwrap());
+    let plain = centre(&scene("shadowless = true").unwrap());
     // d = sqrt(6^2 + 4^2) = 7.21 from the floor's centre: 2 / (1 + (7.21 / 3.6)^2) = 0.399
-    let faded =
-        centre(&scene("shadows = false\nfade_distance = 3.6055513\nfade_power = 2").unwrap());
+    let faded = centre(&scene("shadowless = true\nfade = { distance = 3.6055513 }").unwrap());
     assert!((faded / plain - 0.4).abs() < 1e-3, "{faded} / {plain}");
-    let e = scene("fade_power = 2").unwrap_err();
-    assert_eq!(e.problems[0].path.to_string(), "lights[0].fade_power", "{:?}", e.problems);
-    let e = scene("fade_distance = -1").unwrap_err();
-    assert_eq!(e.problems[0].path.to_string(), "lights[0].fade_distance");
+    let e = scene("fade = { distance = 2, power = -1 }").unwrap_err();
+    assert_eq!(e.problems[0].path.to_string(), "lights[0].fade.power", "{:?}", e.problems);
+    let e = scene("fade = { distance = -1 }").unwrap_err();
+    assert_eq!(e.problems[0].path.to_string(), "lights[0].fade.distance");
     assert_eq!(e.problems[0].line, Some(21));
 }

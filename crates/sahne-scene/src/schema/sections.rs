@@ -247,7 +247,13 @@ pub(crate) fn light_common() -> Section {
     // the light types share these; a point light's serde defaults are theirs
     let mut keys: Section = section_of::<PointLightDesc>(
         None,
-        &[("name", Text), ("color", Color), ("intensity", Num), ("position", Vec3)],
+        &[
+            ("name", Text),
+            ("color", Color),
+            ("intensity", Num),
+            ("shadowless", Bool),
+            ("position", Vec3),
+        ],
     );
     keys.retain(|k| k.key != "position");
     keys
@@ -261,7 +267,11 @@ pub(crate) fn lights() -> Vec<(String, Section)> {
             let keys = match t.as_str() {
                 "point" => section_of::<PointLightDesc>(
                     None,
-                    &[("position", Vec3), ("falloff", Words(words_of::<FalloffDesc>()))],
+                    &[
+                        ("position", Vec3),
+                        ("falloff", Words(words_of::<FalloffDesc>())),
+                        ("fade", Table),
+                    ],
                 ),
                 "directional" => section_of::<DirectionalLightDesc>(None, &[("direction", Dir)]),
                 "spot" => section_of::<SpotLightDesc>(

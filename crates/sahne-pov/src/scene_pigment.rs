@@ -88,12 +88,11 @@ impl Cx {
             }
         }
         if spec.is_checker() {
-            // POV-Ray's checker: blue and green unless given
-            let defaults = [ColorDesc([0.0, 0.0, 1.0]), ColorDesc([0.0, 1.0, 0.0])];
-            while list.len() < 2 {
+            let defaults = spec.default_list();
+            while list.len() < defaults.len() {
                 list.push(defaults[list.len()]);
             }
-            list.truncate(2);
+            list.truncate(defaults.len());
         }
         let (map, colors) = if spec.is_checker() { (None, Some(list)) } else { (map, None) };
         spec.warn_noise(self);
@@ -152,7 +151,7 @@ impl Cx {
             }
         }
         if spec.is_checker() {
-            self.warn(&b.loc, "a checker normal is not rendered");
+            self.warn(&b.loc, "a checker, hexagon or brick normal is not rendered");
             return Ok(());
         }
         spec.warn_noise(self);
@@ -251,6 +250,8 @@ struct Spec {
     frequency: f64,
     phase: f64,
     turbulence: Option<[f64; 3]>,
+    brick_size: Option<[f64; 3]>,
+    mortar: Option<f64>,
     octaves: Option<u32>,
     omega: Option<f64>,
     lambda: Option<f64>,
@@ -267,6 +268,8 @@ impl Default for Spec {
             frequency: 1.0,
             phase: 0.0,
             turbulence: None,
+            brick_size: None,
+            mortar: None,
             octaves: None,
             omega: None,
             lambda: None,
@@ -297,6 +300,16 @@ impl Spec {
                 self.turbulence = Some(t);
                 self.noise_at.get_or_insert_with(|| loc.clone());
             }
+            "brick_size" => {
+                let v = c.opt_value().ok_or_else(|| {
+                    PovError::new(loc.clone(), "`brick_size` needs a size or a vector")
+                })?;
+                self.brick_size = Some(match v {
+                    Value::Float(f) => [*f; 3],
+                    other => other.vec3().map_err(|e| PovError::new(loc.clone(), e))?,
+                });
+            }
+            "mortar" => self.mortar = Some(c.float("a thickness")?),
             "octaves" => self.octaves = Some(c.float("a count")?.round().clamp(1.0, 10.0) as u32),
             "omega" => self.omega = Some(c.float("a number")?),
             "lambda" => self.lambda = Some(c.float("a number")?),
@@ -316,9 +329,28 @@ impl Spec {
         Ok(true)
     }
 
-    /// Whether the pattern read is the checker.
+    /// Whether the pattern read takes a list of colours (checker, hexagon, brick), not a map.
     fn is_checker(&self) -> bool {
-        matches!(self.pattern, Some((PatternName::Checker, ..)))
+        matches!(
+            self.pattern,
+            Some((PatternName::Checker | PatternName::Hexagon | PatternName::Brick, ..))
+        )
+    }
+
+    /// How many colours the listed pattern read takes, and POV-Ray's defaults for them.
+    fn default_list(&self) -> Vec<ColorDesc> {
+        match self.pattern {
+            Some((PatternName::Hexagon, ..)) => vec![
+                ColorDesc([0.0, 0.0, 1.0]),
+                ColorDesc([0.0, 1.0, 0.0]),
+                ColorDesc([1.0, 0.0, 0.0]),
+            ],
+            Some((PatternName::Brick, ..)) => {
+                vec![ColorDesc([0.5; 3]), ColorDesc([0.6, 0.15, 0.15])]
+            }
+            // POV-Ray's checker: blue and green unless given
+            _ => vec![ColorDesc([0.0, 0.0, 1.0]), ColorDesc([0.0, 1.0, 0.0])],
+        }
     }
 
     /// The format's pattern table of the pattern read, placed by `place` (pattern space to the
@@ -342,6 +374,8 @@ impl Spec {
             phase: self.phase,
             matrix: Some(rows(place)),
             turbulence: self.turbulence,
+            brick_size: self.brick_size,
+            mortar: self.mortar,
             octaves: self.octaves,
             omega: self.omega,
             lambda: self.lambda,
@@ -382,6 +416,8 @@ type PatternWord = (PatternName, Option<[f64; 3]>, Option<f64>);
 fn pattern_word(w: &str, c: &mut Cursor) -> Result<Option<PatternWord>, PovError> {
     let name = match w {
         "checker" => PatternName::Checker,
+        "hexagon" => PatternName::Hexagon,
+        "brick" => PatternName::Brick,
         "gradient" => PatternName::Gradient,
         "onion" => PatternName::Onion,
         "spherical" => PatternName::Spherical,

@@ -914,6 +914,8 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         octaves,
         omega,
         lambda,
+        brick_size,
+        mortar,
     } = t
     else {
         unreachable!("solid_pattern takes pattern tables")
@@ -942,6 +944,11 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         N::Crackle => Pattern::Crackle,
         N::Ripples => Pattern::Ripples,
         N::Waves => Pattern::Waves,
+        N::Hexagon => Pattern::Hexagon,
+        N::Brick => Pattern::Brick {
+            size: brick_size.map_or(Vec3::new(8.0, 3.0, 4.5), |s| v3(&s)),
+            mortar: mortar.unwrap_or(0.5) as f32,
+        },
     };
     let turbulence = turbulence.map(|t| sahne_core::texture::Turbulence {
         amount: v3(&t),
@@ -960,8 +967,18 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         Some(W::Cubic) => Wave::Cubic,
         Some(W::Poly) => Wave::Poly(exponent.unwrap_or(1.0) as f32),
     };
-    let colors = if matches!(pattern, Pattern::Checker) {
-        let c = colors.clone().unwrap_or_else(|| vec![ColorDesc([1.0; 3]), ColorDesc([0.0; 3])]);
+    let listed = match pattern {
+        Pattern::Checker => Some(vec![ColorDesc([1.0; 3]), ColorDesc([0.0; 3])]),
+        Pattern::Hexagon => Some(vec![
+            ColorDesc([0.0, 0.0, 1.0]),
+            ColorDesc([0.0, 1.0, 0.0]),
+            ColorDesc([1.0, 0.0, 0.0]),
+        ]),
+        Pattern::Brick { .. } => Some(vec![ColorDesc([0.5; 3]), ColorDesc([0.6, 0.15, 0.15])]),
+        _ => None,
+    };
+    let colors = if let Some(default) = listed {
+        let c = colors.clone().unwrap_or(default);
         Colors::List(c.iter().map(rgb).collect())
     } else {
         let m = map

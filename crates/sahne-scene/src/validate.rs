@@ -408,9 +408,23 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
             octaves,
             omega,
             lambda,
+            brick_size,
+            mortar,
             ..
         }) => {
             let t = path.key(&key);
+            if let Some(s) = brick_size {
+                if !s.iter().all(|c| c.is_finite() && *c > 0.0) {
+                    p.add(t.key("brick_size"), format!("must be positive, found {s:?}"));
+                }
+            }
+            if let Some(m) = mortar {
+                let least =
+                    brick_size.map_or(3.0, |s| s.iter().copied().fold(f64::INFINITY, f64::min));
+                if !(m.is_finite() && *m >= 0.0 && *m < least) {
+                    p.add(t.key("mortar"), format!("must be in [0, the brick's size), found {m}"));
+                }
+            }
             if let Some(v) = turbulence {
                 if !v.iter().all(|c| c.is_finite()) {
                     p.add(t.key("turbulence"), format!("must be finite, found {v:?}"));
@@ -469,10 +483,22 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
                 }
             }
             if let Some(colors) = colors {
-                if *pattern != crate::values::PatternName::Checker {
-                    p.add(t.key("colors"), "is the checker's; other patterns take a `map`");
-                } else if colors.len() != 2 {
-                    p.add(t.key("colors"), format!("must hold 2 colours, found {}", colors.len()));
+                use crate::values::PatternName as N;
+                let want = match pattern {
+                    N::Checker | N::Brick => Some(2),
+                    N::Hexagon => Some(3),
+                    _ => None,
+                };
+                match want {
+                    None => p.add(
+                        t.key("colors"),
+                        "is for checker, hexagon and brick; other patterns take a `map`",
+                    ),
+                    Some(n) if colors.len() != n => p.add(
+                        t.key("colors"),
+                        format!("must hold {n} colours, found {}", colors.len()),
+                    ),
+                    Some(_) => {}
                 }
                 for (i, c) in colors.iter().enumerate() {
                     if !c.0.iter().all(|v| v.is_finite() && *v >= 0.0) {

@@ -97,7 +97,9 @@ pub enum TextureTableDesc {
         /// at 1. Every pattern but `checker`.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         map: Option<Vec<(f64, ColorDesc)>>,
-        /// `checker`'s two colours, default white and black.
+        /// The colours of the patterns of whole values: `checker`'s two (default white and
+        /// black), `hexagon`'s three (default blue, green, red), `brick`'s mortar and brick
+        /// (default grey and brick red).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         colors: Option<Vec<ColorDesc>>,
         /// `ramp`, `triangle`, `sine`, `scallop`, `cubic` or `poly`; default `triangle` for
@@ -122,6 +124,12 @@ pub enum TextureTableDesc {
         /// moves by this times a sum of noise before the pattern is computed.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         turbulence: Option<[f64; 3]>,
+        /// `brick`'s brick (with its mortar) per axis, default `[8, 3, 4.5]`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        brick_size: Option<[f64; 3]>,
+        /// `brick`'s mortar thickness, default 0.5.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        mortar: Option<f64>,
         /// The turbulence's number of noise octaves, 1 to 10, default 6.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         octaves: Option<u32>,
@@ -159,6 +167,8 @@ pub enum PatternName {
     Crackle,
     Ripples,
     Waves,
+    Hexagon,
+    Brick,
 }
 
 /// A pattern's wave (see `sahne_core::texture::Wave`).

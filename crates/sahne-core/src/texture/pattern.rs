@@ -70,6 +70,18 @@ pub enum Pattern {
     Ripples,
     /// Rings around ten centres, fading with the distance.
     Waves,
+    /// Hexagons of side 1 in the x-z plane, corners on the x axis, three colours: 0 for the
+    /// one centred at the origin (POV-Ray's `hexagon`, measured on its pictures).
+    Hexagon,
+    /// Bricks of `size` with mortar of thickness `mortar` (0) between them (1): POV-Ray's
+    /// `brick`, rows along y, every other row shifted by half a brick along x and the rows in
+    /// between by half along z (measured on its pictures).
+    Brick {
+        /// A brick and its mortar, per axis.
+        size: Vec3,
+        /// The mortar's thickness.
+        mortar: f32,
+    },
 }
 
 /// The ten centres of ripples and waves: fixed points of the unit cube.
@@ -121,6 +133,20 @@ impl Pattern {
                 // a point on a face belongs to the cube above it, as on the format's checker
                 let q = (p + Vec3::splat(1e-6)).floor();
                 ((q.x as i64 + q.y as i64 + q.z as i64).rem_euclid(2)) as f32
+            }
+            Pattern::Hexagon => hexagon(p.x, p.z),
+            Pattern::Brick { size, mortar } => {
+                let row = (p.y / size.y).floor();
+                let odd = (row as i64).rem_euclid(2) == 1;
+                let joint = |v: f32, s: f32| (v.rem_euclid(s)) >= s - mortar;
+                let x = p.x + if odd { 0.5 * size.x } else { 0.0 };
+                let z = p.z + if odd { 0.0 } else { 0.5 * size.z };
+                let mortar = joint(p.y, size.y) || joint(x, size.x) || joint(z, size.z);
+                if mortar {
+                    0.0
+                } else {
+                    1.0
+                }
             }
             Pattern::Bozo => noise::noise(p),
             Pattern::Granite => fractal(p * 4.0, 6),
@@ -177,6 +203,23 @@ impl Pattern {
             _ => Wave::Ramp,
         }
     }
+}
+
+/// The colour index (0, 1, 2) of the hexagon of side 1 around `(x, z)`: hexagons centred at
+/// `(1.5 q, sqrt(3) (r + q / 2))` for integers q, r, coloured `(r - q) mod 3`.
+fn hexagon(x: f32, z: f32) -> f32 {
+    // axial coordinates, then the nearest hexagon by rounding in cube coordinates
+    let q = x / 1.5;
+    let r = z / 3f32.sqrt() - 0.5 * q;
+    let s = -q - r;
+    let (mut rq, mut rr, rs) = (q.round(), r.round(), s.round());
+    let (dq, dr, ds) = ((rq - q).abs(), (rr - r).abs(), (rs - s).abs());
+    if dq > dr && dq > ds {
+        rq = -rr - rs;
+    } else if dr > ds {
+        rr = -rq - rs;
+    }
+    ((rr - rq) as i64).rem_euclid(3) as f32
 }
 
 /// `min(1, sum_{i < n} |signed_noise(2^i p)| / 2^i)`.
@@ -295,7 +338,7 @@ impl SolidPattern {
         };
         let v = self.pattern.value(q);
         match self.pattern {
-            Pattern::Checker => v,
+            Pattern::Checker | Pattern::Hexagon | Pattern::Brick { .. } => v,
             _ => self.wave.apply(v * self.frequency + self.phase),
         }
     }
@@ -471,6 +514,34 @@ mod tests {
             }
             assert!(hi - lo > 0.2, "{p:?} varies: {lo}..{hi}");
         }
+    }
+
+    #[test]
+    fn hexagons_and_bricks_are_where_povray_draws_them() {
+        // read from POV-Ray's pictures of the patterns on planes (see the module docs)
+        let hex = |x: f32, z: f32| Pattern::Hexagon.value(Vec3::new(x, 5.0, z));
+        assert_eq!(hex(0.0, 0.0), 0.0);
+        assert_eq!(hex(0.95, 0.0), 0.0);
+        assert_eq!(hex(0.0, 0.8), 0.0);
+        assert_eq!(hex(0.0, 1.0), 1.0);
+        assert_eq!(hex(0.0, -1.0), 2.0);
+        assert_eq!(hex(1.5, 0.866), 2.0);
+        assert_eq!(hex(1.5, -0.866), 1.0);
+        assert_eq!(hex(-1.5, 2.6), 0.0);
+        let brick = Pattern::Brick { size: Vec3::new(8.0, 3.0, 4.5), mortar: 0.5 };
+        let b = |x: f32, y: f32, z: f32| brick.value(Vec3::new(x, y, z));
+        assert_eq!(b(1.0, 1.0, 0.0), 1.0);
+        // mortar: the top of a row, the end of a brick, the end along z
+        assert_eq!(b(1.0, 2.7, 0.0), 0.0);
+        assert_eq!(b(7.7, 1.0, 1.0), 0.0);
+        assert_eq!(b(3.7, 1.0, 1.0), 1.0);
+        // the next row is shifted by half a brick along x ...
+        assert_eq!(b(3.7, 4.0, 1.0), 0.0);
+        assert_eq!(b(7.7, 4.0, 1.0), 1.0);
+        // ... and rows of the other parity by half along z
+        assert_eq!(b(1.0, 4.0, 4.2), 0.0);
+        assert_eq!(b(1.0, 1.0, 2.0), 0.0);
+        assert_eq!(b(1.0, 1.0, 4.2), 1.0);
     }
 
     #[test]

@@ -327,6 +327,8 @@ pub(crate) fn textures() -> Vec<(String, Section)> {
                         ("frequency", Num),
                         ("phase", Num),
                         ("matrix", Table),
+                        ("brick_size", Vec3),
+                        ("mortar", Pos),
                         ("turbulence", Vec3),
                         ("octaves", Int),
                         ("omega", Num),

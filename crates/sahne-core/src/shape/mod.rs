@@ -6,18 +6,24 @@
 //! (an affine map keeps the ray parameter `t`).
 
 mod aabox;
+mod blob;
 mod cone;
 mod csg;
 mod disc;
+mod implicit;
+#[cfg(test)]
+mod implicit_tests;
 mod line_roots;
 mod plane;
 mod poly;
+mod poly_surface;
 mod sample;
 mod solid;
 mod solid_cone;
 #[cfg(test)]
 mod solid_tests;
 mod sphere;
+mod superellipsoid;
 #[cfg(test)]
 mod tangent_tests;
 mod torus;
@@ -25,13 +31,16 @@ mod transformed;
 mod triangle;
 
 pub use aabox::AaBox;
+pub use blob::{Blob, BlobComponent};
 pub use csg::{Csg, CsgError, CsgLeaf, CsgOp, CsgTree};
 pub use disc::Disc;
 pub use line_roots::{LineRoots, MAX_LINE_ROOTS};
 pub use plane::Plane;
+pub use poly_surface::{poly_exponents, poly_len, PolySurface, MAX_POLY_ORDER};
 pub use sample::SurfaceSample;
 pub use solid_cone::Cone;
 pub use sphere::Sphere;
+pub use superellipsoid::Superellipsoid;
 pub use torus::Torus;
 pub use transformed::Transformed;
 pub use triangle::{Mesh, Triangle};
@@ -114,6 +123,13 @@ pub enum Shape {
     Cone(Cone),
     /// A torus around the y axis.
     Torus(Torus),
+    /// A polynomial surface (POV-Ray's `quadric`, `cubic`, `quartic`, `poly`): unbounded,
+    /// kept outside the BVH (boxed: its coefficients are many).
+    Poly(Box<PolySurface>),
+    /// A superellipsoid in the cube `[-1, 1]^3`.
+    Superellipsoid(Superellipsoid),
+    /// A blob (boxed: it holds its components).
+    Blob(Box<Blob>),
     /// A shape under a transform that could not be folded into its parameters.
     Transformed(Box<Transformed>),
     /// Constructive solid geometry over closed shapes, each with its own material.
@@ -131,6 +147,9 @@ impl Shape {
             Shape::AaBox(b) => Some(b.bounds()),
             Shape::Cone(c) => Some(c.bounds()),
             Shape::Torus(t) => Some(t.bounds()),
+            Shape::Poly(_) => None,
+            Shape::Superellipsoid(s) => Some(s.bounds()),
+            Shape::Blob(b) => Some(b.bounds()),
             Shape::Transformed(t) => t.bounds(),
             Shape::Csg(c) => c.bounds(),
         }
@@ -148,6 +167,9 @@ impl Shape {
             Shape::AaBox(b) => b.intersect(&q.ray, q.inv_dir, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Cone(c) => c.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Torus(t) => t.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Poly(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Superellipsoid(s) => s.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Blob(b) => b.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Transformed(t) => t.intersect(&q.ray, t_max),
             Shape::Csg(c) => c.intersect(&q.ray, t_max),
         }
@@ -169,6 +191,9 @@ impl Shape {
             }
             Shape::Cone(c) => c.crossings(&q.ray, t_max),
             Shape::Torus(t) => t.crossings(&q.ray, t_max),
+            Shape::Poly(p) => p.crossings(&q.ray, t_max),
+            Shape::Superellipsoid(s) => s.crossings(&q.ray, t_max),
+            Shape::Blob(b) => b.crossings(&q.ray, t_max),
             Shape::Transformed(t) => t.crossings(&q.ray, t_max),
             Shape::Csg(c) => c.crossings(&q.ray, t_max),
             _ => self.intersect(q, t_max).is_some() as u32,
@@ -194,6 +219,9 @@ impl Shape {
             Shape::AaBox(b) => b.interaction(ray, t),
             Shape::Cone(c) => c.interaction(ray, t),
             Shape::Torus(tor) => tor.interaction(ray, t),
+            Shape::Poly(p) => p.interaction(ray, t),
+            Shape::Superellipsoid(s) => s.interaction(ray, t),
+            Shape::Blob(b) => b.interaction(ray, t),
             Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
             Shape::Csg(c) => c.interaction(ray, t, uv, meshes, want_uv),
         }

@@ -20,8 +20,8 @@ pub struct SurfaceSample {
 }
 
 impl Shape {
-    /// The surface area, for shapes that can be sampled; `None` for planes and transformed
-    /// shapes (which emitting surfaces light only when a path meets them).
+    /// The surface area, for shapes that can be sampled; `None` for planes, implicit surfaces
+    /// (polynomials, superellipsoids, blobs) and transformed shapes (which emitting surfaces light only when a path meets them).
     pub fn area(&self) -> Option<f32> {
         match self {
             Shape::Sphere(s) => Some(4.0 * std::f32::consts::PI * s.radius * s.radius),
@@ -37,7 +37,12 @@ impl Shape {
             Shape::Torus(t) => {
                 Some(4.0 * std::f32::consts::PI.powi(2) * t.major_radius * t.minor_radius)
             }
-            Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
+            Shape::Plane(_)
+            | Shape::Poly(_)
+            | Shape::Superellipsoid(_)
+            | Shape::Blob(_)
+            | Shape::Transformed(_)
+            | Shape::Csg(_) => None,
         }
     }
 
@@ -50,7 +55,12 @@ impl Shape {
             Shape::AaBox(b) => Some(aabox(b, u)),
             Shape::Cone(c) => Some(cone(c, u)),
             Shape::Torus(t) => Some(torus(t, u)),
-            Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
+            Shape::Plane(_)
+            | Shape::Poly(_)
+            | Shape::Superellipsoid(_)
+            | Shape::Blob(_)
+            | Shape::Transformed(_)
+            | Shape::Csg(_) => None,
         }
     }
 }

@@ -23,6 +23,9 @@ impl Shape {
             // an open cylinder or cone encloses no volume
             Shape::Cone(c) if !c.open => Some(c.line_roots(ray)),
             Shape::Torus(t) => Some(t.line_roots(ray)),
+            Shape::Poly(p) => Some(p.line_roots(ray)),
+            Shape::Superellipsoid(s) => Some(s.line_roots(ray)),
+            Shape::Blob(b) => Some(b.line_roots(ray)),
             Shape::Cone(_) | Shape::Csg(_) | Shape::Disc(_) | Shape::Triangle(_) => None,
         }
     }
@@ -38,6 +41,9 @@ impl Shape {
             Shape::Transformed(t) => t.contains(p),
             Shape::Cone(c) if !c.open => Some(c.contains(p)),
             Shape::Torus(t) => Some(t.contains(p)),
+            Shape::Poly(s) => Some(s.contains(p)),
+            Shape::Superellipsoid(s) => Some(s.contains(p)),
+            Shape::Blob(b) => Some(b.contains(p)),
             Shape::Cone(_) | Shape::Csg(_) | Shape::Disc(_) | Shape::Triangle(_) => None,
         }
     }

@@ -15,8 +15,8 @@ use sahne_core::primitive::Primitive;
 use sahne_core::render::RenderSettings;
 use sahne_core::scene::{ObjectInfo, Scene, SceneParts};
 use sahne_core::shape::{
-    AaBox, Cone, Csg, CsgLeaf, CsgOp, CsgTree, Disc, Mesh, Plane, Shape, Sphere, Torus,
-    Transformed, Triangle,
+    AaBox, Blob, BlobComponent, Cone, Csg, CsgLeaf, CsgOp, CsgTree, Disc, Mesh, Plane, PolySurface,
+    Shape, Sphere, Superellipsoid, Torus, Transformed, Triangle,
 };
 use sahne_core::texture::{Texture, TextureData, TextureSlot, UvMap};
 use sahne_io::gltf::import_gltf_limited;
@@ -97,6 +97,35 @@ pub(crate) fn torus_of(o: &ObjectDesc) -> Option<Torus> {
     })
 }
 
+/// The core's shape of a `poly`, `superellipsoid` or `blob` object; `None` for other objects,
+/// and for values that make none (validation reports those, with this same test).
+pub(crate) fn implicit_of(o: &ObjectDesc) -> Option<Shape> {
+    Some(match o {
+        ObjectDesc::Poly(p) => Shape::Poly(Box::new(PolySurface::new(p.order, &p.coefficients)?)),
+        ObjectDesc::Superellipsoid(s) => {
+            let [e, n] = s.exponents;
+            Shape::Superellipsoid(Superellipsoid::new(e as f32, n as f32)?)
+        }
+        ObjectDesc::Blob(b) => {
+            let mut comps = Vec::with_capacity(b.components.len());
+            for c in &b.components {
+                let (radius, strength) = (c.radius as f32, c.strength as f32);
+                comps.push(match (&c.center, &c.base, &c.cap) {
+                    (Some(center), None, None) => {
+                        BlobComponent::Sphere { center: v3(center), radius, strength }
+                    }
+                    (None, Some(base), Some(cap)) => {
+                        BlobComponent::Cylinder { base: v3(base), cap: v3(cap), radius, strength }
+                    }
+                    _ => return None,
+                });
+            }
+            Shape::Blob(Box::new(Blob::new(b.threshold as f32, comps)?))
+        }
+        _ => return None,
+    })
+}
+
 /// The shape of a sphere, disc, plane, box, cylinder, cone or torus, before its transform;
 /// `None` for other objects.
 fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
@@ -116,6 +145,9 @@ fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
         ObjectDesc::Box(bx) => Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) }),
         ObjectDesc::Cylinder(_) | ObjectDesc::Cone(_) => Shape::Cone(cone_of(o)?),
         ObjectDesc::Torus(_) => Shape::Torus(torus_of(o)?),
+        ObjectDesc::Poly(_) | ObjectDesc::Superellipsoid(_) | ObjectDesc::Blob(_) => {
+            implicit_of(o)?
+        }
         ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) | ObjectDesc::Csg(_) => return None,
     })
 }
@@ -204,7 +236,10 @@ impl Builder<'_> {
             | ObjectDesc::Box(_)
             | ObjectDesc::Cylinder(_)
             | ObjectDesc::Cone(_)
-            | ObjectDesc::Torus(_) => {
+            | ObjectDesc::Torus(_)
+            | ObjectDesc::Poly(_)
+            | ObjectDesc::Superellipsoid(_)
+            | ObjectDesc::Blob(_) => {
                 push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
             }
             ObjectDesc::Csg(c) => {

@@ -668,6 +668,8 @@ macro_rules! object_desc {
 
 mod csg;
 pub use csg::{CsgChildDesc, CsgDesc, CsgOperationDesc};
+mod implicit;
+pub use implicit::{BlobComponentDesc, BlobDesc, PolyDesc, SuperellipsoidDesc};
 
 object_desc!(
     /// `type = "sphere"`.
@@ -873,6 +875,12 @@ pub enum ObjectDesc {
     Cone(ConeDesc),
     /// A torus.
     Torus(TorusDesc),
+    /// A polynomial surface.
+    Poly(Box<PolyDesc>),
+    /// A superellipsoid.
+    Superellipsoid(SuperellipsoidDesc),
+    /// A blob.
+    Blob(Box<BlobDesc>),
     /// A triangle mesh from a file.
     Mesh(MeshDesc),
     /// Constructive solid geometry (an addition to the format; boxed, as it holds others).
@@ -891,6 +899,9 @@ impl ObjectDesc {
             ObjectDesc::Cylinder(o) => o,
             ObjectDesc::Cone(o) => o,
             ObjectDesc::Torus(o) => o,
+            ObjectDesc::Poly(o) => o.as_ref(),
+            ObjectDesc::Superellipsoid(o) => o,
+            ObjectDesc::Blob(o) => o.as_ref(),
             ObjectDesc::Mesh(o) => o,
             ObjectDesc::Csg(o) => o.as_ref(),
         }
@@ -907,6 +918,9 @@ impl ObjectDesc {
             ObjectDesc::Cylinder(_) => "cylinder",
             ObjectDesc::Cone(_) => "cone",
             ObjectDesc::Torus(_) => "torus",
+            ObjectDesc::Poly(_) => "poly",
+            ObjectDesc::Superellipsoid(_) => "superellipsoid",
+            ObjectDesc::Blob(_) => "blob",
             ObjectDesc::Mesh(_) => "mesh",
             ObjectDesc::Csg(_) => "csg",
         }
@@ -1044,6 +1058,9 @@ crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
     Cylinder => cylinder(CylinderDesc),
     Cone => cone(ConeDesc),
     Torus => torus(TorusDesc),
+    Poly => poly(Box<PolyDesc>),
+    Superellipsoid => superellipsoid(SuperellipsoidDesc),
+    Blob => blob(Box<BlobDesc>),
     Mesh => mesh(MeshDesc),
     Csg => csg(Box<CsgDesc>),
 });

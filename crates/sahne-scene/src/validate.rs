@@ -594,6 +594,74 @@ fn object(
                 );
             }
         }
+        ObjectDesc::Poly(poly) => {
+            let at = path.key("coefficients");
+            if !(2..=sahne_core::shape::MAX_POLY_ORDER).contains(&poly.order) {
+                p.add(path.key("order"), format!("must be 2 to 15, found {}", poly.order));
+            } else if poly.coefficients.len() != sahne_core::shape::poly_len(poly.order) {
+                p.add(
+                    at,
+                    format!(
+                        "must hold {} numbers for order {}, found {}",
+                        sahne_core::shape::poly_len(poly.order),
+                        poly.order,
+                        poly.coefficients.len()
+                    ),
+                );
+            } else if let Some(i) = poly.coefficients.iter().position(|c| !c.is_finite()) {
+                p.add(
+                    at.index(i),
+                    format!("must be a finite number, found {}", poly.coefficients[i]),
+                );
+            } else if poly.coefficients.iter().all(|&c| c == 0.0) {
+                p.add(at, "must not all be 0");
+            }
+        }
+        ObjectDesc::Superellipsoid(s) => {
+            let at = path.key("exponents");
+            for (i, v) in s.exponents.iter().enumerate() {
+                if !(v.is_finite() && *v > 0.0) {
+                    p.add(at.index(i), format!("must be positive, found {v}"));
+                }
+            }
+        }
+        ObjectDesc::Blob(b) => {
+            let before = p.0.len();
+            p.positive(path, "threshold", b.threshold);
+            let at = path.key("components");
+            if b.components.is_empty() {
+                p.add(at.clone(), "must hold at least one component");
+            }
+            for (i, c) in b.components.iter().enumerate() {
+                let cp = at.index(i);
+                p.positive(&cp, "radius", c.radius);
+                if p.finite(&cp, "strength", c.strength) && c.strength == 0.0 {
+                    p.add(cp.key("strength"), "must not be 0");
+                }
+                match (&c.center, &c.base, &c.cap) {
+                    (Some(v), None, None) => {
+                        p.vector(&cp, "center", v);
+                    }
+                    (None, Some(a), Some(b)) => {
+                        if p.vector(&cp, "base", a) & p.vector(&cp, "cap", b) && a == b {
+                            p.add(
+                                cp.key("cap"),
+                                format!("must differ from base, found {b:?} for both"),
+                            );
+                        }
+                    }
+                    _ => p.add(
+                        cp.clone(),
+                        "must have either `center` (a sphere) or `base` and `cap` (a cylinder)",
+                    ),
+                }
+            }
+            if p.0.len() == before && !b.components.iter().any(|c| c.strength > 0.0) {
+                p.add(at, "must hold a component of positive strength (the blob is empty)");
+            } else if p.0.len() == before && crate::build::implicit_of(o).is_none() {
+                p.add(at, "make no blob in single precision");
+            }
+        }
         ObjectDesc::Mesh(m) => {
             let lower = m.file.to_ascii_lowercase();
             let gltf = sahne_io::gltf::is_gltf_path(&m.file);
@@ -635,12 +703,15 @@ fn object(
                     | ObjectDesc::Cylinder(_)
                     | ObjectDesc::Cone(_)
                     | ObjectDesc::Torus(_)
+                    | ObjectDesc::Poly(_)
+                    | ObjectDesc::Superellipsoid(_)
+                    | ObjectDesc::Blob(_)
                     | ObjectDesc::Csg(_) => object(p, &cp, &child.object, known, names),
                     other => p.add(
                         cp.key("type"),
                         format!(
                             "a csg child must be a closed solid (sphere, box, plane, cylinder, \
-                             cone, torus or csg), found `{}`",
+                             cone, torus, poly, superellipsoid, blob or csg), found `{}`",
                             other.kind()
                         ),
                     ),

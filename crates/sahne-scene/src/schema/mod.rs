@@ -313,6 +313,11 @@ mod tests {
                 json!({"type": t, "base": [0, -1, -3], "base_radius": 1, "cap": [0, 1, -3], "cap_radius": 0})
             }
             "torus" => json!({"type": t, "major_radius": 3, "minor_radius": 0.25}),
+            "poly" => {
+                json!({"type": t, "order": 2, "coefficients": [1, 0, 0, 0, 1, 0, 0, 1, 0, -1]})
+            }
+            "superellipsoid" => json!({"type": t, "exponents": [0.5, 0.5]}),
+            "blob" => json!({"type": t, "components": [{"center": [0, 0, -3], "radius": 1}]}),
             "triangle" => json!({"type": t, "vertices": [[0, 0, -3], [1, 0, -3], [0, 1, -3]]}),
             "mesh" => json!({"type": t, "file": "m.glb"}),
             "csg" => json!({"type": t, "operation": "merge", "children": [

@@ -10,10 +10,11 @@ use sahne_core::math::{Rgb, Vec3 as Point};
 use super::probe::{section_of, words_of, words_of_tagged};
 use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
-    AreaLightDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc, CsgOperationDesc, CylinderDesc,
-    DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc, LightKind,
-    MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc, RenderDesc,
-    SphereDesc, SpotLightDesc, ToneMapDesc, TorusDesc, TriangleDesc,
+    AreaLightDesc, BlobDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc, CsgOperationDesc,
+    CylinderDesc, DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc,
+    LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc,
+    PolyDesc, RenderDesc, SphereDesc, SpotLightDesc, SuperellipsoidDesc, ToneMapDesc, TorusDesc,
+    TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -207,6 +208,11 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                     None,
                     &[("center", Vec3), ("major_radius", Pos), ("minor_radius", Pos)],
                 ),
+                "poly" => section_of::<PolyDesc>(None, &[("order", Int), ("coefficients", Table)]),
+                "superellipsoid" => section_of::<SuperellipsoidDesc>(None, &[("exponents", Table)]),
+                "blob" => {
+                    section_of::<BlobDesc>(None, &[("threshold", Pos), ("components", Table)])
+                }
                 // the children are objects: edited as JSON text
                 "csg" => section_of::<CsgDesc>(
                     None,

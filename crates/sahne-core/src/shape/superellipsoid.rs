@@ -222,10 +222,15 @@ impl LineRoots64 {
 /// the interval): its place and value.
 fn golden_min(g: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
     const R: f64 = 0.618_033_988_749_894_8; // (sqrt 5 - 1) / 2
-    let tol = 1e-10 * (b - a);
+                                            // 1e-10 of the interval, but no finer than f64 resolves at its place (a narrower bracket
+                                            // would stop shrinking); and a cap on the steps all the same (each keeps 0.618 of it)
+    let tol = (1e-10 * (b - a)).max(8.0 * f64::EPSILON * a.abs().max(b.abs()));
     let (mut x1, mut x2) = (b - R * (b - a), a + R * (b - a));
     let (mut g1, mut g2) = (g(x1), g(x2));
-    while b - a > tol {
+    for _ in 0..200 {
+        if b - a <= tol {
+            break;
+        }
         if g1 < g2 {
             b = x2;
             (x2, g2) = (x1, g1);
@@ -287,4 +292,19 @@ pub(crate) fn illinois(
         }
     }
     0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_minimum_search_ends_on_an_interval_finer_than_f64_resolves() {
+        // a bracket of a few ulps at 1: 1e-10 of it is below f64's resolution there
+        let (a, b) = (1.0, 1.0 + 4.0 * f64::EPSILON);
+        let (m, gm) = golden_min(&|s: f64| (s - 1.0) * (s - 1.0) - 1e-40, a, b);
+        assert!((a..=b).contains(&m) && gm < 1e-30, "{m} {gm}");
+        let r = illinois(&|s: f64| s - 1.0, 0.0, 3.0, -1.0, 2.0);
+        assert!((r - 1.0).abs() < 1e-12, "{r}");
+    }
 }

@@ -3,8 +3,9 @@
 use std::rc::Rc;
 
 use sahne_scene::desc::{
-    BoxDesc, ConeDesc, CsgChildDesc, CylinderDesc, DiscDesc, MaterialDesc, ObjectDesc, PlaneDesc,
-    SphereDesc, TorusDesc, TransformDesc, TriangleDesc,
+    BlobComponentDesc, BlobDesc, BoxDesc, ConeDesc, CsgChildDesc, CylinderDesc, DiscDesc,
+    MaterialDesc, ObjectDesc, PlaneDesc, PolyDesc, SphereDesc, SuperellipsoidDesc, TorusDesc,
+    TransformDesc, TriangleDesc,
 };
 use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, ScaleDesc, TextureDesc};
 
@@ -15,15 +16,10 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 14] = [
-    "quadric",
-    "quartic",
+const UNRENDERED: [&str; 9] = [
     "prism",
     "lathe",
     "sor",
-    "blob",
-    "superellipsoid",
-    "bicubic_patch",
     "height_field",
     "isosurface",
     "parametric",
@@ -34,6 +30,8 @@ const UNRENDERED: [&str; 14] = [
 
 #[path = "scene_csg.rs"]
 mod csg;
+#[path = "scene_implicit.rs"]
+mod implicit;
 
 /// A shape read from its block, in POV-Ray's local space.
 enum Shape {
@@ -49,6 +47,12 @@ enum Shape {
     Cone([f64; 3], f64, [f64; 3], f64, bool),
     /// Major and minor radius.
     Torus(f64, f64),
+    /// A polynomial's order and coefficients (POV-Ray's order).
+    Poly(u32, Vec<f64>),
+    /// A superellipsoid's exponents e and n.
+    Superellipsoid(f64, f64),
+    /// A blob's threshold and components.
+    Blob(f64, Vec<implicit::Component>),
 }
 
 /// Why a cylinder, cone or torus makes no solid, if it does not (POV-Ray warns and leaves a
@@ -67,6 +71,7 @@ fn degenerate(shape: &Shape) -> Option<&'static str> {
         Shape::Torus(big, r) if !(r > 0.0 && r < big) => {
             Some("a torus needs 0 < minor radius < major radius (spindle tori are not rendered)")
         }
+        Shape::Blob(_, ref comps) => implicit::degenerate_blob(comps),
         _ => None,
     }
 }
@@ -158,6 +163,7 @@ impl Cx {
             "torus" => {
                 Some(Shape::Torus(c.float("the major radius")?, c.float("the minor radius")?))
             }
+            k if implicit::is_implicit(k) => Some(self.implicit_shape(b, &mut c)?),
             k if csg::operation(k).is_some() => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
@@ -180,6 +186,7 @@ impl Cx {
         while let Some(item) = c.next() {
             match item {
                 Item::Word(w, _) if w == "inverse" => mods.inverse = true,
+                Item::Word(w, _) if implicit::own_word(&b.kind, w, &mut c) => {}
                 Item::Word(w, loc) => {
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
@@ -195,6 +202,7 @@ impl Cx {
                         self.warn(loc, format!("`{w}` is read but not rendered"));
                     }
                 }
+                Item::Block(inner) if implicit::own_block(&b.kind, &inner.kind) => {}
                 // a mesh's own parts, read with its shape
                 Item::Block(inner)
                     if matches!(b.kind.as_str(), "mesh" | "mesh2")
@@ -408,6 +416,40 @@ impl Cx {
                 cap_radius,
                 open,
             }),
+            Shape::Poly(order, coefficients) => ObjectDesc::Poly(Box::new(PolyDesc {
+                name: None,
+                material,
+                transform,
+                order,
+                coefficients: if self.mirror {
+                    implicit::mirrored_poly(order, &coefficients)
+                } else {
+                    coefficients
+                },
+            })),
+            // symmetric in z: the mirror keeps it
+            Shape::Superellipsoid(e, n) => ObjectDesc::Superellipsoid(SuperellipsoidDesc {
+                name: None,
+                material,
+                transform,
+                exponents: [e, n],
+            }),
+            Shape::Blob(threshold, comps) => ObjectDesc::Blob(Box::new(BlobDesc {
+                name: None,
+                material,
+                transform,
+                threshold,
+                components: comps
+                    .into_iter()
+                    .map(|(a, cap, radius, strength)| BlobComponentDesc {
+                        center: cap.is_none().then(|| self.p(a)),
+                        base: cap.is_some().then(|| self.p(a)),
+                        cap: cap.map(|c| self.p(c)),
+                        radius,
+                        strength,
+                    })
+                    .collect(),
+            })),
             // POV-Ray's torus lies in the xz plane around y, as Sahne's: the z mirror keeps it
             Shape::Torus(major_radius, minor_radius) => ObjectDesc::Torus(TorusDesc {
                 name: None,
@@ -607,6 +649,7 @@ fn is_object(kind: &str) -> bool {
             | "union"
             | "object"
     ) || csg::operation(kind).is_some()
+        || implicit::is_implicit(kind)
         || UNRENDERED.contains(&kind)
 }
 
@@ -623,3 +666,7 @@ fn norm(v: [f64; 3]) -> Option<[f64; 3]> {
 #[cfg(test)]
 #[path = "scene_solids_tests.rs"]
 mod solids_tests;
+
+#[cfg(test)]
+#[path = "scene_implicit_tests.rs"]
+mod implicit_tests;

@@ -97,7 +97,8 @@ pub(super) fn superellipsoid(c: &mut Cursor) -> Result<(f64, f64), PovError> {
 /// a patch's `type`, `flatness`, `u_steps`, `v_steps`, and `accuracy`/`precision` words.
 pub(super) fn own_word(kind: &str, w: &str, c: &mut Cursor) -> bool {
     match (kind, w) {
-        ("quadric" | "cubic" | "quartic" | "poly" | "blob", "sturm") => true,
+        // an `object` of a declared polynomial may say `sturm` too
+        ("quadric" | "cubic" | "quartic" | "poly" | "blob" | "object", "sturm") => true,
         ("blob", "hierarchy") => {
             c.opt_value();
             true

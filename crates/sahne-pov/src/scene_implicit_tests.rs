@@ -111,3 +111,14 @@ fn a_bicubic_patch_is_a_grid_of_smooth_triangles_through_its_corners() {
         }
     }
 }
+
+#[test]
+fn an_object_of_a_declared_poly_accepts_sturm() {
+    let c = conv(
+        "#declare Q = quadric { <1, 1, 0>, <0, 0, 0>, <0, 0, 0>, -1 }\n\
+         object { Q sturm clipped_by { sphere { 0, 2 } } }",
+    );
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let ObjectDesc::Csg(k) = &c.desc.objects[0] else { panic!("{:?}", c.desc.objects) };
+    assert!(matches!(k.children[0].object, ObjectDesc::Poly(_)) && k.children[1].clip_only);
+}

@@ -41,7 +41,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/superel1", 60.0, ""),
     ("objects/superel2", 60.0, ""),
     ("objects/superel3", 44.0, ""),
-    ("objects/bezier", 30.0, "a mesh of 64 by 64 cells, not 256 by 256"),
+    ("objects/bezier", 30.0, ""),
     ("objects/quartic/bicube", 60.0, ""),
     ("objects/quartic/folium", 50.5, ""),
     ("objects/quartic/grafbic", 14.5, "the clips are scaled by the transform before them"),

@@ -176,7 +176,11 @@ impl Reader<'_> {
                 v = Value::Block(Rc::new(layered));
             }
         }
-        self.eat(";")?;
+        // the `;` is looked for among the raw tokens: a macro called on the next line must not
+        // run before the identifier is declared (`#declare C = "" M(C)`)
+        if matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym(";"), .. })) {
+            self.advance();
+        }
         if !local && self.assign_through_reference(&name, &v) {
             return Ok(());
         }

@@ -222,3 +222,12 @@ fn a_string_that_doubles_in_a_loop_stops_at_its_limit() {
     let e = err("#declare S = \"ab\"; #while (1) #declare S = concat(S, S); #end");
     assert!(e.contains("concat: strings are at most 1048576 bytes"), "{e}");
 }
+
+#[test]
+fn a_macro_called_after_a_declaration_without_semicolon_sees_it() {
+    // POV-Ray's portfolio scenes: `#declare Comment = ""` and, on the next line, a macro
+    // called with it
+    let text =
+        "#macro M(A) box { A } #end\n#declare C = 3\nM(C)\n#declare S = \"\"\nM(strlen(S) + 1)";
+    assert_eq!(out(text).unwrap(), [3.0, 1.0]);
+}

@@ -122,6 +122,16 @@ fn sym(t: &Option<Token>) -> Option<&'static str> {
 }
 
 impl Reader<'_> {
+    /// The next token where an operator may follow a value: an identifier is returned as it
+    /// is, never expanded, since no operator is one (a macro called after a declared value, as
+    /// in `#declare C = "" M(C)`, must not run before the declaration).
+    fn peek_op(&mut self) -> Result<Option<Token>, PovError> {
+        match self.raw_peek()? {
+            t @ Some(Token { tok: Tok::Ident(_), .. }) => Ok(t),
+            _ => self.peek(),
+        }
+    }
+
     /// An expression.
     pub(crate) fn expr(&mut self) -> Result<Value, PovError> {
         let loc = self.peek()?.map_or(self.end_loc.clone(), |t| t.loc);
@@ -130,7 +140,7 @@ impl Reader<'_> {
 
     fn expr_inner(&mut self) -> Result<Value, PovError> {
         let c = self.or()?;
-        if sym(&self.peek()?) == Some("?") {
+        if sym(&self.peek_op()?) == Some("?") {
             let loc = self.next()?.loc;
             let yes = self.expr()?;
             self.expect(":")?;
@@ -149,7 +159,7 @@ impl Reader<'_> {
 
     fn or(&mut self) -> Result<Value, PovError> {
         let mut a = self.and()?;
-        while sym(&self.peek()?) == Some("|") {
+        while sym(&self.peek_op()?) == Some("|") {
             let loc = self.next()?.loc;
             let b = self.and()?;
             a = self.logic(a, b, &loc, false)?;
@@ -159,7 +169,7 @@ impl Reader<'_> {
 
     fn and(&mut self) -> Result<Value, PovError> {
         let mut a = self.compare()?;
-        while sym(&self.peek()?) == Some("&") {
+        while sym(&self.peek_op()?) == Some("&") {
             let loc = self.next()?.loc;
             let b = self.compare()?;
             a = self.logic(a, b, &loc, true)?;
@@ -170,7 +180,7 @@ impl Reader<'_> {
     fn compare(&mut self) -> Result<Value, PovError> {
         let mut a = self.sum()?;
         loop {
-            let op = match sym(&self.peek()?) {
+            let op = match sym(&self.peek_op()?) {
                 Some(s @ ("<=" | ">=" | "=" | "!=")) => s,
                 Some(s @ ("<" | ">")) if self.in_vector == 0 => s,
                 _ => return Ok(a),
@@ -196,7 +206,7 @@ impl Reader<'_> {
     fn sum(&mut self) -> Result<Value, PovError> {
         let mut a = self.product()?;
         loop {
-            let op = match sym(&self.peek()?) {
+            let op = match sym(&self.peek_op()?) {
                 Some("+") => Op::Add,
                 Some("-") => Op::Sub,
                 _ => return Ok(a),
@@ -210,7 +220,7 @@ impl Reader<'_> {
     fn product(&mut self) -> Result<Value, PovError> {
         let mut a = self.unary()?;
         loop {
-            let op = match sym(&self.peek()?) {
+            let op = match sym(&self.peek_op()?) {
                 Some("*") => Op::Mul,
                 Some("/") => Op::Div,
                 _ => return Ok(a),
@@ -246,14 +256,14 @@ impl Reader<'_> {
         let mut a = self.primary()?;
         loop {
             if let Value::Array(arr) = &a {
-                if sym(&self.peek()?) == Some("[") {
+                if sym(&self.peek_op()?) == Some("[") {
                     let arr = arr.clone();
                     let loc = self.peek()?.map_or(self.end_loc.clone(), |t| t.loc);
                     a = self.index_value(&arr, &loc)?;
                     continue;
                 }
             }
-            if sym(&self.peek()?) != Some(".") {
+            if sym(&self.peek_op()?) != Some(".") {
                 break;
             }
             let loc = self.next()?.loc;

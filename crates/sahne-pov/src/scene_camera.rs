@@ -141,7 +141,13 @@ impl Cx {
                 [0, 1, 2].map(|i| location[i] + direction[i] / d)
             }
         };
-        let hint = if look_at.is_some() { sky } else { up };
+        let mut hint = if look_at.is_some() { sky } else { up };
+        let view = [0, 1, 2].map(|i| target[i] - location[i]);
+        if len(cross(hint, view)) <= 1e-12 * len(hint) * len(view) {
+            // looking along the sky: POV-Ray keeps the `right` given and takes `up` square to
+            // it and the view (`direction x right`)
+            hint = cross(view, right);
+        }
         let (location, target) = (moved.point(location), moved.point(target));
         let hint = [0, 1, 2].map(|i| (0..3).map(|j| moved.l[i][j] * hint[j]).sum::<f64>());
         self.desc.camera.position = self.p(location);

@@ -72,6 +72,14 @@ fn wide_cameras_become_projections_with_their_angles_and_lengths() {
 }
 
 #[test]
+fn a_camera_looking_along_its_sky_keeps_its_right() {
+    // straight down from above, sky y: up is direction x right = +z in POV-Ray's space, -z in
+    // Sahne's (this camera gives POV-Ray's picture byte for byte)
+    let c = conv("camera { location 22*y up y right x look_at 0 }");
+    assert!(near(c.desc.camera.up, [0.0, 0.0, -22.0]), "{:?}", c.desc.camera.up);
+}
+
+#[test]
 fn a_cameras_transforms_move_its_frame() {
     let c = conv("camera { location <0, 0, -5> look_at 0 rotate y*90 translate y }");
     assert!(near(c.desc.camera.position, [-5.0, 1.0, 0.0]), "{:?}", c.desc.camera.position);

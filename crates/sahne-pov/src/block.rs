@@ -66,7 +66,8 @@ impl Reader<'_> {
     /// A value after `#declare X =` or as a macro argument: a block when a word and `{`
     /// follow, else an expression.
     pub(crate) fn value(&mut self) -> Result<Value, PovError> {
-        if let Some(Token { tok: Tok::Ident(word), loc }) = self.peek()? {
+        // directives first: `#declare T = #if (C) union { .. } #else merge { .. } #end`
+        if let Some(Token { tok: Tok::Ident(word), loc }) = self.peek_item()? {
             if !self.is_value(&word)
                 && word != "function"
                 && matches!(self.raw_peek2(), Some(Token { tok: Tok::Sym("{"), .. }))

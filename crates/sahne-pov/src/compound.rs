@@ -78,8 +78,9 @@ impl Reader<'_> {
                 *at += 1;
             }
             n += 1;
-            if !self.eat(",")? {
-                self.expect("}")?;
+            // POV-Ray reads a missing comma between two values as one (`<1, 2> <3, 4>` and
+            // `"A" "B"` in its sample scenes)
+            if !self.eat(",")? && self.eat("}")? {
                 break;
             }
         }
@@ -184,6 +185,12 @@ impl Reader<'_> {
             }
         } else {
             params = vec!["x".into(), "y".into(), "z".into()];
+            // a height field's `function W, H { .. }`: its resolution, read and passed over
+            if !matches!(self.peek()?, Some(Token { tok: Tok::Sym("{"), .. })) {
+                self.expr()?;
+                self.eat(",")?;
+                self.expr()?;
+            }
         }
         self.expect("{")?;
         let mut depth = 1;

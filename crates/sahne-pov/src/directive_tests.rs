@@ -231,3 +231,23 @@ fn a_macro_called_after_a_declaration_without_semicolon_sees_it() {
         "#macro M(A) box { A } #end\n#declare C = 3\nM(C)\n#declare S = \"\"\nM(strlen(S) + 1)";
     assert_eq!(out(text).unwrap(), [3.0, 1.0]);
 }
+
+#[test]
+fn povray_sample_scene_forms_read_as_povray_reads_them() {
+    // an array with a comma missing at a line's end, a vector with a comma before `>`, a
+    // declared value chosen by `#if`, a height field's function resolution
+    let text = "#declare A = array[4] { <1, 2>, <3, 4>\n <5, 6>, <7, 8,> }\n\
+                #declare B = #if (1) 9 #else 10 #end\n\
+                #declare F = function 30, 30 { x }\n\
+                box { A[2] A[3] B }";
+    assert_eq!(out(text).unwrap(), [9.0]);
+    let r = read_str(text, "d.pov", &Options::default()).unwrap();
+    let Item::Block(b) = &r.items[0] else { panic!() };
+    let vals: Vec<&Value> = b
+        .items
+        .iter()
+        .filter_map(|i| if let Item::Value(v, _) = i { Some(v) } else { None })
+        .collect();
+    assert_eq!(vals[0], &Value::Vector(vec![5.0, 6.0]));
+    assert_eq!(vals[1], &Value::Vector(vec![7.0, 8.0]));
+}

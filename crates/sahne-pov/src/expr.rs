@@ -182,7 +182,9 @@ impl Reader<'_> {
         loop {
             let op = match sym(&self.peek_op()?) {
                 Some(s @ ("<=" | ">=" | "=" | "!=")) => s,
-                Some(s @ ("<" | ">")) if self.in_vector == 0 => s,
+                // POV-Ray compares floats only: after a vector, `<` opens the next one
+                // (`<1, 2> <3, 4>` in an array without its comma)
+                Some(s @ ("<" | ">")) if self.in_vector == 0 && !matches!(a, Value::Vector(_)) => s,
                 _ => return Ok(a),
             };
             let loc = self.next()?.loc;
@@ -360,6 +362,10 @@ impl Reader<'_> {
             // POV-Ray reads `< -1 0 0 >` without commas too (woods.inc has one)
             if !self.eat(",")? && out.len() >= MAX_COMPONENTS {
                 self.expect(",")?;
+            }
+            // and a comma before the `>`: `rgb <0.2, 0.1, 0.5,>`
+            if self.eat(">")? {
+                return Ok(out);
             }
         }
     }

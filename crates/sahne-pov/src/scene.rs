@@ -227,7 +227,7 @@ impl Cx {
                 let mut c = Cursor::new(b);
                 let col = c.color("a colour")?;
                 self.desc.render.background =
-                    BackgroundDesc::Color(ColorDesc([col[0], col[1], col[2]]));
+                    BackgroundDesc::Color(ColorDesc(self.rgb(&col, &b.loc)));
                 Ok(())
             }
             "global_settings" => self.global(b),
@@ -339,7 +339,7 @@ impl Cx {
             match item {
                 Item::Word(w, loc) if w == "ambient_light" => {
                     let col = c.color("a colour")?;
-                    self.desc.render.ambient = ColorDesc([col[0], col[1], col[2]]);
+                    self.desc.render.ambient = ColorDesc(self.rgb(&col, loc));
                     let _ = loc;
                 }
                 Item::Word(w, loc) if w == "assumed_gamma" => {
@@ -374,7 +374,26 @@ impl Cx {
 
     /// `light_source { <pos>, colour .. }`: a point light, or with `spotlight`, `parallel` or
     /// `area_light`, Sahne's spot, directional or area light.
+    /// The red, green and blue of a colour read at `loc`; negative ones (POV-Ray's light that
+    /// takes light away) are drawn as 0, with a warning.
+    pub(super) fn rgb(&mut self, col: &[f64; 5], loc: &Loc) -> [f64; 3] {
+        let c = [col[0], col[1], col[2]];
+        if c.iter().any(|v| *v < 0.0) {
+            self.warn(loc, format!("negative colour components are drawn as 0: {c:?}"));
+        }
+        c.map(|v| v.max(0.0))
+    }
+
     fn light(&mut self, b: &Block) -> Result<(), PovError> {
+        // `light_source { Declared translate .. }`: the declared light's items, then these
+        if let Some(Item::Block(first)) = b.items.first() {
+            if first.kind == "light_source" {
+                let mut merged = (**first).clone();
+                merged.items.extend(b.items[1..].iter().cloned());
+                merged.loc = b.loc.clone();
+                return self.deeper(&b.loc, |cx| cx.light(&merged));
+            }
+        }
         let mut c = Cursor::new(b);
         let pos = c.vec3("the light's position")?;
         let mut color = [1.0; 3];
@@ -389,7 +408,7 @@ impl Cx {
             match item {
                 Item::Value(v, loc) => {
                     let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
-                    color = [col[0], col[1], col[2]];
+                    color = self.rgb(&col, loc);
                 }
                 Item::Word(w, loc) => {
                     if let Some(t) = self.transform_word(w, loc, &mut c)? {

@@ -379,13 +379,22 @@ impl Cx {
                 center: self.p(center),
                 radius,
             }),
-            Shape::Box(a, b) => ObjectDesc::Box(BoxDesc {
-                name: None,
-                material,
-                transform,
-                min: self.p([a[0].min(b[0]), a[1].min(b[1]), a[2].max(b[2])]),
-                max: self.p([a[0].max(b[0]), a[1].max(b[1]), a[2].min(b[2])]),
-            }),
+            Shape::Box(a, b) => {
+                let (pa, pb) = (self.p(a), self.p(b));
+                let mut min = [0, 1, 2].map(|i| pa[i].min(pb[i]));
+                let mut max = [0, 1, 2].map(|i| pa[i].max(pb[i]));
+                // POV-Ray draws a box flat on an axis as a rectangle: Sahne's box needs some
+                // thickness, a hair of the box's size
+                let size = (0..3).map(|i| max[i] - min[i]).fold(0.0f64, f64::max);
+                let hair = 1e-5 * size.max(1e-3);
+                for i in 0..3 {
+                    if max[i] - min[i] < hair {
+                        let mid = 0.5 * (max[i] + min[i]);
+                        (min[i], max[i]) = (mid - 0.5 * hair, mid + 0.5 * hair);
+                    }
+                }
+                ObjectDesc::Box(BoxDesc { name: None, material, transform, min, max })
+            }
             Shape::Disc(center, normal, radius, inner_radius) => ObjectDesc::Disc(DiscDesc {
                 name: None,
                 material,
@@ -531,10 +540,15 @@ impl Cx {
                     "diffuse" => m.diffuse = c.float("a number")?,
                     "brilliance" => {
                         let b = c.float("a number")?;
-                        if b <= 0.0 {
-                            return Err(PovError::new(loc.clone(), "brilliance must be positive"));
+                        if b < 0.0 {
+                            return Err(PovError::new(
+                                loc.clone(),
+                                "brilliance must not be negative",
+                            ));
                         }
-                        m.brilliance = b;
+                        // POV-Ray's brilliance 0 lights evenly (cos^0); Sahne's exponent must be
+                        // positive, and cos^1e-6 is 1 to within 1e-5 where the light reaches
+                        m.brilliance = b.max(1e-6);
                     }
                     "phong" => phong = Some(c.float("a number")?),
                     "phong_size" => m.shininess = c.float("a number")?,

@@ -42,9 +42,9 @@ impl Cx {
                 Item::Value(v, loc) => {
                     let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
                     if spec.is_checker() {
-                        list.push(ColorDesc([col[0], col[1], col[2]]));
+                        list.push(ColorDesc(self.rgb(&col, loc)));
                     } else {
-                        m.color = TextureDesc::Color(ColorDesc([col[0], col[1], col[2]]));
+                        m.color = TextureDesc::Color(ColorDesc(self.rgb(&col, loc)));
                         m.transparency = (col[3] + col[4]).clamp(0.0, 1.0);
                         // the share of it that the colour tints: filter against transmit
                         m.filter = if col[3] + col[4] > 0.0 {
@@ -173,12 +173,42 @@ impl Cx {
                 Item::Block(e) if e.kind == "[" => {
                     let mut nums = Vec::new();
                     let mut cols = Vec::new();
-                    for i in &e.items {
+                    // POV-Ray's old colour words: `[0.5 red 1 blue 0.4]`
+                    let mut words: Option<[f64; 5]> = None;
+                    let mut it = e.items.iter().peekable();
+                    while let Some(i) = it.next() {
+                        if let Item::Word(w, loc) = i {
+                            let k = match w.as_str() {
+                                "red" => 0,
+                                "green" => 1,
+                                "blue" => 2,
+                                "filter" => 3,
+                                "transmit" => 4,
+                                _ => {
+                                    return Err(PovError::new(
+                                        loc.clone(),
+                                        format!("`{w}` is not part of a colour map entry"),
+                                    ))
+                                }
+                            };
+                            let Some(Item::Value(Value::Float(f), _)) = it.next() else {
+                                return Err(PovError::new(
+                                    loc.clone(),
+                                    format!("`{w}` needs a number"),
+                                ));
+                            };
+                            words.get_or_insert([0.0; 5])[k] = *f;
+                            if !matches!(it.peek(), Some(Item::Word(..))) {
+                                let c = words.take().unwrap_or_default();
+                                cols.push(ColorDesc(self.rgb(&c, loc)));
+                            }
+                            continue;
+                        }
                         match i {
                             Item::Value(Value::Float(f), _) if cols.is_empty() => nums.push(*f),
                             Item::Value(v, loc) => {
                                 let c = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
-                                cols.push(ColorDesc([c[0], c[1], c[2]]));
+                                cols.push(ColorDesc(self.rgb(&c, loc)));
                             }
                             other => {
                                 return Err(PovError::new(

@@ -258,6 +258,34 @@ fn spot_parallel_and_area_lights_become_sahnes() {
 }
 
 #[test]
+fn sample_scene_forms_convert_as_povray_draws_them() {
+    let c = conv(
+        "#declare L = light_source { <0, 5, 0> rgb 1 shadowless }\n\
+         light_source { L translate x }\n\
+         box { <0, 0, 0>, <1, 1, 0> pigment { rgb <-1, 0.5, 0> } finish { brilliance 0 } }\n\
+         sphere { 0, 1 pigment { gradient x color_map { [0 red 1 blue 0.5] [1 green 1] } } }",
+    );
+    let LightDesc::Point(l) = &c.desc.lights[0] else { panic!() };
+    assert!(l.shadowless && near(l.position, [1.0, 5.0, 0.0]), "{l:?}");
+    // a flat box gets a hair of thickness; the negative red is drawn as 0, and warned
+    let ObjectDesc::Box(b) = &c.desc.objects[0] else { panic!() };
+    assert!(b.max[2] > b.min[2] && b.max[2] - b.min[2] < 1e-4, "{b:?}");
+    let Some(MaterialRef::Inline(m)) = &b.material else { panic!() };
+    assert_eq!(m.color, TextureDesc::Color(ColorDesc([0.0, 0.5, 0.0])));
+    assert!(m.brilliance > 0.0 && m.brilliance < 1e-5);
+    assert!(c.warnings[0].to_string().contains("negative colour components"), "{:?}", c.warnings);
+    let ObjectDesc::Sphere(s) = &c.desc.objects[1] else { panic!() };
+    let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
+    let TextureDesc::Table(sahne_scene::values::TextureTableDesc::Pattern { map, .. }) = &m.color
+    else {
+        panic!()
+    };
+    let map = map.as_ref().unwrap();
+    assert_eq!(map[0], (0.0, ColorDesc([1.0, 0.0, 0.5])));
+    assert_eq!(map[1], (1.0, ColorDesc([0.0, 1.0, 0.0])));
+}
+
+#[test]
 fn shadowless_and_fading_lights_keep_their_options() {
     let c = conv(
         "light_source { <0, 5, 0> rgb 1 shadowless fade_distance 3 fade_power 2 }\n\

@@ -251,3 +251,12 @@ fn povray_sample_scene_forms_read_as_povray_reads_them() {
     assert_eq!(vals[0], &Value::Vector(vec![5.0, 6.0]));
     assert_eq!(vals[1], &Value::Vector(vec![7.0, 8.0]));
 }
+
+#[test]
+fn a_macro_whose_if_gives_a_value_ends_its_branch_inside_an_expression() {
+    // benchmark.pov: `<FnA(I / ResSpl), I / ResSpl, 0>` with FnA an `#if .. #else .. #end`
+    let text = "#macro F(X)\n #if (X < 0.13)\n 0.5 + X\n #else\n 0.2\n #end\n#end\n\
+                #declare P = <F(0.1), F(0.5) + 1, 0>;\n#declare Q = P.x\n#declare R = Q * 2\n\
+                box { P.x P.y R }";
+    assert_eq!(out(text).unwrap(), [0.6, 1.2, 1.2]);
+}

@@ -128,6 +128,14 @@ impl Reader<'_> {
     fn peek_op(&mut self) -> Result<Option<Token>, PovError> {
         match self.raw_peek()? {
             t @ Some(Token { tok: Tok::Ident(_), .. }) => Ok(t),
+            Some(Token { tok: Tok::Directive(_), .. }) => {
+                // `#if (C) 1 #else 2 #end + 3`: the branch ends, and the expression goes on
+                self.run_control_ends()?;
+                match self.raw_peek()? {
+                    Some(Token { tok: Tok::Directive(_), .. }) => self.raw_peek(),
+                    _ => self.peek_op(),
+                }
+            }
             _ => self.peek(),
         }
     }

@@ -356,11 +356,26 @@ impl<'a> Reader<'a> {
 
     /// Takes the symbol `sym` when it is next.
     pub(crate) fn eat(&mut self, sym: &str) -> Result<bool, PovError> {
+        self.run_control_ends()?;
         if matches!(self.peek()?, Some(Token { tok: Tok::Sym(s), .. }) if s == sym) {
             self.advance();
             return Ok(true);
         }
         Ok(false)
+    }
+
+    /// Runs the `#else`, `#elseif` and `#end` that come next: between two tokens of an
+    /// expression they only end a branch or a loop (a macro whose `#if` gives one value of a
+    /// vector, `<F(x), 2, 0>`), while any other directive waits for the statement before it to
+    /// be done (`#declare A = 1` then `#declare B = A`).
+    pub(crate) fn run_control_ends(&mut self) -> Result<(), PovError> {
+        while let Some(Token { tok: Tok::Directive(word), loc }) = self.raw_peek()? {
+            if !matches!(word.as_str(), "else" | "elseif" | "end") {
+                break;
+            }
+            self.directive(&word, &loc)?;
+        }
+        Ok(())
     }
 
     pub(crate) fn lookup(&self, name: &str) -> Option<&Value> {

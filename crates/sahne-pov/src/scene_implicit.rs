@@ -87,6 +87,8 @@ pub(super) fn superellipsoid(c: &mut Cursor) -> Result<(f64, f64), PovError> {
     let v = v.components().map_err(|m| PovError::new(loc.clone(), m))?;
     match v[..] {
         [e, n, ..] if e > 0.0 && n > 0.0 => Ok((e, n)),
+        // a float is promoted to a vector of it, as POV-Ray promotes it
+        [e] if e > 0.0 => Ok((e, e)),
         _ => Err(PovError::new(loc, "a superellipsoid needs exponents <e, n> > 0")),
     }
 }

@@ -237,6 +237,14 @@ impl Cx {
         if let (true, Some(m)) = (own_pattern, mat.as_mut()) {
             self.finish_pattern(m, &ctx.m);
         }
+        let operand = in_csg || mods.inverse || !mods.clips.is_empty();
+        if let (true, Some(Shape::Cone(.., open @ true))) = (operand, &mut shape) {
+            // POV-Ray classifies points against an open cylinder's closed solid in CSG, which is
+            // what Sahne's closed one draws, caps included
+            *open = false;
+            let msg = format!("an open `{}` in CSG or clipped is drawn with its caps", b.kind);
+            self.warn(&b.loc, msg);
+        }
         let m = local.then(&ctx.m);
         let inner = Ctx { m, mat: mat.map(Rc::new) };
         let made = match shape {

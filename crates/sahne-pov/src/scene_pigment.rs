@@ -39,6 +39,9 @@ impl Cx {
         let mut place = Affine::IDENTITY;
         while let Some(item) = c.next() {
             match item {
+                Item::Value(Value::Function(_), loc) => {
+                    self.warn(loc, "a function pigment is not rendered");
+                }
                 Item::Value(v, loc) => {
                     let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
                     if spec.is_checker() {
@@ -119,6 +122,10 @@ impl Cx {
         let mut place = Affine::IDENTITY;
         while let Some(item) = c.next() {
             match item {
+                Item::Value(Value::Function(_), loc) => {
+                    self.warn(loc, "a function normal is not rendered");
+                    return Ok(());
+                }
                 Item::Value(v, loc) => {
                     amount = v.float().map_err(|e| PovError::new(loc.clone(), e))?;
                 }

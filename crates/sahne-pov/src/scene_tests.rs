@@ -286,6 +286,21 @@ fn sample_scene_forms_convert_as_povray_draws_them() {
 }
 
 #[test]
+fn function_textures_and_open_operands_are_warned_not_refused() {
+    let c = conv(
+        "#declare F = function { x }\n\
+         sphere { 0, 1 pigment { function { abs(z) } } normal { function { F(x, y, z) } 0.3 } }\n\
+         difference { cylinder { 0, y, 1 open } sphere { 0, 0.5 } }\n\
+         superellipsoid { 0.5 }",
+    );
+    let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
+    assert!(w[0].contains("a function pigment is not rendered"), "{w:?}");
+    assert!(w[1].contains("a function normal is not rendered"), "{w:?}");
+    assert!(w[2].contains("an open `cylinder` in CSG or clipped is drawn with its caps"), "{w:?}");
+    assert_eq!(c.desc.objects.len(), 3);
+}
+
+#[test]
 fn shadowless_and_fading_lights_keep_their_options() {
     let c = conv(
         "light_source { <0, 5, 0> rgb 1 shadowless fade_distance 3 fade_power 2 }\n\

@@ -260,3 +260,13 @@ fn a_macro_whose_if_gives_a_value_ends_its_branch_inside_an_expression() {
                 box { P.x P.y R }";
     assert_eq!(out(text).unwrap(), [0.6, 1.2, 1.2]);
 }
+
+#[test]
+fn vstr_writes_a_vectors_components_and_vturbulence_is_warned() {
+    let text = "#declare S = vstr(3, <1, 2.5, -3>, \", \", 0, 1)\n\
+                #declare T = vturbulence(2, 0.5, 6, <0.3, 0.2, 0.1>)\n\
+                box { strcmp(S, \"1.0, 2.5, -3.0\") (vlength(T) > 0) }";
+    assert_eq!(out(text).unwrap(), [0.0, 1.0]);
+    let r = read_str(text, "d.pov", &Options::default()).unwrap();
+    assert!(r.warnings[0].to_string().contains("vturbulence is Sahne's own noise"));
+}

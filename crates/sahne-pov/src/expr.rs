@@ -86,6 +86,8 @@ fn is_function(word: &str) -> bool {
             | "acosh"
             | "atanh"
             | "strupr"
+            | "vstr"
+            | "vturbulence"
             | "strlwr"
             | "asc"
             | "strcmp"
@@ -500,6 +502,13 @@ impl Reader<'_> {
 
     fn call(&mut self, name: &str, loc: &Loc) -> Result<Value, PovError> {
         let args = self.args()?;
+        if name == "vturbulence" && !self.turbulence_warned {
+            self.turbulence_warned = true;
+            self.warn(
+                loc,
+                "vturbulence is Sahne's own noise, not POV-Ray's: what it places differs",
+            );
+        }
         let r = crate::functions::call(name, &args);
         let v = r.map_err(|m| self.fail(loc, format!("{name}: {m}")))?;
         let finite = match &v {

@@ -29,6 +29,8 @@ fn arity(name: &str) -> (usize, usize) {
         "min" | "max" => (1, usize::MAX),
         "concat" => (1, usize::MAX),
         "str" => (3, 3),
+        "vstr" => (5, 5),
+        "vturbulence" => (4, 4),
         _ => (1, 1),
     }
 }
@@ -188,6 +190,38 @@ pub fn call(name: &str, args: &[(Value, Loc)]) -> Result<Value, String> {
                 }
             }
             Ok(Value::Str(s))
+        }
+        "vstr" => {
+            // vstr(n, vector, separator, width, precision): the first n components as `str`
+            // writes them, between separators
+            let n = float(args, 0)?.clamp(0.0, 5.0) as usize;
+            let v = args[1].0.components()?;
+            let sep = string(args, 2)?;
+            let mut parts = Vec::new();
+            for i in 0..n {
+                let c = v.get(i).copied().unwrap_or(0.0);
+                let a = [(Value::Float(c), args[0].1.clone()), args[3].clone(), args[4].clone()];
+                let Value::Str(s) = call("str", &a)? else { unreachable!("str gives a string") };
+                parts.push(s);
+            }
+            Ok(Value::Str(parts.join(&sep)))
+        }
+        "vturbulence" => {
+            // vturbulence(lambda, omega, octaves, point): Sahne's noise (not POV-Ray's values),
+            // the displacement a turbulence warp would move the point by
+            let (lambda, omega, octaves) = (float(args, 0)?, float(args, 1)?, float(args, 2)?);
+            let p = vec3(args, 3)?;
+            let o = sahne_core::texture::noise::Octaves {
+                octaves: octaves.clamp(1.0, 10.0) as u32,
+                omega: omega as f32,
+                lambda: lambda as f32,
+            };
+            let d = o.vector_turbulence(sahne_core::math::Vec3::new(
+                p[0] as f32,
+                p[1] as f32,
+                p[2] as f32,
+            ));
+            Ok(Value::Vector(vec![d.x as f64, d.y as f64, d.z as f64]))
         }
         "str" => {
             // str(value, width, precision): at least `width` characters (negative: padded

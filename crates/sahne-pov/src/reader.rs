@@ -150,6 +150,8 @@ pub struct Reader<'a> {
     pub(crate) in_vector: u32,
     /// The states of the random number streams made by `seed`.
     pub(crate) streams: Vec<u64>,
+    /// `vturbulence` was warned of.
+    pub(crate) turbulence_warned: bool,
     /// A `#default { .. }` just read, to be the next item of the block being read.
     pub(crate) pending: Option<Rc<crate::block::Block>>,
     /// Blocks and expressions open now (see [`MAX_NESTING`]).
@@ -188,6 +190,7 @@ impl<'a> Reader<'a> {
             end_loc,
             in_vector: 1,
             streams: Vec::new(),
+            turbulence_warned: false,
             pending: None,
             nesting: 0,
         })

@@ -60,6 +60,8 @@ pub(crate) fn starts_expression(word: &str) -> bool {
             | "rand"
             | "dimensions"
             | "dimension_size"
+            | "min_extent"
+            | "max_extent"
     ) || is_function(word)
 }
 
@@ -405,6 +407,7 @@ impl Reader<'_> {
             "seed" => self.seed(loc),
             "rand" => self.rand(loc),
             "dimensions" | "dimension_size" => self.array_function(word, loc),
+            "min_extent" | "max_extent" => self.extent(word, loc),
             "pi" => f(std::f64::consts::PI),
             "tau" => f(std::f64::consts::TAU),
             "clock" => f(self.opts.clock),

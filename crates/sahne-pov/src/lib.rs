@@ -19,6 +19,7 @@ mod compound;
 mod directive;
 pub mod error;
 mod expr;
+mod extent;
 mod functions;
 pub mod lexer;
 pub mod reader;

@@ -118,6 +118,10 @@ impl Reader<'_> {
                 self.pending = Some(Rc::new(b));
                 Ok(())
             }
+            "fopen" => self.fopen(loc),
+            "fclose" => self.fclose(),
+            "write" => self.fwrite(loc),
+            "read" => self.fread(loc),
             other => Err(self.fail(loc, format!("unknown or unsupported directive `#{other}`"))),
         }
     }

@@ -193,7 +193,7 @@ fn unbalanced_directives_are_located_errors() {
     assert_eq!(err("box { 1 }\n#if (1) box { 2 }"), "d.pov:2:1: this directive has no `#end`");
     assert_eq!(err("#end"), "d.pov:1:1: `#end` without an opening directive");
     assert_eq!(err("#else"), "d.pov:1:1: `#else` without `#if`");
-    assert_eq!(err("#fopen F \"x\" read"), "d.pov:1:1: unknown or unsupported directive `#fopen`");
+    assert_eq!(err("#render \"x\""), "d.pov:1:1: unknown or unsupported directive `#render`");
     assert_eq!(err("sphere { 1"), "d.pov:1:1: `sphere {` has no closing `}`");
     assert_eq!(
         err("#macro M(A) A #end M(1, 2)").lines().next().unwrap(),
@@ -269,4 +269,20 @@ fn vstr_writes_a_vectors_components_and_vturbulence_is_warned() {
     assert_eq!(out(text).unwrap(), [0.0, 1.0]);
     let r = read_str(text, "d.pov", &Options::default()).unwrap();
     assert!(r.warnings[0].to_string().contains("vturbulence is Sahne's own noise"));
+}
+
+#[test]
+fn files_written_stay_in_memory_and_read_back_until_their_end() {
+    // language/fileio.pov: write a file, read it back; the identifier is undefined at the end
+    let text = "#fopen F \"t.txt\" write\n#write (F, \"\\\"a\\\",\", 5, \",\", <1, 2, 3>, \"\\n\")\n\
+                #write (F \",\", -2)\n#fclose F\n#fopen G \"t.txt\" read\n\
+                #read (G, S, N, V)\n#read (G, M)\n#declare K = 0;\n\
+                #while (defined(G)) #read (G, X) #declare K = K + 1; #end\n\
+                box { strlen(S) N V.z M K }";
+    // the loop turns once more: its read meets the end, as in POV-Ray
+    assert_eq!(out(text).unwrap(), [1.0, 5.0, 3.0, -2.0, 1.0]);
+    let r = read_str(text, "d.pov", &Options::default()).unwrap();
+    assert!(r.warnings[0].to_string().contains("written to memory only"), "{:?}", r.warnings);
+    assert!(out("#fopen F \"none.txt\" read").unwrap_err().contains("file \"none.txt\" not found"));
+    assert!(out("#fopen F \"a\" write #read (F, X)").unwrap_err().contains("not a file open to read"));
 }

@@ -62,6 +62,7 @@ pub(crate) fn starts_expression(word: &str) -> bool {
             | "dimension_size"
             | "min_extent"
             | "max_extent"
+            | "defined"
     ) || is_function(word)
 }
 
@@ -408,6 +409,17 @@ impl Reader<'_> {
             "rand" => self.rand(loc),
             "dimensions" | "dimension_size" => self.array_function(word, loc),
             "min_extent" | "max_extent" => self.extent(word, loc),
+            "defined" => {
+                // `defined(NAME)`: whether NAME is declared (a file's identifier is undefined
+                // at its end)
+                self.expect("(")?;
+                let t = self.next()?;
+                let Tok::Ident(name) = t.tok else {
+                    return Err(self.fail(&t.loc, "`defined` takes an identifier"));
+                };
+                self.expect(")")?;
+                f(f64::from(u8::from(self.is_value(&name) || self.macros.contains_key(&name))))
+            }
             "pi" => f(std::f64::consts::PI),
             "tau" => f(std::f64::consts::TAU),
             "clock" => f(self.opts.clock),

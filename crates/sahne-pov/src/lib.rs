@@ -20,6 +20,7 @@ mod directive;
 pub mod error;
 mod expr;
 mod extent;
+mod fileio;
 mod functions;
 pub mod lexer;
 pub mod reader;

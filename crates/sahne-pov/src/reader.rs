@@ -152,6 +152,12 @@ pub struct Reader<'a> {
     pub(crate) streams: Vec<u64>,
     /// `vturbulence` was warned of.
     pub(crate) turbulence_warned: bool,
+    /// The files `#fopen` opened, by identifier.
+    pub(crate) files: BTreeMap<String, crate::fileio::OpenFile>,
+    /// That files are not written was warned of.
+    pub(crate) files_warned: bool,
+    /// What the scene wrote to files, by the name it opened them with (kept in memory).
+    pub(crate) written: BTreeMap<String, String>,
     /// A `#default { .. }` just read, to be the next item of the block being read.
     pub(crate) pending: Option<Rc<crate::block::Block>>,
     /// Blocks and expressions open now (see [`MAX_NESTING`]).
@@ -191,6 +197,9 @@ impl<'a> Reader<'a> {
             in_vector: 1,
             streams: Vec::new(),
             turbulence_warned: false,
+            files: BTreeMap::new(),
+            files_warned: false,
+            written: BTreeMap::new(),
             pending: None,
             nesting: 0,
         })
@@ -457,12 +466,9 @@ impl<'a> Reader<'a> {
 
     /// Reads the included file `name`, looked up beside the including file, then in each
     /// include folder, then in [`SYSTEM_INCLUDE_DIR`] when asked for and present.
-    pub(crate) fn include(&mut self, name: &str, at: &Loc) -> Result<(), PovError> {
-        let files = self.frames.iter().filter(|f| matches!(f.kind, FrameKind::File { .. })).count();
-        if files > MAX_INCLUDE_DEPTH {
-            return Err(self.fail(at, format!("includes nested deeper than {MAX_INCLUDE_DEPTH}")));
-        }
-        self.step(at)?;
+    /// Where files are looked for: beside the file being read, then `--include` folders, then
+    /// POV-Ray's include folder.
+    pub(crate) fn include_dirs(&self) -> Vec<PathBuf> {
         let here = self.frames.iter().rev().find_map(|f| match &f.kind {
             FrameKind::File { dir, .. } => Some(dir.clone()),
             FrameKind::Macro { .. } => None,
@@ -472,7 +478,16 @@ impl<'a> Reader<'a> {
         if self.opts.system_includes {
             dirs.push(PathBuf::from(SYSTEM_INCLUDE_DIR));
         }
-        for dir in dirs {
+        dirs
+    }
+
+    pub(crate) fn include(&mut self, name: &str, at: &Loc) -> Result<(), PovError> {
+        let files = self.frames.iter().filter(|f| matches!(f.kind, FrameKind::File { .. })).count();
+        if files > MAX_INCLUDE_DEPTH {
+            return Err(self.fail(at, format!("includes nested deeper than {MAX_INCLUDE_DEPTH}")));
+        }
+        self.step(at)?;
+        for dir in self.include_dirs() {
             let path = dir.join(name);
             if let Some(text) = self.loader.load(&path) {
                 let shown: Rc<str> = Rc::from(path.to_string_lossy().as_ref());

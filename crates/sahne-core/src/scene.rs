@@ -91,6 +91,9 @@ pub struct Scene {
     catchers: Vec<bool>,
     /// Fog filling the scene (the Whitted integrator's).
     fog: Option<crate::integrator::Fog>,
+    /// The Whitted integrator's cut-off of rays whose share of the pixel is below it (POV-Ray's
+    /// `adc_bailout`); 0: none.
+    bailout: f32,
     /// Per light: it casts no shadows (POV-Ray's `shadowless`); empty when every light does.
     shadowless: Vec<bool>,
     /// The gamma of the space the scene's colours are in (POV-Ray's `assumed_gamma`); 1:
@@ -162,6 +165,7 @@ impl Scene {
             transparent_background: false,
             fog: None,
             shadowless: Vec::new(),
+            bailout: 0.0,
             assumed_gamma: 1.0,
             catchers: Vec::new(),
         }
@@ -366,6 +370,20 @@ impl Scene {
     /// Sets the fog (the Whitted integrator's; the path tracer ignores it).
     pub fn set_fog(&mut self, fog: Option<crate::integrator::Fog>) {
         self.fog = fog;
+    }
+
+    /// Sets the cut-off of the Whitted ray tree (POV-Ray's `adc_bailout`): a reflected or
+    /// refracted ray whose share of the pixel (the product of the weights `k_r` and `k_t` of
+    /// the surfaces on its way, its largest channel) is below `bailout` is not traced. 0 (the
+    /// default) traces every ray to the depth limit.
+    pub fn set_bailout(&mut self, bailout: f32) {
+        self.bailout = bailout.max(0.0);
+    }
+
+    /// The Whitted cut-off (see [`Scene::set_bailout`]).
+    #[inline]
+    pub fn bailout(&self) -> f32 {
+        self.bailout
     }
 
     /// Marks the lights that cast no shadows (POV-Ray's `shadowless`), one flag per light in

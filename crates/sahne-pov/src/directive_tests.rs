@@ -274,7 +274,8 @@ fn vstr_writes_a_vectors_components_and_vturbulence_is_warned() {
 #[test]
 fn files_written_stay_in_memory_and_read_back_until_their_end() {
     // language/fileio.pov: write a file, read it back; the identifier is undefined at the end
-    let text = "#fopen F \"t.txt\" write\n#write (F, \"\\\"a\\\",\", 5, \",\", <1, 2, 3>, \"\\n\")\n\
+    let text =
+        "#fopen F \"t.txt\" write\n#write (F, \"\\\"a\\\",\", 5, \",\", <1, 2, 3>, \"\\n\")\n\
                 #write (F \",\", -2)\n#fclose F\n#fopen G \"t.txt\" read\n\
                 #read (G, S, N, V)\n#read (G, M)\n#declare K = 0;\n\
                 #while (defined(G)) #read (G, X) #declare K = K + 1; #end\n\
@@ -284,5 +285,7 @@ fn files_written_stay_in_memory_and_read_back_until_their_end() {
     let r = read_str(text, "d.pov", &Options::default()).unwrap();
     assert!(r.warnings[0].to_string().contains("written to memory only"), "{:?}", r.warnings);
     assert!(out("#fopen F \"none.txt\" read").unwrap_err().contains("file \"none.txt\" not found"));
-    assert!(out("#fopen F \"a\" write #read (F, X)").unwrap_err().contains("not a file open to read"));
+    assert!(out("#fopen F \"a\" write #read (F, X)")
+        .unwrap_err()
+        .contains("not a file open to read"));
 }

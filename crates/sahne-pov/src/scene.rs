@@ -73,6 +73,8 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
         depth: 0,
     };
     cx.desc.render.background = BackgroundDesc::Color(ColorDesc([0.0; 3]));
+    // POV-Ray's default `adc_bailout`: rays that bring less than one 8-bit step are not traced
+    cx.desc.render.adc_bailout = 1.0 / 255.0;
     let camera = read
         .items
         .iter()
@@ -348,6 +350,14 @@ impl Cx {
                         self.desc.render.assumed_gamma = g;
                     } else {
                         self.warn(loc, "assumed_gamma must be positive; 1 is used");
+                    }
+                }
+                Item::Word(w, loc) if w == "adc_bailout" => {
+                    let b = c.float("a number")?;
+                    if (0.0..1.0).contains(&b) {
+                        self.desc.render.adc_bailout = b;
+                    } else {
+                        self.warn(loc, "adc_bailout must be in [0, 1); POV-Ray's 1/255 is used");
                     }
                 }
                 Item::Word(w, loc) if w == "max_trace_level" => {

@@ -849,6 +849,7 @@ fn build_inner(
     }
     scene.set_transparent_background(transparent);
     scene.set_assumed_gamma(r.assumed_gamma as f32);
+    scene.set_bailout(r.adc_bailout as f32);
     scene.set_fog(r.fog.as_ref().map(|f| sahne_core::integrator::Fog {
         color: rgb(&f.color),
         distance: f.distance as f32,

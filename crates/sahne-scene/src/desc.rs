@@ -92,6 +92,10 @@ pub struct RenderDesc {
     /// its result `v` is written as the linear `v^assumed_gamma`.
     #[serde(skip_serializing_if = "is_one")]
     pub assumed_gamma: f64,
+    /// The "whitted" integrator's cut-off (an addition, POV-Ray's `adc_bailout`), default 0
+    /// (none): a reflected or refracted ray whose share of the pixel is below it is not traced.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub adc_bailout: f64,
 }
 
 fn is_one(v: &f64) -> bool {
@@ -134,6 +138,7 @@ impl Default for RenderDesc {
             tone_map: ToneMapDesc::None,
             fog: None,
             assumed_gamma: 1.0,
+            adc_bailout: 0.0,
         }
     }
 }

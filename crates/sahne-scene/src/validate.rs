@@ -148,6 +148,9 @@ fn render(p: &mut Problems, r: &RenderDesc) {
     }
     p.color(&path, "ambient", &r.ambient);
     p.positive(&path, "assumed_gamma", r.assumed_gamma);
+    if p.finite(&path, "adc_bailout", r.adc_bailout) && !(0.0..1.0).contains(&r.adc_bailout) {
+        p.add(path.key("adc_bailout"), format!("must be in [0, 1), found {}", r.adc_bailout));
+    }
     if let Some(f) = &r.fog {
         let fp = path.key("fog");
         p.color(&fp, "color", &f.color);

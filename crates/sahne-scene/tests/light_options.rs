@@ -46,3 +46,42 @@ fn a_fading_light_dims_with_distance_as_povray_fades() {
     assert_eq!(e.problems[0].path.to_string(), "lights[0].fade.distance");
     assert_eq!(e.problems[0].line, Some(21));
 }
+
+/// Two facing mirrors of k_r 0.5 and a camera ray between them, traced to depth 50.
+fn mirrors(bailout: &str) -> Built {
+    let text = format!(
+        "version = 1\n[render]\nwidth = 9\nheight = 9\nmax_depth = 50\n{bailout}\n[camera]\n\
+         position = [0, 0, 0]\nlook_at = [0, 0, -1]\nfov = 1\n\
+         [materials.m]\ncolor = [1, 1, 1]\nreflection = 0.5\n\
+         [[objects]]\ntype = \"plane\"\npoint = [0, 0, -1]\nnormal = [0, 0, 1]\nmaterial = \"m\"\n\
+         [[objects]]\ntype = \"plane\"\npoint = [0, 0, 1]\nnormal = [0, 0, -1]\nmaterial = \"m\"\n"
+    );
+    load(&text, Format::Toml, "m.toml", &MemoryResolver::new()).unwrap()
+}
+
+fn rays(b: &Built) -> (u64, f32) {
+    let ray = b.scene.camera().generate_ray(Vec2::new(4.5, 4.5), Vec2::ZERO);
+    let mut stats = sahne_core::integrator::RayStats::default();
+    let w = Whitted { max_depth: 50 };
+    let c = w.sample(&b.scene, ray, &mut Rng::new(1, 2, 3), &mut stats).rgb.r;
+    (stats.rays, c)
+}
+
+#[test]
+fn adc_bailout_stops_the_rays_that_bring_less_than_it() {
+    let (all, c_all) = rays(&mirrors(""));
+    let (cut, c_cut) = rays(&mirrors("adc_bailout = 0.01"));
+    // every bounce to the depth limit, against the bounces while 0.5^k >= 0.01 (k <= 6)
+    assert_eq!(all, 50);
+    assert_eq!(cut, 7);
+    // what is cut off brings less than the cut-off
+    assert!((c_all - c_cut).abs() < 0.01, "{c_all} {c_cut}");
+    let e = load(
+        "version = 1\n[render]\nadc_bailout = 2\n",
+        Format::Toml,
+        "b.toml",
+        &MemoryResolver::new(),
+    )
+    .unwrap_err();
+    assert_eq!(e.problems[0].path.to_string(), "render.adc_bailout");
+}

@@ -131,7 +131,7 @@ impl Whitted {
     #[inline]
     fn camera_ray<const R: bool>(&self, c: &mut Ctx, ray: Ray) -> Rgb {
         let diff = primary_differential(c.scene, &ray);
-        let color = self.trace::<R>(c, ray, diff, 1, RayKind::Primary, Rgb::WHITE);
+        let color = self.trace::<R>(c, ray, diff, 1, RayKind::Primary, Rgb::WHITE, 1.0);
         c.scene.to_linear(color)
     }
 
@@ -145,6 +145,7 @@ impl Whitted {
         depth: u32,
         kind: RayKind,
         weight: Rgb,
+        share: f32,
     ) -> Rgb {
         if depth > self.max_depth {
             return Rgb::BLACK;
@@ -205,12 +206,21 @@ impl Whitted {
         if c.opts.local && !c.opts.flat {
             self.direct::<R>(c, &si, n, -ray.dir, depth, &color, m, &mut total);
         }
+        // a ray's share of the pixel, against the scene's cut-off (0 unless set: none)
+        let bailout = c.scene.bailout();
+        let kept = |w: Rgb| {
+            let s = share * w.r.max(w.g).max(w.b);
+            (s >= bailout).then_some(s)
+        };
         if m.reflection > 0.0 && depth < self.max_depth && c.opts.reflection {
             let r = reflect(ray.dir, n);
             let w = tint * m.reflection;
             let rd = follow(diff, dp, |d, dp| d.reflected(&si, dp, -ray.dir, n, r));
             let reflected = spawn_ray(si.p, si.ng, r);
-            total += self.trace::<R>(c, reflected, rd, depth + 1, RayKind::Reflected, w) * w;
+            if let Some(s) = kept(w) {
+                let kind = RayKind::Reflected;
+                total += self.trace::<R>(c, reflected, rd, depth + 1, kind, w, s) * w;
+            }
         }
         if m.transparency > 0.0 && depth < self.max_depth && c.opts.refraction {
             // Snell's law with the ratio decided by the geometric side the ray arrives from
@@ -228,7 +238,10 @@ impl Whitted {
                 RayKind::Refracted => d.refracted(&si, dp, -ray.dir, n, eta, dir),
                 _ => d.reflected(&si, dp, -ray.dir, n, dir),
             });
-            total += self.trace::<R>(c, spawn_ray(si.p, si.ng, dir), td, depth + 1, kind, w) * w;
+            if let Some(s) = kept(w) {
+                let ray = spawn_ray(si.p, si.ng, dir);
+                total += self.trace::<R>(c, ray, td, depth + 1, kind, w, s) * w;
+            }
         }
         if let Some(f) = c.scene.fog() {
             total = f.apply(total, hit.t * ray.dir.length());

@@ -52,6 +52,7 @@ pub(crate) fn render() -> Section {
         key("tone_map", Words(words_of::<ToneMapDesc>()), d.tone_map),
         key("fog", Table, d.fog),
         key("assumed_gamma", Pos, d.assumed_gamma),
+        key("adc_bailout", Num, d.adc_bailout),
     ]
 }
 

@@ -9,15 +9,22 @@ mod aabox;
 mod cone;
 mod csg;
 mod disc;
+mod lathe;
 mod line_roots;
 mod plane;
 mod poly;
+mod prism;
 mod sample;
 mod solid;
 mod solid_cone;
 #[cfg(test)]
 mod solid_tests;
+mod sor;
 mod sphere;
+mod spline;
+mod sweep;
+#[cfg(test)]
+mod sweep_tests;
 #[cfg(test)]
 mod tangent_tests;
 mod torus;
@@ -27,11 +34,15 @@ mod triangle;
 pub use aabox::AaBox;
 pub use csg::{Csg, CsgError, CsgLeaf, CsgOp, CsgTree};
 pub use disc::Disc;
+pub use lathe::Lathe;
 pub use line_roots::{LineRoots, MAX_LINE_ROOTS};
 pub use plane::Plane;
+pub use prism::{Prism, Sweep};
 pub use sample::SurfaceSample;
 pub use solid_cone::Cone;
+pub use sor::Sor;
 pub use sphere::Sphere;
+pub use spline::{Segment, SplineKind, SweepError};
 pub use torus::Torus;
 pub use transformed::Transformed;
 pub use triangle::{Mesh, Triangle};
@@ -114,6 +125,12 @@ pub enum Shape {
     Cone(Cone),
     /// A torus around the y axis.
     Torus(Torus),
+    /// A surface of revolution about the y axis (POV-Ray's `sor`).
+    Sor(Box<Sor>),
+    /// A spline curve turned about the y axis (POV-Ray's `lathe`).
+    Lathe(Box<Lathe>),
+    /// A spline outline swept along the y axis (POV-Ray's `prism`).
+    Prism(Box<Prism>),
     /// A shape under a transform that could not be folded into its parameters.
     Transformed(Box<Transformed>),
     /// Constructive solid geometry over closed shapes, each with its own material.
@@ -131,6 +148,9 @@ impl Shape {
             Shape::AaBox(b) => Some(b.bounds()),
             Shape::Cone(c) => Some(c.bounds()),
             Shape::Torus(t) => Some(t.bounds()),
+            Shape::Sor(s) => Some(s.bounds()),
+            Shape::Lathe(l) => Some(l.bounds()),
+            Shape::Prism(p) => Some(p.bounds()),
             Shape::Transformed(t) => t.bounds(),
             Shape::Csg(c) => c.bounds(),
         }
@@ -148,13 +168,16 @@ impl Shape {
             Shape::AaBox(b) => b.intersect(&q.ray, q.inv_dir, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Cone(c) => c.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Torus(t) => t.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Sor(s) => s.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Lathe(l) => l.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Prism(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Transformed(t) => t.intersect(&q.ray, t_max),
             Shape::Csg(c) => c.intersect(&q.ray, t_max),
         }
     }
 
     /// How many times the segment `(0, t_max)` of the ray crosses the surface: 0, 1, or 2 for a
-    /// closed shape the segment passes through (up to 4 for a torus). The shadow term multiplies one k_t per crossing.
+    /// closed shape the segment passes through (up to 4 for a torus, more for the swept shapes). The shadow term multiplies one k_t per crossing.
     #[inline]
     pub fn crossings(&self, q: &RayQuery, t_max: f32) -> u32 {
         let inside = |t: f32| (t > 0.0 && t < t_max) as u32;
@@ -169,6 +192,9 @@ impl Shape {
             }
             Shape::Cone(c) => c.crossings(&q.ray, t_max),
             Shape::Torus(t) => t.crossings(&q.ray, t_max),
+            Shape::Sor(s) => s.crossings(&q.ray, t_max),
+            Shape::Lathe(l) => l.crossings(&q.ray, t_max),
+            Shape::Prism(p) => p.crossings(&q.ray, t_max),
             Shape::Transformed(t) => t.crossings(&q.ray, t_max),
             Shape::Csg(c) => c.crossings(&q.ray, t_max),
             _ => self.intersect(q, t_max).is_some() as u32,
@@ -194,6 +220,9 @@ impl Shape {
             Shape::AaBox(b) => b.interaction(ray, t),
             Shape::Cone(c) => c.interaction(ray, t),
             Shape::Torus(tor) => tor.interaction(ray, t),
+            Shape::Sor(s) => s.interaction(ray, t),
+            Shape::Lathe(l) => l.interaction(ray, t),
+            Shape::Prism(p) => p.interaction(ray, t),
             Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
             Shape::Csg(c) => c.interaction(ray, t, uv, meshes, want_uv),
         }

@@ -38,6 +38,8 @@ impl Shape {
                 Some(4.0 * std::f32::consts::PI.powi(2) * t.major_radius * t.minor_radius)
             }
             Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
+            // no closed form for the swept shapes' areas: they light only what meets them
+            Shape::Sor(_) | Shape::Lathe(_) | Shape::Prism(_) => None,
         }
     }
 
@@ -51,6 +53,7 @@ impl Shape {
             Shape::Cone(c) => Some(cone(c, u)),
             Shape::Torus(t) => Some(torus(t, u)),
             Shape::Plane(_) | Shape::Transformed(_) | Shape::Csg(_) => None,
+            Shape::Sor(_) | Shape::Lathe(_) | Shape::Prism(_) => None,
         }
     }
 }

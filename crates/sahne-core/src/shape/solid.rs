@@ -23,6 +23,11 @@ impl Shape {
             // an open cylinder or cone encloses no volume
             Shape::Cone(c) if !c.open => Some(c.line_roots(ray)),
             Shape::Torus(t) => Some(t.line_roots(ray)),
+            // an open sor or prism encloses no volume; a lathe always does (see `Lathe`)
+            Shape::Sor(s) if !s.open => Some(s.line_roots(ray)),
+            Shape::Prism(p) if !p.open => Some(p.line_roots(ray)),
+            Shape::Lathe(l) => Some(l.line_roots(ray)),
+            Shape::Sor(_) | Shape::Prism(_) => None,
             Shape::Cone(_) | Shape::Csg(_) | Shape::Disc(_) | Shape::Triangle(_) => None,
         }
     }
@@ -38,6 +43,10 @@ impl Shape {
             Shape::Transformed(t) => t.contains(p),
             Shape::Cone(c) if !c.open => Some(c.contains(p)),
             Shape::Torus(t) => Some(t.contains(p)),
+            Shape::Sor(s) if !s.open => Some(s.contains(p)),
+            Shape::Prism(pr) if !pr.open => Some(pr.contains(p)),
+            Shape::Lathe(l) => Some(l.contains(p)),
+            Shape::Sor(_) | Shape::Prism(_) => None,
             Shape::Cone(_) | Shape::Csg(_) | Shape::Disc(_) | Shape::Triangle(_) => None,
         }
     }

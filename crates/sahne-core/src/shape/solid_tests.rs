@@ -12,7 +12,7 @@ use crate::geometry::{spawn_ray, Ray};
 /// Marches the line finely across `[t0, t1]` and checks that `contains` agrees with the
 /// parity of the roots (inside between the first and second root, and so on), except within
 /// `tol` of a root. Returns how many samples were checked.
-fn march_agrees(
+pub(super) fn march_agrees(
     roots: &[f32],
     ray: &Ray,
     contains: impl Fn(Vec3) -> bool,

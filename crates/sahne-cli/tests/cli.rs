@@ -116,7 +116,7 @@ fn each_error_class_exits_2_naming_the_key_path() {
         ("normal.toml", "version = 1\n[[objects]]\ntype = \"plane\"\nnormal = [0, 0, 0]\n", ":4:10: objects[0].normal: must not be the zero vector"),
         ("nan.toml", &GOOD.replace("radius = 1", "radius = nan"), ":5:10: objects[0].radius: must be a finite number, found NaN"),
         ("inf.toml", &GOOD.replace("[0, 0, -3]", "[0, inf, -3]"), "objects[0].center: must hold finite numbers"),
-        ("type.toml", &GOOD.replace("\"sphere\"", "\"spere\""), "objects[0].type: unknown type `spere`; valid types: sphere, disc, plane, triangle, box, cylinder, cone, torus, mesh, csg (did you mean `sphere`?)"),
+        ("type.toml", &GOOD.replace("\"sphere\"", "\"spere\""), "objects[0].type: unknown type `spere`; valid types: sphere, disc, plane, triangle, box, cylinder, cone, torus, sor, lathe, prism, mesh, csg (did you mean `sphere`?)"),
         ("version.toml", &GOOD.replace("version = 1", "version = 2"), ":1:11: version: this scene is format version 2, newer than this Sahne reads"),
         ("no_version.toml", &GOOD.replace("version = 1\n", ""), "version: missing required key `version`"),
         ("syntax.toml", "version = 1\n[[objects]\n", ":2:"),

@@ -97,7 +97,8 @@ pub(crate) fn torus_of(o: &ObjectDesc) -> Option<Torus> {
     })
 }
 
-/// The shape of a sphere, disc, plane, box, cylinder, cone or torus, before its transform;
+/// The shape of a sphere, disc, plane, box, cylinder, cone, torus, sor, lathe or prism, before
+/// its transform;
 /// `None` for other objects.
 fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
     Some(match o {
@@ -116,6 +117,9 @@ fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
         ObjectDesc::Box(bx) => Shape::AaBox(AaBox { min: v3(&bx.min), max: v3(&bx.max) }),
         ObjectDesc::Cylinder(_) | ObjectDesc::Cone(_) => Shape::Cone(cone_of(o)?),
         ObjectDesc::Torus(_) => Shape::Torus(torus_of(o)?),
+        ObjectDesc::Sor(_) | ObjectDesc::Lathe(_) | ObjectDesc::Prism(_) => {
+            crate::sweeps::sweep_shape(o)?.ok()?
+        }
         ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) | ObjectDesc::Csg(_) => return None,
     })
 }
@@ -204,7 +208,10 @@ impl Builder<'_> {
             | ObjectDesc::Box(_)
             | ObjectDesc::Cylinder(_)
             | ObjectDesc::Cone(_)
-            | ObjectDesc::Torus(_) => {
+            | ObjectDesc::Torus(_)
+            | ObjectDesc::Sor(_)
+            | ObjectDesc::Lathe(_)
+            | ObjectDesc::Prism(_) => {
                 push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
             }
             ObjectDesc::Csg(c) => {

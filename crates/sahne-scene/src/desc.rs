@@ -668,6 +668,8 @@ macro_rules! object_desc {
 
 mod csg;
 pub use csg::{CsgChildDesc, CsgDesc, CsgOperationDesc};
+mod sweeps;
+pub use sweeps::{LatheDesc, PrismDesc, SorDesc, SplineDesc, SweepDesc};
 
 object_desc!(
     /// `type = "sphere"`.
@@ -873,6 +875,12 @@ pub enum ObjectDesc {
     Cone(ConeDesc),
     /// A torus.
     Torus(TorusDesc),
+    /// A surface of revolution.
+    Sor(SorDesc),
+    /// A lathe.
+    Lathe(LatheDesc),
+    /// A prism.
+    Prism(PrismDesc),
     /// A triangle mesh from a file.
     Mesh(MeshDesc),
     /// Constructive solid geometry (an addition to the format; boxed, as it holds others).
@@ -891,6 +899,9 @@ impl ObjectDesc {
             ObjectDesc::Cylinder(o) => o,
             ObjectDesc::Cone(o) => o,
             ObjectDesc::Torus(o) => o,
+            ObjectDesc::Sor(o) => o,
+            ObjectDesc::Lathe(o) => o,
+            ObjectDesc::Prism(o) => o,
             ObjectDesc::Mesh(o) => o,
             ObjectDesc::Csg(o) => o.as_ref(),
         }
@@ -907,6 +918,9 @@ impl ObjectDesc {
             ObjectDesc::Cylinder(_) => "cylinder",
             ObjectDesc::Cone(_) => "cone",
             ObjectDesc::Torus(_) => "torus",
+            ObjectDesc::Sor(_) => "sor",
+            ObjectDesc::Lathe(_) => "lathe",
+            ObjectDesc::Prism(_) => "prism",
             ObjectDesc::Mesh(_) => "mesh",
             ObjectDesc::Csg(_) => "csg",
         }
@@ -1044,6 +1058,9 @@ crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
     Cylinder => cylinder(CylinderDesc),
     Cone => cone(ConeDesc),
     Torus => torus(TorusDesc),
+    Sor => sor(SorDesc),
+    Lathe => lathe(LatheDesc),
+    Prism => prism(PrismDesc),
     Mesh => mesh(MeshDesc),
     Csg => csg(Box<CsgDesc>),
 });

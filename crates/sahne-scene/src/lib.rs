@@ -37,6 +37,7 @@ mod split;
 pub mod studio;
 mod suggest;
 mod summary;
+mod sweeps;
 mod tagged;
 mod validate;
 pub mod values;

@@ -594,6 +594,9 @@ fn object(
                 );
             }
         }
+        ObjectDesc::Sor(_) | ObjectDesc::Lathe(_) | ObjectDesc::Prism(_) => {
+            p.0.extend(crate::sweeps::problems(o, path))
+        }
         ObjectDesc::Mesh(m) => {
             let lower = m.file.to_ascii_lowercase();
             let gltf = sahne_io::gltf::is_gltf_path(&m.file);
@@ -629,18 +632,27 @@ fn object(
                     ObjectDesc::Cone(o) if o.open => {
                         p.add(cp.key("open"), "an open cone encloses no volume: not a csg child")
                     }
+                    ObjectDesc::Sor(o) if o.open => {
+                        p.add(cp.key("open"), "an open sor encloses no volume: not a csg child")
+                    }
+                    ObjectDesc::Prism(o) if o.open => {
+                        p.add(cp.key("open"), "an open prism encloses no volume: not a csg child")
+                    }
                     ObjectDesc::Sphere(_)
                     | ObjectDesc::Box(_)
                     | ObjectDesc::Plane(_)
                     | ObjectDesc::Cylinder(_)
                     | ObjectDesc::Cone(_)
                     | ObjectDesc::Torus(_)
+                    | ObjectDesc::Sor(_)
+                    | ObjectDesc::Lathe(_)
+                    | ObjectDesc::Prism(_)
                     | ObjectDesc::Csg(_) => object(p, &cp, &child.object, known, names),
                     other => p.add(
                         cp.key("type"),
                         format!(
                             "a csg child must be a closed solid (sphere, box, plane, cylinder, \
-                             cone, torus or csg), found `{}`",
+                             cone, torus, sor, lathe, prism or csg), found `{}`",
                             other.kind()
                         ),
                     ),

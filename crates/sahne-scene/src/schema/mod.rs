@@ -313,6 +313,11 @@ mod tests {
                 json!({"type": t, "base": [0, -1, -3], "base_radius": 1, "cap": [0, 1, -3], "cap_radius": 0})
             }
             "torus" => json!({"type": t, "major_radius": 3, "minor_radius": 0.25}),
+            "sor" => json!({"type": t, "points": [[0.5, -1], [1, 0], [0.8, 1], [0.5, 2]]}),
+            "lathe" => json!({"type": t, "points": [[0, 0], [1, 0], [1, 1], [0, 1]]}),
+            "prism" => {
+                json!({"type": t, "bottom": 0.5, "top": 1, "points": [[0, 0], [1, 0], [0, 1], [0, 0]]})
+            }
             "triangle" => json!({"type": t, "vertices": [[0, 0, -3], [1, 0, -3], [0, 1, -3]]}),
             "mesh" => json!({"type": t, "file": "m.glb"}),
             "csg" => json!({"type": t, "operation": "merge", "children": [

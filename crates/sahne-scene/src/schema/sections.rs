@@ -11,9 +11,10 @@ use super::probe::{section_of, words_of, words_of_tagged};
 use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
     AreaLightDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc, CsgOperationDesc, CylinderDesc,
-    DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc, LightKind,
-    MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc, RenderDesc,
-    SphereDesc, SpotLightDesc, ToneMapDesc, TorusDesc, TriangleDesc,
+    DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc, LatheDesc,
+    LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc,
+    PrismDesc, RenderDesc, SorDesc, SphereDesc, SplineDesc, SpotLightDesc, SweepDesc, ToneMapDesc,
+    TorusDesc, TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -206,6 +207,22 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                 "torus" => section_of::<TorusDesc>(
                     None,
                     &[("center", Vec3), ("major_radius", Pos), ("minor_radius", Pos)],
+                ),
+                "sor" => section_of::<SorDesc>(None, &[("points", Vec2List), ("open", Bool)]),
+                "lathe" => section_of::<LatheDesc>(
+                    None,
+                    &[("spline", Words(words_of::<SplineDesc>())), ("points", Vec2List)],
+                ),
+                "prism" => section_of::<PrismDesc>(
+                    None,
+                    &[
+                        ("spline", Words(words_of::<SplineDesc>())),
+                        ("sweep", Words(words_of::<SweepDesc>())),
+                        ("bottom", Num),
+                        ("top", Num),
+                        ("points", Vec2List),
+                        ("open", Bool),
+                    ],
                 ),
                 // the children are objects: edited as JSON text
                 "csg" => section_of::<CsgDesc>(

@@ -55,6 +55,7 @@ pub use model::{material_indices, part_indices, PartChoice};
 pub use overrides::{OverrideSource, Overrides};
 pub use parse::{apply_overrides, parse, parse_with_limits, parse_with_overrides};
 pub use summary::{build_summarized, BoundsSummary, SceneSummary};
+pub use sweeps::sweep_problem;
 pub use validate::{FORMAT_VERSION, MAX_IMAGE_SIDE};
 pub use view::View;
 

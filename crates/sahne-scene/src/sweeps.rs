@@ -83,13 +83,26 @@ pub(crate) fn problems(o: &ObjectDesc, path: &KeyPath) -> Vec<(KeyPath, String)>
     }
     match sweep_shape(o) {
         Some(Err(SweepError::HeightsNotIncreasing)) => {
-            let i = pts.windows(2).position(|w| w[1][1] <= w[0][1]).map_or(0, |i| i + 1);
-            let msg = format!(
-                "the heights (second numbers) must increase strictly: {} follows {}",
-                pts[i][1],
-                pts[i.saturating_sub(1)][1]
-            );
-            out.push((at.index(i), msg));
+            let n = pts.len();
+            let msg = match (2..n - 1).find(|&i| pts[i][1] <= pts[i - 1][1]) {
+                Some(i) => (
+                    i,
+                    format!(
+                        "the heights (second numbers) must increase strictly from the second \
+                         point to the next-to-last: {} follows {}",
+                        pts[i][1],
+                        pts[i - 1][1]
+                    ),
+                ),
+                None if pts[2][1] == pts[0][1] => {
+                    (0, "the first point's height must differ from the third's".to_string())
+                }
+                None => (
+                    n - 1,
+                    "the last point's height must differ from the one two before it".to_string(),
+                ),
+            };
+            out.push((at.index(msg.0), msg.1));
         }
         Some(Err(SweepError::FlatPrism)) => {
             out.push((path.key("top"), "must differ from bottom".to_string()))
@@ -98,4 +111,18 @@ pub(crate) fn problems(o: &ObjectDesc, path: &KeyPath) -> Vec<(KeyPath, String)>
         _ => {}
     }
     out
+}
+
+/// Why a `sor`, `lathe` or `prism` object makes no solid (the first of its problems, with the
+/// key path below the object), if it does not; `None` for valid ones and other objects. For
+/// readers of other formats, which leave such an object out with a warning.
+pub fn sweep_problem(o: &ObjectDesc) -> Option<String> {
+    problems(o, &KeyPath::root()).into_iter().next().map(|(k, m)| {
+        let k = k.to_string();
+        if k.is_empty() {
+            m
+        } else {
+            format!("{k}: {m}")
+        }
+    })
 }

@@ -8,7 +8,8 @@ use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
 /// A surface of revolution about +y, POV-Ray's `sor` ("POV-Ray 3.7 reference", section
-/// 2.4.1.11): through points `(r_i, y_i)` with strictly increasing `y`, the squared radius is a
+/// 2.4.1.11): through points `(r_i, y_i)` with `y` increasing strictly from the second point to
+/// the next-to-last (the first and last only differ from the point two places on), the squared radius is a
 /// cubic in `y` on each span from `y_{i+1}` to `y_{i+2}`, taking `r^2` at both ends and the
 /// slopes `d(r^2)/dy = 2 r_{i+1} (r_{i+2} - r_i) / (y_{i+2} - y_i)` (and likewise at the other
 /// end), so the first and last points only set slopes. The solid is the points with `y` in
@@ -42,7 +43,7 @@ impl Span {
 }
 
 impl Sor {
-    /// The surface through `points` (`(r, y)`, at least 4, `y` strictly increasing).
+    /// The surface through `points` (`(r, y)`, at least 4, heights as documented on [`Sor`]).
     pub fn new(points: &[Vec2], open: bool) -> Result<Sor, SweepError> {
         let p: Vec<DVec2> = points.iter().map(|p| p.as_dvec2()).collect();
         if p.len() < 4 {
@@ -51,7 +52,12 @@ impl Sor {
         if !p.iter().all(|p| p.is_finite()) {
             return Err(SweepError::NotFinite);
         }
-        if p.windows(2).any(|w| w[1].y <= w[0].y) {
+        // POV-Ray's rule: the heights increase strictly from the second point to the
+        // next-to-last; the first and last points, which only set slopes, need only differ in
+        // height from the point two places on (the slopes divide by that difference)
+        let n = p.len();
+        let rising = p[1..n - 1].windows(2).all(|w| w[1].y > w[0].y);
+        if !rising || p[2].y == p[0].y || p[n - 1].y == p[n - 3].y {
             return Err(SweepError::HeightsNotIncreasing);
         }
         let slope = |a: DVec2, b: DVec2, at: DVec2| 2.0 * at.x * (b.x - a.x) / (b.y - a.y);

@@ -39,7 +39,8 @@ pub enum SweepError {
     BezierCount(usize),
     /// A coordinate or height is not finite.
     NotFinite,
-    /// A surface of revolution's heights do not increase strictly from point to point.
+    /// A surface of revolution's heights do not increase strictly from the second point to the
+    /// next-to-last, or its first (last) point has the height of the point two places on (back).
     HeightsNotIncreasing,
     /// A prism's two heights are equal.
     FlatPrism,
@@ -56,7 +57,11 @@ impl std::fmt::Display for SweepError {
             }
             SweepError::NotFinite => write!(f, "a point or height is not finite"),
             SweepError::HeightsNotIncreasing => {
-                write!(f, "the points' heights (y) must increase strictly from point to point")
+                write!(
+                    f,
+                    "the heights (y) must increase strictly from the second point to the \
+                     next-to-last, and the first and last differ from the point two places on"
+                )
             }
             SweepError::FlatPrism => write!(f, "the two heights must differ"),
         }

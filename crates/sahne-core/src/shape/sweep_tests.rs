@@ -29,9 +29,7 @@ fn glass() -> Sor {
         [0.286920, 1.0],
         [0.468354, 1.033755],
     ]);
-    // heights must increase strictly: the first two share y = 0 in the sample
-    let mut p = p;
-    p[0].y = -0.05;
+    // the first two points share y = 0: POV-Ray allows that of the first (slope) point
     Sor::new(&p, false).unwrap()
 }
 
@@ -230,6 +228,11 @@ fn a_linear_prism_of_a_square_is_a_box() {
 fn bad_points_are_refused_with_the_reason() {
     let rising = v(&[[1.0, 0.0], [1.0, 1.0], [1.0, 0.5], [1.0, 2.0]]);
     assert_eq!(Sor::new(&rising, false), Err(SweepError::HeightsNotIncreasing));
+    // the slope points may lie level with their neighbours, not with the point two on
+    let level = v(&[[1.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 1.0]]);
+    assert!(Sor::new(&level, false).is_ok());
+    let flat = v(&[[1.0, 1.0], [1.0, 0.0], [1.0, 1.0], [1.0, 2.0]]);
+    assert_eq!(Sor::new(&flat, false), Err(SweepError::HeightsNotIncreasing));
     assert_eq!(Sor::new(&rising[..3], false), Err(SweepError::TooFewPoints { need: 4, got: 3 }));
     let six = v(&[[1.0, 0.0]; 6]);
     assert_eq!(Lathe::new(SplineKind::Bezier, &six), Err(SweepError::BezierCount(6)));

@@ -36,7 +36,8 @@ pub enum SweepDesc {
 
 object_desc!(
     /// `type = "sor"`: a surface of revolution about +y through `points` `[r, y]` (at least 4,
-    /// `y` increasing strictly): `r^2` is a smooth cubic of `y` between the second and the
+    /// `y` increasing strictly from the second point to the next-to-last; the first and last
+    /// point differ in `y` from the point two places on): `r^2` is a smooth cubic of `y` between the second and the
     /// next-to-last point, the first and last points setting the slopes at the ends. Closed by
     /// flat discs at both ends unless `open`.
     SorDesc {

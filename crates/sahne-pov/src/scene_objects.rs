@@ -15,12 +15,9 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 14] = [
+const UNRENDERED: [&str; 11] = [
     "quadric",
     "quartic",
-    "prism",
-    "lathe",
-    "sor",
     "blob",
     "superellipsoid",
     "bicubic_patch",
@@ -34,6 +31,9 @@ const UNRENDERED: [&str; 14] = [
 
 #[path = "scene_csg.rs"]
 mod csg;
+
+#[path = "scene_sweeps.rs"]
+mod sweeps;
 
 /// A shape read from its block, in POV-Ray's local space.
 enum Shape {
@@ -49,6 +49,8 @@ enum Shape {
     Cone([f64; 3], f64, [f64; 3], f64, bool),
     /// Major and minor radius.
     Torus(f64, f64),
+    /// A sor, lathe or prism.
+    Sweep(sweeps::Sweep),
 }
 
 /// Why a cylinder, cone or torus makes no solid, if it does not (POV-Ray warns and leaves a
@@ -158,6 +160,14 @@ impl Cx {
             "torus" => {
                 Some(Shape::Torus(c.float("the major radius")?, c.float("the minor radius")?))
             }
+            "sor" | "lathe" | "prism" => {
+                let s = sweeps::read(&b.kind, &mut c)?;
+                if let Some(why) = sweeps::problem(&s) {
+                    self.warn(&b.loc, format!("`{}` left out: {why}", b.kind));
+                    return Ok(());
+                }
+                Some(Shape::Sweep(s))
+            }
             k if csg::operation(k).is_some() => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
@@ -181,10 +191,17 @@ impl Cx {
             match item {
                 Item::Word(w, _) if w == "inverse" => mods.inverse = true,
                 Item::Word(w, loc) => {
+                    // `open` and `sturm` of a sor, lathe or prism
+                    let swept = match &mut shape {
+                        Some(Shape::Sweep(s)) => sweeps::modifier(s, w),
+                        _ => false,
+                    };
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
                     } else if let (Some(Shape::Torus(..)), "sturm") = (&shape, w.as_str()) {
                         // Sahne's quartic solver isolates every root anyway
+                    } else if swept {
+                        // taken by the sweep
                     } else if let Some(t) = self.transform_word(w, loc, &mut c)? {
                         local = local.then(&t);
                         if let (true, Some(m)) = (own_pattern, mat.as_mut()) {
@@ -254,13 +271,15 @@ impl Cx {
                     }
                     return Ok(());
                 }
-                let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..));
+                let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..))
+                    || matches!(&shape, Shape::Sweep(s) if sweeps::is_open(s));
                 let Some(object) = self.shape(shape, &inner.m, mat, &b.loc)? else {
                     return Ok(());
                 };
                 if open {
-                    // a disc or triangle encloses no volume: as an operand it cannot be
-                    // classified, a clip of it is not drawn, and its inverse looks the same
+                    // a disc, triangle, open sor or open prism encloses no volume: as an operand
+                    // it cannot be classified, a clip of it is not drawn, and its inverse looks
+                    // the same
                     if in_csg {
                         let msg = format!("a `{}` encloses no volume: left out of the CSG", b.kind);
                         self.warn(&b.loc, msg);
@@ -408,6 +427,7 @@ impl Cx {
                 cap_radius,
                 open,
             }),
+            Shape::Sweep(s) => sweeps::object(&s, material, transform, self.mirror),
             // POV-Ray's torus lies in the xz plane around y, as Sahne's: the z mirror keeps it
             Shape::Torus(major_radius, minor_radius) => ObjectDesc::Torus(TorusDesc {
                 name: None,
@@ -600,6 +620,9 @@ fn is_object(kind: &str) -> bool {
             | "cylinder"
             | "cone"
             | "torus"
+            | "sor"
+            | "lathe"
+            | "prism"
             | "smooth_triangle"
             | "mesh"
             | "mesh2"
@@ -623,3 +646,7 @@ fn norm(v: [f64; 3]) -> Option<[f64; 3]> {
 #[cfg(test)]
 #[path = "scene_solids_tests.rs"]
 mod solids_tests;
+
+#[cfg(test)]
+#[path = "scene_sweeps_tests.rs"]
+mod sweeps_tests;

@@ -127,13 +127,13 @@ fn unions_and_objects_pass_their_transform_and_texture_to_children() {
 #[test]
 fn features_not_rendered_are_warnings_at_their_place() {
     let c = conv(
-        "sphere { 0, 1 }\n  lathe { 0, y, 1 }\nmedia { }\nsphere { 0, 1 normal { bumps 0.5 } }",
+        "sphere { 0, 1 }\n  julia_fractal { 0, y, 1 }\nmedia { }\nsphere { 0, 1 normal { bumps 0.5 } }",
     );
     let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
     assert_eq!(
         w,
         [
-            "s.pov:2:3: warning: `lathe` is read but not rendered yet",
+            "s.pov:2:3: warning: `julia_fractal` is read but not rendered yet",
             "s.pov:3:1: warning: `media` is read but not rendered",
             "s.pov:4:24: warning: normal `bumps` is read but not rendered",
         ]

@@ -22,6 +22,8 @@ use crate::math::Bounds3;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Lathe {
     segments: Vec<Segment>,
+    /// Each segment's bounds in the (r, y) plane.
+    seg_bounds: Vec<(DVec2, DVec2)>,
     /// The implied end discs of an open curve: (height, radius) of the first and last point.
     ends: Option<[DVec2; 2]>,
     lo: DVec3,
@@ -35,11 +37,13 @@ impl Lathe {
         let segments = curve_segments(kind, &p)?;
         let (first, last) = (segments[0].at(0.0), segments[segments.len() - 1].at(1.0));
         let closed = (first - last).abs().max_element() < 1e-10;
+        let seg_bounds: Vec<_> = segments.iter().map(Segment::bounds).collect();
         let (lo2, hi2) =
-            bounds_of(&segments).ok_or(SweepError::TooFewPoints { need: 2, got: 0 })?;
+            bounds_of(&seg_bounds).ok_or(SweepError::TooFewPoints { need: 2, got: 0 })?;
         let r = lo2.x.abs().max(hi2.x.abs());
         Ok(Lathe {
             segments,
+            seg_bounds,
             ends: (!closed).then_some([first, last]),
             lo: DVec3::new(-r, lo2.y, -r),
             hi: DVec3::new(r, hi2.y, r),
@@ -67,8 +71,7 @@ impl Lathe {
         // which moves the hits by at most 1e-7 of the box's size: the polynomial in s below
         // has a double root there and no longer separates the pair
         let level = d.y.abs() < 1e-7;
-        for (j, seg) in self.segments.iter().enumerate() {
-            let (slo, shi) = seg.bounds();
+        for (j, (seg, (slo, shi))) in self.segments.iter().zip(&self.seg_bounds).enumerate() {
             if shi.y < ylo || slo.y > yhi {
                 continue;
             }
@@ -135,7 +138,7 @@ impl Lathe {
         let q = DVec2::new(((p.x as f64).powi(2) + (p.z as f64).powi(2)).sqrt(), p.y as f64);
         // the implied discs need no count of their own: the parity of the curve's crossings
         // flips exactly where a point passes one of them (the half-line sweeps over an end)
-        super::spline::inside_even_odd(&self.segments, q)
+        super::spline::inside_even_odd(&self.segments, &self.seg_bounds, q)
     }
 
     /// The surface interaction at parameter `t` found by [`Lathe::intersect`]: the normal is

@@ -31,6 +31,8 @@ pub enum Sweep {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Prism {
     segments: Vec<Segment>,
+    /// Each segment's bounds in the outline's plane.
+    seg_bounds: Vec<(DVec2, DVec2)>,
     /// The sweep.
     pub sweep: Sweep,
     /// The lower height.
@@ -65,7 +67,8 @@ impl Prism {
         let (h1, h2) = (h1.min(h2), h1.max(h2));
         let p: Vec<DVec2> = points.iter().map(|p| p.as_dvec2()).collect();
         let segments = outline_segments(kind, &p)?;
-        let outline = bounds_of(&segments).ok_or(SweepError::TooFewPoints { need: 3, got: 0 })?;
+        let seg_bounds: Vec<_> = segments.iter().map(Segment::bounds).collect();
+        let outline = bounds_of(&seg_bounds).ok_or(SweepError::TooFewPoints { need: 3, got: 0 })?;
         let (lo2, hi2) = match sweep {
             Sweep::Linear => outline,
             Sweep::Conic => {
@@ -76,7 +79,7 @@ impl Prism {
         };
         let lo = DVec3::new(lo2.x, h1 as f64, lo2.y);
         let hi = DVec3::new(hi2.x, h2 as f64, hi2.y);
-        Ok(Prism { segments, sweep, h1, h2, open, outline, lo, hi })
+        Ok(Prism { segments, seg_bounds, sweep, h1, h2, open, outline, lo, hi })
     }
 
     /// World-space bounds: tight in y, the outline's bounds across.
@@ -87,8 +90,11 @@ impl Prism {
     /// The outline's point at height `y` for the point `(x, z)` there.
     fn in_outline(&self, x: f64, y: f64, z: f64) -> bool {
         match self.sweep {
-            Sweep::Linear => inside_even_odd(&self.segments, DVec2::new(x, z)),
-            Sweep::Conic => y != 0.0 && inside_even_odd(&self.segments, DVec2::new(x / y, z / y)),
+            Sweep::Linear => inside_even_odd(&self.segments, &self.seg_bounds, DVec2::new(x, z)),
+            Sweep::Conic => {
+                y != 0.0
+                    && inside_even_odd(&self.segments, &self.seg_bounds, DVec2::new(x / y, z / y))
+            }
         }
     }
 
@@ -110,7 +116,14 @@ impl Prism {
         };
         let flat = d.x * d.x + d.z * d.z;
         if a != 0.0 || b != 0.0 {
-            for (j, seg) in self.segments.iter().enumerate() {
+            for (j, (seg, (lo, hi))) in self.segments.iter().zip(&self.seg_bounds).enumerate() {
+                // the line misses a segment whose bounds lie wholly on one side of it
+                let side = |x: f64, z: f64| a * x + b * z + c > 0.0;
+                let corners =
+                    [side(lo.x, lo.y), side(lo.x, hi.y), side(hi.x, lo.y), side(hi.x, hi.y)];
+                if corners.iter().all(|&k| k) || corners.iter().all(|&k| !k) {
+                    continue;
+                }
                 let f: [f64; 4] = std::array::from_fn(|k| a * seg.x[k] + b * seg.y[k]);
                 let f = [f[0] + c, f[1], f[2], f[3]];
                 let (r, n) = roots_in(&f, 0.0, 1.0);

@@ -148,14 +148,22 @@ pub(crate) fn horner(c: &[f64; 4], s: f64) -> f64 {
 }
 
 /// Whether `p` is inside the curves by the even-odd rule: an odd count of crossings of the
-/// half-line from `p` towards +x.
-pub(crate) fn inside_even_odd(segments: &[Segment], p: DVec2) -> bool {
-    segments.iter().map(|s| s.crossings_right_of(p)).sum::<usize>() % 2 == 1
+/// half-line from `p` towards +x. `bounds` are the segments' [`Segment::bounds`], to skip the
+/// segments the half-line cannot meet.
+pub(crate) fn inside_even_odd(segments: &[Segment], bounds: &[(DVec2, DVec2)], p: DVec2) -> bool {
+    let meets = |(lo, hi): &(DVec2, DVec2)| hi.x >= p.x && lo.y <= p.y && hi.y >= p.y;
+    let n: usize = segments
+        .iter()
+        .zip(bounds)
+        .filter(|(_, b)| meets(b))
+        .map(|(s, _)| s.crossings_right_of(p))
+        .sum();
+    n % 2 == 1
 }
 
-/// The bounds of all segments (`None` when there are none).
-pub(crate) fn bounds_of(segments: &[Segment]) -> Option<(DVec2, DVec2)> {
-    segments.iter().map(Segment::bounds).reduce(|(a, b), (c, d)| (a.min(c), b.max(d)))
+/// The union of bounds (`None` when there are none).
+pub(crate) fn bounds_of(bounds: &[(DVec2, DVec2)]) -> Option<(DVec2, DVec2)> {
+    bounds.iter().copied().reduce(|(a, b), (c, d)| (a.min(c), b.max(d)))
 }
 
 fn check_finite(points: &[DVec2]) -> Result<(), SweepError> {
@@ -260,6 +268,10 @@ pub fn outline_segments(kind: SplineKind, points: &[DVec2]) -> Result<Vec<Segmen
 mod tests {
     use super::*;
 
+    fn bs(s: &[Segment]) -> Vec<(DVec2, DVec2)> {
+        s.iter().map(Segment::bounds).collect()
+    }
+
     fn pts(p: &[[f64; 2]]) -> Vec<DVec2> {
         p.iter().map(|&[x, y]| DVec2::new(x, y)).collect()
     }
@@ -309,14 +321,14 @@ mod tests {
         ]);
         let segs = outline_segments(SplineKind::Linear, &p).unwrap();
         assert_eq!(segs.len(), 8);
-        assert!(!inside_even_odd(&segs, DVec2::ZERO));
-        assert!(inside_even_odd(&segs, DVec2::new(1.5, 0.3)));
-        assert!(!inside_even_odd(&segs, DVec2::new(2.5, 0.3)));
+        assert!(!inside_even_odd(&segs, &bs(&segs), DVec2::ZERO));
+        assert!(inside_even_odd(&segs, &bs(&segs), DVec2::new(1.5, 0.3)));
+        assert!(!inside_even_odd(&segs, &bs(&segs), DVec2::new(2.5, 0.3)));
         // an unclosed outline gets its closing segment
         let tri = outline_segments(SplineKind::Linear, &p[..3]).unwrap();
         assert_eq!(tri.len(), 3);
-        assert!(inside_even_odd(&tri, DVec2::new(1.0, -0.5)));
-        assert!(!inside_even_odd(&tri, DVec2::new(-1.0, 0.5)));
+        assert!(inside_even_odd(&tri, &bs(&tri), DVec2::new(1.0, -0.5)));
+        assert!(!inside_even_odd(&tri, &bs(&tri), DVec2::new(-1.0, 0.5)));
     }
 
     #[test]
@@ -341,8 +353,8 @@ mod tests {
         let segs = outline_segments(SplineKind::Cubic, &p).unwrap();
         assert_eq!(segs.len(), 10);
         assert!((segs[9].at(1.0) - p[1]).length() < 1e-12);
-        assert!(inside_even_odd(&segs, DVec2::new(0.0, 0.0)));
-        assert!(!inside_even_odd(&segs, DVec2::new(0.6, -0.8)));
+        assert!(inside_even_odd(&segs, &bs(&segs), DVec2::new(0.0, 0.0)));
+        assert!(!inside_even_odd(&segs, &bs(&segs), DVec2::new(0.6, -0.8)));
         let q = outline_segments(SplineKind::Quadratic, &p[1..]).unwrap();
         assert_eq!(q.len(), 10);
     }

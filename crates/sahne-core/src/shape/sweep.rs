@@ -28,7 +28,8 @@ pub(crate) struct Crossing {
     pub drawn: bool,
 }
 
-/// The most crossings kept for one line; past it the farthest are dropped.
+/// The most crossings kept for one line; past it the farthest from the ray's origin are
+/// dropped (the crossings come per segment, not in order, so the list keeps the nearest).
 const CAP: usize = 64;
 
 /// Every crossing of a line with a swept surface, in the ray's own parameter.
@@ -44,9 +45,21 @@ impl Crossings {
     }
 
     pub fn push(&mut self, t: f64, part: Part, drawn: bool) {
-        if self.n < CAP && t.is_finite() {
-            self.c[self.n] = Crossing { t, part, drawn };
+        if !t.is_finite() {
+            return;
+        }
+        let c = Crossing { t, part, drawn };
+        if self.n < CAP {
+            self.c[self.n] = c;
             self.n += 1;
+            return;
+        }
+        // full: the new crossing replaces the farthest one if it is nearer
+        let far = |x: &Crossing| x.t.abs();
+        let worst = (0..CAP).max_by(|&i, &j| far(&self.c[i]).total_cmp(&far(&self.c[j])));
+        match worst {
+            Some(w) if far(&self.c[w]) > t.abs() => self.c[w] = c,
+            _ => {}
         }
     }
 
@@ -193,6 +206,17 @@ mod tests {
         let mut out = [0.0; 4];
         mul(&[1.0, 1.0], &[1.0, 0.0, 1.0], &mut out);
         assert_eq!(out, [1.0, 1.0, 1.0, 1.0]);
+    }
+
+    #[test]
+    fn a_full_list_keeps_the_nearest_crossings() {
+        let mut c = Crossings::new();
+        for i in (0..CAP as i32 + 10).rev() {
+            c.push(i as f64, Part::Top, true);
+        }
+        c.sort();
+        assert_eq!(c.as_slice().len(), CAP);
+        assert_eq!((c.as_slice()[0].t, c.as_slice()[CAP - 1].t), (0.0, (CAP - 1) as f64));
     }
 
     #[test]

@@ -42,7 +42,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/blob", 13.0, "blob is not drawn"),
     ("objects/superel1", 7.0, "superellipsoid is not drawn"),
     ("objects/bezier", 9.5, "bicubic_patch is not drawn"),
-    ("objects/ttf1", 16.0, "text is not drawn"),
+    ("objects/ttf1", 53.0, ""),
     ("camera/cylinder1", 12.5, "the cylinder camera is drawn as a perspective one"),
     ("camera/fisheye", 2.0, "the fisheye camera is drawn as a perspective one"),
     ("camera/panoramic", 11.5, "the panoramic camera is drawn as a perspective one"),

@@ -26,7 +26,8 @@ pub mod scene;
 pub mod transform;
 pub mod value;
 
-use std::path::Path;
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
 
 pub use block::{Block, Item};
 pub use error::{Loc, PovError, Warning};
@@ -42,6 +43,9 @@ pub struct Read {
     pub warnings: Vec<Warning>,
     /// `#debug` texts.
     pub messages: Vec<String>,
+    /// The TrueType fonts `text` objects name (`ttf "file"`), by name as written, as the
+    /// loader gave them (looked up as includes are); a font it did not find is missing.
+    pub fonts: BTreeMap<String, Vec<u8>>,
 }
 
 /// Reads the scene `text` (from the file `file`), its includes through `loader`.
@@ -53,7 +57,52 @@ pub fn read(
 ) -> Result<Read, PovError> {
     let mut r = Reader::new(text, file, opts, loader)?;
     let items = r.scene_items()?;
-    Ok(Read { items, warnings: r.warnings().to_vec(), messages: r.messages().to_vec() })
+    let fonts = fonts_of(&items, file, opts, loader);
+    Ok(Read { items, warnings: r.warnings().to_vec(), messages: r.messages().to_vec(), fonts })
+}
+
+/// The fonts of the `text` objects in `items` (nested blocks included), looked up beside the
+/// scene, then in the include folders, then in POV-Ray's own.
+fn fonts_of(
+    items: &[Item],
+    file: &Path,
+    opts: &Options,
+    loader: &dyn Loader,
+) -> BTreeMap<String, Vec<u8>> {
+    // each block once: a declared block is shared by every copy (a union doubled in a loop
+    // holds 2^n copies of a few blocks)
+    fn names(items: &[Item], seen: &mut BTreeSet<usize>, out: &mut BTreeSet<String>) {
+        for w in items.windows(2) {
+            if let (Item::Word(k, _), Item::Value(Value::Str(name), _)) = (&w[0], &w[1]) {
+                if k == "ttf" {
+                    out.insert(name.clone());
+                }
+            }
+        }
+        for i in items {
+            let b = match i {
+                Item::Block(b) | Item::Value(Value::Block(b), _) => b,
+                _ => continue,
+            };
+            if seen.insert(std::rc::Rc::as_ptr(b) as usize) {
+                names(&b.items, seen, out);
+            }
+        }
+    }
+    let mut wanted = BTreeSet::new();
+    names(items, &mut BTreeSet::new(), &mut wanted);
+    let mut dirs: Vec<PathBuf> = file.parent().map(Path::to_path_buf).into_iter().collect();
+    dirs.extend(opts.include_dirs.iter().cloned());
+    if opts.system_includes {
+        dirs.push(PathBuf::from(SYSTEM_INCLUDE_DIR));
+    }
+    wanted
+        .into_iter()
+        .filter_map(|name| {
+            let bytes = dirs.iter().find_map(|d| loader.load_bytes(&d.join(&name)))?;
+            Some((name, bytes))
+        })
+        .collect()
 }
 
 /// Reads a scene that includes nothing (an `#include` is an error: file not found).

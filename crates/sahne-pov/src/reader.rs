@@ -29,12 +29,23 @@ pub const MAX_LOOP_STEPS: u64 = 1_000_000;
 pub trait Loader {
     /// The text of the file at `path`, or `None` when there is none.
     fn load(&self, path: &Path) -> Option<String>;
+
+    /// The bytes of the file at `path` (a `text` object's TrueType font), or `None` when there
+    /// is none; by default there are none.
+    fn load_bytes(&self, path: &Path) -> Option<Vec<u8>> {
+        let _ = path;
+        None
+    }
 }
 
 /// Files from the file system.
 pub struct FsLoader;
 
 impl Loader for FsLoader {
+    fn load_bytes(&self, path: &Path) -> Option<Vec<u8>> {
+        path.is_file().then(|| std::fs::read(path).ok()).flatten()
+    }
+
     fn load(&self, path: &Path) -> Option<String> {
         if !path.is_file() {
             return None;

@@ -68,6 +68,7 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
         objects_met: 0,
         default_mat: objects::default_material(),
         depth: 0,
+        fonts: read.fonts.clone(),
     };
     cx.desc.render.background = BackgroundDesc::Color(ColorDesc([0.0; 3]));
     let camera = read
@@ -111,6 +112,8 @@ struct Cx {
     default_mat: MaterialDesc,
     /// Blocks being converted now, one inside the other (see [`MAX_BLOCK_DEPTH`]).
     depth: u32,
+    /// The fonts of `text` objects, by name (see [`crate::Read::fonts`]).
+    fonts: std::collections::BTreeMap<String, Vec<u8>>,
 }
 
 /// Deepest nesting of objects and textures converted (a union holding a declared union

@@ -15,7 +15,7 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 11] = [
+const UNRENDERED: [&str; 10] = [
     "quadric",
     "quartic",
     "blob",
@@ -25,7 +25,6 @@ const UNRENDERED: [&str; 11] = [
     "isosurface",
     "parametric",
     "julia_fractal",
-    "text",
     "sphere_sweep",
 ];
 
@@ -34,6 +33,9 @@ mod csg;
 
 #[path = "scene_sweeps.rs"]
 mod sweeps;
+
+#[path = "scene_text.rs"]
+mod text;
 
 /// A shape read from its block, in POV-Ray's local space.
 enum Shape {
@@ -109,6 +111,8 @@ impl Cx {
             return Err(PovError::new(b.loc.clone(), format!("more than {most} objects")));
         }
         let mut c = Cursor::new(b);
+        // a frame the object's own transforms follow (a text's glyph plane)
+        let mut frame = Affine::IDENTITY;
         let mut shape = match b.kind.as_str() {
             "sphere" => Some(Shape::Sphere(c.vec3("the centre")?, c.float("the radius")?)),
             "box" => Some(Shape::Box(c.vec3("a corner")?, c.vec3("the other corner")?)),
@@ -168,6 +172,20 @@ impl Cx {
                 }
                 Some(Shape::Sweep(s))
             }
+            "text" => match text::read(&mut c, &self.fonts)? {
+                Ok((s, f)) => {
+                    if let Some(why) = sweeps::problem(&s) {
+                        self.warn(&b.loc, format!("`text` left out: {why}"));
+                        return Ok(());
+                    }
+                    frame = f;
+                    Some(Shape::Sweep(s))
+                }
+                Err(why) => {
+                    self.warn(&b.loc, format!("`text` left out: {why}"));
+                    return Ok(());
+                }
+            },
             k if csg::operation(k).is_some() => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
@@ -182,7 +200,7 @@ impl Cx {
         // Children first (for union, object and CSG), then the modifiers that apply to them
         // all.
         let mut children: Vec<&Block> = Vec::new();
-        let mut local = Affine::IDENTITY;
+        let mut local = frame;
         let mut mat = ctx.mat.as_deref().cloned();
         // whether this block gave the object a pattern, which its later transforms move
         let mut own_pattern = false;
@@ -623,6 +641,7 @@ fn is_object(kind: &str) -> bool {
             | "sor"
             | "lathe"
             | "prism"
+            | "text"
             | "smooth_triangle"
             | "mesh"
             | "mesh2"

@@ -22,6 +22,8 @@ impl Reader<'_> {
             items: vec![Item::Block(b.clone())],
             warnings: Vec::new(),
             messages: Vec::new(),
+            // fonts are looked up once the scene is read: a text object bounds as nothing here
+            fonts: Default::default(),
         };
         let built =
             crate::scene::convert(&read).map_err(|e| self.fail(loc, format!("{name}: {e}")))?;

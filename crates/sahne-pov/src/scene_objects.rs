@@ -16,22 +16,19 @@ use crate::error::{Loc, PovError};
 use crate::transform::Affine;
 
 /// The objects POV-Ray has and Sahne does not render yet.
-const UNRENDERED: [&str; 9] = [
-    "prism",
-    "lathe",
-    "sor",
-    "height_field",
-    "isosurface",
-    "parametric",
-    "julia_fractal",
-    "text",
-    "sphere_sweep",
-];
+const UNRENDERED: [&str; 5] =
+    ["height_field", "isosurface", "parametric", "julia_fractal", "sphere_sweep"];
 
 #[path = "scene_csg.rs"]
 mod csg;
 #[path = "scene_implicit.rs"]
 mod implicit;
+
+#[path = "scene_sweeps.rs"]
+mod sweeps;
+
+#[path = "scene_text.rs"]
+mod text;
 
 /// A shape read from its block, in POV-Ray's local space.
 enum Shape {
@@ -53,6 +50,8 @@ enum Shape {
     Superellipsoid(f64, f64),
     /// A blob's threshold and components.
     Blob(f64, Vec<implicit::Component>),
+    /// A sor, lathe or prism.
+    Sweep(sweeps::Sweep),
 }
 
 /// Why a cylinder, cone or torus makes no solid, if it does not (POV-Ray warns and leaves a
@@ -112,6 +111,8 @@ impl Cx {
             return Err(PovError::new(b.loc.clone(), format!("more than {most} objects")));
         }
         let mut c = Cursor::new(b);
+        // a frame the object's own transforms follow (a text's glyph plane)
+        let mut frame = Affine::IDENTITY;
         let mut shape = match b.kind.as_str() {
             "sphere" => Some(Shape::Sphere(c.vec3("the centre")?, c.float("the radius")?)),
             "box" => Some(Shape::Box(c.vec3("a corner")?, c.vec3("the other corner")?)),
@@ -164,6 +165,28 @@ impl Cx {
                 Some(Shape::Torus(c.float("the major radius")?, c.float("the minor radius")?))
             }
             k if implicit::is_implicit(k) => Some(self.implicit_shape(b, &mut c)?),
+            "sor" | "lathe" | "prism" => {
+                let s = sweeps::read(&b.kind, &mut c)?;
+                if let Some(why) = sweeps::problem(&s) {
+                    self.warn(&b.loc, format!("`{}` left out: {why}", b.kind));
+                    return Ok(());
+                }
+                Some(Shape::Sweep(s))
+            }
+            "text" => match text::read(&mut c, &self.fonts)? {
+                Ok((s, f)) => {
+                    if let Some(why) = sweeps::problem(&s) {
+                        self.warn(&b.loc, format!("`text` left out: {why}"));
+                        return Ok(());
+                    }
+                    frame = f;
+                    Some(Shape::Sweep(s))
+                }
+                Err(why) => {
+                    self.warn(&b.loc, format!("`text` left out: {why}"));
+                    return Ok(());
+                }
+            },
             k if csg::operation(k).is_some() => None,
             kind => {
                 let msg = if UNRENDERED.contains(&kind) {
@@ -178,7 +201,7 @@ impl Cx {
         // Children first (for union, object and CSG), then the modifiers that apply to them
         // all.
         let mut children: Vec<&Block> = Vec::new();
-        let mut local = Affine::IDENTITY;
+        let mut local = frame;
         let mut mat = ctx.mat.as_deref().cloned();
         // whether this block gave the object a pattern, which its later transforms move
         let mut own_pattern = false;
@@ -188,10 +211,17 @@ impl Cx {
                 Item::Word(w, _) if w == "inverse" => mods.inverse = true,
                 Item::Word(w, _) if implicit::own_word(&b.kind, w, &mut c) => {}
                 Item::Word(w, loc) => {
+                    // `open` and `sturm` of a sor, lathe or prism
+                    let swept = match &mut shape {
+                        Some(Shape::Sweep(s)) => sweeps::modifier(s, w),
+                        _ => false,
+                    };
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
                     } else if let (Some(Shape::Torus(..)), "sturm") = (&shape, w.as_str()) {
                         // Sahne's quartic solver isolates every root anyway
+                    } else if swept {
+                        // taken by the sweep
                     } else if let Some(t) = self.transform_word(w, loc, &mut c)? {
                         local = local.then(&t);
                         if let (true, Some(m)) = (own_pattern, mat.as_mut()) {
@@ -270,13 +300,15 @@ impl Cx {
                     }
                     return Ok(());
                 }
-                let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..));
+                let open = matches!(shape, Shape::Disc(..) | Shape::Triangle(..))
+                    || matches!(&shape, Shape::Sweep(s) if sweeps::is_open(s));
                 let Some(object) = self.shape(shape, &inner.m, mat, &b.loc)? else {
                     return Ok(());
                 };
                 if open {
-                    // a disc or triangle encloses no volume: as an operand it cannot be
-                    // classified, a clip of it is not drawn, and its inverse looks the same
+                    // a disc, triangle, open sor or open prism encloses no volume: as an operand
+                    // it cannot be classified, a clip of it is not drawn, and its inverse looks
+                    // the same
                     if in_csg {
                         let msg = format!("a `{}` encloses no volume: left out of the CSG", b.kind);
                         self.warn(&b.loc, msg);
@@ -467,6 +499,7 @@ impl Cx {
                     })
                     .collect(),
             })),
+            Shape::Sweep(s) => sweeps::object(&s, material, transform, self.mirror),
             // POV-Ray's torus lies in the xz plane around y, as Sahne's: the z mirror keeps it
             Shape::Torus(major_radius, minor_radius) => ObjectDesc::Torus(TorusDesc {
                 name: None,
@@ -664,6 +697,10 @@ fn is_object(kind: &str) -> bool {
             | "cylinder"
             | "cone"
             | "torus"
+            | "sor"
+            | "lathe"
+            | "prism"
+            | "text"
             | "smooth_triangle"
             | "mesh"
             | "mesh2"
@@ -692,3 +729,6 @@ mod solids_tests;
 #[cfg(test)]
 #[path = "scene_implicit_tests.rs"]
 mod implicit_tests;
+#[cfg(test)]
+#[path = "scene_sweeps_tests.rs"]
+mod sweeps_tests;

@@ -126,7 +126,8 @@ pub(crate) fn implicit_of(o: &ObjectDesc) -> Option<Shape> {
     })
 }
 
-/// The shape of a sphere, disc, plane, box, cylinder, cone or torus, before its transform;
+/// The shape of a sphere, disc, plane, box, cylinder, cone, torus, sor, lathe, prism, poly,
+/// superellipsoid or blob, before its transform;
 /// `None` for other objects.
 fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
     Some(match o {
@@ -147,6 +148,9 @@ fn simple_shape(o: &ObjectDesc) -> Option<Shape> {
         ObjectDesc::Torus(_) => Shape::Torus(torus_of(o)?),
         ObjectDesc::Poly(_) | ObjectDesc::Superellipsoid(_) | ObjectDesc::Blob(_) => {
             implicit_of(o)?
+        }
+        ObjectDesc::Sor(_) | ObjectDesc::Lathe(_) | ObjectDesc::Prism(_) => {
+            crate::sweeps::sweep_shape(o)?.ok()?
         }
         ObjectDesc::Triangle(_) | ObjectDesc::Mesh(_) | ObjectDesc::Csg(_) => return None,
     })
@@ -239,7 +243,10 @@ impl Builder<'_> {
             | ObjectDesc::Torus(_)
             | ObjectDesc::Poly(_)
             | ObjectDesc::Superellipsoid(_)
-            | ObjectDesc::Blob(_) => {
+            | ObjectDesc::Blob(_)
+            | ObjectDesc::Sor(_)
+            | ObjectDesc::Lathe(_)
+            | ObjectDesc::Prism(_) => {
                 push(simple_shape(o).unwrap_or_else(|| unreachable!("a simple shape")))
             }
             ObjectDesc::Csg(c) => {

@@ -740,6 +740,8 @@ mod csg;
 pub use csg::{CsgChildDesc, CsgDesc, CsgOperationDesc};
 mod implicit;
 pub use implicit::{BlobComponentDesc, BlobDesc, PolyDesc, SuperellipsoidDesc};
+mod sweeps;
+pub use sweeps::{LatheDesc, PrismDesc, SorDesc, SplineDesc, SweepDesc};
 
 object_desc!(
     /// `type = "sphere"`.
@@ -951,6 +953,12 @@ pub enum ObjectDesc {
     Superellipsoid(SuperellipsoidDesc),
     /// A blob.
     Blob(Box<BlobDesc>),
+    /// A surface of revolution.
+    Sor(SorDesc),
+    /// A lathe.
+    Lathe(LatheDesc),
+    /// A prism.
+    Prism(PrismDesc),
     /// A triangle mesh from a file.
     Mesh(MeshDesc),
     /// Constructive solid geometry (an addition to the format; boxed, as it holds others).
@@ -972,6 +980,9 @@ impl ObjectDesc {
             ObjectDesc::Poly(o) => o.as_ref(),
             ObjectDesc::Superellipsoid(o) => o,
             ObjectDesc::Blob(o) => o.as_ref(),
+            ObjectDesc::Sor(o) => o,
+            ObjectDesc::Lathe(o) => o,
+            ObjectDesc::Prism(o) => o,
             ObjectDesc::Mesh(o) => o,
             ObjectDesc::Csg(o) => o.as_ref(),
         }
@@ -991,6 +1002,9 @@ impl ObjectDesc {
             ObjectDesc::Poly(_) => "poly",
             ObjectDesc::Superellipsoid(_) => "superellipsoid",
             ObjectDesc::Blob(_) => "blob",
+            ObjectDesc::Sor(_) => "sor",
+            ObjectDesc::Lathe(_) => "lathe",
+            ObjectDesc::Prism(_) => "prism",
             ObjectDesc::Mesh(_) => "mesh",
             ObjectDesc::Csg(_) => "csg",
         }
@@ -1164,6 +1178,9 @@ crate::tagged::tagged_enum!(ObjectDesc, ObjectKind, "object", {
     Poly => poly(Box<PolyDesc>),
     Superellipsoid => superellipsoid(SuperellipsoidDesc),
     Blob => blob(Box<BlobDesc>),
+    Sor => sor(SorDesc),
+    Lathe => lathe(LatheDesc),
+    Prism => prism(PrismDesc),
     Mesh => mesh(MeshDesc),
     Csg => csg(Box<CsgDesc>),
 });

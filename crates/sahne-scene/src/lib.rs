@@ -37,6 +37,7 @@ mod split;
 pub mod studio;
 mod suggest;
 mod summary;
+mod sweeps;
 mod tagged;
 mod validate;
 pub mod values;
@@ -54,6 +55,7 @@ pub use model::{material_indices, part_indices, PartChoice};
 pub use overrides::{OverrideSource, Overrides};
 pub use parse::{apply_overrides, parse, parse_with_limits, parse_with_overrides};
 pub use summary::{build_summarized, BoundsSummary, SceneSummary};
+pub use sweeps::sweep_problem;
 pub use validate::{FORMAT_VERSION, MAX_IMAGE_SIDE};
 pub use view::View;
 

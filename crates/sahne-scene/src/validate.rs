@@ -734,6 +734,9 @@ fn object(
                 p.add(at, "make no blob in single precision");
             }
         }
+        ObjectDesc::Sor(_) | ObjectDesc::Lathe(_) | ObjectDesc::Prism(_) => {
+            p.0.extend(crate::sweeps::problems(o, path))
+        }
         ObjectDesc::Mesh(m) => {
             let lower = m.file.to_ascii_lowercase();
             let gltf = sahne_io::gltf::is_gltf_path(&m.file);
@@ -769,6 +772,12 @@ fn object(
                     ObjectDesc::Cone(o) if o.open => {
                         p.add(cp.key("open"), "an open cone encloses no volume: not a csg child")
                     }
+                    ObjectDesc::Sor(o) if o.open => {
+                        p.add(cp.key("open"), "an open sor encloses no volume: not a csg child")
+                    }
+                    ObjectDesc::Prism(o) if o.open => {
+                        p.add(cp.key("open"), "an open prism encloses no volume: not a csg child")
+                    }
                     ObjectDesc::Sphere(_)
                     | ObjectDesc::Box(_)
                     | ObjectDesc::Plane(_)
@@ -778,12 +787,16 @@ fn object(
                     | ObjectDesc::Poly(_)
                     | ObjectDesc::Superellipsoid(_)
                     | ObjectDesc::Blob(_)
+                    | ObjectDesc::Sor(_)
+                    | ObjectDesc::Lathe(_)
+                    | ObjectDesc::Prism(_)
                     | ObjectDesc::Csg(_) => object(p, &cp, &child.object, known, names),
                     other => p.add(
                         cp.key("type"),
                         format!(
                             "a csg child must be a closed solid (sphere, box, plane, cylinder, \
-                             cone, torus, poly, superellipsoid, blob or csg), found `{}`",
+                             cone, torus, sor, lathe, prism, poly, superellipsoid, blob or csg), \
+                             found `{}`",
                             other.kind()
                         ),
                     ),

@@ -13,17 +13,24 @@ mod disc;
 mod implicit;
 #[cfg(test)]
 mod implicit_tests;
+mod lathe;
 mod line_roots;
 mod plane;
 mod poly;
 mod poly_surface;
+mod prism;
 mod sample;
 mod solid;
 mod solid_cone;
 #[cfg(test)]
 mod solid_tests;
+mod sor;
 mod sphere;
+mod spline;
 mod superellipsoid;
+mod sweep;
+#[cfg(test)]
+mod sweep_tests;
 #[cfg(test)]
 mod tangent_tests;
 mod torus;
@@ -34,12 +41,16 @@ pub use aabox::AaBox;
 pub use blob::{Blob, BlobComponent};
 pub use csg::{Csg, CsgError, CsgLeaf, CsgOp, CsgTree};
 pub use disc::Disc;
+pub use lathe::Lathe;
 pub use line_roots::{LineRoots, MAX_LINE_ROOTS};
 pub use plane::Plane;
 pub use poly_surface::{poly_exponents, poly_len, PolySurface, MAX_POLY_ORDER};
+pub use prism::{Prism, Sweep};
 pub use sample::SurfaceSample;
 pub use solid_cone::Cone;
+pub use sor::Sor;
 pub use sphere::Sphere;
+pub use spline::{Segment, SplineKind, SweepError};
 pub use superellipsoid::Superellipsoid;
 pub use torus::Torus;
 pub use transformed::Transformed;
@@ -130,6 +141,12 @@ pub enum Shape {
     Superellipsoid(Superellipsoid),
     /// A blob (boxed: it holds its components).
     Blob(Box<Blob>),
+    /// A surface of revolution about the y axis (POV-Ray's `sor`).
+    Sor(Box<Sor>),
+    /// A spline curve turned about the y axis (POV-Ray's `lathe`).
+    Lathe(Box<Lathe>),
+    /// A spline outline swept along the y axis (POV-Ray's `prism`).
+    Prism(Box<Prism>),
     /// A shape under a transform that could not be folded into its parameters.
     Transformed(Box<Transformed>),
     /// Constructive solid geometry over closed shapes, each with its own material.
@@ -150,6 +167,9 @@ impl Shape {
             Shape::Poly(_) => None,
             Shape::Superellipsoid(s) => Some(s.bounds()),
             Shape::Blob(b) => Some(b.bounds()),
+            Shape::Sor(s) => Some(s.bounds()),
+            Shape::Lathe(l) => Some(l.bounds()),
+            Shape::Prism(p) => Some(p.bounds()),
             Shape::Transformed(t) => t.bounds(),
             Shape::Csg(c) => c.bounds(),
         }
@@ -170,13 +190,16 @@ impl Shape {
             Shape::Poly(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Superellipsoid(s) => s.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Blob(b) => b.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Sor(s) => s.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Lathe(l) => l.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
+            Shape::Prism(p) => p.intersect(&q.ray, t_max).map(|t| (t, Vec2::ZERO)),
             Shape::Transformed(t) => t.intersect(&q.ray, t_max),
             Shape::Csg(c) => c.intersect(&q.ray, t_max),
         }
     }
 
     /// How many times the segment `(0, t_max)` of the ray crosses the surface: 0, 1, or 2 for a
-    /// closed shape the segment passes through (up to 4 for a torus). The shadow term multiplies one k_t per crossing.
+    /// closed shape the segment passes through (up to 4 for a torus, more for the swept shapes). The shadow term multiplies one k_t per crossing.
     #[inline]
     pub fn crossings(&self, q: &RayQuery, t_max: f32) -> u32 {
         let inside = |t: f32| (t > 0.0 && t < t_max) as u32;
@@ -194,6 +217,9 @@ impl Shape {
             Shape::Poly(p) => p.crossings(&q.ray, t_max),
             Shape::Superellipsoid(s) => s.crossings(&q.ray, t_max),
             Shape::Blob(b) => b.crossings(&q.ray, t_max),
+            Shape::Sor(s) => s.crossings(&q.ray, t_max),
+            Shape::Lathe(l) => l.crossings(&q.ray, t_max),
+            Shape::Prism(p) => p.crossings(&q.ray, t_max),
             Shape::Transformed(t) => t.crossings(&q.ray, t_max),
             Shape::Csg(c) => c.crossings(&q.ray, t_max),
             _ => self.intersect(q, t_max).is_some() as u32,
@@ -222,6 +248,9 @@ impl Shape {
             Shape::Poly(p) => p.interaction(ray, t),
             Shape::Superellipsoid(s) => s.interaction(ray, t),
             Shape::Blob(b) => b.interaction(ray, t),
+            Shape::Sor(s) => s.interaction(ray, t),
+            Shape::Lathe(l) => l.interaction(ray, t),
+            Shape::Prism(p) => p.interaction(ray, t),
             Shape::Transformed(tr) => tr.interaction(ray, t, uv, meshes, want_uv),
             Shape::Csg(c) => c.interaction(ray, t, uv, meshes, want_uv),
         }

@@ -43,6 +43,8 @@ impl Shape {
             | Shape::Blob(_)
             | Shape::Transformed(_)
             | Shape::Csg(_) => None,
+            // no closed form for the swept shapes' areas: they light only what meets them
+            Shape::Sor(_) | Shape::Lathe(_) | Shape::Prism(_) => None,
         }
     }
 
@@ -61,6 +63,7 @@ impl Shape {
             | Shape::Blob(_)
             | Shape::Transformed(_)
             | Shape::Csg(_) => None,
+            Shape::Sor(_) | Shape::Lathe(_) | Shape::Prism(_) => None,
         }
     }
 }

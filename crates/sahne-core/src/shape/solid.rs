@@ -26,6 +26,11 @@ impl Shape {
             Shape::Poly(p) => Some(p.line_roots(ray)),
             Shape::Superellipsoid(s) => Some(s.line_roots(ray)),
             Shape::Blob(b) => Some(b.line_roots(ray)),
+            // an open sor or prism encloses no volume; a lathe always does (see `Lathe`)
+            Shape::Sor(s) if !s.open => Some(s.line_roots(ray)),
+            Shape::Prism(p) if !p.open => Some(p.line_roots(ray)),
+            Shape::Lathe(l) => Some(l.line_roots(ray)),
+            Shape::Sor(_) | Shape::Prism(_) => None,
             Shape::Cone(_) | Shape::Csg(_) | Shape::Disc(_) | Shape::Triangle(_) => None,
         }
     }
@@ -44,6 +49,10 @@ impl Shape {
             Shape::Poly(s) => Some(s.contains(p)),
             Shape::Superellipsoid(s) => Some(s.contains(p)),
             Shape::Blob(b) => Some(b.contains(p)),
+            Shape::Sor(s) if !s.open => Some(s.contains(p)),
+            Shape::Prism(pr) if !pr.open => Some(pr.contains(p)),
+            Shape::Lathe(l) => Some(l.contains(p)),
+            Shape::Sor(_) | Shape::Prism(_) => None,
             Shape::Cone(_) | Shape::Csg(_) | Shape::Disc(_) | Shape::Triangle(_) => None,
         }
     }

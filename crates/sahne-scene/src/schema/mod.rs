@@ -318,6 +318,11 @@ mod tests {
             }
             "superellipsoid" => json!({"type": t, "exponents": [0.5, 0.5]}),
             "blob" => json!({"type": t, "components": [{"center": [0, 0, -3], "radius": 1}]}),
+            "sor" => json!({"type": t, "points": [[0.5, -1], [1, 0], [0.8, 1], [0.5, 2]]}),
+            "lathe" => json!({"type": t, "points": [[0, 0], [1, 0], [1, 1], [0, 1]]}),
+            "prism" => {
+                json!({"type": t, "bottom": 0.5, "top": 1, "points": [[0, 0], [1, 0], [0, 1], [0, 0]]})
+            }
             "triangle" => json!({"type": t, "vertices": [[0, 0, -3], [1, 0, -3], [0, 1, -3]]}),
             "mesh" => json!({"type": t, "file": "m.glb"}),
             "csg" => json!({"type": t, "operation": "merge", "children": [

@@ -12,9 +12,9 @@ use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
     AreaLightDesc, BlobDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc, CsgOperationDesc,
     CylinderDesc, DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc,
-    LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc,
-    PolyDesc, RenderDesc, SphereDesc, SpotLightDesc, SuperellipsoidDesc, ToneMapDesc, TorusDesc,
-    TriangleDesc,
+    LatheDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc,
+    PointLightDesc, PolyDesc, PrismDesc, RenderDesc, SorDesc, SphereDesc, SplineDesc,
+    SpotLightDesc, SuperellipsoidDesc, SweepDesc, ToneMapDesc, TorusDesc, TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -216,6 +216,22 @@ pub(crate) fn objects() -> Vec<(String, Section)> {
                 "blob" => {
                     section_of::<BlobDesc>(None, &[("threshold", Pos), ("components", Table)])
                 }
+                "sor" => section_of::<SorDesc>(None, &[("points", Vec2List), ("open", Bool)]),
+                "lathe" => section_of::<LatheDesc>(
+                    None,
+                    &[("spline", Words(words_of::<SplineDesc>())), ("points", Vec2List)],
+                ),
+                "prism" => section_of::<PrismDesc>(
+                    None,
+                    &[
+                        ("spline", Words(words_of::<SplineDesc>())),
+                        ("sweep", Words(words_of::<SweepDesc>())),
+                        ("bottom", Num),
+                        ("top", Num),
+                        ("points", Vec2List),
+                        ("open", Bool),
+                    ],
+                ),
                 // the children are objects: edited as JSON text
                 "csg" => section_of::<CsgDesc>(
                     None,

@@ -115,7 +115,7 @@ impl Cx {
         // POV-Ray tells the handedness from the vectors as given: `up x direction` along
         // `right` is its usual left-handed space.
         let c = cross(up, direction);
-        self.mirror = c[0] * right[0] + c[1] * right[1] + c[2] * right[2] >= 0.0;
+        self.mirror = c[0] * right[0] + c[1] * right[1] + c[2] * right[2] > 0.0;
         let wide_angle = angle.as_ref().map(|(a, _)| *a);
         let angle = match angle {
             Some((a, loc)) if a >= 180.0 => {

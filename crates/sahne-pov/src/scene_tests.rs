@@ -72,6 +72,15 @@ fn wide_cameras_become_projections_with_their_angles_and_lengths() {
 }
 
 #[test]
+fn a_camera_whose_up_lies_along_its_direction_is_right_handed() {
+    // prism3a.pov: `up z` with the default direction z: up x direction is 0, which POV-Ray
+    // does not take for its left-handed space (its picture is not mirrored)
+    let c = conv("camera { location <-10, 10, -10> up z look_at 0 }\nsphere { <1, 2, 3>, 1 }");
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    assert_eq!(s.center, [1.0, 2.0, 3.0]);
+}
+
+#[test]
 fn a_camera_looking_along_its_sky_keeps_its_right() {
     // straight down from above, sky y: up is direction x right = +z in POV-Ray's space, -z in
     // Sahne's (this camera gives POV-Ray's picture byte for byte)

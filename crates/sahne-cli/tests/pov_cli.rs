@@ -98,10 +98,11 @@ fn a_bad_pov_scene_exits_2_naming_file_line_and_column() {
 #[test]
 fn features_not_rendered_are_warned_about_and_the_rest_renders() {
     let scene = tmp("warn.pov");
-    std::fs::write(&scene, "sphere { <0, 0, 5>, 1 pigment { rgb 1 } }\nlathe { linear_spline 2, <0, 0>, <1, 1> }\nlight_source { <0, 5, 0> rgb 1 }\n").unwrap();
+    std::fs::write(&scene, "sphere { <0, 0, 5>, 1 pigment { rgb 1 } }\nsphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 1, 1>, 1 }\nlight_source { <0, 5, 0> rgb 1 }\n").unwrap();
     let o = sahne(&["check", scene.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let want = format!("{}:2:1: warning: `lathe` is read but not rendered yet", scene.display());
+    let want =
+        format!("{}:2:1: warning: `sphere_sweep` is read but not rendered yet", scene.display());
     assert!(stderr(&o).contains(&want), "{}", stderr(&o));
 }
 

@@ -18,7 +18,8 @@ const REACH: f64 = 1e9;
 
 /// The surface `f(x, y, z) = 0` of a polynomial of order 2 to [`MAX_POLY_ORDER`], in object
 /// space; the solid is where `f < 0` (POV-Ray's inside). Most such surfaces are unbounded:
-/// [`PolySurface::bounds`] is `None`, and scenes limit them by constructive solid geometry.
+/// their bounds are `None` (`Shape::bounds`), and scenes limit them by constructive solid
+/// geometry.
 ///
 /// The coefficients are in POV-Ray's documented order (the `poly` object of POV-Ray 3.7's
 /// reference, section "Poly, Cubic and Quartic"): the monomials `x^i y^j z^k` with `i + j + k

@@ -574,10 +574,15 @@ impl Cx {
         let mut roughness = 0.05;
         let mut blinn: Option<f64> = None;
         let mut phong: Option<f64> = None;
+        let mut emission: Option<f64> = None;
         while let Some(item) = c.next() {
             match item {
                 Item::Word(w, loc) => match w.as_str() {
                     "ambient" => m.ambient = mean(c.value("a number or colour")?)?,
+                    // POV-Ray 3.7 lights the pigment by `ambient * ambient_light + emission`:
+                    // with ambient_light 1 (its default) that is Sahne's ambient term of
+                    // `ambient + emission`
+                    "emission" => emission = Some(mean(c.value("a number or colour")?)?),
                     "diffuse" => m.diffuse = c.float("a number")?,
                     "brilliance" => {
                         let b = c.float("a number")?;
@@ -660,6 +665,9 @@ impl Cx {
             m.specular = Some(NumberDesc::Value(s));
             m.highlight = sahne_scene::desc::HighlightDesc::Blinn;
             m.shininess = 1.0 / roughness;
+        }
+        if let Some(e) = emission {
+            m.ambient += e;
         }
         Ok(())
     }

@@ -310,6 +310,15 @@ fn function_textures_and_open_operands_are_warned_not_refused() {
 }
 
 #[test]
+fn a_finishs_emission_adds_to_its_ambient() {
+    let c = conv("sphere { 0, 1 pigment { rgb 1 } finish { ambient 0.2 emission 0.5 } }");
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
+    assert!((m.ambient - 0.7).abs() < 1e-12, "{}", m.ambient);
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+}
+
+#[test]
 fn shadowless_and_fading_lights_keep_their_options() {
     let c = conv(
         "light_source { <0, 5, 0> rgb 1 shadowless fade_distance 3 fade_power 2 }\n\

@@ -322,3 +322,29 @@ fn a_tree_larger_than_the_stack_buffers_walks_the_same() {
     assert_eq!((t, csg.leaf_material(uv)), (0.5, Some(10)));
     assert_eq!(csg.leaf_material(Vec2::new(99.0, 0.0)), None);
 }
+
+#[test]
+fn a_line_that_crosses_more_than_the_stack_buffer_holds_walks_again_on_the_heap() {
+    use crate::shape::{Prism, SplineKind, Sweep};
+    // a comb of 10 teeth along x, moved along x by `dx`: a line along x crosses it 20 times
+    let comb = |dx: f32| {
+        let mut pts = vec![Vec2::new(dx, 0.0)];
+        for i in 0..10 {
+            let x = i as f32 + dx;
+            pts.extend([Vec2::new(x, 1.0), Vec2::new(x + 0.5, 1.0), Vec2::new(x + 0.5, 0.0)]);
+            pts.push(Vec2::new(x + 1.0, 0.0));
+        }
+        pts.extend([Vec2::new(10.0 + dx, -1.0), Vec2::new(dx, -1.0), Vec2::new(dx, 0.0)]);
+        let p = Prism::new(SplineKind::Linear, Sweep::Linear, 0.0, 1.0, &pts, false).unwrap();
+        leaf(Shape::Prism(Box::new(p)), 0)
+    };
+    let line = Ray::new(Vec3::new(-1.0, 0.5, 0.5), Vec3::X);
+    let one = Csg::new(node(CsgOp::Union, vec![comb(0.0)])).unwrap();
+    assert_eq!(one.crossings(&line, FAR), 20);
+    // four combs a little apart in a union: 80 crossings of the line, more than the 64 the
+    // stack buffer holds; a union shows every leaf's surface
+    let combs = (0..4).map(|k| comb(0.1 * k as f32)).collect();
+    let csg = Csg::new(node(CsgOp::Union, combs)).unwrap();
+    assert_eq!(csg.crossings(&line, FAR), 80);
+    assert_eq!(csg.intersect(&line, FAR).map(|h| h.0), one.intersect(&line, FAR).map(|h| h.0));
+}

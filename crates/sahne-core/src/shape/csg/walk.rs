@@ -43,6 +43,10 @@ const NONE: u32 = u32::MAX;
 /// allocate once per ray.
 const STACK_LEAVES: usize = 16;
 
+/// The crossings the stack buffer holds: four per leaf, as quadrics and tori give; a line that
+/// crosses more (a lathe, a glyph) walks again in a buffer of [`MAX_LINE_ROOTS`] per leaf.
+const STACK_EVENTS: usize = 4 * STACK_LEAVES;
+
 /// The scratch space of one walk.
 struct Scratch<'a> {
     events: &'a mut [Event],
@@ -90,10 +94,10 @@ impl Csg {
 
     /// Visits the surfaces of the result in `(0, t_max)` in ascending `t` as `(t, leaf)` until
     /// `visit` returns true.
-    fn walk(&self, ray: &Ray, t_max: f32, visit: impl FnMut(f32, u32) -> bool) {
+    fn walk(&self, ray: &Ray, t_max: f32, mut visit: impl FnMut(f32, u32) -> bool) {
         let (n, m) = (self.leaves.len(), self.nodes.len());
         if n <= STACK_LEAVES && m <= 2 * STACK_LEAVES {
-            let mut events = [Event::default(); MAX_LINE_ROOTS * STACK_LEAVES];
+            let mut events = [Event::default(); STACK_EVENTS];
             let mut inside = [false; STACK_LEAVES];
             let mut flipped = [false; STACK_LEAVES];
             let mut values = [Value::default(); 2 * STACK_LEAVES];
@@ -103,8 +107,11 @@ impl Csg {
                 flipped: &mut flipped[..n],
                 values: &mut values[..m],
             };
-            self.walk_in(ray, t_max, s, visit);
-        } else {
+            if self.walk_in(ray, t_max, s, &mut visit) {
+                return;
+            }
+        }
+        {
             let mut events = vec![Event::default(); MAX_LINE_ROOTS * n];
             let (mut inside, mut flipped) = (vec![false; n], vec![false; n]);
             let mut values = vec![Value::default(); m];
@@ -114,17 +121,20 @@ impl Csg {
                 flipped: &mut flipped,
                 values: &mut values,
             };
-            self.walk_in(ray, t_max, s, visit);
+            // every leaf's crossings fit: the walk is done
+            self.walk_in(ray, t_max, s, &mut visit);
         }
     }
 
+    /// The walk in the scratch space `s`; false (nothing visited) when the crossings do not fit
+    /// in its event buffer.
     fn walk_in(
         &self,
         ray: &Ray,
         t_max: f32,
         s: Scratch<'_>,
-        mut visit: impl FnMut(f32, u32) -> bool,
-    ) {
+        visit: &mut impl FnMut(f32, u32) -> bool,
+    ) -> bool {
         let mut count = 0;
         for (i, leaf) in self.leaves.iter().enumerate() {
             let roots = leaf.shape.line_roots(ray).unwrap_or_default();
@@ -139,7 +149,11 @@ impl Csg {
                 if t <= 0.0 {
                     inside = !inside;
                 } else if t < t_max {
-                    s.events[count] = Event { t, leaf: i as u32 };
+                    let Some(e) = s.events.get_mut(count) else {
+                        // more crossings than the buffer holds, before anything was visited
+                        return false;
+                    };
+                    *e = Event { t, leaf: i as u32 };
                     count += 1;
                 }
             }
@@ -162,10 +176,11 @@ impl Csg {
                 s.flipped[e.leaf as usize] = false;
             }
             if shown != NONE && visit(t, shown) {
-                return;
+                return true;
             }
             g = end;
         }
+        true
     }
 
     /// Evaluates every node at the current group of crossings; returns the leaf whose surface

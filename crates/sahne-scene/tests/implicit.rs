@@ -1,44 +1,10 @@
 //! The `poly`, `superellipsoid` and `blob` objects: read from TOML and JSON alike, refused with
 //! located errors when their values make no solid, and built where they are said to be.
 
-use glam::Vec2;
 use sahne_core::shape::Shape;
-use sahne_io::MemoryResolver;
-use sahne_scene::{load, Built, Format, SceneError};
+mod one_object;
 
-const CAMERA: &str = "[camera]\nposition = [0, 0, 10]\nlook_at = [0, 0, 0]\nfov = 40\n";
-
-fn toml_scene(object: &str) -> String {
-    format!("version = 1\n[render]\nwidth = 41\nheight = 31\n{CAMERA}[[objects]]\n{object}\n")
-}
-
-fn load_toml(object: &str) -> Result<Built, SceneError> {
-    load(&toml_scene(object), Format::Toml, "t.toml", &MemoryResolver::new())
-}
-
-fn load_json(object: &str) -> Result<Built, SceneError> {
-    let text = format!(
-        r#"{{"version": 1, "render": {{"width": 41, "height": 31}},
-           "camera": {{"position": [0, 0, 10], "look_at": [0, 0, 0], "fov": 40}},
-           "objects": [{object}]}}"#
-    );
-    load(&text, Format::Json, "t.json", &MemoryResolver::new())
-}
-
-/// The distance to the hit of the ray through the centre of the image, if any.
-fn centre_hit(b: &Built) -> Option<f32> {
-    let cam = b.scene.camera();
-    let ray = cam.generate_ray(Vec2::new(20.5, 15.5), Vec2::ZERO);
-    b.scene.intersect(&ray, f32::INFINITY).map(|h| h.t)
-}
-
-/// The one problem of a scene that must fail: (path, message, line).
-fn problem(r: Result<Built, SceneError>) -> (String, String, Option<u32>) {
-    let Err(e) = r else { panic!("the scene is refused") };
-    assert_eq!(e.problems.len(), 1, "{:?}", e.problems);
-    let p = &e.problems[0];
-    (p.path.clone(), p.message.clone(), p.line)
-}
+use one_object::*;
 
 #[test]
 fn each_implicit_solid_reads_the_same_from_toml_and_json_and_is_hit_where_it_stands() {

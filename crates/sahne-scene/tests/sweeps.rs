@@ -2,42 +2,10 @@
 //! errors when their points make no solid, built where they are said to be, and taken as
 //! closed solids by `csg`.
 
-use glam::Vec2;
 use sahne_core::shape::Shape;
-use sahne_io::MemoryResolver;
-use sahne_scene::{load, Built, Format, SceneError};
+mod one_object;
 
-const CAMERA: &str = "[camera]\nposition = [0, 0, 10]\nlook_at = [0, 0, 0]\nfov = 40\n";
-
-fn toml_scene(object: &str) -> String {
-    format!("version = 1\n[render]\nwidth = 41\nheight = 31\n{CAMERA}[[objects]]\n{object}\n")
-}
-
-fn load_toml(object: &str) -> Result<Built, SceneError> {
-    load(&toml_scene(object), Format::Toml, "t.toml", &MemoryResolver::new())
-}
-
-fn load_json(object: &str) -> Result<Built, SceneError> {
-    let text = format!(
-        r#"{{"version": 1, "render": {{"width": 41, "height": 31}},
-           "camera": {{"position": [0, 0, 10], "look_at": [0, 0, 0], "fov": 40}},
-           "objects": [{object}]}}"#
-    );
-    load(&text, Format::Json, "t.json", &MemoryResolver::new())
-}
-
-/// The distance to the hit of the ray through pixel (x, y) of 41 x 31, if any.
-fn hit_at(b: &Built, x: f32, y: f32) -> Option<f32> {
-    let ray = b.scene.camera().generate_ray(Vec2::new(x, y), Vec2::ZERO);
-    b.scene.intersect(&ray, f32::INFINITY).map(|h| h.t)
-}
-
-fn problem(r: Result<Built, SceneError>) -> (String, String, Option<u32>) {
-    let Err(e) = r else { panic!("the scene is refused") };
-    assert_eq!(e.problems.len(), 1, "{:?}", e.problems);
-    let p = &e.problems[0];
-    (p.path.clone(), p.message.clone(), p.line)
-}
+use one_object::*;
 
 #[test]
 fn each_sweep_reads_the_same_from_toml_and_json_and_is_hit_where_it_stands() {

@@ -29,10 +29,20 @@ impl LineRoots {
 
     /// The roots in `ts`, in their order; past [`MAX_LINE_ROOTS`] an even count is kept.
     pub fn from_slice(ts: &[f32]) -> Self {
+        Self::from_f64(ts.iter().map(|&t| t as f64))
+    }
+
+    /// The roots `ts`, computed in `f64`, in their order; past [`MAX_LINE_ROOTS`] an even count
+    /// is kept, so the inside state still flips at each root kept.
+    pub fn from_f64(ts: impl IntoIterator<Item = f64>) -> Self {
         let mut out = Self::EMPTY;
-        let n = if ts.len() > MAX_LINE_ROOTS { MAX_LINE_ROOTS & !1 } else { ts.len() };
-        out.t[..n].copy_from_slice(&ts[..n]);
-        out.len = n;
+        let mut overflow = false;
+        for t in ts {
+            overflow |= !out.push(t as f32);
+        }
+        if overflow {
+            out.len = MAX_LINE_ROOTS & !1;
+        }
         out
     }
 

@@ -200,17 +200,13 @@ impl Cone {
     /// only: 0, 1 or 2.
     pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let (o, d) = self.local_ray(ray);
-        let mut out = LineRoots::EMPTY;
         if self.open {
             let (r, n) = self.open_roots(o, d);
-            for &t in &r[..n] {
-                out.push(t as f32);
-            }
-            return out;
+            return LineRoots::from_f64(r[..n].iter().copied());
         }
         match self.interval(o, d) {
-            Some((t0, t1)) => LineRoots::from_slice(&[t0 as f32, t1 as f32]),
-            None => out,
+            Some((t0, t1)) => LineRoots::from_f64([t0, t1]),
+            None => LineRoots::EMPTY,
         }
     }
 

@@ -144,11 +144,7 @@ impl Superellipsoid {
     /// ascending; a tangent line's touching point is left out.
     pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let r = self.roots(ray, f64::NEG_INFINITY, f64::INFINITY);
-        let mut out = LineRoots::EMPTY;
-        for &t in r.as_slice() {
-            out.push(t as f32);
-        }
-        out
+        LineRoots::from_f64(r.as_slice().iter().copied())
     }
 
     /// The closest hit in `(0, t_max)`.

@@ -74,12 +74,7 @@ impl Crossings {
 
     /// The crossings of the closed solid (drawn or not) as line roots.
     pub fn line_roots(&self) -> LineRoots {
-        let mut out = LineRoots::EMPTY;
-        let n = if self.n > super::MAX_LINE_ROOTS { super::MAX_LINE_ROOTS & !1 } else { self.n };
-        for c in &self.c[..n] {
-            out.push(c.t as f32);
-        }
-        out
+        LineRoots::from_f64(self.as_slice().iter().map(|c| c.t))
     }
 
     /// The drawn crossings in `(0, t_max)`, as f32 ray parameters.

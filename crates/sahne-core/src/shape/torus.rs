@@ -102,11 +102,7 @@ impl Torus {
     /// line's double root is left out, so the inside state toggles at every root returned.
     pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let (r, n) = self.roots(ray, f64::NEG_INFINITY, f64::INFINITY);
-        let mut out = LineRoots::EMPTY;
-        for &t in &r[..n] {
-            out.push(t as f32);
-        }
-        out
+        LineRoots::from_f64(r[..n].iter().copied())
     }
 
     /// The closest hit in `(0, t_max)`.

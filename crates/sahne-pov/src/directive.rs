@@ -127,7 +127,7 @@ impl Reader<'_> {
     }
 
     /// A name right after a directive, never expanded as a macro call.
-    fn raw_name(&mut self) -> Result<String, PovError> {
+    pub(crate) fn raw_name(&mut self) -> Result<String, PovError> {
         match self.raw_peek()? {
             Some(Token { tok: Tok::Ident(w), .. }) => {
                 self.advance();

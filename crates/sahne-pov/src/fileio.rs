@@ -36,11 +36,11 @@ pub(crate) enum OpenFile {
 impl Reader<'_> {
     /// `#fopen F "name" read|write|append`.
     pub(crate) fn fopen(&mut self, loc: &Loc) -> Result<(), PovError> {
-        let name = self.file_name_ident()?;
+        let name = self.raw_name()?;
         let Value::Str(file) = self.expr()? else {
             return Err(self.fail(loc, "`#fopen` needs a file name (a string)"));
         };
-        let mode = self.file_name_ident()?;
+        let mode = self.raw_name()?;
         let open = match mode.as_str() {
             "read" => {
                 let Some((path, text)) = self.find_file(&file) else {
@@ -75,7 +75,7 @@ impl Reader<'_> {
 
     /// `#fclose F`.
     pub(crate) fn fclose(&mut self) -> Result<(), PovError> {
-        let name = self.file_name_ident()?;
+        let name = self.raw_name()?;
         self.close_file(&name);
         Ok(())
     }
@@ -84,7 +84,7 @@ impl Reader<'_> {
     /// them, onto the file's text.
     pub(crate) fn fwrite(&mut self, loc: &Loc) -> Result<(), PovError> {
         self.expect("(")?;
-        let name = self.file_name_ident()?;
+        let name = self.raw_name()?;
         if !matches!(self.files.get(&name), Some(OpenFile::Write { .. })) {
             return Err(self.fail(loc, format!("`{name}` is not a file open to write")));
         }
@@ -118,12 +118,12 @@ impl Reader<'_> {
     /// the file is closed and its identifier undefined.
     pub(crate) fn fread(&mut self, loc: &Loc) -> Result<(), PovError> {
         self.expect("(")?;
-        let name = self.file_name_ident()?;
+        let name = self.raw_name()?;
         if !matches!(self.files.get(&name), Some(OpenFile::Read { .. })) {
             return Err(self.fail(loc, format!("`{name}` is not a file open to read")));
         }
         while self.eat(",")? {
-            let var = self.file_name_ident()?;
+            let var = self.raw_name()?;
             match self.file_value(&name, loc)? {
                 Some(v) => {
                     let scope = self.scopes.len() - 1;
@@ -208,21 +208,6 @@ impl Reader<'_> {
                 Err(self
                     .fail(loc, format!("the file of `{name}` holds something #read cannot read")))
             }
-        }
-    }
-
-    /// A name right after a file directive.
-    fn file_name_ident(&mut self) -> Result<String, PovError> {
-        match self.raw_peek()? {
-            Some(Token { tok: Tok::Ident(w), .. }) => {
-                self.advance();
-                Ok(w)
-            }
-            Some(t) => Err(self.fail(
-                &t.loc,
-                format!("expected a name, found {}", crate::reader::describe(&t.tok)),
-            )),
-            None => Err(self.fail(&self.end_loc.clone(), "expected a name")),
         }
     }
 

@@ -284,6 +284,8 @@ fn files_written_stay_in_memory_and_read_back_until_their_end() {
     assert_eq!(out(text).unwrap(), [1.0, 5.0, 3.0, -2.0, 1.0]);
     let r = read_str(text, "d.pov", &Options::default()).unwrap();
     assert!(r.warnings[0].to_string().contains("written to memory only"), "{:?}", r.warnings);
+    // a macro's name is defined, and not called
+    assert_eq!(out("#macro M() box { 7 } #end box { defined(M) defined(Q) }").unwrap(), [1.0, 0.0]);
     assert!(out("#fopen F \"none.txt\" read").unwrap_err().contains("file \"none.txt\" not found"));
     assert!(out("#fopen F \"a\" write #read (F, X)")
         .unwrap_err()

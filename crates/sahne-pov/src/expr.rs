@@ -412,11 +412,9 @@ impl Reader<'_> {
             "defined" => {
                 // `defined(NAME)`: whether NAME is declared (a file's identifier is undefined
                 // at its end)
+                // the name is read raw: a macro's name is not a call here
                 self.expect("(")?;
-                let t = self.next()?;
-                let Tok::Ident(name) = t.tok else {
-                    return Err(self.fail(&t.loc, "`defined` takes an identifier"));
-                };
+                let name = self.raw_name()?;
                 self.expect(")")?;
                 f(f64::from(u8::from(self.is_value(&name) || self.macros.contains_key(&name))))
             }

@@ -26,7 +26,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("textures/patterns/gradient", 25.0, "the bumped cylinder and box lean less than POV-Ray's"),
     ("textures/patterns/onion", 29.0, "as gradient"),
     ("textures/patterns/spiral1", 25.0, "as gradient"),
-    ("textures/patterns/spiral2", 8.5, "spiral2 is not drawn (its formula is not known here)"),
+    ("textures/patterns/spiral2", 22.5, "as spiral1: the pigments match, the bumps differ"),
     ("incdemo/sundial", 47.0, ""),
     ("objects/torus1", 25.0, ""),
     ("objects/prism1", 35.5, "Brass_Metal's highlights on some faces"),

@@ -8,7 +8,7 @@
 //! that follow, and [`Cx::finish_pattern`] the parents' and the mirror into Sahne's world.
 //!
 //! Read and rendered: the patterns `checker gradient onion spherical cylindrical boxed planar
-//! leopard wood marble radial spiral1`, `color_map`/`colour_map` (entries `[v colour]` and the
+//! leopard wood marble radial spiral1 spiral2`, `color_map`/`colour_map` (entries `[v colour]` and the
 //! old `[v1, v2 colour colour]`), `frequency phase` and the waves `ramp_wave triangle_wave
 //! sine_wave scallop_wave cubic_wave poly_wave`. Filter and transmit of a map's colours are
 //! left out (the material has one transparency). The noise patterns (`bozo spotted bumps
@@ -446,7 +446,7 @@ fn move_pattern(p: &mut TextureTableDesc, t: &Affine) {
     }
 }
 
-/// A pattern's name and its arguments (`gradient`'s vector, `spiral1`'s arms), or `None` for a
+/// A pattern's name and its arguments (`gradient`'s vector, the spirals' arms), or `None` for a
 /// word that is no pattern Sahne draws.
 type PatternWord = (PatternName, Option<[f64; 3]>, Option<f64>);
 
@@ -466,6 +466,7 @@ fn pattern_word(w: &str, c: &mut Cursor) -> Result<Option<PatternWord>, PovError
         "marble" => PatternName::Marble,
         "radial" => PatternName::Radial,
         "spiral1" => PatternName::Spiral1,
+        "spiral2" => PatternName::Spiral2,
         "bozo" | "spotted" | "bumps" => PatternName::Bozo,
         "granite" => PatternName::Granite,
         "agate" => PatternName::Agate,
@@ -481,7 +482,7 @@ fn pattern_word(w: &str, c: &mut Cursor) -> Result<Option<PatternWord>, PovError
         _ => None,
     };
     let arms = match name {
-        PatternName::Spiral1 => Some(c.float("the number of arms")?),
+        PatternName::Spiral1 | PatternName::Spiral2 => Some(c.float("the number of arms")?),
         _ => None,
     };
     Ok(Some((name, vector, arms)))

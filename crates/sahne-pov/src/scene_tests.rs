@@ -429,3 +429,18 @@ fn a_declared_sky_sphere_inside_another_gives_its_pigment() {
         sahne_scene::desc::BackgroundDesc::Color(ColorDesc([0.0; 3]))
     );
 }
+
+#[test]
+fn spiral2_is_drawn_with_its_arms_and_no_warning() {
+    let c = conv("sphere { 0, 1 pigment { spiral2 5 color_map { [0 rgb 0] [1 rgb 1] } } }");
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
+    let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
+    let TextureDesc::Table(sahne_scene::values::TextureTableDesc::Pattern {
+        pattern, arms, ..
+    }) = &m.color
+    else {
+        panic!("{:?}", m.color)
+    };
+    assert_eq!((*pattern, *arms), (sahne_scene::values::PatternName::Spiral2, Some(5.0)));
+}

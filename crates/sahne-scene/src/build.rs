@@ -978,6 +978,7 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         N::Marble => Pattern::Marble,
         N::Radial => Pattern::Radial,
         N::Spiral1 => Pattern::Spiral1(arms.unwrap_or(1.0) as f32),
+        N::Spiral2 => Pattern::Spiral2(arms.unwrap_or(1.0) as f32),
         N::Checker => Pattern::Checker,
         N::Bozo => Pattern::Bozo,
         N::Granite => Pattern::Granite,

@@ -90,7 +90,7 @@ pub enum TextureTableDesc {
         /// `gradient`'s direction, default `[1, 0, 0]`.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         vector: Option<[f64; 3]>,
-        /// `spiral1`'s number of arms, default 1.
+        /// `spiral1`'s and `spiral2`'s number of arms, default 1.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         arms: Option<f64>,
         /// `[value, colour]` pairs, values ascending in [0, 1]; default black at 0 to white
@@ -103,7 +103,7 @@ pub enum TextureTableDesc {
         #[serde(default, skip_serializing_if = "Option::is_none")]
         colors: Option<Vec<ColorDesc>>,
         /// `ramp`, `triangle`, `sine`, `scallop`, `cubic` or `poly`; default `triangle` for
-        /// wood, marble and spiral1, `ramp` for the others.
+        /// wood, marble, spiral1 and spiral2, `ramp` for the others.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         wave: Option<WaveName>,
         /// `poly`'s exponent, default 1.
@@ -158,6 +158,7 @@ pub enum PatternName {
     Marble,
     Radial,
     Spiral1,
+    Spiral2,
     Checker,
     Bozo,
     Granite,

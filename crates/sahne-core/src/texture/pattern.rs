@@ -11,7 +11,8 @@
 //! `max(0, 1 - |y|)`; leopard `(sin x + sin y + sin z)^2 / 9`; wood `sqrt(x^2 + y^2)` and
 //! marble `x` (both with the triangle wave by default); radial `atan2(x, z) / 2 pi + 3/4`;
 //! spiral1 `sqrt(x^2 + y^2) + n atan2(y, x) / 2 pi + z + 1/4` for n arms (triangle wave by
-//! default). These were checked value by value against POV-Ray 3.7's pictures of each pattern
+//! default); spiral2 `T(r) - T(r + z + n atan2(-x, y) / 2 pi)` with `r = sqrt(x^2 + y^2)` and
+//! T the triangle wave (itself triangle-waved by default). These were checked value by value against POV-Ray 3.7's pictures of each pattern
 //! on a plane (a grey ramp from 0 to 1, read back from its PNG).
 //!
 //! The noise patterns (see [`super::noise`]) have POV-Ray's character, not its values: bozo
@@ -52,6 +53,8 @@ pub enum Pattern {
     Radial,
     /// A spiral around the z axis with this many arms.
     Spiral1(f32),
+    /// Two spirals around the z axis winding against each other, with this many arms.
+    Spiral2(f32),
     /// Cubes of side 1 alternating between two colours.
     Checker,
     /// Noise (POV-Ray's bozo, spotted, bumps).
@@ -129,6 +132,12 @@ impl Pattern {
             Pattern::Spiral1(arms) => {
                 (p.x * p.x + p.y * p.y).sqrt() + arms * p.y.atan2(p.x) / TAU + p.z + 0.25
             }
+            Pattern::Spiral2(arms) => {
+                let r = (p.x * p.x + p.y * p.y).sqrt();
+                let turn = (-p.x).atan2(p.y) / TAU;
+                let tri = |v: f32| Wave::Triangle.apply(v);
+                tri(r) - tri(r + p.z + arms * turn)
+            }
             Pattern::Checker => {
                 // a point on a face belongs to the cube above it, as on the format's checker
                 let q = (p + Vec3::splat(1e-6)).floor();
@@ -195,11 +204,13 @@ impl Pattern {
         )
     }
 
-    /// The wave a pattern takes when none is given: the triangle for wood, marble and
-    /// spiral1, the ramp for the others.
+    /// The wave a pattern takes when none is given: the triangle for wood, marble, spiral1
+    /// and spiral2, the ramp for the others.
     pub fn default_wave(&self) -> Wave {
         match self {
-            Pattern::Wood | Pattern::Marble | Pattern::Spiral1(_) => Wave::Triangle,
+            Pattern::Wood | Pattern::Marble | Pattern::Spiral1(_) | Pattern::Spiral2(_) => {
+                Wave::Triangle
+            }
             _ => Wave::Ramp,
         }
     }
@@ -456,6 +467,28 @@ mod tests {
         assert_eq!(c.eval(Vec3::new(1.5, 0.5, 0.5)), Rgb::BLACK);
         assert_eq!(c.eval(Vec3::new(-0.5, 0.5, 0.5)), Rgb::BLACK);
         assert_eq!(c.eval(Vec3::new(-0.5, -0.5, 0.5)), Rgb::WHITE);
+    }
+
+    #[test]
+    fn spiral2_takes_the_values_read_off_povrays_pictures() {
+        // POV-Ray 3.7, `plane { z, Z pigment { spiral2 N ramp_wave color_map { [0 rgb 0]
+        // [1 rgb 1] } } }` seen along z, 16-bit linear PNGs: (x, y, z, arms, value)
+        let read = [
+            (0.894531, 0.003906, 0.0, 1.0, 0.5014),
+            (1.089844, 0.003906, 0.0, 1.0, 0.8605),
+            (0.347656, 0.589844, 0.0, 1.0, 0.8305),
+            (-0.824219, -1.128906, 0.0, 1.0, 0.3903),
+            (0.003906, -1.675781, 0.0, 1.0, 0.2961),
+            (2.28125, -0.40625, 0.3, 1.0, 0.9561),
+            (-2.09375, 2.71875, 0.3, 1.0, 0.5350),
+            (2.28125, -0.40625, 0.0, 3.0, 0.6683),
+            (-2.09375, 2.71875, 0.0, 3.0, 0.3528),
+        ];
+        for (x, y, z, arms, want) in read {
+            let v = Wave::Ramp.apply(Pattern::Spiral2(arms).value(Vec3::new(x, y, z)));
+            assert!((v - want).abs() < 2e-3, "({x}, {y}, {z}) arms {arms}: {v} != {want}");
+        }
+        assert_eq!(Pattern::Spiral2(5.0).default_wave(), Wave::Triangle);
     }
 
     #[test]

@@ -137,6 +137,13 @@ impl Recorder {
         self.stack.push(node);
     }
 
+    /// Adds to the innermost open ray's own part (its ambient terms, one per layer).
+    pub(crate) fn add_local(&mut self, local: Rgb) {
+        if let Some(node) = self.stack.last_mut() {
+            node.local += local;
+        }
+    }
+
     /// Closes the innermost open ray with its colour and attaches it to its parent.
     pub(crate) fn close(&mut self, color: Rgb) {
         if let Some(mut node) = self.stack.pop() {

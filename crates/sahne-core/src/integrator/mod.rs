@@ -11,6 +11,8 @@ mod path;
 mod path_json;
 mod path_record;
 mod sample;
+#[cfg(test)]
+mod stacked_tests;
 mod whitted;
 
 pub use fog::Fog;

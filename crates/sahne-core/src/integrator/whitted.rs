@@ -3,6 +3,7 @@ use glam::Vec3;
 use super::{Integrator, RayStats, Sample};
 use crate::geometry::{spawn_ray, spawn_ray_to, Ray, RayDifferential, SurfaceInteraction};
 use crate::light::LightSample;
+use crate::material::{Layering, WhittedMaterial};
 use crate::math::Rgb;
 use crate::raytree::{RayHit, RayKind, RayNode, Recorder, ShadowTest};
 use crate::sampler::Rng;
@@ -174,62 +175,47 @@ impl Whitted {
             return bg;
         };
         let m = c.scene.whitted_material_at(&hit);
-        let mut si = c.scene.interaction(&ray, &hit, m.color.needs_uv());
+        let uv = m.color.needs_uv() || m.layers.iter().any(|l| l.color.needs_uv());
+        let mut si = c.scene.interaction(&ray, &hit, uv);
+        let unbumped = si.ns;
         if let Some(b) = &m.bump {
             si.ns = b.perturb(si.ns, si.p);
         }
-        let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
         // the pixel's footprint here: for this surface's texture, and for the rays it sends on
         let dp = diff.and_then(|d| d.at(&si));
         if let Some(dp) = dp {
             si.footprint = dp.footprint;
         }
-        let color = m.color.eval_filtered(si.p, si.uv, si.footprint, &c.scene.filtering())
-            * si.vertex_color;
-        let tint = m.reflection_tint(color);
-        let mut total = if c.opts.flat {
-            color
-        } else if c.opts.local {
-            m.emission + c.scene.ambient() * color * m.ambient
-        } else {
-            Rgb::BLACK
-        };
+        let mut total = if c.opts.local && !c.opts.flat { m.emission } else { Rgb::BLACK };
         let scene = c.scene;
         if let Some(t) = recorder::<R>(c) {
             let mut node = empty_node(kind, depth, ray, weight);
             let object = scene.primitive(hit.prim).object;
+            let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
             node.hit =
                 Some(RayHit { object, t: hit.t, point: si.p, normal: n, inside: !si.front_face });
             node.local = total;
             t.open(node);
         }
-        if c.opts.local && !c.opts.flat {
-            self.direct::<R>(c, &si, n, -ray.dir, depth, &color, m, &mut total);
-        }
-        // a ray's share of the pixel, against the scene's cut-off (0 unless set: none)
-        let bailout = c.scene.bailout();
-        let kept = |w: Rgb| {
-            let s = share * w.r.max(w.g).max(w.b);
-            (s >= bailout).then_some(s)
-        };
-        if m.reflection > 0.0 && depth < self.max_depth && c.opts.reflection {
-            let r = reflect(ray.dir, n);
-            let w = tint * m.reflection;
-            let rd = follow(diff, dp, |d, dp| d.reflected(&si, dp, -ray.dir, n, r));
-            let reflected = spawn_ray(si.p, si.ng, r);
-            if let Some(s) = kept(w) {
-                let kind = RayKind::Reflected;
-                total += self.trace::<R>(c, reflected, rd, depth + 1, kind, w, s) * w;
+        // the layers top first, each lit by what the ones above let through; a material
+        // without layers is its own only layer
+        let mut through = Rgb::WHITE;
+        let mut n = si.ns;
+        for layer in m.layers.iter().rev().chain(std::iter::once(m)) {
+            if !m.layers.is_empty() {
+                si.ns = layer.bump.as_ref().map_or(unbumped, |b| b.perturb(unbumped, si.p));
+            }
+            let layered = Layered { material: layer, through, blended: m.layering };
+            through = self.shade::<R>(c, &ray, diff, dp, &si, depth, share, layered, &mut total);
+            n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
+            if through.is_black() {
+                break;
             }
         }
-        if m.transparency > 0.0 && depth < self.max_depth && c.opts.refraction {
+        if !through.is_black() && depth < self.max_depth && c.opts.refraction {
             // Snell's law with the ratio decided by the geometric side the ray arrives from
             let eta = if si.front_face { 1.0 / m.ior } else { m.ior };
-            let w = if m.filter > 0.0 {
-                (Rgb::splat(1.0 - m.filter) + color * m.filter) * m.transparency
-            } else {
-                Rgb::splat(m.transparency)
-            };
+            let w = through;
             let (dir, kind) = match refract(ray.dir, n, eta) {
                 Some(t) => (t, RayKind::Refracted),
                 None => (reflect(ray.dir, n), RayKind::TotalInternalReflection),
@@ -238,7 +224,7 @@ impl Whitted {
                 RayKind::Refracted => d.refracted(&si, dp, -ray.dir, n, eta, dir),
                 _ => d.reflected(&si, dp, -ray.dir, n, dir),
             });
-            if let Some(s) = kept(w) {
+            if let Some(s) = kept(share, c.scene.bailout(), w) {
                 let ray = spawn_ray(si.p, si.ng, dir);
                 total += self.trace::<R>(c, ray, td, depth + 1, kind, w, s) * w;
             }
@@ -252,8 +238,78 @@ impl Whitted {
         total
     }
 
+    /// Shades one layer of a surface at `si` (its shading normal already leaned by the layer's
+    /// bump): its ambient, direct light and mirror reflection added to `total`, weighted as
+    /// [`Layering`] says. Returns what the layer lets through to the ones below, `T k_t lerp(1, C,
+    /// filter)`.
+    #[allow(clippy::too_many_arguments)]
+    fn shade<const R: bool>(
+        &self,
+        c: &mut Ctx,
+        ray: &Ray,
+        diff: Option<RayDifferential>,
+        dp: Option<crate::geometry::PointDifferentials>,
+        si: &SurfaceInteraction,
+        depth: u32,
+        share: f32,
+        layer: Layered,
+        total: &mut Rgb,
+    ) -> Rgb {
+        let Layered { material: m, through, blended } = layer;
+        let n = if si.ns.dot(ray.dir) > 0.0 { -si.ns } else { si.ns };
+        let color = m.color.eval_filtered(si.p, si.uv, si.footprint, &c.scene.filtering())
+            * si.vertex_color;
+        let (kt, filter) = m.see_through_at(si.p);
+        // the share of the layer that is there: scales ambient and diffuse where the
+        // transparency varies over the surface (elsewhere the scene already has)
+        let opaque = if m.see_through.is_some() { 1.0 - kt } else { 1.0 };
+        let weight = match blended {
+            Layering::Blended => through * opaque,
+            Layering::Stacked => through,
+        };
+        let tint = m.reflection_tint(color);
+        let local = if c.opts.flat {
+            color * through * opaque
+        } else if c.opts.local {
+            c.scene.ambient() * color * (m.ambient * opaque) * through
+        } else {
+            Rgb::BLACK
+        };
+        *total += local;
+        if let Some(t) = recorder::<R>(c) {
+            t.add_local(local);
+        }
+        if c.opts.local && !c.opts.flat {
+            let lit = Lit { color, diffuse: opaque, weight: through, highlight: weight };
+            self.direct::<R>(c, si, n, -ray.dir, depth, m, lit, total);
+        }
+        if m.reflection > 0.0 && depth < self.max_depth && c.opts.reflection {
+            let r = reflect(ray.dir, n);
+            let w = match blended {
+                Layering::Blended => tint * m.reflection * weight,
+                Layering::Stacked => tint * m.reflection,
+            };
+            let rd = follow(diff, dp, |d, dp| d.reflected(si, dp, -ray.dir, n, r));
+            let reflected = spawn_ray(si.p, si.ng, r);
+            if let Some(s) = kept(share, c.scene.bailout(), w) {
+                let kind = RayKind::Reflected;
+                *total += self.trace::<R>(c, reflected, rd, depth + 1, kind, w, s) * w;
+            }
+        }
+        if kt <= 0.0 {
+            return Rgb::BLACK;
+        }
+        let pass = if filter > 0.0 {
+            (Rgb::splat(1.0 - filter) + color * filter) * kt
+        } else {
+            Rgb::splat(kt)
+        };
+        through * pass
+    }
+
     /// Adds `S L (k_d C N.L + k_s (R.V)^n)` of every light sample to `total`, one by one (the
-    /// order the ray tree's parts add up in).
+    /// order the ray tree's parts add up in), the diffuse term weighted by `lit.diffuse` and
+    /// `lit.weight`, the highlight by `lit.highlight`.
     fn direct<const R: bool>(
         &self,
         c: &mut Ctx,
@@ -261,11 +317,12 @@ impl Whitted {
         n: Vec3,
         v: Vec3,
         depth: u32,
-        color: &Rgb,
-        m: &crate::material::WhittedMaterial,
+        m: &WhittedMaterial,
+        lit: Lit,
         total: &mut Rgb,
     ) {
-        let tint = m.reflection_tint(*color);
+        let Lit { color, diffuse, weight, highlight } = lit;
+        let tint = m.reflection_tint(color);
         let one = c.opts.one_sample_per_light;
         for (li, light) in c.scene.lights().iter().enumerate() {
             let shadowless = c.scene.is_shadowless(li);
@@ -282,7 +339,7 @@ impl Whitted {
                 }
                 let lambert =
                     if m.brilliance == 1.0 { ndl } else { crate::math::powf(ndl, m.brilliance) };
-                let mut local = *color * (m.diffuse * lambert);
+                let mut local = color * (m.diffuse * diffuse * lambert) * weight;
                 if m.specular > 0.0 {
                     // Phong's cosine of R and V, or Blinn's of N and the half vector
                     let cos = if m.blinn {
@@ -291,7 +348,8 @@ impl Whitted {
                         (2.0 * ndl * n - ls.wi).dot(v)
                     };
                     if cos > 0.0 {
-                        local += tint * (m.specular * crate::math::powf(cos, m.shininess));
+                        let spec = m.specular * crate::math::powf(cos, m.shininess);
+                        local += tint * spec * highlight;
                     }
                 }
                 let unshadowed = ls.li * local;
@@ -353,6 +411,35 @@ impl Whitted {
         };
         (s, ray, first)
     }
+}
+
+/// One layer of a surface as it is shaded: the layer, the light the layers above let through,
+/// and how layers are weighted.
+#[derive(Clone, Copy)]
+struct Layered<'a> {
+    material: &'a WhittedMaterial,
+    through: Rgb,
+    blended: Layering,
+}
+
+/// The colour a layer is lit with and the weights of its terms (see [`Whitted::direct`]).
+#[derive(Clone, Copy)]
+struct Lit {
+    color: Rgb,
+    /// Scales k_d: the share of the layer that is there.
+    diffuse: f32,
+    /// Weights the diffuse term: what the layers above let through.
+    weight: Rgb,
+    /// Weights the highlight.
+    highlight: Rgb,
+}
+
+/// A ray's share of the pixel when it is sent on with weight `w`, against the scene's cut-off
+/// `bailout` (0 unless set: none is cut).
+#[inline]
+fn kept(share: f32, bailout: f32, w: Rgb) -> Option<f32> {
+    let s = share * w.r.max(w.g).max(w.b);
+    (s >= bailout).then_some(s)
 }
 
 /// The differentials of a primary ray: the camera's, when the scene filters textures (and

@@ -11,7 +11,7 @@ mod whitted;
 
 pub use eval::SurfacePoint;
 pub use pbr::{AlphaMode, PbrMaterial, TextureChannel};
-pub use whitted::WhittedMaterial;
+pub use whitted::{Layering, WhittedMaterial};
 
 /// A surface's material, as the scene describes it.
 #[derive(Clone, Debug, PartialEq)]

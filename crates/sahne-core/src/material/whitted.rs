@@ -39,9 +39,43 @@ pub struct WhittedMaterial {
     /// and mirror reflection take the surface colour, `lerp(white, C, metallic)`, as light
     /// reflected by gold or copper does.
     pub metallic: f32,
+    /// Transparency and filter share that vary over the surface (POV-Ray's colour maps with
+    /// filter and transmit), instead of `transparency` and `filter`; where it is set, the
+    /// ambient and diffuse terms are scaled by `1 - k_t` at the point, as POV-Ray lights a
+    /// surface in proportion to how opaque it is. Shadow rays read `transparency`.
+    pub see_through: Option<std::sync::Arc<crate::texture::SeeThrough>>,
+    /// Layers laid over this material, bottom first (POV-Ray's layered textures; see
+    /// [`Layering`]). The layers' own layers, `ior` and `emission` are not read.
+    pub layers: Vec<WhittedMaterial>,
+    /// How the layers are weighted.
+    pub layering: Layering,
+}
+
+/// How a material's layers are weighted, top first, each by the light `T` its upper layers let
+/// through (1 for the top one), `T` then multiplied by the layer's `k_t lerp(1, C, filter)`; what
+/// all of them let through is refracted by the bottom material.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Layering {
+    /// POV-Ray's layered textures, as measured on its pictures: a layer's ambient, diffuse and
+    /// highlight are weighted by `T`, its mirror reflection is not weighted at all.
+    #[default]
+    Stacked,
+    /// A blend (POV-Ray's `texture_map`): a layer's highlight and reflection are weighted by
+    /// `T (1 - k_t)`, as its ambient and diffuse are.
+    Blended,
 }
 
 impl WhittedMaterial {
+    /// The transparency and filter share at `p`: the see-through map's there, or the
+    /// material's own.
+    #[inline]
+    pub fn see_through_at(&self, p: glam::Vec3) -> (f32, f32) {
+        match &self.see_through {
+            Some(s) => s.at(p),
+            None => (self.transparency, self.filter),
+        }
+    }
+
     /// The tint of highlights and reflections for surface colour `c`.
     #[inline]
     pub fn reflection_tint(&self, c: Rgb) -> Rgb {
@@ -70,6 +104,9 @@ impl Default for WhittedMaterial {
             ior: 1.0,
             emission: Rgb::BLACK,
             metallic: 0.0,
+            see_through: None,
+            layers: Vec::new(),
+            layering: Layering::Stacked,
         }
     }
 }

@@ -13,11 +13,13 @@ mod filter;
 mod mip;
 pub mod noise;
 mod pattern;
+mod see_through;
 pub use data::{TextureData, TextureSlot};
 pub use ewa::MAX_ANISOTROPY;
 pub use filter::{FilterMode, Filtering, PyramidRequests, Pyramids, UvFootprint};
 pub use mip::{bilerp, downsample, Grid, Level, Pyramid, RawGrid, Texel};
 pub use pattern::{Colors, Pattern, SolidBump, SolidPattern, Turbulence, Wave, BUMP_SCALE};
+pub use see_through::SeeThrough;
 
 /// Keeps a floor lying exactly on a cube face of a checker on one colour (see the format).
 const CHECKER_EPSILON: f32 = 1e-6;

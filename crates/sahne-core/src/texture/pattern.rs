@@ -305,39 +305,61 @@ pub enum Colors {
     Map(Vec<(f32, Rgb)>),
     /// One colour per value of a pattern of whole values (the checker's 0 and 1).
     List(Vec<Rgb>),
+    /// As `Map`, with a texture per entry (POV-Ray's `pigment_map`): between two entries the
+    /// colours of their textures at the point are interpolated.
+    TextureMap(Vec<(f32, super::Texture)>),
+    /// As `List`, with a texture per value (a checker of two patterns).
+    TextureList(Vec<super::Texture>),
 }
 
 impl Colors {
-    /// The colour at `v`.
-    pub fn at(&self, v: f32) -> Rgb {
+    /// The colour at value `v` of world point `p` (where the entries' textures are read).
+    pub fn at(&self, v: f32, p: Vec3) -> Rgb {
         match self {
-            Colors::List(list) => {
-                let i = (v.max(0.0) as usize).min(list.len().saturating_sub(1));
-                list.get(i).copied().unwrap_or(Rgb::BLACK)
+            Colors::List(list) => list.get(whole(v, list.len())).copied().unwrap_or(Rgb::BLACK),
+            Colors::Map(map) => match between(map, v, |e| e.0) {
+                Some(((a, b), t)) => a.1 * (1.0 - t) + b.1 * t,
+                None => Rgb::BLACK,
+            },
+            Colors::TextureList(list) => {
+                list.get(whole(v, list.len())).map_or(Rgb::BLACK, |t| t.eval(p, glam::Vec2::ZERO))
             }
-            Colors::Map(map) => {
-                let (Some(first), Some(last)) = (map.first(), map.last()) else {
+            Colors::TextureMap(map) => {
+                let Some(((a, b), t)) = between(map, v, |e| e.0) else {
                     return Rgb::BLACK;
                 };
-                if v <= first.0 {
-                    return first.1;
+                let ca = a.1.eval(p, glam::Vec2::ZERO);
+                if t == 0.0 {
+                    return ca;
                 }
-                if v >= last.0 {
-                    return last.1;
-                }
-                let i = map.partition_point(|e| e.0 <= v);
-                let (a, b) = (map[i - 1], map[i]);
-                let t = if b.0 > a.0 { (v - a.0) / (b.0 - a.0) } else { 1.0 };
-                a.1 * (1.0 - t) + b.1 * t
+                ca * (1.0 - t) + b.1.eval(p, glam::Vec2::ZERO) * t
             }
         }
     }
 }
 
+/// The index of whole value `v` in a list of `len`, clamped to it.
+fn whole(v: f32, len: usize) -> usize {
+    (v.max(0.0) as usize).min(len.saturating_sub(1))
+}
+
+/// The entries of an ascending map around `v` and how far `v` is from the first to the second:
+/// below the first entry and above the last, that entry twice; `None` for an empty map.
+pub(crate) fn between<E>(map: &[E], v: f32, at: impl Fn(&E) -> f32) -> Option<((&E, &E), f32)> {
+    let i = map.partition_point(|e| at(e) <= v);
+    if i == 0 || i == map.len() {
+        let e = map.get(i.saturating_sub(1))?;
+        return Some(((e, e), 0.0));
+    }
+    let (a, b) = (&map[i - 1], &map[i]);
+    let t = if at(b) > at(a) { (v - at(a)) / (at(b) - at(a)) } else { 1.0 };
+    Some(((a, b), t))
+}
+
 impl SolidPattern {
     /// The colour at world point `p`.
     pub fn eval(&self, p: Vec3) -> Rgb {
-        self.colors.at(self.shaped(self.to_pattern.transform_point3(p)))
+        self.colors.at(self.shaped(self.to_pattern.transform_point3(p)), p)
     }
 
     /// The value at pattern-space point `q`, after frequency, phase and wave.
@@ -407,6 +429,8 @@ impl SolidBump {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::texture::Texture;
+    use std::sync::Arc;
 
     fn grey(p: Pattern) -> SolidPattern {
         SolidPattern {
@@ -453,10 +477,29 @@ mod tests {
             (0.6, Rgb::new(1.0, 0.0, 0.0)),
             (0.6, Rgb::new(0.0, 0.0, 1.0)),
         ]);
-        assert_eq!(m.at(0.0), Rgb::BLACK);
-        assert!((m.at(0.4).r - 0.5).abs() < 1e-6);
-        assert_eq!(m.at(0.7), Rgb::new(0.0, 0.0, 1.0));
-        assert_eq!(m.at(0.59999).b, 0.0);
+        assert_eq!(m.at(0.0, Vec3::ZERO), Rgb::BLACK);
+        assert!((m.at(0.4, Vec3::ZERO).r - 0.5).abs() < 1e-6);
+        assert_eq!(m.at(0.7, Vec3::ZERO), Rgb::new(0.0, 0.0, 1.0));
+        assert_eq!(m.at(0.59999, Vec3::ZERO).b, 0.0);
+    }
+
+    #[test]
+    fn a_texture_map_blends_the_textures_of_its_entries_at_the_point() {
+        let stripes = Texture::Pattern(Arc::new(grey(Pattern::Gradient(Vec3::Y))));
+        let red = Texture::Constant(Rgb::new(1.0, 0.0, 0.0));
+        let mut g = grey(Pattern::Gradient(Vec3::X));
+        g.colors = Colors::TextureMap(vec![(0.0, red), (1.0, stripes)]);
+        // x = 0.25 is a quarter of the way to the stripes, which are 0.5 grey at y = 0.5
+        let c = g.eval(Vec3::new(0.25, 0.5, 0.0));
+        assert!((c.r - 0.875).abs() < 1e-5 && (c.g - 0.125).abs() < 1e-5, "{c:?}");
+        let mut list = grey(Pattern::Checker);
+        list.colors = Colors::TextureList(vec![
+            Texture::Constant(Rgb::WHITE),
+            Texture::Pattern(Arc::new(g.clone())),
+        ]);
+        assert_eq!(list.eval(Vec3::new(0.5, 0.5, 0.5)), Rgb::WHITE);
+        assert_eq!(list.eval(Vec3::new(1.5, 0.5, 0.5)), g.eval(Vec3::new(1.5, 0.5, 0.5)));
+        assert_eq!(Colors::TextureMap(vec![]).at(0.5, Vec3::ZERO), Rgb::BLACK);
     }
 
     #[test]

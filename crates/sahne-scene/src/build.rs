@@ -566,6 +566,14 @@ impl Builder<'_> {
             ior: m.ior.unwrap_or(1.0) as f32,
             emission: rgb(&m.emission),
             metallic: m.metallic.value() as f32,
+            see_through: see_through(&m.color),
+            layers: (m.layers.iter().enumerate())
+                .map(|(i, l)| self.material(l, &path.key("layers").index(i)).to_whitted())
+                .collect(),
+            layering: match m.layering {
+                crate::desc::LayeringDesc::Stacked => sahne_core::material::Layering::Stacked,
+                crate::desc::LayeringDesc::Blended => sahne_core::material::Layering::Blended,
+            },
         })
     }
 
@@ -938,6 +946,33 @@ fn light(l: &LightDesc) -> Light {
     }
 }
 
+/// The core's texture of a validated entry of a pattern's `texture_map` or `textures`: a colour,
+/// a checker or a pattern (validation refuses images there, which would need the assets).
+fn solid_texture(t: &TextureDesc) -> sahne_core::texture::Texture {
+    use sahne_core::texture::Texture;
+    match t {
+        TextureDesc::Color(c) => Texture::Constant(rgb(c)),
+        TextureDesc::Table(TextureTableDesc::Checker { even, odd, scale }) => {
+            Texture::Checker { even: rgb(even), odd: rgb(odd), scale: *scale as f32 }
+        }
+        TextureDesc::Table(p @ TextureTableDesc::Pattern { .. }) => {
+            Texture::Pattern(std::sync::Arc::new(solid_pattern(p)))
+        }
+        TextureDesc::Table(TextureTableDesc::Image { .. }) => Texture::Constant(Rgb::BLACK),
+    }
+}
+
+/// The see-through map of a "whitted" material's `color`, where it is a pattern with one.
+fn see_through(color: &TextureDesc) -> Option<std::sync::Arc<sahne_core::texture::SeeThrough>> {
+    let TextureDesc::Table(t @ TextureTableDesc::Pattern { see_through: Some(map), .. }) = color
+    else {
+        return None;
+    };
+    let map = map.iter().map(|e| (e[0] as f32, e[1] as f32, e[2] as f32)).collect();
+    let pattern = std::sync::Arc::new(solid_pattern(t));
+    Some(std::sync::Arc::new(sahne_core::texture::SeeThrough { pattern, map }))
+}
+
 /// The core's solid pattern of a validated `type = "pattern"` table.
 fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
     use crate::values::{PatternName as N, WaveName as W};
@@ -959,6 +994,9 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         lambda,
         brick_size,
         mortar,
+        texture_map,
+        textures,
+        see_through: _,
     } = t
     else {
         unreachable!("solid_pattern takes pattern tables")
@@ -1021,7 +1059,11 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
         Pattern::Brick { .. } => Some(vec![ColorDesc([0.5; 3]), ColorDesc([0.6, 0.15, 0.15])]),
         _ => None,
     };
-    let colors = if let Some(default) = listed {
+    let colors = if let Some(list) = textures {
+        Colors::TextureList(list.iter().map(solid_texture).collect())
+    } else if let Some(map) = texture_map {
+        Colors::TextureMap(map.iter().map(|(v, t)| (*v as f32, solid_texture(t))).collect())
+    } else if let Some(default) = listed {
         let c = colors.clone().unwrap_or(default);
         Colors::List(c.iter().map(rgb).collect())
     } else {

@@ -295,6 +295,18 @@ pub struct MaterialDesc {
     pub ior: Option<f64>,
     /// Light the surface gives off, default black: radiance from its front face under "path".
     pub emission: ColorDesc,
+    /// "whitted" (an addition to the format): layers laid over this material, bottom first,
+    /// each a "whitted" material of its own colour, finish and bump (POV-Ray's layered textures
+    /// and texture maps); what a layer lets through (its `transparency`, tinted by `filter`)
+    /// shows the ones below, as `layering` says. A layer's own `layers`, `ior` and `emission`
+    /// are not read. Default none. The path tracer reads the bottom material alone.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub layers: Vec<MaterialDesc>,
+    /// "whitted": how `layers` are weighted: `"stacked"` (default: POV-Ray's layered textures,
+    /// each layer's ambient, diffuse and highlight weighted by what the layers above let
+    /// through, its reflection not weighted) or `"blended"` (its reflection and highlight
+    /// weighted as its diffuse is: a blend, POV-Ray's `texture_map`).
+    pub layering: LayeringDesc,
     /// How metallic the surface is, in [0, 1], default 0. "whitted" (an addition to the format):
     /// highlights and reflections take the surface colour (`lerp(white, C, metallic)`); "pbr":
     /// glTF's `metallicFactor`.
@@ -358,6 +370,8 @@ impl Default for MaterialDesc {
             filter: 0.0,
             ior: None,
             emission: d_black(),
+            layers: Vec::new(),
+            layering: LayeringDesc::Stacked,
             metallic: NumberDesc::Value(0.0),
             base_color: None,
             roughness: None,
@@ -399,9 +413,11 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 10] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 12] {
         let d = MaterialDesc::default();
         [
+            ("layers", !self.layers.is_empty()),
+            ("layering", self.layering != d.layering),
             ("filter", self.filter != d.filter),
             ("bump", self.bump.is_some()),
             ("brilliance", self.brilliance != d.brilliance),
@@ -436,10 +452,18 @@ struct WhittedView<'a> {
     filter: f64,
     ior: f64,
     emission: &'a ColorDesc,
+    #[serde(skip_serializing_if = "<[_]>::is_empty")]
+    layers: &'a [MaterialDesc],
+    #[serde(skip_serializing_if = "is_stacked")]
+    layering: LayeringDesc,
     #[serde(skip_serializing_if = "is_no_number")]
     metallic: &'a NumberDesc,
     #[serde(skip_serializing_if = "is_false")]
     shadow_catcher: bool,
+}
+
+fn is_stacked(l: &LayeringDesc) -> bool {
+    *l == LayeringDesc::Stacked
 }
 
 /// The keys a "pbr" material writes: `model` and the keys it has.
@@ -501,6 +525,17 @@ pub struct BumpDesc {
     pub pattern: crate::values::TextureTableDesc,
 }
 
+/// How a "whitted" material's layers are weighted (see `MaterialDesc::layers`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LayeringDesc {
+    /// POV-Ray's layered textures.
+    #[default]
+    Stacked,
+    /// A blend: POV-Ray's texture maps.
+    Blended,
+}
+
 /// A "whitted" material's highlight.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -537,6 +572,8 @@ impl Serialize for MaterialDesc {
                 filter: self.filter,
                 ior: self.ior.unwrap_or(1.0),
                 emission: &self.emission,
+                layers: &self.layers,
+                layering: self.layering,
                 metallic: &self.metallic,
                 shadow_catcher: self.shadow_catcher,
             }

@@ -4,7 +4,7 @@
 use std::collections::BTreeSet;
 
 use crate::desc::*;
-use crate::error::{KeyPath, Seg};
+use crate::error::KeyPath;
 use crate::model::Key;
 use crate::suggest::NameIndex;
 use crate::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
@@ -59,10 +59,14 @@ impl Problems {
     }
 
     fn color(&mut self, path: &KeyPath, key: &str, c: &ColorDesc) {
+        self.color_at(path.key(key), c)
+    }
+
+    fn color_at(&mut self, at: KeyPath, c: &ColorDesc) {
         if !c.0.iter().all(|v| v.is_finite()) {
-            self.add(path.key(key), format!("must hold finite numbers, found {:?}", c.0));
+            self.add(at, format!("must hold finite numbers, found {:?}", c.0));
         } else if c.0.iter().any(|&v| v < 0.0) {
-            self.add(path.key(key), format!("colour components must be >= 0, found {:?}", c.0));
+            self.add(at, format!("colour components must be >= 0, found {:?}", c.0));
         }
     }
 }
@@ -380,19 +384,84 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         }
     }
     p.color(path, "emission", &m.emission);
+    for (i, layer) in m.layers.iter().enumerate() {
+        let at = path.key("layers").index(i);
+        if layer.model != MaterialModel::Whitted {
+            p.add(at.key("model"), "a layer is a \"whitted\" material");
+            continue;
+        }
+        if !layer.layers.is_empty() {
+            p.add(at.key("layers"), "a layer has no layers of its own");
+        }
+        material(p, &at, layer);
+    }
+}
+
+/// A pattern's maps and lists of textures, and its see-through map, at `t`: one map and one
+/// list at most, entries ascending, the textures colours, checkers or patterns.
+fn pattern_textures(
+    p: &mut Problems,
+    t: &KeyPath,
+    (map, texture_map): (&Option<Vec<(f64, ColorDesc)>>, &Option<Vec<(f64, TextureDesc)>>),
+    (colors, textures): (&Option<Vec<ColorDesc>>, &Option<Vec<TextureDesc>>),
+    see_through: &Option<Vec<[f64; 3]>>,
+) {
+    if map.is_some() && texture_map.is_some() {
+        p.add(t.key("texture_map"), "takes the place of `map`: give one of them");
+    }
+    if colors.is_some() && textures.is_some() {
+        p.add(t.key("textures"), "takes the place of `colors`: give one of them");
+    }
+    let entry = |p: &mut Problems, at: KeyPath, tex: &TextureDesc| {
+        if matches!(tex, TextureDesc::Table(TextureTableDesc::Image { .. })) {
+            p.add(at, "must be a colour, a checker or a pattern: images are not read here");
+        } else {
+            texture(p, &at, tex);
+        }
+    };
+    if let Some(m) = texture_map {
+        if m.is_empty() {
+            p.add(t.key("texture_map"), "must hold at least one [value, texture] entry");
+        }
+        ascending(p, &t.key("texture_map"), m.iter().map(|e| e.0));
+        for (i, (_, tex)) in m.iter().enumerate() {
+            entry(p, t.key("texture_map").index(i).index(1), tex);
+        }
+    }
+    for (i, tex) in textures.iter().flatten().enumerate() {
+        entry(p, t.key("textures").index(i), tex);
+    }
+    if let Some(s) = see_through {
+        if s.is_empty() {
+            p.add(t.key("see_through"), "must hold at least one [value, transparency, filter]");
+        }
+        ascending(p, &t.key("see_through"), s.iter().map(|e| e[0]));
+        for (i, e) in s.iter().enumerate() {
+            if !(0.0..=1.0).contains(&e[1]) || !(0.0..=1.0).contains(&e[2]) {
+                let at = t.key("see_through").index(i);
+                p.add(at, format!("transparency and filter must be in [0, 1], found {e:?}"));
+            }
+        }
+    }
+}
+
+/// Values of a map at `at` that do not ascend within [0, 1], each a problem at its entry.
+fn ascending(p: &mut Problems, at: &KeyPath, values: impl Iterator<Item = f64>) {
+    let mut last = f64::NEG_INFINITY;
+    for (i, v) in values.enumerate() {
+        if !(0.0..=1.0).contains(&v) || v < last {
+            p.add(at.index(i), format!("values must ascend within [0, 1], found {v}"));
+        }
+        last = v;
+    }
 }
 
 /// A colour or texture table at `t` (the key path of the colour itself).
 fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
-    let (path, key) = match t.0.split_last() {
-        Some((Seg::Key(k), rest)) => (KeyPath(rest.to_vec()), k.clone()),
-        _ => return,
-    };
-    let path = &path;
     match tex {
-        TextureDesc::Color(c) => p.color(path, &key, c),
+        TextureDesc::Color(c) => p.color_at(t.clone(), c),
         TextureDesc::Table(TextureTableDesc::Checker { even, odd, scale }) => {
-            let t = path.key(&key);
+            let t = t.clone();
             p.color(&t, "even", even);
             p.color(&t, "odd", odd);
             p.positive(&t, "scale", *scale);
@@ -413,9 +482,13 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
             lambda,
             brick_size,
             mortar,
+            texture_map,
+            textures,
+            see_through,
             ..
         }) => {
-            let t = path.key(&key);
+            let t = t.clone();
+            pattern_textures(p, &t, (map, texture_map), (colors, textures), see_through);
             if let Some(s) = brick_size {
                 if !s.iter().all(|c| c.is_finite() && *c > 0.0) {
                     p.add(t.key("brick_size"), format!("must be positive, found {s:?}"));
@@ -485,7 +558,12 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
                     }
                 }
             }
-            if let Some(colors) = colors {
+            let listed = match (colors, textures) {
+                (Some(c), _) => Some(("colors", c.len())),
+                (None, Some(t)) => Some(("textures", t.len())),
+                (None, None) => None,
+            };
+            if let Some((k, len)) = listed {
                 use crate::values::PatternName as N;
                 let want = match pattern {
                     N::Checker | N::Brick => Some(2),
@@ -494,20 +572,19 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
                 };
                 match want {
                     None => p.add(
-                        t.key("colors"),
+                        t.key(k),
                         "is for checker, hexagon and brick; other patterns take a `map`",
                     ),
-                    Some(n) if colors.len() != n => p.add(
-                        t.key("colors"),
-                        format!("must hold {n} colours, found {}", colors.len()),
-                    ),
+                    Some(n) if len != n => {
+                        p.add(t.key(k), format!("must hold {n} entries, found {len}"))
+                    }
                     Some(_) => {}
                 }
-                for (i, c) in colors.iter().enumerate() {
-                    if !c.0.iter().all(|v| v.is_finite() && *v >= 0.0) {
-                        let at = t.key("colors").index(i);
-                        p.add(at, format!("must hold finite numbers >= 0, found {:?}", c.0));
-                    }
+            }
+            for (i, c) in colors.iter().flatten().enumerate() {
+                if !c.0.iter().all(|v| v.is_finite() && *v >= 0.0) {
+                    let at = t.key("colors").index(i);
+                    p.add(at, format!("must hold finite numbers >= 0, found {:?}", c.0));
                 }
             }
             if let Some(m) = matrix {
@@ -521,7 +598,7 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
             }
         }
         TextureDesc::Table(TextureTableDesc::Image { file, scale }) => {
-            let t = path.key(&key);
+            let t = t.clone();
             if file.is_empty() {
                 p.add(t.key("file"), "must name an image file");
             }

@@ -102,6 +102,21 @@ pub enum TextureTableDesc {
         /// (default grey and brick red).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         colors: Option<Vec<ColorDesc>>,
+        /// As `map`, with a colour or a texture table (a pattern or a checker, no image) per
+        /// entry: `[[value, texture], ..]`; between two entries their textures' colours at the
+        /// point are interpolated (POV-Ray's `pigment_map`). Instead of `map`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        texture_map: Option<Vec<(f64, TextureDesc)>>,
+        /// As `colors`, with a colour or a texture table (no image) each. Instead of `colors`.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        textures: Option<Vec<TextureDesc>>,
+        /// `[[value, transparency, filter], ..]`, values ascending in [0, 1], the others in
+        /// [0, 1]: where the pattern is a "whitted" material's `color`, the material's
+        /// `transparency` and `filter` vary with the pattern's value as its colours do (POV-Ray's
+        /// colour maps with filter and transmit); there the ambient and diffuse terms are scaled
+        /// by `1 - transparency`. Default none.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        see_through: Option<Vec<[f64; 3]>>,
         /// `ramp`, `triangle`, `sine`, `scallop`, `cubic` or `poly`; default `triangle` for
         /// wood, marble, spiral1 and spiral2, `ramp` for the others.
         #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -116,6 +116,8 @@ fn whitted_material() -> Section {
         key("filter", Unit, d.filter),
         key("ior", Pos, written("ior")),
         key("emission", Color, d.emission),
+        key("layers", Table, &d.layers),
+        key("layering", Words(words_of::<crate::desc::LayeringDesc>()), d.layering),
         key("metallic", Unit, d.metallic.value()),
         key("shadow_catcher", Bool, d.shadow_catcher),
     ]
@@ -345,6 +347,9 @@ pub(crate) fn textures() -> Vec<(String, Section)> {
                         ("arms", Num),
                         ("map", Table),
                         ("colors", Table),
+                        ("texture_map", Table),
+                        ("textures", Table),
+                        ("see_through", Table),
                         ("wave", Words(words_of::<crate::values::WaveName>())),
                         ("exponent", Pos),
                         ("frequency", Num),

@@ -402,14 +402,14 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
 fn pattern_textures(
     p: &mut Problems,
     t: &KeyPath,
-    (map, texture_map): (&Option<Vec<(f64, ColorDesc)>>, &Option<Vec<(f64, TextureDesc)>>),
-    (colors, textures): (&Option<Vec<ColorDesc>>, &Option<Vec<TextureDesc>>),
+    (has_map, texture_map): (bool, &Option<Vec<(f64, TextureDesc)>>),
+    (has_colors, textures): (bool, &Option<Vec<TextureDesc>>),
     see_through: &Option<Vec<[f64; 3]>>,
 ) {
-    if map.is_some() && texture_map.is_some() {
+    if has_map && texture_map.is_some() {
         p.add(t.key("texture_map"), "takes the place of `map`: give one of them");
     }
-    if colors.is_some() && textures.is_some() {
+    if has_colors && textures.is_some() {
         p.add(t.key("textures"), "takes the place of `colors`: give one of them");
     }
     let entry = |p: &mut Problems, at: KeyPath, tex: &TextureDesc| {
@@ -488,7 +488,8 @@ fn texture(p: &mut Problems, t: &KeyPath, tex: &TextureDesc) {
             ..
         }) => {
             let t = t.clone();
-            pattern_textures(p, &t, (map, texture_map), (colors, textures), see_through);
+            let (has_map, has_colors) = (map.is_some(), colors.is_some());
+            pattern_textures(p, &t, (has_map, texture_map), (has_colors, textures), see_through);
             if let Some(s) = brick_size {
                 if !s.iter().all(|c| c.is_finite() && *c > 0.0) {
                     p.add(t.key("brick_size"), format!("must be positive, found {s:?}"));

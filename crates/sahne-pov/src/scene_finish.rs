@@ -133,7 +133,7 @@ impl Cx {
 /// POV-Ray lights a surface in proportion to how opaque its pigment is: its ambient and
 /// diffuse terms are scaled by `1 - filter - transmit` (the light that passes is the
 /// refracted ray's).
-pub(super) fn opacity_applied(mut m: MaterialDesc) -> MaterialDesc {
+pub(in crate::scene) fn opacity_applied(mut m: MaterialDesc) -> MaterialDesc {
     if m.transparency > 0.0 {
         let opaque = (1.0 - m.transparency).max(0.0);
         m.ambient *= opaque;

@@ -23,6 +23,7 @@ const UNRENDERED: [&str; 5] =
 mod csg;
 #[path = "scene_finish.rs"]
 mod finish;
+pub(in crate::scene) use finish::opacity_applied;
 #[path = "scene_implicit.rs"]
 mod implicit;
 
@@ -207,6 +208,8 @@ impl Cx {
         let mut mat = ctx.mat.as_deref().cloned();
         // whether this block gave the object a pattern, which its later transforms move
         let mut own_pattern = false;
+        // whether this block gave the object a texture already: the next ones are layers
+        let mut textured = false;
         let mut mods = csg::Modifiers::default();
         while let Some(item) = c.next() {
             match item {
@@ -253,9 +256,19 @@ impl Cx {
                 Item::Block(inner) => match inner.kind.as_str() {
                     "pigment" | "finish" | "texture" | "interior" | "normal" => {
                         let m = mat.get_or_insert_with(|| self.default_mat.clone());
-                        let before = (m.color.clone(), m.bump.clone());
-                        self.texture(inner, m)?;
-                        if (&m.color, &m.bump) != (&before.0, &before.1) {
+                        let before = (m.color.clone(), m.bump.clone(), m.layers.clone());
+                        if inner.kind == "texture" && textured {
+                            // `texture { A } texture { B }`: B is laid over A
+                            self.texture_layer(inner, m)?;
+                        } else {
+                            if inner.kind == "texture" {
+                                // a texture is the whole of it: the inherited layers go
+                                m.layers.clear();
+                                textured = true;
+                            }
+                            self.texture(inner, m)?;
+                        }
+                        if (&m.color, &m.bump, &m.layers) != (&before.0, &before.1, &before.2) {
                             own_pattern = has_pattern(m);
                         }
                     }
@@ -515,6 +528,19 @@ impl Cx {
         Ok(Some(obj))
     }
 
+    /// A texture laid over `m` (POV-Ray's layered textures): its own colour, finish and
+    /// normal, on POV-Ray's default texture, lit in proportion to how opaque it is.
+    fn texture_layer(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let mut layer = self.default_mat.clone();
+        layer.layers.clear();
+        self.texture(b, &mut layer)?;
+        // a layered texture inside a layer: its layers go on top of the stack
+        let above = std::mem::take(&mut layer.layers);
+        m.layers.push(finish::opacity_applied(layer));
+        m.layers.extend(above);
+        Ok(())
+    }
+
     /// Applies `pigment`, `finish`, `texture` or `interior` to `m`.
     pub(super) fn texture(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         self.deeper(&b.loc, |cx| cx.texture_at(b, m))
@@ -523,7 +549,8 @@ impl Cx {
     fn texture_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
         match b.kind.as_str() {
-            "texture" => {
+            "texture" | "texture layer" if is_texture_map(b) => self.texture_map(b, m)?,
+            "texture" | "texture layer" => {
                 while let Some(item) = c.next() {
                     match item {
                         Item::Block(inner)
@@ -534,10 +561,9 @@ impl Cx {
                         {
                             self.texture(inner, m)?
                         }
-                        Item::Block(inner) if inner.kind == "texture layer" => self.warn(
-                            &inner.loc,
-                            "the upper layers of a layered texture are not rendered",
-                        ),
+                        Item::Block(inner) if inner.kind == "texture layer" => {
+                            self.texture_layer(inner, m)?
+                        }
                         Item::Word(w, loc) => match self.transform_word(w, loc, &mut c)? {
                             Some(t) => self.place_pattern(m, &t),
                             None => {
@@ -560,6 +586,15 @@ impl Cx {
         }
         Ok(())
     }
+}
+
+/// Whether a texture block is a texture map, or a checker or other pattern of textures.
+fn is_texture_map(b: &Block) -> bool {
+    b.items.iter().any(|i| match i {
+        Item::Block(inner) => inner.kind == "texture_map",
+        Item::Word(w, _) => matches!(w.as_str(), "checker" | "brick" | "hexagon"),
+        _ => false,
+    })
 }
 
 fn is_object(kind: &str) -> bool {

@@ -24,6 +24,7 @@ use crate::block::{Block, Item};
 use crate::error::PovError;
 use crate::transform::Affine;
 use crate::value::Value;
+use std::rc::Rc;
 
 impl Cx {
     /// A `pigment { .. }` block into `m.color` (and `m.transparency`).
@@ -34,9 +35,11 @@ impl Cx {
     fn pigment_at(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
         let mut c = Cursor::new(b);
         let mut spec = Spec::default();
-        let mut list: Vec<ColorDesc> = Vec::new();
-        let mut map: Option<Vec<(f64, ColorDesc)>> = None;
+        let mut list: Vec<TextureDesc> = Vec::new();
+        let mut map: Option<Vec<MapEntry>> = None;
+        let mut pigment_map: Option<Vec<(f64, TextureDesc)>> = None;
         let mut place = Affine::IDENTITY;
+        let mut inner_pattern = false;
         while let Some(item) = c.next() {
             match item {
                 Item::Value(Value::Function(_), loc) => {
@@ -45,35 +48,24 @@ impl Cx {
                 Item::Value(v, loc) => {
                     let col = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
                     if spec.is_checker() {
-                        list.push(ColorDesc(self.rgb(&col, loc)));
+                        list.push(TextureDesc::Color(ColorDesc(self.rgb(&col, loc))));
                     } else {
                         m.color = TextureDesc::Color(ColorDesc(self.rgb(&col, loc)));
-                        m.transparency = (col[3] + col[4]).clamp(0.0, 1.0);
-                        // the share of it that the colour tints: filter against transmit
-                        m.filter = if col[3] + col[4] > 0.0 {
-                            (col[3].max(0.0) / (col[3].max(0.0) + col[4].max(0.0))).clamp(0.0, 1.0)
-                        } else {
-                            0.0
-                        };
+                        (m.transparency, m.filter) = see_through(col[3], col[4]);
                         spec.pattern = None;
                     }
                 }
                 Item::Block(inner) => match inner.kind.as_str() {
                     "color_map" | "colour_map" => map = Some(self.color_map(inner)?),
+                    "pigment_map" => pigment_map = Some(self.pigment_map(inner)?),
                     "pigment" if spec.is_checker() => {
-                        // `checker pigment { .. }, pigment { .. }`: each one's own colour
-                        let mut sub = MaterialDesc::default();
-                        self.pigment(inner, &mut sub)?;
-                        match sub.color {
-                            TextureDesc::Color(col) => list.push(col),
-                            _ => {
-                                self.warn(
-                                    &inner.loc,
-                                    "a pattern inside a checker is not rendered: white is used",
-                                );
-                                list.push(ColorDesc([1.0; 3]));
-                            }
-                        }
+                        // `checker pigment { .. }, pigment { .. }`: each its own texture
+                        list.push(self.sub_pigment(inner)?);
+                    }
+                    "pigment" => {
+                        // a declared pigment: this block's map and transforms go to it
+                        self.texture(inner, m)?;
+                        inner_pattern = true;
                     }
                     _ => self.texture(inner, m)?,
                 },
@@ -90,22 +82,188 @@ impl Cx {
                 }
             }
         }
+        let mut maps = Maps::default();
         if spec.is_checker() {
             let defaults = spec.default_list();
             while list.len() < defaults.len() {
-                list.push(defaults[list.len()]);
+                list.push(TextureDesc::Color(defaults[list.len()]));
             }
             list.truncate(defaults.len());
+            if list.iter().all(|t| matches!(t, TextureDesc::Color(_))) {
+                let colors = list.iter().filter_map(|t| match t {
+                    TextureDesc::Color(c) => Some(*c),
+                    TextureDesc::Table(_) => None,
+                });
+                maps.colors = Some(colors.collect());
+            } else {
+                maps.textures = Some(list);
+            }
+        } else if let Some(pm) = pigment_map {
+            maps.texture_map = Some(pm);
+        } else if let Some(map) = map {
+            if map.iter().any(|(.., [f, t])| f + t > 0.0) {
+                let ft = map.iter().map(|(v, _, [f, t])| {
+                    let (kt, share) = see_through(*f, *t);
+                    [*v, kt, share]
+                });
+                maps.see_through = Some(ft.collect());
+            }
+            maps.map = Some(map.into_iter().map(|(v, c, _)| (v, c)).collect());
         }
-        let (map, colors) = if spec.is_checker() { (None, Some(list)) } else { (map, None) };
         spec.warn_noise(self);
-        let Some(table) = spec.table(map, colors, &place) else {
+        if spec.pattern.is_none() && inner_pattern {
+            if let TextureDesc::Table(t) = &mut m.color {
+                given_maps(t, maps);
+                move_pattern(t, &place);
+            }
+            return Ok(());
+        }
+        let Some(mut table) = spec.table(maps, &place) else {
             return Ok(());
         };
+        // the pigment's transforms move its entries too
+        move_entries(&mut table, &place);
         m.color = TextureDesc::Table(table);
         m.transparency = 0.0;
         m.filter = 0.0;
         Ok(())
+    }
+
+    /// `texture { PATTERN texture_map { [v texture { .. }] .. } }`, or a checker or brick of
+    /// two textures: the first entry's material with the others laid over it, each seen where
+    /// the pattern's value reaches its entry, blended with the one below from the entry
+    /// before (Sahne's `"blended"` layering).
+    pub(super) fn texture_map(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
+        let mut c = Cursor::new(b);
+        let mut spec = Spec::default();
+        let mut place = Affine::IDENTITY;
+        let mut entries: Vec<(f64, MaterialDesc)> = Vec::new();
+        while let Some(item) = c.next() {
+            match item {
+                Item::Block(inner) if inner.kind == "texture_map" => {
+                    for e in &inner.items {
+                        match e {
+                            Item::Block(e) if e.kind == "[" => {
+                                entries.push(self.texture_map_entry(e)?);
+                            }
+                            other => self
+                                .warn(&other.loc(), "this part of the texture map is not rendered"),
+                        }
+                    }
+                }
+                Item::Block(inner) if inner.kind == "texture" && spec.is_checker() => {
+                    let mut t = self.default_mat.clone();
+                    t.layers.clear();
+                    self.texture(inner, &mut t)?;
+                    entries.push((entries.len() as f64, t));
+                }
+                Item::Word(w, loc) => {
+                    if let Some(t) = self.transform_word(w, loc, &mut c)? {
+                        place = place.then(&t);
+                    } else if !spec.read(w, loc, &mut c)? {
+                        c.opt_value();
+                        self.warn(loc, format!("texture `{w}` is read but not rendered"));
+                    }
+                }
+                other => {
+                    self.warn(&other.loc(), "this part of the texture is read but not rendered")
+                }
+            }
+        }
+        spec.warn_noise(self);
+        if spec.pattern.is_none() || entries.is_empty() {
+            self.warn(&b.loc, "a texture map without a pattern or entries is not rendered");
+            return Ok(());
+        }
+        if matches!(spec.pattern, Some((PatternName::Hexagon, ..))) || !m.layers.is_empty() {
+            let msg =
+                "a hexagon of textures, or a texture map over layers, is drawn as its first entry";
+            self.warn(&b.loc, msg);
+            entries.truncate(1);
+        }
+        if spec.is_checker() {
+            entries.truncate(2);
+        } else {
+            ascending_in_unit(entries.iter_mut().map(|e| &mut e.0));
+        }
+        for (_, e) in entries.iter_mut() {
+            // the texture's transforms move its entries' patterns too
+            self.place_pattern(e, &place);
+        }
+        let mut it = entries.into_iter();
+        let Some((mut last, bottom)) = it.next() else { return Ok(()) };
+        *m = super::objects::opacity_applied(bottom);
+        m.layering = sahne_scene::desc::LayeringDesc::Blended;
+        for (v, mut layer) in it {
+            let maps = Maps {
+                texture_map: Some(vec![(0.0, layer.color.clone())]),
+                see_through: Some(vec![[last, 1.0, 0.0], [v, 0.0, 0.0]]),
+                ..Maps::default()
+            };
+            if let Some(t) = spec.table(maps, &place) {
+                layer.color = TextureDesc::Table(t);
+            }
+            layer.transparency = 0.0;
+            layer.filter = 0.0;
+            m.layers.push(layer);
+            last = v;
+        }
+        Ok(())
+    }
+
+    /// `[v texture { .. }]` of a texture map: its value and a texture's body (`[0.2 T]`,
+    /// `[0.4 pigment { .. } finish { .. } rotate x*90]`).
+    fn texture_map_entry(&mut self, e: &Block) -> Result<(f64, MaterialDesc), PovError> {
+        let item = Item::Block(Rc::new(e.clone()));
+        let Some((v, body)) = map_entry(&item, "texture") else {
+            let msg = "a texture map entry is `[value texture { .. }]`";
+            return Err(PovError::new(e.loc.clone(), msg));
+        };
+        let mut t = self.default_mat.clone();
+        t.layers.clear();
+        self.texture(&body, &mut t)?;
+        if !t.layers.is_empty() {
+            self.warn(&e.loc, "the upper layers of a texture map's entry are not rendered");
+            t.layers.clear();
+        }
+        Ok((v, t))
+    }
+
+    /// A pigment inside another (an entry of a checker or of a pigment map) as a texture of its
+    /// own; its filter and transmit are not rendered there (warned).
+    fn sub_pigment(&mut self, b: &Block) -> Result<TextureDesc, PovError> {
+        let mut sub = MaterialDesc::default();
+        self.pigment(b, &mut sub)?;
+        let see_through = matches!(
+            &sub.color,
+            TextureDesc::Table(TextureTableDesc::Pattern { see_through: Some(_), .. })
+        );
+        if sub.transparency > 0.0 || see_through {
+            let msg = "filter and transmit of a pigment inside a pattern are not rendered";
+            self.warn(&b.loc, msg);
+        }
+        if let TextureDesc::Table(TextureTableDesc::Pattern { see_through, .. }) = &mut sub.color {
+            *see_through = None;
+        }
+        Ok(sub.color)
+    }
+
+    /// `pigment_map { [v pigment { .. }] .. }`: each entry's value and texture (an entry is
+    /// its value and a pigment's body: `[0.4 radial frequency 10]`, `[0.2 Jade]`).
+    fn pigment_map(&mut self, b: &Block) -> Result<Vec<(f64, TextureDesc)>, PovError> {
+        let mut out = Vec::new();
+        for item in &b.items {
+            let Some((v, body)) = map_entry(item, "pigment") else {
+                self.warn(&item.loc(), "this part of the pigment map is not rendered");
+                continue;
+            };
+            out.push((v, self.sub_pigment(&body)?));
+        }
+        if out.is_empty() {
+            return Err(PovError::new(b.loc.clone(), "an empty pigment map"));
+        }
+        ascending_in_unit(out.iter_mut().map(|e| &mut e.0));
+        Ok(out)
     }
 
     /// A `normal { pattern [amount] .. }` block into `m.bump` (POV-Ray's default amount is
@@ -162,19 +320,20 @@ impl Cx {
             return Ok(());
         }
         spec.warn_noise(self);
-        if let Some(pattern) = spec.table(None, None, &place) {
+        if let Some(pattern) = spec.table(Maps::default(), &place) {
             m.bump = Some(BumpDesc { amount, pattern });
         }
         Ok(())
     }
 
-    /// `color_map { [v colour] .. }` (or the old `[v1, v2 colour colour]`).
-    fn color_map(&mut self, b: &Block) -> Result<Vec<(f64, ColorDesc)>, PovError> {
+    /// `color_map { [v colour] .. }` (or the old `[v1, v2 colour colour]`): each entry's value,
+    /// colour, and filter and transmit.
+    fn color_map(&mut self, b: &Block) -> Result<Vec<MapEntry>, PovError> {
         self.deeper(&b.loc, |cx| cx.color_map_at(b))
     }
 
-    fn color_map_at(&mut self, b: &Block) -> Result<Vec<(f64, ColorDesc)>, PovError> {
-        let mut out: Vec<(f64, ColorDesc)> = Vec::new();
+    fn color_map_at(&mut self, b: &Block) -> Result<Vec<MapEntry>, PovError> {
+        let mut out: Vec<MapEntry> = Vec::new();
         for item in &b.items {
             match item {
                 Item::Block(e) if e.kind == "[" => {
@@ -207,7 +366,7 @@ impl Cx {
                             words.get_or_insert([0.0; 5])[k] = *f;
                             if !matches!(it.peek(), Some(Item::Word(..))) {
                                 let c = words.take().unwrap_or_default();
-                                cols.push(ColorDesc(self.rgb(&c, loc)));
+                                cols.push((ColorDesc(self.rgb(&c, loc)), [c[3], c[4]]));
                             }
                             continue;
                         }
@@ -215,7 +374,7 @@ impl Cx {
                             Item::Value(Value::Float(f), _) if cols.is_empty() => nums.push(*f),
                             Item::Value(v, loc) => {
                                 let c = v.color().map_err(|e| PovError::new(loc.clone(), e))?;
-                                cols.push(ColorDesc(self.rgb(&c, loc)));
+                                cols.push((ColorDesc(self.rgb(&c, loc)), [c[3], c[4]]));
                             }
                             other => {
                                 return Err(PovError::new(
@@ -226,10 +385,10 @@ impl Cx {
                         }
                     }
                     match (nums.as_slice(), cols.as_slice()) {
-                        ([v], [c]) => out.push((*v, *c)),
-                        ([a, b], [c, d]) => {
-                            out.push((*a, *c));
-                            out.push((*b, *d));
+                        ([v], [(c, ft)]) => out.push((*v, *c, *ft)),
+                        ([a, b], [(c, cf), (d, df)]) => {
+                            out.push((*a, *c, *cf));
+                            out.push((*b, *d, *df));
                         }
                         _ => return Err(PovError::new(
                             e.loc.clone(),
@@ -243,12 +402,7 @@ impl Cx {
                 other => self.warn(&other.loc(), "this part of the colour map is not rendered"),
             }
         }
-        // POV-Ray clamps a map's values into [0, 1] and reads them in order
-        let mut last = 0.0f64;
-        for (v, _) in out.iter_mut() {
-            *v = v.clamp(last, 1.0);
-            last = *v;
-        }
+        ascending_in_unit(out.iter_mut().map(|e| &mut e.0));
         if out.is_empty() {
             return Err(PovError::new(b.loc.clone(), "an empty colour map"));
         }
@@ -263,6 +417,9 @@ impl Cx {
         }
         if let Some(b) = m.bump.as_mut() {
             move_pattern(&mut b.pattern, t);
+        }
+        for layer in &mut m.layers {
+            self.place_pattern(layer, t);
         }
     }
 
@@ -392,19 +549,17 @@ impl Spec {
 
     /// The format's pattern table of the pattern read, placed by `place` (pattern space to the
     /// space read so far); `None` when no pattern was read.
-    fn table(
-        &self,
-        map: Option<Vec<(f64, ColorDesc)>>,
-        colors: Option<Vec<ColorDesc>>,
-        place: &Affine,
-    ) -> Option<TextureTableDesc> {
+    fn table(&self, maps: Maps, place: &Affine) -> Option<TextureTableDesc> {
         let (name, vector, arms) = self.pattern?;
         Some(TextureTableDesc::Pattern {
             pattern: name,
             vector,
             arms,
-            map,
-            colors,
+            map: maps.map,
+            colors: maps.colors,
+            texture_map: maps.texture_map,
+            textures: maps.textures,
+            see_through: maps.see_through,
             wave: self.wave,
             exponent: self.exponent,
             frequency: self.frequency,
@@ -430,19 +585,100 @@ impl Spec {
     }
 }
 
+/// A map entry `[v ..]` as its value and the rest as a block of `kind` (a pigment's or a
+/// texture's body); `None` when the item is no entry that starts with a number.
+fn map_entry(item: &Item, kind: &str) -> Option<(f64, Block)> {
+    let Item::Block(e) = item else { return None };
+    let (Some(Item::Value(Value::Float(v), _)), true) = (e.items.first(), e.kind == "[") else {
+        return None;
+    };
+    let body = Block {
+        kind: kind.into(),
+        loc: e.loc.clone(),
+        items: e.items[1..].to_vec(),
+        depth: e.depth,
+    };
+    Some((*v, body))
+}
+
+/// An entry of a colour map: value, colour, and POV-Ray's filter and transmit.
+type MapEntry = (f64, ColorDesc, [f64; 2]);
+
+/// The colours of a pattern table: a map or a list, of colours or of textures, and where the
+/// colour map has filter or transmit, the see-through map along it.
+#[derive(Default)]
+struct Maps {
+    map: Option<Vec<(f64, ColorDesc)>>,
+    colors: Option<Vec<ColorDesc>>,
+    texture_map: Option<Vec<(f64, TextureDesc)>>,
+    textures: Option<Vec<TextureDesc>>,
+    see_through: Option<Vec<[f64; 3]>>,
+}
+
+/// Gives a declared pattern the maps written after it (`pigment { P color_map { .. } }`): a map
+/// replaces its map, texture map and see-through map, a list its lists.
+fn given_maps(t: &mut TextureTableDesc, maps: Maps) {
+    let TextureTableDesc::Pattern { map, colors, texture_map, textures, see_through, .. } = t
+    else {
+        return;
+    };
+    if maps.map.is_some() || maps.texture_map.is_some() {
+        (*map, *texture_map, *see_through) = (maps.map, maps.texture_map, maps.see_through);
+    }
+    if maps.colors.is_some() || maps.textures.is_some() {
+        (*colors, *textures) = (maps.colors, maps.textures);
+    }
+}
+
+/// POV-Ray clamps a map's values into [0, 1] and reads them in order.
+fn ascending_in_unit<'a>(values: impl Iterator<Item = &'a mut f64>) {
+    let mut last = 0.0f64;
+    for v in values {
+        *v = v.clamp(last, 1.0);
+        last = *v;
+    }
+}
+
+/// Sahne's transparency and filter share of POV-Ray's filter `f` and transmit `t`: `f + t`, and
+/// the share of it the colour tints, `f / (f + t)`.
+pub(super) fn see_through(f: f64, t: f64) -> (f64, f64) {
+    let (f, t) = (f.max(0.0), t.max(0.0));
+    if f + t > 0.0 {
+        ((f + t).clamp(0.0, 1.0), (f / (f + t)).clamp(0.0, 1.0))
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 /// The patterns made of noise.
 const NOISE: &[&str] =
     &["bozo", "spotted", "bumps", "granite", "agate", "wrinkles", "dents", "crackle"];
 
-/// Whether `m`'s colour or bump is a pattern.
+/// Whether `m`'s colour or bump, or a layer's, is a pattern.
 pub(super) fn has_pattern(m: &MaterialDesc) -> bool {
-    matches!(m.color, TextureDesc::Table(TextureTableDesc::Pattern { .. })) || m.bump.is_some()
+    matches!(m.color, TextureDesc::Table(TextureTableDesc::Pattern { .. }))
+        || m.bump.is_some()
+        || m.layers.iter().any(has_pattern)
 }
 
 /// Composes `t` onto a pattern table's matrix.
 fn move_pattern(p: &mut TextureTableDesc, t: &Affine) {
     if let TextureTableDesc::Pattern { matrix: Some(rows_), .. } = p {
         *rows_ = rows(&from_rows(rows_).then(t));
+    }
+    move_entries(p, t);
+}
+
+/// Composes `t` onto the patterns of a pattern table's texture map or list (a transform of the
+/// pigment holding them).
+fn move_entries(p: &mut TextureTableDesc, t: &Affine) {
+    if let TextureTableDesc::Pattern { texture_map, textures, .. } = p {
+        let entries = texture_map.iter_mut().flatten().map(|e| &mut e.1);
+        for e in entries.chain(textures.iter_mut().flatten()) {
+            if let TextureDesc::Table(table) = e {
+                move_pattern(table, t);
+            }
+        }
     }
 }
 

@@ -1,5 +1,5 @@
-use sahne_scene::desc::{LightDesc, ObjectDesc};
-use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc};
+use sahne_scene::desc::{LightDesc, MaterialDesc, ObjectDesc};
+use sahne_scene::values::{ColorDesc, MaterialRef, NumberDesc, TextureDesc, TextureTableDesc};
 
 use super::{convert, Converted};
 use crate::{read_str, Options};
@@ -335,15 +335,72 @@ fn shadowless_and_fading_lights_keep_their_options() {
     assert_eq!(w, ["s.pov:3:1: warning: the fading of a spot light is not rendered"]);
 }
 
+fn material_of(c: &Converted, i: usize) -> MaterialDesc {
+    let ObjectDesc::Sphere(s) = &c.desc.objects[i] else { panic!("{:?}", c.desc.objects[i]) };
+    let Some(MaterialRef::Inline(m)) = &s.material else { panic!("{:?}", s.material) };
+    (**m).clone()
+}
+
 #[test]
-fn a_layered_texture_keeps_its_first_layer_and_warns_where_it_is_used() {
-    let unused = conv(
-        "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } }\nsphere { 0, 1 }",
+fn layered_textures_become_layers_lit_by_how_opaque_they_are() {
+    // declared, and given in the object
+    let c = conv(
+        "#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0, 1, 0.5> } \
+         finish { ambient 0.4 diffuse 0.8 } }\nsphere { 0, 1 texture { T } }\n\
+         sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbf <1, 0, 0, 0.25> } } }",
     );
-    assert!(unused.warnings.is_empty(), "{:?}", unused.warnings);
-    let used = conv("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgb 0 } }\nsphere { 0, 1 texture { T } }");
-    assert_eq!(used.warnings.len(), 1, "{:?}", used.warnings);
-    assert!(used.warnings[0].to_string().contains("s.pov:1:44"), "{}", used.warnings[0]);
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let a = material_of(&c, 0);
+    assert_eq!(a.color, TextureDesc::Color(ColorDesc([1.0; 3])));
+    assert_eq!(a.layers.len(), 1);
+    let top = &a.layers[0];
+    assert_eq!(top.color, TextureDesc::Color(ColorDesc([0.0, 0.0, 1.0])));
+    assert_eq!((top.transparency, top.filter), (0.5, 0.0));
+    assert_eq!((top.ambient, top.diffuse), (0.2, 0.4));
+    let b = material_of(&c, 1);
+    assert_eq!((b.layers[0].transparency, b.layers[0].filter), (0.25, 1.0));
+    assert_eq!(b.layering, sahne_scene::desc::LayeringDesc::Stacked);
+}
+
+#[test]
+fn colour_maps_with_transmit_pigment_maps_and_texture_maps_convert() {
+    let c = conv(
+        "sphere { 0, 1 pigment { gradient x color_map { [0 rgb 1] [1 rgbt <0, 0, 0, 1>] } } }\n\
+         sphere { 0, 1 pigment { gradient x pigment_map { [0 rgb 1] [1 onion scale 2] } scale 3 } }\n\
+         sphere { 0, 1 texture { gradient x texture_map { [0.2 pigment { rgb 1 }] \
+         [0.6 pigment { rgb <1, 0, 0> } finish { phong 1 }] } } }",
+    );
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let TextureDesc::Table(TextureTableDesc::Pattern { see_through, .. }) =
+        material_of(&c, 0).color
+    else {
+        panic!()
+    };
+    assert_eq!(see_through, Some(vec![[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]]));
+    let TextureDesc::Table(TextureTableDesc::Pattern { texture_map: Some(map), matrix, .. }) =
+        material_of(&c, 1).color
+    else {
+        panic!()
+    };
+    assert_eq!(map[0], (0.0, TextureDesc::Color(ColorDesc([1.0; 3]))));
+    // the onion entry is scaled by its own 2 and the pigment's 3
+    let TextureDesc::Table(TextureTableDesc::Pattern { matrix: Some(inner), .. }) = &map[1].1
+    else {
+        panic!("{:?}", map[1])
+    };
+    assert!((inner[0][0] - 6.0).abs() < 1e-9, "{inner:?}");
+    assert!((matrix.unwrap()[0][0] - 3.0).abs() < 1e-9);
+    let t = material_of(&c, 2);
+    assert_eq!(t.layering, sahne_scene::desc::LayeringDesc::Blended);
+    assert_eq!(t.layers.len(), 1);
+    let TextureDesc::Table(TextureTableDesc::Pattern { see_through, texture_map, .. }) =
+        &t.layers[0].color
+    else {
+        panic!()
+    };
+    assert_eq!(see_through, &Some(vec![[0.2, 1.0, 0.0], [0.6, 0.0, 0.0]]));
+    assert_eq!(texture_map, &Some(vec![(0.0, TextureDesc::Color(ColorDesc([1.0, 0.0, 0.0])))]));
+    assert!(t.layers[0].specular.is_some());
 }
 
 #[test]
@@ -443,4 +500,20 @@ fn spiral2_is_drawn_with_its_arms_and_no_warning() {
         panic!("{:?}", m.color)
     };
     assert_eq!((*pattern, *arms), (sahne_scene::values::PatternName::Spiral2, Some(5.0)));
+}
+
+#[test]
+fn a_declared_pigment_takes_the_map_and_transforms_written_after_it() {
+    let c = conv(
+        "#declare P = pigment { wood scale 2 }\n\
+         sphere { 0, 1 pigment { P color_map { [0 rgb <1, 0, 0>] [1 rgbt <0, 0, 1, 0.5>] } scale 3 } }",
+    );
+    let TextureDesc::Table(TextureTableDesc::Pattern { map, see_through, matrix, .. }) =
+        material_of(&c, 0).color
+    else {
+        panic!()
+    };
+    assert_eq!(map.map(|m| m.len()), Some(2));
+    assert_eq!(see_through, Some(vec![[0.0, 0.0, 0.0], [1.0, 0.5, 0.0]]));
+    assert!((matrix.unwrap()[0][0] - 6.0).abs() < 1e-9, "{matrix:?}");
 }

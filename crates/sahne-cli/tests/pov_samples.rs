@@ -82,6 +82,11 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/polygon", 60.0, ""),
     ("lights/parallel_lights", 35.0, ""),
     ("lights/arealit1", 27.0, "layered textures keep their first layer"),
+    // textures
+    ("incdemo/woods/wood_1", 26.5, "two layers of wood grain; Sahne's own noise"),
+    ("textures/pigments/txtrmap", 16.5, "a texture map; the wood entry's noise differs"),
+    ("textures/pigments/pigmap", 14.5, "a pigment map; the wood entry's noise differs"),
+    ("textures/pigments/checker2", 18.5, "skies.inc's pigment maps; noise differs"),
 ];
 
 fn povray_available() -> bool {

@@ -81,7 +81,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/chesmsh", 60.0, ""),
     ("objects/polygon", 60.0, ""),
     ("lights/parallel_lights", 35.0, ""),
-    ("lights/arealit1", 27.0, "layered textures keep their first layer"),
+    ("lights/arealit1", 27.0, "area spotlights drawn as spotlights, no tightness"),
     // textures
     ("incdemo/woods/wood_1", 26.5, "two layers of wood grain; Sahne's own noise"),
     ("textures/pigments/txtrmap", 16.5, "a texture map; the wood entry's noise differs"),

@@ -254,20 +254,10 @@ impl Cx {
                                 | "uv_indices"
                         ) => {}
                 Item::Block(inner) => match inner.kind.as_str() {
-                    "pigment" | "finish" | "texture" | "interior" | "normal" => {
+                    "pigment" | "finish" | "texture" | "interior" | "normal" | "material" => {
                         let m = mat.get_or_insert_with(|| self.default_mat.clone());
                         let before = (m.color.clone(), m.bump.clone(), m.layers.clone());
-                        if inner.kind == "texture" && textured {
-                            // `texture { A } texture { B }`: B is laid over A
-                            self.texture_layer(inner, m)?;
-                        } else {
-                            if inner.kind == "texture" {
-                                // a texture is the whole of it: the inherited layers go
-                                m.layers.clear();
-                                textured = true;
-                            }
-                            self.texture(inner, m)?;
-                        }
+                        self.object_texture(inner, m, &mut textured)?;
                         if (&m.color, &m.bump, &m.layers) != (&before.0, &before.1, &before.2) {
                             own_pattern = has_pattern(m);
                         }
@@ -526,6 +516,46 @@ impl Cx {
             }),
         };
         Ok(Some(obj))
+    }
+
+    /// A texture block of an object (or of its `material { texture { .. } interior { .. } }`)
+    /// applied to `m`: the first `texture` is the whole texture, the next ones are laid over it.
+    fn object_texture(
+        &mut self,
+        b: &Block,
+        m: &mut MaterialDesc,
+        textured: &mut bool,
+    ) -> Result<(), PovError> {
+        match b.kind.as_str() {
+            "material" => {
+                for item in &b.items {
+                    match item {
+                        Item::Block(inner)
+                            if matches!(
+                                inner.kind.as_str(),
+                                "texture" | "interior" | "material"
+                            ) =>
+                        {
+                            self.object_texture(inner, m, textured)?
+                        }
+                        other => {
+                            self.warn(&other.loc(), "this part of the material is not rendered")
+                        }
+                    }
+                }
+            }
+            // `texture { A } texture { B }`: B is laid over A
+            "texture" if *textured => self.texture_layer(b, m)?,
+            _ => {
+                if b.kind == "texture" {
+                    // a texture is the whole of it: the inherited layers go
+                    m.layers.clear();
+                    *textured = true;
+                }
+                self.texture(b, m)?;
+            }
+        }
+        Ok(())
     }
 
     /// A texture laid over `m` (POV-Ray's layered textures): its own colour, finish and

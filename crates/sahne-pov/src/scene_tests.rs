@@ -517,3 +517,15 @@ fn a_declared_pigment_takes_the_map_and_transforms_written_after_it() {
     assert_eq!(see_through, Some(vec![[0.0, 0.0, 0.0], [1.0, 0.5, 0.0]]));
     assert!((matrix.unwrap()[0][0] - 6.0).abs() < 1e-9, "{matrix:?}");
 }
+
+#[test]
+fn a_material_gives_its_texture_and_interior() {
+    let c = conv(
+        "#declare M = material { texture { pigment { rgbf <1, 0, 0, 0.9> } } interior { ior 1.5 } }\n\
+         sphere { 0, 1 material { M } }",
+    );
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let m = material_of(&c, 0);
+    assert_eq!(m.color, TextureDesc::Color(ColorDesc([1.0, 0.0, 0.0])));
+    assert_eq!((m.transparency, m.filter, m.ior), (0.9, 1.0, Some(1.5)));
+}

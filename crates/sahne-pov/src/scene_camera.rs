@@ -37,6 +37,8 @@ impl Cx {
         // the camera's transforms, applied to the frame the other keywords make
         let mut moved = crate::transform::Affine::IDENTITY;
         if let Some(b) = b {
+            // `camera { Declared .. }`: the declared camera's items, then these
+            let b = &flattened(b);
             let mut c = super::Cursor::new(b);
             while let Some(item) = c.next() {
                 match item {
@@ -196,4 +198,16 @@ impl Cx {
         self.desc.render.height = ((800.0 * lu / lr).round() as u32).clamp(1, 16384);
         Ok(())
     }
+}
+
+/// A camera block with the declared cameras inside it replaced by their items, in place.
+fn flattened(b: &Block) -> Block {
+    let mut items = Vec::with_capacity(b.items.len());
+    for item in &b.items {
+        match item {
+            Item::Block(inner) if inner.kind == "camera" => items.extend(flattened(inner).items),
+            other => items.push(other.clone()),
+        }
+    }
+    Block { kind: b.kind.clone(), loc: b.loc.clone(), items, depth: b.depth }
 }

@@ -97,6 +97,14 @@ fn a_cameras_transforms_move_its_frame() {
 }
 
 #[test]
+fn a_declared_camera_inside_a_camera_gives_its_items() {
+    let c =
+        conv("#declare Cam = camera { location <0, 0, -5> look_at 0 }\ncamera { Cam translate y }");
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    assert!(near(c.desc.camera.position, [0.0, 1.0, 5.0]), "{:?}", c.desc.camera.position);
+}
+
+#[test]
 fn transforms_apply_in_order_in_pov_ray_space() {
     // +z rotated 90 degrees about y is +x in POV-Ray; then translated by y.
     let c = conv("triangle { <0, 0, 1>, <0, 0, 2>, <0, 1, 1> rotate y*90 translate y }");

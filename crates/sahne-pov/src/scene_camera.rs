@@ -32,6 +32,8 @@ impl Cx {
         // the second angle of a spherical camera
         let mut v_angle: Option<f64> = None;
         let mut ortho = false;
+        // whether `right` or `up` was given (an orthographic view's size)
+        let mut sized = false;
         let mut other_type: Option<String> = None;
         let mut cylinder = 1;
         // the camera's transforms, applied to the frame the other keywords make
@@ -46,8 +48,14 @@ impl Cx {
                         "location" => location = c.vec3("a point")?,
                         "look_at" => look_at = Some(c.vec3("a point")?),
                         "direction" => direction = c.vec3("a vector")?,
-                        "up" => up = c.vec3("a vector")?,
-                        "right" => right = c.vec3("a vector")?,
+                        "up" => {
+                            up = c.vec3("a vector")?;
+                            sized = true;
+                        }
+                        "right" => {
+                            right = c.vec3("a vector")?;
+                            sized = true;
+                        }
                         "sky" => sky = c.vec3("a vector")?,
                         "angle" => {
                             let a = c.float("an angle in degrees")?;
@@ -157,13 +165,16 @@ impl Cx {
         self.desc.camera.up = self.p(hint);
         self.desc.camera.fov = fov.to_degrees();
         // POV-Ray's orthographic view is `right` by `up`; with `angle`, its width is what the
-        // angle sees at the distance of `look_at` (manual 3.4.2.2.2)
-        self.desc.camera.view_height = ortho.then(|| match (angle, look_at) {
-            (Some(a), Some(t)) => {
-                let d = len([0, 1, 2].map(|i| t[i] - location[i]));
-                2.0 * d * (a.to_radians() / 2.0).tan() * lu / lr
+        // angle sees at the distance of `look_at` (manual 3.4.2.2.2), and with `look_at` but
+        // neither `angle`, `right` nor `up`, what the angle of `direction` and `right` sees
+        // there (measured on its pictures: the view grows with the distance)
+        self.desc.camera.view_height = ortho.then(|| {
+            let d = look_at.map(|t| len([0, 1, 2].map(|i| t[i] - location[i])));
+            match (angle, d) {
+                (Some(a), Some(d)) => 2.0 * d * (a.to_radians() / 2.0).tan() * lu / lr,
+                (None, Some(d)) if !sized => lu * d / len(direction),
+                _ => lu,
             }
-            _ => lu,
         });
         // the wide projections, as POV-Ray draws them with `up` of length 1 and `right` as long
         // as the picture is wide (the usual `right x*image_width/image_height`)

@@ -105,6 +105,17 @@ fn a_declared_camera_inside_a_camera_gives_its_items() {
 }
 
 #[test]
+fn an_orthographic_view_without_right_or_up_grows_with_the_distance() {
+    // POV-Ray's pictures: 4 units wide from 3 away, 2 with `direction z*2`, 2 with `right 2*x`
+    let h = |cam: &str| conv(&format!("camera {{ orthographic {cam} }}")).desc.camera.view_height;
+    let near = |a: Option<f64>, b: f64| (a.unwrap() - b).abs() < 1e-9;
+    assert!(near(h("location 3*y look_at 0"), 3.0));
+    assert!(near(h("location 3*y look_at 0 direction z*2"), 1.5));
+    assert!(near(h("location 3*y look_at 0 right 2*x"), 1.0));
+    assert!(near(h("location 3*y look_at 0 up 2*y"), 2.0));
+}
+
+#[test]
 fn transforms_apply_in_order_in_pov_ray_space() {
     // +z rotated 90 degrees about y is +x in POV-Ray; then translated by y.
     let c = conv("triangle { <0, 0, 1>, <0, 0, 2>, <0, 1, 1> rotate y*90 translate y }");

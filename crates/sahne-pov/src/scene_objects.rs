@@ -223,6 +223,10 @@ impl Cx {
                     };
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
+                    } else if w == "hollow" {
+                        // POV-Ray's `hollow` lets fog inside an object: Sahne's fog fills every
+                        // object (hollow or not), and without fog it changes nothing
+                        c.opt_value();
                     } else if let (Some(Shape::Torus(..)), "sturm") = (&shape, w.as_str()) {
                         // Sahne's quartic solver isolates every root anyway
                     } else if swept {

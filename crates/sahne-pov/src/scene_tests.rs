@@ -548,3 +548,10 @@ fn a_material_gives_its_texture_and_interior() {
     assert_eq!(m.color, TextureDesc::Color(ColorDesc([1.0, 0.0, 0.0])));
     assert_eq!((m.transparency, m.filter, m.ior), (0.9, 1.0, Some(1.5)));
 }
+
+#[test]
+fn hollow_is_read_without_a_warning() {
+    let c = conv("sphere { 0, 1 hollow } sphere { 0, 1 hollow on pigment { rgb 1 } }");
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    assert_eq!(c.desc.objects.len(), 2);
+}

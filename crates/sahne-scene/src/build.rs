@@ -925,6 +925,8 @@ fn light(l: &LightDesc) -> Light {
                 cos_outer: outer.cos(),
                 cos_inner: inner.cos(),
                 intensity: power,
+                tightness: 0.0,
+                falloff: Falloff::None,
             }
         }
         LightDesc::Area(a) => Light::Area {
@@ -934,6 +936,7 @@ fn light(l: &LightDesc) -> Light {
             nu: a.samples[0],
             nv: a.samples[1],
             intensity: power,
+            pov: None,
         },
     }
 }

@@ -59,7 +59,9 @@ fn light_power(l: &Light, radius: f32) -> f32 {
         Light::Spot { intensity, cos_outer, cos_inner, .. } => {
             2.0 * PI * (1.0 - 0.5 * (cos_inner + cos_outer)) * luminance(intensity)
         }
-        Light::Directional { intensity, .. } => PI * radius * radius * luminance(intensity),
+        Light::Directional { intensity, .. } | Light::Parallel { intensity, .. } => {
+            PI * radius * radius * luminance(intensity)
+        }
         // radiance intensity / area from both faces: 2 pi area L
         Light::Area { intensity, .. } => 2.0 * PI * luminance(intensity),
     }

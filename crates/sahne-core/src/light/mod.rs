@@ -8,9 +8,11 @@ use crate::sampler::Rng;
 
 mod emitters;
 mod physical;
+mod povray;
 
 pub use emitters::{emits_towards, Emitter, Emitters, EmittingSurface};
 pub use physical::{LightHit, LightLi};
+pub use povray::{Beam, PovArea, SpotCone};
 
 /// How a point light's intensity falls off with distance.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -61,6 +63,11 @@ pub enum Light {
         cos_inner: f32,
         /// `color * intensity`.
         intensity: Rgb,
+        /// POV-Ray's `tightness`: the light is further multiplied by `cos^tightness` of the
+        /// angle from the axis; 0 (the format's default) leaves it out.
+        tightness: f32,
+        /// Distance fall-off from the apex (POV-Ray's fading; "whitted" only).
+        falloff: Falloff,
     },
     /// A parallelogram sampled as `nu x nv` stratified, jittered points, each with `1/(nu nv)`
     /// of the intensity: soft shadows.
@@ -77,15 +84,35 @@ pub enum Light {
         nv: u32,
         /// `color * intensity`, shared by all samples.
         intensity: Rgb,
+        /// POV-Ray's way of sampling and shading it (see [`PovArea`]); `None`: Sahne's.
+        pov: Option<Box<PovArea>>,
+    },
+    /// POV-Ray's `parallel` and `cylinder` lights: light along one direction, starting on the
+    /// plane through `position` across it. Objects behind that plane cast no shadow; a
+    /// cylinder light (`beam`) lights only what is in front of the plane and near its axis.
+    Parallel {
+        /// A point of the light's plane (and of a cylinder's axis).
+        position: Vec3,
+        /// Unit vector towards the light (against the way the light travels).
+        to_light: Vec3,
+        /// The cylinder around the axis through `position`; `None`: everywhere.
+        beam: Option<Beam>,
+        /// `color * intensity`.
+        intensity: Rgb,
+        /// Fall-off with the distance from the plane (POV-Ray's fading; "whitted" only).
+        falloff: Falloff,
     },
 }
 
 /// One light sample as seen from a shading point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightSample {
-    /// The sampled point on the light; `None` for a directional light.
+    /// The sampled point on the light, where the shadow ray ends; `None` for a directional
+    /// light (the shadow ray goes on without end).
     pub point: Option<Vec3>,
-    /// Unit direction from the shading point to the light.
+    /// Unit direction from the shading point to the light, for shading. It points at `point`
+    /// except for POV-Ray's area lights ([`PovArea`]: shaded from the centre, shadowed by the
+    /// sample) and parallel lights (along the axis, to the foot on the light's plane).
     pub wi: Vec3,
     /// The light arriving, before shadowing: `L_l` of the format.
     pub li: Rgb,
@@ -107,28 +134,25 @@ impl Light {
         match *self {
             Light::Point { position, intensity, falloff } => {
                 let d = position - p;
-                let d2 = d.length_squared();
-                let li = match falloff {
-                    Falloff::None => intensity,
-                    Falloff::InverseSquare => intensity / d2,
-                    Falloff::Fade { distance, power } => {
-                        let f = crate::math::powf(d2.sqrt() / distance, power);
-                        intensity * (2.0 / (1.0 + f))
-                    }
-                };
-                point_sample(position, d, li)
+                point_sample(position, d, faded(intensity, falloff, d.length_squared()))
             }
             Light::Directional { to_light, intensity } => {
                 Some(LightSample { point: None, wi: to_light, li: intensity })
             }
-            Light::Spot { position, axis, cos_outer, cos_inner, intensity } => {
+            Light::Spot { position, axis, cos_outer, cos_inner, intensity, tightness, falloff } => {
                 let d = position - p;
                 let cos = (-d).normalize_or_zero().dot(axis);
-                let f = spot_falloff(cos, cos_outer, cos_inner);
+                let f = spot_falloff(cos, cos_outer, cos_inner) * povray::tight(cos, tightness);
                 (f > 0.0).then_some(())?;
-                point_sample(position, d, intensity * f)
+                point_sample(position, d, faded(intensity * f, falloff, d.length_squared()))
             }
-            Light::Area { center, u, v, nu, nv, intensity } => {
+            Light::Area { center, u, v, nu, nv, intensity, pov: Some(ref pa) } => {
+                pa.sample(center, u, v, (nu, nv), intensity, p, k, rng)
+            }
+            Light::Parallel { position, to_light, beam, intensity, falloff } => {
+                povray::parallel(position, to_light, beam, intensity, falloff, p)
+            }
+            Light::Area { center, u, v, nu, nv, intensity, pov: None } => {
                 let (i, j) = (k % nu, k / nu);
                 let s = (i as f32 + rng.next_f32()) / nu as f32;
                 let t = (j as f32 + rng.next_f32()) / nv as f32;
@@ -143,8 +167,26 @@ impl Light {
     #[inline]
     pub fn sample_whole(&self, p: Vec3, rng: &mut Rng) -> Option<LightSample> {
         match *self {
-            Light::Area { center, intensity, .. } => point_sample(center, center - p, intensity),
+            Light::Area { center, intensity, pov: None, .. } => {
+                point_sample(center, center - p, intensity)
+            }
+            Light::Area { center, intensity, pov: Some(ref pa), .. } => {
+                pa.shade(center, intensity, p).and_then(|li| point_sample(center, center - p, li))
+            }
             _ => self.sample(p, 0, rng),
+        }
+    }
+}
+
+/// `li` after the fall-off `f` over the squared distance `d2`.
+#[inline]
+fn faded(li: Rgb, f: Falloff, d2: f32) -> Rgb {
+    match f {
+        Falloff::None => li,
+        Falloff::InverseSquare => li / d2,
+        Falloff::Fade { distance, power } => {
+            let f = crate::math::powf(d2.sqrt() / distance, power);
+            li * (2.0 / (1.0 + f))
         }
     }
 }
@@ -203,6 +245,8 @@ mod tests {
             cos_outer: 30f32.to_radians().cos(),
             cos_inner: 20f32.to_radians().cos(),
             intensity: Rgb::WHITE,
+            tightness: 0.0,
+            falloff: Falloff::None,
         };
         let mut rng = Rng::new(0, 0, 0);
         assert_eq!(l.sample(Vec3::ZERO, 0, &mut rng).unwrap().li, Rgb::WHITE);
@@ -220,6 +264,7 @@ mod tests {
             nu: 2,
             nv: 2,
             intensity: Rgb::WHITE,
+            pov: None,
         };
         let mut rng = Rng::new(1, 2, 3);
         let p = Vec3::new(0.0, -1.0, 0.0);

@@ -1,7 +1,10 @@
 //! The lights read physically, as the "path" integrator reads them (`scene-format.md`): a point
 //! or spot light gives `color * intensity / r^2` (its `falloff` ignored), a directional light an
 //! irradiance of `color * intensity`, and an area light emits the radiance
-//! `color * intensity / area` from both faces and is seen by the rays that meet it.
+//! `color * intensity / area` from both faces and is seen by the rays that meet it. POV-Ray's
+//! parallel and cylinder lights are read as directional ones limited to their beam, a spot's
+//! `tightness` is kept; the fading and POV-Ray's ways with area lights ([`super::PovArea`]) are
+//! left to "whitted" (an area light is its parallelogram here).
 
 use glam::{Vec2, Vec3};
 
@@ -60,16 +63,30 @@ impl Light {
                     delta: true,
                 })
             }
-            Light::Spot { position, axis, cos_outer, cos_inner, intensity } => {
+            Light::Spot { position, axis, cos_outer, cos_inner, intensity, tightness, .. } => {
                 let d = position - p;
                 let wi = d.try_normalize()?;
-                let f = spot_falloff((-wi).dot(axis), cos_outer, cos_inner);
+                let cos = (-wi).dot(axis);
+                let f =
+                    spot_falloff(cos, cos_outer, cos_inner) * super::povray::tight(cos, tightness);
                 (f > 0.0).then_some(())?;
                 let li = intensity * (f / d.length_squared());
                 Some(LightLi { point: Some(position), wi, li, pdf: 1.0, delta: true })
             }
             Light::Directional { to_light, intensity } => {
                 Some(LightLi { point: None, wi: to_light, li: intensity, pdf: 1.0, delta: true })
+            }
+            Light::Parallel { position, to_light, beam, intensity, .. } => {
+                // the beam as "whitted" draws it, without the fading
+                let s = super::povray::parallel(
+                    position,
+                    to_light,
+                    beam,
+                    intensity,
+                    super::Falloff::None,
+                    p,
+                )?;
+                Some(LightLi { point: s.point, wi: s.wi, li: s.li, pdf: 1.0, delta: true })
             }
             Light::Area { center, u: eu, v: ev, intensity, .. } => {
                 let q = center + (u.x - 0.5) * eu + (u.y - 0.5) * ev;
@@ -131,6 +148,7 @@ mod tests {
             nu: 1,
             nv: 1,
             intensity: Rgb::splat(4.0),
+            pov: None,
         }
     }
 

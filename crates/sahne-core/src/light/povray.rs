@@ -1,0 +1,242 @@
+//! POV-Ray's ways with lights, as measured on POV-Ray 3.7's own pictures (16-bit linear output
+//! of a white plane, `ambient 0 diffuse 1`, seen straight on; see `povray_tests.rs` for the
+//! measured values):
+//!
+//! - a spotlight's `tightness` multiplies its light by `cos^tightness` of the angle from the
+//!   axis (the smooth step between `radius` and `falloff` is the one of [`super::Light::Spot`]);
+//! - a `cylinder` light is a parallel beam: full within `radius` of the axis, a smooth step
+//!   `3x^2 - 2x^3` of `x = (falloff - r) / (falloff - radius)` to 0 at `falloff`, times
+//!   `(1 - r / falloff)^tightness`; it lights only what is in front of its plane;
+//! - a `parallel` (and `cylinder`) light's shadow rays end on the plane through its position
+//!   across its axis, and its fading counts the distance from that plane;
+//! - an `area_light` is shaded as a point light at its centre (direction, fading and a
+//!   spotlight's cone are the centre's); only its shadow comes from its `nu x nv` points,
+//!   which lie on the lattice through its edges (`-u/2 .. u/2` in `nu - 1` steps) and weigh
+//!   as the trapezoid rule over it (a corner `1 / (4 (nu - 1) (nv - 1))`);
+//! - `circular` moves each lattice point radially onto the ellipse inscribed in the
+//!   parallelogram: `(x, y)` in `[-1, 1]^2` to `(x, y) max(|x|, |y|) / |(x, y)|`;
+//! - a jittered lattice point moves at random by up to half a lattice step each way, kept
+//!   within the area;
+//! - `orient` turns the area across the direction from the shaded point to the centre.
+
+use glam::Vec3;
+
+use super::{faded, point_sample, spot_falloff, Falloff, LightSample};
+use crate::math::Rgb;
+use crate::sampler::Rng;
+
+/// The cylinder of a POV-Ray `cylinder` light, distances from its axis in scene units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Beam {
+    /// Full light within this distance of the axis, >= 0.
+    pub radius: f32,
+    /// No light beyond this distance, >= `radius` and > 0.
+    pub falloff: f32,
+    /// The exponent of `(1 - r / falloff)`, >= 0 (0: none).
+    pub tightness: f32,
+}
+
+impl Beam {
+    /// The fraction of the light at distance `r` (>= 0) from the axis.
+    #[inline]
+    pub fn factor(&self, r: f32) -> f32 {
+        if r >= self.falloff {
+            return 0.0;
+        }
+        let edge = if r <= self.radius {
+            1.0
+        } else {
+            let x = (self.falloff - r) / (self.falloff - self.radius);
+            x * x * (3.0 - 2.0 * x)
+        };
+        if self.tightness == 0.0 {
+            edge
+        } else {
+            edge * crate::math::powf(1.0 - r / self.falloff, self.tightness)
+        }
+    }
+}
+
+/// A spotlight's cone on an area light (POV-Ray's area spotlight), judged from the centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpotCone {
+    /// Unit vector along the cone's axis, away from the light.
+    pub axis: Vec3,
+    /// Cosine of the half-angle of the full cone (POV-Ray's `falloff`).
+    pub cos_outer: f32,
+    /// Cosine of the half-angle of full light (POV-Ray's `radius`).
+    pub cos_inner: f32,
+    /// POV-Ray's `tightness` (0: none).
+    pub tightness: f32,
+}
+
+impl SpotCone {
+    /// The fraction of the light sent along the unit direction `d` (away from the light).
+    #[inline]
+    pub fn factor(&self, d: Vec3) -> f32 {
+        let cos = d.dot(self.axis);
+        spot_falloff(cos, self.cos_outer, self.cos_inner) * tight(cos, self.tightness)
+    }
+}
+
+/// POV-Ray's sampling and shading of an area light (see the module's docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PovArea {
+    /// The lattice mapped onto the ellipse inscribed in the parallelogram.
+    pub circular: bool,
+    /// The area turned to face each shaded point (POV-Ray asks for `circular` and edges of
+    /// one length with it; the lengths of `u` and `v` are kept).
+    pub orient: bool,
+    /// Each lattice point moved at random within its lattice cell (`+-1/2` step each way).
+    pub jitter: bool,
+    /// A spotlight's cone (POV-Ray's area spotlight).
+    pub cone: Option<SpotCone>,
+    /// Fall-off with the distance from the centre.
+    pub falloff: Falloff,
+}
+
+/// The trapezoid weight of lattice point `i` of `n`.
+#[inline]
+fn weight(i: u32, n: u32) -> f32 {
+    if n == 1 {
+        1.0
+    } else if i == 0 || i == n - 1 {
+        0.5 / (n - 1) as f32
+    } else {
+        1.0 / (n - 1) as f32
+    }
+}
+
+/// The lattice coordinate in [-1, 1] of point `i` of `n` (0 for a single one).
+#[inline]
+fn lattice(i: u32, n: u32) -> f32 {
+    if n == 1 {
+        0.0
+    } else {
+        2.0 * i as f32 / (n - 1) as f32 - 1.0
+    }
+}
+
+/// `(x, y)` of the square `[-1, 1]^2` moved radially onto the unit disc, the square's boundary
+/// onto the circle (POV-Ray's `circular`, measured).
+#[inline]
+pub fn square_to_disc(x: f32, y: f32) -> (f32, f32) {
+    let len = (x * x + y * y).sqrt();
+    if len == 0.0 {
+        return (0.0, 0.0);
+    }
+    let s = x.abs().max(y.abs()) / len;
+    (x * s, y * s)
+}
+
+impl PovArea {
+    /// The light from the centre arriving at `p` (cone and fading), `None` when none does.
+    #[inline]
+    pub fn shade(&self, center: Vec3, intensity: Rgb, p: Vec3) -> Option<Rgb> {
+        let d = center - p;
+        let mut li = intensity;
+        if let Some(cone) = self.cone {
+            let f = cone.factor((-d).try_normalize()?);
+            (f > 0.0).then_some(())?;
+            li *= f;
+        }
+        Some(faded(li, self.falloff, d.length_squared()))
+    }
+
+    /// The edge vectors as seen from `p`: `u` and `v` themselves, or with `orient` two
+    /// vectors of their lengths across the direction from `p` to `center`.
+    #[inline]
+    pub fn axes(&self, center: Vec3, u: Vec3, v: Vec3, p: Vec3) -> (Vec3, Vec3) {
+        if !self.orient {
+            return (u, v);
+        }
+        match (center - p).try_normalize() {
+            Some(n) => {
+                let (a, b) = n.any_orthonormal_pair();
+                (a * u.length(), b * v.length())
+            }
+            None => (u, v),
+        }
+    }
+
+    /// Sample `k` of the `n.0 x n.1` lattice as seen from `p` (see the module's docs).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn sample(
+        &self,
+        center: Vec3,
+        u: Vec3,
+        v: Vec3,
+        n: (u32, u32),
+        intensity: Rgb,
+        p: Vec3,
+        k: u32,
+        rng: &mut Rng,
+    ) -> Option<LightSample> {
+        let (nu, nv) = n;
+        let (i, j) = (k % nu, k / nu);
+        let (mut x, mut y) = (lattice(i, nu), lattice(j, nv));
+        if self.jitter {
+            // one lattice step is 2 / (n - 1) of [-1, 1]; a single point moves over all of it
+            // (kept within the area)
+            x = (x + (rng.next_f32() - 0.5) * 2.0 / (nu.max(2) - 1) as f32).clamp(-1.0, 1.0);
+            y = (y + (rng.next_f32() - 0.5) * 2.0 / (nv.max(2) - 1) as f32).clamp(-1.0, 1.0);
+        }
+        if self.circular {
+            (x, y) = square_to_disc(x, y);
+        }
+        let (eu, ev) = self.axes(center, u, v, p);
+        let q = center + 0.5 * x * eu + 0.5 * y * ev;
+        let li = self.shade(center, intensity * (weight(i, nu) * weight(j, nv)), p)?;
+        let wi = (center - p).try_normalize()?;
+        Some(LightSample { point: Some(q), wi, li })
+    }
+}
+
+/// `cos^tightness` (POV-Ray's spotlight `tightness`), 1 for a tightness of 0.
+#[inline]
+pub(super) fn tight(cos: f32, tightness: f32) -> f32 {
+    if tightness == 0.0 {
+        1.0
+    } else {
+        crate::math::powf(cos.max(0.0), tightness)
+    }
+}
+
+/// A parallel or cylinder light seen from `p` (see [`super::Light::Parallel`]).
+#[inline]
+pub(super) fn parallel(
+    position: Vec3,
+    to_light: Vec3,
+    beam: Option<Beam>,
+    intensity: Rgb,
+    falloff: Falloff,
+    p: Vec3,
+) -> Option<LightSample> {
+    // how far the light's plane is in front of p, along the way to the light
+    let along = (position - p).dot(to_light);
+    let mut li = intensity;
+    if let Some(b) = beam {
+        (along > 0.0).then_some(())?;
+        let r = ((p - position) + along * to_light).length();
+        let f = b.factor(r);
+        (f > 0.0).then_some(())?;
+        li *= f;
+    }
+    li = faded(li, falloff, along * along);
+    if along > 0.0 {
+        let foot = p + along * to_light;
+        let mut s = point_sample(foot, foot - p, li)?;
+        // the direction exactly, not rebuilt from the foot
+        s.wi = to_light;
+        Some(s)
+    } else {
+        // behind the plane (a parallel light only): POV-Ray lights it, its shadow rays here
+        // go on without end as a directional light's
+        Some(LightSample { point: None, wi: to_light, li })
+    }
+}
+
+#[cfg(test)]
+#[path = "povray_tests.rs"]
+mod tests;

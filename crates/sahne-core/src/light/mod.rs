@@ -12,7 +12,7 @@ mod povray;
 
 pub use emitters::{emits_towards, Emitter, Emitters, EmittingSurface};
 pub use physical::{LightHit, LightLi};
-pub use povray::{Beam, PovArea, SpotCone};
+pub use povray::{AreaOptions, Beam, SpotCone};
 
 /// How a point light's intensity falls off with distance.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -84,8 +84,8 @@ pub enum Light {
         nv: u32,
         /// `color * intensity`, shared by all samples.
         intensity: Rgb,
-        /// POV-Ray's way of sampling and shading it (see [`PovArea`]); `None`: Sahne's.
-        pov: Option<Box<PovArea>>,
+        /// POV-Ray's model and options (see [`AreaOptions`]); `None`: Sahne's plain area.
+        options: Option<Box<AreaOptions>>,
     },
     /// POV-Ray's `parallel` and `cylinder` lights: light along one direction, starting on the
     /// plane through `position` across it. Objects behind that plane cast no shadow; a
@@ -111,8 +111,8 @@ pub struct LightSample {
     /// light (the shadow ray goes on without end).
     pub point: Option<Vec3>,
     /// Unit direction from the shading point to the light, for shading. It points at `point`
-    /// except for POV-Ray's area lights ([`PovArea`]: shaded from the centre, shadowed by the
-    /// sample) and parallel lights (along the axis, to the foot on the light's plane).
+    /// except for POV-Ray's area lights ([`AreaOptions::povray`]: shaded from the centre,
+    /// shadowed by the sample) and parallel lights (along the axis, to the foot on the light's plane).
     pub wi: Vec3,
     /// The light arriving, before shadowing: `L_l` of the format.
     pub li: Rgb,
@@ -146,13 +146,13 @@ impl Light {
                 (f > 0.0).then_some(())?;
                 point_sample(position, d, faded(intensity * f, falloff, d.length_squared()))
             }
-            Light::Area { center, u, v, nu, nv, intensity, pov: Some(ref pa) } => {
+            Light::Area { center, u, v, nu, nv, intensity, options: Some(ref pa) } => {
                 pa.sample(center, u, v, (nu, nv), intensity, p, k, rng)
             }
             Light::Parallel { position, to_light, beam, intensity, falloff } => {
                 povray::parallel(position, to_light, beam, intensity, falloff, p)
             }
-            Light::Area { center, u, v, nu, nv, intensity, pov: None } => {
+            Light::Area { center, u, v, nu, nv, intensity, options: None } => {
                 let (i, j) = (k % nu, k / nu);
                 let s = (i as f32 + rng.next_f32()) / nu as f32;
                 let t = (j as f32 + rng.next_f32()) / nv as f32;
@@ -167,10 +167,10 @@ impl Light {
     #[inline]
     pub fn sample_whole(&self, p: Vec3, rng: &mut Rng) -> Option<LightSample> {
         match *self {
-            Light::Area { center, intensity, pov: None, .. } => {
+            Light::Area { center, intensity, options: None, .. } => {
                 point_sample(center, center - p, intensity)
             }
-            Light::Area { center, intensity, pov: Some(ref pa), .. } => {
+            Light::Area { center, intensity, options: Some(ref pa), .. } => {
                 pa.shade(center, intensity, p).and_then(|li| point_sample(center, center - p, li))
             }
             _ => self.sample(p, 0, rng),
@@ -264,7 +264,7 @@ mod tests {
             nu: 2,
             nv: 2,
             intensity: Rgb::WHITE,
-            pov: None,
+            options: None,
         };
         let mut rng = Rng::new(1, 2, 3);
         let p = Vec3::new(0.0, -1.0, 0.0);

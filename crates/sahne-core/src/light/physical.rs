@@ -3,7 +3,7 @@
 //! irradiance of `color * intensity`, and an area light emits the radiance
 //! `color * intensity / area` from both faces and is seen by the rays that meet it. POV-Ray's
 //! parallel and cylinder lights are read as directional ones limited to their beam, a spot's
-//! `tightness` is kept; the fading and POV-Ray's ways with area lights ([`super::PovArea`]) are
+//! `tightness` is kept; the fading and POV-Ray's ways with area lights ([`super::AreaOptions`]) are
 //! left to "whitted" (an area light is its parallelogram here).
 
 use glam::{Vec2, Vec3};
@@ -148,7 +148,7 @@ mod tests {
             nu: 1,
             nv: 1,
             intensity: Rgb::splat(4.0),
-            pov: None,
+            options: None,
         }
     }
 

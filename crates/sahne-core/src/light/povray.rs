@@ -9,7 +9,7 @@
 //!   `(1 - r / falloff)^tightness`; it lights only what is in front of its plane;
 //! - a `parallel` (and `cylinder`) light's shadow rays end on the plane through its position
 //!   across its axis, and its fading counts the distance from that plane;
-//! - an `area_light` is shaded as a point light at its centre (direction, fading and a
+//! - an `area_light` (Sahne's `model = "povray"`) is shaded as a point light at its centre (direction, fading and a
 //!   spotlight's cone are the centre's); only its shadow comes from its `nu x nv` points,
 //!   which lie on the lattice through its edges (`-u/2 .. u/2` in `nu - 1` steps) and weigh
 //!   as the trapezoid rule over it (a corner `1 / (4 (nu - 1) (nv - 1))`);
@@ -79,19 +79,26 @@ impl SpotCone {
     }
 }
 
-/// POV-Ray's sampling and shading of an area light (see the module's docs).
+/// The options of an area light beyond Sahne's plain one: POV-Ray's model, and its
+/// `circular`, `orient`, `jitter`, spotlight cone and fading (see the module's docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PovArea {
-    /// The lattice mapped onto the ellipse inscribed in the parallelogram.
+pub struct AreaOptions {
+    /// POV-Ray's model: shaded from the centre (direction, cone and fading), shadowed by the
+    /// edge lattice with trapezoid weights. Otherwise Sahne's: one point in each of the
+    /// `nu x nv` cells, each shading by itself (its direction, and the cone and fading seen
+    /// from it), with `1 / (nu nv)` of the light.
+    pub povray: bool,
+    /// The points mapped onto the ellipse inscribed in the parallelogram.
     pub circular: bool,
     /// The area turned to face each shaded point (POV-Ray asks for `circular` and edges of
     /// one length with it; the lengths of `u` and `v` are kept).
     pub orient: bool,
-    /// Each lattice point moved at random within its lattice cell (`+-1/2` step each way).
+    /// Each point moved at random: within its cell (Sahne's), or within half a lattice step
+    /// each way, kept in the area (POV-Ray's). Without, Sahne's points are the cells' centres.
     pub jitter: bool,
     /// A spotlight's cone (POV-Ray's area spotlight).
     pub cone: Option<SpotCone>,
-    /// Fall-off with the distance from the centre.
+    /// Fall-off with the distance.
     pub falloff: Falloff,
 }
 
@@ -129,8 +136,9 @@ pub fn square_to_disc(x: f32, y: f32) -> (f32, f32) {
     (x * s, y * s)
 }
 
-impl PovArea {
-    /// The light from the centre arriving at `p` (cone and fading), `None` when none does.
+impl AreaOptions {
+    /// The light from `center` (the light's, or a sample's) arriving at `p` (cone and
+    /// fading), `None` when none does.
     #[inline]
     pub fn shade(&self, center: Vec3, intensity: Rgb, p: Vec3) -> Option<Rgb> {
         let d = center - p;
@@ -159,7 +167,7 @@ impl PovArea {
         }
     }
 
-    /// Sample `k` of the `n.0 x n.1` lattice as seen from `p` (see the module's docs).
+    /// Sample `k` of the `n.0 x n.1` as seen from `p` (see the module's docs).
     #[allow(clippy::too_many_arguments)]
     #[inline]
     pub fn sample(
@@ -175,20 +183,31 @@ impl PovArea {
     ) -> Option<LightSample> {
         let (nu, nv) = n;
         let (i, j) = (k % nu, k / nu);
-        let (mut x, mut y) = (lattice(i, nu), lattice(j, nv));
-        if self.jitter {
-            // one lattice step is 2 / (n - 1) of [-1, 1]; a single point moves over all of it
-            // (kept within the area)
-            x = (x + (rng.next_f32() - 0.5) * 2.0 / (nu.max(2) - 1) as f32).clamp(-1.0, 1.0);
-            y = (y + (rng.next_f32() - 0.5) * 2.0 / (nv.max(2) - 1) as f32).clamp(-1.0, 1.0);
+        let (mut x, mut y, w);
+        if self.povray {
+            (x, y) = (lattice(i, nu), lattice(j, nv));
+            if self.jitter {
+                // one lattice step is 2 / (n - 1) of [-1, 1]; a single point moves over all
+                // of it (kept within the area)
+                let (su, sv) = (2.0 / (nu.max(2) - 1) as f32, 2.0 / (nv.max(2) - 1) as f32);
+                x = (x + (rng.next_f32() - 0.5) * su).clamp(-1.0, 1.0);
+                y = (y + (rng.next_f32() - 0.5) * sv).clamp(-1.0, 1.0);
+            }
+            w = weight(i, nu) * weight(j, nv);
+        } else {
+            let (a, b) = if self.jitter { (rng.next_f32(), rng.next_f32()) } else { (0.5, 0.5) };
+            x = 2.0 * (i as f32 + a) / nu as f32 - 1.0;
+            y = 2.0 * (j as f32 + b) / nv as f32 - 1.0;
+            w = 1.0 / (nu * nv) as f32;
         }
         if self.circular {
             (x, y) = square_to_disc(x, y);
         }
         let (eu, ev) = self.axes(center, u, v, p);
         let q = center + 0.5 * x * eu + 0.5 * y * ev;
-        let li = self.shade(center, intensity * (weight(i, nu) * weight(j, nv)), p)?;
-        let wi = (center - p).try_normalize()?;
+        let from = if self.povray { center } else { q };
+        let li = self.shade(from, intensity * w, p)?;
+        let wi = (from - p).try_normalize()?;
         Some(LightSample { point: Some(q), wi, li })
     }
 }

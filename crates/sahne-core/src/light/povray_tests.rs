@@ -121,7 +121,7 @@ fn a_spotlight_fades_as_a_point_light_does() {
     assert!((lit(&l, 100) - 0.4).abs() < 1e-5);
 }
 
-fn area(pov: PovArea, n: u32) -> Light {
+fn area(pov: AreaOptions, n: u32) -> Light {
     Light::Area {
         center: Vec3::new(0.0, 0.0, 2.0),
         u: Vec3::X * 4.0,
@@ -129,12 +129,18 @@ fn area(pov: PovArea, n: u32) -> Light {
         nu: n,
         nv: n,
         intensity: Rgb::WHITE,
-        pov: Some(Box::new(pov)),
+        options: Some(Box::new(pov)),
     }
 }
 
-const PLAIN: PovArea =
-    PovArea { circular: false, orient: false, jitter: false, cone: None, falloff: Falloff::None };
+const PLAIN: AreaOptions = AreaOptions {
+    povray: true,
+    circular: false,
+    orient: false,
+    jitter: false,
+    cone: None,
+    falloff: Falloff::None,
+};
 
 fn points(l: &Light, p: Vec3, seed: u64) -> Vec<(Vec3, f32)> {
     let mut rng = Rng::new(seed, 1, 2);
@@ -177,7 +183,7 @@ fn a_povray_area_light_samples_its_edge_lattice_with_trapezoid_weights() {
 fn a_circular_area_light_puts_its_lattice_where_povray_does() {
     // POV-Ray's `area_light x*4, y*4, 4, 4 circular`: shadows measured on the circle of
     // radius 2 at atan(1/3) = 18.4 degrees from the axes, and at (0.47, 0.47)
-    let l = area(PovArea { circular: true, ..PLAIN }, 4);
+    let l = area(AreaOptions { circular: true, ..PLAIN }, 4);
     let pts = points(&l, Vec3::ZERO, 0);
     let find = |x: f32, y: f32| {
         pts.iter().any(|(q, _)| (q.truncate() - glam::Vec2::new(x, y)).length() < 0.02)
@@ -192,7 +198,7 @@ fn a_circular_area_light_puts_its_lattice_where_povray_does() {
 #[test]
 fn jittered_circular_samples_stay_in_the_ellipse_and_cover_it_evenly_by_stratum() {
     // an ellipse of half-axes 2 and 1; each sample of an 8 x 8 lattice drawn 200 times
-    let mut l = area(PovArea { circular: true, jitter: true, ..PLAIN }, 8);
+    let mut l = area(AreaOptions { circular: true, jitter: true, ..PLAIN }, 8);
     if let Light::Area { v, .. } = &mut l {
         *v = Vec3::Y * 2.0;
     }
@@ -231,7 +237,7 @@ fn jittered_circular_samples_stay_in_the_ellipse_and_cover_it_evenly_by_stratum(
 
 #[test]
 fn an_oriented_area_light_faces_the_shaded_point() {
-    let l = area(PovArea { circular: true, orient: true, ..PLAIN }, 5);
+    let l = area(AreaOptions { circular: true, orient: true, ..PLAIN }, 5);
     for p in [Vec3::new(5.0, 0.0, 2.0), Vec3::new(1.0, -3.0, -1.0), Vec3::ZERO] {
         let n = (Vec3::new(0.0, 0.0, 2.0) - p).normalize();
         let pts = points(&l, p, 0);
@@ -244,7 +250,8 @@ fn an_oriented_area_light_faces_the_shaded_point() {
         assert!((far - 2.0).abs() < 1e-5, "the disc keeps its radius: {far}");
     }
     // without orient the area stays in its own plane whatever the point
-    let fixed = points(&area(PovArea { circular: true, ..PLAIN }, 5), Vec3::new(5.0, 0.0, 2.0), 0);
+    let fixed =
+        points(&area(AreaOptions { circular: true, ..PLAIN }, 5), Vec3::new(5.0, 0.0, 2.0), 0);
     assert!(fixed.iter().all(|(q, _)| (q.z - 2.0).abs() < 1e-6));
 }
 
@@ -259,7 +266,7 @@ fn an_area_spotlight_is_cut_by_its_cone_seen_from_the_centre_and_fades_from_it()
         tightness: 0.0,
     };
     let fade = Falloff::Fade { distance: 5.0, power: 2.0 };
-    let mut l = area(PovArea { cone: Some(cone), falloff: fade, ..PLAIN }, 9);
+    let mut l = area(AreaOptions { cone: Some(cone), falloff: fade, ..PLAIN }, 9);
     if let Light::Area { center, .. } = &mut l {
         *center = Vec3::new(0.0, 0.0, 5.0);
     }
@@ -275,4 +282,31 @@ fn an_area_spotlight_is_cut_by_its_cone_seen_from_the_centre_and_fades_from_it()
     let whole = l.sample_whole(Vec3::new(0.0, 0.0, 0.0), &mut rng).unwrap();
     assert_eq!((whole.point, whole.li), (Some(Vec3::new(0.0, 0.0, 5.0)), Rgb::WHITE));
     assert!(l.sample_whole(Vec3::new(3.0, 0.0, 0.0), &mut rng).is_none());
+}
+
+#[test]
+fn sahne_s_area_model_with_options_keeps_its_cells_and_shades_each_sample_by_itself() {
+    let sahne = AreaOptions { povray: false, jitter: true, ..PLAIN };
+    let mut plain = area(sahne, 3);
+    if let Light::Area { options, .. } = &mut plain {
+        *options = None;
+    }
+    // jittered without other options: the plain area light's samples
+    let p = Vec3::new(1.0, 0.5, 0.0);
+    let (a, b) = (points(&area(sahne, 3), p, 9), points(&plain, p, 9));
+    for ((qa, wa), (qb, wb)) in a.iter().zip(&b) {
+        assert!((*qa - *qb).length() < 1e-5 && (wa - wb).abs() < 1e-7, "{qa} {qb}");
+    }
+    // not jittered: the cells' centres, each shaded from itself and faded by its own distance
+    let fade = Falloff::Fade { distance: 1.0, power: 2.0 };
+    let l = area(AreaOptions { povray: false, falloff: fade, ..PLAIN }, 2);
+    let mut rng = Rng::new(0, 0, 0);
+    for k in 0..4 {
+        let s = l.sample(p, k, &mut rng).unwrap();
+        let q = s.point.unwrap();
+        assert_eq!((q.x.abs(), q.y.abs(), q.z), (1.0, 1.0, 2.0), "{q}");
+        assert!((s.wi - (q - p).normalize()).length() < 1e-6);
+        let d2 = (q - p).length_squared();
+        assert!((s.li.r - 0.25 * 2.0 / (1.0 + d2)).abs() < 1e-6);
+    }
 }

@@ -1,7 +1,20 @@
-//! `light_source`: POV-Ray's lights to Sahne's `[[lights]]`.
+//! `light_source`: POV-Ray's lights to Sahne's `[[lights]]` (POV-Ray 3.7 manual, 3.4.4.1,
+//! "Light Source"; the shapes of the spot, cylinder and area lights as measured on POV-Ray's
+//! pictures, see `sahne_core::light::povray`).
+//!
+//! A point light is Sahne's point light; `spotlight` its spot (`radius`, `falloff`,
+//! `tightness`, `point_at`); `parallel` a directional light starting on the plane through
+//! the light's position; `cylinder` Sahne's cylinder light (defaults `radius 0.75 falloff 1`,
+//! measured); `area_light` an area light of `model = "povray"` (`circular`, `orient`,
+//! `jitter`; `adaptive` is read and the full grid drawn; `area_illumination on` is Sahne's
+//! model, each sample shading by itself), with a spotlight's cone when it is also one.
+//! `fade_distance` with `fade_power` fade every kind. `looks_like`, `projected_through`,
+//! `media_interaction` and `media_attenuation` are read and warned where they would change
+//! the picture.
 
 use sahne_scene::desc::{
-    AreaLightDesc, DirectionalLightDesc, FadeDesc, LightDesc, PointLightDesc, SpotLightDesc,
+    AreaLightDesc, AreaModelDesc, AreaSpotDesc, CylinderLightDesc, DirectionalLightDesc, FadeDesc,
+    LightDesc, PointLightDesc, SpotLightDesc,
 };
 use sahne_scene::values::ColorDesc;
 
@@ -10,9 +23,19 @@ use crate::block::{Block, Item};
 use crate::error::PovError;
 use crate::transform::Affine;
 
+/// An `area_light`'s settings as read.
+struct Area {
+    u: [f64; 3],
+    v: [f64; 3],
+    n: [u32; 2],
+}
+
+fn len(v: [f64; 3]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
 impl Cx {
-    /// `light_source { <pos>, colour .. }`: a point light, or with `spotlight`, `parallel` or
-    /// `area_light`, Sahne's spot, directional or area light.
+    /// `light_source { <pos>, colour .. }` to one of Sahne's lights (see the module's docs).
     pub(super) fn light(&mut self, b: &Block) -> Result<(), PovError> {
         // `light_source { Declared translate .. }`: the declared light's items, then these
         if let Some(Item::Block(first)) = b.items.first() {
@@ -28,9 +51,13 @@ impl Cx {
         let mut color = [1.0; 3];
         let mut m = Affine::IDENTITY;
         let mut kind = "point";
-        // POV-Ray's defaults (manual 3.4.4.1.2 and 3.4.4.1.4)
-        let (mut point_at, mut radius, mut falloff) = ([0.0, 0.0, 1.0], 30.0, 45.0);
-        let mut area: Option<([f64; 3], [f64; 3], u32, u32)> = None;
+        let mut parallel = false;
+        // POV-Ray's defaults (manual 3.4.4.1.2 and 3.4.4.1.4); a cylinder's measured
+        let mut point_at = None;
+        let (mut radius, mut falloff, mut tightness) = (None, None, 0.0);
+        let mut area: Option<Area> = None;
+        let (mut circular, mut orient, mut jitter, mut area_illumination) =
+            (false, false, false, false);
         let mut shadowless = false;
         let mut fade: (Option<f64>, Option<f64>) = (None, None);
         while let Some(item) = c.next() {
@@ -46,11 +73,9 @@ impl Cx {
                     }
                     match w.as_str() {
                         "spotlight" => kind = "spot",
-                        "parallel" => {
-                            kind = "parallel";
-                            point_at = [0.0; 3];
-                        }
-                        "point_at" => point_at = c.vec3("a point")?,
+                        "cylinder" => kind = "cylinder",
+                        "parallel" => parallel = true,
+                        "point_at" => point_at = Some(c.vec3("a point")?),
                         "shadowless" => shadowless = true,
                         "fade_distance" => {
                             let d = c.float("a distance")?;
@@ -63,17 +88,25 @@ impl Cx {
                             fade.0 = Some(d);
                         }
                         "fade_power" => fade.1 = Some(c.float("a power")?.max(0.0)),
-                        "radius" => radius = c.float("an angle in degrees")?,
-                        "falloff" => falloff = c.float("an angle in degrees")?,
+                        "radius" => radius = Some(c.float("a radius")?),
+                        "falloff" => falloff = Some(c.float("a falloff")?),
+                        "tightness" => tightness = c.float("a tightness")?.max(0.0),
                         "area_light" => {
                             let (u, v) = (c.vec3("an axis")?, c.vec3("an axis")?);
                             let (nu, nv) = (c.float("a count")?, c.float("a count")?);
                             let n = |x: f64| x.clamp(1.0, 64.0) as u32;
-                            area = Some((u, v, n(nu), n(nv)));
+                            area = Some(Area { u, v, n: [n(nu), n(nv)] });
                         }
-                        // sampling settings of an area light: Sahne jitters every light's
-                        // stratified samples
-                        "adaptive" | "jitter" | "orient" | "circular" | "area_illumination" => {
+                        "circular" => circular = flag(&mut c),
+                        "orient" => orient = flag(&mut c),
+                        "jitter" => jitter = flag(&mut c),
+                        "area_illumination" => area_illumination = flag(&mut c),
+                        // the full grid is always drawn (the picture adaptive sampling aims at)
+                        "adaptive" => {
+                            c.opt_value();
+                        }
+                        "media_interaction" | "media_attenuation" => {
+                            // media are not rendered: neither is what the light does in them
                             c.opt_value();
                         }
                         other => {
@@ -86,93 +119,172 @@ impl Cx {
                     }
                 }
                 Item::Block(inner) => {
-                    let msg = format!("light_source `{}` is read but not rendered", inner.kind);
+                    let msg = match inner.kind.as_str() {
+                        "looks_like" => "light_source `looks_like` is read but not rendered: \
+                                         Sahne has no no_shadow objects, and the object would \
+                                         hide its own light"
+                            .to_string(),
+                        "projected_through" => {
+                            "light_source `projected_through` is read but not rendered: the \
+                             light shines everywhere"
+                                .to_string()
+                        }
+                        k => format!("light_source `{k}` is read but not rendered"),
+                    };
                     self.warn(&inner.loc, msg);
                 }
             }
         }
         let color = ColorDesc(color);
         let position = self.p(m.point(pos));
-        // point_at moves with the light's transforms
-        let target = self.p(m.point(point_at));
-        let light = match (kind, area) {
-            ("spot", _) => {
-                if area.is_some() {
-                    self.warn(&b.loc, "an area spotlight is rendered as a spotlight");
-                }
-                let outer = falloff.max(radius).clamp(0.01, 179.9);
-                LightDesc::Spot(sahne_scene::desc::SpotLightDesc {
-                    name: None,
+        // point_at moves with the light's transforms; POV-Ray's default is <0, 0, 1> for a
+        // spotlight and the origin for parallel and cylinder lights
+        let default_at = if kind == "spot" && !parallel { [0.0, 0.0, 1.0] } else { [0.0; 3] };
+        let target = self.p(m.point(point_at.unwrap_or(default_at)));
+        // POV-Ray fades only with both given (fade_power 0 is no fading)
+        let fade = match fade {
+            (Some(distance), Some(power)) if power > 0.0 => Some(FadeDesc { distance, power }),
+            _ => None,
+        };
+        let toward = |what: &str| -> Result<(), PovError> {
+            if target == position {
+                return Err(PovError::new(
+                    b.loc.clone(),
+                    format!("a {what} light's point_at is its position"),
+                ));
+            }
+            Ok(())
+        };
+        let base = |color: ColorDesc| (None::<String>, color, 1.0, shadowless);
+        let (name, color, intensity, shadowless) = base(color);
+        if area.is_some() && (kind == "cylinder" || parallel) {
+            let what = if kind == "cylinder" { "cylinder" } else { "parallel" };
+            self.warn(&b.loc, format!("an area {what} light is rendered as a {what} light"));
+        }
+        let light = match (kind, parallel, area) {
+            ("cylinder", _, _) => {
+                toward("cylinder")?;
+                let radius = radius.unwrap_or(0.75).max(0.0);
+                let falloff = falloff.unwrap_or(1.0).max(radius).max(1e-9);
+                LightDesc::Cylinder(CylinderLightDesc {
+                    name,
                     color,
-                    intensity: 1.0,
-                    shadowless: false,
+                    intensity,
+                    shadowless,
                     position,
                     look_at: target,
-                    angle: outer,
-                    falloff_angle: Some(radius.clamp(0.0, outer)),
+                    radius,
+                    falloff_radius: Some(falloff),
+                    tightness,
+                    fade,
                 })
             }
-            ("parallel", _) => {
-                let d = [0, 1, 2].map(|i| target[i] - position[i]);
-                if d == [0.0; 3] {
-                    return Err(PovError::new(
-                        b.loc.clone(),
-                        "a parallel light's point_at is its position",
-                    ));
+            (_, true, _) => {
+                toward("parallel")?;
+                if kind == "spot" {
+                    self.warn(&b.loc, "a parallel spotlight is rendered as a parallel light");
                 }
-                LightDesc::Directional(sahne_scene::desc::DirectionalLightDesc {
-                    name: None,
+                LightDesc::Directional(DirectionalLightDesc {
+                    name,
                     color,
-                    intensity: 1.0,
-                    shadowless: false,
-                    direction: d,
+                    intensity,
+                    shadowless,
+                    direction: [0, 1, 2].map(|i| target[i] - position[i]),
+                    position: Some(position),
+                    fade,
                 })
             }
-            (_, Some((u, v, nu, nv))) => {
+            ("spot", _, None) => {
+                toward("spot")?;
+                let (angle, falloff_angle) = cone(radius, falloff);
+                LightDesc::Spot(SpotLightDesc {
+                    name,
+                    color,
+                    intensity,
+                    shadowless,
+                    position,
+                    look_at: target,
+                    angle,
+                    falloff_angle: Some(falloff_angle),
+                    tightness,
+                    fade,
+                })
+            }
+            (_, _, Some(a)) => {
+                let spot = if kind == "spot" {
+                    toward("spot")?;
+                    let (angle, falloff_angle) = cone(radius, falloff);
+                    Some(AreaSpotDesc {
+                        look_at: target,
+                        angle,
+                        falloff_angle: Some(falloff_angle),
+                        tightness,
+                    })
+                } else {
+                    None
+                };
                 // the axes turn with the light's transforms (not its translation)
                 let axis = |a: [f64; 3]| {
                     let o = m.point([0.0; 3]);
                     let q = m.point(a);
                     self.p([q[0] - o[0], q[1] - o[1], q[2] - o[2]])
                 };
-                LightDesc::Area(sahne_scene::desc::AreaLightDesc {
-                    name: None,
+                let (u, v) = (axis(a.u), axis(a.v));
+                if orient && !(circular && (len(u) - len(v)).abs() <= 1e-6 * len(u).max(len(v))) {
+                    // POV-Ray turns off orient then, and says so
+                    self.warn(&b.loc, "orient needs circular and axes of one length: not applied");
+                    orient = false;
+                }
+                LightDesc::Area(AreaLightDesc {
+                    name,
                     color,
-                    intensity: 1.0,
-                    shadowless: false,
+                    intensity,
+                    shadowless,
                     position,
-                    u: axis(u),
-                    v: axis(v),
-                    samples: [nu, nv],
+                    u,
+                    v,
+                    samples: a.n,
+                    model: if area_illumination {
+                        AreaModelDesc::Sahne
+                    } else {
+                        AreaModelDesc::Povray
+                    },
+                    circular,
+                    orient,
+                    jitter,
+                    spot,
+                    fade,
                 })
             }
             _ => LightDesc::Point(PointLightDesc {
-                name: None,
+                name,
                 color,
-                intensity: 1.0,
-                shadowless: false,
+                intensity,
+                shadowless,
                 position,
                 falloff: Default::default(),
-                // POV-Ray fades only with both given (fade_power 0 is no fading)
-                fade: match fade {
-                    (Some(distance), Some(power)) => Some(FadeDesc { distance, power }),
-                    _ => None,
-                },
+                fade,
             }),
-        };
-        if (kind != "point" || area.is_some()) && fade.0.is_some() && fade.1.is_some() {
-            let kind = if area.is_some() { "area" } else { kind };
-            self.warn(&b.loc, format!("the fading of a {kind} light is not rendered"));
-        }
-        let light = match light {
-            LightDesc::Point(l) => LightDesc::Point(PointLightDesc { shadowless, ..l }),
-            LightDesc::Directional(l) => {
-                LightDesc::Directional(DirectionalLightDesc { shadowless, ..l })
-            }
-            LightDesc::Spot(l) => LightDesc::Spot(SpotLightDesc { shadowless, ..l }),
-            LightDesc::Area(l) => LightDesc::Area(AreaLightDesc { shadowless, ..l }),
         };
         self.desc.lights.push(light);
         Ok(())
     }
 }
+
+/// A spotlight's `(angle, falloff_angle)` in Sahne's terms from POV-Ray's `radius` (full
+/// light) and `falloff` (none beyond), degrees.
+fn cone(radius: Option<f64>, falloff: Option<f64>) -> (f64, f64) {
+    let (radius, falloff) = (radius.unwrap_or(30.0), falloff.unwrap_or(45.0));
+    let outer = falloff.max(radius).clamp(0.01, 179.9);
+    (outer, radius.clamp(0.0, outer))
+}
+
+/// An area light's `circular`, `orient`, `jitter` or `area_illumination`, with its optional
+/// boolean (`jitter off`): on without one.
+fn flag(c: &mut Cursor) -> bool {
+    c.opt_value().is_none_or(|v| !matches!(v.float(), Ok(f) if f == 0.0))
+}
+
+#[cfg(test)]
+#[path = "scene_light_tests.rs"]
+mod tests;

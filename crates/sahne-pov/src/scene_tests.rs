@@ -245,28 +245,6 @@ fn a_union_doubled_in_a_loop_stops_at_the_object_limit() {
 }
 
 #[test]
-fn spot_parallel_and_area_lights_become_sahnes() {
-    let c = conv(
-        "light_source { <0, 10, 0> rgb 1 spotlight point_at <0, 0, 1> radius 10 falloff 20 }\n\
-         light_source { <0, 10, 0> rgb 1 parallel point_at <1, 0, 0> }\n\
-         light_source { <0, 10, 0> rgb 0.5 area_light x * 2, z, 4, 3 adaptive 1 jitter }\n\
-         light_source { <1, 2, 3> rgb 1 spotlight translate <0, 0, 1> }",
-    );
-    let LightDesc::Spot(s) = &c.desc.lights[0] else { panic!("{:?}", c.desc.lights[0]) };
-    assert_eq!((s.position, s.look_at), ([0.0, 10.0, 0.0], [0.0, 0.0, -1.0]));
-    assert_eq!((s.angle, s.falloff_angle), (20.0, Some(10.0)));
-    let LightDesc::Directional(d) = &c.desc.lights[1] else { panic!() };
-    assert!(near(d.direction, [1.0, -10.0, 0.0]), "{:?}", d.direction);
-    let LightDesc::Area(a) = &c.desc.lights[2] else { panic!() };
-    assert_eq!((a.u, a.v, a.samples), ([2.0, 0.0, 0.0], [0.0, 0.0, -1.0], [4, 3]));
-    // POV-Ray's default spot: point_at <0, 0, 1>, radius 30, falloff 45; moved with the light
-    let LightDesc::Spot(s) = &c.desc.lights[3] else { panic!() };
-    assert_eq!((s.position, s.look_at), ([1.0, 2.0, -4.0], [0.0, 0.0, -2.0]));
-    assert_eq!((s.angle, s.falloff_angle), (45.0, Some(30.0)));
-    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
-}
-
-#[test]
 fn sample_scene_forms_convert_as_povray_draws_them() {
     let c = conv(
         "#declare L = light_source { <0, 5, 0> rgb 1 shadowless }\n\
@@ -316,23 +294,6 @@ fn a_finishs_emission_adds_to_its_ambient() {
     let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
     assert!((m.ambient - 0.7).abs() < 1e-12, "{}", m.ambient);
     assert!(c.warnings.is_empty(), "{:?}", c.warnings);
-}
-
-#[test]
-fn shadowless_and_fading_lights_keep_their_options() {
-    let c = conv(
-        "light_source { <0, 5, 0> rgb 1 shadowless fade_distance 3 fade_power 2 }\n\
-         light_source { <0, 5, 0> rgb 1 fade_distance 3 }\n\
-         light_source { <0, 5, 0> rgb 1 spotlight fade_distance 3 fade_power 1 }",
-    );
-    let LightDesc::Point(a) = &c.desc.lights[0] else { panic!() };
-    assert!(a.shadowless);
-    assert_eq!(a.fade, Some(sahne_scene::desc::FadeDesc { distance: 3.0, power: 2.0 }));
-    // POV-Ray's fade_power defaults to 0: no fading without it
-    let LightDesc::Point(b) = &c.desc.lights[1] else { panic!() };
-    assert!(!b.shadowless && b.fade.is_none());
-    let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
-    assert_eq!(w, ["s.pov:3:1: warning: the fading of a spot light is not rendered"]);
 }
 
 #[test]

@@ -8,7 +8,6 @@ use sahne_core::film::tone::{Display, ToneMap};
 use sahne_core::film::Image;
 use sahne_core::integrator::{IntegratorKind, PathTracer, Whitted};
 use sahne_core::light::environment::Environment;
-use sahne_core::light::{Falloff, Light};
 use sahne_core::material::{Material, PbrMaterial, TextureChannel, WhittedMaterial};
 use sahne_core::math::{Affine2, Rgb, Transform, Vec2, Vec3};
 use sahne_core::primitive::Primitive;
@@ -898,49 +897,6 @@ fn environment(
     Ok(Environment::from_image(image, intensity, rotate))
 }
 
-fn light(l: &LightDesc) -> Light {
-    let (color, intensity) = l.color_intensity();
-    let power = rgb(color) * intensity as f32;
-    match l {
-        LightDesc::Point(p) => Light::Point {
-            position: v3(&p.position),
-            intensity: power,
-            falloff: match (p.falloff, p.fade) {
-                (_, Some(f)) => {
-                    Falloff::Fade { distance: f.distance as f32, power: f.power as f32 }
-                }
-                (FalloffDesc::None, None) => Falloff::None,
-                (FalloffDesc::InverseSquare, None) => Falloff::InverseSquare,
-            },
-        },
-        LightDesc::Directional(d) => {
-            Light::Directional { to_light: -v3(&d.direction).normalize(), intensity: power }
-        }
-        LightDesc::Spot(s) => {
-            let outer = (s.angle as f32).to_radians();
-            let inner = s.falloff_angle.map_or(outer, |f| (f as f32).to_radians());
-            Light::Spot {
-                position: v3(&s.position),
-                axis: (v3(&s.look_at) - v3(&s.position)).normalize(),
-                cos_outer: outer.cos(),
-                cos_inner: inner.cos(),
-                intensity: power,
-                tightness: 0.0,
-                falloff: Falloff::None,
-            }
-        }
-        LightDesc::Area(a) => Light::Area {
-            center: v3(&a.position),
-            u: v3(&a.u),
-            v: v3(&a.v),
-            nu: a.samples[0],
-            nv: a.samples[1],
-            intensity: power,
-            pov: None,
-        },
-    }
-}
-
 /// The core's solid pattern of a validated `type = "pattern"` table.
 fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
     use crate::values::{PatternName as N, WaveName as W};
@@ -1145,3 +1101,7 @@ vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
         }
     }
 }
+
+#[path = "build_light.rs"]
+mod light_build;
+use light_build::light;

@@ -1083,6 +1083,15 @@ light_desc!(
     DirectionalLightDesc {
         /// The way the light travels; not zero.
         direction: Vec3Desc,
+        /// A point of the light's plane (an addition, POV-Ray's `parallel` light), default
+        /// none: the light starts on the plane through it across `direction`, so that what is
+        /// behind that plane casts no shadow, and `fade` counts the distance from it.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        position: Option<Vec3Desc>,
+        /// POV-Ray's fading from the light's plane (an addition; needs `position`), default
+        /// none.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fade: Option<FadeDesc>,
     }
 );
 
@@ -1098,8 +1107,78 @@ light_desc!(
         /// Half-angle where the edge starts to fade, degrees; default `angle` (a hard edge).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         falloff_angle: Option<f64>,
+        /// POV-Ray's `tightness` (an addition), >= 0, default 0: the light is further
+        /// multiplied by `cos^tightness` of the angle from the axis.
+        #[serde(default, skip_serializing_if = "is_zero")]
+        tightness: f64,
+        /// POV-Ray's fading from the apex (an addition), default none.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fade: Option<FadeDesc>,
     }
 );
+
+fn is_true(v: &bool) -> bool {
+    *v
+}
+
+fn d_true() -> bool {
+    true
+}
+
+light_desc!(
+    /// `type = "cylinder"` (an addition, POV-Ray's `cylinder` light): a parallel beam from
+    /// `position` towards `look_at`, limited to a cylinder around that axis. It lights only
+    /// what is in front of the plane through `position` across the axis.
+    CylinderLightDesc {
+        /// A point of the axis, on the light's plane.
+        position: Vec3Desc,
+        /// Where it points; not `position`.
+        look_at: Vec3Desc,
+        /// Full light within this distance of the axis (world units), >= 0.
+        radius: f64,
+        /// No light beyond this distance of the axis, >= `radius` and > 0; default `radius`
+        /// (a hard edge). Between, a smooth step.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        falloff_radius: Option<f64>,
+        /// POV-Ray's `tightness`, >= 0, default 0: the light is further multiplied by
+        /// `(1 - r / falloff_radius)^tightness` at distance `r` from the axis.
+        #[serde(default, skip_serializing_if = "is_zero")]
+        tightness: f64,
+        /// POV-Ray's fading from the light's plane, default none.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fade: Option<FadeDesc>,
+    }
+);
+
+/// How an area light is sampled and shaded.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AreaModelDesc {
+    /// Sahne's (default): `nu x nv` points, one in each cell, each lighting the point by
+    /// itself (its own direction, and the cone and fading seen from it).
+    #[default]
+    Sahne,
+    /// POV-Ray's: shaded as a point light at the centre; only the shadow comes from the
+    /// `nu x nv` points, which lie on the lattice through the edges, weighted by the
+    /// trapezoid rule (see docs/scene-format.md).
+    Povray,
+}
+
+/// The spotlight cone of an area light (POV-Ray's area spotlight), judged from its centre.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AreaSpotDesc {
+    /// Where it points; not the light's position.
+    pub look_at: Vec3Desc,
+    /// Half-angle of the full cone, degrees.
+    pub angle: f64,
+    /// Half-angle where the edge starts to fade, degrees; default `angle`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub falloff_angle: Option<f64>,
+    /// As a spot light's, >= 0, default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub tightness: f64,
+}
 
 fn d_area_samples() -> [u32; 2] {
     [4, 4]
@@ -1117,8 +1196,34 @@ light_desc!(
         /// `[nu, nv]` stratified samples, default `[4, 4]`.
         #[serde(default = "d_area_samples")]
         samples: [u32; 2],
+        /// `"sahne"` (default) or `"povray"` (an addition, POV-Ray's area light).
+        #[serde(default, skip_serializing_if = "is_sahne")]
+        model: AreaModelDesc,
+        /// The points mapped onto the ellipse inscribed in the parallelogram (POV-Ray's
+        /// `circular`), default false.
+        #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+        circular: bool,
+        /// The area turned to face each shaded point (POV-Ray's `orient`), default false.
+        #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+        orient: bool,
+        /// The points moved at random (POV-Ray's `jitter`), default true; without, Sahne's
+        /// are the centres of their cells and POV-Ray's its lattice points.
+        #[serde(default = "d_true", skip_serializing_if = "is_true")]
+        jitter: bool,
+        /// A spotlight's cone (POV-Ray's area spotlight), default none: seen from the centre
+        /// (`"povray"`) or from each point (`"sahne"`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        spot: Option<AreaSpotDesc>,
+        /// POV-Ray's fading, default none: from the centre (`"povray"`) or from each point
+        /// (`"sahne"`).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fade: Option<FadeDesc>,
     }
 );
+
+fn is_sahne(m: &AreaModelDesc) -> bool {
+    *m == AreaModelDesc::Sahne
+}
 
 /// An entry of `[[lights]]`, tagged by its `type`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -1132,6 +1237,8 @@ pub enum LightDesc {
     Spot(SpotLightDesc),
     /// An area light.
     Area(AreaLightDesc),
+    /// A cylinder light.
+    Cylinder(CylinderLightDesc),
 }
 
 impl LightDesc {
@@ -1142,6 +1249,7 @@ impl LightDesc {
             LightDesc::Directional(l) => (&l.color, l.intensity),
             LightDesc::Spot(l) => (&l.color, l.intensity),
             LightDesc::Area(l) => (&l.color, l.intensity),
+            LightDesc::Cylinder(l) => (&l.color, l.intensity),
         }
     }
 
@@ -1152,6 +1260,7 @@ impl LightDesc {
             LightDesc::Directional(l) => l.shadowless,
             LightDesc::Spot(l) => l.shadowless,
             LightDesc::Area(l) => l.shadowless,
+            LightDesc::Cylinder(l) => l.shadowless,
         }
     }
 
@@ -1162,6 +1271,7 @@ impl LightDesc {
             LightDesc::Directional(l) => l.name.as_deref(),
             LightDesc::Spot(l) => l.name.as_deref(),
             LightDesc::Area(l) => l.name.as_deref(),
+            LightDesc::Cylinder(l) => l.name.as_deref(),
         }
     }
 }
@@ -1190,4 +1300,5 @@ crate::tagged::tagged_enum!(LightDesc, LightKind, "light", {
     Directional => directional(DirectionalLightDesc),
     Spot => spot(SpotLightDesc),
     Area => area(AreaLightDesc),
+    Cylinder => cylinder(CylinderLightDesc),
 });

@@ -377,6 +377,8 @@ fn file_light(l: &sahne_io::gltf::ModelLight, centre: Vec3) -> LightDesc {
             intensity: i,
             shadowless: false,
             direction: v3(l.direction),
+            position: None,
+            fade: None,
         }),
         LightKind::Point => LightDesc::Point(PointLightDesc {
             name,
@@ -400,6 +402,8 @@ fn file_light(l: &sahne_io::gltf::ModelLight, centre: Vec3) -> LightDesc {
                 look_at: v3(l.position + l.direction),
                 angle: outer,
                 falloff_angle: Some(inner),
+                tightness: 0.0,
+                fade: None,
             })
         }
     }
@@ -429,6 +433,12 @@ fn studio_lights(b: &Bounds3, azimuth: f64) -> Vec<LightDesc> {
             u: v3(u),
             v: v3(v),
             samples: [n, n],
+            model: Default::default(),
+            circular: false,
+            orient: false,
+            jitter: true,
+            spot: None,
+            fade: None,
         })
     };
     vec![

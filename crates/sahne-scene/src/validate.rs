@@ -884,63 +884,6 @@ fn part_keys(p: &mut Problems, path: &KeyPath, m: &MeshDesc, gltf: bool) {
     }
 }
 
-fn light(p: &mut Problems, path: &KeyPath, l: &LightDesc) {
-    let (color, intensity) = l.color_intensity();
-    p.color(path, "color", color);
-    p.non_negative(path, "intensity", intensity);
-    match l {
-        LightDesc::Point(pl) => {
-            p.vector(path, "position", &pl.position);
-            if let Some(f) = pl.fade {
-                let at = path.key("fade");
-                p.positive(&at, "distance", f.distance);
-                p.non_negative(&at, "power", f.power);
-                if pl.falloff != FalloffDesc::None {
-                    p.add(at, "fades a light of `falloff = \"none\"` only");
-                }
-            }
-        }
-        LightDesc::Directional(d) => p.direction(path, "direction", &d.direction),
-        LightDesc::Spot(s) => {
-            let ok =
-                p.vector(path, "position", &s.position) & p.vector(path, "look_at", &s.look_at);
-            if ok && s.position == s.look_at {
-                p.add(path.key("look_at"), "must differ from position");
-            }
-            if p.finite(path, "angle", s.angle) && !(s.angle > 0.0 && s.angle < 180.0) {
-                p.add(
-                    path.key("angle"),
-                    format!("must be between 0 and 180 degrees, found {}", s.angle),
-                );
-            }
-            if let Some(f) = s.falloff_angle {
-                if p.finite(path, "falloff_angle", f) && !(0.0..=s.angle).contains(&f) {
-                    p.add(
-                        path.key("falloff_angle"),
-                        format!("must be between 0 and angle ({}), found {f}", s.angle),
-                    );
-                }
-            }
-        }
-        LightDesc::Area(a) => {
-            p.vector(path, "position", &a.position);
-            p.direction(path, "u", &a.u);
-            p.direction(path, "v", &a.v);
-            if a.samples.contains(&0) {
-                p.add(
-                    path.key("samples"),
-                    format!("must be at least [1, 1], found {:?}", a.samples),
-                );
-            } else if a.samples[0] as u64 * a.samples[1] as u64 > 4096 {
-                p.add(
-                    path.key("samples"),
-                    format!("at most 4096 samples per light, found {:?}", a.samples),
-                );
-            }
-        }
-    }
-}
-
 /// The candidate nearest to `word` by edit distance, when it is near enough to be a typo.
 pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
     candidates
@@ -950,3 +893,7 @@ pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c)
 }
+
+#[path = "validate_light.rs"]
+mod light_rules;
+use light_rules::light;

@@ -337,6 +337,9 @@ mod tests {
             "directional" => json!({"type": t, "direction": [0, -1, 0]}),
             "spot" => json!({"type": t, "position": [0, 5, 0], "look_at": [0, 0, -3], "angle": 30}),
             "area" => json!({"type": t, "position": [0, 5, 0], "u": [1, 0, 0], "v": [0, 0, 1]}),
+            "cylinder" => {
+                json!({"type": t, "position": [0, 5, 0], "look_at": [0, 0, -3], "radius": 1})
+            }
             _ => panic!("no base light of type {t}"),
         }
     }

@@ -10,11 +10,12 @@ use sahne_core::math::{Rgb, Vec3 as Point};
 use super::probe::{section_of, words_of, words_of_tagged};
 use super::{EditorKind, KeySchema, Section};
 use crate::desc::{
-    AreaLightDesc, BlobDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc, CsgOperationDesc,
-    CylinderDesc, DirectionalLightDesc, DiscDesc, EnvironmentDesc, FalloffDesc, IntegratorDesc,
-    LatheDesc, LightKind, MaterialDesc, MaterialModel, MeshDesc, ObjectKind, PlaneDesc,
-    PointLightDesc, PolyDesc, PrismDesc, RenderDesc, SorDesc, SphereDesc, SplineDesc,
-    SpotLightDesc, SuperellipsoidDesc, SweepDesc, ToneMapDesc, TorusDesc, TriangleDesc,
+    AreaLightDesc, AreaModelDesc, BlobDesc, BoxDesc, CameraDesc, ConeDesc, CsgDesc,
+    CsgOperationDesc, CylinderDesc, CylinderLightDesc, DirectionalLightDesc, DiscDesc,
+    EnvironmentDesc, FalloffDesc, IntegratorDesc, LatheDesc, LightKind, MaterialDesc,
+    MaterialModel, MeshDesc, ObjectKind, PlaneDesc, PointLightDesc, PolyDesc, PrismDesc,
+    RenderDesc, SorDesc, SphereDesc, SplineDesc, SpotLightDesc, SuperellipsoidDesc, SweepDesc,
+    ToneMapDesc, TorusDesc, TriangleDesc,
 };
 use crate::values::{Channel, ImageKind, NumberTextureDesc, TextureTableDesc};
 
@@ -296,7 +297,10 @@ pub(crate) fn lights() -> Vec<(String, Section)> {
                         ("fade", Table),
                     ],
                 ),
-                "directional" => section_of::<DirectionalLightDesc>(None, &[("direction", Dir)]),
+                "directional" => section_of::<DirectionalLightDesc>(
+                    None,
+                    &[("direction", Dir), ("position", Vec3), ("fade", Table)],
+                ),
                 "spot" => section_of::<SpotLightDesc>(
                     None,
                     &[
@@ -304,12 +308,47 @@ pub(crate) fn lights() -> Vec<(String, Section)> {
                         ("look_at", Vec3),
                         ("angle", Num),
                         ("falloff_angle", Num),
+                        ("tightness", Num),
+                        ("fade", Table),
                     ],
                 ),
-                "area" => section_of::<AreaLightDesc>(
+                "cylinder" => section_of::<CylinderLightDesc>(
                     None,
-                    &[("position", Vec3), ("u", Vec3), ("v", Vec3), ("samples", Int2)],
+                    &[
+                        ("position", Vec3),
+                        ("look_at", Vec3),
+                        ("radius", Num),
+                        ("falloff_radius", Num),
+                        ("tightness", Num),
+                        ("fade", Table),
+                    ],
                 ),
+                "area" => {
+                    let mut keys = section_of::<AreaLightDesc>(
+                        None,
+                        &[
+                            ("position", Vec3),
+                            ("u", Vec3),
+                            ("v", Vec3),
+                            ("samples", Int2),
+                            ("model", Words(words_of::<AreaModelDesc>())),
+                            ("circular", Bool),
+                            ("orient", Bool),
+                            ("jitter", Bool),
+                            ("spot", Table),
+                            ("fade", Table),
+                        ],
+                    );
+                    // left out of the written scene at their defaults, which are these
+                    for k in keys.iter_mut() {
+                        match k.key {
+                            "model" => k.default = json!(AreaModelDesc::default()),
+                            "jitter" => k.default = json!(true),
+                            _ => {}
+                        }
+                    }
+                    keys
+                }
                 _ => Vec::new(),
             };
             (t, keys)

@@ -82,6 +82,15 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/polygon", 60.0, ""),
     ("lights/parallel_lights", 35.0, ""),
     ("lights/arealit1", 27.0, "layered textures keep their first layer"),
+    // lights
+    ("lights/spotlite", 29.0, "looks_like is not drawn"),
+    ("lights/circular", 16.0, "the no_shadow light markers shadow; the text's font is missing"),
+    ("lights/orient", 21.0, "as circular (the markers make the jittered shadows noisy)"),
+    ("lights/arealit2", 56.0, ""),
+    ("lights/arealit3", 37.0, ""),
+    ("lights/shadows", 20.0, "looks_like is not drawn; the box's filter is not"),
+    ("lights/fillite", 38.0, ""),
+    ("lights/soft", 23.0, "the O (two clipped tori) is drawn otherwise"),
 ];
 
 fn povray_available() -> bool {

@@ -9,8 +9,9 @@
 //!   `(1 - r / falloff)^tightness`; it lights only what is in front of its plane;
 //! - a `parallel` (and `cylinder`) light's shadow rays end on the plane through its position
 //!   across its axis, and its fading counts the distance from that plane;
-//! - an `area_light` (Sahne's `model = "povray"`) is shaded as a point light at its centre (direction, fading and a
-//!   spotlight's cone are the centre's); only its shadow comes from its `nu x nv` points,
+//! - an `area_light` (Sahne's `model = "povray"`) is shaded as a point light at its centre
+//!   (direction, fading and a spotlight's cone are the centre's); only its shadow comes from
+//!   its `nu x nv` points,
 //!   which lie on the lattice through its edges (`-u/2 .. u/2` in `nu - 1` steps) and weigh
 //!   as the trapezoid rule over it (a corner `1 / (4 (nu - 1) (nv - 1))`);
 //! - `circular` moves each lattice point radially onto the ellipse inscribed in the

@@ -81,12 +81,21 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/chesmsh", 60.0, ""),
     ("objects/polygon", 60.0, ""),
     ("lights/parallel_lights", 35.0, ""),
-    ("lights/arealit1", 27.0, "area spotlights drawn as spotlights, no tightness"),
+    ("lights/arealit1", 38.0, ""),
     // textures
     ("incdemo/woods/wood_1", 26.5, "two layers of wood grain; Sahne's own noise"),
     ("textures/pigments/txtrmap", 16.5, "a texture map; the wood entry's noise differs"),
     ("textures/pigments/pigmap", 14.5, "a pigment map; the wood entry's noise differs"),
     ("textures/pigments/checker2", 18.5, "skies.inc's pigment maps; noise differs"),
+    // lights
+    ("lights/spotlite", 29.0, "looks_like is not drawn"),
+    ("lights/circular", 16.0, "the no_shadow light markers shadow; the text's font is missing"),
+    ("lights/orient", 21.0, "as circular (the markers make the jittered shadows noisy)"),
+    ("lights/arealit2", 56.0, ""),
+    ("lights/arealit3", 37.0, ""),
+    ("lights/shadows", 20.0, "looks_like is not drawn; the box's filter is not"),
+    ("lights/fillite", 38.0, ""),
+    ("lights/soft", 23.0, "the O (two clipped tori) is drawn otherwise"),
 ];
 
 fn povray_available() -> bool {

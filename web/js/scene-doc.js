@@ -281,6 +281,7 @@ export function newLight(type, at, dist) {
     case 'point': return { type, position: up, ...common };
     case 'directional': return { type, direction: [-0.3, -1, -0.4], ...common };
     case 'spot': return { type, position: up, look_at: r4v(at), angle: 30, falloff_angle: 25, ...common };
+    case 'cylinder': return { type, position: up, look_at: r4v(at), radius: r4(Math.max(0.5, dist / 4)), ...common };
     case 'area': {
       const e = r4(Math.max(0.5, dist / 4));
       return { type, position: up, u: [e, 0, 0], v: [0, 0, e], samples: own('samples'), ...common };
@@ -294,7 +295,7 @@ export const lightAnchor = (l) => (l && Array.isArray(l.position) ? l.position :
 
 export function translateLight(l, d) {
   if (Array.isArray(l.position)) l.position = r4v(add(l.position, d));
-  if (l.type === 'spot' && Array.isArray(l.look_at)) l.look_at = r4v(add(l.look_at, d));
+  if ((l.type === 'spot' || l.type === 'cylinder') && Array.isArray(l.look_at)) l.look_at = r4v(add(l.look_at, d));
 }
 
 /** A label for outlines and messages: the name, or `type #i`. */

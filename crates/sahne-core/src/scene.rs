@@ -78,6 +78,8 @@ pub struct Scene {
     emitters: Emitters,
     /// Some material may let light through where its alpha is below 1.
     any_partial: bool,
+    /// Some transparent "whitted" material has `filter_shadows`.
+    tinted_shadows: bool,
     any_transparent: bool,
     /// Whether any primitive is a triangle.
     triangles: bool,
@@ -132,6 +134,7 @@ impl Scene {
         let whitted: Vec<WhittedMaterial> =
             parts.materials.iter().map(Material::to_whitted).collect();
         let any_transparent = whitted.iter().any(|m| m.transparency > 0.0);
+        let tinted_shadows = whitted.iter().any(|m| m.transparency > 0.0 && m.filter_shadows);
         let triangles = prims.iter().any(|p| matches!(p.shape, Shape::Triangle(_)));
         let any_partial = parts.materials.iter().any(
             |m| matches!(m, Material::Pbr(p) if p.alpha_mode != crate::material::AlphaMode::Opaque),
@@ -158,6 +161,7 @@ impl Scene {
             environment_visible: true,
             emitters,
             any_partial,
+            tinted_shadows,
             any_transparent,
             triangles,
             pyramids,
@@ -525,6 +529,12 @@ impl Scene {
     /// True when some material has `transparency > 0`, so shadow rays must look past surfaces.
     pub fn any_transparent(&self) -> bool {
         self.any_transparent
+    }
+
+    /// True when some transparent material tints the shadows it casts (`filter_shadows`): the
+    /// Whitted integrator's shadow rays then follow every surface they cross.
+    pub fn tinted_shadows(&self) -> bool {
+        self.tinted_shadows
     }
 
     /// Number of primitives (triangles count one each).

@@ -11,6 +11,7 @@ mod path;
 mod path_json;
 mod path_record;
 mod sample;
+mod tinted_shadow;
 mod whitted;
 
 pub use fog::Fog;

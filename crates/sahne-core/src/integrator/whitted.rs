@@ -1,5 +1,6 @@
 use glam::Vec3;
 
+use super::tinted_shadow::tinted_transmittance;
 use super::{Integrator, RayStats, Sample};
 use crate::geometry::{spawn_ray, spawn_ray_to, Ray, RayDifferential, SurfaceInteraction};
 use crate::light::LightSample;
@@ -186,7 +187,23 @@ impl Whitted {
         }
         let color = m.color.eval_filtered(si.p, si.uv, si.footprint, &c.scene.filtering())
             * si.vertex_color;
-        let tint = m.reflection_tint(color);
+        // the mirror ray's weight, known before the refracted ray, which `conserve_energy`
+        // reduces by it
+        let refl = if m.reflects() {
+            let cos_i = (-ray.dir.dot(n)).clamp(0.0, 1.0);
+            let eta = if si.front_face { m.ior } else { 1.0 / m.ior };
+            m.reflection_weight(color, cos_i, eta)
+        } else {
+            Rgb::BLACK
+        };
+        // what the refracted ray keeps of its light (POV-Ray 3.7's pictures: the diffuse light
+        // keeps all of it)
+        let kept_share = if m.conserve_energy {
+            let keep = |r: f32| (1.0 - r).max(0.0);
+            Some(Rgb::new(keep(refl.r), keep(refl.g), keep(refl.b)))
+        } else {
+            None
+        };
         let mut total = if c.opts.flat {
             color
         } else if c.opts.local {
@@ -212,14 +229,24 @@ impl Whitted {
             let s = share * w.r.max(w.g).max(w.b);
             (s >= bailout).then_some(s)
         };
-        if m.reflection > 0.0 && depth < self.max_depth && c.opts.reflection {
+        if m.reflects() && depth < self.max_depth && c.opts.reflection {
             let r = reflect(ray.dir, n);
-            let w = tint * m.reflection;
+            let w = refl;
             let rd = follow(diff, dp, |d, dp| d.reflected(&si, dp, -ray.dir, n, r));
             let reflected = spawn_ray(si.p, si.ng, r);
             if let Some(s) = kept(w) {
                 let kind = RayKind::Reflected;
-                total += self.trace::<R>(c, reflected, rd, depth + 1, kind, w, s) * w;
+                let l = self.trace::<R>(c, reflected, rd, depth + 1, kind, w, s);
+                let e = m.reflection_exponent;
+                let l = if e == 1.0 {
+                    l
+                } else {
+                    // POV-Ray's reflection `exponent`: its pictures raise the reflected light
+                    // to 1 / exponent, per channel
+                    let p = |x: f32| crate::math::powf(x.max(0.0), 1.0 / e);
+                    Rgb::new(p(l.r), p(l.g), p(l.b))
+                };
+                total += l * w;
             }
         }
         if m.transparency > 0.0 && depth < self.max_depth && c.opts.refraction {
@@ -229,6 +256,10 @@ impl Whitted {
                 (Rgb::splat(1.0 - m.filter) + color * m.filter) * m.transparency
             } else {
                 Rgb::splat(m.transparency)
+            };
+            let w = match kept_share {
+                Some(k) => w * k,
+                None => w,
             };
             let (dir, kind) = match refract(ray.dir, n, eta) {
                 Some(t) => (t, RayKind::Refracted),
@@ -242,6 +273,10 @@ impl Whitted {
                 let ray = spawn_ray(si.p, si.ng, dir);
                 total += self.trace::<R>(c, ray, td, depth + 1, kind, w, s) * w;
             }
+        }
+        if let (false, Some(f)) = (si.front_face, &m.fade) {
+            // the ray travelled inside the solid from its last crossing to this one
+            total = total * f.transmittance(hit.t * ray.dir.length());
         }
         if let Some(f) = c.scene.fog() {
             total = f.apply(total, hit.t * ray.dir.length());
@@ -266,6 +301,7 @@ impl Whitted {
         total: &mut Rgb,
     ) {
         let tint = m.reflection_tint(*color);
+        let plain_tint = m.highlight_metallic.is_none() && !m.metallic_fresnel;
         let one = c.opts.one_sample_per_light;
         for (li, light) in c.scene.lights().iter().enumerate() {
             let shadowless = c.scene.is_shadowless(li);
@@ -291,6 +327,7 @@ impl Whitted {
                         (2.0 * ndl * n - ls.wi).dot(v)
                     };
                     if cos > 0.0 {
+                        let tint = if plain_tint { tint } else { m.highlight_tint(*color, ndl) };
                         local += tint * (m.specular * crate::math::powf(cos, m.shininess));
                     }
                 }
@@ -298,8 +335,11 @@ impl Whitted {
                 if unshadowed.is_black() {
                     continue;
                 }
-                let (s, ray, first) = self.shadow::<R>(c, si, &ls, shadowless);
-                *total += unshadowed * s;
+                let (s, tinted, ray, first) = self.shadow::<R>(c, si, &ls, shadowless);
+                *total += match tinted {
+                    Some(t) => unshadowed * t,
+                    None => unshadowed * s,
+                };
                 if let Some(t) = recorder::<R>(c) {
                     let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(s));
                     node.color = unshadowed;
@@ -318,25 +358,31 @@ impl Whitted {
     }
 
     /// The shadow term S towards a light sample: 1 when nothing is in between, multiplied by the
-    /// k_t of every surface crossed (`Scene::transmittance`). Returns S, the shadow ray, and,
-    /// when a ray tree is being recorded, the first surface the ray meets.
+    /// k_t of every surface crossed (`Scene::transmittance`). Returns S, S per channel where
+    /// the scene has tinted shadows ([`tinted_transmittance`]; S is then its largest channel),
+    /// the shadow ray, and, when a ray tree is being recorded, the first surface the ray meets.
     fn shadow<const R: bool>(
         &self,
         c: &mut Ctx,
         si: &SurfaceInteraction,
         ls: &LightSample,
         shadowless: bool,
-    ) -> (f32, Ray, Option<RayHit>) {
+    ) -> (f32, Option<Rgb>, Ray, Option<RayHit>) {
         let (ray, t_max) = match ls.point {
             Some(q) => spawn_ray_to(si.p, si.ng, q),
             None => (spawn_ray(si.p, si.ng, ls.wi), f32::INFINITY),
         };
         if !c.opts.shadows || shadowless {
-            return (1.0, ray, None);
+            return (1.0, None, ray, None);
         }
         c.stats.rays += 1;
         let scene = c.scene;
-        let s = scene.transmittance(&ray, t_max);
+        let (s, tinted) = if scene.tinted_shadows() {
+            let t = tinted_transmittance(scene, &ray, t_max);
+            (t.max_channel(), Some(t))
+        } else {
+            (scene.transmittance(&ray, t_max), None)
+        };
         let first = if R && c.tree.is_some() {
             scene.intersect(&ray, t_max).map(|h| {
                 let hsi = scene.interaction(&ray, &h, false);
@@ -351,7 +397,7 @@ impl Whitted {
         } else {
             None
         };
-        (s, ray, first)
+        (s, tinted, ray, first)
     }
 }
 

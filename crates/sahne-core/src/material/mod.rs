@@ -7,6 +7,7 @@
 mod approx;
 mod eval;
 mod pbr;
+pub mod pov_finish;
 mod whitted;
 
 pub use eval::SurfacePoint;

@@ -1,6 +1,7 @@
 //! The format's parametric ("whitted") surface. It holds parameters only: what they mean is up
 //! to each integrator (see `STYLE.md`), so the path tracer reads the same keys physically.
 
+use super::pov_finish::{metallic_fresnel, metallic_tint, Fade, VariableReflection};
 use crate::math::Rgb;
 use crate::texture::Texture;
 
@@ -39,6 +40,37 @@ pub struct WhittedMaterial {
     /// and mirror reflection take the surface colour, `lerp(white, C, metallic)`, as light
     /// reflected by gold or copper does.
     pub metallic: f32,
+    /// The reflection's colour (POV-Ray's reflection colour, an addition): the mirror ray
+    /// weighs `k_r reflection_color` per channel, white by default.
+    pub reflection_color: Rgb,
+    /// The reflection varies with the angle (POV-Ray's `reflection { min max .. }`, an
+    /// addition): from `min` at normal incidence to `k_r reflection_color` at grazing. `None`
+    /// (the default): the same at every angle.
+    pub reflection_variation: Option<VariableReflection>,
+    /// POV-Ray's reflection `exponent` e (an addition), > 0, 1 by default: the reflected light
+    /// is raised to the power 1 / e per channel, as POV-Ray 3.7's pictures show.
+    pub reflection_exponent: f32,
+    /// The highlight's own metallic tint in [0, 1] (POV-Ray's finish `metallic`, an
+    /// addition); `None` (the default): [`WhittedMaterial::metallic`].
+    pub highlight_metallic: Option<f32>,
+    /// The reflection's own metallic tint in [0, 1] (POV-Ray's reflection `metallic`, an
+    /// addition); `None` (the default): [`WhittedMaterial::metallic`].
+    pub reflection_metallic: Option<f32>,
+    /// The metallic tints weigh `metallic (1 - F)`, F POV-Ray's empirical Fresnel curve
+    /// ([`metallic_fresnel`](super::pov_finish::metallic_fresnel)) of the angle between the
+    /// normal and the light (highlights) or the eye (reflections); false by default.
+    pub metallic_fresnel: bool,
+    /// The refracted ray keeps `1 - reflection` of its light, per channel, what the surface
+    /// does not reflect (POV-Ray's `conserve_energy`, an addition; POV-Ray 3.7's pictures
+    /// leave the diffuse light as it is); false by default.
+    pub conserve_energy: bool,
+    /// Light travelling inside the solid fades (POV-Ray's `interior { fade_.. }`, an
+    /// addition); `None` by default.
+    pub fade: Option<Fade>,
+    /// Shadow rays through the surface are tinted as its refracted ray is, by
+    /// `k_t lerp(1, C, filter)` (POV-Ray's filtered shadows, an addition), and fade inside it;
+    /// false by default: a shadow ray's factor per crossing is k_t.
+    pub filter_shadows: bool,
 }
 
 impl WhittedMaterial {
@@ -50,6 +82,56 @@ impl WhittedMaterial {
         } else {
             Rgb::WHITE * (1.0 - self.metallic) + c * self.metallic
         }
+    }
+}
+
+impl WhittedMaterial {
+    /// Whether the mirror ray is traced at all: some reflection at some angle.
+    #[inline]
+    pub fn reflects(&self) -> bool {
+        self.reflection > 0.0 || self.reflection_variation.is_some_and(|v| !v.min.is_black())
+    }
+
+    /// The mirror ray's weight for surface colour `c`, where the incoming ray meets the
+    /// (shading) normal at the cosine `cos_i` in [0, 1] and `eta` is the ratio of indices
+    /// across the surface (`n_beyond / n_here`): `k_r` times the metallic tint for a plain
+    /// material; with POV-Ray's terms, the variable reflection of `reflection_color k_r`
+    /// ([`VariableReflection::at`]) tinted by `reflection_metallic`, weighed by POV-Ray's
+    /// metallic curve when `metallic_fresnel`.
+    pub fn reflection_weight(&self, c: Rgb, cos_i: f32, eta: f32) -> Rgb {
+        let plain = self.reflection_variation.is_none()
+            && self.reflection_color == Rgb::WHITE
+            && self.reflection_metallic.is_none()
+            && !self.metallic_fresnel;
+        if plain {
+            return self.reflection_tint(c) * self.reflection;
+        }
+        let max = self.reflection_color * self.reflection;
+        let r = match &self.reflection_variation {
+            Some(v) => v.at(cos_i, max, eta),
+            None => max,
+        };
+        let m = self.reflection_metallic.unwrap_or(self.metallic);
+        let w = if self.metallic_fresnel { m * (1.0 - metallic_fresnel(cos_i)) } else { m };
+        if w == 0.0 {
+            r
+        } else {
+            r * metallic_tint(c, w)
+        }
+    }
+
+    /// The highlight's tint for surface colour `c`, with `n_dot_l` the cosine between the
+    /// normal and the direction to the light: [`WhittedMaterial::reflection_tint`] for a plain
+    /// material; with POV-Ray's terms `lerp(white, c, w)`, w the `highlight_metallic` (or
+    /// `metallic`), times `1 - F(angle)` when `metallic_fresnel`.
+    #[inline]
+    pub fn highlight_tint(&self, c: Rgb, n_dot_l: f32) -> Rgb {
+        if self.highlight_metallic.is_none() && !self.metallic_fresnel {
+            return self.reflection_tint(c);
+        }
+        let m = self.highlight_metallic.unwrap_or(self.metallic);
+        let w = if self.metallic_fresnel { m * (1.0 - metallic_fresnel(n_dot_l)) } else { m };
+        metallic_tint(c, w)
     }
 }
 
@@ -70,6 +152,15 @@ impl Default for WhittedMaterial {
             ior: 1.0,
             emission: Rgb::BLACK,
             metallic: 0.0,
+            reflection_color: Rgb::WHITE,
+            reflection_variation: None,
+            reflection_exponent: 1.0,
+            highlight_metallic: None,
+            reflection_metallic: None,
+            metallic_fresnel: false,
+            conserve_energy: false,
+            fade: None,
+            filter_shadows: false,
         }
     }
 }

@@ -331,6 +331,50 @@ pub struct MaterialDesc {
     /// shadows alone in the alpha channel; every other ray sees the material. Under "whitted"
     /// it is the material. Default false.
     pub shadow_catcher: bool,
+    /// "whitted" (an addition, POV-Ray's reflection colour): the mirror ray weighs
+    /// `reflection * reflection_color` per channel; default white.
+    pub reflection_color: Option<ColorDesc>,
+    /// "whitted" (an addition, POV-Ray's `reflection { min max }`): the reflection at normal
+    /// incidence, per channel; the reflection then varies from it to `reflection *
+    /// reflection_color` at grazing incidence. Default `[0, 0, 0]` once the reflection varies
+    /// (any of `reflection_min`, `reflection_falloff`, `reflection_fresnel` given).
+    pub reflection_min: Option<ColorDesc>,
+    /// "whitted" (an addition, POV-Ray's `falloff`): the variable reflection blends by
+    /// `(1 - cos)^reflection_falloff`, > 0, default 1.
+    pub reflection_falloff: Option<f64>,
+    /// "whitted" (an addition, POV-Ray's `fresnel`): the variable reflection blends by the
+    /// Fresnel reflectance with `ior`. Default false.
+    pub reflection_fresnel: bool,
+    /// "whitted" (an addition, POV-Ray's reflection `exponent` e): the reflected light is raised
+    /// to the power 1 / e per channel (as POV-Ray 3.7 renders it), > 0, default 1.
+    pub reflection_exponent: Option<f64>,
+    /// "whitted" (an addition, POV-Ray's finish `metallic`): the highlight's metallic tint in
+    /// [0, 1], default `metallic`.
+    pub highlight_metallic: Option<f64>,
+    /// "whitted" (an addition, POV-Ray's reflection `metallic`): the reflection's metallic tint
+    /// in [0, 1], default `metallic`.
+    pub reflection_metallic: Option<f64>,
+    /// "whitted" (an addition): the metallic tints weigh `metallic (1 - F)`, F POV-Ray's
+    /// empirical Fresnel curve of the angle to the light (highlights) or the eye (reflections).
+    /// Default false.
+    pub metallic_fresnel: bool,
+    /// "whitted" (an addition, POV-Ray's `conserve_energy`): the refracted ray keeps
+    /// `1 - reflection` of its light, per channel. Default false.
+    pub conserve_energy: bool,
+    /// "whitted" (an addition, POV-Ray's `fade_distance`): light inside the solid fades over
+    /// this distance (world units), > 0, default 1 once the light fades (any of the `fade_`
+    /// keys given).
+    pub fade_distance: Option<f64>,
+    /// "whitted" (an addition, POV-Ray's `fade_power`): the power of the fade, >= 0, default 2;
+    /// 1000 and above: exponential.
+    pub fade_power: Option<f64>,
+    /// "whitted" (an addition, POV-Ray's `fade_color`): the colour the light fades to, default
+    /// black.
+    pub fade_color: Option<ColorDesc>,
+    /// "whitted" (an addition, POV-Ray's filtered shadows): shadow rays through the surface
+    /// are tinted as its refracted ray is (`transparency lerp(1, C, filter)`) and fade inside
+    /// it. Default false.
+    pub filter_shadows: bool,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -373,6 +417,19 @@ impl Default for MaterialDesc {
             alpha: None,
             double_sided: None,
             shadow_catcher: false,
+            reflection_color: None,
+            reflection_min: None,
+            reflection_falloff: None,
+            reflection_fresnel: false,
+            reflection_exponent: None,
+            highlight_metallic: None,
+            reflection_metallic: None,
+            metallic_fresnel: false,
+            conserve_energy: false,
+            fade_distance: None,
+            fade_power: None,
+            fade_color: None,
+            filter_shadows: false,
         }
     }
 }
@@ -399,9 +456,22 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 10] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 23] {
         let d = MaterialDesc::default();
         [
+            ("reflection_color", self.reflection_color.is_some()),
+            ("reflection_min", self.reflection_min.is_some()),
+            ("reflection_falloff", self.reflection_falloff.is_some()),
+            ("reflection_fresnel", self.reflection_fresnel),
+            ("reflection_exponent", self.reflection_exponent.is_some()),
+            ("highlight_metallic", self.highlight_metallic.is_some()),
+            ("reflection_metallic", self.reflection_metallic.is_some()),
+            ("metallic_fresnel", self.metallic_fresnel),
+            ("conserve_energy", self.conserve_energy),
+            ("fade_distance", self.fade_distance.is_some()),
+            ("fade_power", self.fade_power.is_some()),
+            ("fade_color", self.fade_color.is_some()),
+            ("filter_shadows", self.filter_shadows),
             ("filter", self.filter != d.filter),
             ("bump", self.bump.is_some()),
             ("brilliance", self.brilliance != d.brilliance),
@@ -440,6 +510,32 @@ struct WhittedView<'a> {
     metallic: &'a NumberDesc,
     #[serde(skip_serializing_if = "is_false")]
     shadow_catcher: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reflection_color: Option<&'a ColorDesc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reflection_min: Option<&'a ColorDesc>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reflection_falloff: Option<f64>,
+    #[serde(skip_serializing_if = "is_false")]
+    reflection_fresnel: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reflection_exponent: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    highlight_metallic: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reflection_metallic: Option<f64>,
+    #[serde(skip_serializing_if = "is_false")]
+    metallic_fresnel: bool,
+    #[serde(skip_serializing_if = "is_false")]
+    conserve_energy: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    fade_distance: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    fade_power: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    fade_color: Option<&'a ColorDesc>,
+    #[serde(skip_serializing_if = "is_false")]
+    filter_shadows: bool,
 }
 
 /// The keys a "pbr" material writes: `model` and the keys it has.
@@ -539,6 +635,19 @@ impl Serialize for MaterialDesc {
                 emission: &self.emission,
                 metallic: &self.metallic,
                 shadow_catcher: self.shadow_catcher,
+                reflection_color: self.reflection_color.as_ref(),
+                reflection_min: self.reflection_min.as_ref(),
+                reflection_falloff: self.reflection_falloff,
+                reflection_fresnel: self.reflection_fresnel,
+                reflection_exponent: self.reflection_exponent,
+                highlight_metallic: self.highlight_metallic,
+                reflection_metallic: self.reflection_metallic,
+                metallic_fresnel: self.metallic_fresnel,
+                conserve_energy: self.conserve_energy,
+                fade_distance: self.fade_distance,
+                fade_power: self.fade_power,
+                fade_color: self.fade_color.as_ref(),
+                filter_shadows: self.filter_shadows,
             }
             .serialize(s),
             MaterialModel::Pbr => PbrView {

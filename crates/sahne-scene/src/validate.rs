@@ -380,6 +380,43 @@ fn material(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
         }
     }
     p.color(path, "emission", &m.emission);
+    pov_finish(p, path, m);
+}
+
+/// The keys of POV-Ray's finish and interior terms ("whitted" additions).
+fn pov_finish(p: &mut Problems, path: &KeyPath, m: &MaterialDesc) {
+    for (key, c) in
+        [("reflection_color", &m.reflection_color), ("reflection_min", &m.reflection_min)]
+    {
+        if let Some(c) = c {
+            p.color(path, key, c);
+        }
+    }
+    for (key, v) in [
+        ("reflection_falloff", m.reflection_falloff),
+        ("reflection_exponent", m.reflection_exponent),
+        ("fade_distance", m.fade_distance),
+    ] {
+        if let Some(v) = v {
+            p.positive(path, key, v);
+        }
+    }
+    if let Some(v) = m.fade_power {
+        p.non_negative(path, "fade_power", v);
+    }
+    for (key, v) in [
+        ("highlight_metallic", m.highlight_metallic),
+        ("reflection_metallic", m.reflection_metallic),
+    ] {
+        if let Some(v) = v {
+            if p.finite(path, key, v) && !(0.0..=1.0).contains(&v) {
+                p.add(path.key(key), format!("must be between 0 and 1, found {v}"));
+            }
+        }
+    }
+    if let Some(c) = &m.fade_color {
+        p.color(path, "fade_color", c);
+    }
 }
 
 /// A colour or texture table at `t` (the key path of the colour itself).

@@ -118,6 +118,20 @@ fn whitted_material() -> Section {
         key("emission", Color, d.emission),
         key("metallic", Unit, d.metallic.value()),
         key("shadow_catcher", Bool, d.shadow_catcher),
+        // POV-Ray's terms; those that turn a term on when given have no default to write
+        key("reflection_color", Color, [1.0, 1.0, 1.0]),
+        key("reflection_min", Color, None::<()>),
+        key("reflection_falloff", Pos, None::<()>),
+        key("reflection_fresnel", Bool, d.reflection_fresnel),
+        key("reflection_exponent", Pos, 1.0),
+        key("highlight_metallic", Unit, None::<()>),
+        key("reflection_metallic", Unit, None::<()>),
+        key("metallic_fresnel", Bool, d.metallic_fresnel),
+        key("conserve_energy", Bool, d.conserve_energy),
+        key("fade_distance", Pos, None::<()>),
+        key("fade_power", Pos, None::<()>),
+        key("fade_color", Color, None::<()>),
+        key("filter_shadows", Bool, d.filter_shadows),
     ]
 }
 

@@ -251,7 +251,7 @@ impl Cx {
                                 | "uv_indices"
                         ) => {}
                 Item::Block(inner) => match inner.kind.as_str() {
-                    "pigment" | "finish" | "texture" | "interior" | "normal" => {
+                    "pigment" | "finish" | "texture" | "interior" | "normal" | "material" => {
                         let m = mat.get_or_insert_with(|| self.default_mat.clone());
                         let before = (m.color.clone(), m.bump.clone());
                         self.texture(inner, m)?;
@@ -556,6 +556,25 @@ impl Cx {
             "finish" => self.finish(&mut c, m)?,
             "normal" => self.normal(b, m)?,
             "interior" => self.interior(&mut c, m)?,
+            // `material { texture { .. } interior { .. } }`
+            "material" => {
+                while let Some(item) = c.next() {
+                    match item {
+                        Item::Block(inner)
+                            if matches!(
+                                inner.kind.as_str(),
+                                "texture" | "interior" | "material"
+                            ) =>
+                        {
+                            self.texture(inner, m)?
+                        }
+                        other => self.warn(
+                            &other.loc(),
+                            "this part of the material is read but not rendered",
+                        ),
+                    }
+                }
+            }
             _ => {}
         }
         Ok(())

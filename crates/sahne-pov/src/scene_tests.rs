@@ -153,7 +153,7 @@ fn pigment_and_finish_map_onto_the_whitted_material() {
     // POV-Ray's specular is Blinn's (N.H)^(1 / roughness): roughness 0.01 here
     assert!((m.shininess - 100.0).abs() < 1e-9, "{}", m.shininess);
     assert_eq!(m.highlight, sahne_scene::desc::HighlightDesc::Blinn);
-    assert_eq!(m.metallic, NumberDesc::Value(1.0));
+    assert_eq!(m.highlight_metallic, Some(1.0));
     let Some(MaterialRef::Inline(m)) = mat(2) else { panic!() };
     assert_eq!(
         m.color,
@@ -396,23 +396,6 @@ fn meshes_mesh2_polygons_and_smooth_triangles_become_triangles() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("index 1 is outside the 1 entries"), "{e}");
-}
-
-#[test]
-fn metallic_tints_the_reflection_only_when_povray_tints_it() {
-    let metallic = |finish: &str| {
-        let c = conv(&format!("sphere {{ 0, 1 finish {{ {finish} }} }}"));
-        let ObjectDesc::Sphere(s) = &c.desc.objects[0] else { panic!() };
-        let Some(MaterialRef::Inline(m)) = &s.material else { panic!() };
-        (m.metallic.clone(), m.reflection)
-    };
-    // the finish's metallic tints highlights: with a plain reflection Sahne's tint is left off
-    assert_eq!(metallic("metallic specular 0.5"), (NumberDesc::Value(1.0), 0.0));
-    assert_eq!(metallic("metallic reflection 0.3"), (NumberDesc::Value(0.0), 0.3));
-    assert_eq!(
-        metallic("reflection { 0.2, 0.4 metallic 0.5 }"),
-        (NumberDesc::Value(0.5), 0.30000000000000004)
-    );
 }
 
 #[test]

@@ -17,9 +17,9 @@ const EXAMPLES: &str = "/usr/share/doc/povray/examples";
 const SET: &[(&str, f64, &str)] = &[
     ("camera/perspective", 75.0, ""),
     ("incdemo/debug", 60.0, ""),
-    ("incdemo/metals/brasses", 22.5, "POV-Ray's metallic highlights are not Sahne's"),
-    ("incdemo/metals/coppers", 24.0, "as brasses"),
-    ("incdemo/metals/silvers", 23.0, "as brasses"),
+    ("incdemo/metals/brasses", 24.0, "the reflections of the striped stage speckle"),
+    ("incdemo/metals/coppers", 26.0, "as brasses"),
+    ("incdemo/metals/silvers", 23.5, "as brasses"),
     ("interior/fog_f", 60.0, ""),
     ("interior/fog_ft", 60.0, ""),
     ("language/macros/macro2", 43.0, ""),
@@ -82,6 +82,14 @@ const SET: &[(&str, f64, &str)] = &[
     ("objects/polygon", 60.0, ""),
     ("lights/parallel_lights", 35.0, ""),
     ("lights/arealit1", 27.0, "layered textures keep their first layer"),
+    // finish
+    ("textures/finishes/var_reflection", 21.5, "dark seams where the balls meet the floor"),
+    ("textures/finishes/var_refl", 7.0, "the sky's function pigment and the water's normal map"),
+    ("textures/finishes/metallicreflection", 16.0, "the floor's crackle is Sahne's noise"),
+    ("interior/atten1", 29.5, ""),
+    ("interior/atten2", 32.5, ""),
+    ("incdemo/metals/golds", 24.0, "as brasses"),
+    ("incdemo/metals/chromes", 24.0, "as brasses"),
 ];
 
 fn povray_available() -> bool {

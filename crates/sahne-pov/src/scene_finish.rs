@@ -207,7 +207,7 @@ fn flag(c: &mut Cursor, loc: &Loc) -> Result<f64, PovError> {
 /// A word's number, which must be positive.
 fn positive(c: &mut Cursor, loc: &Loc) -> Result<f64, PovError> {
     let v = c.float("a number")?;
-    if !(v > 0.0) {
+    if v.is_nan() || v <= 0.0 {
         return Err(PovError::new(loc.clone(), format!("must be positive, found {v}")));
     }
     Ok(v)

@@ -1045,6 +1045,34 @@ fn solid_pattern(t: &TextureTableDesc) -> sahne_core::texture::SolidPattern {
     }
 }
 
+/// The POV-Ray finish and interior terms of a "whitted" material (the rest at their defaults).
+fn pov_finish(m: &MaterialDesc) -> WhittedMaterial {
+    use sahne_core::material::pov_finish::{Fade, VariableReflection};
+    let varies =
+        m.reflection_min.is_some() || m.reflection_falloff.is_some() || m.reflection_fresnel;
+    let fades = m.fade_distance.is_some() || m.fade_power.is_some() || m.fade_color.is_some();
+    WhittedMaterial {
+        reflection_color: m.reflection_color.as_ref().map_or(Rgb::WHITE, rgb),
+        reflection_variation: varies.then(|| VariableReflection {
+            min: m.reflection_min.as_ref().map_or(Rgb::BLACK, rgb),
+            falloff: m.reflection_falloff.unwrap_or(1.0) as f32,
+            fresnel: m.reflection_fresnel,
+        }),
+        reflection_exponent: m.reflection_exponent.unwrap_or(1.0) as f32,
+        highlight_metallic: m.highlight_metallic.map(|v| v as f32),
+        reflection_metallic: m.reflection_metallic.map(|v| v as f32),
+        metallic_fresnel: m.metallic_fresnel,
+        conserve_energy: m.conserve_energy,
+        fade: fades.then(|| Fade {
+            distance: m.fade_distance.unwrap_or(1.0) as f32,
+            power: m.fade_power.unwrap_or(2.0) as f32,
+            color: m.fade_color.as_ref().map_or(Rgb::BLACK, rgb),
+        }),
+        filter_shadows: m.filter_shadows,
+        ..WhittedMaterial::default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1141,33 +1169,5 @@ vertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
             assert!(!is_simple(&desc.objects[0]));
             assert!(simple_primitive(&desc.objects[0], 0, &BTreeMap::new()).is_none());
         }
-    }
-}
-
-/// The POV-Ray finish and interior terms of a "whitted" material (the rest at their defaults).
-fn pov_finish(m: &MaterialDesc) -> WhittedMaterial {
-    use sahne_core::material::pov_finish::{Fade, VariableReflection};
-    let varies =
-        m.reflection_min.is_some() || m.reflection_falloff.is_some() || m.reflection_fresnel;
-    let fades = m.fade_distance.is_some() || m.fade_power.is_some() || m.fade_color.is_some();
-    WhittedMaterial {
-        reflection_color: m.reflection_color.as_ref().map_or(Rgb::WHITE, rgb),
-        reflection_variation: varies.then(|| VariableReflection {
-            min: m.reflection_min.as_ref().map_or(Rgb::BLACK, rgb),
-            falloff: m.reflection_falloff.unwrap_or(1.0) as f32,
-            fresnel: m.reflection_fresnel,
-        }),
-        reflection_exponent: m.reflection_exponent.unwrap_or(1.0) as f32,
-        highlight_metallic: m.highlight_metallic.map(|v| v as f32),
-        reflection_metallic: m.reflection_metallic.map(|v| v as f32),
-        metallic_fresnel: m.metallic_fresnel,
-        conserve_energy: m.conserve_energy,
-        fade: fades.then(|| Fade {
-            distance: m.fade_distance.unwrap_or(1.0) as f32,
-            power: m.fade_power.unwrap_or(2.0) as f32,
-            color: m.fade_color.as_ref().map_or(Rgb::BLACK, rgb),
-        }),
-        filter_shadows: m.filter_shadows,
-        ..WhittedMaterial::default()
     }
 }

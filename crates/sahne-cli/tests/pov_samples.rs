@@ -83,7 +83,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("lights/parallel_lights", 35.0, ""),
     ("lights/arealit1", 27.0, "layered textures keep their first layer"),
     // finish
-    ("textures/finishes/var_reflection", 21.5, "dark seams where the balls meet the floor"),
+    ("textures/finishes/var_reflection", 21.5, "a dark line above some balls (not explained)"),
     ("textures/finishes/var_refl", 7.0, "the sky's function pigment and the water's normal map"),
     ("textures/finishes/metallicreflection", 16.0, "the floor's crackle is Sahne's noise"),
     ("interior/atten1", 29.5, ""),

@@ -13,6 +13,7 @@ mod path_record;
 mod sample;
 #[cfg(test)]
 mod stacked_tests;
+mod tinted_shadow;
 mod whitted;
 
 pub use fog::Fog;

@@ -134,7 +134,10 @@ impl Scene {
         let whitted: Vec<WhittedMaterial> =
             parts.materials.iter().map(Material::to_whitted).collect();
         let any_transparent = whitted.iter().any(|m| m.transparency > 0.0);
-        let tinted_shadows = whitted.iter().any(|m| m.transparency > 0.0 && m.filter_shadows);
+        // a see-through map's transparency varies over the surface: the walk reads it there
+        let tinted_shadows = whitted
+            .iter()
+            .any(|m| m.filter_shadows && (m.transparency > 0.0 || m.see_through.is_some()));
         let triangles = prims.iter().any(|p| matches!(p.shape, Shape::Triangle(_)));
         let any_partial = parts.materials.iter().any(
             |m| matches!(m, Material::Pbr(p) if p.alpha_mode != crate::material::AlphaMode::Opaque),
@@ -251,14 +254,14 @@ impl Scene {
             if let Shape::Csg(c) = &p.shape {
                 // each crossing of a CSG is a leaf's surface, with that leaf's k_t
                 c.for_each_crossing(&q.ray, t_max, |m| {
-                    s *= self.whitted[m as usize].transparency;
+                    s *= self.shadow_kt(m);
                     s == 0.0
                 });
                 return s == 0.0;
             }
             let n = p.shape.crossings(&q, t_max);
             if n > 0 {
-                let kt = self.whitted[p.material as usize].transparency;
+                let kt = self.shadow_kt(p.material);
                 s *= if n == 1 { kt } else { kt.powi(n as i32) };
             }
             s == 0.0
@@ -275,6 +278,18 @@ impl Scene {
             return 0.0;
         }
         s
+    }
+
+    /// The factor of a shadow ray crossing a surface of material `m`: its k_t, or 1 when it
+    /// casts no shadow.
+    #[inline]
+    fn shadow_kt(&self, m: u32) -> f32 {
+        let w = &self.whitted[m as usize];
+        if w.no_shadow {
+            1.0
+        } else {
+            w.transparency
+        }
     }
 
     /// The fraction of light that passes along the segment `(0, t_max)` of the ray: 0 when an

@@ -234,6 +234,13 @@ pub(in crate::scene) fn opacity_applied(mut m: MaterialDesc) -> MaterialDesc {
         m.ambient *= opaque;
         m.diffuse *= opaque;
     }
+    if let sahne_scene::values::TextureDesc::Table(
+        sahne_scene::values::TextureTableDesc::Pattern { see_through: Some(_), .. },
+    ) = &m.color
+    {
+        // a transparency that varies over the surface: its shadows vary with it
+        m.filter_shadows = true;
+    }
     m
 }
 

@@ -210,6 +210,8 @@ impl Cx {
         let mut own_pattern = false;
         // whether this block gave the object a texture already: the next ones are layers
         let mut textured = false;
+        // POV-Ray's `no_shadow`: the object (all of it) casts no shadow
+        let mut no_shadow = false;
         let mut mods = csg::Modifiers::default();
         while let Some(item) = c.next() {
             match item {
@@ -223,6 +225,8 @@ impl Cx {
                     };
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
+                    } else if w == "no_shadow" {
+                        no_shadow = true;
                     } else if w == "hollow" {
                         // POV-Ray's `hollow` lets fog inside an object: Sahne's fog fills every
                         // object (hollow or not), and without fog it changes nothing
@@ -283,6 +287,9 @@ impl Cx {
             *open = false;
             let msg = format!("an open `{}` in CSG or clipped is drawn with its caps", b.kind);
             self.warn(&b.loc, msg);
+        }
+        if no_shadow {
+            mat.get_or_insert_with(|| self.default_mat.clone()).no_shadow = true;
         }
         let m = local.then(&ctx.m);
         let inner = Ctx { m, mat: mat.map(Rc::new) };

@@ -499,3 +499,11 @@ fn hollow_is_read_without_a_warning() {
     assert!(c.warnings.is_empty(), "{:?}", c.warnings);
     assert_eq!(c.desc.objects.len(), 2);
 }
+
+#[test]
+fn no_shadow_gives_the_object_and_its_parts_a_material_without_shadow() {
+    let c = conv("union { sphere { 0, 1 } sphere { x, 1 pigment { rgb 1 } } no_shadow }");
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    assert!(material_of(&c, 0).no_shadow && material_of(&c, 1).no_shadow);
+    assert!(!material_of(&conv("sphere { 0, 1 }"), 0).no_shadow);
+}

@@ -1071,6 +1071,7 @@ fn pov_finish(m: &MaterialDesc) -> WhittedMaterial {
             color: m.fade_color.as_ref().map_or(Rgb::BLACK, rgb),
         }),
         filter_shadows: m.filter_shadows,
+        no_shadow: m.no_shadow,
         ..WhittedMaterial::default()
     }
 }

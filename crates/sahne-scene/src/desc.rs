@@ -387,6 +387,9 @@ pub struct MaterialDesc {
     /// are tinted as its refracted ray is (`transparency lerp(1, C, filter)`) and fade inside
     /// it. Default false.
     pub filter_shadows: bool,
+    /// "whitted" (an addition, POV-Ray's `no_shadow`): the surface casts no shadow: shadow rays
+    /// pass it as if it were not there (the Whitted integrator's). Default false.
+    pub no_shadow: bool,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -444,6 +447,7 @@ impl Default for MaterialDesc {
             fade_power: None,
             fade_color: None,
             filter_shadows: false,
+            no_shadow: false,
         }
     }
 }
@@ -470,7 +474,7 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 25] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 26] {
         let d = MaterialDesc::default();
         [
             ("layers", !self.layers.is_empty()),
@@ -488,6 +492,7 @@ impl MaterialDesc {
             ("fade_power", self.fade_power.is_some()),
             ("fade_color", self.fade_color.is_some()),
             ("filter_shadows", self.filter_shadows),
+            ("no_shadow", self.no_shadow),
             ("filter", self.filter != d.filter),
             ("bump", self.bump.is_some()),
             ("brilliance", self.brilliance != d.brilliance),
@@ -556,6 +561,8 @@ struct WhittedView<'a> {
     fade_color: Option<&'a ColorDesc>,
     #[serde(skip_serializing_if = "is_false")]
     filter_shadows: bool,
+    #[serde(skip_serializing_if = "is_false")]
+    no_shadow: bool,
 }
 
 fn is_stacked(l: &LayeringDesc) -> bool {
@@ -685,6 +692,7 @@ impl Serialize for MaterialDesc {
                 fade_power: self.fade_power,
                 fade_color: self.fade_color.as_ref(),
                 filter_shadows: self.filter_shadows,
+                no_shadow: self.no_shadow,
             }
             .serialize(s),
             MaterialModel::Pbr => PbrView {

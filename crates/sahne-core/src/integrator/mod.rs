@@ -6,6 +6,8 @@ mod filter_tests;
 mod fog;
 mod footprint;
 mod layers;
+#[cfg(test)]
+mod no_shadow_tests;
 mod path;
 #[cfg(feature = "json")]
 mod path_json;

@@ -23,15 +23,16 @@ pub(crate) fn tinted_transmittance(scene: &Scene, ray: &Ray, t_max: f32) -> Rgb 
     for _ in 0..MAX_CROSSINGS {
         let Some(hit) = scene.intersect(&ray, t_max) else { return s };
         let m = scene.whitted_material_at(&hit);
-        if m.transparency <= 0.0 {
+        if m.transparency <= 0.0 && m.see_through.is_none() && !m.no_shadow {
             return Rgb::BLACK;
         }
         let si = scene.interaction(&ray, &hit, m.filter_shadows && m.color.needs_uv());
-        let mut f = Rgb::splat(m.transparency);
-        if m.filter_shadows {
-            if m.filter > 0.0 {
+        let (kt, filter) = m.see_through_at(si.p);
+        let mut f = Rgb::splat(if m.no_shadow { 1.0 } else { kt });
+        if m.filter_shadows && !m.no_shadow {
+            if filter > 0.0 {
                 let c = m.color.eval(si.p, si.uv) * si.vertex_color;
-                f = (Rgb::splat(1.0 - m.filter) + c * m.filter) * m.transparency;
+                f = (Rgb::splat(1.0 - filter) + c * filter) * kt;
             }
             if let (false, Some(fade)) = (si.front_face, &m.fade) {
                 f = f * fade.transmittance(hit.t * len);

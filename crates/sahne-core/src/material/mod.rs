@@ -15,6 +15,8 @@ pub use pbr::{AlphaMode, PbrMaterial, TextureChannel};
 pub use whitted::{Layering, WhittedMaterial};
 
 /// A surface's material, as the scene describes it.
+// a scene has few materials, read through references: the "whitted" one's size is not worth a box
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum Material {
     /// The format's parametric surface (`model = "whitted"`, the default).

@@ -71,6 +71,9 @@ pub struct WhittedMaterial {
     /// `k_t lerp(1, C, filter)` (POV-Ray's filtered shadows, an addition), and fade inside it;
     /// false by default: a shadow ray's factor per crossing is k_t.
     pub filter_shadows: bool,
+    /// The surface casts no shadow (POV-Ray's `no_shadow`, an addition): shadow rays pass it
+    /// as if it were not there; false by default.
+    pub no_shadow: bool,
     /// Transparency and filter share that vary over the surface (POV-Ray's colour maps with
     /// filter and transmit), instead of `transparency` and `filter`; where it is set, the
     /// ambient and diffuse terms are scaled by `1 - k_t` at the point, as POV-Ray lights a
@@ -198,6 +201,7 @@ impl Default for WhittedMaterial {
             conserve_energy: false,
             fade: None,
             filter_shadows: false,
+            no_shadow: false,
         }
     }
 }

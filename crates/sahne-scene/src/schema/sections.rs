@@ -135,6 +135,7 @@ fn whitted_material() -> Section {
         key("fade_power", Pos, None::<()>),
         key("fade_color", Color, None::<()>),
         key("filter_shadows", Bool, d.filter_shadows),
+        key("no_shadow", Bool, d.no_shadow),
     ]
 }
 

@@ -5,7 +5,7 @@
 use glam::{DVec3, Vec3};
 
 use super::implicit::{gradient_interaction, Line};
-use super::poly::{roots_in, MAX_DEGREE};
+use super::poly::{eval, roots_in, MAX_DEGREE};
 use super::LineRoots;
 use crate::geometry::{Ray, SurfaceInteraction};
 
@@ -198,6 +198,23 @@ impl PolySurface {
     pub fn line_roots(&self, ray: &Ray) -> LineRoots {
         let (r, n) = self.roots(ray, f64::NEG_INFINITY, f64::INFINITY);
         LineRoots::from_f64(r[..n].iter().copied())
+    }
+
+    /// The crossings of the ray's line at ray parameters in the finite interval `(lo, hi)`,
+    /// ascending, and whether the line is inside the solid at `lo` (the polynomial's sign
+    /// there, so that the state flips at each root as the walk of a CSG reads it); `None` for
+    /// an infinite interval or a degenerate ray. The roots are isolated over the interval
+    /// alone, not the whole line.
+    pub fn line_roots_within(&self, ray: &Ray, lo: f64, hi: f64) -> Option<(bool, LineRoots)> {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+            return None;
+        }
+        let line = Line::new(ray, DVec3::ZERO)?;
+        let c = self.along(&line);
+        let (s0, s1) = (line.s_of(lo), line.s_of(hi));
+        let inside = eval(&c, s0) < 0.0;
+        let (r, n) = roots_in(&c, s0, s1);
+        Some((inside, LineRoots::from_f64(r[..n].iter().map(|&s| line.t_of(s)))))
     }
 
     /// The closest hit in `(0, t_max)`.

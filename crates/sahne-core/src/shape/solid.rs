@@ -35,6 +35,27 @@ impl Shape {
         }
     }
 
+    /// What the walk of a [`super::Csg`] needs of a leaf when the result has no surface outside
+    /// the ray parameters `(lo, hi)`: the crossings there and the state at `lo`, for the shapes
+    /// whose roots cost less over a part of the line (polynomial surfaces); `None` for the
+    /// others (their [`Shape::line_roots`] is read) and for an infinite interval.
+    #[inline]
+    pub(crate) fn line_roots_within(
+        &self,
+        ray: &Ray,
+        lo: f64,
+        hi: f64,
+    ) -> Option<(bool, LineRoots)> {
+        match self {
+            Shape::Poly(p) => p.line_roots_within(ray, lo, hi),
+            Shape::Transformed(t) => match &t.shape {
+                Shape::Poly(p) => p.line_roots_within(&t.object_ray(ray), lo, hi),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
     /// Whether the point `p` (world space) lies inside the closed shape (POV-Ray's inside of a
     /// plane is the half-space opposite its normal). `None` for a shape that encloses no volume.
     #[inline]

@@ -28,7 +28,7 @@ impl Transformed {
         self.shape.bounds().map(|b| self.world_from_object.bounds(&b))
     }
 
-    fn object_ray(&self, ray: &Ray) -> Ray {
+    pub(crate) fn object_ray(&self, ray: &Ray) -> Ray {
         Ray::new(self.object_from_world.point(ray.origin), self.object_from_world.vector(ray.dir))
     }
 

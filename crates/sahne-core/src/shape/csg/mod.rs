@@ -11,12 +11,15 @@
 //! `walk.rs`). The result is one primitive in the BVH, bounded by the tree's bounds; its leaves
 //! are not primitives of their own.
 
+mod region;
 mod walk;
 
 #[cfg(test)]
 mod tests;
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
+
+use region::Region;
 
 use super::{Mesh, Shape};
 use crate::geometry::{Ray, SurfaceInteraction};
@@ -123,21 +126,30 @@ impl Csg {
     /// Flattens `tree`, checking that every leaf is closed and every node has children.
     pub fn new(tree: CsgTree) -> Result<Csg, CsgError> {
         let mut csg = Csg { leaves: Vec::new(), nodes: Vec::new(), kids: Vec::new(), bounds: None };
-        let (_, bounds) = csg.add(tree, false)?;
-        csg.bounds = bounds;
+        let (_, region) = csg.add(tree, false)?;
+        // an empty solid holds nothing: a point keeps the BVH's arithmetic finite
+        csg.bounds = region.bounds().map(|b| {
+            if b.is_empty() {
+                let p =
+                    csg.leaves.iter().find_map(|l| l.shape.bounds()).map_or(Vec3::ZERO, |b| b.min);
+                Bounds3 { min: p, max: p }
+            } else {
+                b
+            }
+        });
         Ok(csg)
     }
 
     /// Adds `tree` below its parent (`negated`: the parity of complements and subtracted
-    /// positions above it); returns its node index and bounds (`None`: unbounded).
-    fn add(&mut self, tree: CsgTree, negated: bool) -> Result<(u32, Option<Bounds3>), CsgError> {
-        let (node, bounds) = match tree {
+    /// positions above it); returns its node index and a convex region holding its solid.
+    fn add(&mut self, tree: CsgTree, negated: bool) -> Result<(u32, Region), CsgError> {
+        let (node, region) = match tree {
             CsgTree::Leaf(l) => {
                 if !l.shape.is_closed() {
                     return Err(CsgError::OpenLeaf);
                 }
                 let bounds = l.shape.bounds();
-                let b = if l.inverse { None } else { bounds };
+                let region = Region::of_leaf(&l.shape, l.inverse);
                 self.leaves.push(Leaf {
                     negated: negated ^ l.inverse,
                     unbounded: bounds.is_none(),
@@ -146,7 +158,7 @@ impl Csg {
                     inverse: l.inverse,
                     clip_only: l.clip_only,
                 });
-                (Node::Leaf(self.leaves.len() as u32 - 1), b)
+                (Node::Leaf(self.leaves.len() as u32 - 1), region)
             }
             CsgTree::Node { op, inverse, children } => {
                 if children.is_empty() {
@@ -163,12 +175,12 @@ impl Csg {
                 let first = self.kids.len() as u32;
                 self.kids.extend(ids);
                 let end = self.kids.len() as u32;
-                let b = if inverse { None } else { op_bounds(op, &all) };
-                (Node::Op { op, inverse, first, end }, b)
+                let r = if inverse { Region::all() } else { op_region(op, all) };
+                (Node::Op { op, inverse, first, end }, r)
             }
         };
         self.nodes.push(node);
-        Ok((self.nodes.len() as u32 - 1, bounds))
+        Ok((self.nodes.len() as u32 - 1, region))
     }
 
     /// World-space bounds: a union's or merge's is the union of its children's, an
@@ -220,20 +232,15 @@ impl Csg {
     }
 }
 
-/// The bounds of an operation over children with bounds `b` (`None`: unbounded).
-fn op_bounds(op: CsgOp, b: &[Option<Bounds3>]) -> Option<Bounds3> {
+/// The region of an operation over its children's regions `r` (see `region.rs`).
+fn op_region(op: CsgOp, r: Vec<Region>) -> Region {
     match op {
         CsgOp::Union | CsgOp::Merge => {
-            b.iter().try_fold(Bounds3::EMPTY, |acc, c| c.map(|c| acc.union(c)))
+            let boxes =
+                r.iter().try_fold(Bounds3::EMPTY, |acc, c| c.bounds().map(|c| acc.union(c)));
+            boxes.map_or_else(Region::all, Region::of_box)
         }
-        CsgOp::Difference => b.first().copied().flatten(),
-        CsgOp::Intersection => {
-            let mut it = b.iter().flatten();
-            let first = *it.next()?;
-            let o = it
-                .fold(first, |acc, c| Bounds3 { min: acc.min.max(c.min), max: acc.max.min(c.max) });
-            // an empty overlap holds nothing: a point keeps the BVH's arithmetic finite
-            Some(if o.is_empty() { Bounds3 { min: first.min, max: first.min } } else { o })
-        }
+        CsgOp::Difference => r.into_iter().next().unwrap_or_default(),
+        CsgOp::Intersection => r.into_iter().fold(Region::all(), Region::meet),
     }
 }

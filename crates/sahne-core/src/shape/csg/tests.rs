@@ -294,7 +294,11 @@ fn bounds_follow_the_operations() {
     let plane = leaf(Shape::Plane(Plane { point: Vec3::ZERO, normal: Vec3::Y }), 0);
     let with_plane = |op| Csg::new(node(op, vec![a.clone(), plane.clone()])).unwrap().bounds();
     assert_eq!(with_plane(CsgOp::Union), None);
-    assert_eq!(with_plane(CsgOp::Intersection), Some(Bounds3::new(Vec3::splat(-1.0), Vec3::ONE)));
+    // the plane's half-space y <= 0 cuts the cube's box in two
+    assert_eq!(
+        with_plane(CsgOp::Intersection),
+        Some(Bounds3::new(Vec3::splat(-1.0), Vec3::new(1.0, 0.0, 1.0)))
+    );
 }
 
 #[test]
@@ -347,4 +351,85 @@ fn a_line_that_crosses_more_than_the_stack_buffer_holds_walks_again_on_the_heap(
     let csg = Csg::new(node(CsgOp::Union, combs)).unwrap();
     assert_eq!(csg.crossings(&line, FAR), 80);
     assert_eq!(csg.intersect(&line, FAR).map(|h| h.0), one.intersect(&line, FAR).map(|h| h.0));
+}
+
+/// `shapesq.inc`'s helix: the quartic `-x z^3 / 6 + x z + y z^2 / 2 - y` clipped by the
+/// cylinder `x^2 + y^2 < 1` (scaled by 2) and the planes `z = 0`, `z = 1.4142`, placed by a
+/// rotation and a translation (each leaf in world space, as the scene builder gives them).
+fn helix(xf: Transform) -> CsgTree {
+    use crate::shape::{poly_exponents, PolySurface};
+    let terms = [([1u8, 0, 3], -1.0 / 6.0), ([1, 0, 1], 1.0), ([0, 1, 2], 0.5), ([0, 1, 0], -1.0)];
+    let k: Vec<f64> = poly_exponents(4)
+        .iter()
+        .map(|e| terms.iter().find(|t| t.0 == *e).map_or(0.0, |t| t.1))
+        .collect();
+    let quartic = Shape::Poly(Box::new(PolySurface::new(4, &k).unwrap()));
+    let mut c = vec![0.0; 10];
+    (c[0], c[4], c[9]) = (1.0, 1.0, -1.0);
+    let cyl = Shape::Poly(Box::new(PolySurface::new(2, &c).unwrap()));
+    let scale2 = Transform::from_srt(Vec3::splat(2.0), Vec3::ZERO, Vec3::ZERO).unwrap();
+    let world = |s: Shape, m: Transform| {
+        let all = Transform {
+            linear: xf.linear * m.linear,
+            translation: xf.point(m.translation),
+            inv_linear: m.inv_linear * xf.inv_linear,
+        };
+        Shape::Transformed(Box::new(Transformed::new(s, all)))
+    };
+    let plane = |p: Vec3, n: Vec3| {
+        Shape::Plane(Plane { point: xf.point(p), normal: xf.normal(n).normalize() })
+    };
+    let clip = |shape| CsgTree::Leaf(CsgLeaf { shape, material: 0, inverse: false, clip_only: true });
+    node(
+        CsgOp::Intersection,
+        vec![
+            leaf(world(quartic, Transform::IDENTITY), 1),
+            clip(world(cyl, scale2)),
+            clip(plane(Vec3::new(0.0, 0.0, 1.4142), Vec3::Z)),
+            clip(plane(Vec3::ZERO, -Vec3::Z)),
+        ],
+    )
+}
+
+#[test]
+fn a_quartic_clipped_by_a_cylinder_and_two_planes_is_bounded_and_hit_as_unbounded() {
+    let xf = Transform::from_srt(Vec3::ONE, Vec3::new(-1.2, 0.3, 2.8), Vec3::new(0.5, -2.0, 5.0))
+        .unwrap();
+    let tree = helix(xf);
+    let csg = Csg::new(tree.clone()).unwrap();
+    let b = csg.bounds().expect("the clipped quartic is bounded");
+    assert!(b.diagonal().max_element() < 6.0, "{b:?}");
+    // the same tree without bounds walks every leaf's whole line, as before bounds were read
+    let mut unbounded = csg.clone();
+    unbounded.bounds = None;
+    let mut rng = crate::sampler::Rng::new(13, 4, 21);
+    let (mut hits, mut checked, mut changes) = (0, 0, 0);
+    for _ in 0..3000 {
+        // rays from around the solid towards points of its box
+        let v = rng.next_vec2();
+        let o = b.centroid() + crate::shape::testutil::unit(v.x, v.y) * 8.0;
+        let w = rng.next_vec2();
+        let target = b.min + b.diagonal() * Vec3::new(w.x, w.y, rng.next_f32());
+        let ray = Ray::new(o, target - o);
+        let (got, want) = (csg.intersect(&ray, FAR), unbounded.intersect(&ray, FAR));
+        match (got, want) {
+            (Some((t, uv)), Some((t2, uv2))) => {
+                assert!((t - t2).abs() <= 1e-4 * t2.max(1.0), "{t} vs {t2}");
+                assert_eq!(uv, uv2);
+                let p = ray.at(t);
+                assert!((b.min - 1e-4).cmple(p).all() && p.cmple(b.max + 1e-4).all(), "{p}");
+                // the oracle changes across the hit (but where two crossings lie closer than the
+                // step, as a thin part of the sheet gives)
+                let e = 1e-4 * t;
+                changes += (oracle(&tree, ray.at(t - e)) != oracle(&tree, ray.at(t + e))) as u32;
+                hits += 1;
+            }
+            (None, None) => {}
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(csg.crossings(&ray, FAR), unbounded.crossings(&ray, FAR));
+        checked += 1;
+    }
+    assert!(hits > 300 && checked == 3000, "{hits}");
+    assert!(changes as f32 >= 0.99 * hits as f32, "{changes} of {hits}");
 }

@@ -136,16 +136,24 @@ impl Csg {
         visit: &mut impl FnMut(f32, u32) -> bool,
     ) -> bool {
         let mut count = 0;
+        // the result has no surface outside its bounds: there, leaves that can isolate their
+        // roots over a part of the line alone are asked for that part only
+        let Some((lo, hi)) = self.window(ray, t_max) else { return true };
         for (i, leaf) in self.leaves.iter().enumerate() {
-            let roots = leaf.shape.line_roots(ray).unwrap_or_default();
-            let roots = roots.as_slice();
-            // a bounded solid is outside at t = -inf; an unbounded one is asked before its
-            // first crossing (or anywhere, if its surface never crosses the line)
-            let mut inside = leaf.unbounded && {
-                let t = roots.first().map_or(0.0, |&r| r - r.abs().max(1.0));
-                leaf.shape.contains(ray.at(t)).unwrap_or(false)
+            let (mut inside, roots) = match leaf.shape.line_roots_within(ray, lo, hi) {
+                Some(within) => within,
+                None => {
+                    let roots = leaf.shape.line_roots(ray).unwrap_or_default();
+                    // a bounded solid is outside at t = -inf; an unbounded one is asked before
+                    // its first crossing (or anywhere, if its surface never crosses the line)
+                    let inside = leaf.unbounded && {
+                        let t = roots.first().map_or(0.0, |&r| r - r.abs().max(1.0));
+                        leaf.shape.contains(ray.at(t)).unwrap_or(false)
+                    };
+                    (inside, roots)
+                }
             };
-            for &t in roots {
+            for &t in roots.as_slice() {
                 if t <= 0.0 {
                     inside = !inside;
                 } else if t < t_max {
@@ -181,6 +189,34 @@ impl Csg {
             g = end;
         }
         true
+    }
+
+    /// The ray parameters `(lo, hi)` outside which the result shows no surface on the segment
+    /// `(0, t_max)`: the segment's part inside the bounds, widened by a margin for rounding
+    /// (infinite without bounds); `None` when the ray's line misses the bounds.
+    fn window(&self, ray: &Ray, t_max: f32) -> Option<(f64, f64)> {
+        let hi = t_max as f64;
+        let Some(b) = self.bounds else { return Some((f64::NEG_INFINITY, hi)) };
+        let (o, d) = (ray.origin.as_dvec3(), ray.dir.as_dvec3());
+        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+        for i in 0..3 {
+            let (lo_i, hi_i) = (b.min[i] as f64, b.max[i] as f64);
+            if d[i] == 0.0 {
+                if o[i] < lo_i || o[i] > hi_i {
+                    return None;
+                }
+                continue;
+            }
+            let (a, c) = ((lo_i - o[i]) / d[i], (hi_i - o[i]) / d[i]);
+            t0 = t0.max(a.min(c));
+            t1 = t1.min(a.max(c));
+        }
+        if t0.is_nan() || t1.is_nan() || t0 > t1 {
+            return None;
+        }
+        let pad = 1e-4 * (t1 - t0) + 1e-6 * t0.abs().max(t1.abs()).max(1.0);
+        let (lo, hi) = ((t0 - pad).max(0.0), (t1 + pad).min(hi));
+        (lo < hi).then_some((lo, hi))
     }
 
     /// Evaluates every node at the current group of crossings; returns the leaf whose surface

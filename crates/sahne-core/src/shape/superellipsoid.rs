@@ -104,22 +104,36 @@ impl Superellipsoid {
                 (f(i), if i + 1 == split { b } else { f(i + 1) })
             })
         });
+        let low = |a: f64, b: f64| self.g(lowest(line.at(a), line.at(b)));
+        // the gauge at the last part's end, which the next part starts from
+        let mut last = (f64::NAN, 0.0);
         for (a, b) in pieces {
             if b <= a {
                 continue;
             }
-            let (ga, gb) = (g(a), g(b));
-            let (mid, gm) = golden_min(&g, a, b);
-            if gm < 0.0 {
-                if ga >= 0.0 {
-                    out.push(illinois(&g, a, mid, ga, gm));
+            // a part whose lower bound is above the surface holds no crossing (the search below
+            // would find its minimum above 0 too, and its ends outside)
+            if low(a, b) > BOUND_MARGIN {
+                continue;
+            }
+            let ga = if last.0 == a { last.1 } else { g(a) };
+            let gb = g(b);
+            last = (b, gb);
+            match golden_min(&g, &low, a, b) {
+                Some((mid, gm)) if gm < 0.0 => {
+                    if ga >= 0.0 {
+                        out.push(illinois(&g, a, mid, ga, gm));
+                    }
+                    if gb >= 0.0 {
+                        out.push(illinois(&g, mid, b, gm, gb));
+                    }
                 }
-                if gb >= 0.0 {
-                    out.push(illinois(&g, mid, b, gm, gb));
+                _ if (ga < 0.0) != (gb < 0.0) => {
+                    // a piece that is not unimodal (e or n > 2): its ends still bracket a
+                    // crossing
+                    out.push(illinois(&g, a, b, ga, gb));
                 }
-            } else if (ga < 0.0) != (gb < 0.0) {
-                // a piece that is not unimodal (e or n > 2): its ends still bracket a crossing
-                out.push(illinois(&g, a, b, ga, gb));
+                _ => {}
             }
         }
     }
@@ -214,16 +228,35 @@ impl LineRoots64 {
     }
 }
 
+/// The gauge's lower bound must exceed 0 by this much to leave a part out: far above the
+/// rounding of the points along the line, far below what a picture shows.
+const BOUND_MARGIN: f64 = 1e-12;
+
+/// The point whose coordinates are the smallest magnitudes each coordinate takes on the segment
+/// from `p` to `q` (0 where it changes sign). G grows with each coordinate's magnitude, so G
+/// there is a lower bound of G on the segment (the line is affine: each coordinate is monotonic
+/// on it).
+fn lowest(p: DVec3, q: DVec3) -> DVec3 {
+    let pick = |a: f64, b: f64| if (a < 0.0) != (b < 0.0) { 0.0 } else { a.abs().min(b.abs()) };
+    DVec3::new(pick(p.x, q.x), pick(p.y, q.y), pick(p.z, q.z))
+}
+
 /// The minimum of `g` on `[a, b]` for `g` unimodal there (golden-section search to 1e-10 of
-/// the interval): its place and value.
-fn golden_min(g: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
+/// the interval): its place and value. `None` when `low`, a lower bound of `g` on a bracket,
+/// shows the minimum above 0 on the way (the place of the minimum is then not needed).
+fn golden_min(
+    g: &impl Fn(f64) -> f64,
+    low: &impl Fn(f64, f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+) -> Option<(f64, f64)> {
     const R: f64 = 0.618_033_988_749_894_8; // (sqrt 5 - 1) / 2
                                             // 1e-10 of the interval, but no finer than f64 resolves at its place (a narrower bracket
                                             // would stop shrinking); and a cap on the steps all the same (each keeps 0.618 of it)
     let tol = (1e-10 * (b - a)).max(8.0 * f64::EPSILON * a.abs().max(b.abs()));
     let (mut x1, mut x2) = (b - R * (b - a), a + R * (b - a));
     let (mut g1, mut g2) = (g(x1), g(x2));
-    for _ in 0..200 {
+    for step in 0..200 {
         if b - a <= tol {
             break;
         }
@@ -242,12 +275,12 @@ fn golden_min(g: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
             // a point inside is found: it brackets both crossings already
             break;
         }
+        // every third step, the bracket's lower bound may show the minimum above 0 already
+        if step % 3 == 2 && low(a, b) > BOUND_MARGIN {
+            return None;
+        }
     }
-    if g1 < g2 {
-        (x1, g1)
-    } else {
-        (x2, g2)
-    }
+    Some(if g1 < g2 { (x1, g1) } else { (x2, g2) })
 }
 
 /// The crossing of `g` in `[a, b]`, where its sign differs at the ends (`ga`, `gb` the values
@@ -298,7 +331,9 @@ mod tests {
     fn the_minimum_search_ends_on_an_interval_finer_than_f64_resolves() {
         // a bracket of a few ulps at 1: 1e-10 of it is below f64's resolution there
         let (a, b) = (1.0, 1.0 + 4.0 * f64::EPSILON);
-        let (m, gm) = golden_min(&|s: f64| (s - 1.0) * (s - 1.0) - 1e-40, a, b);
+        let (m, gm) =
+            golden_min(&|s: f64| (s - 1.0) * (s - 1.0) - 1e-40, &|_, _| f64::NEG_INFINITY, a, b)
+                .unwrap();
         assert!((a..=b).contains(&m) && gm < 1e-30, "{m} {gm}");
         let r = illinois(&|s: f64| s - 1.0, 0.0, 3.0, -1.0, 2.0);
         assert!((r - 1.0).abs() < 1e-12, "{r}");

@@ -75,6 +75,9 @@ impl Lathe {
             if shi.y < ylo || slo.y > yhi {
                 continue;
             }
+            if !level && !self.may_cross(j, &l, (u0, u1), (a, b, c)) {
+                continue;
+            }
             let w = [seg.y[0] - p.y, seg.y[1], seg.y[2], seg.y[3]];
             if level {
                 let (r, n) = roots_in(&w, 0.0, 1.0);
@@ -115,6 +118,42 @@ impl Lathe {
         }
         out.sort();
         out
+    }
+
+    /// Whether the line may cross segment `j`'s surface: over the part of `(u0, u1)` where the
+    /// line's height is within the segment's heights, its squared distance from the axis (`a
+    /// u^2 + b u + c`) must reach into the segment's range of squared radii. A cheap test that
+    /// spares the degree-6 root isolation of most segments a line passes far from (a crossing
+    /// is a point of the segment's curve turned about the axis, so it meets both ranges).
+    fn may_cross(
+        &self,
+        j: usize,
+        l: &LocalRay,
+        (u0, u1): (f64, f64),
+        (a, b, c): (f64, f64, f64),
+    ) -> bool {
+        let (slo, shi) = self.seg_bounds[j];
+        let (p, d) = (l.p, l.d);
+        // the heights with a margin for rounding, relative to the lathe's size
+        let m = 1e-9 * (self.hi - self.lo).max_element();
+        let (ua, ub) = ((slo.y - m - p.y) / d.y, (shi.y + m - p.y) / d.y);
+        let (lo, hi) = (ua.min(ub).max(u0), ua.max(ub).min(u1));
+        if lo > hi {
+            return false;
+        }
+        let rho2 = |u: f64| (a * u + b) * u + c;
+        let vertex = if a > 0.0 { (-b / (2.0 * a)).clamp(lo, hi) } else { lo };
+        let (min2, max2) = (rho2(vertex).min(rho2(lo)).min(rho2(hi)), rho2(lo).max(rho2(hi)));
+        let r_max = slo.x.abs().max(shi.x.abs());
+        let r_min = if slo.x > 0.0 {
+            slo.x
+        } else if shi.x < 0.0 {
+            -shi.x
+        } else {
+            0.0
+        };
+        let tol = 1e-9 * (r_max * r_max + m);
+        min2 <= r_max * r_max + tol && max2 >= r_min * r_min - tol
     }
 
     /// Every parameter `t` (any sign) at which the line crosses the closed solid's surface

@@ -102,9 +102,7 @@ impl Prism {
     pub(crate) fn crossings_of(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::new();
         let Some(l) = LocalRay::new(ray, (self.lo + self.hi) * 0.5) else { return out };
-        if l.box_range(self.lo, self.hi).is_none() {
-            return out;
-        }
+        let Some((u0, u1)) = l.box_range(self.lo, self.hi) else { return out };
         let (p, d) = (l.p, l.d);
         let (h1, h2) = (self.h1 as f64, self.h2 as f64);
         // the sides: the points (X, Z) of the outline on one line of its plane, a X + b Z + c =
@@ -115,8 +113,26 @@ impl Prism {
             Sweep::Conic => (p.y * d.z - p.z * d.y, p.x * d.y - p.y * d.x, p.z * d.x - p.x * d.z),
         };
         let flat = d.x * d.x + d.z * d.z;
+        // a linear sweep: the box of the line's shadow on the outline's plane within the
+        // prism's box, which a segment's bounds must meet for the line to cross its side
+        let shadow = match self.sweep {
+            Sweep::Linear => {
+                let (q0, q1) = (
+                    DVec2::new(p.x, p.z) + DVec2::new(d.x, d.z) * u0,
+                    DVec2::new(p.x, p.z) + DVec2::new(d.x, d.z) * u1,
+                );
+                let m = 1e-9 * (self.hi - self.lo).max_element();
+                Some((q0.min(q1) - m, q0.max(q1) + m))
+            }
+            _ => None,
+        };
         if a != 0.0 || b != 0.0 {
             for (j, (seg, (lo, hi))) in self.segments.iter().zip(&self.seg_bounds).enumerate() {
+                if let Some((s0, s1)) = shadow {
+                    if hi.x < s0.x || lo.x > s1.x || hi.y < s0.y || lo.y > s1.y {
+                        continue;
+                    }
+                }
                 // the line misses a segment whose bounds lie wholly on one side of it
                 let side = |x: f64, z: f64| a * x + b * z + c > 0.0;
                 let corners =

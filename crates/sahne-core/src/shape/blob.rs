@@ -98,6 +98,31 @@ struct Part {
     s0: f64,
     s1: f64,
     c: [f64; 5],
+    /// The squared distance along the line, `q[0] + q[1] s + q[2] s^2` (`q[2] >= 0`).
+    q: [f64; 3],
+    r2: f64,
+    k: f64,
+}
+
+impl Part {
+    /// The most this part's field reaches on `[a, b]` (within the part): at the least squared
+    /// distance there, the vertex of the quadratic clamped into the interval; 0 for a
+    /// negative component (it only lowers the sum).
+    fn peak(&self, a: f64, b: f64) -> f64 {
+        if self.k <= 0.0 {
+            return 0.0;
+        }
+        let [c0, c1, c2] = self.q;
+        let s = if c2 > 0.0 {
+            (-c1 / (2.0 * c2)).clamp(a, b)
+        } else if c1 > 0.0 {
+            a
+        } else {
+            b
+        };
+        let u = (1.0 - (c0 + (c1 + c2 * s) * s) / self.r2).clamp(0.0, 1.0);
+        self.k * u * u
+    }
 }
 
 /// The interval of `s` where `c0 + c1 s + c2 s^2 < r2`, with `c2 >= 0`.
@@ -192,7 +217,8 @@ impl Blob {
             if let Some((a, b)) = below(c0, c1, 1.0, r2) {
                 let (a, b) = (a.max(clip.0), b.min(clip.1));
                 if a < b {
-                    out.push(Part { s0: a, s1: b, c: field(k, c0, c1, 1.0, r2) });
+                    let c = field(k, c0, c1, 1.0, r2);
+                    out.push(Part { s0: a, s1: b, c, q: [c0, c1, 1.0], r2, k });
                 }
             }
         };
@@ -242,7 +268,8 @@ impl Blob {
                         if let Some((s0, s1)) = below(c0, c1, c2, r2) {
                             let (s0, s1) = (s0.max(clip.0), s1.min(clip.1));
                             if s0 < s1 {
-                                out.push(Part { s0, s1, c: field(k, c0, c1, c2, r2) });
+                                let c = field(k, c0, c1, c2, r2);
+                                out.push(Part { s0, s1, c, q: [c0, c1, c2], r2, k });
                             }
                         }
                     }
@@ -272,16 +299,18 @@ impl Blob {
         for w in ends.windows(2) {
             let (a, b) = (w[0], w[1]);
             let mid = 0.5 * (a + b);
+            let active = || parts.iter().filter(|p| p.s0 <= mid && p.s1 >= mid);
+            // the sum of the parts' peaks bounds the field here: below the threshold (by a
+            // margin over rounding), the interval holds no crossing and needs no roots
+            let peak: f64 = active().map(|p| p.peak(a, b)).sum();
+            if peak < self.threshold * (1.0 - 1e-9) {
+                continue;
+            }
             let mut c = [-self.threshold, 0.0, 0.0, 0.0, 0.0];
-            let mut any = false;
-            for p in parts.iter().filter(|p| p.s0 <= mid && p.s1 >= mid) {
+            for p in active() {
                 for (ci, pi) in c.iter_mut().zip(p.c) {
                     *ci += pi;
                 }
-                any = true;
-            }
-            if !any {
-                continue;
             }
             let (r, n) = roots_in(&c, a, b);
             for &s in &r[..n] {

@@ -236,9 +236,9 @@ fn quadric_slabs(p: &PolySurface, m: &impl ObjectFromWorld) -> Region {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::Vec3;
     use crate::math::Transform;
     use crate::shape::Transformed;
+    use glam::Vec3;
 
     fn cylinder_z() -> PolySurface {
         // x^2 + y^2 - 1

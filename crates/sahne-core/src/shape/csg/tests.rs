@@ -379,7 +379,8 @@ fn helix(xf: Transform) -> CsgTree {
     let plane = |p: Vec3, n: Vec3| {
         Shape::Plane(Plane { point: xf.point(p), normal: xf.normal(n).normalize() })
     };
-    let clip = |shape| CsgTree::Leaf(CsgLeaf { shape, material: 0, inverse: false, clip_only: true });
+    let clip =
+        |shape| CsgTree::Leaf(CsgLeaf { shape, material: 0, inverse: false, clip_only: true });
     node(
         CsgOp::Intersection,
         vec![

@@ -354,7 +354,7 @@ fn a_line_that_crosses_more_than_the_stack_buffer_holds_walks_again_on_the_heap(
 }
 
 /// `shapesq.inc`'s helix: the quartic `-x z^3 / 6 + x z + y z^2 / 2 - y` clipped by the
-/// cylinder `x^2 + y^2 < 1` (scaled by 2) and the planes `z = 0`, `z = 1.4142`, placed by a
+/// cylinder `x^2 + y^2 < 1` (scaled by 2) and the planes `z = 0`, `z = sqrt 2`, placed by a
 /// rotation and a translation (each leaf in world space, as the scene builder gives them).
 fn helix(xf: Transform) -> CsgTree {
     use crate::shape::{poly_exponents, PolySurface};
@@ -386,7 +386,7 @@ fn helix(xf: Transform) -> CsgTree {
         vec![
             leaf(world(quartic, Transform::IDENTITY), 1),
             clip(world(cyl, scale2)),
-            clip(plane(Vec3::new(0.0, 0.0, 1.4142), Vec3::Z)),
+            clip(plane(Vec3::new(0.0, 0.0, std::f32::consts::SQRT_2), Vec3::Z)),
             clip(plane(Vec3::ZERO, -Vec3::Z)),
         ],
     )

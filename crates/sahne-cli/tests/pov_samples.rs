@@ -88,12 +88,12 @@ const SET: &[(&str, f64, &str)] = &[
     ("textures/pigments/pigmap", 14.5, "a pigment map; the wood entry's noise differs"),
     ("textures/pigments/checker2", 18.5, "skies.inc's pigment maps; noise differs"),
     // lights
-    ("lights/spotlite", 29.0, "looks_like is not drawn"),
-    ("lights/circular", 16.0, "the no_shadow light markers shadow; the text's font is missing"),
-    ("lights/orient", 21.0, "as circular (the markers make the jittered shadows noisy)"),
+    ("lights/spotlite", 29.0, ""),
+    ("lights/circular", 29.5, "the text's font is missing"),
+    ("lights/orient", 22.5, "the jittered shadows are noisy"),
     ("lights/arealit2", 56.0, ""),
     ("lights/arealit3", 37.0, ""),
-    ("lights/shadows", 20.0, "looks_like is not drawn; the box's filter is not"),
+    ("lights/shadows", 25.0, "looks_like casts no shadow for any light"),
     ("lights/fillite", 38.0, ""),
     ("lights/soft", 23.0, "the O (two clipped tori) is drawn otherwise"),
     // finish

@@ -8,9 +8,10 @@
 //! measured); `area_light` an area light of `model = "povray"` (`circular`, `orient`,
 //! `jitter`; `adaptive` is read and the full grid drawn; `area_illumination on` is Sahne's
 //! model, each sample shading by itself), with a spotlight's cone when it is also one.
-//! `fade_distance` with `fade_power` fade every kind. `looks_like`, `projected_through`,
-//! `media_interaction` and `media_attenuation` are read and warned where they would change
-//! the picture.
+//! `fade_distance` with `fade_power` fade every kind. A `looks_like` object is drawn at the
+//! light, casting no shadow (for any light: POV-Ray's casts none for its own only).
+//! `projected_through`, `media_interaction` and `media_attenuation` are read and warned where
+//! they would change the picture.
 
 use sahne_scene::desc::{
     AreaLightDesc, AreaModelDesc, AreaSpotDesc, CylinderLightDesc, DirectionalLightDesc, FadeDesc,
@@ -22,6 +23,7 @@ use super::{Cursor, Cx};
 use crate::block::{Block, Item};
 use crate::error::PovError;
 use crate::transform::Affine;
+use std::rc::Rc;
 
 /// An `area_light`'s settings as read.
 struct Area {
@@ -60,6 +62,7 @@ impl Cx {
             (false, false, false, false);
         let mut shadowless = false;
         let mut fade: (Option<f64>, Option<f64>) = (None, None);
+        let mut looks: Vec<&Block> = Vec::new();
         while let Some(item) = c.next() {
             match item {
                 Item::Value(v, loc) => {
@@ -118,12 +121,9 @@ impl Cx {
                         }
                     }
                 }
+                Item::Block(inner) if inner.kind == "looks_like" => looks.push(inner),
                 Item::Block(inner) => {
                     let msg = match inner.kind.as_str() {
-                        "looks_like" => "light_source `looks_like` is read but not rendered: \
-                                         Sahne has no no_shadow objects, and the object would \
-                                         hide its own light"
-                            .to_string(),
                         "projected_through" => {
                             "light_source `projected_through` is read but not rendered: the \
                              light shines everywhere"
@@ -132,6 +132,19 @@ impl Cx {
                         k => format!("light_source `{k}` is read but not rendered"),
                     };
                     self.warn(&inner.loc, msg);
+                }
+            }
+        }
+        // `looks_like { object }`: the object moved to the light (and by its transforms),
+        // casting no shadow (POV-Ray: none for its own light; Sahne's no_shadow is for all)
+        for l in looks {
+            let mut mat = self.default_mat.clone();
+            mat.no_shadow = true;
+            let ctx = super::Ctx { m: Affine::translate(pos).then(&m), mat: Some(Rc::new(mat)) };
+            for item in &l.items {
+                match item {
+                    Item::Block(o) => self.object(o, &ctx)?,
+                    other => self.warn(&other.loc(), "this part of looks_like is not rendered"),
                 }
             }
         }

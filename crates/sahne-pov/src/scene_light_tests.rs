@@ -119,15 +119,21 @@ fn circular_oriented_and_spot_area_lights_convert_as_povray_draws_them() {
 }
 
 #[test]
-fn looks_like_and_media_options_are_read_and_warned_where_they_would_show() {
+fn looks_like_is_drawn_at_the_light_without_shadow_and_projected_through_is_warned() {
     let c = conv(
         "light_source { <0, 10, 0> rgb 1 media_interaction off media_attenuation on\n\
-           looks_like { sphere { 0, 1 } } projected_through { sphere { 0, 1 } } }",
+           looks_like { sphere { 0, 1 } } projected_through { sphere { 0, 1 } } translate x }",
     );
     assert_eq!(c.desc.lights.len(), 1);
-    assert!(c.desc.objects.is_empty());
+    let [sahne_scene::desc::ObjectDesc::Sphere(s)] = &c.desc.objects[..] else {
+        panic!("{:?}", c.desc.objects)
+    };
+    // moved to the light, then by the light's transforms
+    let moved = s.transform.as_ref().and_then(|t| t.translate);
+    assert!(moved.is_some_and(|t| near(t, [1.0, 10.0, 0.0])), "{:?}", s.transform);
+    let Some(sahne_scene::values::MaterialRef::Inline(m)) = &s.material else { panic!() };
+    assert!(m.no_shadow);
     let w = warnings(&c);
-    assert_eq!(w.len(), 2, "{w:?}");
-    assert!(w[0].contains("`looks_like` is read but not rendered"), "{w:?}");
-    assert!(w[1].contains("`projected_through` is read but not rendered"), "{w:?}");
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("`projected_through` is read but not rendered"), "{w:?}");
 }

@@ -73,7 +73,14 @@ impl Cx {
         while let Some(item) = c.next() {
             match item {
                 Item::Word(w, loc) => match w.as_str() {
-                    "ambient" => m.ambient = mean(c.value("a number or colour")?)?,
+                    "ambient" => {
+                        let a = mean(c.value("a number or colour")?)?;
+                        if a < 0.0 {
+                            // POV-Ray subtracts light with it; Sahne's ambient is >= 0
+                            self.warn(loc, format!("a negative ambient is drawn as 0, found {a}"));
+                        }
+                        m.ambient = a.max(0.0);
+                    }
                     // POV-Ray 3.7 lights the pigment by `ambient * ambient_light + emission`:
                     // with ambient_light 1 (its default) that is Sahne's ambient term of
                     // `ambient + emission`

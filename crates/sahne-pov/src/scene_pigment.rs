@@ -98,7 +98,7 @@ impl Cx {
             } else {
                 maps.textures = Some(list);
             }
-        } else if let Some(pm) = pigment_map {
+        } else if let Some(pm) = pigment_map.filter(|pm| !pm.is_empty()) {
             maps.texture_map = Some(pm);
         } else if let Some(map) = map {
             if map.iter().any(|(.., [f, t])| f + t > 0.0) {
@@ -143,7 +143,14 @@ impl Cx {
                 Item::Block(inner) if inner.kind == "texture_map" => {
                     for e in &inner.items {
                         match e {
-                            Item::Block(e) if e.kind == "[" => {
+                            // `[T]` without a value (an `average`'s) is not read
+                            Item::Block(e)
+                                if e.kind == "["
+                                    && matches!(
+                                        e.items.first(),
+                                        Some(Item::Value(Value::Float(_), _))
+                                    ) =>
+                            {
                                 entries.push(self.texture_map_entry(e)?);
                             }
                             other => self
@@ -260,7 +267,8 @@ impl Cx {
             out.push((v, self.sub_pigment(&body)?));
         }
         if out.is_empty() {
-            return Err(PovError::new(b.loc.clone(), "an empty pigment map"));
+            // every entry was warned of: the pigment keeps its colour
+            self.warn(&b.loc, "a pigment map with no entry Sahne reads is not rendered");
         }
         ascending_in_unit(out.iter_mut().map(|e| &mut e.0));
         Ok(out)

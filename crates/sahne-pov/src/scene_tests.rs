@@ -507,3 +507,18 @@ fn no_shadow_gives_the_object_and_its_parts_a_material_without_shadow() {
     assert!(material_of(&c, 0).no_shadow && material_of(&c, 1).no_shadow);
     assert!(!material_of(&conv("sphere { 0, 1 }"), 0).no_shadow);
 }
+
+#[test]
+fn maps_sahne_cannot_read_and_negative_ambients_are_warnings() {
+    let c = conv(
+        "sphere { 0, 1 pigment { average pigment_map { [function { x } color_map { [0 rgb 0] \
+         [1 rgb 1] }] } } }\n\
+         sphere { 0, 1 texture { average texture_map { [pigment { rgb 1 }] } } }\n\
+         sphere { 0, 1 finish { ambient -0.2 } }",
+    );
+    assert_eq!(c.desc.objects.len(), 3);
+    assert_eq!(material_of(&c, 2).ambient, 0.0);
+    let w: Vec<String> = c.warnings.iter().map(|w| w.to_string()).collect();
+    assert!(w.iter().any(|w| w.contains("a negative ambient is drawn as 0")), "{w:?}");
+    assert!(w.iter().any(|w| w.contains("pigment map with no entry")), "{w:?}");
+}

@@ -1,9 +1,9 @@
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
+use super::oriented;
 use super::poly::roots_in;
 use super::spline::{bounds_of, curve_segments, Segment, SplineKind, SweepError};
-use super::sweep::{around_y, mul, turn_of, Crossings, LocalRay, Part};
-use super::{oriented, LineRoots};
+use super::sweep::{around_y, mul, turn_of, Crossings, LocalRay, Part, Swept};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -55,6 +55,76 @@ impl Lathe {
         Bounds3::new(self.lo.as_vec3(), self.hi.as_vec3())
     }
 
+    /// Whether the line may cross segment `j`'s surface: over the part of `(u0, u1)` where the
+    /// line's height is within the segment's heights, its squared distance from the axis (`a
+    /// u^2 + b u + c`) must reach into the segment's range of squared radii. A cheap test that
+    /// spares the degree-6 root isolation of most segments a line passes far from (a crossing
+    /// is a point of the segment's curve turned about the axis, so it meets both ranges).
+    fn may_cross(
+        &self,
+        j: usize,
+        l: &LocalRay,
+        (u0, u1): (f64, f64),
+        (a, b, c): (f64, f64, f64),
+    ) -> bool {
+        let (slo, shi) = self.seg_bounds[j];
+        let (p, d) = (l.p, l.d);
+        // the heights with a margin for rounding, relative to the lathe's size
+        let m = 1e-9 * (self.hi - self.lo).max_element();
+        let (ua, ub) = ((slo.y - m - p.y) / d.y, (shi.y + m - p.y) / d.y);
+        let (lo, hi) = (ua.min(ub).max(u0), ua.max(ub).min(u1));
+        if lo > hi {
+            return false;
+        }
+        let rho2 = |u: f64| (a * u + b) * u + c;
+        let vertex = if a > 0.0 { (-b / (2.0 * a)).clamp(lo, hi) } else { lo };
+        let (min2, max2) = (rho2(vertex).min(rho2(lo)).min(rho2(hi)), rho2(lo).max(rho2(hi)));
+        let r_max = slo.x.abs().max(shi.x.abs());
+        let r_min = if slo.x > 0.0 {
+            slo.x
+        } else if shi.x < 0.0 {
+            -shi.x
+        } else {
+            0.0
+        };
+        let tol = 1e-9 * (r_max * r_max + m);
+        min2 <= r_max * r_max + tol && max2 >= r_min * r_min - tol
+    }
+
+    /// Whether `p` lies inside the solid, by the half-line rule documented on [`Lathe`].
+    pub fn contains(&self, p: Vec3) -> bool {
+        let q = DVec2::new(((p.x as f64).powi(2) + (p.z as f64).powi(2)).sqrt(), p.y as f64);
+        // the implied discs need no count of their own: the parity of the curve's crossings
+        // flips exactly where a point passes one of them (the half-line sweeps over an end)
+        super::spline::inside_even_odd(&self.segments, &self.seg_bounds, q)
+    }
+
+    /// The surface interaction at parameter `t` found by [`Lathe::intersect`]: the normal is
+    /// the profile's normal turned about the axis, outwards by the parity of the crossing.
+    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
+        let p = ray.at(t);
+        let hits = self.crossings_of(ray);
+        let (index, part) = hits.nearest(t).map_or((0, Part::Side(0, 0.0)), |(i, c)| (i, c.part));
+        let rho = (p.x * p.x + p.z * p.z).sqrt();
+        let across = if rho > 0.0 { Vec3::new(p.x / rho, 0.0, p.z / rho) } else { Vec3::X };
+        let (n, v) = match part {
+            Part::Side(j, s) => {
+                let tan = self.segments[j as usize].tangent(s);
+                let n = (across * tan.y as f32 - Vec3::Y * tan.x as f32).normalize_or(Vec3::Y);
+                (n, (j as f64 + s) as f32 / self.segments.len() as f32)
+            }
+            Part::Bottom => (Vec3::Y, 0.0),
+            Part::Top => (Vec3::Y, 1.0),
+        };
+        // the line enters the solid at its even crossings (it starts outside)
+        let entering = index % 2 == 0;
+        let n = if (ray.dir.dot(n) < 0.0) == entering { n } else { -n };
+        let uv = Vec2::new(turn_of(p), v);
+        oriented(ray, p, (n, n), uv, (around_y(p, n), 1.0))
+    }
+}
+
+impl Swept for Lathe {
     /// Every crossing of the line with the surface, sorted; the implied end discs undrawn.
     fn crossings_of(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::new();
@@ -118,89 +188,5 @@ impl Lathe {
         }
         out.sort();
         out
-    }
-
-    /// Whether the line may cross segment `j`'s surface: over the part of `(u0, u1)` where the
-    /// line's height is within the segment's heights, its squared distance from the axis (`a
-    /// u^2 + b u + c`) must reach into the segment's range of squared radii. A cheap test that
-    /// spares the degree-6 root isolation of most segments a line passes far from (a crossing
-    /// is a point of the segment's curve turned about the axis, so it meets both ranges).
-    fn may_cross(
-        &self,
-        j: usize,
-        l: &LocalRay,
-        (u0, u1): (f64, f64),
-        (a, b, c): (f64, f64, f64),
-    ) -> bool {
-        let (slo, shi) = self.seg_bounds[j];
-        let (p, d) = (l.p, l.d);
-        // the heights with a margin for rounding, relative to the lathe's size
-        let m = 1e-9 * (self.hi - self.lo).max_element();
-        let (ua, ub) = ((slo.y - m - p.y) / d.y, (shi.y + m - p.y) / d.y);
-        let (lo, hi) = (ua.min(ub).max(u0), ua.max(ub).min(u1));
-        if lo > hi {
-            return false;
-        }
-        let rho2 = |u: f64| (a * u + b) * u + c;
-        let vertex = if a > 0.0 { (-b / (2.0 * a)).clamp(lo, hi) } else { lo };
-        let (min2, max2) = (rho2(vertex).min(rho2(lo)).min(rho2(hi)), rho2(lo).max(rho2(hi)));
-        let r_max = slo.x.abs().max(shi.x.abs());
-        let r_min = if slo.x > 0.0 {
-            slo.x
-        } else if shi.x < 0.0 {
-            -shi.x
-        } else {
-            0.0
-        };
-        let tol = 1e-9 * (r_max * r_max + m);
-        min2 <= r_max * r_max + tol && max2 >= r_min * r_min - tol
-    }
-
-    /// Every parameter `t` (any sign) at which the line crosses the closed solid's surface
-    /// (the implied end discs included), ascending.
-    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
-        self.crossings_of(ray).line_roots()
-    }
-
-    /// The closest hit on the curve's surface in `(0, t_max)`.
-    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        self.crossings_of(ray).drawn_in(t_max).next()
-    }
-
-    /// How many times the segment `(0, t_max)` of the ray crosses the curve's surface.
-    pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
-        self.crossings_of(ray).drawn_in(t_max).count() as u32
-    }
-
-    /// Whether `p` lies inside the solid, by the half-line rule documented on [`Lathe`].
-    pub fn contains(&self, p: Vec3) -> bool {
-        let q = DVec2::new(((p.x as f64).powi(2) + (p.z as f64).powi(2)).sqrt(), p.y as f64);
-        // the implied discs need no count of their own: the parity of the curve's crossings
-        // flips exactly where a point passes one of them (the half-line sweeps over an end)
-        super::spline::inside_even_odd(&self.segments, &self.seg_bounds, q)
-    }
-
-    /// The surface interaction at parameter `t` found by [`Lathe::intersect`]: the normal is
-    /// the profile's normal turned about the axis, outwards by the parity of the crossing.
-    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
-        let p = ray.at(t);
-        let hits = self.crossings_of(ray);
-        let (index, part) = hits.nearest(t).map_or((0, Part::Side(0, 0.0)), |(i, c)| (i, c.part));
-        let rho = (p.x * p.x + p.z * p.z).sqrt();
-        let across = if rho > 0.0 { Vec3::new(p.x / rho, 0.0, p.z / rho) } else { Vec3::X };
-        let (n, v) = match part {
-            Part::Side(j, s) => {
-                let tan = self.segments[j as usize].tangent(s);
-                let n = (across * tan.y as f32 - Vec3::Y * tan.x as f32).normalize_or(Vec3::Y);
-                (n, (j as f64 + s) as f32 / self.segments.len() as f32)
-            }
-            Part::Bottom => (Vec3::Y, 0.0),
-            Part::Top => (Vec3::Y, 1.0),
-        };
-        // the line enters the solid at its even crossings (it starts outside)
-        let entering = index % 2 == 0;
-        let n = if (ray.dir.dot(n) < 0.0) == entering { n } else { -n };
-        let uv = Vec2::new(turn_of(p), v);
-        oriented(ray, p, (n, n), uv, (around_y(p, n), 1.0))
     }
 }

@@ -60,6 +60,7 @@ use glam::Vec2;
 
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
+use sweep::Swept;
 
 /// A ray prepared for intersection: its reciprocal direction for slab tests and the shear
 /// constants of the watertight triangle test, computed once per ray.

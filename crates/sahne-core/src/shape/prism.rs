@@ -1,11 +1,11 @@
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
+use super::oriented;
 use super::poly::roots_in;
 use super::spline::{
     bounds_of, inside_even_odd, outline_segments, Segment, SplineKind, SweepError,
 };
-use super::sweep::{Crossings, LocalRay, Part};
-use super::{oriented, LineRoots};
+use super::sweep::{Crossings, LocalRay, Part, Swept};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -98,8 +98,53 @@ impl Prism {
         }
     }
 
+    /// Whether `p` lies inside the solid: between the heights and inside the outline there.
+    pub fn contains(&self, p: Vec3) -> bool {
+        let q = p.as_dvec3();
+        q.y >= self.h1 as f64 && q.y <= self.h2 as f64 && self.in_outline(q.x, q.y, q.z)
+    }
+
+    /// The surface interaction at parameter `t` found by [`Prism::intersect`]: the normal is
+    /// outwards by the parity of the crossing along the line.
+    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
+        let p = ray.at(t);
+        let hits = self.crossings_of(ray);
+        let (index, part) = hits.nearest(t).map_or((0, Part::Top), |(i, c)| (i, c.part));
+        let (n, dpdu, uv) = match part {
+            Part::Side(j, s) => {
+                let seg = &self.segments[j as usize];
+                let (q, tan) = (seg.at(s), seg.tangent(s));
+                let along = Vec3::new(tan.x as f32, 0.0, tan.y as f32);
+                let n = match self.sweep {
+                    Sweep::Linear => Vec3::new(tan.y as f32, 0.0, -tan.x as f32),
+                    // (dp/ds) x (dp/dy) of p = y (X(s), 1, Z(s))
+                    Sweep::Conic => along.cross(Vec3::new(q.x as f32, 1.0, q.y as f32)),
+                };
+                let v = (p.y - self.h1) / (self.h2 - self.h1);
+                let u = (j as f64 + s) as f32 / self.segments.len() as f32;
+                (n.normalize_or(Vec3::X), along, Vec2::new(u, v))
+            }
+            Part::Bottom | Part::Top => {
+                let y = if part == Part::Top { self.h2 } else { self.h1 };
+                let k = if self.sweep == Sweep::Conic { y } else { 1.0 };
+                let (lo, hi) = (self.outline.0.as_vec2() * k, self.outline.1.as_vec2() * k);
+                let at = (Vec2::new(p.x, p.z) - lo.min(hi))
+                    / (hi - lo).abs().max(Vec2::splat(f32::MIN_POSITIVE));
+                (Vec3::Y, Vec3::X, at)
+            }
+        };
+        // the line enters the solid at its even crossings (it starts outside)
+        let entering = index % 2 == 0;
+        let n = if (ray.dir.dot(n) < 0.0) == entering { n } else { -n };
+        let dpdu =
+            (dpdu - n * n.dot(dpdu)).try_normalize().unwrap_or_else(|| n.any_orthonormal_vector());
+        oriented(ray, p, (n, n), uv, (dpdu, 1.0))
+    }
+}
+
+impl Swept for Prism {
     /// Every crossing of the line with the surface, sorted; the ends undrawn when open.
-    pub(crate) fn crossings_of(&self, ray: &Ray) -> Crossings {
+    fn crossings_of(&self, ray: &Ray) -> Crossings {
         let mut out = Crossings::new();
         let Some(l) = LocalRay::new(ray, (self.lo + self.hi) * 0.5) else { return out };
         let Some((u0, u1)) = l.box_range(self.lo, self.hi) else { return out };
@@ -180,63 +225,5 @@ impl Prism {
         }
         out.sort();
         out
-    }
-
-    /// Every parameter `t` (any sign) at which the line crosses the closed surface, ascending.
-    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
-        self.crossings_of(ray).line_roots()
-    }
-
-    /// The closest hit in `(0, t_max)`.
-    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        self.crossings_of(ray).drawn_in(t_max).next()
-    }
-
-    /// How many times the segment `(0, t_max)` of the ray crosses the drawn surface.
-    pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
-        self.crossings_of(ray).drawn_in(t_max).count() as u32
-    }
-
-    /// Whether `p` lies inside the solid: between the heights and inside the outline there.
-    pub fn contains(&self, p: Vec3) -> bool {
-        let q = p.as_dvec3();
-        q.y >= self.h1 as f64 && q.y <= self.h2 as f64 && self.in_outline(q.x, q.y, q.z)
-    }
-
-    /// The surface interaction at parameter `t` found by [`Prism::intersect`]: the normal is
-    /// outwards by the parity of the crossing along the line.
-    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
-        let p = ray.at(t);
-        let hits = self.crossings_of(ray);
-        let (index, part) = hits.nearest(t).map_or((0, Part::Top), |(i, c)| (i, c.part));
-        let (n, dpdu, uv) = match part {
-            Part::Side(j, s) => {
-                let seg = &self.segments[j as usize];
-                let (q, tan) = (seg.at(s), seg.tangent(s));
-                let along = Vec3::new(tan.x as f32, 0.0, tan.y as f32);
-                let n = match self.sweep {
-                    Sweep::Linear => Vec3::new(tan.y as f32, 0.0, -tan.x as f32),
-                    // (dp/ds) x (dp/dy) of p = y (X(s), 1, Z(s))
-                    Sweep::Conic => along.cross(Vec3::new(q.x as f32, 1.0, q.y as f32)),
-                };
-                let v = (p.y - self.h1) / (self.h2 - self.h1);
-                let u = (j as f64 + s) as f32 / self.segments.len() as f32;
-                (n.normalize_or(Vec3::X), along, Vec2::new(u, v))
-            }
-            Part::Bottom | Part::Top => {
-                let y = if part == Part::Top { self.h2 } else { self.h1 };
-                let k = if self.sweep == Sweep::Conic { y } else { 1.0 };
-                let (lo, hi) = (self.outline.0.as_vec2() * k, self.outline.1.as_vec2() * k);
-                let at = (Vec2::new(p.x, p.z) - lo.min(hi))
-                    / (hi - lo).abs().max(Vec2::splat(f32::MIN_POSITIVE));
-                (Vec3::Y, Vec3::X, at)
-            }
-        };
-        // the line enters the solid at its even crossings (it starts outside)
-        let entering = index % 2 == 0;
-        let n = if (ray.dir.dot(n) < 0.0) == entering { n } else { -n };
-        let dpdu =
-            (dpdu - n * n.dot(dpdu)).try_normalize().unwrap_or_else(|| n.any_orthonormal_vector());
-        oriented(ray, p, (n, n), uv, (dpdu, 1.0))
     }
 }

@@ -5,6 +5,7 @@
 
 use glam::Vec3;
 
+use super::sweep::Swept;
 use super::{LineRoots, Shape};
 use crate::geometry::Ray;
 

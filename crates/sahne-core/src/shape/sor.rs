@@ -1,9 +1,9 @@
 use glam::{DVec2, DVec3, Vec2, Vec3};
 
+use super::oriented;
 use super::poly::roots_in;
 use super::spline::SweepError;
-use super::sweep::{around_y, mul_linear, turn_of, Crossings, LocalRay, Part};
-use super::{oriented, LineRoots};
+use super::sweep::{around_y, mul_linear, turn_of, Crossings, LocalRay, Part, Swept};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
 
@@ -98,6 +98,36 @@ impl Sor {
         Bounds3::new(Vec3::new(-r, y0 as f32, -r), Vec3::new(r, y1 as f32, r))
     }
 
+    /// Whether `p` lies inside the solid (its surface included).
+    pub fn contains(&self, p: Vec3) -> bool {
+        let (y, rho2) = (p.y as f64, (p.x as f64).powi(2) + (p.z as f64).powi(2));
+        let (ylo, yhi) = self.y_range();
+        if !(y >= ylo && y <= yhi) {
+            return false;
+        }
+        let s = self.spans.iter().find(|s| y <= s.y1).unwrap_or(&self.spans[0]);
+        rho2 <= s.r2((y - s.y0) / (s.y1 - s.y0))
+    }
+
+    /// The surface interaction at parameter `t` found by [`Sor::intersect`]: on the side the
+    /// outward normal is the gradient of `x^2 + z^2 - r^2(y)`.
+    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
+        let p = ray.at(t);
+        let part = self.crossings_of(ray).nearest(t).map_or(Part::Top, |(_, c)| c.part);
+        let rho = (p.x * p.x + p.z * p.z).sqrt();
+        let n = n_of(self, part, p);
+        let (base, top) = self.end_r2();
+        let v = match part {
+            Part::Side(j, w) => (j as f64 + w) as f32 / self.spans.len() as f32,
+            Part::Bottom => rho / (base.sqrt() as f32).max(f32::MIN_POSITIVE) - 1.0,
+            Part::Top => 2.0 - rho / (top.sqrt() as f32).max(f32::MIN_POSITIVE),
+        };
+        let uv = Vec2::new(turn_of(p), v);
+        oriented(ray, p, (n, n), uv, (around_y(p, n), 1.0))
+    }
+}
+
+impl Swept for Sor {
     /// Every crossing of the line with the surface, the end discs included (marked undrawn
     /// when open).
     fn crossings_of(&self, ray: &Ray) -> Crossings {
@@ -149,49 +179,6 @@ impl Sor {
         }
         out.sort();
         out
-    }
-
-    /// Every parameter `t` (any sign) at which the line crosses the closed surface, ascending.
-    pub fn line_roots(&self, ray: &Ray) -> LineRoots {
-        self.crossings_of(ray).line_roots()
-    }
-
-    /// The closest hit in `(0, t_max)`.
-    pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        self.crossings_of(ray).drawn_in(t_max).next()
-    }
-
-    /// How many times the segment `(0, t_max)` of the ray crosses the drawn surface.
-    pub fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
-        self.crossings_of(ray).drawn_in(t_max).count() as u32
-    }
-
-    /// Whether `p` lies inside the solid (its surface included).
-    pub fn contains(&self, p: Vec3) -> bool {
-        let (y, rho2) = (p.y as f64, (p.x as f64).powi(2) + (p.z as f64).powi(2));
-        let (ylo, yhi) = self.y_range();
-        if !(y >= ylo && y <= yhi) {
-            return false;
-        }
-        let s = self.spans.iter().find(|s| y <= s.y1).unwrap_or(&self.spans[0]);
-        rho2 <= s.r2((y - s.y0) / (s.y1 - s.y0))
-    }
-
-    /// The surface interaction at parameter `t` found by [`Sor::intersect`]: on the side the
-    /// outward normal is the gradient of `x^2 + z^2 - r^2(y)`.
-    pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
-        let p = ray.at(t);
-        let part = self.crossings_of(ray).nearest(t).map_or(Part::Top, |(_, c)| c.part);
-        let rho = (p.x * p.x + p.z * p.z).sqrt();
-        let n = n_of(self, part, p);
-        let (base, top) = self.end_r2();
-        let v = match part {
-            Part::Side(j, w) => (j as f64 + w) as f32 / self.spans.len() as f32,
-            Part::Bottom => rho / (base.sqrt() as f32).max(f32::MIN_POSITIVE) - 1.0,
-            Part::Top => 2.0 - rho / (top.sqrt() as f32).max(f32::MIN_POSITIVE),
-        };
-        let uv = Vec2::new(turn_of(p), v);
-        oriented(ray, p, (n, n), uv, (around_y(p, n), 1.0))
     }
 }
 

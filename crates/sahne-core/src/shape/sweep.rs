@@ -39,6 +39,29 @@ pub(crate) struct Crossings {
     n: usize,
 }
 
+/// A swept solid (sor, lathe, prism): from every crossing of a line with its closed surface
+/// follow the line's roots, the nearest hit and the number of crossings.
+pub(crate) trait Swept {
+    /// Every crossing of the line of `ray` with the closed surface (the implied end discs and
+    /// an open shape's ends included, not drawn), ascending.
+    fn crossings_of(&self, ray: &Ray) -> Crossings;
+
+    /// Every parameter `t` (any sign) at which the line crosses the closed surface, ascending.
+    fn line_roots(&self, ray: &Ray) -> LineRoots {
+        self.crossings_of(ray).line_roots()
+    }
+
+    /// The closest hit on the drawn surface in `(0, t_max)`.
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
+        self.crossings_of(ray).drawn_in(t_max).next()
+    }
+
+    /// How many times the segment `(0, t_max)` of the ray crosses the drawn surface.
+    fn crossings(&self, ray: &Ray, t_max: f32) -> u32 {
+        self.crossings_of(ray).drawn_in(t_max).count() as u32
+    }
+}
+
 impl Crossings {
     pub fn new() -> Self {
         Crossings { c: [Crossing { t: 0.0, part: Part::Bottom, drawn: false }; CAP], n: 0 }

@@ -7,6 +7,7 @@ use glam::{Vec2, Vec3};
 use proptest::prelude::*;
 
 use super::solid_tests::march_agrees;
+use super::sweep::Swept;
 use super::testutil::{dir, vec3};
 use super::{
     AaBox, Cone, Csg, CsgLeaf, CsgOp, CsgTree, Lathe, Prism, RayQuery, Shape, Sor, SplineKind,

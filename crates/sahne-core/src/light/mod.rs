@@ -141,8 +141,8 @@ impl Light {
             }
             Light::Spot { position, axis, cos_outer, cos_inner, intensity, tightness, falloff } => {
                 let d = position - p;
-                let cos = (-d).normalize_or_zero().dot(axis);
-                let f = spot_falloff(cos, cos_outer, cos_inner) * povray::tight(cos, tightness);
+                let cone = SpotCone { axis, cos_outer, cos_inner, tightness };
+                let f = cone.factor((-d).normalize_or_zero());
                 (f > 0.0).then_some(())?;
                 point_sample(position, d, faded(intensity * f, falloff, d.length_squared()))
             }
@@ -205,9 +205,15 @@ fn spot_falloff(cos: f32, cos_outer: f32, cos_inner: f32) -> f32 {
     } else if cos <= cos_outer {
         0.0
     } else {
-        let x = (cos - cos_outer) / (cos_inner - cos_outer);
-        x * x * (3.0 - 2.0 * x)
+        smoothstep((cos - cos_outer) / (cos_inner - cos_outer))
     }
+}
+
+/// `3 x^2 - 2 x^3`: from 0 at `x = 0` to 1 at `x = 1` with level ends (the edges of spot and
+/// cylinder lights).
+#[inline]
+fn smoothstep(x: f32) -> f32 {
+    x * x * (3.0 - 2.0 * x)
 }
 
 #[cfg(test)]

@@ -22,7 +22,7 @@
 
 use glam::Vec3;
 
-use super::{faded, point_sample, spot_falloff, Falloff, LightSample};
+use super::{faded, point_sample, smoothstep, spot_falloff, Falloff, LightSample};
 use crate::math::Rgb;
 use crate::sampler::Rng;
 
@@ -47,8 +47,7 @@ impl Beam {
         let edge = if r <= self.radius {
             1.0
         } else {
-            let x = (self.falloff - r) / (self.falloff - self.radius);
-            x * x * (3.0 - 2.0 * x)
+            smoothstep((self.falloff - r) / (self.falloff - self.radius))
         };
         if self.tightness == 0.0 {
             edge

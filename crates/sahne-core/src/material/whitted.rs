@@ -117,7 +117,7 @@ impl WhittedMaterial {
         if self.metallic == 0.0 {
             Rgb::WHITE
         } else {
-            Rgb::WHITE * (1.0 - self.metallic) + c * self.metallic
+            metallic_tint(c, self.metallic)
         }
     }
 }

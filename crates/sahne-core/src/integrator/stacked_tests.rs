@@ -6,7 +6,7 @@
 
 use std::sync::Arc;
 
-use glam::{Affine3A, Vec3};
+use glam::Vec3;
 
 use super::{Integrator, RayStats, Whitted};
 use crate::camera::Camera;
@@ -18,7 +18,7 @@ use crate::primitive::Primitive;
 use crate::sampler::Rng;
 use crate::scene::{Scene, SceneParts};
 use crate::shape::{Plane, Shape};
-use crate::texture::{Colors, Pattern, SeeThrough, SolidPattern, Texture, Wave};
+use crate::texture::{grey, Pattern, SeeThrough, Texture};
 
 const ORANGE: Rgb = Rgb::new(1.0, 0.5, 0.0);
 const BLUE: Rgb = Rgb::new(0.0, 0.0, 1.0);
@@ -120,15 +120,7 @@ fn a_lower_layers_highlight_is_weighted_by_what_passes_the_layers_above() {
 }
 
 fn constant_see_through(kt: f32, filter: f32) -> Option<Arc<SeeThrough>> {
-    let pattern = Arc::new(SolidPattern {
-        pattern: Pattern::Gradient(Vec3::X),
-        to_pattern: Affine3A::IDENTITY,
-        wave: Wave::Ramp,
-        frequency: 1.0,
-        phase: 0.0,
-        colors: Colors::Map(vec![(0.0, Rgb::WHITE)]),
-        turbulence: None,
-    });
+    let pattern = Arc::new(grey(Pattern::Gradient(Vec3::X)));
     Some(Arc::new(SeeThrough { pattern, map: vec![(0.0, kt, filter)] }))
 }
 

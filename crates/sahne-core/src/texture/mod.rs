@@ -18,6 +18,8 @@ pub use data::{TextureData, TextureSlot};
 pub use ewa::MAX_ANISOTROPY;
 pub use filter::{FilterMode, Filtering, PyramidRequests, Pyramids, UvFootprint};
 pub use mip::{bilerp, downsample, Grid, Level, Pyramid, RawGrid, Texel};
+#[cfg(test)]
+pub(crate) use pattern::grey;
 pub use pattern::{Colors, Pattern, SolidBump, SolidPattern, Turbulence, Wave, BUMP_SCALE};
 pub use see_through::SeeThrough;
 

@@ -426,23 +426,26 @@ impl SolidBump {
     }
 }
 
+/// Pattern `p` in world space, with its default wave and a map from black at 0 to white at 1
+/// (the tests' pattern).
+#[cfg(test)]
+pub(crate) fn grey(p: Pattern) -> SolidPattern {
+    SolidPattern {
+        pattern: p,
+        to_pattern: Affine3A::IDENTITY,
+        wave: p.default_wave(),
+        frequency: 1.0,
+        phase: 0.0,
+        colors: Colors::Map(vec![(0.0, Rgb::BLACK), (1.0, Rgb::WHITE)]),
+        turbulence: None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::texture::Texture;
     use std::sync::Arc;
-
-    fn grey(p: Pattern) -> SolidPattern {
-        SolidPattern {
-            pattern: p,
-            to_pattern: Affine3A::IDENTITY,
-            wave: p.default_wave(),
-            frequency: 1.0,
-            phase: 0.0,
-            colors: Colors::Map(vec![(0.0, Rgb::BLACK), (1.0, Rgb::WHITE)]),
-            turbulence: None,
-        }
-    }
 
     #[test]
     fn a_gradient_ramps_along_its_axis_and_repeats() {

@@ -33,21 +33,11 @@ impl SeeThrough {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::Rgb;
-    use crate::texture::{Colors, Pattern, Wave};
-    use glam::Affine3A;
+    use crate::texture::{grey, Pattern};
 
     #[test]
     fn transparency_follows_the_pattern_between_its_entries() {
-        let pattern = Arc::new(SolidPattern {
-            pattern: Pattern::Gradient(Vec3::X),
-            to_pattern: Affine3A::IDENTITY,
-            wave: Wave::Ramp,
-            frequency: 1.0,
-            phase: 0.0,
-            colors: Colors::Map(vec![(0.0, Rgb::WHITE)]),
-            turbulence: None,
-        });
+        let pattern = Arc::new(grey(Pattern::Gradient(Vec3::X)));
         let s = SeeThrough { pattern, map: vec![(0.2, 0.0, 0.0), (0.6, 0.8, 0.5)] };
         assert_eq!(s.at(Vec3::new(0.1, 0.0, 0.0)), (0.0, 0.0));
         let (kt, f) = s.at(Vec3::new(0.4, 3.0, 0.0));

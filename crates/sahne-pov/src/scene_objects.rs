@@ -569,11 +569,16 @@ impl Cx {
         Ok(())
     }
 
+    /// A texture of its own (a layer, an entry of a texture map) starts from POV-Ray's
+    /// default texture, without its layers.
+    pub(super) fn layer_base(&self) -> MaterialDesc {
+        MaterialDesc { layers: Vec::new(), ..self.default_mat.clone() }
+    }
+
     /// A texture laid over `m` (POV-Ray's layered textures): its own colour, finish and
     /// normal, on POV-Ray's default texture, lit in proportion to how opaque it is.
     fn texture_layer(&mut self, b: &Block, m: &mut MaterialDesc) -> Result<(), PovError> {
-        let mut layer = self.default_mat.clone();
-        layer.layers.clear();
+        let mut layer = self.layer_base();
         self.texture(b, &mut layer)?;
         // a layered texture inside a layer: its layers go on top of the stack
         let above = std::mem::take(&mut layer.layers);

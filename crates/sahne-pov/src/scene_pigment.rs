@@ -24,7 +24,6 @@ use crate::block::{Block, Item};
 use crate::error::PovError;
 use crate::transform::Affine;
 use crate::value::Value;
-use std::rc::Rc;
 
 impl Cx {
     /// A `pigment { .. }` block into `m.color` (and `m.transparency`).
@@ -159,8 +158,7 @@ impl Cx {
                     }
                 }
                 Item::Block(inner) if inner.kind == "texture" && spec.is_checker() => {
-                    let mut t = self.default_mat.clone();
-                    t.layers.clear();
+                    let mut t = self.layer_base();
                     self.texture(inner, &mut t)?;
                     entries.push((entries.len() as f64, t));
                 }
@@ -221,13 +219,11 @@ impl Cx {
     /// `[v texture { .. }]` of a texture map: its value and a texture's body (`[0.2 T]`,
     /// `[0.4 pigment { .. } finish { .. } rotate x*90]`).
     fn texture_map_entry(&mut self, e: &Block) -> Result<(f64, MaterialDesc), PovError> {
-        let item = Item::Block(Rc::new(e.clone()));
-        let Some((v, body)) = map_entry(&item, "texture") else {
+        let Some((v, body)) = map_entry(e, "texture") else {
             let msg = "a texture map entry is `[value texture { .. }]`";
             return Err(PovError::new(e.loc.clone(), msg));
         };
-        let mut t = self.default_mat.clone();
-        t.layers.clear();
+        let mut t = self.layer_base();
         self.texture(&body, &mut t)?;
         if !t.layers.is_empty() {
             self.warn(&e.loc, "the upper layers of a texture map's entry are not rendered");
@@ -260,7 +256,11 @@ impl Cx {
     fn pigment_map(&mut self, b: &Block) -> Result<Vec<(f64, TextureDesc)>, PovError> {
         let mut out = Vec::new();
         for item in &b.items {
-            let Some((v, body)) = map_entry(item, "pigment") else {
+            let entry = match item {
+                Item::Block(e) => map_entry(e, "pigment"),
+                _ => None,
+            };
+            let Some((v, body)) = entry else {
                 self.warn(&item.loc(), "this part of the pigment map is not rendered");
                 continue;
             };
@@ -595,8 +595,7 @@ impl Spec {
 
 /// A map entry `[v ..]` as its value and the rest as a block of `kind` (a pigment's or a
 /// texture's body); `None` when the item is no entry that starts with a number.
-fn map_entry(item: &Item, kind: &str) -> Option<(f64, Block)> {
-    let Item::Block(e) = item else { return None };
+fn map_entry(e: &Block, kind: &str) -> Option<(f64, Block)> {
     let (Some(Item::Value(Value::Float(v), _)), true) = (e.items.first(), e.kind == "[") else {
         return None;
     };

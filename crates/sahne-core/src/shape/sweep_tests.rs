@@ -335,8 +335,14 @@ proptest! {
         let along = Vec3::new(-a.sin(), 0.0, a.cos());
         let p = across * (1.0 + 1e-4 * off) + Vec3::Y * y;
         let ray = Ray::new(p - along * 3.0, along + Vec3::Y * 0.01 * off);
-        check_line(&l, &ray, 6.0, 1e-3)?;
+        // closer than 2e-6 to tangent, the marched points (f32, about 3 from the origin: 2.4e-7
+        // apart from the line) cannot tell inside from outside over the chord, which is then
+        // shorter than 4e-3: there the roots must only pair up
+        if off.abs() >= 0.02 {
+            check_line(&l, &ray, 6.0, 1e-3)?;
+        }
         let n = l.line_roots(&ray).unwrap().len();
+        prop_assert!(n % 2 == 0, "{} roots of a closed lathe", n);
         prop_assert!(if off < -0.05 { n == 2 } else if off > 0.05 { n == 0 } else { true }, "{}", n);
         // along the axes the line through the vertex (0.2, 0.2) meets three more of the star's
         // vertices at once, crossing at two and touching at two: there the quadratic prism can

@@ -99,7 +99,7 @@ impl Lathe {
         super::spline::inside_even_odd(&self.segments, &self.seg_bounds, q)
     }
 
-    /// The surface interaction at parameter `t` found by [`Lathe::intersect`]: the normal is
+    /// The surface interaction at parameter `t` of a hit on the drawn surface: the normal is
     /// the profile's normal turned about the axis, outwards by the parity of the crossing.
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);

@@ -104,7 +104,7 @@ impl Prism {
         q.y >= self.h1 as f64 && q.y <= self.h2 as f64 && self.in_outline(q.x, q.y, q.z)
     }
 
-    /// The surface interaction at parameter `t` found by [`Prism::intersect`]: the normal is
+    /// The surface interaction at parameter `t` of a hit on the drawn surface: the normal is
     /// outwards by the parity of the crossing along the line.
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);

@@ -109,7 +109,7 @@ impl Sor {
         rho2 <= s.r2((y - s.y0) / (s.y1 - s.y0))
     }
 
-    /// The surface interaction at parameter `t` found by [`Sor::intersect`]: on the side the
+    /// The surface interaction at parameter `t` of a hit on the drawn surface: on the side the
     /// outward normal is the gradient of `x^2 + z^2 - r^2(y)`.
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);

@@ -149,10 +149,12 @@ proptest! {
         let si = p.interaction(&ray, t);
         prop_assert!((si.ng.length() - 1.0).abs() < 1e-5);
         prop_assert_eq!(si.front_face, si.ng.dot(ray.dir) < 0.0);
-        // outward: the polynomial grows along the normal
+        // outward: the polynomial grows along the normal (a step that f32 can take at the hit:
+        // a ray nearly along the hyperboloid's asymptote meets it far out)
         let g = p.gradient(si.p.as_dvec3());
         prop_assert!(g.as_vec3().normalize().dot(si.ng) > 0.999);
-        prop_assert!(p.value((si.p + si.ng * 1e-3).as_dvec3()) > p.value((si.p - si.ng * 1e-3).as_dvec3()));
+        let h = 1e-3 * (1.0 + si.p.length());
+        prop_assert!(p.value((si.p + si.ng * h).as_dvec3()) > p.value((si.p - si.ng * h).as_dvec3()));
     }
 
     #[test]

@@ -204,7 +204,11 @@ proptest! {
         prop_assert!((ray.at(t) - target).length() < 1e-4 * dist.max(1.0) * 4.0);
         let si = c.interaction(&ray, t);
         prop_assert!(si.front_face);
-        prop_assert!((si.ng - n).length() < 1e-3, "{} vs {}", si.ng, n);
+        // a hit point off by e turns the normal by about e / r where the side's radius is r:
+        // near the tip of a thin cone f32's error in the point alone is worth degrees
+        let r_here = c.base_radius + (c.cap_radius - c.base_radius) * f;
+        let tol = 1e-3 + 2.0 * (si.p - target).length() / r_here;
+        prop_assert!((si.ng - n).length() < tol, "{} vs {} (tolerance {})", si.ng, n, tol);
         prop_assert!((si.dpdu.length() - 1.0).abs() < 1e-4 && si.dpdu.dot(si.ns).abs() < 1e-4);
         prop_assert!(grown(&Shape::Cone(c), 1e-4).contains(si.p));
         // convex: a ray spawned outwards from the hit leaves it for good

@@ -21,13 +21,13 @@ fn hit(shape: &Shape, meshes: &[Mesh], origin: Vec3, target: Vec3) -> Option<Sur
 }
 
 /// The change of (u, v) for a step of length `h` along `d` from `si`, found by a ray shot
-/// down the normal at the stepped point; u wraps (the sphere's seam).
+/// down the normal at the stepped point; u and v wrap (the seams of spheres, cones and tori:
+/// a small step never moves a coordinate by half its range otherwise).
 fn uv_step(shape: &Shape, meshes: &[Mesh], si: &SurfaceInteraction, d: Vec3, h: f32) -> Vec2 {
     let q = si.p + d * h;
     let si2 = hit(shape, meshes, q + si.ns * (4.0 * h), q).expect("the stepped point is hit");
-    let mut du = si2.uv - si.uv;
-    du.x -= du.x.round() * (du.x.abs() > 0.5) as u8 as f32;
-    du
+    let du = si2.uv - si.uv;
+    du.map(|c| if c.abs() > 0.5 { c - c.round() } else { c })
 }
 
 /// Checks the frame at the hit of `origin -> target`; `None` when the ray missed.

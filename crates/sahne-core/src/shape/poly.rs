@@ -5,6 +5,11 @@
 //! exactly one simple root; a double root, where the sign does not change, is skipped. This
 //! finds close pairs of roots (grazing rays) that closed-form quartic solutions lose to
 //! cancellation, and never reports a root twice.
+//!
+//! Newton's steps start where they converge fastest: a quadratic's root from its closed form
+//! (then polished), any other from the end of the bracket where the polynomial and its
+//! curvature share their sign (Fourier's condition: from there the steps approach the root
+//! from one side), else from the false-position point.
 
 /// The highest degree [`roots_in`] solves (POV-Ray's `poly` goes to 15).
 pub(crate) const MAX_DEGREE: usize = 16;
@@ -13,6 +18,34 @@ pub(crate) const MAX_DEGREE: usize = 16;
 /// finite interval `(lo, hi)` at which the polynomial changes sign, ascending; the count of
 /// valid entries is returned beside them. Roots of even multiplicity (tangencies) are left out.
 pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize) {
+    isolate(c, lo, hi, false)
+}
+
+/// The first root [`roots_in`] would give, found without polishing the ones after it.
+pub(crate) fn first_root_in(c: &[f64], lo: f64, hi: f64) -> Option<f64> {
+    let (r, n) = isolate(c, lo, hi, true);
+    (n > 0).then_some(r[0])
+}
+
+/// The nearest hit of a ray among the roots of `c` in `(lo, hi)`: the first whose ray
+/// parameter `to_t(root)`, rounded to f32, lies in `(0, t_max)`. The roots after the first are
+/// polished only when the first rounds out of that range.
+pub(crate) fn first_hit(
+    c: &[f64],
+    (lo, hi): (f64, f64),
+    t_max: f32,
+    to_t: impl Fn(f64) -> f64,
+) -> Option<f32> {
+    let t = to_t(first_root_in(c, lo, hi)?) as f32;
+    if t > 0.0 && t < t_max {
+        return Some(t);
+    }
+    let (r, n) = roots_in(c, lo, hi);
+    r[..n].iter().map(|&s| to_t(s) as f32).find(|&t| t > 0.0 && t < t_max)
+}
+
+/// The roots of `c` in `(lo, hi)` ([`roots_in`]), or only the first when `first`.
+fn isolate(c: &[f64], lo: f64, hi: f64, first: bool) -> ([f64; MAX_DEGREE], usize) {
     let mut out = [0.0; MAX_DEGREE];
     let n = c.len().saturating_sub(1);
     let finite = lo.is_finite() && hi.is_finite();
@@ -21,11 +54,8 @@ pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize
         return (out, 0);
     }
     if n == 1 {
-        if c[1] == 0.0 {
-            return (out, 0);
-        }
         let t = -c[0] / c[1];
-        if t > lo && t < hi {
+        if c[1] != 0.0 && t > lo && t < hi {
             out[0] = t;
             return (out, 1);
         }
@@ -36,20 +66,20 @@ pub(crate) fn roots_in(c: &[f64], lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize
     for i in 1..=n {
         dc[i - 1] = c[i] * i as f64;
     }
-    let (crit, nc) = roots_in(&dc[..n], lo, hi);
+    let (crit, nc) = isolate(&dc[..n], lo, hi, false);
     // the monotonic pieces: lo, the critical points, hi
-    let mut ends = [0.0; MAX_DEGREE + 2];
-    ends[0] = lo;
-    ends[1..=nc].copy_from_slice(&crit[..nc]);
-    ends[nc + 1] = hi;
     let mut count = 0;
-    for w in ends[..nc + 2].windows(2) {
-        let (a, b) = (w[0], w[1]);
-        let (fa, fb) = (eval(c, a), eval(c, b));
+    let (mut a, mut fa) = (lo, eval(c, lo));
+    for b in crit[..nc].iter().copied().chain([hi]) {
+        let fb = eval(c, b);
         if (fa < 0.0) != (fb < 0.0) && count < MAX_DEGREE {
-            out[count] = bracketed_root(c, &dc[..n], a, b, fa);
+            out[count] = bracketed_root(c, (a, fa), (b, fb));
             count += 1;
+            if first {
+                break;
+            }
         }
+        (a, fa) = (b, fb);
     }
     (out, count)
 }
@@ -60,18 +90,65 @@ pub(crate) fn eval(c: &[f64], t: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &k| acc * t + k)
 }
 
+/// The polynomial and its first and second derivatives at `t`, by one Horner pass.
+#[inline]
+fn eval_derivatives(c: &[f64], t: f64) -> [f64; 3] {
+    let [mut f, mut d, mut dd] = [0.0; 3];
+    for &k in c.iter().rev() {
+        dd = dd * t + d;
+        d = d * t + f;
+        f = f * t + k;
+    }
+    [f, d, 2.0 * dd]
+}
+
+/// The root in `(a, b)` of the quadratic `c` by the closed form (each root from the formula
+/// without cancellation), when one lands there.
+fn quadratic_root_in(c: &[f64], a: f64, b: f64) -> Option<f64> {
+    let disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+    // (a NaN discriminant fails the test too)
+    if disc.is_nan() || disc < 0.0 || c[2] == 0.0 {
+        return None;
+    }
+    let q = -0.5 * (c[1] + disc.sqrt().copysign(c[1]));
+    let roots = [q / c[2], if q != 0.0 { c[0] / q } else { 0.0 }];
+    roots.into_iter().find(|&r| r > a && r < b)
+}
+
+/// Where Newton's steps for the root in `(a, b)` start (see the module's documentation).
+fn newton_start(c: &[f64], (a, fa): (f64, f64), (b, fb): (f64, f64)) -> f64 {
+    if c.len() == 3 {
+        if let Some(r) = quadratic_root_in(c, a, b) {
+            return r;
+        }
+    }
+    if fb * eval_derivatives(c, b)[2] > 0.0 {
+        return b;
+    }
+    if fa * eval_derivatives(c, a)[2] > 0.0 {
+        return a;
+    }
+    let secant = a - fa * (b - a) / (fb - fa);
+    if secant > a && secant < b {
+        secant
+    } else {
+        0.5 * (a + b)
+    }
+}
+
 /// The single root in `[a, b]` of a polynomial monotonic there whose sign differs at the two
-/// ends (`fa` its value at `a`): Newton steps, falling back to bisection whenever a step would
-/// leave the bracket or not shrink to half the step before last (the rule of `rtsafe`).
-fn bracketed_root(c: &[f64], dc: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
+/// ends (`fa`, `fb` its values there): Newton steps, falling back to bisection whenever a step
+/// would leave the bracket or not shrink to half the step before last (the rule of `rtsafe`).
+fn bracketed_root(c: &[f64], (a0, fa): (f64, f64), (b0, fb): (f64, f64)) -> f64 {
+    let (mut a, mut b) = (a0, b0);
     let neg_at_a = fa < 0.0;
-    let mut t = 0.5 * (a + b);
+    let mut t = newton_start(c, (a, fa), (b, fb));
     let (mut dx, mut dx_old) = (b - a, b - a);
     // done when a step is below 1e-13 of the first bracket (and of t): far below what the f32
     // result keeps, and reached in a few Newton steps
     let tol0 = 1e-13 * (b - a);
     for _ in 0..100 {
-        let f = eval(c, t);
+        let [f, df, _] = eval_derivatives(c, t);
         if f == 0.0 {
             return t;
         }
@@ -81,15 +158,19 @@ fn bracketed_root(c: &[f64], dc: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64
         } else {
             b = t;
         }
-        let df = eval(dc, t);
         let newton = t - f / df;
+        let tol = tol0.max(1e-15 * t.abs());
+        if df != 0.0 && (newton - t).abs() <= tol && newton >= a && newton <= b {
+            // the next step would be below the tolerance: converged
+            return newton;
+        }
         let slow = (2.0 * f).abs() > (dx_old * df).abs();
         dx_old = dx;
         let next =
             if df == 0.0 || !(newton > a && newton < b) || slow { 0.5 * (a + b) } else { newton };
         dx = next - t;
         t = next;
-        if dx.abs() <= tol0.max(1e-15 * t.abs()) {
+        if dx.abs() <= tol {
             return t;
         }
     }
@@ -134,7 +215,16 @@ mod tests {
     #[test]
     fn roots_outside_the_interval_are_left_out() {
         let (r, n) = roots_in(&[24.0, -50.0, 35.0, -10.0, 1.0], 1.5, 3.5);
-        assert_eq!((n, r[0], r[1]), (2, 2.0, 3.0));
+        assert_eq!(n, 2);
+        assert!((r[0] - 2.0).abs() < 1e-12 && (r[1] - 3.0).abs() < 1e-12, "{r:?}");
+        // the first root alone, and the first whose ray parameter lies ahead
+        assert!(
+            (first_root_in(&[24.0, -50.0, 35.0, -10.0, 1.0], 1.5, 3.5).unwrap() - 2.0).abs()
+                < 1e-12
+        );
+        assert_eq!(first_root_in(&[24.0, -50.0, 35.0, -10.0, 1.0], 4.5, 9.0), None);
+        let hit = first_hit(&[24.0, -50.0, 35.0, -10.0, 1.0], (0.0, 10.0), 10.0, |s| s - 2.5);
+        assert!((hit.unwrap() - 0.5).abs() < 1e-6, "{hit:?}");
     }
 
     #[test]

@@ -5,7 +5,7 @@
 use glam::{DVec3, Vec3};
 
 use super::implicit::{gradient_interaction, Line};
-use super::poly::{eval, roots_in, MAX_DEGREE};
+use super::poly::{eval, first_hit, roots_in, MAX_DEGREE};
 use super::LineRoots;
 use crate::geometry::{Ray, SurfaceInteraction};
 
@@ -56,11 +56,12 @@ pub fn poly_exponents(order: u32) -> Vec<[u8; 3]> {
     out
 }
 
-/// The coefficients of `(a + b s)^m` for `m` in `0..=n`, each as `[c_0, c_1, ...]`.
-fn binomial_powers(a: f64, b: f64, n: usize) -> [[f64; MAX_DEGREE]; MAX_DEGREE] {
-    let mut out = [[0.0; MAX_DEGREE]; MAX_DEGREE];
+/// The coefficients of `(a + b s)^m` for `m` in `0..N` (`N` at most [`MAX_DEGREE`]), each as
+/// `[c_0, c_1, ...]`.
+fn binomial_powers<const N: usize>(a: f64, b: f64) -> [[f64; N]; N] {
+    let mut out = [[0.0; N]; N];
     out[0][0] = 1.0;
-    for m in 1..=n.min(MAX_DEGREE - 1) {
+    for m in 1..N {
         let (prev, rest) = out.split_at_mut(m);
         let (prev, cur) = (&prev[m - 1], &mut rest[0]);
         for k in 0..m {
@@ -138,15 +139,27 @@ impl PolySurface {
         g
     }
 
-    /// The polynomial along `line`, in its distance `s`: `c[0] + c[1] s + ...`, with the
-    /// leading coefficients that vanish (to rounding, against the largest) dropped.
-    fn along(&self, line: &Line) -> Vec<f64> {
+    /// The polynomial along `line`, in its distance `s`: `c[0] + c[1] s + ...` (the count of
+    /// coefficients beside them), with the leading coefficients that vanish (to rounding,
+    /// against the largest) dropped.
+    fn along(&self, line: &Line) -> ([f64; MAX_DEGREE], usize) {
+        // tables the size of the order: the quartics of most scenes need 5 by 5
+        if self.order <= 4 {
+            self.along_sized::<5>(line)
+        } else {
+            self.along_sized::<MAX_DEGREE>(line)
+        }
+    }
+
+    /// [`PolySurface::along`] with tables of `N > order` entries: each non-zero term
+    /// `x^i y^j z^k`, with the coordinates linear in s, is the product of the three powers.
+    fn along_sized<const N: usize>(&self, line: &Line) -> ([f64; MAX_DEGREE], usize) {
         let n = self.order as usize;
-        let px = binomial_powers(line.p.x, line.dir.x, n);
-        let py = binomial_powers(line.p.y, line.dir.y, n);
-        let pz = binomial_powers(line.p.z, line.dir.z, n);
-        let mut c = vec![0.0; n + 1];
-        let mut xy = [0.0; MAX_DEGREE];
+        let px = binomial_powers::<N>(line.p.x, line.dir.x);
+        let py = binomial_powers::<N>(line.p.y, line.dir.y);
+        let pz = binomial_powers::<N>(line.p.z, line.dir.z);
+        let mut c = [0.0; MAX_DEGREE];
+        let mut xy = [0.0; N];
         for &([i, j, k], coef) in &self.terms {
             let (i, j, k) = (i as usize, j as usize, k as usize);
             // (x(s)^i y(s)^j), then times z(s)^k, into c
@@ -165,31 +178,47 @@ impl PolySurface {
                 }
             }
         }
-        let big = c.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        while c.len() > 1 && c.last().is_some_and(|v| v.abs() <= 1e-13 * big) {
-            c.pop();
+        let big = c[..=n].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut len = n + 1;
+        while len > 1 && c[len - 1].abs() <= 1e-13 * big {
+            len -= 1;
         }
-        c
+        (c, len)
     }
 
     /// The roots along `ray` in ray parameters `(lo, hi)`, ascending, in the ray's parameter.
     fn roots(&self, ray: &Ray, lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize) {
-        let none = ([0.0; MAX_DEGREE], 0);
-        let Some(line) = Line::new(ray, DVec3::ZERO) else { return none };
-        let c = self.along(&line);
-        let Some(&lead) = c.last() else { return none };
-        if c.len() < 2 || lead == 0.0 {
-            return none;
-        }
-        // Cauchy's bound: every real root has |s| <= 1 + max |c_i / c_n|
-        let cauchy = 1.0 + c[..c.len() - 1].iter().fold(0.0f64, |m, v| m.max((v / lead).abs()));
-        let reach = cauchy.min(REACH) * (1.0 + 1e-9);
-        let Some((s0, s1)) = line.clip((-reach, reach), lo, hi) else { return none };
-        let (mut out, n) = roots_in(&c, s0, s1);
+        let Some((line, (c, len), (s0, s1))) = self.search(ray, lo, hi) else {
+            return ([0.0; MAX_DEGREE], 0);
+        };
+        let (mut out, n) = roots_in(&c[..len], s0, s1);
         for s in &mut out[..n] {
             *s = line.t_of(*s);
         }
         (out, n)
+    }
+
+    /// The line of `ray`, the polynomial along it ([`PolySurface::along`]) and the interval of
+    /// its distance that holds every root of ray parameter in `(lo, hi)` (within Cauchy's
+    /// bound); `None` for a degenerate ray or a polynomial constant along it.
+    #[allow(clippy::type_complexity)]
+    fn search(
+        &self,
+        ray: &Ray,
+        lo: f64,
+        hi: f64,
+    ) -> Option<(Line, ([f64; MAX_DEGREE], usize), (f64, f64))> {
+        let line = Line::new(ray, DVec3::ZERO)?;
+        let (c, len) = self.along(&line);
+        let lead = c[len - 1];
+        if len < 2 || lead == 0.0 {
+            return None;
+        }
+        // Cauchy's bound: every real root has |s| <= 1 + max |c_i / c_n|
+        let cauchy = 1.0 + c[..len - 1].iter().fold(0.0f64, |m, v| m.max((v / lead).abs()));
+        let reach = cauchy.min(REACH) * (1.0 + 1e-9);
+        let s = line.clip((-reach, reach), lo, hi)?;
+        Some((line, (c, len), s))
     }
 
     /// Every parameter `t` (any sign) at which the ray's infinite line crosses the surface,
@@ -210,17 +239,18 @@ impl PolySurface {
             return None;
         }
         let line = Line::new(ray, DVec3::ZERO)?;
-        let c = self.along(&line);
+        let (c, len) = self.along(&line);
+        let c = &c[..len];
         let (s0, s1) = (line.s_of(lo), line.s_of(hi));
-        let inside = eval(&c, s0) < 0.0;
-        let (r, n) = roots_in(&c, s0, s1);
+        let inside = eval(c, s0) < 0.0;
+        let (r, n) = roots_in(c, s0, s1);
         Some((inside, LineRoots::from_f64(r[..n].iter().map(|&s| line.t_of(s)))))
     }
 
     /// The closest hit in `(0, t_max)`.
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        let (r, n) = self.roots(ray, 0.0, t_max as f64);
-        r[..n].iter().map(|&t| t as f32).find(|&t| t > 0.0 && t < t_max)
+        let (line, (c, len), s) = self.search(ray, 0.0, t_max as f64)?;
+        first_hit(&c[..len], s, t_max, |s| line.t_of(s))
     }
 
     /// How many times the segment `(0, t_max)` of the ray crosses the surface.

@@ -1,6 +1,6 @@
 use glam::{DVec3, Vec2, Vec3};
 
-use super::poly::{roots_in, MAX_DEGREE};
+use super::poly::{first_hit, roots_in, MAX_DEGREE};
 use super::{oriented, LineRoots};
 use crate::geometry::{Ray, SurfaceInteraction};
 use crate::math::Bounds3;
@@ -40,12 +40,27 @@ impl Torus {
     /// points and polished by Newton steps (see `poly`), so grazing rays and rays seen
     /// edge-on keep both roots of a close pair.
     fn roots(&self, ray: &Ray, lo: f64, hi: f64) -> ([f64; MAX_DEGREE], usize) {
-        let none = ([0.0; MAX_DEGREE], 0);
+        let Some((c, s, (shift, len))) = self.quartic(ray, lo, hi) else {
+            return ([0.0; MAX_DEGREE], 0);
+        };
+        let (mut out, n) = roots_in(&c, s.0, s.1);
+        for s in &mut out[..n] {
+            *s = shift + *s / len;
+        }
+        (out, n)
+    }
+
+    /// The quartic along the ray (see [`Torus::roots`]) in the distance s from the line's
+    /// point nearest the centre, the interval of s to search, and the map back to the ray's
+    /// parameter (`t = shift + s / len`) as `(shift, len)`; `None` when the line misses the
+    /// bounding box within `(lo, hi)`.
+    #[allow(clippy::type_complexity)]
+    fn quartic(&self, ray: &Ray, lo: f64, hi: f64) -> Option<([f64; 5], (f64, f64), (f64, f64))> {
         let o = ray.origin.as_dvec3() - self.center.as_dvec3();
         let d = ray.dir.as_dvec3();
         let len = d.length();
         if len <= 0.0 || !len.is_finite() {
-            return none;
+            return None;
         }
         let big = self.major_radius as f64;
         let r = self.minor_radius as f64;
@@ -56,7 +71,7 @@ impl Torus {
             if d[i] == 0.0 {
                 // parallel to this slab: inside it throughout, or never
                 if o[i].abs() > ext[i] {
-                    return none;
+                    return None;
                 }
                 continue;
             }
@@ -66,7 +81,7 @@ impl Torus {
         }
         let (t0, t1) = (t0.max(lo), t1.min(hi));
         if t0 > t1 || t0.is_nan() || t1.is_nan() {
-            return none;
+            return None;
         }
         let dir = d / len;
         let shift = -o.dot(dir) / len; // the ray parameter of the closest point to the centre
@@ -90,11 +105,7 @@ impl Torus {
         let pad = 1e-9 * (big + r);
         let s0 = (t0 - shift) * len - pad;
         let s1 = (t1 - shift) * len + pad;
-        let (mut out, n) = roots_in(&c, s0, s1);
-        for s in &mut out[..n] {
-            *s = shift + *s / len;
-        }
-        (out, n)
+        Some((c, (s0, s1), (shift, len)))
     }
 
     /// Every parameter `t` (any sign) at which the infinite line `ray.origin + t ray.dir`
@@ -108,8 +119,8 @@ impl Torus {
     /// The closest hit in `(0, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<f32> {
-        let (r, n) = self.roots(ray, 0.0, t_max as f64);
-        r[..n].iter().map(|&t| t as f32).find(|&t| t > 0.0 && t < t_max)
+        let (c, s, (shift, len)) = self.quartic(ray, 0.0, t_max as f64)?;
+        first_hit(&c, s, t_max, |s| shift + s / len)
     }
 
     /// How many times the segment `(0, t_max)` of the ray crosses the surface.

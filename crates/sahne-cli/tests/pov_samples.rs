@@ -92,7 +92,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("lights/circular", 29.5, "the text's font is missing"),
     ("lights/orient", 22.5, "the jittered shadows are noisy"),
     ("lights/arealit2", 56.0, ""),
-    ("lights/arealit3", 37.0, ""),
+    ("lights/arealit3", 45.0, ""),
     ("lights/shadows", 25.0, "looks_like casts no shadow for any light"),
     ("lights/fillite", 38.0, ""),
     ("lights/soft", 23.0, "the O (two clipped tori) is drawn otherwise"),

@@ -6,7 +6,7 @@
 //! `tightness`, `point_at`); `parallel` a directional light starting on the plane through
 //! the light's position; `cylinder` Sahne's cylinder light (defaults `radius 0.75 falloff 1`,
 //! measured); `area_light` an area light of `model = "povray"` (`circular`, `orient`,
-//! `jitter`; `adaptive` is read and the full grid drawn; `area_illumination on` is Sahne's
+//! `jitter`, `adaptive` as POV-Ray samples its shadow; `area_illumination on` is Sahne's
 //! model, each sample shading by itself), with a spotlight's cone when it is also one.
 //! `fade_distance` with `fade_power` fade every kind. A `looks_like` object is drawn at the
 //! light, casting no shadow (for any light: POV-Ray's casts none for its own only).
@@ -60,6 +60,7 @@ impl Cx {
         let mut area: Option<Area> = None;
         let (mut circular, mut orient, mut jitter, mut area_illumination) =
             (false, false, false, false);
+        let mut adaptive = None;
         let mut shadowless = false;
         let mut fade: (Option<f64>, Option<f64>) = (None, None);
         let mut looks: Vec<&Block> = Vec::new();
@@ -104,10 +105,7 @@ impl Cx {
                         "orient" => orient = flag(&mut c),
                         "jitter" => jitter = flag(&mut c),
                         "area_illumination" => area_illumination = flag(&mut c),
-                        // the full grid is always drawn (the picture adaptive sampling aims at)
-                        "adaptive" => {
-                            c.opt_value();
-                        }
+                        "adaptive" => adaptive = Some(c.float("a level")?.clamp(0.0, 16.0) as u32),
                         "media_interaction" | "media_attenuation" => {
                             // media are not rendered: neither is what the light does in them
                             c.opt_value();
@@ -267,6 +265,8 @@ impl Cx {
                     jitter,
                     spot,
                     fade,
+                    // Sahne's model has no lattice to adapt
+                    adaptive: adaptive.filter(|_| !area_illumination),
                 })
             }
             _ => LightDesc::Point(PointLightDesc {

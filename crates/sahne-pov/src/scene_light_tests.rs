@@ -30,9 +30,10 @@ fn spot_parallel_and_area_lights_become_sahnes() {
     let LightDesc::Directional(d) = &c.desc.lights[1] else { panic!() };
     assert!(near(d.direction, [1.0, -10.0, 0.0]), "{:?}", d.direction);
     assert_eq!(d.position, Some([0.0, 10.0, 0.0]));
-    // POV-Ray's area light: its model, not jittered unless asked, the full grid drawn
+    // POV-Ray's area light: its model, not jittered unless asked, its adaptive level
     let LightDesc::Area(a) = &c.desc.lights[2] else { panic!() };
     assert_eq!((a.u, a.v, a.samples), ([2.0, 0.0, 0.0], [0.0, 0.0, -1.0], [4, 3]));
+    assert_eq!(a.adaptive, Some(1));
     assert_eq!(
         (a.model, a.jitter, a.circular, a.orient),
         (AreaModelDesc::Povray, true, false, false)

@@ -99,6 +99,7 @@ pub(super) fn light(l: &LightDesc) -> Light {
                         }
                     }),
                     falloff: fade(a.fade),
+                    adaptive: a.adaptive,
                 })
             });
             Light::Area {

@@ -1372,6 +1372,11 @@ light_desc!(
         /// (`"sahne"`).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         fade: Option<FadeDesc>,
+        /// POV-Ray's `adaptive` level (`"povray"` only), default none: the shadow sampled by
+        /// blocks of the lattice from its corners, split while coarser than this level or
+        /// while their corners disagree; without, every lattice point.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        adaptive: Option<u32>,
     }
 );
 

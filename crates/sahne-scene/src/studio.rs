@@ -439,6 +439,7 @@ fn studio_lights(b: &Bounds3, azimuth: f64) -> Vec<LightDesc> {
             jitter: true,
             spot: None,
             fade: None,
+            adaptive: None,
         })
     };
     vec![

@@ -90,6 +90,9 @@ pub(super) fn light(p: &mut Problems, path: &KeyPath, l: &LightDesc) {
             if let Some(f) = a.fade {
                 fade(p, path, &f);
             }
+            if a.adaptive.is_some() && a.model != AreaModelDesc::Povray {
+                p.add(path.key("adaptive"), "needs `model = \"povray\"` (its lattice)");
+            }
         }
     }
 }

@@ -136,7 +136,7 @@ fn an_area_light_of_povray_s_model_reads_its_options() {
     let t = "type = \"area\"\nposition = [0, 4, 0]\nu = [2, 0, 0]\nv = [0, 0, 2]\n\
              samples = [5, 5]\nmodel = \"povray\"\ncircular = true\norient = true\n\
              jitter = false\nspot = { look_at = [0, 0, 0], angle = 40, falloff_angle = 20, \
-             tightness = 2 }\nfade = { distance = 4, power = 1 }";
+             tightness = 2 }\nfade = { distance = 4, power = 1 }\nadaptive = 1";
     let want = AreaOptions {
         povray: true,
         circular: true,
@@ -149,13 +149,15 @@ fn an_area_light_of_povray_s_model_reads_its_options() {
             tightness: 2.0,
         }),
         falloff: Falloff::Fade { distance: 4.0, power: 1.0 },
+        adaptive: Some(1),
     };
     let Light::Area { options: Some(p), nu: 5, nv: 5, .. } = only_light(toml(t)) else { panic!() };
     assert_eq!(*p, want);
     let j = r#"{"type": "area", "position": [0, 4, 0], "u": [2, 0, 0], "v": [0, 0, 2],
                "samples": [5, 5], "model": "povray", "circular": true, "orient": true,
                "jitter": false, "spot": {"look_at": [0, 0, 0], "angle": 40,
-               "falloff_angle": 20, "tightness": 2}, "fade": {"distance": 4, "power": 1}}"#;
+               "falloff_angle": 20, "tightness": 2}, "fade": {"distance": 4, "power": 1},
+               "adaptive": 1}"#;
     let Light::Area { options: Some(p), .. } = only_light(json(j)) else { panic!() };
     assert_eq!(*p, want);
     // POV-Ray's defaults: jittered, no cone, no fading; Sahne's model without the key
@@ -180,4 +182,8 @@ fn an_area_light_of_povray_s_model_reads_its_options() {
     let bad = r#"{"type": "area", "position": [0, 4, 0], "u": [2, 0, 0], "v": [0, 0, 2],
                  "model": "pov"}"#;
     assert!(problem(json(bad)).0.starts_with("lights[0]"));
+    // adaptive sampling is of POV-Ray's lattice
+    let bad = "type = \"area\"\nposition = [0, 4, 0]\nu = [2, 0, 0]\nv = [0, 0, 2]\n\
+               adaptive = 1";
+    assert_eq!(problem(toml(bad)), ("lights[0].adaptive".into(), Some(7)));
 }

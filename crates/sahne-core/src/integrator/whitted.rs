@@ -355,9 +355,72 @@ impl Whitted {
         let Lit { color, diffuse, weight, highlight } = lit;
         let tint = m.reflection_tint(color);
         let plain_tint = m.highlight_metallic.is_none() && !m.metallic_fresnel;
+        // the light a sample brings before its shadow: `L_l (k_d C N.L + k_s (R.V)^n)`
+        let unshadowed = |ls: &LightSample| {
+            let ndl = n.dot(ls.wi);
+            if ndl <= 0.0 {
+                return Rgb::BLACK;
+            }
+            let lambert =
+                if m.brilliance == 1.0 { ndl } else { crate::math::powf(ndl, m.brilliance) };
+            let mut local = color * (m.diffuse * diffuse * lambert) * weight;
+            if m.specular > 0.0 {
+                // Phong's cosine of R and V, or Blinn's of N and the half vector
+                let cos = if m.blinn {
+                    n.dot((ls.wi + v).normalize_or_zero())
+                } else {
+                    (2.0 * ndl * n - ls.wi).dot(v)
+                };
+                if cos > 0.0 {
+                    let tint = if plain_tint { tint } else { m.highlight_tint(color, ndl) };
+                    let spec = m.specular * crate::math::powf(cos, m.shininess);
+                    local += tint * spec * highlight;
+                }
+            }
+            ls.li * local
+        };
         let one = c.opts.one_sample_per_light;
         for (li, light) in c.scene.lights().iter().enumerate() {
             let shadowless = c.scene.is_shadowless(li);
+            if let (Some(adaptive), false) = (light.adaptive(), one) {
+                // POV-Ray's adaptive area light: shaded once from its centre, its shadow the
+                // weighted mean over the lattice points the blocks look at
+                let Some(whole) = light.sample_whole(si.p, c.rng) else { continue };
+                let lit = unshadowed(&whole);
+                if lit.is_black() {
+                    continue;
+                }
+                // the tests themselves are kept only for the ray tree being recorded
+                let (nu, nv) = adaptive.n;
+                let mut tests = if R { vec![None; (nu * nv) as usize] } else { Vec::new() };
+                let shadow = |k: u32| {
+                    let Some(ls) = light.sample(si.p, k, c.rng) else { return Rgb::BLACK };
+                    let (s, tinted, ray, first) = self.shadow::<R>(c, si, &ls, shadowless);
+                    if R {
+                        tests[k as usize] = Some((ls, s, ray, first));
+                    }
+                    tinted.unwrap_or(Rgb::splat(s))
+                };
+                let mut weighed = Vec::new();
+                let through = adaptive.run(whole.li, shadow, |k, w, _| {
+                    if R {
+                        weighed.push((k, w));
+                    }
+                });
+                *total += lit * through;
+                for (k, w) in weighed {
+                    let Some((ls, s, ray, first)) = tests[k as usize] else { continue };
+                    let test = ShadowTest {
+                        light: li as u32,
+                        sample: k,
+                        light_point: ls.point,
+                        transmittance: s,
+                        first_occluder: first.map(|h| h.object),
+                    };
+                    record_shadow::<R>(c, depth, ray, first, lit * w, test);
+                }
+                continue;
+            }
             for k in 0..if one { 1 } else { light.sample_count() } {
                 let ls = if one {
                     light.sample_whole(si.p, c.rng)
@@ -365,27 +428,7 @@ impl Whitted {
                     light.sample(si.p, k, c.rng)
                 };
                 let Some(ls) = ls else { continue };
-                let ndl = n.dot(ls.wi);
-                if ndl <= 0.0 {
-                    continue;
-                }
-                let lambert =
-                    if m.brilliance == 1.0 { ndl } else { crate::math::powf(ndl, m.brilliance) };
-                let mut local = color * (m.diffuse * diffuse * lambert) * weight;
-                if m.specular > 0.0 {
-                    // Phong's cosine of R and V, or Blinn's of N and the half vector
-                    let cos = if m.blinn {
-                        n.dot((ls.wi + v).normalize_or_zero())
-                    } else {
-                        (2.0 * ndl * n - ls.wi).dot(v)
-                    };
-                    if cos > 0.0 {
-                        let tint = if plain_tint { tint } else { m.highlight_tint(color, ndl) };
-                        let spec = m.specular * crate::math::powf(cos, m.shininess);
-                        local += tint * spec * highlight;
-                    }
-                }
-                let unshadowed = ls.li * local;
+                let unshadowed = unshadowed(&ls);
                 if unshadowed.is_black() {
                     continue;
                 }
@@ -394,19 +437,14 @@ impl Whitted {
                     Some(t) => unshadowed * t,
                     None => unshadowed * s,
                 };
-                if let Some(t) = recorder::<R>(c) {
-                    let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(s));
-                    node.color = unshadowed;
-                    node.hit = first;
-                    node.shadow = Some(ShadowTest {
-                        light: li as u32,
-                        sample: k,
-                        light_point: ls.point,
-                        transmittance: s,
-                        first_occluder: first.map(|h| h.object),
-                    });
-                    t.attach(node);
-                }
+                let test = ShadowTest {
+                    light: li as u32,
+                    sample: k,
+                    light_point: ls.point,
+                    transmittance: s,
+                    first_occluder: first.map(|h| h.object),
+                };
+                record_shadow::<R>(c, depth, ray, first, unshadowed, test);
             }
         }
     }
@@ -415,6 +453,7 @@ impl Whitted {
     /// k_t of every surface crossed (`Scene::transmittance`). Returns S, S per channel where
     /// the scene has tinted shadows ([`tinted_transmittance`]; S is then its largest channel),
     /// the shadow ray, and, when a ray tree is being recorded, the first surface the ray meets.
+    #[inline(always)]
     fn shadow<const R: bool>(
         &self,
         c: &mut Ctx,
@@ -514,6 +553,25 @@ fn recorder<'a, const R: bool>(c: &'a mut Ctx) -> Option<&'a mut Recorder> {
         c.tree.as_deref_mut()
     } else {
         None
+    }
+}
+
+/// Records a shadow test in the ray tree being recorded, if any: `color` the light it lets
+/// through unshadowed.
+fn record_shadow<const R: bool>(
+    c: &mut Ctx,
+    depth: u32,
+    ray: Ray,
+    first: Option<RayHit>,
+    color: Rgb,
+    test: ShadowTest,
+) {
+    if let Some(t) = recorder::<R>(c) {
+        let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(test.transmittance));
+        node.color = color;
+        node.hit = first;
+        node.shadow = Some(test);
+        t.attach(node);
     }
 }
 

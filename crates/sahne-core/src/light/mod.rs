@@ -12,7 +12,7 @@ mod povray;
 
 pub use emitters::{emits_towards, Emitter, Emitters, EmittingSurface};
 pub use physical::{LightHit, LightLi};
-pub use povray::{AreaOptions, Beam, SpotCone};
+pub use povray::{Adaptive, AreaOptions, Beam, SpotCone};
 
 /// How a point light's intensity falls off with distance.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -124,6 +124,22 @@ impl Light {
         match self {
             Light::Area { nu, nv, .. } => nu * nv,
             _ => 1,
+        }
+    }
+
+    /// POV-Ray's adaptive sampling of the shadow of a POV-Ray area light with an `adaptive`
+    /// level (see [`Adaptive`]) over a lattice of `2^k + 1` points each way, which its blocks
+    /// halve evenly; `None` for any other light (a lattice of another size is sampled in
+    /// full: how POV-Ray splits those is not known here).
+    pub fn adaptive(&self) -> Option<Adaptive> {
+        let even = |n: u32| n == 1 || (n - 1).is_power_of_two();
+        match self {
+            Light::Area { nu, nv, options: Some(pa), .. }
+                if pa.povray && even(*nu) && even(*nv) =>
+            {
+                pa.adaptive.map(|level| Adaptive { n: (*nu, *nv), level })
+            }
+            _ => None,
         }
     }
 

@@ -100,6 +100,119 @@ pub struct AreaOptions {
     pub cone: Option<SpotCone>,
     /// Fall-off with the distance.
     pub falloff: Falloff,
+    /// POV-Ray's `adaptive` level (POV-Ray's model only): the shadow is sampled by blocks of
+    /// the lattice, starting from its four corners, each block split in four (down to single
+    /// cells) while it is coarser than this level or its corners disagree (see
+    /// [`Adaptive`]). `None`: every lattice point.
+    pub adaptive: Option<u32>,
+}
+
+/// POV-Ray's adaptive sampling of an area light's shadow over its `nu x nv` lattice: a block
+/// (at first the whole lattice) is shadowed as the mean of its four corners, unless it spans
+/// more than one cell and either it is less than `level` splits deep or two of its corners'
+/// light (the light's colour times the shadow) differ by more than [`Adaptive::THRESHOLD`]
+/// (summed over the channels); then it is the mean of its halves or quarters, split at the
+/// middle lattice line. Over a lattice of `2^k + 1` points split to single cells everywhere
+/// this gives the trapezoid weights of the full lattice.
+pub struct Adaptive {
+    /// The lattice.
+    pub n: (u32, u32),
+    /// The level below which blocks are split whatever their corners.
+    pub level: u32,
+}
+
+/// A block of the lattice still to do: its first and last columns and rows, its depth and
+/// its weight.
+type Block = (u32, u32, u32, u32, u32, f32);
+
+/// The buffers of [`Adaptive::run`], kept by each thread between shading points.
+#[derive(Default)]
+struct Scratch {
+    seen: Vec<Option<Rgb>>,
+    weights: Vec<f32>,
+    blocks: Vec<Block>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::default();
+}
+
+impl Adaptive {
+    /// How far two corners' light may differ (the sum of the channels' differences) for a
+    /// block to be taken as their mean (POV-Ray's).
+    pub const THRESHOLD: f32 = 0.1;
+
+    /// Runs the sampling: `shadow(k)` is asked once for each lattice point `k = i + nu j` the
+    /// blocks look at (the shadow's transmittance towards it; `color` times it is the light
+    /// compared), then `weighed(k, w, shadow)` is told each such point's weight (all of them
+    /// sum to 1). Returns the weighted mean of the shadows.
+    pub fn run(
+        &self,
+        color: Rgb,
+        mut shadow: impl FnMut(u32) -> Rgb,
+        mut weighed: impl FnMut(u32, f32, Rgb),
+    ) -> Rgb {
+        SCRATCH.with(|cell| {
+            // a nested run (none is expected: shadow rays do not shade) takes fresh buffers
+            let mut fresh = Scratch::default();
+            let mut held = cell.try_borrow_mut();
+            let scratch = match held.as_deref_mut() {
+                Ok(s) => s,
+                Err(_) => &mut fresh,
+            };
+            let (nu, nv) = self.n;
+            let count = (nu * nv) as usize;
+            let Scratch { seen, weights, blocks } = scratch;
+            seen.clear();
+            seen.resize(count, None);
+            weights.clear();
+            weights.resize(count, 0.0);
+            blocks.clear();
+            blocks.push((0, nu - 1, 0, nv - 1, 0, 1.0));
+            let mut at = |i: u32, j: u32| {
+                *seen[(i + nu * j) as usize].get_or_insert_with(|| shadow(i + nu * j))
+            };
+            while let Some((i0, i1, j0, j1, depth, w)) = blocks.pop() {
+                let corners = [(i0, j0), (i1, j0), (i0, j1), (i1, j1)];
+                let light = corners.map(|(i, j)| color * at(i, j));
+                let (split_u, split_v) = (i1 - i0 > 1, j1 - j0 > 1);
+                let differ = || {
+                    (0..4).any(|a| {
+                        (a + 1..4).any(|b| {
+                            let (x, y) = (light[a], light[b]);
+                            (x.r - y.r).abs() + (x.g - y.g).abs() + (x.b - y.b).abs()
+                                > Self::THRESHOLD
+                        })
+                    })
+                };
+                if (split_u || split_v) && (depth < self.level || differ()) {
+                    let (im, jm) = ((i0 + i1) / 2, (j0 + j1) / 2);
+                    let us: &[(u32, u32)] =
+                        if split_u { &[(i0, im), (im, i1)] } else { &[(i0, i1)] };
+                    let vs: &[(u32, u32)] =
+                        if split_v { &[(j0, jm), (jm, j1)] } else { &[(j0, j1)] };
+                    let part = w / (us.len() * vs.len()) as f32;
+                    for &(a, b) in us {
+                        for &(c, d) in vs {
+                            blocks.push((a, b, c, d, depth + 1, part));
+                        }
+                    }
+                } else {
+                    for (i, j) in corners {
+                        weights[(i + nu * j) as usize] += 0.25 * w;
+                    }
+                }
+            }
+            let mut mean = Rgb::BLACK;
+            for (k, (s, &w)) in seen.iter().zip(weights.iter()).enumerate() {
+                if let Some(s) = *s {
+                    mean += s * w;
+                    weighed(k as u32, w, s);
+                }
+            }
+            mean
+        })
+    }
 }
 
 /// The trapezoid weight of lattice point `i` of `n`.

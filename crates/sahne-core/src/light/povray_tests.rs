@@ -140,6 +140,7 @@ const PLAIN: AreaOptions = AreaOptions {
     jitter: false,
     cone: None,
     falloff: Falloff::None,
+    adaptive: None,
 };
 
 fn points(l: &Light, p: Vec3, seed: u64) -> Vec<(Vec3, f32)> {
@@ -309,4 +310,70 @@ fn sahne_s_area_model_with_options_keeps_its_cells_and_shades_each_sample_by_its
         let d2 = (q - p).length_squared();
         assert!((s.li.r - 0.25 * 2.0 / (1.0 + d2)).abs() < 1e-6);
     }
+}
+
+/// Runs adaptive sampling over a lattice whose points' shadows are `shadow(i, j)`; the
+/// weights and the points looked at.
+fn adaptive_run(n: (u32, u32), level: u32, shadow: impl Fn(u32, u32) -> f32) -> (Vec<f32>, Rgb) {
+    let a = Adaptive { n, level };
+    let mut weights = vec![0.0; (n.0 * n.1) as usize];
+    let mean = a.run(
+        Rgb::WHITE,
+        |k| Rgb::splat(shadow(k % n.0, k / n.0)),
+        |k, w, _| weights[k as usize] = w,
+    );
+    (weights, mean)
+}
+
+#[test]
+fn adaptive_sampling_split_to_single_cells_has_the_trapezoid_weights() {
+    // a level as deep as the lattice splits every block: POV-Ray's full lattice
+    let (w, mean) = adaptive_run((5, 9), 8, |i, _| i as f32 / 4.0);
+    for j in 0..9 {
+        for i in 0..5 {
+            let want = weight(i, 5) * weight(j, 9);
+            assert!((w[(i + 5 * j) as usize] - want).abs() < 1e-6, "{i} {j}: {w:?}");
+        }
+    }
+    // a linear ramp's trapezoid mean is exact
+    assert!((mean.r - 0.5).abs() < 1e-6, "{mean:?}");
+}
+
+#[test]
+fn adaptive_sampling_stops_where_the_corners_agree_and_splits_where_they_differ() {
+    // all lit: the four corners alone at level 0, the 3 x 3 lattice at level 1
+    let (w, mean) = adaptive_run((17, 17), 0, |_, _| 1.0);
+    assert_eq!(w.iter().filter(|&&w| w > 0.0).count(), 4);
+    assert!(w.iter().filter(|&&w| w > 0.0).all(|&w| w == 0.25) && mean == Rgb::WHITE);
+    let (w, _) = adaptive_run((17, 17), 1, |_, _| 1.0);
+    assert_eq!(w.iter().filter(|&&w| w > 0.0).count(), 9);
+    // a shadow's edge across the lattice (columns 0..=5 dark): the blocks that straddle it
+    // are split down to single cells, the others not; the mean is the full lattice's
+    let edge = |i: u32, _| if i <= 5 { 0.0 } else { 1.0 };
+    let (w, mean) = adaptive_run((17, 17), 0, edge);
+    let looked = w.iter().filter(|&&w| w > 0.0).count();
+    assert!(looked > 9 && looked < 17 * 17, "{looked}");
+    let (_, full) = adaptive_run((17, 17), 8, edge);
+    assert!((mean.r - full.r).abs() < 1e-6, "{mean:?} vs {full:?}");
+    assert!((full.r - (1.0 - 5.5 / 16.0)).abs() < 1e-6, "{full:?}");
+    // a shadow smaller than a block is missed where its corners agree: POV-Ray's artefact
+    let spot =
+        |i: u32, j: u32| if (7..=9).contains(&i) && (7..=9).contains(&j) { 0.0 } else { 1.0 };
+    assert_eq!(adaptive_run((17, 17), 0, spot).1, Rgb::WHITE);
+    assert!(adaptive_run((17, 17), 3, spot).1.r < 1.0);
+}
+
+#[test]
+fn adaptive_sampling_is_for_povrays_lattices_of_two_to_the_k_plus_one_points() {
+    let light = |n: u32, adaptive| Light::Area {
+        center: Vec3::ZERO,
+        u: Vec3::X,
+        v: Vec3::Z,
+        nu: n,
+        nv: n,
+        intensity: Rgb::WHITE,
+        options: Some(Box::new(AreaOptions { adaptive, ..PLAIN })),
+    };
+    assert!(light(17, Some(0)).adaptive().is_some() && light(3, Some(2)).adaptive().is_some());
+    assert!(light(4, Some(1)).adaptive().is_none() && light(17, None).adaptive().is_none());
 }

@@ -374,6 +374,12 @@ mod tests {
             Place::ObjectCommon => d["objects"][0] = with(base_object("sphere")),
             Place::Object(t) => d["objects"][0] = with(base_object(t)),
             Place::LightCommon => d["lights"][0] = with(base_light("point")),
+            // adaptive sampling is of POV-Ray's lattice: set with its model
+            Place::Light("area") if matches!(set, Some(("adaptive", _))) => {
+                let mut base = base_light("area");
+                base["model"] = json!("povray");
+                d["lights"][0] = with(base)
+            }
             Place::Light(t) => d["lights"][0] = with(base_light(t)),
             Place::Transform => d["objects"][0]["transform"] = with(json!({})),
             Place::Texture(t) => {

@@ -354,6 +354,7 @@ pub(crate) fn lights() -> Vec<(String, Section)> {
                             ("jitter", Bool),
                             ("spot", Table),
                             ("fade", Table),
+                            ("adaptive", Int),
                         ],
                     );
                     // left out of the written scene at their defaults, which are these

@@ -410,13 +410,7 @@ impl Whitted {
                 *total += lit * through;
                 for (k, w) in weighed {
                     let Some((ls, s, ray, first)) = tests[k as usize] else { continue };
-                    let test = ShadowTest {
-                        light: li as u32,
-                        sample: k,
-                        light_point: ls.point,
-                        transmittance: s,
-                        first_occluder: first.map(|h| h.object),
-                    };
+                    let test = (li as u32, k, ls.point, s);
                     record_shadow::<R>(c, depth, ray, first, lit * w, test);
                 }
                 continue;
@@ -437,14 +431,7 @@ impl Whitted {
                     Some(t) => unshadowed * t,
                     None => unshadowed * s,
                 };
-                let test = ShadowTest {
-                    light: li as u32,
-                    sample: k,
-                    light_point: ls.point,
-                    transmittance: s,
-                    first_occluder: first.map(|h| h.object),
-                };
-                record_shadow::<R>(c, depth, ray, first, unshadowed, test);
+                record_shadow::<R>(c, depth, ray, first, unshadowed, (li as u32, k, ls.point, s));
             }
         }
     }
@@ -557,20 +544,23 @@ fn recorder<'a, const R: bool>(c: &'a mut Ctx) -> Option<&'a mut Recorder> {
 }
 
 /// Records a shadow test in the ray tree being recorded, if any: `color` the light it lets
-/// through unshadowed.
+/// through unshadowed, `test` the light's index, the sample's, its point and the
+/// transmittance found.
 fn record_shadow<const R: bool>(
     c: &mut Ctx,
     depth: u32,
     ray: Ray,
     first: Option<RayHit>,
     color: Rgb,
-    test: ShadowTest,
+    (light, sample, light_point, transmittance): (u32, u32, Option<Vec3>, f32),
 ) {
     if let Some(t) = recorder::<R>(c) {
-        let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(test.transmittance));
+        let mut node = empty_node(RayKind::Shadow, depth, ray, Rgb::splat(transmittance));
         node.color = color;
         node.hit = first;
-        node.shadow = Some(test);
+        let first_occluder = first.map(|h| h.object);
+        node.shadow =
+            Some(ShadowTest { light, sample, light_point, transmittance, first_occluder });
         t.attach(node);
     }
 }

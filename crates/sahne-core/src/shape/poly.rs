@@ -115,40 +115,36 @@ fn quadratic_root_in(c: &[f64], a: f64, b: f64) -> Option<f64> {
     roots.into_iter().find(|&r| r > a && r < b)
 }
 
-/// Where Newton's steps for the root in `(a, b)` start (see the module's documentation).
-fn newton_start(c: &[f64], (a, fa): (f64, f64), (b, fb): (f64, f64)) -> f64 {
+/// Where Newton's steps for the root in `(a, b)` start (see the module's documentation), with
+/// the polynomial's derivatives there when they were found on the way (at an end).
+fn newton_start(c: &[f64], (a, fa): (f64, f64), (b, fb): (f64, f64)) -> (f64, Option<[f64; 3]>) {
     if c.len() == 3 {
         if let Some(r) = quadratic_root_in(c, a, b) {
-            return r;
+            return (r, None);
         }
     }
-    if fb * eval_derivatives(c, b)[2] > 0.0 {
-        return b;
-    }
-    if fa * eval_derivatives(c, a)[2] > 0.0 {
-        return a;
+    for end in [b, a] {
+        let at_end = eval_derivatives(c, end);
+        if at_end[0] * at_end[2] > 0.0 {
+            return (end, Some(at_end));
+        }
     }
     let secant = a - fa * (b - a) / (fb - fa);
-    if secant > a && secant < b {
-        secant
-    } else {
-        0.5 * (a + b)
-    }
+    (if secant > a && secant < b { secant } else { 0.5 * (a + b) }, None)
 }
 
 /// The single root in `[a, b]` of a polynomial monotonic there whose sign differs at the two
 /// ends (`fa`, `fb` its values there): Newton steps, falling back to bisection whenever a step
 /// would leave the bracket or not shrink to half the step before last (the rule of `rtsafe`).
-fn bracketed_root(c: &[f64], (a0, fa): (f64, f64), (b0, fb): (f64, f64)) -> f64 {
-    let (mut a, mut b) = (a0, b0);
+fn bracketed_root(c: &[f64], (mut a, fa): (f64, f64), (mut b, fb): (f64, f64)) -> f64 {
     let neg_at_a = fa < 0.0;
-    let mut t = newton_start(c, (a, fa), (b, fb));
+    let (mut t, mut known) = newton_start(c, (a, fa), (b, fb));
     let (mut dx, mut dx_old) = (b - a, b - a);
     // done when a step is below 1e-13 of the first bracket (and of t): far below what the f32
     // result keeps, and reached in a few Newton steps
     let tol0 = 1e-13 * (b - a);
     for _ in 0..100 {
-        let [f, df, _] = eval_derivatives(c, t);
+        let [f, df, _] = known.take().unwrap_or_else(|| eval_derivatives(c, t));
         if f == 0.0 {
             return t;
         }

@@ -439,11 +439,14 @@ impl Cx {
                 let (pa, pb) = (self.p(a), self.p(b));
                 let mut min = [0, 1, 2].map(|i| pa[i].min(pb[i]));
                 let mut max = [0, 1, 2].map(|i| pa[i].max(pb[i]));
-                // POV-Ray draws a box flat on an axis as a rectangle: Sahne's box needs some
-                // thickness, a hair of the box's size
-                let size = (0..3).map(|i| max[i] - min[i]).fold(0.0f64, f64::max);
-                let hair = 1e-5 * size.max(1e-3);
+                // POV-Ray draws a box flat on an axis as a rectangle, the ray that enters it
+                // leaving at once. Sahne's box gets a hair of thickness on that axis: a tenth of
+                // the offset that lifts a secondary ray off a surface there (1e-4 of the
+                // point's magnitude, at least 1e-4), so that a ray through it skips the far
+                // face as POV-Ray's does (a box of its size's thickness would be a slab of
+                // glass whose edge shows and whose inside reflects)
                 for i in 0..3 {
+                    let hair = 1e-5 * (0.5 * (max[i] + min[i])).abs().max(1.0);
                     if max[i] - min[i] < hair {
                         let mid = 0.5 * (max[i] + min[i]);
                         (min[i], max[i]) = (mid - 0.5 * hair, mid + 0.5 * hair);

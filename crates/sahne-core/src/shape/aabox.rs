@@ -60,24 +60,26 @@ impl AaBox {
         }
     }
 
-    /// The surface interaction at parameter `t`: the face is the one nearest to the hit point.
+    /// The surface interaction at parameter `t`: the face is the slab the ray crosses there,
+    /// where it enters the box or, if `t` is nearer its exit, where it leaves it. (Not the face
+    /// nearest the hit point: on a box thin on an axis the point's rounding error is as large as
+    /// the box, and would turn the normal.)
     pub fn interaction(&self, ray: &Ray, t: f32) -> SurfaceInteraction {
         let p = ray.at(t);
         let size = self.max - self.min;
         let rel = (p - self.min) / size; // 0..1 inside the box
-                                         // distance to each face, relative to the box size, picks the face hit
-        let d_lo = rel;
-        let d_hi = Vec3::ONE - rel;
-        let mut best = (f32::INFINITY, 0usize, -1.0f32);
-        for axis in 0..3 {
-            if d_lo[axis].abs() < best.0 {
-                best = (d_lo[axis].abs(), axis, -1.0);
-            }
-            if d_hi[axis].abs() < best.0 {
-                best = (d_hi[axis].abs(), axis, 1.0);
-            }
-        }
-        let (_, axis, sign) = best;
+        let inv_dir = ray.dir.recip();
+        let t_lo = (self.min - ray.origin) * inv_dir;
+        let t_hi = (self.max - ray.origin) * inv_dir;
+        let (near, far) = (t_lo.min(t_hi), t_lo.max(t_hi));
+        let (t0, t1) = (near.max_element(), far.min_element());
+        // the entry is the last slab entered (its face turned against the ray), the exit the
+        // first slab left (turned along it)
+        let entering = (t - t0).abs() <= (t - t1).abs();
+        let axis =
+            (0..3).find(|&i| if entering { near[i] >= t0 } else { far[i] <= t1 }).unwrap_or(2);
+        let along = if ray.dir[axis] >= 0.0 { 1.0 } else { -1.0 };
+        let sign = if entering { -along } else { along };
         let mut n = Vec3::ZERO;
         n[axis] = sign;
         let (a, b) = ((axis + 1) % 3, (axis + 2) % 3);
@@ -134,6 +136,31 @@ mod tests {
             prop_assume!(out.dot(si.ng) > 1e-3);
             let s = spawn_ray(si.p, si.ng, out);
             prop_assert_eq!(cube().intersect(&s, out.recip(), f32::INFINITY), None);
+        }
+
+        #[test]
+        fn a_box_thin_as_a_hair_is_hit_on_the_face_turned_to_the_ray(
+            c in -100.0f32..100.0,
+            aim in vec3(0.99),
+            from in vec3(20.0),
+            up in any::<bool>(),
+        ) {
+            // 1e-5 of the magnitude thick (POV-Ray's flat boxes): the hit point's error is
+            // about as large as the box's thickness
+            let h = 5e-6 * c.abs().max(1.0);
+            let b = AaBox {
+                min: Vec3::new(-10.0, -10.0, c - h),
+                max: Vec3::new(10.0, 10.0, c + h),
+            };
+            let side = if up { 1.0 } else { -1.0 };
+            let o = Vec3::new(from.x, from.y, c + side * (1.0 + from.z.abs()));
+            let target = Vec3::new(10.0 * aim.x, 10.0 * aim.y, c);
+            let r = Ray::new(o, (target - o).normalize());
+            let t = b.intersect(&r, r.dir.recip(), f32::INFINITY);
+            prop_assert!(t.is_some());
+            let si = b.interaction(&r, t.unwrap());
+            prop_assert_eq!(si.ng, side * Vec3::Z);
+            prop_assert!(si.front_face);
         }
     }
 }

@@ -97,7 +97,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("lights/fillite", 38.0, ""),
     ("lights/soft", 23.0, "the O (two clipped tori) is drawn otherwise"),
     // finish
-    ("textures/finishes/var_reflection", 21.5, "a dark line above some balls (not explained)"),
+    ("textures/finishes/var_reflection", 45.0, ""),
     ("textures/finishes/var_refl", 7.0, "the sky's function pigment and the water's normal map"),
     ("textures/finishes/metallicreflection", 16.0, "the floor's crackle is Sahne's noise"),
     ("interior/atten1", 29.5, ""),

@@ -57,6 +57,10 @@ enum Shape {
     Sweep(sweeps::Sweep),
 }
 
+/// The object modifiers that hide an object from some rays, in the order of the material's
+/// `no_shadow`, `no_reflection` and `no_image`.
+const HIDDEN: [&str; 3] = ["no_shadow", "no_reflection", "no_image"];
+
 /// Why a cylinder, cone or torus makes no solid, if it does not (POV-Ray warns and leaves a
 /// degenerate cylinder or cone out, and Sahne has no spindle tori).
 fn degenerate(shape: &Shape) -> Option<&'static str> {
@@ -210,8 +214,9 @@ impl Cx {
         let mut own_pattern = false;
         // whether this block gave the object a texture already: the next ones are layers
         let mut textured = false;
-        // POV-Ray's `no_shadow`: the object (all of it) casts no shadow
-        let mut no_shadow = false;
+        // POV-Ray's `no_shadow`, `no_reflection` and `no_image`: the object (all of it) casts no
+        // shadow, is not seen in mirrors, is not seen by the camera
+        let mut hidden = [false; 3];
         let mut mods = csg::Modifiers::default();
         while let Some(item) = c.next() {
             match item {
@@ -225,8 +230,8 @@ impl Cx {
                     };
                     if let (Some(Shape::Cone(.., open)), "open") = (&mut shape, w.as_str()) {
                         *open = true;
-                    } else if w == "no_shadow" {
-                        no_shadow = true;
+                    } else if let Some(i) = HIDDEN.iter().position(|h| h == w) {
+                        hidden[i] = true;
                     } else if w == "hollow" {
                         // POV-Ray's `hollow` lets fog inside an object: Sahne's fog fills every
                         // object (hollow or not), and without fog it changes nothing
@@ -288,8 +293,11 @@ impl Cx {
             let msg = format!("an open `{}` in CSG or clipped is drawn with its caps", b.kind);
             self.warn(&b.loc, msg);
         }
-        if no_shadow {
-            mat.get_or_insert_with(|| self.default_mat.clone()).no_shadow = true;
+        if hidden.contains(&true) {
+            let m = mat.get_or_insert_with(|| self.default_mat.clone());
+            m.no_shadow |= hidden[0];
+            m.no_reflection |= hidden[1];
+            m.no_image |= hidden[2];
         }
         let m = local.then(&ctx.m);
         let inner = Ctx { m, mat: mat.map(Rc::new) };

@@ -506,6 +506,13 @@ fn no_shadow_gives_the_object_and_its_parts_a_material_without_shadow() {
     assert!(c.warnings.is_empty(), "{:?}", c.warnings);
     assert!(material_of(&c, 0).no_shadow && material_of(&c, 1).no_shadow);
     assert!(!material_of(&conv("sphere { 0, 1 }"), 0).no_shadow);
+    // not seen in mirrors, not seen by the camera: each its own flag, for all parts
+    let c = conv("union { sphere { 0, 1 } sphere { x, 1 pigment { rgb 1 } } no_reflection }");
+    assert!(c.warnings.is_empty(), "{:?}", c.warnings);
+    let m = material_of(&c, 1);
+    assert!(material_of(&c, 0).no_reflection && m.no_reflection && !m.no_image && !m.no_shadow);
+    let m = material_of(&conv("sphere { 0, 1 no_image }"), 0);
+    assert!(m.no_image && !m.no_reflection && !m.no_shadow);
 }
 
 #[test]

@@ -1072,6 +1072,8 @@ fn pov_finish(m: &MaterialDesc) -> WhittedMaterial {
         }),
         filter_shadows: m.filter_shadows,
         no_shadow: m.no_shadow,
+        no_reflection: m.no_reflection,
+        no_image: m.no_image,
         ..WhittedMaterial::default()
     }
 }

@@ -390,6 +390,12 @@ pub struct MaterialDesc {
     /// "whitted" (an addition, POV-Ray's `no_shadow`): the surface casts no shadow: shadow rays
     /// pass it as if it were not there (the Whitted integrator's). Default false.
     pub no_shadow: bool,
+    /// "whitted" (an addition, POV-Ray's `no_reflection`): mirror rays pass the surface as if
+    /// it were not there. Default false.
+    pub no_reflection: bool,
+    /// "whitted" (an addition, POV-Ray's `no_image`): camera rays pass the surface as if it
+    /// were not there; mirrors still show it and it still casts shadows. Default false.
+    pub no_image: bool,
 }
 
 fn is_zero(v: &f64) -> bool {
@@ -448,6 +454,8 @@ impl Default for MaterialDesc {
             fade_color: None,
             filter_shadows: false,
             no_shadow: false,
+            no_reflection: false,
+            no_image: false,
         }
     }
 }
@@ -474,7 +482,7 @@ impl MaterialDesc {
 
     /// The keys of "whitted" materials that a "pbr" one may not have, with whether each differs
     /// from its default (a default value given explicitly cannot be told from an absent one).
-    pub fn whitted_keys(&self) -> [(&'static str, bool); 26] {
+    pub fn whitted_keys(&self) -> [(&'static str, bool); 28] {
         let d = MaterialDesc::default();
         [
             ("layers", !self.layers.is_empty()),
@@ -493,6 +501,8 @@ impl MaterialDesc {
             ("fade_color", self.fade_color.is_some()),
             ("filter_shadows", self.filter_shadows),
             ("no_shadow", self.no_shadow),
+            ("no_reflection", self.no_reflection),
+            ("no_image", self.no_image),
             ("filter", self.filter != d.filter),
             ("bump", self.bump.is_some()),
             ("brilliance", self.brilliance != d.brilliance),
@@ -563,6 +573,10 @@ struct WhittedView<'a> {
     filter_shadows: bool,
     #[serde(skip_serializing_if = "is_false")]
     no_shadow: bool,
+    #[serde(skip_serializing_if = "is_false")]
+    no_reflection: bool,
+    #[serde(skip_serializing_if = "is_false")]
+    no_image: bool,
 }
 
 fn is_stacked(l: &LayeringDesc) -> bool {
@@ -693,6 +707,8 @@ impl Serialize for MaterialDesc {
                 fade_color: self.fade_color.as_ref(),
                 filter_shadows: self.filter_shadows,
                 no_shadow: self.no_shadow,
+                no_reflection: self.no_reflection,
+                no_image: self.no_image,
             }
             .serialize(s),
             MaterialModel::Pbr => PbrView {

@@ -2,7 +2,7 @@ use glam::Vec3;
 
 use super::tinted_shadow::tinted_transmittance;
 use super::{Integrator, RayStats, Sample};
-use crate::geometry::{spawn_ray, spawn_ray_to, Ray, RayDifferential, SurfaceInteraction};
+use crate::geometry::{spawn_ray, spawn_ray_to, Hit, Ray, RayDifferential, SurfaceInteraction};
 use crate::light::LightSample;
 use crate::material::{Layering, WhittedMaterial};
 use crate::math::Rgb;
@@ -100,7 +100,7 @@ impl Integrator for Whitted {
             return Sample::opaque(rgb);
         }
         stats.rays += 1;
-        if scene.intersect(&ray, f32::INFINITY).is_some() {
+        if visible_hit(scene, ray, RayKind::Primary).0.is_some() {
             Sample { rgb, alpha: 1.0, catcher: None }
         } else {
             // premultiplied: nothing covered, no colour (whatever the background's colour)
@@ -153,7 +153,8 @@ impl Whitted {
             return Rgb::BLACK;
         }
         c.stats.rays += 1;
-        let Some(hit) = c.scene.intersect(&ray, f32::INFINITY) else {
+        let (hit, ray, passed) = visible_hit(c.scene, ray, kind);
+        let Some(hit) = hit else {
             // the environment, where the scene has one: seen by camera rays when it is visible,
             // always in reflections and through glass (it lights nothing here: the ambient term
             // stands for light from all around)
@@ -230,12 +231,13 @@ impl Whitted {
                 total += self.trace::<R>(c, ray, td, depth + 1, kind, w, s) * w;
             }
         }
+        let travelled = passed + hit.t * ray.dir.length();
         if let (false, Some(f)) = (si.front_face, &m.fade) {
             // the ray travelled inside the solid from its last crossing to this one
-            total = total * f.transmittance(hit.t * ray.dir.length());
+            total = total * f.transmittance(travelled);
         }
         if let Some(f) = c.scene.fog() {
-            total = f.apply(total, hit.t * ray.dir.length());
+            total = f.apply(total, travelled);
         }
         if let Some(t) = recorder::<R>(c) {
             t.close(total);
@@ -500,6 +502,30 @@ struct Lit {
     weight: Rgb,
     /// Weights the highlight.
     highlight: Rgb,
+}
+
+/// The ray's nearest hit on a surface that rays of its kind see, with the ray that found it
+/// and the distance it went before that ray's origin: surfaces hidden from mirror rays
+/// (`no_reflection`) or camera rays (`no_image`) are passed, the ray going on along the same
+/// line from just behind each.
+fn visible_hit(scene: &Scene, mut ray: Ray, kind: RayKind) -> (Option<Hit>, Ray, f32) {
+    let mut passed = 0.0;
+    while let Some(hit) = scene.intersect(&ray, f32::INFINITY) {
+        let m = scene.whitted_material_at(&hit);
+        let hidden = match kind {
+            RayKind::Primary => m.no_image,
+            RayKind::Reflected => m.no_reflection,
+            _ => false,
+        };
+        if !hidden {
+            return (Some(hit), ray, passed);
+        }
+        let si = scene.interaction(&ray, &hit, false);
+        let next = spawn_ray(si.p, si.ng, ray.dir);
+        passed += (next.origin - ray.origin).length();
+        ray = next;
+    }
+    (None, ray, passed)
 }
 
 /// A ray's share of the pixel when it is sent on with weight `w`, against the scene's cut-off

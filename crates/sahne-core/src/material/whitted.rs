@@ -74,6 +74,13 @@ pub struct WhittedMaterial {
     /// The surface casts no shadow (POV-Ray's `no_shadow`, an addition): shadow rays pass it
     /// as if it were not there; false by default.
     pub no_shadow: bool,
+    /// Mirror rays do not see the surface (POV-Ray's `no_reflection`, an addition): they pass
+    /// it as if it were not there; false by default.
+    pub no_reflection: bool,
+    /// Camera rays do not see the surface (POV-Ray's `no_image`, an addition): they pass it as
+    /// if it were not there, while it still shows in mirrors and casts shadows; false by
+    /// default.
+    pub no_image: bool,
     /// Transparency and filter share that vary over the surface (POV-Ray's colour maps with
     /// filter and transmit), instead of `transparency` and `filter`; where it is set, the
     /// ambient and diffuse terms are scaled by `1 - k_t` at the point, as POV-Ray lights a
@@ -202,6 +209,8 @@ impl Default for WhittedMaterial {
             fade: None,
             filter_shadows: false,
             no_shadow: false,
+            no_reflection: false,
+            no_image: false,
         }
     }
 }

@@ -136,6 +136,8 @@ fn whitted_material() -> Section {
         key("fade_color", Color, None::<()>),
         key("filter_shadows", Bool, d.filter_shadows),
         key("no_shadow", Bool, d.no_shadow),
+        key("no_reflection", Bool, d.no_reflection),
+        key("no_image", Bool, d.no_image),
     ]
 }
 

@@ -288,6 +288,14 @@ pub fn convert_pov(
     };
     let converted = sahne_pov::load(&text, path, &opts, &sahne_pov::FsLoader)
         .map_err(|e| bad_input(anyhow!("{e}")))?;
+    // the scene's `#debug` texts, as POV-Ray prints them on its console
+    let debug: String = converted.messages.concat();
+    if !debug.is_empty() {
+        eprint!("{debug}");
+        if !debug.ends_with('\n') {
+            eprintln!();
+        }
+    }
     if overrides.pov.strict && !converted.warnings.is_empty() {
         let all: Vec<String> = converted.warnings.iter().map(ToString::to_string).collect();
         return Err(bad_input(anyhow!(

@@ -106,6 +106,17 @@ fn features_not_rendered_are_warned_about_and_the_rest_renders() {
     assert!(stderr(&o).contains(&want), "{}", stderr(&o));
 }
 
+#[test]
+fn debug_texts_are_printed_as_povray_prints_them() {
+    let scene = tmp("debug.pov");
+    let text = "#declare N = 3;\n#debug concat(\"N is \", str(N, 0, 0), \"\\n\")\n\
+                #debug \"done\"\nsphere { <0, 0, 5>, 1 }\n";
+    std::fs::write(&scene, text).unwrap();
+    let o = sahne(&["check", scene.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("N is 3\ndone\n"), "{}", stderr(&o));
+}
+
 const PATTERNED: &str = r#"// A gradient ball in fog, whose size follows the clock.
 camera { location <0, 0, -5> look_at <0, 0, 0> }
 light_source { <10, 10, -5> rgb 1 }

@@ -153,6 +153,11 @@ impl Reader<'_> {
             a.depth = a.depth.max(v.depth() + 1);
             a.items[at] = Some(v);
         }
+        // an array passed to the macro being read by its bare name is the caller's: POV-Ray's
+        // by-reference parameters (arrays.inc's `Sort_Swap_Data` swaps the caller's elements)
+        if let Some(changed) = self.scopes[scope].get(name).cloned() {
+            self.assign_through_reference(name, &changed);
+        }
         Ok(())
     }
 

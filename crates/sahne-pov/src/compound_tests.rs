@@ -168,6 +168,20 @@ fn a_macro_declaring_its_parameter_sets_the_callers_identifier() {
 }
 
 #[test]
+fn an_array_passed_down_through_macros_is_the_callers_array() {
+    // arrays.inc's sort: `Sort_Swap_Data(Array, ..)` assigns elements of a parameter that is
+    // a parameter of the macro calling it, and so on up to the scene's array
+    let text = "#macro Swap(Arr, I, J) #local T = Arr[I]; #declare Arr[I] = Arr[J]; \
+                #declare Arr[J] = T; #end\n\
+                #macro Outer(Arr) Swap(Arr, 0, 2.5) #end\n\
+                #declare A = array[3] { 1, 2, 3 }\nOuter(A)\n\
+                #declare B = array[3] { 1, 2, 3 }\n#declare C = B;\nSwap(C, 0, 1)\n\
+                box { A[0] A[1] A[2] B[0] C[0] C[1] }";
+    // A swapped through two macros (2.5 truncated to 2); B is not C's caller-side name
+    assert_eq!(out(text).unwrap(), [3.0, 2.0, 1.0, 1.0, 2.0, 1.0]);
+}
+
+#[test]
 fn default_textures_reach_the_objects_after_them() {
     let text = "sphere { 0, 1 }\n#default { finish { ambient 0.5 } }\nsphere { 0, 1 }";
     let c = crate::load(

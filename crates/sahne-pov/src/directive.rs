@@ -195,8 +195,10 @@ impl Reader<'_> {
 
     /// `#declare P = v` where P is a parameter of the macro being read that was passed a bare
     /// identifier: sets the parameter and the caller's identifier (POV-Ray's by-reference
-    /// parameters). False when P is no such parameter.
-    fn assign_through_reference(&mut self, name: &str, v: &Value) -> bool {
+    /// parameters), and on up while that identifier is itself such a parameter of its macro
+    /// (an array passed down through macros, sorted in the innermost). False when P is no such
+    /// parameter.
+    pub(crate) fn assign_through_reference(&mut self, name: &str, v: &Value) -> bool {
         // the innermost macro's frame, and its scope (frame i has scope i)
         let Some((fi, caller)) =
             self.frames.iter().enumerate().rev().find_map(|(i, f)| match f.kind {
@@ -213,9 +215,21 @@ impl Reader<'_> {
             return false;
         }
         self.scopes[fi].insert(name.to_string(), v.clone());
-        let target = (0..fi).rev().find(|&i| self.scopes[i].contains_key(&caller)).unwrap_or(0);
-        self.scopes[target].insert(caller, v.clone());
-        true
+        let (mut fi, mut caller) = (fi, caller);
+        loop {
+            let target = (0..fi).rev().find(|&i| self.scopes[i].contains_key(&caller)).unwrap_or(0);
+            self.scopes[target].insert(caller.clone(), v.clone());
+            let up = match self.frames.get(target) {
+                Some(f) if matches!(f.kind, crate::reader::FrameKind::Macro { .. }) && !f.fence => {
+                    f.refs.iter().find(|(p, _)| *p == caller).map(|(_, c)| c.clone())
+                }
+                _ => None,
+            };
+            match up {
+                Some(c) if target > 0 => (fi, caller) = (target, c),
+                _ => return true,
+            }
+        }
     }
 
     fn condition(&mut self, loc: &Loc) -> Result<bool, PovError> {

@@ -49,6 +49,8 @@ pub struct Converted {
     pub desc: SceneDesc,
     /// Everything read but not rendered, and `#warning` texts.
     pub warnings: Vec<Warning>,
+    /// The `#debug` texts, in order (POV-Ray prints them on its console).
+    pub messages: Vec<String>,
 }
 
 /// Converts a read scene.
@@ -100,7 +102,7 @@ pub fn convert(read: &Read) -> Result<Converted, PovError> {
             Item::Value(_, loc) => cx.warn(loc, "a value outside any block is ignored"),
         }
     }
-    Ok(Converted { desc: cx.desc, warnings: cx.warnings })
+    Ok(Converted { desc: cx.desc, warnings: cx.warnings, messages: read.messages.clone() })
 }
 
 struct Cx {

@@ -142,8 +142,8 @@ impl Reader<'_> {
     fn item(&mut self) -> Result<Option<Item>, PovError> {
         loop {
             let next = self.peek_item()?;
-            if let Some(b) = self.pending.take() {
-                return Ok(Some(Item::Block(b)));
+            if let Some(i) = self.pending.iter().position(|(_, at)| *at == self.nesting) {
+                return Ok(Some(Item::Block(self.pending.remove(i).0)));
             }
             let Some(t) = next else {
                 return Ok(None);

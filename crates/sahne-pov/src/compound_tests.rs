@@ -105,6 +105,9 @@ fn macros_take_optional_parameters_and_trailing_commas() {
                 M(1, 2) M(3) M(4, )";
     assert_eq!(out(text).unwrap(), [3.0, 3.0, 4.0]);
     assert!(err("#macro M(A, optional B) #end\nM()").contains("takes 1 to 2 arguments"));
+    // a comma between arguments may be left out where the first ends (an object, then -2)
+    let text = "#macro Second(O, V) box { V } #end\n#declare S = sphere { 0, 1 }\nSecond(S -2)";
+    assert_eq!(out(text).unwrap(), [-2.0]);
 }
 
 #[test]
@@ -201,6 +204,20 @@ fn default_textures_reach_the_objects_after_them() {
         })
         .collect();
     assert_eq!(ambient, [0.1, 0.5]);
+    // a `#default` followed by a declared object is not an item of that object (quilt2.pov)
+    let text = "#default { finish { ambient 0.5 } }\n#declare T = sphere { 0, 1 }\nobject { T }";
+    let c = crate::load(
+        text,
+        std::path::Path::new("c.pov"),
+        &Options::default(),
+        &crate::MemoryLoader::default(),
+    )
+    .unwrap();
+    let Some(sahne_scene::values::MaterialRef::Inline(m)) = c.desc.objects[0].common().material()
+    else {
+        panic!("{:?}", c.desc.objects)
+    };
+    assert_eq!(m.ambient, 0.5);
 }
 
 #[test]

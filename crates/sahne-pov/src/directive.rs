@@ -115,7 +115,7 @@ impl Reader<'_> {
                 // handed to the scene as an item (see `pending`), in its place among the objects
                 self.expect("{")?;
                 let b = self.block_body("#default".into(), loc.clone())?;
-                self.pending = Some(Rc::new(b));
+                self.pending.push((Rc::new(b), self.nesting));
                 Ok(())
             }
             "fopen" => self.fopen(loc),

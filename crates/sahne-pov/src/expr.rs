@@ -221,6 +221,11 @@ impl Reader<'_> {
     fn sum(&mut self) -> Result<Value, PovError> {
         let mut a = self.product()?;
         loop {
+            if matches!(a, Value::Block(_)) {
+                // an object or texture takes no operator: a `-` or `+` after it begins the
+                // next value (a macro's next argument, its comma left out)
+                return Ok(a);
+            }
             let op = match sym(&self.peek_op()?) {
                 Some("+") => Op::Add,
                 Some("-") => Op::Sub,

@@ -207,6 +207,17 @@ impl Lexer<'_> {
     }
 
     fn next(&mut self) -> Result<Option<Token>, PovError> {
+        loop {
+            match self.token()? {
+                // a `#` that starts no directive is passed over, as POV-Ray passes it
+                // (language/image_size.pov has `look_at <0,2,0>#`)
+                Some(Token { tok: Tok::Sym("#"), .. }) => {}
+                other => return Ok(other),
+            }
+        }
+    }
+
+    fn token(&mut self) -> Result<Option<Token>, PovError> {
         self.skip_blank()?;
         let loc = self.loc();
         let Some(c) = self.peek(0) else {
@@ -320,7 +331,8 @@ mod tests {
         for p in SINGLE {
             assert_eq!(toks(p), vec![Tok::Sym(p)], "{p}");
         }
-        assert_eq!(toks("# 1"), vec![Tok::Sym("#"), Tok::Number(1.0)]);
+        // a `#` that starts no directive is passed over
+        assert_eq!(toks("# 1 #\n}"), vec![Tok::Number(1.0), Tok::Sym("}")]);
     }
 
     #[test]

@@ -169,8 +169,10 @@ pub struct Reader<'a> {
     pub(crate) files_warned: bool,
     /// What the scene wrote to files, by the name it opened them with (kept in memory).
     pub(crate) written: BTreeMap<String, String>,
-    /// A `#default { .. }` just read, to be the next item of the block being read.
-    pub(crate) pending: Option<Rc<crate::block::Block>>,
+    /// `#default { .. }` blocks just read, each with the nesting it was read at: the next
+    /// items of the block being read there (not of a block opened after it, as a
+    /// `#declare Thing = box { .. }` that follows).
+    pub(crate) pending: Vec<(Rc<crate::block::Block>, u32)>,
     /// Blocks and expressions open now (see [`MAX_NESTING`]).
     pub(crate) nesting: u32,
 }
@@ -211,7 +213,7 @@ impl<'a> Reader<'a> {
             files: BTreeMap::new(),
             files_warned: false,
             written: BTreeMap::new(),
-            pending: None,
+            pending: Vec::new(),
             nesting: 0,
         })
     }
@@ -442,7 +444,11 @@ impl<'a> Reader<'a> {
                 if self.eat(")")? {
                     break;
                 }
-                self.expect(",")?;
+                // the comma is optional, as POV-Ray's: `Align_Object(Center_Object(O, x) -y,
+                // ..)` (incdemo/shapes.pov) passes an object, then -y
+                if !self.eat(",")? && args.last().is_some_and(Option::is_none) {
+                    self.expect(",")?;
+                }
             }
         }
         let given = args.iter().take(m.required).filter(|a| a.is_some()).count();

@@ -280,6 +280,15 @@ impl Scene {
         s
     }
 
+    /// Whether `p` lies inside one of the scene's solids (POV-Ray's `inside`); a surface without
+    /// an inside (a triangle, a disc) contains nothing.
+    pub fn contains(&self, p: glam::Vec3) -> bool {
+        self.prims.iter().any(|prim| match &prim.shape {
+            Shape::Csg(c) => c.contains(p),
+            shape => shape.contains(p) == Some(true),
+        })
+    }
+
     /// The factor of a shadow ray crossing a surface of material `m`: its k_t, or 1 when it
     /// casts no shadow.
     #[inline]

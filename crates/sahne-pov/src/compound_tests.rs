@@ -185,6 +185,13 @@ fn an_array_passed_down_through_macros_is_the_callers_array() {
 }
 
 #[test]
+fn a_local_declared_from_a_macro_in_a_macro_is_the_callers_local() {
+    // the value (`Q;`) is read before the macro's `#end`: the local is not the inner macro's
+    let text = "#macro F() #local Q = 2; Q; #end\n#macro G() #local A = F() box { A } #end\nG()";
+    assert_eq!(out(text).unwrap(), [2.0]);
+}
+
+#[test]
 fn default_textures_reach_the_objects_after_them() {
     let text = "sphere { 0, 1 }\n#default { finish { ambient 0.5 } }\nsphere { 0, 1 }";
     let c = crate::load(

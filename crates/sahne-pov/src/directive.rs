@@ -158,6 +158,9 @@ impl Reader<'_> {
             return self.assign_element(&name, loc);
         }
         self.expect("=")?;
+        // the scopes and frames open here: a macro whose value this is may still be open when
+        // the value has been read (`Q;` then its `#end`), and its scope is not this one
+        let (scopes, frames) = (self.scopes.len(), self.frames.len());
         // a declared value may compare without parentheses (`#declare B = A < 2;`)
         let saved = std::mem::take(&mut self.in_vector);
         let v = self.value();
@@ -185,10 +188,11 @@ impl Reader<'_> {
         if matches!(self.raw_peek()?, Some(Token { tok: Tok::Sym(";"), .. })) {
             self.advance();
         }
-        if !local && self.assign_through_reference(&name, &v) {
+        if !local && self.assign_through_reference_in(frames, &name, &v) {
             return Ok(());
         }
-        let scope = if local { self.scopes.len() - 1 } else { 0 };
+        // (a file that ended with the value may have closed its frame and scope meanwhile)
+        let scope = if local { scopes.min(self.scopes.len()) - 1 } else { 0 };
         self.scopes[scope].insert(name, v);
         Ok(())
     }
@@ -199,14 +203,22 @@ impl Reader<'_> {
     /// (an array passed down through macros, sorted in the innermost). False when P is no such
     /// parameter.
     pub(crate) fn assign_through_reference(&mut self, name: &str, v: &Value) -> bool {
+        self.assign_through_reference_in(self.frames.len(), name, v)
+    }
+
+    /// As [`Reader::assign_through_reference`], for the macros among the first `frames`
+    /// frames (those open where the assignment began).
+    fn assign_through_reference_in(&mut self, frames: usize, name: &str, v: &Value) -> bool {
         // the innermost macro's frame, and its scope (frame i has scope i)
         let Some((fi, caller)) =
-            self.frames.iter().enumerate().rev().find_map(|(i, f)| match f.kind {
-                crate::reader::FrameKind::Macro { .. } if !f.fence => {
-                    Some((i, f.refs.iter().find(|(p, _)| p == name).map(|(_, c)| c.clone())))
-                }
-                _ => None,
-            })
+            self.frames[..frames.min(self.frames.len())].iter().enumerate().rev().find_map(
+                |(i, f)| match f.kind {
+                    crate::reader::FrameKind::Macro { .. } if !f.fence => {
+                        Some((i, f.refs.iter().find(|(p, _)| p == name).map(|(_, c)| c.clone())))
+                    }
+                    _ => None,
+                },
+            )
         else {
             return false;
         };

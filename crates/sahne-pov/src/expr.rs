@@ -62,6 +62,8 @@ pub(crate) fn starts_expression(word: &str) -> bool {
             | "dimension_size"
             | "min_extent"
             | "max_extent"
+            | "trace"
+            | "inside"
             | "defined"
     ) || is_function(word)
 }
@@ -414,6 +416,8 @@ impl Reader<'_> {
             "rand" => self.rand(loc),
             "dimensions" | "dimension_size" => self.array_function(word, loc),
             "min_extent" | "max_extent" => self.extent(word, loc),
+            "trace" => self.trace(loc),
+            "inside" => self.inside(loc),
             "defined" => {
                 // `defined(NAME)`: whether NAME is declared (a file's identifier is undefined
                 // at its end)

@@ -65,7 +65,7 @@ pub fn read(
 
 /// The fonts of the `text` objects in `items` (nested blocks included), looked up beside the
 /// scene, then in the include folders, then in POV-Ray's own.
-fn fonts_of(
+pub(crate) fn fonts_of(
     items: &[Item],
     file: &Path,
     opts: &Options,

@@ -173,6 +173,8 @@ pub struct Reader<'a> {
     /// items of the block being read there (not of a block opened after it, as a
     /// `#declare Thing = box { .. }` that follows).
     pub(crate) pending: Vec<(Rc<crate::block::Block>, u32)>,
+    /// The object `trace`, `inside` or an extent last built, and its geometry.
+    pub(crate) geometry: Option<(Rc<crate::block::Block>, Rc<sahne_core::scene::Scene>)>,
     /// Blocks and expressions open now (see [`MAX_NESTING`]).
     pub(crate) nesting: u32,
 }
@@ -214,6 +216,7 @@ impl<'a> Reader<'a> {
             files_warned: false,
             written: BTreeMap::new(),
             pending: Vec::new(),
+            geometry: None,
             nesting: 0,
         })
     }
@@ -334,8 +337,12 @@ impl<'a> Reader<'a> {
                 return Ok(None);
             };
             if let Tok::Ident(name) = &t.tok {
-                if !self.is_value(name) {
-                    if let Some(m) = self.macros.get(name).cloned() {
+                // a macro's name, unless a value of that name hides it (the macros are looked
+                // up first: most names are none, and a value is looked for through every
+                // scope open, as deep as the macros' recursion)
+                if let Some(m) = self.macros.get(name) {
+                    if !self.is_value(name) {
+                        let m = m.clone();
                         self.advance();
                         self.call_macro(name, &m, &t.loc)?;
                         continue;

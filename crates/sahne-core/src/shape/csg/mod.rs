@@ -195,6 +195,32 @@ impl Csg {
         self.leaves.len()
     }
 
+    /// Whether the point `p` lies inside the result (the tree's value at `p`, clips bounding
+    /// it as the operands of their intersection).
+    pub fn contains(&self, p: Vec3) -> bool {
+        let mut values = Vec::with_capacity(self.nodes.len());
+        for node in &self.nodes {
+            let v = match *node {
+                Node::Leaf(l) => {
+                    let leaf = &self.leaves[l as usize];
+                    leaf.shape.contains(p).unwrap_or(false) ^ leaf.inverse
+                }
+                Node::Op { op, inverse, first, end } => {
+                    let mut kids =
+                        self.kids[first as usize..end as usize].iter().map(|&k| values[k as usize]);
+                    let v = match op {
+                        CsgOp::Union | CsgOp::Merge => kids.any(|v| v),
+                        CsgOp::Intersection => kids.all(|v| v),
+                        CsgOp::Difference => kids.next().unwrap_or(false) && !kids.any(|v| v),
+                    };
+                    v ^ inverse
+                }
+            };
+            values.push(v);
+        }
+        values.last().copied().unwrap_or(false)
+    }
+
     /// The material of the leaf a hit found by [`Csg::intersect`] lies on (its `uv`).
     #[inline]
     pub fn leaf_material(&self, uv: Vec2) -> Option<u32> {

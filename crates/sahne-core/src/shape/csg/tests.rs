@@ -99,6 +99,12 @@ const FAR: f32 = 50.0;
 proptest! {
     #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
     #[test]
+    fn a_point_is_inside_the_result_where_the_oracle_says(tree in tree_strategy(), p in vec3(4.0)) {
+        let csg = Csg::new(tree.clone()).unwrap();
+        prop_assert_eq!(csg.contains(p), oracle(&tree, p));
+    }
+
+    #[test]
     fn the_first_hit_and_the_crossings_are_where_the_oracle_changes(
         mut tree in tree_strategy(), o in vec3(4.0), d in dir(), len in 0.5f32..2.0,
     ) {

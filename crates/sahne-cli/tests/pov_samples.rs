@@ -104,6 +104,9 @@ const SET: &[(&str, f64, &str)] = &[
     ("interior/atten2", 32.5, ""),
     ("incdemo/metals/golds", 24.0, "as brasses"),
     ("incdemo/metals/chromes", 24.0, "as brasses"),
+    // the language's questions to the geometry: `trace` places the objects on others
+    ("language/trace", 54.0, ""),
+    ("language/trace-wicker", 32.0, "not looked into yet"),
 ];
 
 fn povray_available() -> bool {

@@ -193,14 +193,11 @@ fn a_local_declared_from_a_macro_in_a_macro_is_the_callers_local() {
 
 #[test]
 fn default_textures_reach_the_objects_after_them() {
-    let text = "sphere { 0, 1 }\n#default { finish { ambient 0.5 } }\nsphere { 0, 1 }";
-    let c = crate::load(
-        text,
-        std::path::Path::new("c.pov"),
-        &Options::default(),
-        &crate::MemoryLoader::default(),
-    )
-    .unwrap();
+    let load = |text: &str| {
+        let (path, opts) = (std::path::Path::new("c.pov"), Options::default());
+        crate::load(text, path, &opts, &crate::MemoryLoader::default()).unwrap()
+    };
+    let c = load("sphere { 0, 1 }\n#default { finish { ambient 0.5 } }\nsphere { 0, 1 }");
     let ambient: Vec<f64> = c
         .desc
         .objects
@@ -212,14 +209,7 @@ fn default_textures_reach_the_objects_after_them() {
         .collect();
     assert_eq!(ambient, [0.1, 0.5]);
     // a `#default` followed by a declared object is not an item of that object (quilt2.pov)
-    let text = "#default { finish { ambient 0.5 } }\n#declare T = sphere { 0, 1 }\nobject { T }";
-    let c = crate::load(
-        text,
-        std::path::Path::new("c.pov"),
-        &Options::default(),
-        &crate::MemoryLoader::default(),
-    )
-    .unwrap();
+    let c = load("#default { finish { ambient 0.5 } }\n#declare T = sphere { 0, 1 }\nobject { T }");
     let Some(sahne_scene::values::MaterialRef::Inline(m)) = c.desc.objects[0].common().material()
     else {
         panic!("{:?}", c.desc.objects)

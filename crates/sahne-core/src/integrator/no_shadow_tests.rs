@@ -16,12 +16,18 @@ use crate::sampler::Rng;
 use crate::scene::{Scene, SceneParts};
 use crate::shape::{Plane, Shape, Sphere};
 
-/// The colour of the floor right under a sphere lit from above, the sphere made of `ball`.
-fn floor_under(ball: WhittedMaterial) -> Rgb {
+/// A floor (the plane y = 0) of material `floor` under a ball of material `ball` (radius 0.5,
+/// centred 2 above it), lit by `lights`, on `background`, in `ambient` light.
+fn floor_and_ball(
+    floor: WhittedMaterial,
+    ball: WhittedMaterial,
+    lights: Vec<Light>,
+    background: Rgb,
+    ambient: Rgb,
+) -> Scene {
     let camera =
         Camera::new(Vec3::new(0.0, 5.0, 5.0), Vec3::ZERO, Vec3::Y, 0.8, 0.0, 1.0, 4, 4).unwrap();
-    let floor = WhittedMaterial { ambient: 0.0, diffuse: 1.0, ..Default::default() };
-    let scene = Scene::new(SceneParts {
+    Scene::new(SceneParts {
         primitives: vec![
             Primitive {
                 shape: Shape::Plane(Plane { point: Vec3::ZERO, normal: Vec3::Y }),
@@ -36,16 +42,23 @@ fn floor_under(ball: WhittedMaterial) -> Rgb {
         ],
         meshes: vec![],
         materials: vec![Material::Whitted(floor), Material::Whitted(ball)],
-        lights: vec![Light::Point {
-            position: Vec3::new(0.0, 10.0, 0.0),
-            intensity: Rgb::WHITE,
-            falloff: crate::light::Falloff::None,
-        }],
+        lights,
         camera,
-        background: Rgb::BLACK,
-        ambient: Rgb::BLACK,
+        background,
+        ambient,
         objects: vec![],
-    });
+    })
+}
+
+/// The colour of the floor right under a sphere lit from above, the sphere made of `ball`.
+fn floor_under(ball: WhittedMaterial) -> Rgb {
+    let floor = WhittedMaterial { ambient: 0.0, diffuse: 1.0, ..Default::default() };
+    let light = Light::Point {
+        position: Vec3::new(0.0, 10.0, 0.0),
+        intensity: Rgb::WHITE,
+        falloff: crate::light::Falloff::None,
+    };
+    let scene = floor_and_ball(floor, ball, vec![light], Rgb::BLACK, Rgb::BLACK);
     // a ray down onto the floor beside the sphere's foot, slanted so that it misses the sphere
     let ray = Ray::new(Vec3::new(1.0, 1.0, 0.0), Vec3::new(-1.0, -1.0, 0.0).normalize());
     Whitted { max_depth: 3 }.radiance(&scene, ray, &mut Rng::new(1, 2, 3), &mut RayStats::default())
@@ -73,31 +86,9 @@ fn a_surface_without_shadow_lets_the_light_reach_the_floor() {
 /// What a camera ray straight at a red sphere and one at a mirror floor under it (towards the
 /// sphere's reflection) see, the sphere made of `ball`; the background is blue.
 fn seen_and_mirrored(ball: WhittedMaterial) -> (Rgb, Rgb) {
-    let camera =
-        Camera::new(Vec3::new(0.0, 5.0, 5.0), Vec3::ZERO, Vec3::Y, 0.8, 0.0, 1.0, 4, 4).unwrap();
     let mirror =
         WhittedMaterial { ambient: 0.0, diffuse: 0.0, reflection: 1.0, ..Default::default() };
-    let scene = Scene::new(SceneParts {
-        primitives: vec![
-            Primitive {
-                shape: Shape::Plane(Plane { point: Vec3::ZERO, normal: Vec3::Y }),
-                material: 0,
-                object: 0,
-            },
-            Primitive {
-                shape: Shape::Sphere(Sphere { center: Vec3::new(0.0, 2.0, 0.0), radius: 0.5 }),
-                material: 1,
-                object: 1,
-            },
-        ],
-        meshes: vec![],
-        materials: vec![Material::Whitted(mirror), Material::Whitted(ball)],
-        lights: vec![],
-        camera,
-        background: Rgb::new(0.0, 0.0, 1.0),
-        ambient: Rgb::WHITE,
-        objects: vec![],
-    });
+    let scene = floor_and_ball(mirror, ball, vec![], Rgb::new(0.0, 0.0, 1.0), Rgb::WHITE);
     let look = |o: Vec3, target: Vec3| {
         let ray = Ray::new(o, (target - o).normalize());
         let mut rng = Rng::new(1, 2, 3);

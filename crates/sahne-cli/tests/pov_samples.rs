@@ -106,7 +106,7 @@ const SET: &[(&str, f64, &str)] = &[
     ("incdemo/metals/chromes", 24.0, "as brasses"),
     // the language's questions to the geometry: `trace` places the objects on others
     ("language/trace", 54.0, ""),
-    ("language/trace-wicker", 32.0, "not looked into yet"),
+    ("language/trace-wicker", 32.0, "the strands' bumps are Sahne's noise"),
 ];
 
 fn povray_available() -> bool {

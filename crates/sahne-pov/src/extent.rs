@@ -187,7 +187,7 @@ mod tests {
                     box { P.x P.y P.z N.x N.y N.z Side() Q.x vlength(Miss) }";
         let got = floats(text);
         let side = (1.0f64 - 0.25).sqrt();
-        let want = [0.0, 0.0, 2.0, 0.0, 0.0, -1.0, side, side / 1.0, 0.0, 0.0];
+        let want = [0.0, 0.0, 2.0, 0.0, 0.0, -1.0, side, side, 0.0, 0.0];
         assert_eq!(got.len(), want.len(), "{got:?}");
         for (g, w) in got.iter().zip(want) {
             assert!((g - w).abs() < 1e-4, "{got:?}");

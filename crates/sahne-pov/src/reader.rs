@@ -453,9 +453,7 @@ impl<'a> Reader<'a> {
                 }
                 // the comma is optional, as POV-Ray's: `Align_Object(Center_Object(O, x) -y,
                 // ..)` (incdemo/shapes.pov) passes an object, then -y
-                if !self.eat(",")? && args.last().is_some_and(Option::is_none) {
-                    self.expect(",")?;
-                }
+                self.eat(",")?;
             }
         }
         let given = args.iter().take(m.required).filter(|a| a.is_some()).count();

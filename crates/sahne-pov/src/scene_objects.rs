@@ -454,9 +454,9 @@ impl Cx {
                 // face as POV-Ray's does (a box of its size's thickness would be a slab of
                 // glass whose edge shows and whose inside reflects)
                 for i in 0..3 {
-                    let hair = 1e-5 * (0.5 * (max[i] + min[i])).abs().max(1.0);
+                    let mid = 0.5 * (max[i] + min[i]);
+                    let hair = 1e-5 * mid.abs().max(1.0);
                     if max[i] - min[i] < hair {
-                        let mid = 0.5 * (max[i] + min[i]);
                         (min[i], max[i]) = (mid - 0.5 * hair, mid + 0.5 * hair);
                     }
                 }

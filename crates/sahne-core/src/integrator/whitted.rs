@@ -154,7 +154,7 @@ impl Whitted {
         }
         c.stats.rays += 1;
         let (hit, ray, passed) = visible_hit(c.scene, ray, kind);
-        let Some(hit) = hit else {
+        let Some((hit, m)) = hit else {
             // the environment, where the scene has one: seen by camera rays when it is visible,
             // always in reflections and through glass (it lights nothing here: the ambient term
             // stands for light from all around)
@@ -176,7 +176,6 @@ impl Whitted {
             }
             return bg;
         };
-        let m = c.scene.whitted_material_at(&hit);
         let uv = m.color.needs_uv() || m.layers.iter().any(|l| l.color.needs_uv());
         let mut si = c.scene.interaction(&ray, &hit, uv);
         let unbumped = si.ns;
@@ -504,11 +503,15 @@ struct Lit {
     highlight: Rgb,
 }
 
-/// The ray's nearest hit on a surface that rays of its kind see, with the ray that found it
-/// and the distance it went before that ray's origin: surfaces hidden from mirror rays
-/// (`no_reflection`) or camera rays (`no_image`) are passed, the ray going on along the same
-/// line from just behind each.
-fn visible_hit(scene: &Scene, mut ray: Ray, kind: RayKind) -> (Option<Hit>, Ray, f32) {
+/// The ray's nearest hit on a surface that rays of its kind see, with its material, the ray
+/// that found it and the distance it went before that ray's origin: surfaces hidden from
+/// mirror rays (`no_reflection`) or camera rays (`no_image`) are passed, the ray going on along
+/// the same line from just behind each.
+fn visible_hit(
+    scene: &Scene,
+    mut ray: Ray,
+    kind: RayKind,
+) -> (Option<(Hit, &WhittedMaterial)>, Ray, f32) {
     let mut passed = 0.0;
     while let Some(hit) = scene.intersect(&ray, f32::INFINITY) {
         let m = scene.whitted_material_at(&hit);
@@ -518,7 +521,7 @@ fn visible_hit(scene: &Scene, mut ray: Ray, kind: RayKind) -> (Option<Hit>, Ray,
             _ => false,
         };
         if !hidden {
-            return (Some(hit), ray, passed);
+            return (Some((hit, m)), ray, passed);
         }
         let si = scene.interaction(&ray, &hit, false);
         let next = spawn_ray(si.p, si.ng, ray.dir);

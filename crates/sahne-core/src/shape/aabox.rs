@@ -23,11 +23,17 @@ impl AaBox {
     /// The parameters where the ray's line enters and leaves the box, if it meets it.
     #[inline]
     pub fn interval(&self, ray: &Ray, inv_dir: Vec3) -> Option<(f32, f32)> {
+        let (near, far) = self.slabs(ray, inv_dir);
+        let (t0, t1) = (near.max_element(), far.min_element());
+        (t0 <= t1).then_some((t0, t1))
+    }
+
+    /// Per axis, the parameters where the ray's line enters and leaves the box's slab.
+    #[inline]
+    fn slabs(&self, ray: &Ray, inv_dir: Vec3) -> (Vec3, Vec3) {
         let t_lo = (self.min - ray.origin) * inv_dir;
         let t_hi = (self.max - ray.origin) * inv_dir;
-        let t0 = t_lo.min(t_hi).max_element();
-        let t1 = t_lo.max(t_hi).min_element();
-        (t0 <= t1).then_some((t0, t1))
+        (t_lo.min(t_hi), t_lo.max(t_hi))
     }
 
     /// Every parameter where the ray's line crosses the box's surface, of any sign, ascending:
@@ -68,10 +74,7 @@ impl AaBox {
         let p = ray.at(t);
         let size = self.max - self.min;
         let rel = (p - self.min) / size; // 0..1 inside the box
-        let inv_dir = ray.dir.recip();
-        let t_lo = (self.min - ray.origin) * inv_dir;
-        let t_hi = (self.max - ray.origin) * inv_dir;
-        let (near, far) = (t_lo.min(t_hi), t_lo.max(t_hi));
+        let (near, far) = self.slabs(ray, ray.dir.recip());
         let (t0, t1) = (near.max_element(), far.min_element());
         // the entry is the last slab entered (its face turned against the ray), the exit the
         // first slab left (turned along it)

@@ -40,6 +40,18 @@ pub enum CsgOp {
     Difference,
 }
 
+impl CsgOp {
+    /// Whether a point is inside the operation's result, from whether it is inside each
+    /// operand, in order.
+    fn combine(self, mut inside: impl Iterator<Item = bool>) -> bool {
+        match self {
+            CsgOp::Union | CsgOp::Merge => inside.any(|v| v),
+            CsgOp::Intersection => inside.all(|v| v),
+            CsgOp::Difference => inside.next().unwrap_or(false) && !inside.any(|v| v),
+        }
+    }
+}
+
 /// A leaf of a [`CsgTree`]: a closed shape (possibly [`super::Transformed`]) in world space.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CsgLeaf {
@@ -206,14 +218,8 @@ impl Csg {
                     leaf.shape.contains(p).unwrap_or(false) ^ leaf.inverse
                 }
                 Node::Op { op, inverse, first, end } => {
-                    let mut kids =
-                        self.kids[first as usize..end as usize].iter().map(|&k| values[k as usize]);
-                    let v = match op {
-                        CsgOp::Union | CsgOp::Merge => kids.any(|v| v),
-                        CsgOp::Intersection => kids.all(|v| v),
-                        CsgOp::Difference => kids.next().unwrap_or(false) && !kids.any(|v| v),
-                    };
-                    v ^ inverse
+                    let kids = &self.kids[first as usize..end as usize];
+                    op.combine(kids.iter().map(|&k| values[k as usize])) ^ inverse
                 }
             };
             values.push(v);

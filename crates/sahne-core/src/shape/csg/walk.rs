@@ -242,12 +242,7 @@ impl Csg {
 
 /// The value of `op` over the children's values picked by `side`.
 fn value(op: CsgOp, kids: &[u32], values: &[Value], side: fn(&Value) -> bool) -> bool {
-    let mut vs = kids.iter().map(|&k| side(&values[k as usize]));
-    match op {
-        CsgOp::Union | CsgOp::Merge => vs.any(|v| v),
-        CsgOp::Intersection => vs.all(|v| v),
-        CsgOp::Difference => vs.next().unwrap_or(false) && !vs.any(|v| v),
-    }
+    op.combine(kids.iter().map(|&k| side(&values[k as usize])))
 }
 
 /// An operation node's [`Value`] from its children's (see the module doc).
